@@ -1,0 +1,128 @@
+#!/usr/bin/env python3
+"""The project's two commands, for a fresh machine that has only python3.
+
+    python3 dev.py run  [viewer arguments...]   run the viewer (python -m viewer ...)
+    python3 dev.py test [pytest arguments...]   run the whole test suite
+
+Both create (or reuse) the virtual environment ``.venv`` beside this file and
+install the project into it (editable, so edits take effect at once); the
+install is redone only when pyproject.toml changes.  ``test`` also installs
+the test extra and, on Debian/Ubuntu as root, the system OpenGL/EGL/Xvfb
+packages that the rendering and window tests need.
+Uses the standard library only.
+"""
+
+import hashlib
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent
+VENV = ROOT / ".venv"
+
+# Debian packages: headless EGL rendering (Mesa llvmpipe), the virtual X
+# server for the real window, and the tools the window tests drive it with.
+SYSTEM_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libglx-mesa0",
+                   "xvfb", "xdotool", "imagemagick", "x11-utils"]
+
+
+def say(message):
+    print(f"[dev.py] {message}", flush=True)
+
+
+def run(command, **kwargs):
+    say("$ " + " ".join(map(str, command)))
+    return subprocess.run([str(c) for c in command], **kwargs)
+
+
+def is_root():
+    return hasattr(os, "geteuid") and os.geteuid() == 0
+
+
+def apt_install(packages):
+    """Install Debian packages if we may; return True when they are there now."""
+    if not (is_root() and shutil.which("apt-get")):
+        return False
+    env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
+    if run(["apt-get", "update", "-qq"], env=env).returncode != 0:
+        return False
+    return run(["apt-get", "install", "-y", "-qq", "--no-install-recommends", *packages],
+               env=env).returncode == 0
+
+
+def missing_debian_packages(packages):
+    if not shutil.which("dpkg-query"):
+        return []
+    missing = []
+    for name in packages:
+        probe = subprocess.run(["dpkg-query", "-W", "-f=${Status}", name],
+                               capture_output=True, text=True)
+        if "install ok installed" not in probe.stdout:
+            missing.append(name)
+    return missing
+
+
+def venv_python():
+    return VENV / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
+
+
+def ensure_venv():
+    if venv_python().exists():
+        return
+    say(f"creating the virtual environment {VENV}")
+    if run([sys.executable, "-m", "venv", VENV]).returncode == 0:
+        return
+    # Debian ships venv's pip bootstrap separately (python3-venv).
+    shutil.rmtree(VENV, ignore_errors=True)
+    version = f"python{sys.version_info.major}.{sys.version_info.minor}-venv"
+    if apt_install(["python3-venv", version]) or apt_install(["python3-venv"]):
+        shutil.rmtree(VENV, ignore_errors=True)
+        if run([sys.executable, "-m", "venv", VENV]).returncode == 0:
+            return
+    sys.exit("dev.py: could not create a virtual environment. On Debian/Ubuntu install it with "
+             "'sudo apt-get install python3-venv' and try again.")
+
+
+def ensure_installed(extra):
+    """pip install -e .[extra] unless the same pyproject.toml was installed before."""
+    spec = "." + (f"[{extra}]" if extra else "")
+    digest = hashlib.sha256((ROOT / "pyproject.toml").read_bytes() + spec.encode()).hexdigest()
+    stamp = VENV / f".installed-{extra or 'run'}"
+    if stamp.exists() and stamp.read_text() == digest:
+        return
+    python = venv_python()
+    if run([python, "-m", "pip", "install", "-q", "--upgrade", "pip"], cwd=ROOT).returncode != 0:
+        say("could not upgrade pip; going on with the one there")
+    if run([python, "-m", "pip", "install", "-q", "-e", spec], cwd=ROOT).returncode != 0:
+        sys.exit(f"dev.py: 'pip install -e {spec}' failed (see above).")
+    stamp.write_text(digest)
+
+
+def ensure_system_packages():
+    missing = missing_debian_packages(SYSTEM_PACKAGES)
+    if not missing:
+        return
+    say("installing system packages: " + " ".join(missing))
+    if not apt_install(missing):
+        say("could not install them (need root and apt-get). Install them with:\n"
+            "    sudo apt-get install " + " ".join(missing))
+
+
+def main(argv):
+    if not argv or argv[0] not in ("run", "test"):
+        print(__doc__.strip())
+        return 2
+    command, rest = argv[0], argv[1:]
+    ensure_venv()
+    if command == "run":
+        ensure_installed(None)
+        return run([venv_python(), "-m", "viewer", *rest], cwd=ROOT).returncode
+    ensure_system_packages()
+    ensure_installed("test")
+    return run([venv_python(), "-m", "pytest", *rest], cwd=ROOT).returncode
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

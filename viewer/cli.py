@@ -1,0 +1,190 @@
+"""The command line: ``python -m viewer [command] [options]``.
+
+Angles on the command line are in degrees.  Bad input prints one clear line
+to stderr and exits with code 2, with no traceback.
+"""
+
+import argparse
+import sys
+
+import numpy as np
+
+from . import __version__
+from . import rotations as rot
+
+
+class CommandError(Exception):
+    """A user-facing error: printed as one line, exit code 2."""
+
+
+def _size(text):
+    try:
+        width, height = (int(part) for part in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"size must look like 640x480, got {text!r}") from None
+    if not (1 <= width <= 8192 and 1 <= height <= 8192):
+        raise argparse.ArgumentTypeError(f"width and height must be from 1 to 8192, got {text!r}")
+    return width, height
+
+
+def _orientation_from_args(args):
+    """The rotation matrix asked for by --euler / --quat / --axis-angle / --rotvec, or None."""
+    try:
+        if args.euler:
+            order, *angles = args.euler
+            values = _floats(angles, "--euler")
+            intrinsic = not args.extrinsic
+            return rot.euler_to_matrix(np.radians(values), order, intrinsic=intrinsic), (order, intrinsic)
+        if args.quat:
+            return rot.quat_to_matrix(_floats(args.quat, "--quat")), None
+        if args.axis_angle:
+            x, y, z, angle = _floats(args.axis_angle, "--axis-angle")
+            return rot.axis_angle_to_matrix([x, y, z], np.radians(angle)), None
+        if args.rotvec:
+            return rot.rotvec_to_matrix(np.radians(_floats(args.rotvec, "--rotvec"))), None
+    except ValueError as exc:
+        raise CommandError(str(exc)) from None
+    return None
+
+
+def _floats(values, option):
+    try:
+        return [float(v) for v in values]
+    except ValueError:
+        raise CommandError(f"{option} takes numbers, got {' '.join(values)}") from None
+
+
+def _state_from_args(args):
+    from .state import ViewerState, load_state
+
+    state = load_state(args.state) if args.state else ViewerState()
+    chosen = _orientation_from_args(args)
+    if chosen is not None:
+        state.orientation, euler = chosen
+        if euler:
+            state.euler.order, state.euler.intrinsic = euler
+    camera = state.camera
+    for option, attribute in (("azimuth", "azimuth_deg"), ("elevation", "elevation_deg"),
+                              ("distance", "distance"), ("fov", "fovy_deg")):
+        value = getattr(args, option)
+        if value is not None:
+            setattr(camera, attribute, value)
+    if not -89.9 <= camera.elevation_deg <= 89.9:
+        raise CommandError(f"--elevation must be from -89.9 to 89.9 degrees, got {camera.elevation_deg}")
+    if not camera.distance > 0:
+        raise CommandError(f"--distance must be positive, got {camera.distance}")
+    if not 1 <= camera.fovy_deg <= 170:
+        raise CommandError(f"--fov must be from 1 to 170 degrees, got {camera.fovy_deg}")
+    display = state.display
+    for flag in ("global_axes", "local_axes", "grid", "cubes"):
+        if getattr(args, f"no_{flag}"):
+            setattr(display, f"show_{flag}", False)
+    if args.background:
+        display.background = args.background
+    if args.samples is not None:
+        display.msaa_samples = args.samples
+    return state
+
+
+def _snapshot(args):
+    import os
+
+    from .state import StateError
+
+    try:
+        state = _state_from_args(args)
+    except StateError as exc:
+        raise CommandError(str(exc)) from None
+    out_dir = os.path.dirname(os.path.abspath(args.out))
+    if not os.path.isdir(out_dir):
+        raise CommandError(f"cannot write {args.out}: the folder {out_dir} does not exist")
+    if not os.access(out_dir, os.W_OK):
+        raise CommandError(f"cannot write {args.out}: the folder {out_dir} is not writable")
+
+    from .headless import HeadlessRenderer, HeadlessUnavailable, save_png
+    from .render.shaders import ShaderError
+
+    try:
+        renderer = HeadlessRenderer()
+    except (HeadlessUnavailable, ShaderError) as exc:
+        raise CommandError(str(exc)) from None
+    try:
+        image = renderer.render(state, args.size)
+    finally:
+        renderer.release()
+    try:
+        save_png(image, args.out)
+    except OSError as exc:
+        raise CommandError(f"cannot write {args.out}: {exc.strerror or exc}") from None
+    if args.save_state:
+        from .state import save_state
+
+        try:
+            save_state(state, args.save_state)
+        except OSError as exc:
+            raise CommandError(f"cannot write {args.save_state}: {exc.strerror or exc}") from None
+    print(f"wrote {args.out} ({args.size[0]}x{args.size[1]})")
+    return 0
+
+
+def _check(args):
+    from .selfcheck import run_self_check
+
+    print(f"rotation-viewer {__version__}: self-check of the math core (viewer.rotations)")
+    return 0 if run_self_check() else 1
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(
+        prog="python -m viewer",
+        description="Interactive OpenGL teaching viewer for 3D orientation and rotation.")
+    parser.add_argument("--version", action="version", version=f"rotation-viewer {__version__}")
+    commands = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    check = commands.add_parser("check", help="print the version and a self-check of the math")
+    check.set_defaults(run=_check)
+
+    snap = commands.add_parser(
+        "snapshot", help="render the scene headless (EGL, no display) to a PNG",
+        description="Render the lecture's cube scene headless (EGL) to a PNG. "
+                    "Angles are in degrees.")
+    snap.add_argument("--out", required=True, metavar="FILE.png", help="the PNG to write")
+    snap.add_argument("--size", type=_size, default=(640, 480), metavar="WxH", help="default 640x480")
+    snap.add_argument("--state", metavar="FILE.json", help="start from a saved viewer state")
+    which = snap.add_mutually_exclusive_group()
+    which.add_argument("--euler", nargs=4, metavar=("ORDER", "A", "B", "C"),
+                       help="Euler angles in degrees, ORDER one of " + " ".join(rot.EULER_ORDERS))
+    which.add_argument("--quat", nargs=4, metavar=("W", "X", "Y", "Z"),
+                       help="quaternion, scalar first (normalised)")
+    which.add_argument("--axis-angle", nargs=4, metavar=("X", "Y", "Z", "ANGLE"),
+                       help="rotation axis (normalised) and angle in degrees")
+    which.add_argument("--rotvec", nargs=3, metavar=("X", "Y", "Z"),
+                       help="rotation vector, its length the angle in degrees")
+    snap.add_argument("--extrinsic", action="store_true",
+                      help="with --euler: rotate about the fixed global axes (default: intrinsic)")
+    view = snap.add_argument_group("camera (orbit around the origin)")
+    view.add_argument("--azimuth", type=float, help="degrees about the world y axis, from +z to +x")
+    view.add_argument("--elevation", type=float, help="degrees above the x-z plane")
+    view.add_argument("--distance", type=float, help="distance from the origin")
+    view.add_argument("--fov", type=float, help="vertical field of view in degrees (default 45)")
+    look = snap.add_argument_group("display")
+    look.add_argument("--no-global-axes", action="store_true", help="hide the world x/y/z axes")
+    look.add_argument("--no-local-axes", action="store_true", help="hide the object's own axes")
+    look.add_argument("--no-grid", action="store_true", help="hide the ground grid")
+    look.add_argument("--no-cubes", action="store_true", help="hide the four cubes")
+    look.add_argument("--background", choices=("light", "dark"))
+    look.add_argument("--samples", type=int, choices=(0, 2, 4, 8, 16), help="MSAA samples (default 4)")
+    snap.add_argument("--save-state", metavar="FILE.json", help="also save the state that was drawn")
+    snap.set_defaults(run=_snapshot)
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
+    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
+    run = getattr(args, "run", _check)
+    try:
+        return run(args)
+    except CommandError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2

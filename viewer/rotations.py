@@ -1,0 +1,816 @@
+"""The lecture's rotation math, in pure numpy.
+
+Conventions (the same table is in README.md):
+
+* Right-handed coordinates; **active** rotations of **column** vectors: ``v' = R v``.
+* Angles are in **radians** here (the UI and the command line speak degrees).
+* Matrices are ``(..., 3, 3)`` float64.  Every function broadcasts over the
+  leading dimensions: ``(..., 3, 3)``, ``(..., 4)``, ``(..., 3)``; scalars give
+  shape ``()``.  Results are always float64.
+* Quaternions are ``(w, x, y, z)``, **scalar first**, as in the lecture:
+  ``q = (cos(theta/2), u sin(theta/2))``.  scipy and glTF use ``(x, y, z, w)``:
+  convert with :func:`quat_to_xyzw` / :func:`quat_from_xyzw`.
+* Composition: ``R_a @ R_b`` applies ``R_b`` first in the global frame, which is
+  the same as adding ``R_b`` in the local frame of ``R_a`` (the lecture's
+  ``R_a (+) R_b``).
+* Euler angles: ``order`` is one of the 12 strings in :data:`EULER_ORDERS`;
+  intrinsic (about the axes of the rotating frame, the lecture's convention) or
+  extrinsic (about the fixed global axes) is the keyword ``intrinsic``, never
+  the letter case.
+* Bad input (NaN/inf, wrong trailing shape, zero quaternion, zero axis with a
+  non-zero angle, an unknown order, a matrix that is not a rotation) raises
+  ``ValueError`` saying what was wrong and what is accepted.  Nothing is
+  silently returned as NaN and nothing is silently orthonormalised: call
+  :func:`orthonormalize` yourself to project a matrix to the nearest rotation.
+
+This module imports numpy only; it knows nothing of OpenGL, windows or panels.
+"""
+
+import functools
+import math
+
+import numpy as np
+
+__all__ = [
+    "EULER_ORDERS", "ROTATION_ATOL", "check_rotation_matrix",
+    "rot_x", "rot_y", "rot_z", "skew",
+    "euler_to_matrix", "matrix_to_euler", "is_gimbal_locked",
+    "axis_angle_to_matrix", "matrix_to_axis_angle",
+    "rotvec_to_matrix", "matrix_to_rotvec",
+    "quat_to_matrix", "matrix_to_quat", "quat_multiply", "quat_conjugate",
+    "quat_inverse", "quat_normalize", "quat_rotate", "axis_angle_to_quat",
+    "quat_to_axis_angle", "quat_to_xyzw", "quat_from_xyzw",
+    "is_rotation_matrix", "orthonormalize", "geodesic_angle",
+    "slerp", "quat_slerp", "nlerp", "lerp_matrix", "lerp_euler", "lerp_rotvec",
+]
+
+#: The 12 valid Euler orders: the same axis never appears twice in a row.
+#: The first six are Tait-Bryan angles (three different axes), the last six
+#: proper Euler angles (first axis = last axis).
+EULER_ORDERS = (
+    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
+    "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+)
+
+#: Default tolerance for "is this a rotation matrix?" (R R^T = I, det R = 1).
+ROTATION_ATOL = 1e-6
+
+_AXIS_INDEX = {"X": 0, "Y": 1, "Z": 2}
+
+# Below this, cos(middle angle) (Tait-Bryan) or sin(middle angle) (proper
+# Euler) counts as exactly zero in matrix_to_euler: gimbal lock.  It only has
+# to catch rounding noise (~1e-16); the angles reproduce R either way.
+_LOCK_TOL = 1e-13
+
+
+# --------------------------------------------------------------------------
+# Input checking: one place that turns user input into float64 arrays.
+# --------------------------------------------------------------------------
+
+def _as_array(x, name, trailing=()):
+    """``x`` as a finite float64 array whose shape ends with ``trailing``."""
+    try:
+        a = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be an array of real numbers ({exc})") from None
+    n = len(trailing)
+    if a.ndim < n or a.shape[a.ndim - n:] != tuple(trailing):
+        want = "(..., " + ", ".join(map(str, trailing)) + ")" if n else "any shape"
+        raise ValueError(f"{name} must have shape {want}, got shape {a.shape}")
+    if not np.isfinite(a).all():
+        raise ValueError(f"{name} contains NaN or infinity; only finite numbers are accepted")
+    return a
+
+
+def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
+    """``R`` as a float64 ``(..., 3, 3)`` array, or ValueError if it is not a rotation.
+
+    The message says what fails (R R^T = I or det R = +1) and how to fix it.
+    """
+    R = _as_array(R, name, (3, 3))
+    ok = is_rotation_matrix(R, atol=atol)
+    if not np.all(ok):
+        bad = R[~ok][0] if R.ndim > 2 else R
+        ortho = np.abs(bad @ bad.T - np.eye(3)).max()
+        raise ValueError(
+            f"{name} is not a rotation matrix: max |R R^T - I| = {ortho:.3g}, "
+            f"det R = {np.linalg.det(bad):.6g} (need R R^T = I and det R = +1 "
+            f"within {atol:g}); orthonormalize(R) gives the nearest rotation")
+    return R
+
+
+# Large batches are processed this many rotations at a time (see _in_blocks).
+_BLOCK = 4096
+
+
+def _in_blocks(*trailing_shapes):
+    """Decorator: run a function on blocks of ``_BLOCK`` items of a large batch.
+
+    Every function here works element-wise over the leading dimensions, so
+    splitting a batch of 10^6 rotations into blocks and joining the results
+    gives the same numbers.  It is 2-3x faster because numpy's temporaries
+    then stay in the CPU cache.  ``trailing_shapes`` gives the core shape of
+    each leading positional argument, e.g. ``(4,)`` for quaternions.
+    Inputs of the wrong shape go straight to the function, which names them.
+    """
+    def decorate(function):
+        @functools.wraps(function)
+        def blocked(*args, **kwargs):
+            n = len(trailing_shapes)
+            arrays = [np.asarray(a) for a in args[:n]]
+            if len(arrays) < n or any(
+                    a.ndim < len(t) or a.shape[a.ndim - len(t):] != t or a.dtype == object
+                    for a, t in zip(arrays, trailing_shapes)):
+                return function(*args, **kwargs)
+            lead = np.broadcast_shapes(*(a.shape[:a.ndim - len(t)] for a, t in zip(arrays, trailing_shapes)))
+            size = math.prod(lead)
+            if size <= 2 * _BLOCK:
+                return function(*args, **kwargs)
+            flat = [np.broadcast_to(a, lead + t).reshape((size,) + t) for a, t in zip(arrays, trailing_shapes)]
+            outputs = None
+            for start in range(0, size, _BLOCK):
+                result = function(*(f[start:start + _BLOCK] for f in flat), *args[n:], **kwargs)
+                parts = result if isinstance(result, tuple) else (result,)
+                if outputs is None:
+                    outputs = [np.empty((size,) + p.shape[1:], p.dtype) for p in parts]
+                for out, part in zip(outputs, parts):
+                    out[start:start + len(part)] = part
+            outputs = tuple(out.reshape(lead + out.shape[1:]) for out in outputs)
+            return outputs if isinstance(result, tuple) else outputs[0]
+        return blocked
+    return decorate
+
+
+def _check_order(order):
+    if not isinstance(order, str) or order not in EULER_ORDERS:
+        raise ValueError(
+            f"unknown Euler order {order!r}; use one of the 12 orders "
+            f"{', '.join(EULER_ORDERS)} (upper case; choose intrinsic/extrinsic "
+            f"with the keyword intrinsic=True/False)")
+    return order
+
+
+def _norm(v):
+    """Euclidean norm over the last axis, safe for tiny and huge vectors.
+
+    Where ``sum v_i^2`` under- or overflows, ``|v| = m |v / m|`` with
+    ``m = max |v_i|`` is used instead, so a vector of 1e-200s is not zero.
+    """
+    n = np.array(np.sqrt(sum(v[..., i] * v[..., i] for i in range(v.shape[-1]))))
+    rescue = (n < 1e-150) | ~np.isfinite(n)
+    if np.any(rescue):
+        w = v[rescue]
+        m = np.max(np.abs(w), axis=-1)
+        safe = np.where(m > 0, m, 1.0)
+        n[rescue] = m * np.sqrt(np.sum((w / safe[..., None]) ** 2, axis=-1))
+    return n
+
+
+def _dot(a, b):
+    """a . b over the last axis of (..., 3) arrays (faster than np.sum for 3 terms)."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
+def _argmax(values):
+    """Index of the largest of a list of equally shaped arrays (first one wins ties).
+
+    Faster than np.argmax over a short last axis, which numpy loops slowly.
+    """
+    best, index = values[0], np.zeros(np.shape(values[0]), dtype=np.intp)
+    for n, value in enumerate(values[1:], start=1):
+        index = np.where(value > best, n, index)
+        best = np.maximum(best, value)
+    return index
+
+
+def _pick(index, options):
+    """options[index] element-wise: the option chosen by ``index`` at each position."""
+    return np.select([index == n for n in range(len(options))], options)
+
+
+def _half_turn_sign(v):
+    """-1 or +1 so that the largest-magnitude component of v (..., 3) becomes positive.
+
+    The sign tie-break at a half-turn, where u and -u are the same rotation.
+    """
+    k = np.argmax(np.abs(v), axis=-1)
+    lead = np.take_along_axis(v, k[..., None], axis=-1)[..., 0]
+    return np.where(lead < 0, -1.0, 1.0)
+
+
+# --------------------------------------------------------------------------
+# Elementary rotations and the cross-product matrix
+# --------------------------------------------------------------------------
+
+def _elementary(axis, angle):
+    """Rotation by ``angle`` about the coordinate axis 0 (x), 1 (y) or 2 (z).
+
+    Built on the rule ``R e_axis = e_axis``; the other two basis vectors turn
+    by ``angle`` in their plane (right-hand rule).
+    """
+    angle = _as_array(angle, "angle")
+    c, s = np.cos(angle), np.sin(angle)
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    R = np.zeros(angle.shape + (3, 3))
+    R[..., axis, axis] = 1.0
+    R[..., i, i] = c
+    R[..., i, j] = -s
+    R[..., j, i] = s
+    R[..., j, j] = c
+    return R
+
+
+def rot_x(angle):
+    """Rx(t) = [[1, 0, 0], [0, cos t, -sin t], [0, sin t, cos t]]; shape (..., 3, 3)."""
+    return _elementary(0, angle)
+
+
+def rot_y(angle):
+    """Ry(t) = [[cos t, 0, sin t], [0, 1, 0], [-sin t, 0, cos t]]; shape (..., 3, 3)."""
+    return _elementary(1, angle)
+
+
+def rot_z(angle):
+    """Rz(t) = [[cos t, -sin t, 0], [sin t, cos t, 0], [0, 0, 1]]; shape (..., 3, 3)."""
+    return _elementary(2, angle)
+
+
+_ELEMENTARY = {"X": rot_x, "Y": rot_y, "Z": rot_z}
+
+
+def skew(v):
+    """The cross-product matrix [v]x, with [v]x w = v x w; shape (..., 3, 3).
+
+    [v]x = [[0, -z, y], [z, 0, -x], [-y, x, 0]].
+    """
+    v = _as_array(v, "v", (3,))
+    x, y, z = v[..., 0], v[..., 1], v[..., 2]
+    S = np.zeros(v.shape[:-1] + (3, 3))
+    S[..., 0, 1], S[..., 0, 2] = -z, y
+    S[..., 1, 0], S[..., 1, 2] = z, -x
+    S[..., 2, 0], S[..., 2, 1] = -y, x
+    return S
+
+
+def _vee(R):
+    """(R32 - R23, R13 - R31, R21 - R12), i.e. 2 sin(theta) u for a rotation."""
+    return np.stack([R[..., 2, 1] - R[..., 1, 2],
+                     R[..., 0, 2] - R[..., 2, 0],
+                     R[..., 1, 0] - R[..., 0, 1]], axis=-1)
+
+
+def _transpose(R):
+    return np.swapaxes(R, -1, -2)
+
+
+# --------------------------------------------------------------------------
+# Euler angles
+# --------------------------------------------------------------------------
+
+@_in_blocks((3,))
+def euler_to_matrix(angles, order="ZYX", *, intrinsic=True):
+    """Rotation matrix of Euler angles ``(a, b, c)`` (radians) in ``order``.
+
+    Intrinsic (default; the lecture's convention): rotate about axis ``order[0]``
+    by ``a``, then about the *new* ``order[1]`` axis by ``b``, then about the
+    newest ``order[2]`` axis by ``c``:  ``R = R_o1(a) R_o2(b) R_o3(c)``.
+    ZYX gives yaw-pitch-roll ``R = Rz(yaw) Ry(pitch) Rx(roll)``; ZXZ gives
+    ``R = Rz(alpha) Rx(beta) Rz(gamma)``.
+
+    Extrinsic: rotate about the *fixed global* axes in the order given:
+    ``R = R_o3(c) R_o2(b) R_o1(a)``.  (Extrinsic XYZ equals intrinsic ZYX with
+    the angles reversed.)
+
+    ``angles``: (..., 3); returns (..., 3, 3).
+    """
+    order = _check_order(order)
+    angles = _as_array(angles, "angles", (3,))
+    R1, R2, R3 = (_ELEMENTARY[axis](angles[..., n]) for n, axis in enumerate(order))
+    return R1 @ R2 @ R3 if intrinsic else R3 @ R2 @ R1
+
+
+def _cyclic_sign(i, j, k):
+    """+1 if (i, j, k) is a cyclic permutation of (0, 1, 2), else -1 (e_i x e_j = sign e_k)."""
+    return 1.0 if (j - i) % 3 == 1 else -1.0
+
+
+def _wrap_pi(angle):
+    """Map atan2's -pi to +pi so that angles lie in (-pi, pi]."""
+    return np.where(angle <= -np.pi, angle + 2 * np.pi, angle)
+
+
+@_in_blocks((3, 3))
+def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
+    """Euler angles ``(a, b, c)`` (radians) of the rotation ``R`` in ``order``.
+
+    The inverse of :func:`euler_to_matrix` with the same ``order`` and
+    ``intrinsic``.  Ranges: ``a`` and ``c`` in (-pi, pi]; ``b`` in
+    [-pi/2, pi/2] for Tait-Bryan orders (three different axes) and in [0, pi]
+    for proper Euler orders (first axis = last axis).
+
+    Gimbal lock (``cos b = 0`` for Tait-Bryan, ``sin b = 0`` for proper Euler):
+    only ``a + c`` or ``a - c`` is defined.  The angle of the factor applied
+    first to a vector (the rightmost factor: ``c`` when intrinsic, ``a`` when
+    extrinsic) is set to 0 and the other outer angle carries the rotation, so
+    the angles always reproduce ``R``.  For intrinsic ZYX: roll = 0.
+
+    Method (intrinsic, axes ``i, j`` and rightmost axis ``m``): ``b`` and ``c``
+    from row ``i`` of R, which does not depend on ``a``; then ``a`` from column
+    ``j`` of ``R R_m(c)^T = R_i(a) R_j(b)``.  That last step absorbs any
+    rounding in ``c``, which keeps the result exact even next to gimbal lock.
+    ``R``: (..., 3, 3), must be a rotation; returns (..., 3).
+    """
+    order = _check_order(order)
+    R = check_rotation_matrix(R)
+    if not intrinsic:
+        # R = R_o3(c) R_o2(b) R_o1(a) is the intrinsic reversed order with (c, b, a).
+        return matrix_to_euler(R, order[::-1], intrinsic=True)[..., ::-1]
+
+    i, j = _AXIS_INDEX[order[0]], _AXIS_INDEX[order[1]]
+    proper = order[0] == order[2]
+    k = 3 - i - j if proper else _AXIS_INDEX[order[2]]  # the axis not in (i, j)
+    s = _cyclic_sign(i, j, k)
+    Rij, Rik, Rii = R[..., i, j], R[..., i, k], R[..., i, i]
+
+    if proper:
+        # Row i = (cos b) e_i + (sin b sin c) e_j + s (sin b cos c) e_k.
+        sin_b = np.hypot(Rij, Rik)
+        b = np.arctan2(sin_b, Rii)
+        c = np.arctan2(Rij, s * Rik)
+        locked = sin_b <= _LOCK_TOL
+    else:
+        # Row i = (cos b cos c) e_i - s (cos b sin c) e_j + s (sin b) e_k.
+        cos_b = np.hypot(Rii, Rij)
+        b = np.arctan2(s * Rik, cos_b)
+        c = np.arctan2(-s * Rij, Rii)
+        locked = cos_b <= _LOCK_TOL
+    c = np.where(locked, 0.0, c)
+
+    # Column j of R R_m(c)^T, where R_m(c)^T e_j = cos c e_j - sin c (e_m x e_j).
+    cc, sc = np.cos(c)[..., None], np.sin(c)[..., None]
+    if proper:      # m = i: e_i x e_j = s e_k
+        col = cc * R[..., :, j] - s * sc * R[..., :, k]
+    else:           # m = k: e_k x e_j = -s e_i
+        col = cc * R[..., :, j] + s * sc * R[..., :, i]
+    # R_i(a) e_j = cos a e_j + s sin a e_k
+    a = np.arctan2(s * col[..., k], col[..., j])
+    return np.stack([_wrap_pi(a), b, _wrap_pi(c)], axis=-1)
+
+
+def is_gimbal_locked(angles, order="ZYX", *, atol=1e-6):
+    """True where the middle Euler angle sits at a singular value of ``order``.
+
+    Tait-Bryan orders lock at ``b = +-pi/2`` (``|cos b| <= atol``), proper Euler
+    orders at ``b = 0`` or ``pi`` (``|sin b| <= atol``): then the first and third
+    rotation axes line up and one degree of freedom is lost.  Intrinsic and
+    extrinsic lock at the same middle angle.  ``angles``: (..., 3).
+    """
+    order = _check_order(order)
+    b = _as_array(angles, "angles", (3,))[..., 1]
+    if order[0] == order[2]:
+        return np.abs(np.sin(b)) <= atol
+    return np.abs(np.cos(b)) <= atol
+
+
+# --------------------------------------------------------------------------
+# Axis-angle and rotation vectors (exp and log)
+# --------------------------------------------------------------------------
+
+def _unit_axis(axis, angle, name="axis"):
+    """Normalise ``axis`` (..., 3); a zero axis is allowed only with angle 0."""
+    axis = _as_array(axis, name, (3,))
+    angle = _as_array(angle, "angle")
+    n = _norm(axis)
+    if np.any((n == 0) & (angle != 0)):
+        raise ValueError(f"{name} is the zero vector, which has no direction; "
+                         f"give a non-zero axis (it is normalised) or angle 0")
+    x_axis = np.array([1.0, 0.0, 0.0])
+    safe = np.where(n > 0, n, 1.0)[..., None]
+    return np.where(n[..., None] > 0, axis / safe, x_axis), angle
+
+
+@_in_blocks((3,), ())
+def axis_angle_to_matrix(axis, angle):
+    """Rotation by ``angle`` (radians) about ``axis``: Rodrigues' formula.
+
+    R = cos(t) I + sin(t) [u]x + (1 - cos t) u u^T with u = axis / |axis|;
+    written out, this is the lecture's matrix with entries such as
+    R11 = cos t + ux^2 (1 - cos t) and R12 = ux uy (1 - cos t) - uz sin t.
+    A zero axis is accepted only with angle 0.  (..., 3), (...) -> (..., 3, 3).
+    """
+    u, angle = _unit_axis(axis, angle)
+    return rotvec_to_matrix(u * angle[..., None])
+
+
+@_in_blocks((3,))
+def rotvec_to_matrix(v):
+    """exp: the rotation by angle t = |v| about v / |v|; v (..., 3) -> (..., 3, 3).
+
+    Rodrigues' formula in terms of v itself, which needs no division by t:
+    R = I + A [v]x + B [v]x^2,  A = sin(t) / t,  B = (1 - cos t) / t^2,
+    with [v]x^2 = v v^T - t^2 I.  For tiny t the Taylor series of A and B are
+    used, so the zero vector gives the identity and tiny vectors are exact
+    (no 0/0).
+    """
+    v = _as_array(v, "rotvec", (3,))
+    t = _norm(v)
+    small = t < 1e-6  # Taylor series there: A = 1 - t^2/6, B = 1/2 - t^2/24
+    safe_t = np.where(small, 1.0, t)
+    t2 = np.where(small, t, 0.0) ** 2
+    A = np.where(small, 1.0 - t2 / 6.0, np.sin(safe_t) / safe_t)
+    B = np.where(small, 0.5 - t2 / 24.0, (1.0 - np.cos(safe_t)) / (safe_t * safe_t))
+    x, y, z = v[..., 0], v[..., 1], v[..., 2]
+    Ax, Ay, Az = A * x, A * y, A * z
+    Bx, By, Bz = B * x, B * y, B * z
+    Bxy, Bxz, Byz = Bx * y, Bx * z, By * z
+    Bxx, Byy, Bzz = Bx * x, By * y, Bz * z
+    R = np.empty(v.shape[:-1] + (3, 3))
+    R[..., 0, 0] = 1.0 - (Byy + Bzz)
+    R[..., 0, 1] = Bxy - Az
+    R[..., 0, 2] = Bxz + Ay
+    R[..., 1, 0] = Bxy + Az
+    R[..., 1, 1] = 1.0 - (Bxx + Bzz)
+    R[..., 1, 2] = Byz - Ax
+    R[..., 2, 0] = Bxz - Ay
+    R[..., 2, 1] = Byz + Ax
+    R[..., 2, 2] = 1.0 - (Bxx + Byy)
+    return R
+
+
+@_in_blocks((3, 3))
+def matrix_to_axis_angle(R):
+    """``(unit_axis, angle)`` of the rotation ``R``, angle in [0, pi].
+
+    The lecture's logarithm, made robust: ``theta = atan2(|v|/2, (tr R - 1)/2)``
+    with ``v = (R32 - R23, R13 - R31, R21 - R12) = 2 sin(theta) u``, then
+      (i)   tr R = 3 (theta = 0): any axis; we return (1, 0, 0);
+      (ii)  near tr R = -1 (theta > pi/2): u from the symmetric part
+            (R + R^T)/2 - cos(theta) I = (1 - cos theta) u u^T, taking its
+            column with the largest diagonal (the lecture's eqs. 3.63-3.65,
+            which are this column at theta = pi), with the sign that agrees with v;
+      (iii) otherwise u = v / |v|.
+    At exactly theta = pi, u and -u are the same rotation: the tie-break makes
+    the largest-magnitude component of u positive.
+    ``R``: (..., 3, 3), must be a rotation.
+    """
+    R = check_rotation_matrix(R)
+    v = _vee(R)
+    sin_theta = 0.5 * _norm(v)
+    cos_theta = np.clip(0.5 * (R[..., 0, 0] + R[..., 1, 1] + R[..., 2, 2] - 1.0), -1.0, 1.0)
+    theta = np.arctan2(sin_theta, cos_theta)
+
+    # (iii) and (i): the skew-symmetric part, accurate unless theta is near pi.
+    two_sin = 2.0 * sin_theta
+    u_skew = np.where(two_sin[..., None] > 0, v / np.where(two_sin > 0, two_sin, 1.0)[..., None],
+                      np.array([1.0, 0.0, 0.0]))
+
+    # (ii): column k of B = (R + R^T)/2 - cos(theta) I, accurate unless theta is near 0.
+    k = _argmax([R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]])
+    s01, s02, s12 = [0.5 * (R[..., i, j] + R[..., j, i]) for i, j in ((0, 1), (0, 2), (1, 2))]
+    col = np.stack([_pick(k, [R[..., 0, 0] - cos_theta, s01, s02]),
+                    _pick(k, [s01, R[..., 1, 1] - cos_theta, s12]),
+                    _pick(k, [s02, s12, R[..., 2, 2] - cos_theta])], axis=-1)
+    col_norm = _norm(col)
+    u_sym = col / np.where(col_norm > 0, col_norm, 1.0)[..., None]  # component k > 0
+    u_sym = np.where((_dot(u_sym, v) < 0)[..., None], -u_sym, u_sym)
+
+    u = np.where((cos_theta < 0)[..., None], u_sym, u_skew)
+    return u, theta
+
+
+@_in_blocks((3, 3))
+def matrix_to_rotvec(R):
+    """log: the rotation vector ``theta u`` of ``R``, with theta in [0, pi].
+
+    See :func:`matrix_to_axis_angle` for the algorithm and the sign at pi.
+    """
+    u, theta = matrix_to_axis_angle(R)
+    return u * theta[..., None]
+
+
+# --------------------------------------------------------------------------
+# Unit quaternions (w, x, y, z)
+# --------------------------------------------------------------------------
+
+def _as_quat(q, name="q"):
+    return _as_array(q, name, (4,))
+
+
+def quat_normalize(q):
+    """q / |q| for quaternions (w, x, y, z); the zero quaternion is an error.
+
+    The norm is safe for tiny and huge values (see ``_norm``), so a tiny but
+    valid quaternion such as 1e-200 * (1, 2, 3, 4) normalises fine.
+    """
+    q = _as_quat(q)
+    n = _norm(q)
+    if np.any(n == 0):
+        raise ValueError("q is the zero quaternion (0, 0, 0, 0), which is no rotation; "
+                         "give a non-zero quaternion (w, x, y, z) (it is normalised)")
+    unit = q / n[..., None]
+    bad = ~np.isfinite(unit).all(axis=-1) if np.any(n < 1e-290) else False
+    if np.any(bad):  # 1 / n overflowed: divide by the largest component first
+        m = np.max(np.abs(q[bad]), axis=-1, keepdims=True)
+        unit[bad] = (q[bad] / m) / (n[bad][..., None] / m)
+    return unit
+
+
+def quat_conjugate(q):
+    """q* = (w, -x, -y, -z) for quaternions (w, x, y, z)."""
+    q = _as_quat(q)
+    return q * np.array([1.0, -1.0, -1.0, -1.0])
+
+
+def quat_inverse(q):
+    """q^-1 = q* / |q|^2 for quaternions (w, x, y, z); equals q* for unit q."""
+    q = _as_quat(q)
+    return quat_conjugate(quat_normalize(q)) / _norm(q)[..., None]
+
+
+@_in_blocks((4,), (4,))
+def quat_multiply(a, b):
+    """Hamilton product a b of quaternions (w, x, y, z).
+
+    (w1, v1)(w2, v2) = (w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2), with
+    i^2 = j^2 = k^2 = ijk = -1.  The rotation of a b applies b first.
+    """
+    a, b = _as_quat(a, "a"), _as_quat(b, "b")
+    w1, x1, y1, z1 = (a[..., n] for n in range(4))
+    w2, x2, y2, z2 = (b[..., n] for n in range(4))
+    return np.stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+                     w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                     w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], axis=-1)
+
+
+def quat_rotate(q, v):
+    """Rotate vectors v (..., 3) by quaternions q (w, x, y, z): p' = q p q^-1, p = (0, v).
+
+    q need not be unit (it is normalised).
+    """
+    q = quat_normalize(q)
+    v = _as_array(v, "v", (3,))
+    p = np.concatenate([np.zeros(v.shape[:-1] + (1,)), v], axis=-1)
+    return quat_multiply(quat_multiply(q, p), quat_conjugate(q))[..., 1:]
+
+
+@_in_blocks((4,))
+def quat_to_matrix(q):
+    """Rotation matrix of the quaternion q = (w, x, y, z), normalised first.
+
+    R = I + 2 w [v]x + 2 [v]x^2 with v = (x, y, z), written out:
+    [[1 - 2(y^2 + z^2), 2(xy - wz),       2(xz + wy)],
+     [2(xy + wz),       1 - 2(x^2 + z^2), 2(yz - wx)],
+     [2(xz - wy),       2(yz + wx),       1 - 2(x^2 + y^2)]].
+    For a non-unit q every 2 becomes 2 / |q|^2.  q and -q give the same matrix.
+    ``q``: (..., 4); returns (..., 3, 3).
+    """
+    q = _as_quat(q)
+    n2 = q[..., 0] ** 2 + q[..., 1] ** 2 + q[..., 2] ** 2 + q[..., 3] ** 2
+    if not np.all((n2 > 1e-290) & (n2 < 1e290)):
+        q = quat_normalize(q)  # zero is an error; tiny or huge is rescaled first
+        n2 = np.ones(q.shape[:-1])
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    s = 2.0 / n2
+    xs, ys, zs = x * s, y * s, z * s
+    xx, yy, zz = x * xs, y * ys, z * zs
+    xy, xz, yz = x * ys, x * zs, y * zs
+    wx, wy, wz = w * xs, w * ys, w * zs
+    R = np.empty(q.shape[:-1] + (3, 3))
+    R[..., 0, 0] = 1 - (yy + zz)
+    R[..., 0, 1] = xy - wz
+    R[..., 0, 2] = xz + wy
+    R[..., 1, 0] = xy + wz
+    R[..., 1, 1] = 1 - (xx + zz)
+    R[..., 1, 2] = yz - wx
+    R[..., 2, 0] = xz - wy
+    R[..., 2, 1] = yz + wx
+    R[..., 2, 2] = 1 - (xx + yy)
+    return R
+
+
+def _canonical_quat(q):
+    """The one of q, -q with w > 0; at w = 0 the largest |x|, |y|, |z| is made positive."""
+    sign = np.where(q[..., 0] < 0, -1.0, 1.0)
+    half_turn = q[..., 0] == 0
+    if np.any(half_turn):
+        sign[half_turn] = _half_turn_sign(q[half_turn][..., 1:])
+    return q * sign[..., None]
+
+
+@_in_blocks((3, 3))
+def matrix_to_quat(R):
+    """Unit quaternion (w, x, y, z) of the rotation ``R``, with w >= 0.
+
+    Shepperd's method.  With ``A = R32 - R23``, ``B = R13 - R31``,
+    ``C = R21 - R12``, ``D = R12 + R21``, ``E = R13 + R31``, ``F = R23 + R32``
+    and ``t = tr R``, the symmetric matrix 4 q q^T is
+        [[1 + t, A,              B,              C            ],
+         [A,     1 + 2 R11 - t,  D,              E            ],
+         [B,     D,              1 + 2 R22 - t,  F            ],
+         [C,     E,              F,              1 + 2 R33 - t]].
+    Every row is a multiple of q; the row with the largest diagonal entry is
+    the best conditioned, so q = that row, normalised.  At w = 0 (half-turns)
+    the largest-magnitude of x, y, z is made positive.
+    ``R``: (..., 3, 3), must be a rotation; returns (..., 4).
+    """
+    R = check_rotation_matrix(R)
+    d0, d1, d2 = R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]
+    t = d0 + d1 + d2
+    A, B, C = R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]
+    D, E, F = R[..., 0, 1] + R[..., 1, 0], R[..., 0, 2] + R[..., 2, 0], R[..., 1, 2] + R[..., 2, 1]
+    K = [[1 + t, A, B, C],
+         [A, 1 + 2 * d0 - t, D, E],
+         [B, D, 1 + 2 * d1 - t, F],
+         [C, E, F, 1 + 2 * d2 - t]]
+    row = _argmax([K[n][n] for n in range(4)])
+    q = np.stack([_pick(row, [K[n][c] for n in range(4)]) for c in range(4)], axis=-1)
+    q /= _norm(q)[..., None]
+    return _canonical_quat(q)
+
+
+def axis_angle_to_quat(axis, angle):
+    """q = (cos(theta/2), u sin(theta/2)) with u = axis / |axis|; (..., 3), (...) -> (..., 4)."""
+    u, angle = _unit_axis(axis, angle)
+    half = 0.5 * np.asarray(angle)[..., None]
+    u, half = np.broadcast_arrays(u, half)
+    return np.concatenate([np.cos(half[..., :1]), u * np.sin(half)], axis=-1)
+
+
+def quat_to_axis_angle(q):
+    """``(unit_axis, angle)`` of the quaternion q = (w, x, y, z), angle in [0, pi].
+
+    q is normalised and replaced by -q if w < 0 (q and -q are one rotation),
+    then theta = 2 atan2(|v|, w) and u = v / |v|.  At angle 0 the axis is
+    (1, 0, 0); at angle pi the largest-magnitude component of u is positive.
+    """
+    q = _canonical_quat(quat_normalize(q))
+    v = q[..., 1:]
+    n = _norm(v)
+    theta = 2.0 * np.arctan2(n, q[..., 0])
+    safe = np.where(n > 0, n, 1.0)[..., None]
+    u = np.where(n[..., None] > 0, v / safe, np.array([1.0, 0.0, 0.0]))
+    return u, theta
+
+
+def quat_to_xyzw(q):
+    """Reorder (w, x, y, z) -> (x, y, z, w), the order of scipy and glTF."""
+    q = _as_quat(q)
+    return np.concatenate([q[..., 1:], q[..., :1]], axis=-1)
+
+
+def quat_from_xyzw(q):
+    """Reorder (x, y, z, w) (scipy, glTF) -> (w, x, y, z), the order used here."""
+    q = _as_quat(q)
+    return np.concatenate([q[..., 3:], q[..., :3]], axis=-1)
+
+
+# --------------------------------------------------------------------------
+# Properties of rotation matrices
+# --------------------------------------------------------------------------
+
+@_in_blocks((3, 3))
+def is_rotation_matrix(R, *, atol=ROTATION_ATOL):
+    """True where R R^T = I and det R = +1, both within ``atol``.
+
+    R R^T = I says the rows are unit vectors at right angles to each other;
+    det R = r1 . (r2 x r3) = +1 excludes reflections.
+    ``R``: (..., 3, 3) finite; returns a bool array of shape (...).
+    """
+    R = _as_array(R, "R", (3, 3))
+    r1, r2, r3 = R[..., 0, :], R[..., 1, :], R[..., 2, :]
+    error = np.abs(_dot(r1, r1) - 1.0)
+    for a, b, want in ((r2, r2, 1.0), (r3, r3, 1.0), (r1, r2, 0.0), (r1, r3, 0.0), (r2, r3, 0.0)):
+        error = np.maximum(error, np.abs(_dot(a, b) - want))
+    det = _dot(r1, np.cross(r2, r3))
+    return (error <= atol) & (np.abs(det - 1.0) <= atol)
+
+
+def orthonormalize(R):
+    """The rotation matrix nearest to R (in the Frobenius norm).
+
+    R = U S V^T (SVD)  ->  U diag(1, 1, det(U V^T)) V^T, the special
+    orthogonal polar factor.  The det term keeps the result a rotation
+    (det +1) even when R is a reflection.  ``R``: (..., 3, 3).
+    """
+    R = _as_array(R, "R", (3, 3))
+    U, _, Vt = np.linalg.svd(R)
+    d = np.sign(np.linalg.det(U @ Vt))
+    d = np.where(d == 0, 1.0, d)
+    U = U.copy()
+    U[..., :, 2] *= d[..., None]
+    return U @ Vt
+
+
+@_in_blocks((3, 3), (3, 3))
+def geodesic_angle(R0, R1):
+    """The angle in [0, pi] of the rotation R0^T R1 (the distance on SO(3)).
+
+    theta = atan2(|v|/2, (tr M - 1)/2) for M = R0^T R1: accurate at 0 and pi.
+    """
+    R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
+    M = _transpose(R0) @ R1
+    sin_theta = 0.5 * _norm(_vee(M))
+    cos_theta = 0.5 * (np.trace(M, axis1=-2, axis2=-1) - 1.0)
+    return np.arctan2(sin_theta, cos_theta)
+
+
+# --------------------------------------------------------------------------
+# Interpolation: the right ones (slerp) and the naive ones the lecture warns about
+# --------------------------------------------------------------------------
+
+def _times(t):
+    return _as_array(t, "t")
+
+
+@_in_blocks((3, 3), (3, 3), ())
+def slerp(R0, R1, t):
+    """Spherical linear interpolation of rotation matrices: R0 (R0^T R1)^t.
+
+    ``(R0^T R1)^t = exp(t log(R0^T R1))`` scales the rotation angle of the
+    difference by t (the lecture's slide).  t = 0 gives R0, t = 1 gives R1, and
+    the angular speed is constant.  ``t`` may be a scalar or an array that
+    broadcasts against the leading dimensions of R0 and R1.  At a difference of
+    exactly pi the direction follows the sign rule of :func:`matrix_to_rotvec`.
+    """
+    R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
+    t = _times(t)
+    v = matrix_to_rotvec(_transpose(R0) @ R1)
+    return R0 @ rotvec_to_matrix(t[..., None] * v)
+
+
+@_in_blocks((4,), (4,), ())
+def quat_slerp(q0, q1, t, *, shortest=True):
+    """Slerp of quaternions (w, x, y, z): the great-circle arc from q0 to q1.
+
+    q(t) = sin((1 - t) W) / sin W q0 + sin(t W) / sin W q1, with W the angle
+    between the unit quaternions.  With ``shortest`` (default) q1 is replaced
+    by -q1 when q0 . q1 < 0, so the path is the shorter rotation (q and -q are
+    one orientation).  Nearly equal inputs fall back to (1 - t) q0 + t q1.
+    With ``shortest=False`` the path may be the long way round; exactly
+    antipodal q0, q1 then have no unique arc and raise ValueError.
+    Returns unit quaternions, shape broadcast of (..., 4) and t.
+    """
+    q0, q1 = quat_normalize(q0), quat_normalize(q1)
+    t = _times(t)[..., None]
+    dot = np.sum(q0 * q1, axis=-1, keepdims=True)
+    if shortest:
+        q1 = np.where(dot < 0, -q1, q1)
+    elif np.any(_norm(q0 + q1) == 0):
+        raise ValueError("q0 and q1 are antipodal (q1 = -q0): the long arc between them "
+                         "is a full turn about no particular axis; use shortest=True")
+    # W = 2 atan2(|q1 - q0|, |q1 + q0|): accurate for W near 0 and near pi.
+    W = 2.0 * np.arctan2(_norm(q1 - q0), _norm(q1 + q0))[..., None]
+    sin_W = np.sin(W)
+    tiny = W < 1e-9
+    safe = np.where(tiny, 1.0, sin_W)
+    w0 = np.where(tiny, 1.0 - t, np.sin((1.0 - t) * W) / safe)
+    w1 = np.where(tiny, t, np.sin(t * W) / safe)
+    q = w0 * q0 + w1 * q1
+    return q / np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
+
+
+def nlerp(q0, q1, t):
+    """Normalised lerp of quaternions (w, x, y, z) along the shorter arc.
+
+    normalize((1 - t) q0 + t q1), with q1 -> -q1 if q0 . q1 < 0.  Same path as
+    slerp, but the angular speed is not constant.
+    """
+    q0, q1 = quat_normalize(q0), quat_normalize(q1)
+    t = _times(t)[..., None]
+    q1 = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
+    return quat_normalize((1.0 - t) * q0 + t * q1)
+
+
+def _lerp(x0, x1, t):
+    return (1.0 - t) * x0 + t * x1
+
+
+def lerp_matrix(R0, R1, t):
+    """Naive element-wise lerp (1 - t) R0 + t R1 of matrices: NOT a rotation.
+
+    The lecture's warning: lerp(I, Rx(90 deg), 0.5) = [[1, 0, 0], [0, .5, -.5],
+    [0, .5, .5]], for which R R^T != I.  Shapes (..., 3, 3).
+    """
+    R0, R1 = _as_array(R0, "R0", (3, 3)), _as_array(R1, "R1", (3, 3))
+    return _lerp(R0, R1, _times(t)[..., None, None])
+
+
+def lerp_euler(a0, a1, t):
+    """Naive element-wise lerp of Euler angle triples (..., 3).
+
+    A rotation at every t, but the angular speed is not constant, and near
+    gimbal lock the motion is jerky (the lecture's warning).
+    """
+    a0, a1 = _as_array(a0, "a0", (3,)), _as_array(a1, "a1", (3,))
+    return _lerp(a0, a1, _times(t)[..., None])
+
+
+def lerp_rotvec(v0, v1, t):
+    """Naive element-wise lerp of rotation vectors (..., 3).
+
+    Evenly spaced vectors, but not evenly spaced orientations (the lecture's
+    warning).
+    """
+    v0, v1 = _as_array(v0, "v0", (3,)), _as_array(v1, "v1", (3,))
+    return _lerp(v0, v1, _times(t)[..., None])
