@@ -1,0 +1,76 @@
+"""Camera math in numpy: the orbit camera, look-at and perspective matrices.
+
+Column vectors, as everywhere in this project: a world-space point p goes to
+clip space as ``P @ V @ [p, 1]``.  Sending these matrices to GLSL (which is
+column-major) is done in one place: ``viewer.render.gl_matrix``.
+"""
+
+import numpy as np
+
+
+def look_at(eye, target, up=(0.0, 1.0, 0.0)):
+    """The view matrix V of gluLookAt: world space -> eye space (4, 4).
+
+    The camera sits at ``eye`` looking at ``target``; in eye space it looks
+    down -z with +y up and +x to the right.
+    """
+    eye, target, up = (np.asarray(a, dtype=np.float64) for a in (eye, target, up))
+    forward = target - eye
+    forward /= np.linalg.norm(forward)
+    right = np.cross(forward, up)
+    if np.linalg.norm(right) < 1e-12:  # looking straight along `up`: pick another up
+        right = np.cross(forward, (0.0, 0.0, -1.0))
+    right /= np.linalg.norm(right)
+    true_up = np.cross(right, forward)
+    V = np.eye(4)
+    V[0, :3], V[1, :3], V[2, :3] = right, true_up, -forward
+    V[:3, 3] = -V[:3, :3] @ eye
+    return V
+
+
+def perspective(fovy_deg, aspect, near, far):
+    """The projection matrix P of gluPerspective: eye space -> clip space (4, 4)."""
+    f = 1.0 / np.tan(np.radians(fovy_deg) / 2.0)
+    P = np.zeros((4, 4))
+    P[0, 0] = f / aspect
+    P[1, 1] = f
+    P[2, 2] = (far + near) / (near - far)
+    P[2, 3] = 2.0 * far * near / (near - far)
+    P[3, 2] = -1.0
+    return P
+
+
+def orbit_eye(azimuth_deg, elevation_deg, distance, target=(0.0, 0.0, 0.0)):
+    """World-space eye position of the orbit camera around ``target``.
+
+    The lecture's camera is ``gluLookAt(5 sin a, h, 5 cos a, 0, 0, 0, 0, 1, 0)``:
+    azimuth ``a`` turns about the world y axis, measured from +z towards +x.
+    Here the height comes from an elevation angle so that the distance stays
+    fixed: eye = target + d (cos e sin a, sin e, cos e cos a).
+    """
+    a, e = np.radians(azimuth_deg), np.radians(elevation_deg)
+    offset = distance * np.array([np.cos(e) * np.sin(a), np.sin(e), np.cos(e) * np.cos(a)])
+    return np.asarray(target, dtype=np.float64) + offset
+
+
+def view_projection(camera, aspect):
+    """(V, P) for a ``viewer.state.Camera`` and a viewport aspect ratio w / h."""
+    eye = orbit_eye(camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.target)
+    V = look_at(eye, camera.target)
+    P = perspective(camera.fovy_deg, aspect, camera.near, camera.far)
+    return V, P
+
+
+def project_to_pixels(points, V, P, width, height):
+    """Window pixel coordinates (x right, y down, origin top-left) of world points (..., 3).
+
+    The same transform as the vertex shader plus the viewport transform, for
+    tests that check where something must appear on screen.
+    """
+    points = np.asarray(points, dtype=np.float64)
+    homogeneous = np.concatenate([points, np.ones(points.shape[:-1] + (1,))], axis=-1)
+    clip = homogeneous @ (P @ V).T
+    ndc = clip[..., :3] / clip[..., 3:4]
+    x = (ndc[..., 0] + 1.0) * 0.5 * width
+    y = (1.0 - ndc[..., 1]) * 0.5 * height
+    return np.stack([x, y], axis=-1)

@@ -1,0 +1,91 @@
+"""Headless rendering through EGL: no display, no window, no GPU needed.
+
+On machines without a GPU, Mesa's llvmpipe renders in software; its output is
+the same picture the window shows, because both call the same
+``SceneRenderer.render(state, framebuffer)``.
+"""
+
+import io
+import os
+
+import numpy as np
+
+from .render import OffscreenTarget, SceneRenderer
+from .state import write_atomically
+
+# Debian/Ubuntu packages that provide headless EGL rendering with Mesa.
+EGL_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2"
+
+
+class HeadlessUnavailable(RuntimeError):
+    """No EGL/OpenGL 3.3 context could be made; the message says what to install."""
+
+
+def create_egl_context():
+    """A standalone moderngl context (OpenGL >= 3.3 core) through EGL.
+
+    ``ROTATION_VIEWER_LIBEGL`` may name the EGL library to load (default:
+    the system's libEGL.so.1).
+    """
+    import moderngl
+
+    options = {}
+    if os.environ.get("ROTATION_VIEWER_LIBEGL"):
+        options["libegl"] = os.environ["ROTATION_VIEWER_LIBEGL"]
+    try:
+        return moderngl.create_context(standalone=True, backend="egl", require=330, **options)
+    except Exception as exc:  # glcontext raises plain Exceptions for missing libraries
+        raise HeadlessUnavailable(
+            f"could not create a headless OpenGL 3.3 context through EGL ({exc}). "
+            f"Install Mesa's EGL and OpenGL drivers, on Debian/Ubuntu: "
+            f"sudo apt-get install {EGL_PACKAGES}") from None
+
+
+class HeadlessRenderer:
+    """Renders ViewerStates to (H, W, 3) uint8 arrays in an EGL context of its own."""
+
+    def __init__(self, ctx=None):
+        self.ctx = ctx or create_egl_context()
+        self.scene = SceneRenderer(self.ctx)
+        self._targets = {}
+
+    def _target(self, size, samples):
+        key = (tuple(size), samples)
+        if key not in self._targets:
+            self._targets[key] = OffscreenTarget(self.ctx, size, samples)
+        return self._targets[key]
+
+    def render(self, state, size=(640, 480)):
+        """The picture of ``state`` at ``size = (width, height)``: (H, W, 3) uint8."""
+        target = self._target(size, state.display.msaa_samples)
+        self.scene.render(state, target.framebuffer)
+        return target.read_rgb()
+
+    def release(self):
+        for target in self._targets.values():
+            target.release()
+        self.scene.release()
+        self.ctx.release()
+
+
+def png_bytes(image):
+    """Encode an (H, W, 3) uint8 array as PNG."""
+    from PIL import Image
+
+    buffer = io.BytesIO()
+    Image.fromarray(np.asarray(image, dtype=np.uint8), "RGB").save(buffer, format="PNG")
+    return buffer.getvalue()
+
+
+def save_png(image, path):
+    """Write an (H, W, 3) uint8 array to ``path`` as PNG, atomically."""
+    write_atomically(path, png_bytes(image))
+
+
+def render_state(state, size=(640, 480)):
+    """One-shot convenience: render ``state`` in a fresh EGL context and release it."""
+    renderer = HeadlessRenderer()
+    try:
+        return renderer.render(state, size)
+    finally:
+        renderer.release()

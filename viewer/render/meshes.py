@@ -1,0 +1,77 @@
+"""Triangle meshes as numpy arrays: interleaved (position, normal) float32 rows.
+
+All in model space.  Each function returns ``(vertices, indices)`` with
+vertices of shape (n, 6) = (x, y, z, nx, ny, nz) and indices of shape (m, 3).
+"""
+
+import numpy as np
+
+
+def cube():
+    """The lecture's cube: side 2, centred at the origin (corners at +-1), 24 vertices.
+
+    Each face has its own four vertices so that its normal is flat.
+    """
+    vertices, indices = [], []
+    for axis in range(3):
+        for sign in (1.0, -1.0):
+            normal = np.zeros(3)
+            normal[axis] = sign
+            u, v = np.eye(3)[(axis + 1) % 3], np.eye(3)[(axis + 2) % 3]  # u x v = normal
+            if sign < 0:
+                u, v = v, u  # keep the winding counter-clockwise seen from outside
+            base = len(vertices)
+            for du, dv in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+                vertices.append(np.concatenate([normal + du * u + dv * v, normal]))
+            indices += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
+    return np.array(vertices, dtype="f4"), np.array(indices, dtype="i4")
+
+
+def cylinder(segments=24):
+    """A cylinder of radius 1 from z = 0 to z = 1 (side only), smooth normals."""
+    angles = np.linspace(0.0, 2.0 * np.pi, segments, endpoint=False)
+    ring = np.stack([np.cos(angles), np.sin(angles), np.zeros(segments)], axis=-1)
+    bottom = np.concatenate([ring, ring], axis=-1)
+    top = bottom.copy()
+    top[:, 2] = 1.0
+    vertices = np.concatenate([bottom, top]).astype("f4")
+    indices = []
+    for i in range(segments):
+        j = (i + 1) % segments
+        indices += [(i, j, segments + j), (i, segments + j, segments + i)]
+    return vertices, np.array(indices, dtype="i4")
+
+
+def cone(segments=24):
+    """A cone with base radius 1 at z = 0 and its tip at z = 1, with a base disc."""
+    angles = np.linspace(0.0, 2.0 * np.pi, segments, endpoint=False)
+    ring = np.stack([np.cos(angles), np.sin(angles), np.zeros(segments)], axis=-1)
+    side_normals = ring + np.array([0.0, 0.0, 1.0])  # slope 1: normal at 45 degrees
+    side_normals /= np.linalg.norm(side_normals, axis=-1, keepdims=True)
+    vertices, indices = [], []
+    for i in range(segments):  # one tip vertex per segment keeps the normals smooth
+        j = (i + 1) % segments
+        base = len(vertices)
+        tip_normal = side_normals[i] + side_normals[j]
+        tip_normal /= np.linalg.norm(tip_normal)
+        vertices += [np.concatenate([ring[i], side_normals[i]]),
+                     np.concatenate([ring[j], side_normals[j]]),
+                     np.concatenate([(0.0, 0.0, 1.0), tip_normal])]
+        indices.append((base, base + 1, base + 2))
+    centre = len(vertices)
+    vertices.append(np.array([0.0, 0.0, 0.0, 0.0, 0.0, -1.0]))
+    for i in range(segments):
+        vertices.append(np.concatenate([ring[i], (0.0, 0.0, -1.0)]))
+    for i in range(segments):
+        j = (i + 1) % segments
+        indices.append((centre, centre + 1 + j, centre + 1 + i))
+    return np.array(vertices, dtype="f4"), np.array(indices, dtype="i4")
+
+
+def grid_lines(half_size=2.0, step=0.25):
+    """Line segments of a square grid in the x-z plane (y = 0): (n, 3) float32 endpoints."""
+    ticks = np.arange(-half_size, half_size + step / 2, step)
+    points = []
+    for t in ticks:
+        points += [(t, 0.0, -half_size), (t, 0.0, half_size), (-half_size, 0.0, t), (half_size, 0.0, t)]
+    return np.array(points, dtype="f4")
