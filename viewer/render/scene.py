@@ -34,11 +34,10 @@ LOCAL_AXIS_COLORS = ((0.55, 0.05, 0.05), (0.04, 0.38, 0.08), (0.05, 0.15, 0.55))
 GLOBAL_AXIS_LENGTH, GLOBAL_AXIS_RADIUS = 1.35, 0.014
 LOCAL_AXIS_LENGTH, LOCAL_AXIS_RADIUS = 1.15, 0.009
 
-BACKGROUNDS = {  # (top, bottom) colours
-    "light": ((0.985, 0.985, 0.99), (0.84, 0.86, 0.89)),
-    "dark": ((0.17, 0.18, 0.21), (0.07, 0.07, 0.09)),
-}
-GRID_COLORS = {"light": (0.35, 0.38, 0.45, 0.45), "dark": (0.7, 0.72, 0.78, 0.35)}
+# A flat clear colour: on llvmpipe a full-screen gradient pass would cost as
+# much as the whole scene, and a plain light gray projects just as well.
+BACKGROUNDS = {"light": (0.93, 0.94, 0.955), "dark": (0.11, 0.115, 0.135)}
+GRID_COLORS = {"light": (0.35, 0.38, 0.45, 0.6), "dark": (0.7, 0.72, 0.78, 0.4)}
 
 # One point light, placed relative to the camera (up, right and behind it) so
 # that the faces the class sees are lit from every orbit angle.
@@ -79,12 +78,10 @@ class SceneRenderer:
     def __init__(self, ctx):
         self.ctx = ctx
         self.mesh_program = load_program(ctx, "phong_mesh")
-        self.background_program = load_program(ctx, "background_gradient")
         self.grid_program = load_program(ctx, "ground_grid")
         self.cube = _Mesh(ctx, self.mesh_program, *meshes.cube())
         self.cylinder = _Mesh(ctx, self.mesh_program, *meshes.cylinder())
         self.cone = _Mesh(ctx, self.mesh_program, *meshes.cone())
-        self.background_vao = ctx.vertex_array(self.background_program, [])
         grid = meshes.grid_lines()
         self.grid_vbo = ctx.buffer(grid.tobytes())
         self.grid_vao = ctx.vertex_array(self.grid_program, [(self.grid_vbo, "3f", "in_position")])
@@ -99,13 +96,12 @@ class SceneRenderer:
         x, y, w, h = viewport or (0, 0, *framebuffer.size)
         ctx.viewport = (x, y, w, h)
         ctx.scissor = (x, y, w, h)
-        framebuffer.clear(0.0, 0.0, 0.0, 1.0, depth=1.0, viewport=(x, y, w, h))
+        framebuffer.clear(*BACKGROUNDS[state.display.background], 1.0, depth=1.0, viewport=(x, y, w, h))
         ctx.scissor = None
 
         V, P = cam.view_projection(state.camera, w / max(h, 1))
         eye = cam.orbit_eye(state.camera.azimuth_deg, state.camera.elevation_deg,
                             state.camera.distance, state.camera.target)
-        self._draw_background(state.display.background)
 
         ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         ctx.depth_func = "<"
@@ -138,13 +134,6 @@ class SceneRenderer:
         if display.show_grid:
             self._draw_grid(V, P, display.background)
         ctx.disable(moderngl.DEPTH_TEST)
-
-    def _draw_background(self, name):
-        top, bottom = BACKGROUNDS[name]
-        self.background_program["u_top_color"].value = top
-        self.background_program["u_bottom_color"].value = bottom
-        self.ctx.disable(moderngl.DEPTH_TEST)
-        self.background_vao.render(moderngl.TRIANGLES, vertices=3)
 
     def _draw_mesh(self, mesh, M, color, unlit=0.0):
         program = self.mesh_program
@@ -182,6 +171,5 @@ class SceneRenderer:
     def release(self):
         for mesh in (self.cube, self.cylinder, self.cone):
             mesh.release()
-        for obj in (self.background_vao, self.grid_vao, self.grid_vbo, self.mesh_program,
-                    self.background_program, self.grid_program):
+        for obj in (self.grid_vao, self.grid_vbo, self.mesh_program, self.grid_program):
             obj.release()

@@ -1,0 +1,87 @@
+"""Headless rendering speed: frame time at 1280x720 with MSAA, and the snapshot CLI.
+
+    python benchmarks/bench_render.py [--frames 300] [--runs 10]
+
+* frame: one SceneRenderer.render() of a state whose orientation changes
+  every frame, into a 4x MSAA framebuffer, plus the MSAA resolve, finished
+  with ctx.finish() so the (software) GPU work is inside the time;
+* frame + read-back: the same plus reading the pixels into numpy;
+* snapshot CLI: the wall time of the whole process
+  ``python -m viewer snapshot --out x.png --size 640x480``.
+Not a test: run by hand and copy the numbers into README.md.
+"""
+
+import argparse
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+from viewer import rotations as rot
+from viewer.headless import create_egl_context
+from viewer.render import OffscreenTarget, SceneRenderer
+from viewer.state import ViewerState
+
+
+def percentile(values, p):
+    return float(np.percentile(values, p))
+
+
+def frame_times(frames, readback):
+    ctx = create_egl_context()
+    scene = SceneRenderer(ctx)
+    target = OffscreenTarget(ctx, (1280, 720), samples=4)
+    state = ViewerState()
+    times = []
+    for i in range(frames + 20):
+        state.orientation = rot.euler_to_matrix([0.01 * i, 0.5, 0.02 * i], "ZYX")
+        start = time.perf_counter()
+        scene.render(state, target.framebuffer)
+        if readback:
+            target.read_rgb()
+        else:
+            ctx.copy_framebuffer(target._resolved, target.framebuffer)
+            ctx.finish()
+        if i >= 20:  # warm-up frames: shader compilation, first allocations
+            times.append(time.perf_counter() - start)
+    info = ctx.info["GL_RENDERER"], target.samples
+    target.release()
+    scene.release()
+    ctx.release()
+    return times, info
+
+
+def cli_times(runs):
+    times = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(runs):
+            start = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "viewer", "snapshot", "--out", os.path.join(tmp, "x.png"),
+                            "--size", "640x480"], check=True, capture_output=True)
+            times.append(time.perf_counter() - start)
+    return times
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--frames", type=int, default=300)
+    parser.add_argument("--runs", type=int, default=10)
+    args = parser.parse_args()
+    print(f"Python {platform.python_version()}, {platform.machine()}, {os.cpu_count()} cores")
+    for readback in (False, True):
+        times, (renderer, samples) = frame_times(args.frames, readback)
+        label = "frame + read-back" if readback else "frame"
+        print(f"{label:<18} 1280x720 {samples}x MSAA, {len(times)} frames on {renderer}: "
+              f"median {statistics.median(times) * 1e3:.2f} ms, p95 {percentile(times, 95) * 1e3:.2f} ms")
+    times = cli_times(args.runs)
+    print(f"snapshot CLI 640x480, {len(times)} runs: median {statistics.median(times):.3f} s, "
+          f"p95 {percentile(times, 95):.3f} s, best {min(times):.3f} s")
+
+
+if __name__ == "__main__":
+    main()

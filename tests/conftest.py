@@ -1,0 +1,40 @@
+import os
+
+import pytest
+from hypothesis import settings
+
+# "ci" (the default) is reproducible: the same examples every run, no example database.
+# HYPOTHESIS_PROFILE=dev runs more random examples while you work on the code.
+settings.register_profile("ci", max_examples=150, deadline=None, derandomize=True, database=None)
+settings.register_profile("dev", max_examples=1000, deadline=None)
+settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+def pytest_addoption(parser):
+    parser.addoption("--update-snapshots", action="store_true",
+                     help="rewrite the golden images in tests/snapshots/ from the current renderer")
+
+
+@pytest.fixture(scope="session")
+def headless():
+    """One headless EGL renderer for the whole session (as moderngl's own tests do)."""
+    from viewer.headless import HeadlessRenderer
+
+    renderer = HeadlessRenderer()
+    yield renderer
+    renderer.release()
+
+
+@pytest.fixture
+def render(headless):
+    """render(state, size) -> (H, W, 3) uint8, with the GL error state checked around it."""
+    assert headless.ctx.error == "GL_NO_ERROR"
+
+    def _render(state, size=(256, 192)):
+        image = headless.render(state, size)
+        error = headless.ctx.error
+        assert error == "GL_NO_ERROR", f"OpenGL error while rendering: {error}"
+        return image
+
+    yield _render
+    assert headless.ctx.error == "GL_NO_ERROR"
