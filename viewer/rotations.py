@@ -166,6 +166,22 @@ def _norm(v):
     return n
 
 
+def _unit(v, fallback):
+    """v / |v| over the last axis, or ``fallback`` where v is zero.
+
+    Subnormal vectors (|v| < 1e-150) are scaled by their largest component
+    first, so the result is a unit vector even for v ~ 1e-320.
+    """
+    n = _norm(v)
+    safe = np.where(n > 0, n, 1.0)[..., None]
+    u = np.where(n[..., None] > 0, v / safe, fallback)
+    tiny = (n > 0) & (n < 1e-150)
+    if np.any(tiny):
+        w = v[tiny] / np.max(np.abs(v[tiny]), axis=-1, keepdims=True)
+        u[tiny] = w / np.sqrt(np.sum(w * w, axis=-1, keepdims=True))
+    return u
+
+
 def _dot(a, b):
     """a . b over the last axis of (..., 3) arrays (faster than np.sum for 3 terms)."""
     return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
@@ -460,9 +476,7 @@ def matrix_to_axis_angle(R):
     theta = np.arctan2(sin_theta, cos_theta)
 
     # (iii) and (i): the skew-symmetric part, accurate unless theta is near pi.
-    two_sin = 2.0 * sin_theta
-    u_skew = np.where(two_sin[..., None] > 0, v / np.where(two_sin > 0, two_sin, 1.0)[..., None],
-                      np.array([1.0, 0.0, 0.0]))
+    u_skew = _unit(v, np.array([1.0, 0.0, 0.0]))
 
     # (ii): column k of B = (R + R^T)/2 - cos(theta) I, accurate unless theta is near 0.
     k = _argmax([R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]])
@@ -646,11 +660,8 @@ def quat_to_axis_angle(q):
     """
     q = _canonical_quat(quat_normalize(q))
     v = q[..., 1:]
-    n = _norm(v)
-    theta = 2.0 * np.arctan2(n, q[..., 0])
-    safe = np.where(n > 0, n, 1.0)[..., None]
-    u = np.where(n[..., None] > 0, v / safe, np.array([1.0, 0.0, 0.0]))
-    return u, theta
+    theta = 2.0 * np.arctan2(_norm(v), q[..., 0])
+    return _unit(v, np.array([1.0, 0.0, 0.0])), theta
 
 
 def quat_to_xyzw(q):
