@@ -11,6 +11,7 @@ import numpy as np
 
 from . import __version__
 from . import rotations as rot
+from .state import MSAA_CHOICES
 
 
 class CommandError(Exception):
@@ -95,11 +96,12 @@ def _snapshot(args):
         state = _state_from_args(args)
     except StateError as exc:
         raise CommandError(str(exc)) from None
-    out_dir = os.path.dirname(os.path.abspath(args.out))
-    if not os.path.isdir(out_dir):
-        raise CommandError(f"cannot write {args.out}: the folder {out_dir} does not exist")
-    if not os.access(out_dir, os.W_OK):
-        raise CommandError(f"cannot write {args.out}: the folder {out_dir} is not writable")
+    for path in filter(None, (args.out, args.save_state)):  # check both before any work
+        folder = os.path.dirname(os.path.abspath(path))
+        if not os.path.isdir(folder):
+            raise CommandError(f"cannot write {path}: the folder {folder} does not exist")
+        if not os.access(folder, os.W_OK):
+            raise CommandError(f"cannot write {path}: the folder {folder} is not writable")
 
     from .headless import HeadlessRenderer, HeadlessUnavailable, save_png
     from .render.shaders import ShaderError
@@ -109,7 +111,7 @@ def _snapshot(args):
     except (HeadlessUnavailable, ShaderError) as exc:
         raise CommandError(str(exc)) from None
     try:
-        image = renderer.render(state, args.size)
+        image = renderer.render(state, args.size, panels=args.panels)
     finally:
         renderer.release()
     try:
@@ -173,7 +175,9 @@ def build_parser():
     look.add_argument("--no-grid", action="store_true", help="hide the ground grid")
     look.add_argument("--no-cubes", action="store_true", help="hide the four cubes")
     look.add_argument("--background", choices=("light", "dark"))
-    look.add_argument("--samples", type=int, choices=(0, 2, 4, 8, 16), help="MSAA samples (default 4)")
+    look.add_argument("--samples", type=int, choices=MSAA_CHOICES, help="MSAA samples (default 4)")
+    snap.add_argument("--panels", action="store_true",
+                      help="draw the side panels too: the full window as the viewer shows it")
     snap.add_argument("--save-state", metavar="FILE.json", help="also save the state that was drawn")
     snap.set_defaults(run=_snapshot)
     return parser

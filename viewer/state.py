@@ -5,7 +5,7 @@ and lesson scripts change one.  The file format:
 
     {"format": "rotation-viewer-state", "version": 1,
      "orientation": {"matrix": [[...], [...], [...]]},   # or {"quaternion_wxyz": [w, x, y, z]}
-     "camera":  {"azimuth_deg": 35, "elevation_deg": 25, "distance": 5, ...},
+     "camera":  {"azimuth_deg": 35, "elevation_deg": 20, "distance": 4.6, ...},
      "display": {"show_global_axes": true, ...},
      "euler":   {"order": "ZYX", "intrinsic": true},
      "mode": "explore"}
@@ -29,6 +29,7 @@ STATE_FORMAT = "rotation-viewer-state"
 STATE_VERSION = 1
 MODES = ("explore",)
 BACKGROUNDS = ("light", "dark")
+MSAA_CHOICES = (0, 2, 4, 8, 16)  # more than the GPU offers is clamped to what it offers
 
 
 class StateError(ValueError):
@@ -56,6 +57,7 @@ class Display:
     show_cubes: bool = True        # the lecture's four cubes
     background: str = "light"      # "light" projects best in a lit room
     msaa_samples: int = 4          # anti-aliasing; clamped to what the GPU offers
+    ui_scale: float = 1.0          # panel text size: 2.0 for the back of a lecture hall
 
 
 @dataclass
@@ -172,9 +174,11 @@ def _display(data):
         setattr(d, flag, _boolean(section.get(flag, getattr(d, flag)), f"display.{flag}"))
     d.background = _choice(section.get("background", d.background), "display.background", BACKGROUNDS)
     samples = section.get("msaa_samples", d.msaa_samples)
-    if isinstance(samples, bool) or not isinstance(samples, int) or not 0 <= samples <= 16:
-        raise StateError(f"field 'display.msaa_samples' must be an integer from 0 to 16, got {samples!r}")
+    if type(samples) is not int or samples not in MSAA_CHOICES:
+        raise StateError(f"field 'display.msaa_samples' must be one of "
+                         f"{', '.join(map(str, MSAA_CHOICES))}, got {samples!r}")
     d.msaa_samples = samples
+    d.ui_scale = _number(section.get("ui_scale", d.ui_scale), "display.ui_scale", low=0.5, high=4.0)
     return d
 
 
@@ -195,7 +199,7 @@ def state_from_dict(data):
     if "version" not in data:
         raise StateError(f"field 'version' is missing (this viewer reads version {STATE_VERSION})")
     version = data["version"]
-    if version != STATE_VERSION or isinstance(version, bool):
+    if type(version) is not int or version != STATE_VERSION:
         raise StateError(f"field 'version' is {version!r}, but this viewer reads version "
                          f"{STATE_VERSION} only")
     known = ("format", "version", "orientation", "camera", "display", "euler", "mode")
