@@ -55,11 +55,43 @@ class HeadlessRenderer:
             self._targets[key] = OffscreenTarget(self.ctx, size, samples)
         return self._targets[key]
 
-    def render(self, state, size=(640, 480)):
-        """The picture of ``state`` at ``size = (width, height)``: (H, W, 3) uint8."""
+    def render(self, state, size=(640, 480), panels=False):
+        """The picture of ``state`` at ``size = (width, height)``: (H, W, 3) uint8.
+
+        With ``panels``, the side panels are drawn too, as the window shows them.
+        """
         target = self._target(size, state.display.msaa_samples)
-        self.scene.render(state, target.framebuffer)
-        return target.read_rgb()
+        if not panels:
+            self.scene.render(state, target.framebuffer)
+            return target.read_rgb()
+        return self._render_with_panels(state, size, target)
+
+    def _render_with_panels(self, state, size, target):
+        # PyOpenGL (used by imgui's renderer) must talk to the EGL context we made.
+        os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+        from imgui_bundle import imgui
+        from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
+
+        from .sync import OrientationSync
+        from .ui.host import create_imgui, draw_frame_ui, scene_viewport
+        from .ui.panels import UIContext
+
+        state = state.copy()
+        ui = UIContext(state=state, sync=OrientationSync(state))
+        create_imgui(state.display)
+        renderer = ProgrammablePipelineRenderer()
+        try:
+            # Windows that size themselves appear on their second frame: draw two.
+            for _ in range(2):
+                draw_data = draw_frame_ui(ui, size, 1.0 / 60.0)
+                self.scene.render(state, target.framebuffer, scene_viewport(ui, size, size))
+                target.framebuffer.use()
+                self.ctx.viewport = (0, 0, *size)
+                renderer.render(draw_data)
+            return target.read_rgb()
+        finally:
+            renderer.shutdown()
+            imgui.destroy_context()
 
     def release(self):
         for target in self._targets.values():

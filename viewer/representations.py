@@ -1,0 +1,178 @@
+"""One orientation, written every way the lecture teaches, and kept in sync.
+
+The panels edit one representation at a time; :func:`readout` turns the one
+orientation (a rotation matrix) back into all of them.  Pure numpy: no
+imgui, no OpenGL, so the sync rules are unit-tested on their own.
+
+Continuity (the lecture's "many-to-one correspondence" problem): a matrix has
+several Euler triples and two quaternions.  When the orientation changes a
+little, the readout picks the triple / sign closest to the one shown before,
+so the numbers on screen do not jump by 360 degrees or flip sign.
+All angles here are in degrees, as in the UI.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import rotations as rot
+
+
+@dataclass(frozen=True)
+class Readout:
+    """Every representation of one orientation (angles in degrees)."""
+    matrix: np.ndarray       # (3, 3)
+    euler_deg: np.ndarray    # (3,) in the order and convention of the Euler panel
+    order: str
+    intrinsic: bool
+    axis: np.ndarray         # (3,) unit
+    angle_deg: float         # in [0, 360)
+    rotvec_deg: np.ndarray   # (3,) angle * axis with the angle in [0, 180]
+    quat: np.ndarray         # (4,) (w, x, y, z), sign chosen for continuity
+    gimbal_locked: bool
+
+
+def _wrap180(x):
+    """Angles in degrees mapped to (-180, 180]."""
+    return 180.0 - np.mod(180.0 - np.asarray(x, dtype=float), 360.0)
+
+
+def _unwrap_near(angles, reference):
+    """``angles`` plus multiples of 360 so that each is as close as possible to ``reference``."""
+    return reference + _wrap180(np.asarray(angles) - reference)
+
+
+def euler_alternatives(angles_deg, order):
+    """The two Euler triples of one matrix (away from gimbal lock), in degrees.
+
+    Tait-Bryan: (a, b, c) and (a + 180, 180 - b, c + 180);
+    proper Euler: (a, b, c) and (a + 180, -b, c + 180).
+    """
+    a, b, c = angles_deg
+    other_b = 180.0 - b if order[0] != order[2] else -b
+    return [np.array([a, b, c]), np.array([a + 180.0, other_b, c + 180.0])]
+
+
+def euler_near(R, previous_deg, order, intrinsic):
+    """Euler angles (degrees) of R, the ones closest to ``previous_deg``.
+
+    Away from gimbal lock, both triples are unwrapped (+-360) towards the
+    previous angles and the nearer one wins.  At gimbal lock only the sum or
+    difference of the outer angles is defined, so the angle of the rightmost
+    factor (the third when intrinsic, the first when extrinsic) keeps its
+    previous value and the other outer angle takes up the rest.
+    """
+    R = rot.check_rotation_matrix(R)
+    base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
+    if previous_deg is None:
+        return base
+    previous = np.asarray(previous_deg, dtype=float)
+    if rot.is_gimbal_locked(np.radians(base), order, atol=1e-9):
+        if intrinsic:   # R = R1(a) R2(b) R3(c): keep c, solve R R3(c)^T = R1(a) R2(b)
+            kept = rot.euler_to_matrix(np.radians([0.0, 0.0, previous[2]]), order)
+            a, b, _ = np.degrees(rot.matrix_to_euler(R @ kept.T, order))
+            candidate = np.array([a, b, previous[2]])
+        else:           # R = R3(c) R2(b) R1(a): keep a, solve R R1(a)^T = R3(c) R2(b)
+            kept = rot.euler_to_matrix(np.radians([previous[0], 0.0, 0.0]), order, intrinsic=False)
+            _, b, c = np.degrees(rot.matrix_to_euler(R @ kept.T, order, intrinsic=False))
+            candidate = np.array([previous[0], b, c])
+        return _unwrap_near(candidate, previous)
+    candidates = [_unwrap_near(c, previous) for c in euler_alternatives(base, order)]
+    return min(candidates, key=lambda c: float(np.abs(c - previous).sum()))
+
+
+def readout(R, order="ZYX", intrinsic=True, previous=None):
+    """All representations of R; continuous with ``previous`` (a Readout) when given."""
+    R = np.array(rot.check_rotation_matrix(R), dtype=float)
+    same_convention = previous is not None and previous.order == order and previous.intrinsic == intrinsic
+    euler = euler_near(R, previous.euler_deg if same_convention else None, order, intrinsic)
+
+    axis, angle = rot.matrix_to_axis_angle(R)
+    angle_deg = float(np.degrees(angle))
+    rotvec = axis * angle_deg
+    if previous is not None and angle_deg > 1e-9 and np.dot(axis, previous.axis) < 0:
+        axis, angle_deg = -axis, 360.0 - angle_deg  # the same rotation, axis kept continuous
+    if angle_deg <= 1e-9 and previous is not None:
+        axis = previous.axis  # angle 0: every axis is right; keep the one shown
+
+    quat = rot.matrix_to_quat(R)
+    if previous is not None and np.dot(quat, previous.quat) < 0:
+        quat = -quat
+    locked = bool(rot.is_gimbal_locked(np.radians(euler), order))
+    return Readout(matrix=R, euler_deg=euler, order=order, intrinsic=intrinsic, axis=axis,
+                   angle_deg=angle_deg, rotvec_deg=rotvec, quat=quat, gimbal_locked=locked)
+
+
+# --------------------------------------------------------------------------
+# Turning what a panel typed into a rotation, or into a reason why not
+# --------------------------------------------------------------------------
+
+class InvalidInput(ValueError):
+    """What the user typed is not a rotation; the message says why, for the panel."""
+
+
+def _finite(values, what):
+    values = np.asarray(values, dtype=float)
+    if not np.all(np.isfinite(values)):
+        raise InvalidInput(f"{what} must be finite numbers (no NaN or infinity)")
+    return values
+
+
+def matrix_from_euler(angles_deg, order, intrinsic):
+    angles = _finite(angles_deg, "Euler angles")
+    return rot.euler_to_matrix(np.radians(angles), order, intrinsic=intrinsic)
+
+
+def matrix_from_axis_angle(axis, angle_deg):
+    """(R, note): the note says when the axis was normalised."""
+    axis = _finite(axis, "the axis")
+    angle = float(_finite(angle_deg, "the angle"))
+    length = float(np.linalg.norm(axis))
+    if length < 1e-12:
+        raise InvalidInput("the axis is the zero vector, which has no direction; "
+                           "give a non-zero axis")
+    note = "" if abs(length - 1.0) < 1e-9 else f"axis normalised (its length was {length:.4g})"
+    return rot.axis_angle_to_matrix(axis / length, np.radians(angle)), note
+
+
+def matrix_from_rotvec(rotvec_deg):
+    v = _finite(rotvec_deg, "the rotation vector")
+    return rot.rotvec_to_matrix(np.radians(v))
+
+
+def matrix_from_quaternion(q):
+    """(R, note): the note says when q was renormalised."""
+    q = _finite(q, "the quaternion")
+    length = float(np.linalg.norm(q))
+    if length < 1e-12:
+        raise InvalidInput("the zero quaternion (0, 0, 0, 0) is no rotation; "
+                           "give a non-zero quaternion")
+    note = "" if abs(length - 1.0) < 1e-9 else f"renormalised (|q| was {length:.4g})"
+    return rot.quat_to_matrix(q / length), note
+
+
+def matrix_check(M, atol=1e-6):
+    """What is wrong with M as a rotation matrix: a list of short reasons (empty = fine)."""
+    M = _finite(M, "the matrix entries")
+    reasons = []
+    orthogonality = float(np.abs(M @ M.T - np.eye(3)).max())
+    if orthogonality > atol:
+        reasons.append(f"R R^T != I (off by up to {orthogonality:.3g})")
+    det = float(np.linalg.det(M))
+    if abs(det - 1.0) > atol:
+        reasons.append(f"det R = {det:.4g}, not +1" + (" (a reflection)" if det < 0 else ""))
+    return reasons
+
+
+def step_rotation(R, axis_index, step_deg, frame):
+    """Turn R by ``step_deg`` about axis 0/1/2 of the ``"global"`` or ``"local"`` frame.
+
+    Global: R <- R_step R (about the fixed world axis).  Local: R <- R R_step
+    (about the object's own axis: the lecture's R (+) R_step).
+    """
+    step = (rot.rot_x, rot.rot_y, rot.rot_z)[axis_index](np.radians(step_deg))
+    if frame == "global":
+        return step @ R
+    if frame == "local":
+        return R @ step
+    raise ValueError(f"frame must be 'global' or 'local', got {frame!r}")

@@ -1,0 +1,172 @@
+"""The panels' model: every edit goes through here, so all representations agree.
+
+``OrientationSync`` owns the ViewerState's orientation on behalf of the
+panels.  An edit in one panel (Euler angles, axis-angle, rotation vector,
+quaternion, matrix, a composition step, the animation) becomes one new
+rotation matrix; then :func:`viewer.representations.readout` writes it every
+other way, continuously with what was shown before.  The panel that was
+edited keeps exactly what the user typed (an axis-angle of 200 degrees stays
+200, not 160 about the opposite axis).
+
+Bad input (NaN, a zero quaternion, a zero axis, a matrix that is not a
+rotation) never reaches the state: the edit is refused, the reason is kept in
+``errors[panel]`` for the panel to show, and the last valid value stays.
+No imgui in here; tests drive it directly.
+"""
+
+import numpy as np
+
+from . import representations as rep
+from . import rotations as rot
+
+PANELS = ("euler", "axis_angle", "rotvec", "quaternion", "matrix")
+
+
+class OrientationSync:
+    def __init__(self, state):
+        self.state = state
+        self.readout = rep.readout(state.orientation, state.euler.order, state.euler.intrinsic)
+        self.notes = {panel: "" for panel in PANELS}    # e.g. "axis normalised"
+        self.errors = {panel: "" for panel in PANELS}   # why an edit was refused
+        self.matrix_draft = self.readout.matrix.copy()  # what the matrix panel shows/edits
+        self._edited = {}                               # panel -> the values the user typed
+
+    # -- what the panels show --------------------------------------------------
+
+    @property
+    def euler_deg(self):
+        return self._edited.get("euler", self.readout.euler_deg)
+
+    @property
+    def axis_angle(self):
+        return self._edited.get("axis_angle", (self.readout.axis, self.readout.angle_deg))
+
+    @property
+    def rotvec_deg(self):
+        return self._edited.get("rotvec", self.readout.rotvec_deg)
+
+    @property
+    def quat(self):
+        return self._edited.get("quaternion", self.readout.quat)
+
+    @property
+    def matrix_problems(self):
+        """Why the matrix draft is not a rotation (empty when it is)."""
+        try:
+            return rep.matrix_check(self.matrix_draft)
+        except rep.InvalidInput as exc:
+            return [str(exc)]
+
+    def euler_factors(self):
+        """The elementary factors of the Euler panel, e.g. [("Rz(30.0)", Rz), ...], left to right."""
+        elementary = {"X": rot.rot_x, "Y": rot.rot_y, "Z": rot.rot_z}
+        factors = [(f"R{axis.lower()}({angle:.1f})", elementary[axis](np.radians(angle)))
+                   for axis, angle in zip(self.state.euler.order, self.euler_deg)]
+        return factors if self.state.euler.intrinsic else factors[::-1]
+
+    # -- edits from the panels ---------------------------------------------------
+
+    def _apply(self, R, source=None, typed=None, note=""):
+        """Make R the orientation; re-derive every panel but ``source``."""
+        self.state.orientation = np.array(R, dtype=float)
+        self.readout = rep.readout(R, self.state.euler.order, self.state.euler.intrinsic, self.readout)
+        self._edited = {source: typed} if source else {}
+        for panel in PANELS:
+            self.errors[panel] = ""
+            if panel != source:
+                self.notes[panel] = ""
+        if source:
+            self.notes[source] = note
+        if source != "matrix":
+            self.matrix_draft = self.readout.matrix.copy()
+
+    def _refuse(self, panel, exc):
+        self.errors[panel] = str(exc)
+        return False
+
+    def set_euler(self, angles_deg):
+        try:
+            R = rep.matrix_from_euler(angles_deg, self.state.euler.order, self.state.euler.intrinsic)
+        except ValueError as exc:
+            return self._refuse("euler", exc)
+        self._apply(R, "euler", np.array(angles_deg, dtype=float))
+        return True
+
+    def set_axis_angle(self, axis, angle_deg):
+        try:
+            R, note = rep.matrix_from_axis_angle(axis, angle_deg)
+        except ValueError as exc:
+            return self._refuse("axis_angle", exc)
+        unit = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+        self._apply(R, "axis_angle", (unit, float(angle_deg)), note)
+        return True
+
+    def set_rotvec(self, rotvec_deg):
+        try:
+            R = rep.matrix_from_rotvec(rotvec_deg)
+        except ValueError as exc:
+            return self._refuse("rotvec", exc)
+        self._apply(R, "rotvec", np.array(rotvec_deg, dtype=float))
+        return True
+
+    def set_quaternion(self, q):
+        try:
+            R, note = rep.matrix_from_quaternion(q)
+        except ValueError as exc:
+            return self._refuse("quaternion", exc)
+        q = np.asarray(q, dtype=float)
+        self._apply(R, "quaternion", q / np.linalg.norm(q), note)
+        return True
+
+    def negate_quaternion(self):
+        """Show -q instead of q: the same orientation, so nothing else changes."""
+        self._edited["quaternion"] = -np.asarray(self.quat)
+        self.notes["quaternion"] = "showing -q: the same orientation as q"
+
+    def edit_matrix(self, M):
+        """Change the matrix draft; it is applied only when it is a rotation."""
+        try:
+            M = np.array(M, dtype=float).reshape(3, 3)
+            problems = rep.matrix_check(M)
+        except (ValueError, TypeError) as exc:
+            return self._refuse("matrix", exc)
+        self.matrix_draft = M
+        if problems:
+            self.errors["matrix"] = "not a rotation: " + "; ".join(problems)
+            return False
+        self._apply(M, "matrix", M.copy())
+        return True
+
+    def project_matrix(self):
+        """Replace the draft by the nearest rotation (SVD) and apply it."""
+        R = rot.orthonormalize(self.matrix_draft)
+        self.matrix_draft = R
+        self._apply(R, "matrix", R.copy(), "projected to the nearest rotation")
+
+    def set_matrix(self, R, source=None):
+        """Set the orientation from code (lessons, animation, keys); R must be a rotation."""
+        R = rot.check_rotation_matrix(R)
+        self._apply(R, source)
+
+    def step(self, axis_index, step_deg, frame):
+        """Composition: turn about a global (R <- S R) or local (R <- R S) axis."""
+        self._apply(rep.step_rotation(self.state.orientation, axis_index, step_deg, frame))
+
+    def set_convention(self, order=None, intrinsic=None):
+        """Switch the Euler order / intrinsic flag: the same orientation, re-expressed."""
+        if order is not None:
+            self.state.euler.order = rot.EULER_ORDERS[rot.EULER_ORDERS.index(order)]
+        if intrinsic is not None:
+            self.state.euler.intrinsic = bool(intrinsic)
+        edited = {k: v for k, v in self._edited.items() if k != "euler"}
+        self.readout = rep.readout(self.state.orientation, self.state.euler.order,
+                                   self.state.euler.intrinsic, self.readout)
+        self._edited = edited
+
+    def reload(self):
+        """Re-read the state (after loading a file or a lesson changed it)."""
+        self.readout = rep.readout(self.state.orientation, self.state.euler.order, self.state.euler.intrinsic)
+        self._edited = {}
+        self.matrix_draft = self.readout.matrix.copy()
+        for panel in PANELS:
+            self.notes[panel] = self.errors[panel] = ""

@@ -1,0 +1,1 @@
+"""The imgui panels (viewer.ui.panels); only this package imports imgui."""
