@@ -5,6 +5,7 @@ to stderr and exits with code 2, with no traceback.
 """
 
 import argparse
+import os
 import sys
 
 import numpy as np
@@ -88,8 +89,6 @@ def _state_from_args(args):
 
 
 def _snapshot(args):
-    import os
-
     from .state import StateError
 
     try:
@@ -129,6 +128,33 @@ def _snapshot(args):
     return 0
 
 
+def _window(args):
+    import logging
+
+    from .app import WindowOptions, WindowUnavailable, run_window
+    from .state import StateError, ViewerState, load_state
+
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    logging.getLogger("viewer").setLevel(logging.INFO)
+    try:
+        state = load_state(args.state) if args.state else ViewerState()
+    except StateError as exc:
+        raise CommandError(str(exc)) from None
+    if args.ui_scale is not None:
+        if not 0.5 <= args.ui_scale <= 4.0:
+            raise CommandError(f"--ui-scale must be from 0.5 to 4, got {args.ui_scale}")
+        state.display.ui_scale = args.ui_scale
+    if args.screenshot_dir and not os.path.isdir(args.screenshot_dir):
+        raise CommandError(f"--screenshot-dir {args.screenshot_dir} is not a folder")
+    options = WindowOptions(size=args.size, fullscreen=args.fullscreen, state_path=args.state,
+                            screenshot_dir=args.screenshot_dir or ".", status_file=args.status_file,
+                            exit_after_frames=args.exit_after_frames, frame_times_file=args.frame_times)
+    try:
+        return run_window(state, options)
+    except WindowUnavailable as exc:
+        raise CommandError(str(exc)) from None
+
+
 def _check(args):
     from .selfcheck import run_self_check
 
@@ -142,6 +168,19 @@ def build_parser():
         description="Interactive OpenGL teaching viewer for 3D orientation and rotation.")
     parser.add_argument("--version", action="version", version=f"rotation-viewer {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    window = commands.add_parser("window", help="open the interactive window (the default command)",
+                                 description="Open the interactive viewer window.")
+    window.add_argument("--state", metavar="FILE.json", help="open a saved state (also the file ctrl+S writes)")
+    window.add_argument("--size", type=_size, default=(1280, 800), metavar="WxH", help="default 1280x800")
+    window.add_argument("--fullscreen", action="store_true")
+    window.add_argument("--ui-scale", type=float, help="panel text size, e.g. 2 for a lecture hall")
+    window.add_argument("--screenshot-dir", metavar="DIR", help="where F12 saves screenshots (default: .)")
+    testing = window.add_argument_group("for tests and benchmarks")
+    testing.add_argument("--status-file", metavar="FILE.json", help="write a JSON status after every frame")
+    testing.add_argument("--exit-after-frames", type=int, metavar="N", help="close after N frames")
+    testing.add_argument("--frame-times", metavar="FILE", help="write each frame's time (ms) at exit")
+    window.set_defaults(run=_window)
 
     check = commands.add_parser("check", help="print the version and a self-check of the math")
     check.set_defaults(run=_check)
@@ -185,8 +224,11 @@ def build_parser():
 
 def main(argv=None):
     parser = build_parser()
-    args = parser.parse_args(sys.argv[1:] if argv is None else argv)
-    run = getattr(args, "run", _check)
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
+        argv.insert(0, "window")  # `python -m viewer [--state F]` opens the window
+    args = parser.parse_args(argv)
+    run = args.run
     try:
         return run(args)
     except CommandError as exc:

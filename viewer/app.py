@@ -1,0 +1,370 @@
+"""The classroom window: GLFW, the moderngl scene and the imgui panels.
+
+This is the only module that imports glfw.  Data flows one way: input events
+and panels change the ViewerState (through viewer.sync for the
+orientation); each frame the renderer draws that state.  An exception in a
+frame is logged and shown in the window, and the window keeps running.
+"""
+
+import logging
+import os
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import orbit
+from .state import Camera, StateError, ViewerState, load_state, save_state, state_to_dict, write_atomically
+
+log = logging.getLogger("viewer.app")
+
+
+class WindowUnavailable(RuntimeError):
+    """No window can be opened here (no display, no OpenGL 3.3); the message says what to do."""
+
+
+@dataclass
+class WindowOptions:
+    size: tuple = (1280, 800)
+    fullscreen: bool = False
+    state_path: str = None          # load at start, default target of ctrl+S / ctrl+O
+    screenshot_dir: str = "."
+    status_file: str = None         # tests and benchmarks: a JSON status after every frame
+    exit_after_frames: int = None   # tests and benchmarks: close after this many frames
+    frame_times_file: str = None    # benchmarks: per-frame times (ms), one per line, at exit
+    start_time: float = field(default_factory=time.perf_counter)
+
+
+def _import_glfw():
+    # The X11 build of GLFW keeps Wayland desktops and CI on the same code path;
+    # PyOpenGL (imgui's renderer) must then use GLX, the API of GLFW's context.
+    os.environ.setdefault("PYGLFW_LIBRARY_VARIANT", "x11")
+    os.environ.setdefault("PYOPENGL_PLATFORM", "glx")
+    import glfw
+    return glfw
+
+
+def create_window(glfw, options, samples):
+    """A GLFW window with an OpenGL 3.3 core context, current, vsync on."""
+    glfw.ERROR_REPORTING = "ignore"
+    if not glfw.init():
+        code, description = glfw.get_error()
+        description = description.decode() if isinstance(description, bytes) else description
+        hint = ""
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            hint = " No display was found (DISPLAY is not set)."
+        raise WindowUnavailable(
+            f"cannot open a window: GLFW could not start ({description}).{hint} Run the viewer on a "
+            f"desktop, or under a virtual display (xvfb-run -a python -m viewer), or render without "
+            f"a window: python -m viewer snapshot --out view.png")
+    glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
+    glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
+    glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
+    glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
+    glfw.window_hint(glfw.SAMPLES, samples)
+    glfw.window_hint(glfw.SCALE_TO_MONITOR, True)
+    monitor = glfw.get_primary_monitor() if options.fullscreen else None
+    width, height = options.size
+    if monitor:
+        mode = glfw.get_video_mode(monitor)
+        width, height = mode.size.width, mode.size.height
+    window = glfw.create_window(width, height, "Rotation viewer", monitor, None)
+    if not window:
+        code, description = glfw.get_error()
+        glfw.terminate()
+        raise WindowUnavailable(f"cannot open an OpenGL 3.3 core window ({description!r}); "
+                                f"update the graphics driver or use python -m viewer snapshot")
+    glfw.make_context_current(window)
+    glfw.swap_interval(1)
+    glfw.ERROR_REPORTING = "log"
+    return window
+
+
+class ViewerWindow:
+    """One window: owns the GL context, the scene renderer, imgui and the input state."""
+
+    def __init__(self, state, options):
+        import moderngl
+        from imgui_bundle import imgui
+        from imgui_bundle.python_backends.glfw_backend import GlfwRenderer
+
+        from .render import SceneRenderer
+        from .sync import OrientationSync
+        from .ui.host import create_imgui
+        from .ui.panels import HostActions, UIContext
+
+        self.glfw = glfw = _import_glfw()
+        self.imgui = imgui
+        self.options = options
+        self.state = state
+        self.window = create_window(glfw, options, state.display.msaa_samples)
+        self.ctx = moderngl.create_context(require=330)
+        self.scene = SceneRenderer(self.ctx)
+        create_imgui(state.display)
+        io = imgui.get_io()
+        io.config_error_recovery_enable_assert = False  # a broken panel must not stop the class
+        self.imgui_renderer = GlfwRenderer(self.window, attach_callbacks=True)
+        actions = HostActions(toggle_fullscreen=self.toggle_fullscreen, screenshot=self.request_screenshot,
+                              save_state=self.save_state, load_state=self.load_state)
+        self.ui = UIContext(state=state, sync=OrientationSync(state), actions=actions)
+        if options.state_path:
+            self.ui.state_path = options.state_path
+        self.frame = 0
+        self._drag = None           # (button, last x, last y, mode) while dragging the view
+        self._screenshot_pending = False
+        self._windowed_geometry = None
+        self.frame_times = []
+        self._chain_callbacks()
+
+    # -- input -------------------------------------------------------------------
+
+    def _chain_callbacks(self):
+        """Our callbacks run after imgui's (pyGLFW returns the callback it replaces)."""
+        glfw, w = self.glfw, self.window
+        previous = {
+            "mouse": glfw.set_mouse_button_callback(w, None),
+            "cursor": glfw.set_cursor_pos_callback(w, None),
+            "scroll": glfw.set_scroll_callback(w, None),
+            "key": glfw.set_key_callback(w, None),
+        }
+
+        def chained(name, ours):
+            def callback(*args):
+                if previous[name]:
+                    previous[name](*args)
+                try:
+                    ours(*args)
+                except Exception as exc:  # an input handler must not kill the window either
+                    self._report_error(exc)
+            return callback
+
+        glfw.set_mouse_button_callback(w, chained("mouse", self._on_mouse_button))
+        glfw.set_cursor_pos_callback(w, chained("cursor", self._on_cursor))
+        glfw.set_scroll_callback(w, chained("scroll", self._on_scroll))
+        glfw.set_key_callback(w, chained("key", self._on_key))
+
+    def _on_mouse_button(self, window, button, action, mods):
+        glfw = self.glfw
+        if action == glfw.RELEASE:
+            if self._drag and self._drag[0] == button:
+                self._drag = None
+            return
+        if self.imgui.get_io().want_capture_mouse:
+            return  # the click is for a panel
+        x, y = glfw.get_cursor_pos(window)
+        if button == glfw.MOUSE_BUTTON_LEFT and not (mods & glfw.MOD_SHIFT):
+            self._drag = (button, x, y, "orbit")
+        elif button in (glfw.MOUSE_BUTTON_RIGHT, glfw.MOUSE_BUTTON_MIDDLE, glfw.MOUSE_BUTTON_LEFT):
+            self._drag = (button, x, y, "pan")
+
+    def _on_cursor(self, window, x, y):
+        if not self._drag:
+            return
+        button, last_x, last_y, mode = self._drag
+        self._drag = (button, x, y, mode)
+        dx, dy = x - last_x, y - last_y
+        if mode == "orbit":
+            orbit.orbit(self.state.camera, dx, dy)
+        else:
+            orbit.pan(self.state.camera, dx, dy, self.glfw.get_window_size(window)[1])
+
+    def _on_scroll(self, window, dx, dy):
+        if not self.imgui.get_io().want_capture_mouse:
+            orbit.zoom(self.state.camera, dy)
+
+    def _on_key(self, window, key, scancode, action, mods):
+        glfw, ui = self.glfw, self.ui
+        if action not in (glfw.PRESS, glfw.REPEAT) or self.imgui.get_io().want_capture_keyboard:
+            return
+        ctrl, shift = mods & glfw.MOD_CONTROL, mods & glfw.MOD_SHIFT
+        arrows = {glfw.KEY_LEFT: "left", glfw.KEY_RIGHT: "right", glfw.KEY_UP: "up", glfw.KEY_DOWN: "down"}
+        steps = {glfw.KEY_1: (0, "global"), glfw.KEY_2: (1, "global"), glfw.KEY_3: (2, "global"),
+                 glfw.KEY_4: (0, "local"), glfw.KEY_5: (1, "local"), glfw.KEY_6: (2, "local")}
+        if key in arrows:
+            orbit.arrow_key(self.state.camera, arrows[key])
+        elif key in steps and not ctrl:
+            axis, frame = steps[key]
+            ui.sync.step(axis, -ui.step_deg if shift else ui.step_deg, frame)
+        elif ctrl and key == glfw.KEY_S:
+            self.save_state(ui.state_path)
+        elif ctrl and key == glfw.KEY_O:
+            self.load_state(ui.state_path)
+        elif key == glfw.KEY_R:
+            self.state.camera = Camera()
+        elif key == glfw.KEY_SPACE:
+            ui.animation.playing = not ui.animation.playing
+        elif key in (glfw.KEY_EQUAL, glfw.KEY_KP_ADD, glfw.KEY_MINUS, glfw.KEY_KP_SUBTRACT):
+            from .ui.panels import apply_style
+
+            grow = key in (glfw.KEY_EQUAL, glfw.KEY_KP_ADD)
+            display = self.state.display
+            display.ui_scale = float(min(max(display.ui_scale * (1.15 if grow else 1 / 1.15), 0.75), 3.0))
+            apply_style(display.ui_scale, display.background)
+        elif key in (glfw.KEY_F11, glfw.KEY_F):
+            self.toggle_fullscreen()
+        elif key in (glfw.KEY_F12, glfw.KEY_P):
+            self.request_screenshot()
+        elif key in (glfw.KEY_H, glfw.KEY_F1):
+            ui.show_help = not ui.show_help
+        elif key == glfw.KEY_ESCAPE:
+            if ui.show_help:
+                ui.show_help = False
+            else:
+                glfw.set_window_should_close(window, True)
+
+    # -- host actions ----------------------------------------------------------------
+
+    def toggle_fullscreen(self):
+        glfw, w = self.glfw, self.window
+        if glfw.get_window_monitor(w):
+            x, y, width, height = self._windowed_geometry or (50, 50, *self.options.size)
+            glfw.set_window_monitor(w, None, x, y, width, height, 0)
+        else:
+            monitor = glfw.get_primary_monitor()
+            mode = glfw.get_video_mode(monitor)
+            self._windowed_geometry = (*glfw.get_window_pos(w), *glfw.get_window_size(w))
+            glfw.set_window_monitor(w, monitor, 0, 0, mode.size.width, mode.size.height, mode.refresh_rate)
+
+    def request_screenshot(self):
+        self._screenshot_pending = True
+        return "screenshot: saving after this frame"
+
+    def _save_screenshot(self):
+        from .headless import png_bytes
+
+        width, height = self.glfw.get_framebuffer_size(self.window)
+        raw = self.ctx.screen.read(viewport=(0, 0, width, height), components=3, alignment=1)
+        image = np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1]
+        name = time.strftime("screenshot-%Y%m%d-%H%M%S") + f"-{self.frame:06d}.png"
+        path = os.path.join(self.options.screenshot_dir, name)
+        try:
+            write_atomically(path, png_bytes(image))
+            self.ui.message = f"saved screenshot {path}"
+        except OSError as exc:
+            self.ui.message = f"could not save the screenshot {path}: {exc.strerror or exc}"
+        log.info(self.ui.message)
+
+    def save_state(self, path):
+        try:
+            save_state(self.state, path)
+            self.ui.message = f"saved the state to {path}"
+        except OSError as exc:
+            self.ui.message = f"could not save {path}: {exc.strerror or exc}"
+        log.info(self.ui.message)
+
+    def load_state(self, path):
+        from .ui.panels import apply_style
+
+        try:
+            loaded = load_state(path)
+        except StateError as exc:
+            self.ui.message = str(exc)  # the current state stays as it was
+            log.warning(self.ui.message)
+            return
+        for name in ("orientation", "camera", "display", "euler", "mode"):
+            setattr(self.state, name, getattr(loaded, name))
+        self.ui.sync.reload()
+        apply_style(self.state.display.ui_scale, self.state.display.background)
+        self.ui.message = f"loaded {path}"
+
+    # -- the frame loop ----------------------------------------------------------------
+
+    def _report_error(self, exc):
+        log.exception("a frame failed; the viewer keeps running")
+        self.ui.frame_error = f"{type(exc).__name__}: {exc}"
+
+    def _frame(self, dt):
+        from .ui.host import draw_frame_ui, scene_viewport
+        from .ui.panels import advance_animation
+
+        glfw, ctx = self.glfw, self.ctx
+        advance_animation(self.ui, dt)
+        display_size = glfw.get_window_size(self.window)
+        framebuffer_size = glfw.get_framebuffer_size(self.window)
+        if min(framebuffer_size) <= 0:
+            return  # minimised
+        draw_data = draw_frame_ui(self.ui, display_size, dt)
+        ctx.screen.use()
+        ctx.viewport = (0, 0, *framebuffer_size)
+        ctx.clear(0.5, 0.5, 0.5, 1.0)
+        self.viewport = scene_viewport(self.ui, framebuffer_size, display_size)
+        self.scene.render(self.state, ctx.screen, self.viewport)
+        ctx.screen.use()
+        ctx.viewport = (0, 0, *framebuffer_size)
+        self.imgui_renderer.render(draw_data)
+
+    def _write_status(self):
+        import json
+
+        status = {
+            "frame": self.frame,
+            "seconds_since_start": time.perf_counter() - self.options.start_time,
+            "window_size": list(self.glfw.get_window_size(self.window)),
+            "framebuffer_size": list(self.glfw.get_framebuffer_size(self.window)),
+            "scene_viewport": list(getattr(self, "viewport", (0, 0, 0, 0))),
+            "panel_width": self.ui.panel_width(),
+            "state": state_to_dict(self.state),
+            "euler_deg": [float(a) for a in self.ui.sync.euler_deg],
+            "errors": {k: v for k, v in self.ui.sync.errors.items() if v},
+            "message": self.ui.message,
+            "frame_error": self.ui.frame_error,
+            "want_capture_mouse": bool(self.imgui.get_io().want_capture_mouse),
+        }
+        write_atomically(self.options.status_file, json.dumps(status).encode())
+
+    def run(self):
+        glfw = self.glfw
+        last = time.perf_counter()
+        while not glfw.window_should_close(self.window):
+            glfw.poll_events()
+            self.imgui_renderer.process_inputs()
+            now = time.perf_counter()
+            dt, last = now - last, now
+            try:
+                self._frame(dt)
+                if self._screenshot_pending:
+                    self._screenshot_pending = False
+                    self._save_screenshot()
+            except Exception as exc:
+                self._report_error(exc)
+                self._recover_imgui_frame()
+            self.frame_times.append((time.perf_counter() - now) * 1e3)
+            glfw.swap_buffers(self.window)
+            self.frame += 1
+            if self.options.status_file:
+                self._write_status()
+            if self.options.exit_after_frames and self.frame >= self.options.exit_after_frames:
+                glfw.set_window_should_close(self.window, True)
+        return 0
+
+    def _recover_imgui_frame(self):
+        """After an exception between new_frame and render, close imgui's frame cleanly."""
+        imgui = self.imgui
+        if imgui.get_current_context() is not None and imgui.get_frame_count() >= 0:
+            try:
+                imgui.end_frame()
+            except Exception:
+                pass
+
+    def close(self):
+        if self.options.frame_times_file:
+            write_atomically(self.options.frame_times_file,
+                             "".join(f"{t:.3f}\n" for t in self.frame_times).encode())
+        self.imgui_renderer.shutdown()
+        self.imgui.destroy_context()
+        self.scene.release()
+        self.glfw.destroy_window(self.window)
+        self.glfw.terminate()
+
+
+def run_window(state=None, options=None):
+    """Open the window and run until it is closed; returns the exit code."""
+    options = options or WindowOptions()
+    if state is None:
+        state = load_state(options.state_path) if options.state_path and os.path.exists(options.state_path) \
+            else ViewerState()
+    viewer = ViewerWindow(state, options)
+    try:
+        return viewer.run()
+    finally:
+        viewer.close()
