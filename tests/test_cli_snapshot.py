@@ -217,7 +217,7 @@ def test_save_state_then_state_gives_the_same_png(tmp_path):
     first = snapshot(tmp_path, "first.png", *drawn, "--save-state", tmp_path / "state.json")
     saved = json.loads((tmp_path / "state.json").read_text(encoding="utf-8"))
     assert saved["format"] == "rotation-viewer-state" and saved["version"] == 1
-    assert saved["euler"] == {"order": "XZX", "intrinsic": False}
+    assert saved["euler"] == {"order": "XZX", "intrinsic": False, "angles_deg": [10.0, 20.0, 30.0]}
     assert saved["camera"]["azimuth_deg"] == 60 and saved["display"]["show_grid"] is False
     again = snapshot(tmp_path, "again.png", "--size", "200x150", "--state", tmp_path / "state.json")
     assert_same_picture(again, first, "--state of the saved state vs the original run")

@@ -63,8 +63,10 @@ def _state_from_args(args):
     chosen = _orientation_from_args(args)
     if chosen is not None:
         state.orientation, euler = chosen
+        state.euler.angles_deg = None
         if euler:
-            state.euler.order, state.euler.intrinsic = euler
+            (state.euler.order, state.euler.intrinsic), state.euler.angles_deg = euler, tuple(
+                float(a) for a in args.euler[1:])
     camera = state.camera
     for option, attribute in (("azimuth", "azimuth_deg"), ("elevation", "elevation_deg"),
                               ("distance", "distance"), ("fov", "fovy_deg")):

@@ -7,7 +7,7 @@ and lesson scripts change one.  The file format:
      "orientation": {"matrix": [[...], [...], [...]]},   # or {"quaternion_wxyz": [w, x, y, z]}
      "camera":  {"azimuth_deg": 35, "elevation_deg": 20, "distance": 4.6, ...},
      "display": {"show_global_axes": true, ...},
-     "euler":   {"order": "ZYX", "intrinsic": true},
+     "euler":   {"order": "ZYX", "intrinsic": true, "angles_deg": [30, 30, 0]},
      "mode": "explore"}
 
 Every section and field is optional on load (defaults fill in); an unknown
@@ -62,9 +62,16 @@ class Display:
 
 @dataclass
 class EulerSettings:
-    """How the panels write the orientation as Euler angles."""
+    """How the panels write the orientation as Euler angles.
+
+    ``angles_deg`` are the angles the Euler panel shows.  They matter where
+    the matrix alone cannot tell them apart: at gimbal lock (40, 90, 25) and
+    (15, 90, 0) are one matrix.  On load they are used only if they give the
+    orientation's matrix; otherwise the matrix wins.
+    """
     order: str = "ZYX"
     intrinsic: bool = True
+    angles_deg: tuple = None
 
 
 def lecture_orientation():
@@ -97,7 +104,9 @@ def state_to_dict(state):
         "orientation": {"matrix": np.asarray(state.orientation, dtype=float).tolist()},
         "camera": {**dataclasses.asdict(state.camera), "target": list(state.camera.target)},
         "display": dataclasses.asdict(state.display),
-        "euler": dataclasses.asdict(state.euler),
+        "euler": {"order": state.euler.order, "intrinsic": state.euler.intrinsic,
+                  **({"angles_deg": [float(a) for a in state.euler.angles_deg]}
+                     if state.euler.angles_deg is not None else {})},
         "mode": state.mode,
     }
 
@@ -183,10 +192,15 @@ def _display(data):
 
 
 def _euler(data):
-    section = _section(data, "euler", ("order", "intrinsic"))
+    section = _section(data, "euler", ("order", "intrinsic", "angles_deg"))
     e = EulerSettings()
     e.order = _choice(section.get("order", e.order), "euler.order", rot.EULER_ORDERS)
     e.intrinsic = _boolean(section.get("intrinsic", e.intrinsic), "euler.intrinsic")
+    angles = section.get("angles_deg")
+    if angles is not None:
+        if not isinstance(angles, (list, tuple)) or len(angles) != 3:
+            raise StateError(f"field 'euler.angles_deg' must be a list of 3 numbers, got {angles!r}")
+        e.angles_deg = tuple(_number(v, f"euler.angles_deg[{i}]") for i, v in enumerate(angles))
     return e
 
 

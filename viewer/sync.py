@@ -14,6 +14,8 @@ rotation) never reaches the state: the edit is refused, the reason is kept in
 No imgui in here; tests drive it directly.
 """
 
+import dataclasses
+
 import numpy as np
 
 from . import representations as rep
@@ -25,11 +27,9 @@ PANELS = ("euler", "axis_angle", "rotvec", "quaternion", "matrix")
 class OrientationSync:
     def __init__(self, state):
         self.state = state
-        self.readout = rep.readout(state.orientation, state.euler.order, state.euler.intrinsic)
         self.notes = {panel: "" for panel in PANELS}    # e.g. "axis normalised"
         self.errors = {panel: "" for panel in PANELS}   # why an edit was refused
-        self.matrix_draft = self.readout.matrix.copy()  # what the matrix panel shows/edits
-        self._edited = {}                               # panel -> the values the user typed
+        self.reload()
 
     # -- what the panels show --------------------------------------------------
 
@@ -69,8 +69,9 @@ class OrientationSync:
     def _apply(self, R, source=None, typed=None, note=""):
         """Make R the orientation; re-derive every panel but ``source``."""
         self.state.orientation = np.array(R, dtype=float)
-        self.readout = rep.readout(R, self.state.euler.order, self.state.euler.intrinsic, self.readout)
+        self.readout = rep.readout(R, self.state.euler.order, self.state.euler.intrinsic, self._shown())
         self._edited = {source: typed} if source else {}
+        self._remember_euler()
         for panel in PANELS:
             self.errors[panel] = ""
             if panel != source:
@@ -160,13 +161,35 @@ class OrientationSync:
             self.state.euler.intrinsic = bool(intrinsic)
         edited = {k: v for k, v in self._edited.items() if k != "euler"}
         self.readout = rep.readout(self.state.orientation, self.state.euler.order,
-                                   self.state.euler.intrinsic, self.readout)
+                                   self.state.euler.intrinsic, self._shown())
         self._edited = edited
+        self._remember_euler()
+
+    def _shown(self):
+        """The readout as the panels show it (typed values included): the reference for continuity."""
+        axis, angle = self.axis_angle
+        return dataclasses.replace(self.readout, euler_deg=np.asarray(self.euler_deg, dtype=float),
+                                   axis=np.asarray(axis, dtype=float), angle_deg=float(angle),
+                                   quat=np.asarray(self.quat, dtype=float))
+
+    def _remember_euler(self):
+        """Keep the shown Euler angles in the state, so a saved file reopens with them."""
+        self.state.euler.angles_deg = tuple(float(a) for a in self.euler_deg)
 
     def reload(self):
-        """Re-read the state (after loading a file or a lesson changed it)."""
-        self.readout = rep.readout(self.state.orientation, self.state.euler.order, self.state.euler.intrinsic)
+        """Re-read the state (at start, after loading a file, or after a lesson changed it).
+
+        The state's ``euler.angles_deg`` are shown if they give its matrix
+        (they tell apart the Euler triples of one gimbal-locked matrix).
+        """
+        euler = self.state.euler
+        self.readout = rep.readout(self.state.orientation, euler.order, euler.intrinsic)
         self._edited = {}
+        if euler.angles_deg is not None:
+            given = rot.euler_to_matrix(np.radians(euler.angles_deg), euler.order, intrinsic=euler.intrinsic)
+            if np.abs(given - self.readout.matrix).max() < 1e-6:
+                self._edited["euler"] = np.array(euler.angles_deg, dtype=float)
         self.matrix_draft = self.readout.matrix.copy()
         for panel in PANELS:
             self.notes[panel] = self.errors[panel] = ""
+        self._remember_euler()
