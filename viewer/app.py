@@ -32,6 +32,7 @@ class WindowOptions:
     status_file: str = None         # tests and benchmarks: a JSON status after every frame
     exit_after_frames: int = None   # tests and benchmarks: close after this many frames
     frame_times_file: str = None    # benchmarks: per-frame times (ms), one per line, at exit
+    play: bool = False              # start with the animation playing
     start_time: float = field(default_factory=time.perf_counter)
 
 
@@ -109,11 +110,14 @@ class ViewerWindow:
         self.ui = UIContext(state=state, sync=OrientationSync(state), actions=actions)
         if options.state_path:
             self.ui.state_path = options.state_path
+        self.ui.animation.playing = options.play
         self.frame = 0
         self._drag = None           # (button, last x, last y, mode) while dragging the view
         self._screenshot_pending = False
         self._windowed_geometry = None
         self.frame_times = []
+        self._input_seen = True  # any input keeps frames coming; idle windows wait for events
+        self._idle_frames = 0
         self._chain_callbacks()
 
     # -- input -------------------------------------------------------------------
@@ -130,6 +134,7 @@ class ViewerWindow:
 
         def chained(name, ours):
             def callback(*args):
+                self._input_seen = True
                 if previous[name]:
                     previous[name](*args)
                 try:
@@ -316,7 +321,12 @@ class ViewerWindow:
         glfw = self.glfw
         last = time.perf_counter()
         while not glfw.window_should_close(self.window):
-            glfw.poll_events()
+            if self._idle_frames > 3 and not self.ui.animation.playing:
+                glfw.wait_events_timeout(0.25)  # nothing moves: sleep until input (spares laptops)
+            else:
+                glfw.poll_events()
+            self._idle_frames = 0 if self._input_seen else self._idle_frames + 1
+            self._input_seen = False
             self.imgui_renderer.process_inputs()
             now = time.perf_counter()
             dt, last = now - last, now
@@ -328,8 +338,9 @@ class ViewerWindow:
             except Exception as exc:
                 self._report_error(exc)
                 self._recover_imgui_frame()
-            self.frame_times.append((time.perf_counter() - now) * 1e3)
             glfw.swap_buffers(self.window)
+            self.frame_times.append((time.perf_counter() - now) * 1e3)  # incl. the swap:
+            # llvmpipe rasterises queued draw calls at the flush the swap does
             self.frame += 1
             if self.options.status_file:
                 self._write_status()

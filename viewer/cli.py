@@ -150,7 +150,8 @@ def _window(args):
         raise CommandError(f"--screenshot-dir {args.screenshot_dir} is not a folder")
     options = WindowOptions(size=args.size, fullscreen=args.fullscreen, state_path=args.state,
                             screenshot_dir=args.screenshot_dir or ".", status_file=args.status_file,
-                            exit_after_frames=args.exit_after_frames, frame_times_file=args.frame_times)
+                            exit_after_frames=args.exit_after_frames, frame_times_file=args.frame_times,
+                            play=args.play)
     try:
         return run_window(state, options)
     except WindowUnavailable as exc:
@@ -177,6 +178,7 @@ def build_parser():
     window.add_argument("--size", type=_size, default=(1280, 800), metavar="WxH", help="default 1280x800")
     window.add_argument("--fullscreen", action="store_true")
     window.add_argument("--ui-scale", type=float, help="panel text size, e.g. 2 for a lecture hall")
+    window.add_argument("--play", action="store_true", help="start with the animation playing")
     window.add_argument("--screenshot-dir", metavar="DIR", help="where F12 saves screenshots (default: .)")
     testing = window.add_argument_group("for tests and benchmarks")
     testing.add_argument("--status-file", metavar="FILE.json", help="write a JSON status after every frame")
