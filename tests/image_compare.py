@@ -12,7 +12,16 @@ wrong colour, a missing axis -- changes hundreds of pixels by far more than
 moves a 256x192 image's RMS by only ~0.5), hence the cap on strong pixels.
 """
 
+import json
+from pathlib import Path
+
 import numpy as np
+import pytest
+from PIL import Image
+
+SNAPSHOTS = Path(__file__).parent / "snapshots"
+OUTPUT = Path(__file__).parent.parent / "test-output" / "snapshots"
+BASELINE_INFO = SNAPSHOTS / "baseline.json"
 
 RMS_LIMIT = 1.0
 STRONG_DIFFERENCE = 24
@@ -33,3 +42,36 @@ def compare(actual, expected):
     magnitude = np.clip(diff.max(axis=-1) * 4, 0, 255).astype(np.uint8)
     diff_image = np.stack([magnitude, magnitude // 4, magnitude // 4], axis=-1)
     return ok, report, diff_image
+
+
+def _driver(ctx):
+    return {"GL_RENDERER": ctx.info["GL_RENDERER"], "GL_VERSION": ctx.info["GL_VERSION"]}
+
+
+def check_against_baseline(name, actual, ctx, update):
+    """Compare ``actual`` with tests/snapshots/<name>.png, or rewrite it when ``update``.
+
+    On failure, writes actual/expected/diff PNGs to test-output/snapshots/ and
+    says whether the GL driver differs from the one the baselines were made with.
+    """
+    path = SNAPSHOTS / f"{name}.png"
+    if update:
+        SNAPSHOTS.mkdir(exist_ok=True)
+        Image.fromarray(actual).save(path)
+        BASELINE_INFO.write_text(json.dumps(_driver(ctx), indent=2) + "\n")
+        return
+    assert path.exists(), f"no baseline {path}; run the tests once with --update-snapshots"
+    expected = np.asarray(Image.open(path).convert("RGB"))
+    ok, report, diff = compare(actual, expected)
+    if ok:
+        return
+    OUTPUT.mkdir(parents=True, exist_ok=True)
+    for label, image in (("actual", actual), ("expected", expected), ("diff", diff)):
+        if image is not None:
+            Image.fromarray(image).save(OUTPUT / f"{name}-{label}.png")
+    baseline_driver = json.loads(BASELINE_INFO.read_text()) if BASELINE_INFO.exists() else {}
+    driver = _driver(ctx)
+    note = "" if driver == baseline_driver else (
+        f"\nNOTE: the baselines were made with {baseline_driver}, this run uses {driver}: "
+        f"a different driver, not necessarily a regression.")
+    pytest.fail(f"{name}: {report}; images in {OUTPUT}{note}")

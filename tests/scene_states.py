@@ -38,3 +38,28 @@ def cubes_only(R):
 def axes_only():
     """Only the global axes: for checking where each axis is drawn."""
     return _state(np.eye(3), show_cubes=False, show_local_axes=False, show_grid=False)
+
+
+# Full-window snapshots with the side panels (tests/test_panels_headless.py).
+PANEL_SIZE = (1024, 640)
+
+
+def panel_state(**display):
+    state = ViewerState()
+    for name, value in display.items():
+        setattr(state.display, name, value)
+    return state
+
+
+def _gimbal_locked_dark():
+    """ZYX (40, 90, 25): the panel must show these angles, not (15, 90, 0) of the same matrix."""
+    state = panel_state(background="dark")
+    state.orientation = rot.euler_to_matrix(_deg(40, 90, 25), "ZYX")
+    state.euler.angles_deg = (40.0, 90.0, 25.0)
+    return state
+
+
+PANEL_STATES = {
+    "panels_lecture": lambda: panel_state(),
+    "panels_gimbal_locked_dark": _gimbal_locked_dark,
+}

@@ -5,43 +5,16 @@ not trust them: the scene sits right of the panel column, where the camera
 math puts it, and the panel grows with the UI scale.
 """
 
-from pathlib import Path
-
 import numpy as np
 import pytest
-from PIL import Image
 
-from image_compare import compare
+from image_compare import check_against_baseline
+from scene_states import PANEL_SIZE as SIZE
+from scene_states import PANEL_STATES, panel_state
 from test_render_semantics import centroid, colour_mask
 from viewer import camera as cam
-from viewer import rotations as rot
 from viewer.render.scene import world_cube_centers
-from viewer.state import ViewerState
 from viewer.ui.panels import PANEL_WIDTH
-
-SNAPSHOTS = Path(__file__).parent / "snapshots"
-OUTPUT = Path(__file__).parent.parent / "test-output" / "snapshots"
-SIZE = (1024, 640)
-
-
-def panel_state(**display):
-    state = ViewerState()
-    for name, value in display.items():
-        setattr(state.display, name, value)
-    return state
-
-
-PANEL_STATES = {
-    "panels_lecture": lambda: panel_state(),
-    "panels_gimbal_locked_dark": lambda: _gimbal_locked(panel_state(background="dark")),
-}
-
-
-def _gimbal_locked(state):
-    """ZYX (40, 90, 25): the panel must show these angles, not (15, 90, 0) of the same matrix."""
-    state.orientation = rot.euler_to_matrix(np.radians([40, 90, 25]), "ZYX")
-    state.euler.angles_deg = (40.0, 90.0, 25.0)
-    return state
 
 
 @pytest.fixture
@@ -54,21 +27,9 @@ def render_panels(headless):
 
 
 @pytest.mark.parametrize("name", sorted(PANEL_STATES))
-def test_panel_snapshot_matches_baseline(name, render_panels, request):
+def test_panel_snapshot_matches_baseline(name, render_panels, headless, request):
     actual = render_panels(PANEL_STATES[name]())
-    path = SNAPSHOTS / f"{name}.png"
-    if request.config.getoption("--update-snapshots"):
-        Image.fromarray(actual).save(path)
-        return
-    assert path.exists(), f"no baseline {path}; run the tests once with --update-snapshots"
-    expected = np.asarray(Image.open(path).convert("RGB"))
-    ok, report, diff = compare(actual, expected)
-    if not ok:
-        OUTPUT.mkdir(parents=True, exist_ok=True)
-        for label, image in (("actual", actual), ("expected", expected), ("diff", diff)):
-            if image is not None:
-                Image.fromarray(image).save(OUTPUT / f"{name}-{label}.png")
-        pytest.fail(f"{name}: {report}; images in {OUTPUT}")
+    check_against_baseline(name, actual, headless.ctx, request.config.getoption("--update-snapshots"))
 
 
 def _scene_centroids_match(image, state, panel_px):
