@@ -68,15 +68,20 @@ def euler_near(R, previous_deg, order, intrinsic):
         return base
     previous = np.asarray(previous_deg, dtype=float)
     if rot.is_gimbal_locked(np.radians(base), order, atol=1e-9):
-        if intrinsic:   # R = R1(a) R2(b) R3(c): keep c, solve R R3(c)^T = R1(a) R2(b)
+        # Split off the kept factor; what is left has a first and a third angle
+        # that turn about (almost) the same axis, so their sum or difference
+        # goes to the free angle: the sign is the one that reproduces R.
+        if intrinsic:   # R = R1(a) R2(b) R3(c): keep c, R R3(c)^T = R1(a') R2(b) R3(c')
             kept = rot.euler_to_matrix(np.radians([0.0, 0.0, previous[2]]), order)
-            a, b, _ = np.degrees(rot.matrix_to_euler(R @ kept.T, order))
-            candidate = np.array([a, b, previous[2]])
-        else:           # R = R3(c) R2(b) R1(a): keep a, solve R R1(a)^T = R3(c) R2(b)
+            a, b, rest = np.degrees(rot.matrix_to_euler(R @ kept.T, order))
+            candidates = [np.array([a + sign * rest, b, previous[2]]) for sign in (1, -1)]
+        else:           # R = R3(c) R2(b) R1(a): keep a, R R1(a)^T = R3(c') R2(b) R1(a')
             kept = rot.euler_to_matrix(np.radians([previous[0], 0.0, 0.0]), order, intrinsic=False)
-            _, b, c = np.degrees(rot.matrix_to_euler(R @ kept.T, order, intrinsic=False))
-            candidate = np.array([previous[0], b, c])
-        return _unwrap_near(candidate, previous)
+            rest, b, c = np.degrees(rot.matrix_to_euler(R @ kept.T, order, intrinsic=False))
+            candidates = [np.array([previous[0], b, c + sign * rest]) for sign in (1, -1)]
+        error = [np.abs(rot.euler_to_matrix(np.radians(c), order, intrinsic=intrinsic) - R).max()
+                 for c in candidates]
+        return _unwrap_near(candidates[int(np.argmin(error))], previous)
     candidates = [_unwrap_near(c, previous) for c in euler_alternatives(base, order)]
     return min(candidates, key=lambda c: float(np.abs(c - previous).sum()))
 
@@ -111,6 +116,12 @@ class InvalidInput(ValueError):
     """What the user typed is not a rotation; the message says why, for the panel."""
 
 
+def _length(v):
+    """|v|, safe for huge and tiny entries (scaled by the largest one)."""
+    m = float(np.max(np.abs(v)))
+    return 0.0 if m == 0 else m * float(np.linalg.norm(v / m))
+
+
 def _finite(values, what):
     values = np.asarray(values, dtype=float)
     if not np.all(np.isfinite(values)):
@@ -124,15 +135,15 @@ def matrix_from_euler(angles_deg, order, intrinsic):
 
 
 def matrix_from_axis_angle(axis, angle_deg):
-    """(R, note): the note says when the axis was normalised."""
+    """(R, unit axis, note): the note says when the axis was normalised."""
     axis = _finite(axis, "the axis")
     angle = float(_finite(angle_deg, "the angle"))
-    length = float(np.linalg.norm(axis))
-    if length < 1e-12:
+    length = _length(axis)
+    if length == 0:
         raise InvalidInput("the axis is the zero vector, which has no direction; "
                            "give a non-zero axis")
     note = "" if abs(length - 1.0) < 1e-9 else f"axis normalised (its length was {length:.4g})"
-    return rot.axis_angle_to_matrix(axis / length, np.radians(angle)), note
+    return rot.axis_angle_to_matrix(axis, np.radians(angle)), axis / length, note
 
 
 def matrix_from_rotvec(rotvec_deg):
@@ -143,12 +154,12 @@ def matrix_from_rotvec(rotvec_deg):
 def matrix_from_quaternion(q):
     """(R, note): the note says when q was renormalised."""
     q = _finite(q, "the quaternion")
-    length = float(np.linalg.norm(q))
-    if length < 1e-12:
+    length = _length(q)
+    if length == 0:
         raise InvalidInput("the zero quaternion (0, 0, 0, 0) is no rotation; "
                            "give a non-zero quaternion")
     note = "" if abs(length - 1.0) < 1e-9 else f"renormalised (|q| was {length:.4g})"
-    return rot.quat_to_matrix(q / length), note
+    return rot.quat_to_matrix(q), note
 
 
 def matrix_check(M, atol=1e-6):

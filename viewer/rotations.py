@@ -156,7 +156,8 @@ def _norm(v):
     Where ``sum v_i^2`` under- or overflows, ``|v| = m |v / m|`` with
     ``m = max |v_i|`` is used instead, so a vector of 1e-200s is not zero.
     """
-    n = np.array(np.sqrt(sum(v[..., i] * v[..., i] for i in range(v.shape[-1]))))
+    with np.errstate(over="ignore", under="ignore"):  # rescued just below
+        n = np.array(np.sqrt(sum(v[..., i] * v[..., i] for i in range(v.shape[-1]))))
     rescue = (n < 1e-150) | ~np.isfinite(n)
     if np.any(rescue):
         w = v[rescue]

@@ -95,11 +95,10 @@ class OrientationSync:
 
     def set_axis_angle(self, axis, angle_deg):
         try:
-            R, note = rep.matrix_from_axis_angle(axis, angle_deg)
+            R, unit_axis, note = rep.matrix_from_axis_angle(axis, angle_deg)
         except ValueError as exc:
             return self._refuse("axis_angle", exc)
-        unit = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
-        self._apply(R, "axis_angle", (unit, float(angle_deg)), note)
+        self._apply(R, "axis_angle", (unit_axis, float(angle_deg)), note)
         return True
 
     def set_rotvec(self, rotvec_deg):
@@ -115,8 +114,7 @@ class OrientationSync:
             R, note = rep.matrix_from_quaternion(q)
         except ValueError as exc:
             return self._refuse("quaternion", exc)
-        q = np.asarray(q, dtype=float)
-        self._apply(R, "quaternion", q / np.linalg.norm(q), note)
+        self._apply(R, "quaternion", rot.quat_normalize(q), note)
         return True
 
     def negate_quaternion(self):
