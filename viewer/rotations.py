@@ -431,11 +431,13 @@ def rotvec_to_matrix(v):
     """
     v = _as_array(v, "rotvec", (3,))
     t = _norm(v)
-    small = t < 1e-6  # Taylor series there: A = 1 - t^2/6, B = 1/2 - t^2/24
+    small = t < 1e-6
     safe_t = np.where(small, 1.0, t)
-    t2 = np.where(small, t, 0.0) ** 2
-    A = np.where(small, 1.0 - t2 / 6.0, np.sin(safe_t) / safe_t)
-    B = np.where(small, 0.5 - t2 / 24.0, (1.0 - np.cos(safe_t)) / (safe_t * safe_t))
+    A = np.asarray(np.sin(safe_t) / safe_t)
+    B = np.asarray((1.0 - np.cos(safe_t)) / (safe_t * safe_t))
+    if np.any(small):  # the Taylor series there: A = 1 - t^2/6, B = 1/2 - t^2/24
+        t2 = t[small] ** 2
+        A[small], B[small] = 1.0 - t2 / 6.0, 0.5 - t2 / 24.0
     x, y, z = v[..., 0], v[..., 1], v[..., 2]
     Ax, Ay, Az = A * x, A * y, A * z
     Bx, By, Bz = B * x, B * y, B * z
