@@ -339,8 +339,8 @@ def draw_panels(ui, height):
 
 def help_overlay(ui):
     io = imgui.get_io()
-    imgui.set_next_window_pos(imgui.ImVec2(io.display_size.x * 0.5 + ui.panel_width() * 0.5,
-                                           io.display_size.y * 0.5), imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
+    imgui.set_next_window_pos(imgui.ImVec2(io.display_size.x * 0.5, io.display_size.y * 0.5),
+                              imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
     opened, keep = imgui.begin("Keys", True, imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_collapse)
     if opened:
         if imgui.begin_table("keys", 2):
