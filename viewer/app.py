@@ -350,12 +350,10 @@ class ViewerWindow:
 
     def _recover_imgui_frame(self):
         """After an exception between new_frame and render, close imgui's frame cleanly."""
-        imgui = self.imgui
-        if imgui.get_current_context() is not None and imgui.get_frame_count() >= 0:
-            try:
-                imgui.end_frame()
-            except Exception:
-                pass
+        try:
+            self.imgui.end_frame()  # a no-op if the frame was already rendered
+        except Exception:
+            log.exception("imgui could not end the failed frame")
 
     def close(self):
         if self.options.frame_times_file:
