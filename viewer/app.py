@@ -113,6 +113,7 @@ class ViewerWindow:
         self.ui.animation.playing = options.play
         self.frame = 0
         self._drag = None           # (button, last x, last y, mode) while dragging the view
+        self._cursor = None         # the pointer's last position, from the cursor callback
         self._screenshot_pending = False
         self._windowed_geometry = None
         self.frame_times = []
@@ -156,13 +157,15 @@ class ViewerWindow:
             return
         if self.imgui.get_io().want_capture_mouse:
             return  # the click is for a panel
-        x, y = glfw.get_cursor_pos(window)
+        # Where the pointer was at the press: a fast drag's motion may already be queued.
+        x, y = self._cursor or glfw.get_cursor_pos(window)
         if button == glfw.MOUSE_BUTTON_LEFT and not (mods & glfw.MOD_SHIFT):
             self._drag = (button, x, y, "orbit")
         elif button in (glfw.MOUSE_BUTTON_RIGHT, glfw.MOUSE_BUTTON_MIDDLE, glfw.MOUSE_BUTTON_LEFT):
             self._drag = (button, x, y, "pan")
 
     def _on_cursor(self, window, x, y):
+        self._cursor = (x, y)
         if not self._drag:
             return
         button, last_x, last_y, mode = self._drag
@@ -237,8 +240,15 @@ class ViewerWindow:
     def _save_screenshot(self):
         from .headless import png_bytes
 
+        # The window's framebuffer is multisampled: resolve it into a plain one
+        # first (reading it directly gives unblended pixels and a GL error).
         width, height = self.glfw.get_framebuffer_size(self.window)
-        raw = self.ctx.screen.read(viewport=(0, 0, width, height), components=3, alignment=1)
+        plain = self.ctx.simple_framebuffer((width, height), components=4)
+        try:
+            self.ctx.copy_framebuffer(plain, self.ctx.screen)
+            raw = plain.read(components=3, alignment=1)
+        finally:
+            plain.release()
         image = np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1]
         name = time.strftime("screenshot-%Y%m%d-%H%M%S") + f"-{self.frame:06d}.png"
         path = os.path.join(self.options.screenshot_dir, name)

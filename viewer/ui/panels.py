@@ -134,8 +134,9 @@ def euler_panel(ui):
     edited = list(angles)
     changed = False
     for n in range(3):
-        moved, edited[n] = imgui.slider_float(names[n], angles[n], -180.0, 180.0, "%.1f deg")
-        changed |= moved
+        moved, value = imgui.slider_float(names[n], angles[n], -180.0, 180.0, "%.1f deg")
+        if moved:  # only the moved slider: the others keep full precision
+            edited[n], changed = value, True
     typed, values = imgui.input_float3("type (deg)", angles, "%.2f",
                                        imgui.InputTextFlags_.enter_returns_true)
     if typed:
@@ -256,9 +257,12 @@ def advance_animation(ui, dt):
 
 def view_panel(ui):
     state, camera, display = ui.state, ui.state.camera, ui.state.display
-    _, camera.azimuth_deg = imgui.slider_float("azimuth", camera.azimuth_deg, -180.0, 180.0, "%.0f deg")
-    _, camera.elevation_deg = imgui.slider_float("elevation", camera.elevation_deg, -89.0, 89.0, "%.0f deg")
-    _, camera.distance = imgui.slider_float("distance", camera.distance, 1.5, 20.0, "%.2f")
+    for name, attribute, low, high, fmt in (("azimuth", "azimuth_deg", -180.0, 180.0, "%.0f deg"),
+                                            ("elevation", "elevation_deg", -89.0, 89.0, "%.0f deg"),
+                                            ("distance", "distance", 1.5, 20.0, "%.2f")):
+        moved, value = imgui.slider_float(name, getattr(camera, attribute), low, high, fmt)
+        if moved:  # written back only when moved (imgui works in single precision)
+            setattr(camera, attribute, float(value))
     if imgui.button("reset camera (R)"):
         state.camera = Camera()
     _, display.show_global_axes = imgui.checkbox("global axes", display.show_global_axes)
