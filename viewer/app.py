@@ -39,14 +39,17 @@ class WindowOptions:
 def _import_glfw():
     # The X11 build of GLFW keeps Wayland desktops and CI on the same code path;
     # PyOpenGL (imgui's renderer) must then use GLX, the API of GLFW's context.
-    os.environ.setdefault("PYGLFW_LIBRARY_VARIANT", "x11")
-    os.environ.setdefault("PYOPENGL_PLATFORM", "glx")
+    variant = os.environ.setdefault("PYGLFW_LIBRARY_VARIANT", "x11")
+    os.environ["PYOPENGL_PLATFORM"] = "egl" if variant == "wayland" else "glx"  # not inherited: decided here
     import glfw
     return glfw
 
 
-def create_window(glfw, options, samples):
-    """A GLFW window with an OpenGL 3.3 core context, current, vsync on."""
+def create_window(glfw, options):
+    """A GLFW window with an OpenGL 3.3 core context, current, vsync on.
+
+    No multisampling here: the scene is anti-aliased offscreen (viewer.ui.host.WindowFrame).
+    """
     glfw.ERROR_REPORTING = "ignore"
     if not glfw.init():
         code, description = glfw.get_error()
@@ -62,7 +65,7 @@ def create_window(glfw, options, samples):
     glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
     glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
     glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
-    glfw.window_hint(glfw.SAMPLES, samples)
+    glfw.window_hint(glfw.SAMPLES, 0)
     glfw.window_hint(glfw.SCALE_TO_MONITOR, True)
     monitor = glfw.get_primary_monitor() if options.fullscreen else None
     width, height = options.size
@@ -85,22 +88,23 @@ class ViewerWindow:
     """One window: owns the GL context, the scene renderer, imgui and the input state."""
 
     def __init__(self, state, options):
+        self.glfw = glfw = _import_glfw()  # first: it decides PyOpenGL's platform for imgui
         import moderngl
         from imgui_bundle import imgui
         from imgui_bundle.python_backends.glfw_backend import GlfwRenderer
 
         from .render import SceneRenderer
         from .sync import OrientationSync
-        from .ui.host import create_imgui
+        from .ui.host import WindowFrame, create_imgui
         from .ui.panels import HostActions, UIContext
 
-        self.glfw = glfw = _import_glfw()
         self.imgui = imgui
         self.options = options
         self.state = state
-        self.window = create_window(glfw, options, state.display.msaa_samples)
+        self.window = create_window(glfw, options)
         self.ctx = moderngl.create_context(require=330)
         self.scene = SceneRenderer(self.ctx)
+        self.window_frame = WindowFrame(self.ctx, self.scene)
         create_imgui(state.display)
         io = imgui.get_io()
         io.config_error_recovery_enable_assert = False  # a broken panel must not stop the class
@@ -289,24 +293,18 @@ class ViewerWindow:
         self.ui.frame_error = f"{type(exc).__name__}: {exc}"
 
     def _frame(self, dt):
-        from .ui.host import draw_frame_ui, scene_viewport
+        from .ui.host import draw_frame_ui
         from .ui.panels import advance_animation
 
-        glfw, ctx = self.glfw, self.ctx
+        glfw = self.glfw
         advance_animation(self.ui, dt)
         display_size = glfw.get_window_size(self.window)
         framebuffer_size = glfw.get_framebuffer_size(self.window)
         if min(framebuffer_size) <= 0:
             return  # minimised
         draw_data = draw_frame_ui(self.ui, display_size, dt)
-        ctx.screen.use()
-        ctx.viewport = (0, 0, *framebuffer_size)
-        ctx.clear(0.5, 0.5, 0.5, 1.0)
-        self.viewport = scene_viewport(self.ui, framebuffer_size, display_size)
-        self.scene.render(self.state, ctx.screen, self.viewport)
-        ctx.screen.use()
-        ctx.viewport = (0, 0, *framebuffer_size)
-        self.imgui_renderer.render(draw_data)
+        self.viewport = self.window_frame.draw(self.ui, self.ctx.screen, framebuffer_size, display_size,
+                                               draw_data, self.imgui_renderer)
 
     def _write_status(self):
         import json
@@ -371,6 +369,7 @@ class ViewerWindow:
                              "".join(f"{t:.3f}\n" for t in self.frame_times).encode())
         self.imgui_renderer.shutdown()
         self.imgui.destroy_context()
+        self.window_frame.release()
         self.scene.release()
         self.glfw.destroy_window(self.window)
         self.glfw.terminate()

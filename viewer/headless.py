@@ -7,6 +7,7 @@ the same picture the window shows, because both call the same
 
 import io
 import os
+import sys
 
 import numpy as np
 
@@ -60,36 +61,41 @@ class HeadlessRenderer:
 
         With ``panels``, the side panels are drawn too, as the window shows them.
         """
+        if panels:
+            return self._render_with_panels(state, size)
         target = self._target(size, state.display.msaa_samples)
-        if not panels:
-            self.scene.render(state, target.framebuffer)
-            return target.read_rgb()
-        return self._render_with_panels(state, size, target)
+        self.scene.render(state, target.framebuffer)
+        return target.read_rgb()
 
-    def _render_with_panels(self, state, size, target):
+    def _render_with_panels(self, state, size):
         # PyOpenGL (used by imgui's renderer) must talk to the EGL context we made.
-        os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
+        if "OpenGL" not in sys.modules:
+            os.environ["PYOPENGL_PLATFORM"] = "egl"
+        elif os.environ.get("PYOPENGL_PLATFORM") != "egl":
+            raise HeadlessUnavailable("PyOpenGL was already loaded for another platform; headless "
+                                      "panels need PYOPENGL_PLATFORM=egl set before it is imported")
         from imgui_bundle import imgui
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
         from .sync import OrientationSync
-        from .ui.host import create_imgui, draw_frame_ui, scene_viewport
+        from .ui.host import WindowFrame, create_imgui, draw_frame_ui
         from .ui.panels import UIContext
 
         state = state.copy()
         ui = UIContext(state=state, sync=OrientationSync(state))
         create_imgui(state.display)
         renderer = ProgrammablePipelineRenderer()
+        window = OffscreenTarget(self.ctx, size, samples=0)  # like the window's own framebuffer
+        frame = WindowFrame(self.ctx, self.scene)
         try:
             # Windows that size themselves appear on their second frame: draw two.
             for _ in range(2):
                 draw_data = draw_frame_ui(ui, size, 1.0 / 60.0)
-                self.scene.render(state, target.framebuffer, scene_viewport(ui, size, size))
-                target.framebuffer.use()
-                self.ctx.viewport = (0, 0, *size)
-                renderer.render(draw_data)
-            return target.read_rgb()
+                frame.draw(ui, window.framebuffer, size, size, draw_data, renderer)
+            return window.read_rgb()
         finally:
+            frame.release()
+            window.release()
             renderer.shutdown()
             imgui.destroy_context()
 

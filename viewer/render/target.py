@@ -1,18 +1,26 @@
-"""An offscreen render target and the one read-back helper.
+"""An offscreen render target, the one read-back helper, and presenting it on screen.
 
 Three known pitfalls live here, in one place: offscreen contexts have no
 default framebuffer (so we make one); a multisampled buffer must be resolved
 before it is read (reading it directly returns garbage with only a silent GL
 error); and ``fbo.read`` returns rows bottom-up (so we flip them).
+
+The window draws its scene through one of these too (see :meth:`present`),
+so the window and a headless snapshot resolve their anti-aliasing the same
+way and show the same pixels.
 """
 
+import moderngl
 import numpy as np
+
+from .shaders import load_program
 
 
 class OffscreenTarget:
     """A colour + depth framebuffer of ``size = (width, height)``, MSAA if asked.
 
-    Render into :attr:`framebuffer`; :meth:`read_rgb` returns the picture.
+    Render into :attr:`framebuffer`; :meth:`read_rgb` returns the picture and
+    :meth:`present` copies it into a region of another framebuffer.
     ``samples`` is clamped to what the driver offers (``ctx.max_samples``).
     """
 
@@ -25,25 +33,51 @@ class OffscreenTarget:
         self.samples = max(0, min(int(samples), ctx.max_samples))
         if self.samples == 1:
             self.samples = 0
-        self._resolved = ctx.framebuffer(
-            color_attachments=[ctx.renderbuffer(self.size, components=4)],
-            depth_attachment=ctx.depth_renderbuffer(self.size))
+        self.texture = ctx.texture(self.size, 4)  # the resolved picture
+        self._resolved = ctx.framebuffer(color_attachments=[self.texture],
+                                         depth_attachment=ctx.depth_renderbuffer(self.size))
         if self.samples:
             self.framebuffer = ctx.framebuffer(
                 color_attachments=[ctx.renderbuffer(self.size, components=4, samples=self.samples)],
                 depth_attachment=ctx.depth_renderbuffer(self.size, samples=self.samples))
         else:
             self.framebuffer = self._resolved
+        self._present = None
+
+    def resolve(self):
+        """Average the samples into :attr:`texture` (nothing to do without MSAA)."""
+        if self.framebuffer is not self._resolved:
+            self.ctx.copy_framebuffer(self._resolved, self.framebuffer)
 
     def read_rgb(self):
         """The rendered picture as an (H, W, 3) uint8 array, top row first."""
-        if self.framebuffer is not self._resolved:
-            self.ctx.copy_framebuffer(self._resolved, self.framebuffer)
+        self.resolve()
         raw = self._resolved.read(components=3, alignment=1)
         width, height = self.size
         return np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1].copy()
 
+    def present(self, framebuffer, origin=(0, 0)):
+        """Copy the picture, pixel for pixel, into ``framebuffer`` with its corner at ``origin``."""
+        self.resolve()
+        if self._present is None:
+            program = load_program(self.ctx, "present_texture")
+            self._present = (program, self.ctx.vertex_array(program, []))
+        program, vao = self._present
+        framebuffer.use()
+        self.ctx.viewport = (*origin, *self.size)
+        program["u_origin"].value = tuple(int(v) for v in origin)
+        self.texture.use(0)
+        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
+        vao.render(moderngl.TRIANGLES, vertices=3)
+
     def release(self):
+        # moderngl re-binds the framebuffer it believes is current; if that were
+        # one of ours, the next bind would name a deleted object (GL_INVALID_OPERATION).
+        if self.ctx.fbo in (self.framebuffer, self._resolved):
+            (self.ctx.screen or self.ctx.detect_framebuffer(0)).use()
+        if self._present:
+            for obj in self._present[::-1]:
+                obj.release()
         for fbo in {self.framebuffer, self._resolved}:
             for attachment in (*fbo.color_attachments, fbo.depth_attachment):
                 attachment.release()

@@ -2,12 +2,13 @@
 
 Each host makes its own imgui renderer (GlfwRenderer in the window,
 ProgrammablePipelineRenderer headless); both call :func:`create_imgui`,
-:func:`draw_frame_ui` and :func:`scene_viewport`, so a headless snapshot
-with panels is the window's picture.
+:func:`draw_frame_ui` and :class:`WindowFrame`, so a headless snapshot with
+panels is the window's picture, pixel for pixel.
 """
 
 from imgui_bundle import imgui
 
+from ..render import OffscreenTarget
 from .panels import apply_style, draw_panels
 
 BASE_FONT_SIZE = 17.0
@@ -46,3 +47,46 @@ def scene_viewport(ui, framebuffer_size, display_size, panels=True):
     ratio = fb_w / max(display_size[0], 1)
     left = min(int(round(ui.panel_width() * ratio)), fb_w - 1)
     return left, 0, fb_w - left, fb_h
+
+
+class WindowFrame:
+    """Composes one window frame: the scene right of the panel column, then the panels.
+
+    The scene is rendered offscreen (anti-aliased with MSAA), resolved and
+    copied into its viewport; the panels are drawn on top without MSAA (imgui
+    smooths its own shapes and text).  The window's own framebuffer needs no
+    multisampling, which on software rendering costs more than the whole
+    scene.
+    """
+
+    def __init__(self, ctx, scene):
+        self.ctx = ctx
+        self.scene = scene
+        self._target = None
+
+    def _scene_target(self, size, samples):
+        target = self._target
+        if target is None or target.size != tuple(size) or target.samples != min(samples, self.ctx.max_samples):
+            if target is not None:
+                target.release()
+            target = self._target = OffscreenTarget(self.ctx, size, samples)
+        return target
+
+    def draw(self, ui, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer):
+        """Draw into ``framebuffer``; returns the scene viewport (x, y, w, h)."""
+        x, y, w, h = scene_viewport(ui, framebuffer_size, display_size)
+        target = self._scene_target((w, h), ui.state.display.msaa_samples)
+        self.scene.render(ui.state, target.framebuffer)
+        framebuffer.use()
+        self.ctx.viewport = (0, 0, *framebuffer_size)
+        framebuffer.clear(0.5, 0.5, 0.5, 1.0)
+        target.present(framebuffer, (x, y))
+        framebuffer.use()
+        self.ctx.viewport = (0, 0, *framebuffer_size)
+        imgui_renderer.render(draw_data)
+        return x, y, w, h
+
+    def release(self):
+        if self._target is not None:
+            self._target.release()
+            self._target = None
