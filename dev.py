@@ -24,7 +24,8 @@ VENV = ROOT / ".venv"
 
 # Debian packages: headless EGL rendering (Mesa llvmpipe), the virtual X
 # server for the real window, and the tools the window tests drive it with.
-SYSTEM_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libglx-mesa0",
+SYSTEM_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libgl1", "libglx-mesa0",
+                   "libx11-6", "libxrandr2", "libxcursor1", "libxi6", "libxinerama1", "libxext6",
                    "xvfb", "xdotool", "imagemagick", "x11-utils"]
 
 
