@@ -179,6 +179,19 @@ def test_a_fast_drag_within_one_frame_still_orbits(xserver, tmp_path):
         viewer.assert_clean_exit()
 
 
+def test_resizing_the_window_resizes_the_scene_viewport_and_keeps_drawing(xserver, tmp_path):
+    with running_viewer(xserver, tmp_path) as viewer:
+        start = viewer.status()
+        viewer.x.xdotool("windowsize", viewer.window, 900, 600)
+        after = viewer.wait_until(lambda s: s["window_size"] == [900, 600], after=start["frame"],
+                                  what="the window to become 900x600")
+        assert after["framebuffer_size"] == [900, 600]
+        assert after["scene_viewport"] == [460, 0, 900 - 460, 600], after["scene_viewport"]
+        later = viewer.wait_frames(5)
+        assert later["frame_error"] == "", later["frame_error"]  # the new offscreen target works
+        viewer.assert_clean_exit()
+
+
 def test_wheel_zooms_over_the_view_but_not_over_the_panel(xserver, tmp_path):
     with running_viewer(xserver, tmp_path) as viewer:
         start = move_pointer_to_view(viewer, viewer.status())
