@@ -119,7 +119,7 @@ def main(argv):
     ensure_venv()
     if command == "run":
         ensure_installed(None)
-        return run([venv_python(), "-m", "viewer", *rest], cwd=ROOT).returncode
+        return run([venv_python(), "-m", "viewer", *rest]).returncode  # relative paths: the user's folder
     ensure_system_packages()
     ensure_installed("test")
     return run([venv_python(), "-m", "pytest", *rest], cwd=ROOT).returncode

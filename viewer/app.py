@@ -14,7 +14,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import orbit
-from .state import Camera, StateError, ViewerState, load_state, save_state, state_to_dict, write_atomically
+from .state import (UI_SCALE_RANGE, Camera, StateError, ViewerState, load_state, save_state, state_to_dict,
+                    write_atomically)
 
 log = logging.getLogger("viewer.app")
 
@@ -89,6 +90,18 @@ class ViewerWindow:
 
     def __init__(self, state, options):
         self.glfw = glfw = _import_glfw()  # first: it decides PyOpenGL's platform for imgui
+        self.options = options
+        self.state = state
+        self.window = create_window(glfw, options)
+        try:
+            self._set_up(state, options)
+        except Exception:
+            glfw.destroy_window(self.window)  # no half-open window left behind
+            glfw.terminate()
+            raise
+
+    def _set_up(self, state, options):
+        """The GL context, the renderers, imgui and the panels, on the new window."""
         import moderngl
         from imgui_bundle import imgui
         from imgui_bundle.python_backends.glfw_backend import GlfwRenderer
@@ -99,9 +112,6 @@ class ViewerWindow:
         from .ui.panels import HostActions, UIContext
 
         self.imgui = imgui
-        self.options = options
-        self.state = state
-        self.window = create_window(glfw, options)
         self.ctx = moderngl.create_context(require=330)
         self.scene = SceneRenderer(self.ctx)
         self.window_frame = WindowFrame(self.ctx, self.scene)
@@ -210,7 +220,8 @@ class ViewerWindow:
 
             grow = key in (glfw.KEY_EQUAL, glfw.KEY_KP_ADD)
             display = self.state.display
-            display.ui_scale = float(min(max(display.ui_scale * (1.15 if grow else 1 / 1.15), 0.75), 3.0))
+            low, high = UI_SCALE_RANGE
+            display.ui_scale = float(min(max(display.ui_scale * (1.15 if grow else 1 / 1.15), low), high))
             apply_style(display.ui_scale, display.background)
         elif key in (glfw.KEY_F11, glfw.KEY_F):
             self.toggle_fullscreen()
@@ -244,8 +255,8 @@ class ViewerWindow:
     def _save_screenshot(self):
         from .headless import png_bytes
 
-        # The window's framebuffer is multisampled: resolve it into a plain one
-        # first (reading it directly gives unblended pixels and a GL error).
+        # Read through a plain framebuffer: should a driver make the window's
+        # own one multisampled anyway, a direct read gives unblended pixels and a GL error.
         width, height = self.glfw.get_framebuffer_size(self.window)
         plain = self.ctx.simple_framebuffer((width, height), components=4)
         try:
@@ -330,7 +341,7 @@ class ViewerWindow:
         last = time.perf_counter()
         while not glfw.window_should_close(self.window):
             if self._idle_frames > 3 and not self.ui.animation.playing:
-                glfw.wait_events_timeout(0.25)  # nothing moves: sleep until input (spares laptops)
+                glfw.wait_events_timeout(0.25)  # nothing moves: 4 frames a second until input
             else:
                 glfw.poll_events()
             self._idle_frames = 0 if self._input_seen else self._idle_frames + 1
@@ -347,8 +358,8 @@ class ViewerWindow:
                 self._report_error(exc)
                 self._recover_imgui_frame()
             glfw.swap_buffers(self.window)
-            self.frame_times.append((time.perf_counter() - now) * 1e3)  # incl. the swap:
-            # llvmpipe rasterises queued draw calls at the flush the swap does
+            if self.options.frame_times_file:  # incl. the swap: llvmpipe rasterises there
+                self.frame_times.append((time.perf_counter() - now) * 1e3)
             self.frame += 1
             if self.options.status_file:
                 self._write_status()
@@ -377,11 +388,7 @@ class ViewerWindow:
 
 def run_window(state=None, options=None):
     """Open the window and run until it is closed; returns the exit code."""
-    options = options or WindowOptions()
-    if state is None:
-        state = load_state(options.state_path) if options.state_path and os.path.exists(options.state_path) \
-            else ViewerState()
-    viewer = ViewerWindow(state, options)
+    viewer = ViewerWindow(state or ViewerState(), options or WindowOptions())
     try:
         return viewer.run()
     finally:

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import __version__
 from . import rotations as rot
-from .state import MSAA_CHOICES
+from .state import MSAA_CHOICES, UI_SCALE_RANGE
 
 
 class CommandError(Exception):
@@ -57,28 +57,22 @@ def _floats(values, option):
 
 
 def _state_from_args(args):
-    from .state import ViewerState, load_state
+    from .state import StateError, ViewerState, load_state, state_from_dict, state_to_dict
 
     state = load_state(args.state) if args.state else ViewerState()
     chosen = _orientation_from_args(args)
     if chosen is not None:
         state.orientation, euler = chosen
         state.euler.angles_deg = None
-        if euler:
-            (state.euler.order, state.euler.intrinsic), state.euler.angles_deg = euler, tuple(
-                float(a) for a in args.euler[1:])
+        if euler:  # keep the angles as given: at gimbal lock the matrix alone cannot tell them
+            state.euler.order, state.euler.intrinsic = euler
+            state.euler.angles_deg = tuple(float(a) for a in args.euler[1:])
     camera = state.camera
     for option, attribute in (("azimuth", "azimuth_deg"), ("elevation", "elevation_deg"),
                               ("distance", "distance"), ("fov", "fovy_deg")):
         value = getattr(args, option)
         if value is not None:
             setattr(camera, attribute, value)
-    if not -89.9 <= camera.elevation_deg <= 89.9:
-        raise CommandError(f"--elevation must be from -89.9 to 89.9 degrees, got {camera.elevation_deg}")
-    if not camera.distance > 0:
-        raise CommandError(f"--distance must be positive, got {camera.distance}")
-    if not 1 <= camera.fovy_deg <= 170:
-        raise CommandError(f"--fov must be from 1 to 170 degrees, got {camera.fovy_deg}")
     display = state.display
     for flag in ("global_axes", "local_axes", "grid", "cubes"):
         if getattr(args, f"no_{flag}"):
@@ -87,7 +81,16 @@ def _state_from_args(args):
         display.background = args.background
     if args.samples is not None:
         display.msaa_samples = args.samples
-    return state
+    # One set of rules for every field: the state file's (NaN, inf and ranges included).
+    try:
+        return state_from_dict(state_to_dict(state))
+    except StateError as exc:
+        flags = {"camera.azimuth_deg": "--azimuth", "camera.elevation_deg": "--elevation",
+                 "camera.distance": "--distance", "camera.fovy_deg": "--fov"}
+        message = str(exc)
+        for field, flag in flags.items():
+            message = message.replace(f"field '{field}'", flag)
+        raise CommandError(message) from None
 
 
 def _snapshot(args):
@@ -139,12 +142,14 @@ def _window(args):
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     logging.getLogger("viewer").setLevel(logging.INFO)
     try:
-        state = load_state(args.state) if args.state else ViewerState()
+        # A --state file that does not exist yet is where ctrl+S will save.
+        state = load_state(args.state) if args.state and os.path.exists(args.state) else ViewerState()
     except StateError as exc:
         raise CommandError(str(exc)) from None
     if args.ui_scale is not None:
-        if not 0.5 <= args.ui_scale <= 4.0:
-            raise CommandError(f"--ui-scale must be from 0.5 to 4, got {args.ui_scale}")
+        low, high = UI_SCALE_RANGE
+        if not low <= args.ui_scale <= high:
+            raise CommandError(f"--ui-scale must be from {low} to {high}, got {args.ui_scale}")
         state.display.ui_scale = args.ui_scale
     if args.screenshot_dir and not os.path.isdir(args.screenshot_dir):
         raise CommandError(f"--screenshot-dir {args.screenshot_dir} is not a folder")
@@ -152,9 +157,11 @@ def _window(args):
                             screenshot_dir=args.screenshot_dir or ".", status_file=args.status_file,
                             exit_after_frames=args.exit_after_frames, frame_times_file=args.frame_times,
                             play=args.play)
+    from .render.shaders import ShaderError
+
     try:
         return run_window(state, options)
-    except WindowUnavailable as exc:
+    except (WindowUnavailable, ShaderError) as exc:
         raise CommandError(str(exc)) from None
 
 

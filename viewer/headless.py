@@ -47,7 +47,11 @@ class HeadlessRenderer:
 
     def __init__(self, ctx=None):
         self.ctx = ctx or create_egl_context()
-        self.scene = SceneRenderer(self.ctx)
+        try:
+            self.scene = SceneRenderer(self.ctx)
+        except Exception:
+            self.ctx.release()
+            raise
         self._targets = {}
 
     def _target(self, size, samples):
@@ -83,21 +87,23 @@ class HeadlessRenderer:
 
         state = state.copy()
         ui = UIContext(state=state, sync=OrientationSync(state))
-        create_imgui(state.display)
-        renderer = ProgrammablePipelineRenderer()
         window = OffscreenTarget(self.ctx, size, samples=0)  # like the window's own framebuffer
         frame = WindowFrame(self.ctx, self.scene)
+        renderer = None
+        create_imgui(state.display)
         try:
+            renderer = ProgrammablePipelineRenderer()
             # Windows that size themselves appear on their second frame: draw two.
             for _ in range(2):
                 draw_data = draw_frame_ui(ui, size, 1.0 / 60.0)
                 frame.draw(ui, window.framebuffer, size, size, draw_data, renderer)
             return window.read_rgb()
         finally:
+            if renderer is not None:
+                renderer.shutdown()
+            imgui.destroy_context()
             frame.release()
             window.release()
-            renderer.shutdown()
-            imgui.destroy_context()
 
     def release(self):
         for target in self._targets.values():

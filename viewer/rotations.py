@@ -99,6 +99,10 @@ def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
     return R
 
 
+# Below this, sin(theta) or |w| of a unit quaternion is rounding noise of a
+# half-turn: the axis sign tie-break at angle pi applies (u and -u are one rotation).
+_HALF_TURN_TOL = 1e-15
+
 # Large batches are processed this many rotations at a time (see _in_blocks).
 _BLOCK = 4096
 
@@ -489,7 +493,10 @@ def matrix_to_axis_angle(R):
                     _pick(k, [s02, s12, R[..., 2, 2] - cos_theta])], axis=-1)
     col_norm = _norm(col)
     u_sym = col / np.where(col_norm > 0, col_norm, 1.0)[..., None]  # component k > 0
-    u_sym = np.where((_dot(u_sym, v) < 0)[..., None], -u_sym, u_sym)
+    # The sign of u agrees with v, unless v is rounding noise (theta = pi to
+    # within 1e-15): then the tie-break stands (the component k of u_sym > 0).
+    flip = (_dot(u_sym, v) < 0) & (sin_theta > _HALF_TURN_TOL)
+    u_sym = np.where(flip[..., None], -u_sym, u_sym)
 
     u = np.where((cos_theta < 0)[..., None], u_sym, u_skew)
     return u, theta
@@ -607,7 +614,7 @@ def quat_to_matrix(q):
 
 
 def _canonical_quat(q):
-    """The one of q, -q with w > 0; at w = 0 the largest |x|, |y|, |z| is made positive."""
+    """The one of q, -q with w > 0; at w = 0 exactly the largest |x|, |y|, |z| is made positive."""
     sign = np.where(q[..., 0] < 0, -1.0, 1.0)
     half_turn = q[..., 0] == 0
     if np.any(half_turn):
@@ -664,7 +671,10 @@ def quat_to_axis_angle(q):
     q = _canonical_quat(quat_normalize(q))
     v = q[..., 1:]
     theta = 2.0 * np.arctan2(_norm(v), q[..., 0])
-    return _unit(v, np.array([1.0, 0.0, 0.0])), theta
+    u = _unit(v, np.array([1.0, 0.0, 0.0]))
+    # w within rounding noise of 0: a half-turn, where the tie-break decides the sign.
+    half_turn = np.abs(q[..., 0]) <= _HALF_TURN_TOL
+    return np.where(half_turn[..., None], u * _half_turn_sign(u)[..., None], u), theta
 
 
 def quat_to_xyzw(q):

@@ -10,8 +10,9 @@ and lesson scripts change one.  The file format:
      "euler":   {"order": "ZYX", "intrinsic": true, "angles_deg": [30, 30, 0]},
      "mode": "explore"}
 
-Every section and field is optional on load (defaults fill in); an unknown
-field, a wrong type or an out-of-range value is an error that names the field.
+"version" is required; every other section and field is optional on load
+(defaults fill in).  An unknown field, a wrong type or an out-of-range value
+is an error that names the field.
 """
 
 import dataclasses
@@ -30,6 +31,7 @@ STATE_VERSION = 1
 MODES = ("explore",)
 BACKGROUNDS = ("light", "dark")
 MSAA_CHOICES = (0, 2, 4, 8, 16)  # more than the GPU offers is clamped to what it offers
+UI_SCALE_RANGE = (0.5, 4.0)      # the text-size slider, the +/- keys and --ui-scale share it
 
 
 class StateError(ValueError):
@@ -187,7 +189,8 @@ def _display(data):
         raise StateError(f"field 'display.msaa_samples' must be one of "
                          f"{', '.join(map(str, MSAA_CHOICES))}, got {samples!r}")
     d.msaa_samples = samples
-    d.ui_scale = _number(section.get("ui_scale", d.ui_scale), "display.ui_scale", low=0.5, high=4.0)
+    d.ui_scale = _number(section.get("ui_scale", d.ui_scale), "display.ui_scale", low=UI_SCALE_RANGE[0],
+                         high=UI_SCALE_RANGE[1])
     return d
 
 
@@ -253,6 +256,9 @@ def write_atomically(path, data: bytes):
     directory = os.path.dirname(os.path.abspath(path))
     fd, tmp = tempfile.mkstemp(dir=directory, prefix=".tmp-", suffix=os.path.splitext(path)[1])
     try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the usual permissions
         with os.fdopen(fd, "wb") as f:
             f.write(data)
             f.flush()

@@ -66,12 +66,20 @@ class OrientationSync:
 
     # -- edits from the panels ---------------------------------------------------
 
-    def _apply(self, R, source=None, typed=None, note=""):
-        """Make R the orientation; re-derive every panel but ``source``."""
-        self.state.orientation = np.array(R, dtype=float)
-        self.readout = rep.readout(R, self.state.euler.order, self.state.euler.intrinsic, self._shown())
+    def _apply(self, R, source=None, typed=None, note="", keep_messages=False):
+        """Make R the orientation; re-derive every panel but ``source``.
+
+        ``keep_messages`` (the animation): leave the panels' notes, errors and
+        an unapplied matrix draft alone, so they stay readable while it plays.
+        """
+        readout = rep.readout(R, self.state.euler.order, self.state.euler.intrinsic, self._shown())
+        self.state.orientation, self.readout = readout.matrix, readout
         self._edited = {source: typed} if source else {}
         self._remember_euler()
+        if keep_messages:
+            if not self.errors["matrix"]:
+                self.matrix_draft = readout.matrix.copy()
+            return
         for panel in PANELS:
             self.errors[panel] = ""
             if panel != source:
@@ -79,18 +87,18 @@ class OrientationSync:
         if source:
             self.notes[source] = note
         if source != "matrix":
-            self.matrix_draft = self.readout.matrix.copy()
+            self.matrix_draft = readout.matrix.copy()
 
     def _refuse(self, panel, exc):
         self.errors[panel] = str(exc)
         return False
 
-    def set_euler(self, angles_deg):
+    def set_euler(self, angles_deg, keep_messages=False):
         try:
             R = rep.matrix_from_euler(angles_deg, self.state.euler.order, self.state.euler.intrinsic)
         except ValueError as exc:
             return self._refuse("euler", exc)
-        self._apply(R, "euler", np.array(angles_deg, dtype=float))
+        self._apply(R, "euler", np.array(angles_deg, dtype=float), keep_messages=keep_messages)
         return True
 
     def set_axis_angle(self, axis, angle_deg):
@@ -131,7 +139,7 @@ class OrientationSync:
             return self._refuse("matrix", exc)
         self.matrix_draft = M
         if problems:
-            self.errors["matrix"] = "not a rotation: " + "; ".join(problems)
+            self.errors["matrix"] = "not a rotation, not applied: " + "; ".join(problems)
             return False
         self._apply(M, "matrix", M.copy())
         return True
@@ -142,10 +150,9 @@ class OrientationSync:
         self.matrix_draft = R
         self._apply(R, "matrix", R.copy(), "projected to the nearest rotation")
 
-    def set_matrix(self, R, source=None):
-        """Set the orientation from code (lessons, animation, keys); R must be a rotation."""
-        R = rot.check_rotation_matrix(R)
-        self._apply(R, source)
+    def set_matrix(self, R):
+        """Set the orientation from code (e.g. a lesson script); R must be a rotation."""
+        self._apply(rot.check_rotation_matrix(R))
 
     def step(self, axis_index, step_deg, frame):
         """Composition: turn about a global (R <- S R) or local (R <- R S) axis."""
@@ -154,7 +161,9 @@ class OrientationSync:
     def set_convention(self, order=None, intrinsic=None):
         """Switch the Euler order / intrinsic flag: the same orientation, re-expressed."""
         if order is not None:
-            self.state.euler.order = rot.EULER_ORDERS[rot.EULER_ORDERS.index(order)]
+            if order not in rot.EULER_ORDERS:
+                raise ValueError(f"unknown Euler order {order!r}; use one of {', '.join(rot.EULER_ORDERS)}")
+            self.state.euler.order = order
         if intrinsic is not None:
             self.state.euler.intrinsic = bool(intrinsic)
         edited = {k: v for k, v in self._edited.items() if k != "euler"}

@@ -1,7 +1,8 @@
 """Triangle meshes as numpy arrays: interleaved (position, normal) float32 rows.
 
-All in model space.  Each function returns ``(vertices, indices)`` with
-vertices of shape (n, 6) = (x, y, z, nx, ny, nz) and indices of shape (m, 3).
+All in model space.  The solid meshes return ``(vertices, indices)`` with
+vertices of shape (n, 6) = (x, y, z, nx, ny, nz) and indices of shape (m, 3);
+the grid is line segments only.
 """
 
 import numpy as np

@@ -1,1 +1,1 @@
-"""The imgui panels (viewer.ui.panels); only this package imports imgui."""
+"""The imgui side panels (panels.py) and what the window and headless hosts share (host.py)."""

@@ -14,7 +14,7 @@ import numpy as np
 from imgui_bundle import imgui
 
 from .. import rotations as rot
-from ..state import Camera
+from ..state import UI_SCALE_RANGE, Camera
 
 # ZYX (yaw-pitch-roll) and ZXZ first, as the lecture introduces them.
 ORDER_MENU = ("ZYX", "ZXZ") + tuple(o for o in rot.EULER_ORDERS if o not in ("ZYX", "ZXZ"))
@@ -183,10 +183,11 @@ def rotvec_panel(ui):
 def quaternion_panel(ui):
     sync = ui.sync
     q = [float(a) for a in sync.quat]
-    typed, new_q = imgui.input_float4("(w, x, y, z)", imgui.ImVec4(*q), "%.3f",
-                                      imgui.InputTextFlags_.enter_returns_true)
+    # imgui's ImVec4 has fields x, y, z, w; here they simply carry w, x, y, z in that order.
+    typed, fields = imgui.input_float4("(w, x, y, z)", imgui.ImVec4(*q), "%.3f",
+                                       imgui.InputTextFlags_.enter_returns_true)
     if typed:
-        sync.set_quaternion([new_q.x, new_q.y, new_q.z, new_q.w])
+        sync.set_quaternion([fields.x, fields.y, fields.z, fields.w])
     if imgui.button("show -q"):
         sync.negate_quaternion()
     imgui.same_line()
@@ -207,17 +208,14 @@ def matrix_panel(ui):
             edited[i], changed = row, True
     if changed:
         sync.edit_matrix(edited)
-    problems = sync.matrix_problems
     M = np.asarray(sync.matrix_draft, dtype=float)
-    if np.all(np.isfinite(M)):
-        error = float(np.abs(M @ M.T - np.eye(3)).max())
-        det = float(np.linalg.det(M))
-        colour = GREEN if not problems else RED
-        imgui.text_colored(colour, f"max |R R^T - I| = {error:.2e}   det R = {det:.6f}")
-    if problems:
-        _error("not a rotation, not applied: " + "; ".join(problems))
-        if imgui.button("project to the nearest rotation"):
-            sync.project_matrix()
+    error = float(np.abs(M @ M.T - np.eye(3)).max())
+    det = float(np.linalg.det(M))
+    colour = RED if sync.errors["matrix"] else GREEN
+    imgui.text_colored(colour, f"max |R R^T - I| = {error:.2e}   det R = {det:.6f}")
+    _error(sync.errors["matrix"])  # typed NaN, or not a rotation
+    if sync.matrix_problems and imgui.button("project to the nearest rotation"):
+        sync.project_matrix()
     _note(sync.notes["matrix"])
 
 
@@ -251,8 +249,8 @@ def advance_animation(ui, dt):
         return
     angles = np.array(ui.sync.euler_deg, dtype=float)
     angles[anim.angle_index] += anim.speed_deg_per_s * dt
-    angles[anim.angle_index] = 180.0 - np.mod(180.0 - angles[anim.angle_index], 360.0)
-    ui.sync.set_euler(angles)
+    angles[anim.angle_index] = 180.0 - np.mod(180.0 - angles[anim.angle_index], 360.0)  # (-180, 180]
+    ui.sync.set_euler(angles, keep_messages=True)
 
 
 def view_panel(ui):
@@ -275,7 +273,7 @@ def view_panel(ui):
     if changed:
         display.background = "dark" if dark else "light"
         apply_style(display.ui_scale, display.background)
-    moved, scale = imgui.slider_float("text size", display.ui_scale, 0.75, 3.0, "%.2fx")
+    moved, scale = imgui.slider_float("text size", display.ui_scale, *UI_SCALE_RANGE, "%.2fx")
     if moved:
         display.ui_scale = float(scale)
         apply_style(display.ui_scale, display.background)
@@ -283,20 +281,23 @@ def view_panel(ui):
 
 def classroom_panel(ui):
     actions = ui.actions
-    if actions.toggle_fullscreen and imgui.button("fullscreen (F11)"):
-        actions.toggle_fullscreen()
-    imgui.same_line()
-    if actions.screenshot and imgui.button("screenshot (F12)"):
-        ui.message = actions.screenshot()
-    imgui.same_line()
+    if actions.toggle_fullscreen:  # a headless host has no window to make fullscreen
+        if imgui.button("fullscreen (F11)"):
+            actions.toggle_fullscreen()
+        imgui.same_line()
+    if actions.screenshot:
+        if imgui.button("screenshot (F12)"):
+            ui.message = actions.screenshot()
+        imgui.same_line()
     if imgui.button("help (H)"):
         ui.show_help = not ui.show_help
     _, ui.state_path = imgui.input_text("state file", ui.state_path)
-    if actions.save_state and imgui.button("save (ctrl+S)"):
-        actions.save_state(ui.state_path)
-    imgui.same_line()
-    if actions.load_state and imgui.button("load (ctrl+O)"):
-        actions.load_state(ui.state_path)
+    if actions.save_state and actions.load_state:
+        if imgui.button("save (ctrl+S)"):
+            actions.save_state(ui.state_path)
+        imgui.same_line()
+        if imgui.button("load (ctrl+O)"):
+            actions.load_state(ui.state_path)
     if ui.message:
         imgui.push_text_wrap_pos(0.0)
         imgui.text_colored(GRAY, ui.message)
