@@ -79,6 +79,9 @@ class SceneRenderer:
         self.ctx = ctx
         self.mesh_program = load_program(ctx, "phong_mesh")
         self.grid_program = load_program(ctx, "ground_grid")
+        for name, value in (("u_ambient", AMBIENT), ("u_diffuse", DIFFUSE),
+                            ("u_specular", SPECULAR), ("u_shininess", SHININESS)):
+            self.mesh_program[name].value = value  # the material and light never change
         self.cube = _Mesh(ctx, self.mesh_program, *meshes.cube())
         self.cylinder = _Mesh(ctx, self.mesh_program, *meshes.cylinder())
         self.cone = _Mesh(ctx, self.mesh_program, *meshes.cone())
@@ -99,9 +102,9 @@ class SceneRenderer:
         framebuffer.clear(*BACKGROUNDS[state.display.background], 1.0, depth=1.0, viewport=(x, y, w, h))
         ctx.scissor = None
 
+        # The same matrices the tests project with: world -> eye space (V), eye -> clip space (P).
         V, P = cam.view_projection(state.camera, w / max(h, 1))
-        eye = cam.orbit_eye(state.camera.azimuth_deg, state.camera.elevation_deg,
-                            state.camera.distance, state.camera.target)
+        eye = np.linalg.inv(V)[:3, 3]  # the camera position, world space
 
         ctx.enable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         ctx.depth_func = "<"
@@ -111,10 +114,6 @@ class SceneRenderer:
         program["u_eye_position"].value = tuple(eye)
         light = np.linalg.inv(V) @ np.append(LIGHT_IN_EYE_SPACE, 1.0)
         program["u_light_position"].value = tuple(light[:3])
-        program["u_ambient"].value = AMBIENT
-        program["u_diffuse"].value = DIFFUSE
-        program["u_specular"].value = SPECULAR
-        program["u_shininess"].value = SHININESS
 
         R = np.asarray(state.orientation, dtype=np.float64)
         display = state.display
