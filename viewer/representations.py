@@ -32,14 +32,14 @@ class Readout:
     gimbal_locked: bool
 
 
-def _wrap180(x):
+def wrap180(x):
     """Angles in degrees mapped to (-180, 180]."""
     return 180.0 - np.mod(180.0 - np.asarray(x, dtype=float), 360.0)
 
 
 def _unwrap_near(angles, reference):
     """``angles`` plus multiples of 360 so that each is as close as possible to ``reference``."""
-    return reference + _wrap180(np.asarray(angles) - reference)
+    return reference + wrap180(np.asarray(angles) - reference)
 
 
 def euler_alternatives(angles_deg, order):

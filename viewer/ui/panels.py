@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from imgui_bundle import imgui
 
+from .. import representations as rep
 from .. import rotations as rot
 from ..state import UI_SCALE_RANGE, Camera
 
@@ -249,7 +250,7 @@ def advance_animation(ui, dt):
         return
     angles = np.array(ui.sync.euler_deg, dtype=float)
     angles[anim.angle_index] += anim.speed_deg_per_s * dt
-    angles[anim.angle_index] = 180.0 - np.mod(180.0 - angles[anim.angle_index], 360.0)  # (-180, 180]
+    angles[anim.angle_index] = rep.wrap180(angles[anim.angle_index])
     ui.sync.set_euler(angles, keep_messages=True)
 
 
