@@ -5,7 +5,7 @@
 in vec3 v_position;               // world space
 in vec3 v_normal;                 // world space
 
-uniform vec3 u_color;             // the material's ambient and diffuse colour
+uniform vec4 u_color;             // the material's ambient and diffuse colour, and its alpha
 uniform vec3 u_light_position;    // world space
 uniform vec3 u_eye_position;      // world space
 uniform float u_ambient;          // ambient light intensity
@@ -17,15 +17,17 @@ uniform float u_unlit;            // 0 = lit, 1 = flat u_color
 out vec4 f_color;
 
 void main() {
-    vec3 n = normalize(v_normal);
     vec3 to_light = normalize(u_light_position - v_position);
     vec3 to_eye = normalize(u_eye_position - v_position);
+    // A singular model matrix (a cube flattened to a plane) maps some normals
+    // to zero: such faces are seen edge-on, lit as if they faced the eye.
+    vec3 n = dot(v_normal, v_normal) > 1e-30 ? normalize(v_normal) : to_eye;
     if (dot(n, to_eye) < 0.0) {
         n = -n;                   // seen from behind: light the side we see
     }
     float diffuse = max(dot(n, to_light), 0.0);
     vec3 reflected = reflect(-to_light, n);
     float specular = diffuse > 0.0 ? pow(max(dot(reflected, to_eye), 0.0), u_shininess) : 0.0;
-    vec3 lit = u_color * (u_ambient + u_diffuse * diffuse) + vec3(u_specular * specular);
-    f_color = vec4(mix(lit, u_color, u_unlit), 1.0);
+    vec3 lit = u_color.rgb * (u_ambient + u_diffuse * diffuse) + vec3(u_specular * specular);
+    f_color = vec4(mix(lit, u_color.rgb, u_unlit), u_color.a);
 }

@@ -1,11 +1,11 @@
 #version 330 core
-// The lit meshes: cubes, axis shafts and arrowheads.
+// The lit meshes: cubes, axis shafts and arrowheads, rings, spheres.
 
 in vec3 in_position;              // model space
 in vec3 in_normal;                // model space
 
 uniform mat4 u_model;             // model space -> world space
-uniform mat3 u_normal_matrix;     // model space -> world space, for normals
+uniform mat3 u_normal_matrix;     // model space -> world space, for normals (cofactor of the model's 3x3)
 uniform mat4 u_view;              // world space -> eye space
 uniform mat4 u_projection;        // eye space -> clip space
 

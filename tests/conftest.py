@@ -1,7 +1,13 @@
 import os
+import sys
 
 import pytest
 from hypothesis import settings
+
+from subprocess_env import REPO_ROOT
+
+# The tests import this checkout's viewer, installed (editable) or not.
+sys.path.insert(0, str(REPO_ROOT))
 
 # "ci" (the default) is reproducible: the same examples every run, no example database.
 # HYPOTHESIS_PROFILE=dev runs more random examples while you work on the code.

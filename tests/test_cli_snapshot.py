@@ -11,21 +11,20 @@ ever makes them differ in a few edge pixels, the assertion message reports
 the largest pixel difference to tell rounding from a real bug.
 """
 
-import functools
 import io
 import json
 import math
 import os
 import subprocess
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
 import pytest
 from PIL import Image
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
+from subprocess_env import REPO_ROOT, viewer_env
+
 
 # The 12 valid Euler orders, written out here (not imported from viewer.rotations).
 EULER_ORDERS = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ")
@@ -40,35 +39,8 @@ SIN45 = repr(math.sin(math.radians(45)))
 # Running the command
 # --------------------------------------------------------------------------
 
-@functools.lru_cache(maxsize=None)
-def viewer_env():
-    """The environment for the subprocesses.
-
-    In the real test runs the project is installed (editable) in the venv of
-    ``sys.executable``, so ``viewer`` imports from anywhere.  When it is not
-    importable from a neutral folder, or the one found is not this checkout,
-    the repository root goes on PYTHONPATH (in the subprocess env only).
-    """
-    env = dict(os.environ)
-    probe = [sys.executable, "-c", "import viewer; print(viewer.__file__)"]
-
-    def found(environment):
-        with tempfile.TemporaryDirectory() as neutral:  # not the repo, so '' on sys.path finds nothing
-            result = subprocess.run(probe, cwd=neutral, env=environment,
-                                    capture_output=True, text=True, timeout=60)
-        if result.returncode != 0:
-            return False
-        return Path(result.stdout.strip()).resolve().is_relative_to(REPO_ROOT)
-
-    if not found(env):
-        env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO_ROOT), env.get("PYTHONPATH")]))
-        assert found(env), f"cannot import viewer from {REPO_ROOT} in a subprocess of {sys.executable}"
-    return env
-
-
 def run_viewer(*args, cwd, extra_env=None):
-    env = dict(viewer_env())
-    env.update(extra_env or {})
+    env = viewer_env(**(extra_env or {}))
     return subprocess.run([sys.executable, "-m", "viewer", *map(str, args)], cwd=cwd, env=env,
                           capture_output=True, text=True, timeout=120)
 

@@ -27,7 +27,7 @@ def eye_of(camera):
 
 
 def wrapped_difference(a, b):
-    """a - b mapped to [-180, 180): 0 when a and b are the same direction."""
+    """a - b mapped to [-180, 180): 0 when a and b are the same direction (an oracle of its own)."""
     return (a - b + 180.0) % 360.0 - 180.0
 
 
@@ -105,20 +105,22 @@ def test_orbit_elevation_is_the_clamped_sum(elevation, dy):
 
 @given(st.floats(-1000.0, 1000.0), st.floats(-1e4, 1e4))
 @example(-180.0, 1e-13)              # -180 - 4e-14 rounds to the float just below -180
-@example(170.0, -25.0)               # exactly +180 -> -180
-@example(-180.0, 0.0)
-def test_orbit_wraps_azimuth_to_minus_180_inclusive_180_exclusive(azimuth, dx):
+@example(170.0, -25.0)               # exactly +180 stays +180
+@example(-180.0, 0.0)                # -180 is written +180
+@example(180.0, -1e-13)              # 180 + 4e-14: np.mod rounds to 360 here
+def test_orbit_wraps_azimuth_to_minus_180_exclusive_180_inclusive(azimuth, dx):
+    """The one wrap of the project (representations.wrap180): (-180, 180], as the Euler angles."""
     c = Camera(azimuth_deg=azimuth)  # a loaded state may hold any azimuth
     orbit.orbit(c, dx, 0.0)
     assert isinstance(c.azimuth_deg, float)
-    assert -180.0 <= c.azimuth_deg < 180.0, c.azimuth_deg
+    assert -180.0 < c.azimuth_deg <= 180.0, c.azimuth_deg
     assert abs(wrapped_difference(c.azimuth_deg, azimuth - 0.4 * dx)) < 1e-9
 
 
 def test_orbit_wrap_examples():
     c = Camera(azimuth_deg=170.0)
-    orbit.orbit(c, -25.0, 0.0)       # +10 degrees: 180 is written -180
-    assert c.azimuth_deg == -180.0
+    orbit.orbit(c, -25.0, 0.0)       # +10 degrees: 180 stays 180
+    assert c.azimuth_deg == 180.0
     orbit.orbit(c, 25.0, 0.0)        # -10 degrees
     assert c.azimuth_deg == pytest.approx(170.0, abs=1e-12)
     c = Camera(azimuth_deg=-175.0)
@@ -249,7 +251,7 @@ def test_arrow_keys_wrap_the_azimuth_and_clamp_the_elevation():
     assert c.elevation_deg == 89.0
     c = Camera(azimuth_deg=170.0, elevation_deg=-87.0)
     orbit.arrow_key(c, "right")
-    assert c.azimuth_deg == -180.0
+    assert c.azimuth_deg == 180.0
     orbit.arrow_key(c, "down")
     assert c.elevation_deg == -89.0
 
@@ -258,7 +260,7 @@ def test_36_right_arrows_come_back_to_the_start():
     c = Camera(azimuth_deg=35.0)
     for _ in range(36):
         orbit.arrow_key(c, "right")
-        assert -180.0 <= c.azimuth_deg < 180.0
+        assert -180.0 < c.azimuth_deg <= 180.0
     assert c.azimuth_deg == pytest.approx(35.0, abs=1e-9)
 
 
@@ -267,7 +269,7 @@ def test_36_right_arrows_come_back_to_the_start():
 def test_arrow_keys_keep_the_azimuth_in_range(azimuth, key):
     c = Camera(azimuth_deg=azimuth)
     orbit.arrow_key(c, key)
-    assert -180.0 <= c.azimuth_deg < 180.0, c.azimuth_deg
+    assert -180.0 < c.azimuth_deg <= 180.0, c.azimuth_deg
     step = 10.0 if key == "right" else -10.0
     assert abs(wrapped_difference(c.azimuth_deg, azimuth + step)) < 1e-9
 

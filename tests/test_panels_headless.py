@@ -11,9 +11,9 @@ import pytest
 from image_compare import check_against_baseline
 from scene_states import PANEL_SIZE as SIZE
 from scene_states import PANEL_STATES, panel_state
-from test_render_semantics import centroid, colour_mask
+from pixel_checks import centroid, colour_mask
 from viewer import camera as cam
-from viewer.render.scene import world_cube_centers
+from viewer.modes.parts import world_cube_centers
 from viewer.ui.panels import PANEL_WIDTH
 
 

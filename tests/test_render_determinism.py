@@ -1,18 +1,15 @@
 """The same state gives the same bytes: twice in one process, and in two processes."""
 
 import hashlib
-import os
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 from PIL import Image
 
 from scene_states import NAMED_STATES
+from subprocess_env import REPO_ROOT, viewer_env
 from viewer.render.gl_matrix import matrix_bytes
-
-ROOT = Path(__file__).resolve().parent.parent
 
 
 def test_same_state_twice_in_one_process_is_identical(render):
@@ -24,9 +21,9 @@ def test_same_state_twice_in_one_process_is_identical(render):
 
 
 def _snapshot_in_subprocess(path):
-    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    env = viewer_env()
     subprocess.run([sys.executable, "-m", "viewer", "snapshot", "--out", str(path), "--size", "320x240",
-                    "--euler", "ZYX", "30", "30", "0"], check=True, env=env, cwd=ROOT,
+                    "--euler", "ZYX", "30", "30", "0"], check=True, env=env, cwd=REPO_ROOT,
                    capture_output=True, timeout=120)
     return path.read_bytes()
 

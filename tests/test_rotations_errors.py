@@ -6,7 +6,7 @@ Nothing may come back silently as NaN.
 import numpy as np
 import pytest
 
-from rotation_helpers import ALL_ORDERS, PI
+from rotation_helpers import ALL_ORDERS, PI, gimbal_lock_middle_angles, reference_euler_matrix
 from viewer import rotations as rot
 
 R_A = np.eye(3)
@@ -170,9 +170,16 @@ def test_invalid_order_is_rejected_and_the_message_lists_the_valid_orders(functi
 
 @pytest.mark.parametrize("order", ALL_ORDERS)
 def test_every_valid_order_is_accepted(order):
-    R = rot.euler_to_matrix(V_A, order)
-    rot.matrix_to_euler(R, order, intrinsic=False)
-    rot.is_gimbal_locked(V_A, order)
+    """Each order goes through every order-taking function and means what it says."""
+    for intrinsic in (True, False):
+        R = rot.euler_to_matrix(V_A, order, intrinsic=intrinsic)
+        np.testing.assert_allclose(R, reference_euler_matrix(V_A, order, intrinsic), atol=1e-12)
+        back = rot.matrix_to_euler(R, order, intrinsic=intrinsic)
+        np.testing.assert_allclose(rot.euler_to_matrix(back, order, intrinsic=intrinsic), R, atol=1e-12)
+    locked = np.array(V_A, dtype=float)
+    locked[1] = gimbal_lock_middle_angles(order)[0]
+    assert not rot.is_gimbal_locked(V_A, order)
+    assert rot.is_gimbal_locked(locked, order)
 
 
 # ---------------------------------------------------------------------------

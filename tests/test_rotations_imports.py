@@ -5,12 +5,11 @@ That keeps it testable on headless CI and usable from a notebook.
 
 import ast
 import json
-import os
 import subprocess
 import sys
-from pathlib import Path
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
+from subprocess_env import REPO_ROOT, viewer_env
+
 MODULE_PATH = REPO_ROOT / "viewer" / "rotations.py"
 FORBIDDEN = {"moderngl", "glfw", "OpenGL", "imgui", "imgui_bundle", "scipy", "PIL", "matplotlib"}
 
@@ -45,9 +44,7 @@ def test_source_does_not_import_dynamically():
 
 def test_importing_it_loads_no_gl_gui_or_scipy_module():
     code = "import json, sys; import viewer.rotations; print(json.dumps(sorted(sys.modules)))"
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(REPO_ROOT)] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
-    proc = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, env=env,
+    proc = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, env=viewer_env(),
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, f"import failed:\n{proc.stderr}"
     modules = json.loads(proc.stdout.strip().splitlines()[-1])

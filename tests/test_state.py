@@ -13,18 +13,17 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
+from rotation_helpers import elementary
 from viewer.state import (STATE_FORMAT, STATE_VERSION, Camera, Display, EulerSettings, StateError,
                           ViewerState, load_state, save_state, state_from_dict, state_to_dict)
 
 
 def rz(deg):
-    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return elementary("Z", math.radians(deg))
 
 
 def ry(deg):
-    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    return elementary("Y", math.radians(deg))
 
 
 def quat_matrix(w, x, y, z):
@@ -167,7 +166,7 @@ def test_file_is_pretty_json_with_format_and_version(tmp_path):
     assert list(data)[:2] == ["format", "version"], "format and version should head the file"
     assert data["format"] == STATE_FORMAT == "rotation-viewer-state"
     assert data["version"] == STATE_VERSION == 1 and type(data["version"]) is int
-    assert set(data) == {"format", "version", "orientation", "camera", "display", "euler", "mode"}
+    assert set(data) == {"format", "version", "orientation", "camera", "display", "euler", "mode", "explore"}
     assert text.endswith("\n")
     lines = text.splitlines()
     assert len(lines) > 20, "not pretty-printed"

@@ -38,15 +38,12 @@ from hypothesis import example, given
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
+from rotation_helpers import ALL_ORDERS, CONVENTION_IDS, CONVENTIONS, elementary
 from viewer import rotations as rot
 from viewer.state import ViewerState
 from viewer.sync import PANELS, OrientationSync
 
-TAIT_BRYAN = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX")
-PROPER = ("XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ")
-ORDERS = TAIT_BRYAN + PROPER
-CONVENTIONS = [(order, intrinsic) for order in ORDERS for intrinsic in (True, False)]
-CONVENTION_IDS = [f"{o}-{'in' if i else 'ex'}trinsic" for o, i in CONVENTIONS]
+ORDERS = ALL_ORDERS
 
 ATOL = 1e-9
 
@@ -56,18 +53,15 @@ ATOL = 1e-9
 # ---------------------------------------------------------------------------
 
 def rx(deg):
-    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-    return np.array([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+    return elementary("X", math.radians(deg))
 
 
 def ry(deg):
-    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-    return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    return elementary("Y", math.radians(deg))
 
 
 def rz(deg):
-    c, s = math.cos(math.radians(deg)), math.sin(math.radians(deg))
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    return elementary("Z", math.radians(deg))
 
 
 ELEMENTARY = {"X": rx, "Y": ry, "Z": rz}

@@ -23,10 +23,11 @@ import pytest
 from PIL import Image
 
 import window_driver as wd
+from subprocess_env import viewer_env
 from viewer import orbit
 from viewer import rotations as rot
 from viewer.state import Camera, ViewerState, load_state, save_state
-from viewer.ui.panels import Animation
+from viewer.modes.explore import ExploreSettings
 
 ANGLE_TOL = 1e-3      # degrees: the View panel's sliders hand the camera back as float32
 MATRIX_TOL = 1e-6     # the Euler sliders hand the angles back as float32
@@ -356,7 +357,7 @@ def test_ctrl_s_saves_a_state_that_snapshot_and_the_window_reload(xserver, tmp_p
 
     out = tmp_path / "x.png"
     result = subprocess.run([sys.executable, "-m", "viewer", "snapshot", "--state", str(saved), "--out", str(out)],
-                            cwd=tmp_path, env={**os.environ, **wd.viewer_env()},
+                            cwd=tmp_path, env=viewer_env(),
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, f"snapshot refused the saved state:\n{result.stderr}"
     with Image.open(out) as image:
@@ -504,7 +505,7 @@ def test_soak_animation_for_a_minute_without_memory_growth(xserver, tmp_path):
 
     table = "\n".join(f"  {t - samples[0][0]:5.1f} s  frame {f:6d}  roll {r:8.2f}  RSS {kb / 1024:7.1f} MB"
                       for t, f, r, kb in samples)
-    speed = Animation().speed_deg_per_s  # the lecture's xang = t: one radian per second
+    speed = ExploreSettings().speed_deg_per_s  # the lecture's xang = t: one radian per second
     for (t0, f0, r0, _), (t1, f1, r1, _) in zip(samples, samples[1:]):
         assert f1 >= f0 + 10, f"frames stalled between {t0:.0f} s and {t1:.0f} s:\n{table}"
         lag = (r1 - r0 - speed * (t1 - t0) + 180.0) % 360.0 - 180.0  # roll follows time, modulo 360

@@ -6,24 +6,24 @@ begin and end, which imgui must recover from).
 """
 
 import json
-import os
 import subprocess
 import sys
 import textwrap
 
 import pytest
 
-from window_driver import REPO_ROOT, start_xserver
+from subprocess_env import viewer_env
+from window_driver import start_xserver
 
 SCRIPT = textwrap.dedent("""
     import json, sys
     from viewer import app
     from viewer.state import ViewerState
-    from viewer.ui import panels
+    from viewer.ui import explore_panel
 
     where = sys.argv[1]
     window = app.ViewerWindow(ViewerState(), app.WindowOptions(size=(800, 600), exit_after_frames=20))
-    window.ui.animation.playing = True  # keep frames coming without input
+    window.session.play()  # keep frames coming without input
     calls = {"n": 0}
 
     def fail_once(original):
@@ -35,10 +35,10 @@ SCRIPT = textwrap.dedent("""
         return wrapper
 
     if where == "scene":
-        window.scene.render = fail_once(window.scene.render)
+        window.renderer.render = fail_once(window.renderer.render)
     else:
-        panels.SECTIONS = tuple((title, fail_once(fn) if title == "Unit quaternion" else fn)
-                                for title, fn in panels.SECTIONS)
+        explore_panel.SECTIONS = tuple((title, fail_once(fn) if title == "Unit quaternion" else fn)
+                                       for title, fn in explore_panel.SECTIONS)
     code = window.run()
     result = {"code": code, "frames": window.frame, "frame_error": window.ui.frame_error,
               "calls": calls["n"]}
@@ -58,7 +58,7 @@ def xserver():
 def test_a_failing_frame_is_reported_and_the_window_keeps_running(xserver, where, tmp_path):
     if getattr(xserver, "reason", None):
         pytest.fail(xserver.reason)
-    env = {**os.environ, **xserver.env, "PYTHONPATH": str(REPO_ROOT)}
+    env = viewer_env(**xserver.env)
     run = subprocess.run([sys.executable, "-c", SCRIPT, where], env=env, cwd=tmp_path,
                          capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr

@@ -12,7 +12,6 @@ does, and keys and text then go to the viewer.  Mouse positions are given
 relative to the viewer's window (``mousemove --window``).
 """
 
-import functools
 import io
 import json
 import os
@@ -29,16 +28,10 @@ import numpy as np
 import pytest
 from PIL import Image
 
-REPO_ROOT = Path(__file__).resolve().parents[1]
-
-try:
-    import viewer  # noqa: F401  (installed editable in real runs)
-except ImportError:  # a bare checkout: use it from the repository root
-    sys.path.insert(0, str(REPO_ROOT))
-
-from viewer import camera as cam  # noqa: E402
-from viewer.render.scene import CUBE_CENTERS, CUBE_SCALE  # noqa: E402
-from viewer.state import Camera  # noqa: E402
+from subprocess_env import viewer_env
+from viewer import camera as cam
+from viewer.modes.parts import CUBE_CENTERS, CUBE_SCALE
+from viewer.state import Camera
 
 WINDOW_TITLE = "Rotation viewer"
 SCREEN = "1600x1000x24"
@@ -138,24 +131,6 @@ def start_xserver():
 # The viewer
 # --------------------------------------------------------------------------
 
-@functools.lru_cache(maxsize=None)
-def viewer_env():
-    """Environment additions for the viewer subprocess (PYTHONPATH only for a bare checkout)."""
-    probe = [sys.executable, "-c", "import viewer; print(viewer.__file__)"]
-
-    def found(extra):
-        with tempfile.TemporaryDirectory() as neutral:  # not the repo, so '' on sys.path finds nothing
-            result = subprocess.run(probe, cwd=neutral, env={**os.environ, **extra},
-                                    capture_output=True, text=True, timeout=60)
-        return result.returncode == 0 and Path(result.stdout.strip()).resolve().is_relative_to(REPO_ROOT)
-
-    if found({}):
-        return {}
-    extra = {"PYTHONPATH": os.pathsep.join(filter(None, [str(REPO_ROOT), os.environ.get("PYTHONPATH")]))}
-    assert found(extra), f"cannot import viewer from {REPO_ROOT} in a subprocess of {sys.executable}"
-    return extra
-
-
 class Viewer:
     """``python -m viewer --status-file ...`` in ``cwd``, on the X server ``x``."""
 
@@ -167,7 +142,7 @@ class Viewer:
         self.status_path = self.cwd / "status.json"
         self.stderr_path = self.cwd / "viewer-stderr.txt"
         self.stdout_path = self.cwd / "viewer-stdout.txt"
-        env = {**os.environ, **viewer_env(), **x.env}
+        env = viewer_env(**x.env)
         env.pop("WAYLAND_DISPLAY", None)
         command = [sys.executable, "-m", "viewer", "--status-file", str(self.status_path), *map(str, args)]
         with open(self.stdout_path, "wb") as out, open(self.stderr_path, "wb") as err:

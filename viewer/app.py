@@ -1,9 +1,11 @@
 """The classroom window: GLFW, the moderngl scene and the imgui panels.
 
 This is the only module that imports glfw.  Data flows one way: input events
-and panels change the ViewerState (through viewer.sync for the
-orientation); each frame the renderer draws that state.  An exception in a
-frame is logged and shown in the window, and the window keeps running.
+and panels change the session's state (through viewer.sync for the
+orientation, through the key table viewer.keys for keys); each frame the
+session advances its clock and its mode describes the scene, which the
+renderer draws.  An exception in a frame is logged and shown in the window,
+and the window keeps running.
 """
 
 import logging
@@ -11,11 +13,9 @@ import os
 import time
 from dataclasses import dataclass, field
 
-import numpy as np
-
-from . import orbit
-from .state import (UI_SCALE_RANGE, Camera, StateError, ViewerState, load_state, save_state, state_to_dict,
-                    write_atomically)
+from . import keys, orbit
+from .session import Session
+from .state import StateError, ViewerState, load_state, save_state, state_to_dict, write_atomically
 
 log = logging.getLogger("viewer.app")
 
@@ -33,7 +33,7 @@ class WindowOptions:
     status_file: str = None         # tests and benchmarks: a JSON status after every frame
     exit_after_frames: int = None   # tests and benchmarks: close after this many frames
     frame_times_file: str = None    # benchmarks: per-frame times (ms), one per line, at exit
-    play: bool = False              # start with the animation playing
+    play: bool = False              # start with the mode's animation playing
     start_time: float = field(default_factory=time.perf_counter)
 
 
@@ -85,46 +85,63 @@ def create_window(glfw, options):
     return window
 
 
+def key_name(glfw, key):
+    """The name viewer.keys uses for a GLFW key code, or None for keys it does not name."""
+    if glfw.KEY_A <= key <= glfw.KEY_Z:
+        return chr(ord("A") + key - glfw.KEY_A)
+    if glfw.KEY_0 <= key <= glfw.KEY_9:
+        return str(key - glfw.KEY_0)
+    if glfw.KEY_F1 <= key <= glfw.KEY_F25:
+        return f"F{key - glfw.KEY_F1 + 1}"
+    return {glfw.KEY_LEFT: "left", glfw.KEY_RIGHT: "right", glfw.KEY_UP: "up", glfw.KEY_DOWN: "down",
+            glfw.KEY_SPACE: "space", glfw.KEY_ESCAPE: "escape", glfw.KEY_EQUAL: "+", glfw.KEY_KP_ADD: "+",
+            glfw.KEY_MINUS: "-", glfw.KEY_KP_SUBTRACT: "-"}.get(key)
+
+
 class ViewerWindow:
     """One window: owns the GL context, the scene renderer, imgui and the input state."""
 
     def __init__(self, state, options):
         self.glfw = glfw = _import_glfw()  # first: it decides PyOpenGL's platform for imgui
         self.options = options
-        self.state = state
+        self.session = Session(state)
         self.window = create_window(glfw, options)
         try:
-            self._set_up(state, options)
+            self._set_up(options)
         except Exception:
             glfw.destroy_window(self.window)  # no half-open window left behind
             glfw.terminate()
             raise
 
-    def _set_up(self, state, options):
+    @property
+    def state(self):
+        return self.session.state
+
+    def _set_up(self, options):
         """The GL context, the renderers, imgui and the panels, on the new window."""
         import moderngl
         from imgui_bundle import imgui
         from imgui_bundle.python_backends.glfw_backend import GlfwRenderer
 
         from .render import SceneRenderer
-        from .sync import OrientationSync
         from .ui.host import WindowFrame, create_imgui
         from .ui.panels import HostActions, UIContext
 
         self.imgui = imgui
         self.ctx = moderngl.create_context(require=330)
-        self.scene = SceneRenderer(self.ctx)
-        self.window_frame = WindowFrame(self.ctx, self.scene)
-        create_imgui(state.display)
+        self.renderer = SceneRenderer(self.ctx)
+        self.window_frame = WindowFrame(self.ctx, self.renderer)
+        create_imgui(self.state.display)
         io = imgui.get_io()
         io.config_error_recovery_enable_assert = False  # a broken panel must not stop the class
         self.imgui_renderer = GlfwRenderer(self.window, attach_callbacks=True)
         actions = HostActions(toggle_fullscreen=self.toggle_fullscreen, screenshot=self.request_screenshot,
-                              save_state=self.save_state, load_state=self.load_state)
-        self.ui = UIContext(state=state, sync=OrientationSync(state), actions=actions)
+                              save_state=self.save_state, load_state=self.load_state, quit=self.quit)
+        self.ui = UIContext(session=self.session, actions=actions)
         if options.state_path:
             self.ui.state_path = options.state_path
-        self.ui.animation.playing = options.play
+        if options.play:
+            self.session.play()
         self.frame = 0
         self._drag = None           # (button, last x, last y, mode) while dragging the view
         self._cursor = None         # the pointer's last position, from the cursor callback
@@ -195,47 +212,17 @@ class ViewerWindow:
             orbit.zoom(self.state.camera, dy)
 
     def _on_key(self, window, key, scancode, action, mods):
-        glfw, ui = self.glfw, self.ui
+        glfw = self.glfw
         if action not in (glfw.PRESS, glfw.REPEAT) or self.imgui.get_io().want_capture_keyboard:
             return
-        ctrl, shift = mods & glfw.MOD_CONTROL, mods & glfw.MOD_SHIFT
-        arrows = {glfw.KEY_LEFT: "left", glfw.KEY_RIGHT: "right", glfw.KEY_UP: "up", glfw.KEY_DOWN: "down"}
-        steps = {glfw.KEY_1: (0, "global"), glfw.KEY_2: (1, "global"), glfw.KEY_3: (2, "global"),
-                 glfw.KEY_4: (0, "local"), glfw.KEY_5: (1, "local"), glfw.KEY_6: (2, "local")}
-        if key in arrows:
-            orbit.arrow_key(self.state.camera, arrows[key])
-        elif key in steps and not ctrl:
-            axis, frame = steps[key]
-            ui.sync.step(axis, -ui.step_deg if shift else ui.step_deg, frame)
-        elif ctrl and key == glfw.KEY_S:
-            self.save_state(ui.state_path)
-        elif ctrl and key == glfw.KEY_O:
-            self.load_state(ui.state_path)
-        elif key == glfw.KEY_R:
-            self.state.camera = Camera()
-        elif key == glfw.KEY_SPACE:
-            ui.animation.playing = not ui.animation.playing
-        elif key in (glfw.KEY_EQUAL, glfw.KEY_KP_ADD, glfw.KEY_MINUS, glfw.KEY_KP_SUBTRACT):
-            from .ui.panels import apply_style
-
-            grow = key in (glfw.KEY_EQUAL, glfw.KEY_KP_ADD)
-            display = self.state.display
-            low, high = UI_SCALE_RANGE
-            display.ui_scale = float(min(max(display.ui_scale * (1.15 if grow else 1 / 1.15), low), high))
-            apply_style(display.ui_scale, display.background)
-        elif key in (glfw.KEY_F11, glfw.KEY_F):
-            self.toggle_fullscreen()
-        elif key in (glfw.KEY_F12, glfw.KEY_P):
-            self.request_screenshot()
-        elif key in (glfw.KEY_H, glfw.KEY_F1):
-            ui.show_help = not ui.show_help
-        elif key == glfw.KEY_ESCAPE:
-            if ui.show_help:
-                ui.show_help = False
-            else:
-                glfw.set_window_should_close(window, True)
+        name = key_name(glfw, key)
+        if name:
+            keys.press(self.ui, name, ctrl=mods & glfw.MOD_CONTROL, shift=mods & glfw.MOD_SHIFT)
 
     # -- host actions ----------------------------------------------------------------
+
+    def quit(self):
+        self.glfw.set_window_should_close(self.window, True)
 
     def toggle_fullscreen(self):
         glfw, w = self.glfw, self.window
@@ -254,17 +241,9 @@ class ViewerWindow:
 
     def _save_screenshot(self):
         from .headless import png_bytes
+        from .render.target import read_screen_rgb
 
-        # Read through a plain framebuffer: should a driver make the window's
-        # own one multisampled anyway, a direct read gives unblended pixels and a GL error.
-        width, height = self.glfw.get_framebuffer_size(self.window)
-        plain = self.ctx.simple_framebuffer((width, height), components=4)
-        try:
-            self.ctx.copy_framebuffer(plain, self.ctx.screen)
-            raw = plain.read(components=3, alignment=1)
-        finally:
-            plain.release()
-        image = np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1]
+        image = read_screen_rgb(self.ctx, self.glfw.get_framebuffer_size(self.window))
         name = time.strftime("screenshot-%Y%m%d-%H%M%S") + f"-{self.frame:06d}.png"
         path = os.path.join(self.options.screenshot_dir, name)
         try:
@@ -283,18 +262,13 @@ class ViewerWindow:
         log.info(self.ui.message)
 
     def load_state(self, path):
-        from .ui.panels import apply_style
-
         try:
             loaded = load_state(path)
         except StateError as exc:
             self.ui.message = str(exc)  # the current state stays as it was
             log.warning(self.ui.message)
             return
-        for name in ("orientation", "camera", "display", "euler", "mode"):
-            setattr(self.state, name, getattr(loaded, name))
-        self.ui.sync.reload()
-        apply_style(self.state.display.ui_scale, self.state.display.background)
+        self.session.load(loaded)
         self.ui.message = f"loaded {path}"
 
     # -- the frame loop ----------------------------------------------------------------
@@ -305,10 +279,9 @@ class ViewerWindow:
 
     def _frame(self, dt):
         from .ui.host import draw_frame_ui
-        from .ui.panels import advance_animation
 
         glfw = self.glfw
-        advance_animation(self.ui, dt)
+        self.session.advance(dt)
         display_size = glfw.get_window_size(self.window)
         framebuffer_size = glfw.get_framebuffer_size(self.window)
         if min(framebuffer_size) <= 0:
@@ -322,6 +295,7 @@ class ViewerWindow:
 
         status = {
             "frame": self.frame,
+            "time": self.session.time,
             "seconds_since_start": time.perf_counter() - self.options.start_time,
             "window_size": list(self.glfw.get_window_size(self.window)),
             "framebuffer_size": list(self.glfw.get_framebuffer_size(self.window)),
@@ -340,7 +314,7 @@ class ViewerWindow:
         glfw = self.glfw
         last = time.perf_counter()
         while not glfw.window_should_close(self.window):
-            if self._idle_frames > 3 and not self.ui.animation.playing:
+            if self._idle_frames > 3 and not self.session.animating:
                 glfw.wait_events_timeout(0.25)  # nothing moves: 4 frames a second until input
             else:
                 glfw.poll_events()
@@ -381,7 +355,7 @@ class ViewerWindow:
         self.imgui_renderer.shutdown()
         self.imgui.destroy_context()
         self.window_frame.release()
-        self.scene.release()
+        self.renderer.release()
         self.glfw.destroy_window(self.window)
         self.glfw.terminate()
 

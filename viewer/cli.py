@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 
-from . import __version__
+from . import __version__, modes
 from . import rotations as rot
 from .state import MSAA_CHOICES, UI_SCALE_RANGE
 
@@ -60,6 +60,8 @@ def _state_from_args(args):
     from .state import StateError, ViewerState, load_state, state_from_dict, state_to_dict
 
     state = load_state(args.state) if args.state else ViewerState()
+    if args.mode:
+        state.mode = args.mode
     chosen = _orientation_from_args(args)
     if chosen is not None:
         state.orientation, euler = chosen
@@ -115,7 +117,7 @@ def _snapshot(args):
     except (HeadlessUnavailable, ShaderError) as exc:
         raise CommandError(str(exc)) from None
     try:
-        image = renderer.render(state, args.size, panels=args.panels)
+        image = renderer.render(state, args.size, panels=args.panels, time=args.time)
     finally:
         renderer.release()
     try:
@@ -146,6 +148,8 @@ def _window(args):
         state = load_state(args.state) if args.state and os.path.exists(args.state) else ViewerState()
     except StateError as exc:
         raise CommandError(str(exc)) from None
+    if args.mode:
+        state.mode = args.mode
     if args.ui_scale is not None:
         low, high = UI_SCALE_RANGE
         if not low <= args.ui_scale <= high:
@@ -165,6 +169,21 @@ def _window(args):
         raise CommandError(str(exc)) from None
 
 
+def _seconds(text):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"time must be a number of seconds, got {text!r}") from None
+    if not (0.0 <= value <= 1e6):  # also refuses nan and inf
+        raise argparse.ArgumentTypeError(f"time must be from 0 to 1e6 seconds, got {text!r}")
+    return value
+
+
+def _add_mode_option(parser):
+    listing = "; ".join(f"{m.name}: {m.summary}" for m in modes.REGISTRY.values())
+    parser.add_argument("--mode", choices=modes.names(), help=f"the teaching mode ({listing})")
+
+
 def _check(args):
     from .selfcheck import run_self_check
 
@@ -182,10 +201,11 @@ def build_parser():
     window = commands.add_parser("window", help="open the interactive window (the default command)",
                                  description="Open the interactive viewer window.")
     window.add_argument("--state", metavar="FILE.json", help="open a saved state (also the file ctrl+S writes)")
+    _add_mode_option(window)
     window.add_argument("--size", type=_size, default=(1280, 800), metavar="WxH", help="default 1280x800")
     window.add_argument("--fullscreen", action="store_true")
     window.add_argument("--ui-scale", type=float, help="panel text size, e.g. 2 for a lecture hall")
-    window.add_argument("--play", action="store_true", help="start with the animation playing")
+    window.add_argument("--play", action="store_true", help="start with the mode's animation playing")
     window.add_argument("--screenshot-dir", metavar="DIR", help="where F12 saves screenshots (default: .)")
     testing = window.add_argument_group("for tests and benchmarks")
     testing.add_argument("--status-file", metavar="FILE.json", help="write a JSON status after every frame")
@@ -198,11 +218,14 @@ def build_parser():
 
     snap = commands.add_parser(
         "snapshot", help="render the scene headless (EGL, no display) to a PNG",
-        description="Render the lecture's cube scene headless (EGL) to a PNG. "
+        description="Render the viewer's scene headless (EGL) to a PNG, as the window shows it. "
                     "Angles are in degrees.")
     snap.add_argument("--out", required=True, metavar="FILE.png", help="the PNG to write")
     snap.add_argument("--size", type=_size, default=(640, 480), metavar="WxH", help="default 640x480")
     snap.add_argument("--state", metavar="FILE.json", help="start from a saved viewer state")
+    _add_mode_option(snap)
+    snap.add_argument("--time", type=_seconds, default=0.0, metavar="SECONDS",
+                      help="draw the frame this many seconds on: the mode's animation, if playing, moves on")
     which = snap.add_mutually_exclusive_group()
     which.add_argument("--euler", nargs=4, metavar=("ORDER", "A", "B", "C"),
                        help="Euler angles in degrees, ORDER one of " + " ".join(rot.EULER_ORDERS))

@@ -1,8 +1,10 @@
 """Headless rendering through EGL: no display, no window, no GPU needed.
 
 On machines without a GPU, Mesa's llvmpipe renders in software; its output is
-the same picture the window shows, because both call the same
-``SceneRenderer.render(state, framebuffer)``.
+the same picture the window shows, because both drive a viewer.session.Session
+and hand its scene description to the same ``SceneRenderer.render``.  A
+state is drawn at any time t: the session is advanced by t seconds first
+(the animation of the state's mode moves on), as the window would be.
 """
 
 import io
@@ -12,6 +14,7 @@ import sys
 import numpy as np
 
 from .render import OffscreenTarget, SceneRenderer
+from .session import session_at
 from .state import write_atomically
 
 # Debian/Ubuntu packages that provide headless EGL rendering with Mesa.
@@ -48,7 +51,7 @@ class HeadlessRenderer:
     def __init__(self, ctx=None):
         self.ctx = ctx or create_egl_context()
         try:
-            self.scene = SceneRenderer(self.ctx)
+            self.renderer = SceneRenderer(self.ctx)
         except Exception:
             self.ctx.release()
             raise
@@ -60,18 +63,20 @@ class HeadlessRenderer:
             self._targets[key] = OffscreenTarget(self.ctx, size, samples)
         return self._targets[key]
 
-    def render(self, state, size=(640, 480), panels=False):
-        """The picture of ``state`` at ``size = (width, height)``: (H, W, 3) uint8.
+    def render(self, state, size=(640, 480), panels=False, time=0.0):
+        """The picture of ``state`` at ``size = (width, height)`` and ``time`` seconds: (H, W, 3) uint8.
 
         With ``panels``, the side panels are drawn too, as the window shows them.
+        The state itself is not changed.
         """
+        session = session_at(state, time)
         if panels:
-            return self._render_with_panels(state, size)
-        target = self._target(size, state.display.msaa_samples)
-        self.scene.render(state, target.framebuffer)
+            return self._render_with_panels(session, size)
+        target = self._target(size, session.state.display.msaa_samples)
+        self.renderer.render(session.scene(), target.framebuffer)
         return target.read_rgb()
 
-    def _render_with_panels(self, state, size):
+    def _render_with_panels(self, session, size):
         # PyOpenGL (used by imgui's renderer) must talk to the EGL context we made.
         if "OpenGL" not in sys.modules:
             os.environ["PYOPENGL_PLATFORM"] = "egl"
@@ -81,26 +86,24 @@ class HeadlessRenderer:
         from imgui_bundle import imgui
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
-        from .sync import OrientationSync
         from .ui.host import WindowFrame, create_imgui, draw_frame_ui
         from .ui.panels import UIContext
 
-        state = state.copy()
-        ui = UIContext(state=state, sync=OrientationSync(state))
+        ui = UIContext(session=session)
         window = OffscreenTarget(self.ctx, size, samples=0)  # like the window's own framebuffer
-        frame = WindowFrame(self.ctx, self.scene)
-        renderer = None
-        create_imgui(state.display)
+        frame = WindowFrame(self.ctx, self.renderer)
+        imgui_renderer = None
+        create_imgui(session.state.display)
         try:
-            renderer = ProgrammablePipelineRenderer()
+            imgui_renderer = ProgrammablePipelineRenderer()
             # Windows that size themselves appear on their second frame: draw two.
             for _ in range(2):
                 draw_data = draw_frame_ui(ui, size, 1.0 / 60.0)
-                frame.draw(ui, window.framebuffer, size, size, draw_data, renderer)
+                frame.draw(ui, window.framebuffer, size, size, draw_data, imgui_renderer)
             return window.read_rgb()
         finally:
-            if renderer is not None:
-                renderer.shutdown()
+            if imgui_renderer is not None:
+                imgui_renderer.shutdown()
             imgui.destroy_context()
             frame.release()
             window.release()
@@ -108,7 +111,7 @@ class HeadlessRenderer:
     def release(self):
         for target in self._targets.values():
             target.release()
-        self.scene.release()
+        self.renderer.release()
         self.ctx.release()
 
 
@@ -126,10 +129,10 @@ def save_png(image, path):
     write_atomically(path, png_bytes(image))
 
 
-def render_state(state, size=(640, 480)):
-    """One-shot convenience: render ``state`` in a fresh EGL context and release it."""
+def render_state(state, size=(640, 480), time=0.0):
+    """One-shot convenience: render ``state`` (at ``time`` seconds) in a fresh EGL context."""
     renderer = HeadlessRenderer()
     try:
-        return renderer.render(state, size)
+        return renderer.render(state, size, time=time)
     finally:
         renderer.release()

@@ -7,6 +7,7 @@ The window turns input events into these calls; they change a
 import numpy as np
 
 from . import camera as cam
+from .representations import wrap180
 
 ORBIT_DEG_PER_PIXEL = 0.4
 ZOOM_PER_WHEEL_STEP = 0.9
@@ -16,19 +17,13 @@ ARROW_AZIMUTH_STEP = 10.0    # the lecture's practice code: gCamAng += radians(1
 ARROW_ELEVATION_STEP = 5.0   # ... and gCamHeight += .1 (as an angle here)
 
 
-def _wrap180(angle):
-    """An angle in degrees mapped to [-180, 180)."""
-    wrapped = (angle + 180.0) % 360.0 - 180.0
-    return float(wrapped - 360.0 if wrapped >= 180.0 else wrapped)  # % can round up to 360
-
-
 def _clamp(value, low, high):
     return min(max(value, low), high)
 
 
 def orbit(camera, dx, dy):
     """Left drag by (dx, dy) pixels: turn around the target (drag right = scene turns right)."""
-    camera.azimuth_deg = _wrap180(camera.azimuth_deg - ORBIT_DEG_PER_PIXEL * dx)
+    camera.azimuth_deg = float(wrap180(camera.azimuth_deg - ORBIT_DEG_PER_PIXEL * dx))
     camera.elevation_deg = _clamp(camera.elevation_deg + ORBIT_DEG_PER_PIXEL * dy,
                                   -MAX_ELEVATION, MAX_ELEVATION)
 
@@ -52,7 +47,7 @@ def arrow_key(camera, key):
     """``key`` is "left", "right", "up" or "down", as in the lecture's practice code."""
     if key in ("left", "right"):
         step = ARROW_AZIMUTH_STEP if key == "right" else -ARROW_AZIMUTH_STEP
-        camera.azimuth_deg = _wrap180(camera.azimuth_deg + step)
+        camera.azimuth_deg = float(wrap180(camera.azimuth_deg + step))
     elif key in ("up", "down"):
         step = ARROW_ELEVATION_STEP if key == "up" else -ARROW_ELEVATION_STEP
         camera.elevation_deg = _clamp(camera.elevation_deg + step, -MAX_ELEVATION, MAX_ELEVATION)

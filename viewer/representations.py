@@ -33,8 +33,14 @@ class Readout:
 
 
 def wrap180(x):
-    """Angles in degrees mapped to (-180, 180]."""
-    return 180.0 - np.mod(180.0 - np.asarray(x, dtype=float), 360.0)
+    """Angles in degrees mapped to (-180, 180], the range of the Euler angles' outer angles.
+
+    The one angle-wrap of the project (the Euler readout, the animation and
+    the camera's azimuth use it).  ``np.mod`` of a tiny negative number can
+    round up to 360, which would give -180: that case is moved to +180.
+    """
+    wrapped = 180.0 - np.mod(180.0 - np.asarray(x, dtype=float), 360.0)
+    return np.where(wrapped <= -180.0, wrapped + 360.0, wrapped)
 
 
 def _unwrap_near(angles, reference):
@@ -164,12 +170,10 @@ def matrix_from_quaternion(q):
 
 def matrix_check(M, atol=1e-6):
     """What is wrong with M as a rotation matrix: a list of short reasons (empty = fine)."""
-    M = _finite(M, "the matrix entries")
+    orthogonality, det = (float(v) for v in rot.rotation_defects(_finite(M, "the matrix entries")))
     reasons = []
-    orthogonality = float(np.abs(M @ M.T - np.eye(3)).max())
     if orthogonality > atol:
         reasons.append(f"R R^T != I (off by up to {orthogonality:.3g})")
-    det = float(np.linalg.det(M))
     if abs(det - 1.0) > atol:
         reasons.append(f"det R = {det:.4g}, not +1" + (" (a reflection)" if det < 0 else ""))
     return reasons

@@ -40,7 +40,7 @@ __all__ = [
     "quat_to_matrix", "matrix_to_quat", "quat_multiply", "quat_conjugate",
     "quat_inverse", "quat_normalize", "quat_rotate", "axis_angle_to_quat",
     "quat_to_axis_angle", "quat_to_xyzw", "quat_from_xyzw",
-    "is_rotation_matrix", "orthonormalize", "geodesic_angle",
+    "is_rotation_matrix", "rotation_defects", "orthonormalize", "geodesic_angle",
     "slerp", "quat_slerp", "nlerp", "lerp_matrix", "lerp_euler", "lerp_rotvec",
 ]
 
@@ -90,11 +90,10 @@ def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
     R = _as_array(R, name, (3, 3))
     ok = is_rotation_matrix(R, atol=atol)
     if not np.all(ok):
-        bad = R[~ok][0] if R.ndim > 2 else R
-        ortho = np.abs(bad @ bad.T - np.eye(3)).max()
+        ortho, det = rotation_defects(R[~ok][0] if R.ndim > 2 else R)
         raise ValueError(
             f"{name} is not a rotation matrix: max |R R^T - I| = {ortho:.3g}, "
-            f"det R = {np.linalg.det(bad):.6g} (need R R^T = I and det R = +1 "
+            f"det R = {det:.6g} (need R R^T = I and det R = +1 "
             f"within {atol:g}); orthonormalize(R) gives the nearest rotation")
     return R
 
@@ -694,19 +693,27 @@ def quat_from_xyzw(q):
 # --------------------------------------------------------------------------
 
 @_in_blocks((3, 3))
-def is_rotation_matrix(R, *, atol=ROTATION_ATOL):
-    """True where R R^T = I and det R = +1, both within ``atol``.
+def rotation_defects(R):
+    """How far R is from a rotation: (max |R R^T - I|, det R), each of shape (...).
 
     R R^T = I says the rows are unit vectors at right angles to each other;
-    det R = r1 . (r2 x r3) = +1 excludes reflections.
-    ``R``: (..., 3, 3) finite; returns a bool array of shape (...).
+    det R = r1 . (r2 x r3) = +1 excludes reflections.  A rotation gives
+    (0, 1) up to rounding.  ``R``: (..., 3, 3) finite.
     """
     R = _as_array(R, "R", (3, 3))
     r1, r2, r3 = R[..., 0, :], R[..., 1, :], R[..., 2, :]
     error = np.abs(_dot(r1, r1) - 1.0)
     for a, b, want in ((r2, r2, 1.0), (r3, r3, 1.0), (r1, r2, 0.0), (r1, r3, 0.0), (r2, r3, 0.0)):
         error = np.maximum(error, np.abs(_dot(a, b) - want))
-    det = _dot(r1, np.cross(r2, r3))
+    return error, _dot(r1, np.cross(r2, r3))
+
+
+def is_rotation_matrix(R, *, atol=ROTATION_ATOL):
+    """True where R R^T = I and det R = +1, both within ``atol`` (see :func:`rotation_defects`).
+
+    ``R``: (..., 3, 3) finite; returns a bool array of shape (...).
+    """
+    error, det = rotation_defects(R)
     return (error <= atol) & (np.abs(det - 1.0) <= atol)
 
 

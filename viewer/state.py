@@ -1,14 +1,16 @@
 """ViewerState: everything a frame shows, and nothing else; saved as versioned JSON.
 
-The renderer draws a ViewerState; the window, the panels, the command line
-and lesson scripts change one.  The file format:
+The current mode (viewer.modes) turns a ViewerState into a scene description
+for the renderer; the window, the panels, the command line and lesson
+scripts change one.  The file format:
 
     {"format": "rotation-viewer-state", "version": 1,
      "orientation": {"matrix": [[...], [...], [...]]},   # or {"quaternion_wxyz": [w, x, y, z]}
      "camera":  {"azimuth_deg": 35, "elevation_deg": 20, "distance": 4.6, ...},
      "display": {"show_global_axes": true, ...},
      "euler":   {"order": "ZYX", "intrinsic": true, "angles_deg": [30, 30, 0]},
-     "mode": "explore"}
+     "mode": "explore",
+     "explore": {"playing": false, ...}}                  # one section per mode with settings
 
 "version" is required; every other section and field is optional on load
 (defaults fill in).  An unknown field, a wrong type or an out-of-range value
@@ -17,49 +19,54 @@ is an error that names the field.
 
 import dataclasses
 import json
-import math
 import os
 import tempfile
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import modes
 from . import rotations as rot
+from .settings import (Boolean, Choice, Number, Optional, SettingsError, Vector, section_from_dict,
+                       section_to_dict, setting)
 
 STATE_FORMAT = "rotation-viewer-state"
 STATE_VERSION = 1
-MODES = ("explore",)
 BACKGROUNDS = ("light", "dark")
 MSAA_CHOICES = (0, 2, 4, 8, 16)  # more than the GPU offers is clamped to what it offers
 UI_SCALE_RANGE = (0.5, 4.0)      # the text-size slider, the +/- keys and --ui-scale share it
 
 
-class StateError(ValueError):
+class StateError(SettingsError):
     """A state file or dict that cannot be used; the message names the field."""
 
 
 @dataclass
 class Camera:
     """Orbit camera around ``target`` (see viewer.camera.orbit_eye)."""
-    azimuth_deg: float = 35.0      # about world y, from +z towards +x
-    elevation_deg: float = 20.0    # above the x-z plane
-    distance: float = 4.6          # from the target, world units
-    target: tuple = (0.0, 0.0, 0.0)
-    fovy_deg: float = 45.0         # gluPerspective(45, ...) as in the lecture
-    near: float = 0.1
-    far: float = 100.0
+    azimuth_deg: float = setting(35.0, Number())                        # about world y, from +z towards +x
+    elevation_deg: float = setting(20.0, Number(-89.9, 89.9))           # above the x-z plane
+    distance: float = setting(4.6, Number(0.0, 1e4, low_open=True))     # from the target, world units
+    target: tuple = setting((0.0, 0.0, 0.0), Vector(3))
+    fovy_deg: float = setting(45.0, Number(1.0, 170.0))                 # gluPerspective(45, ...) as in the lecture
+    near: float = setting(0.1, Number(0.0, 1e4, low_open=True))
+    far: float = setting(100.0, Number(0.0, 1e6, low_open=True))
+
+    def check_together(self, name):
+        if self.far <= self.near:
+            raise StateError(f"field '{name}.far' must be > near ({self.near}), got {self.far!r}")
 
 
 @dataclass
 class Display:
     """What is drawn, and how."""
-    show_global_axes: bool = True  # world x/y/z in red/green/blue
-    show_local_axes: bool = True   # the object's own frame, thinner
-    show_grid: bool = True         # the x-z ground grid
-    show_cubes: bool = True        # the lecture's four cubes
-    background: str = "light"      # "light" projects best in a lit room
-    msaa_samples: int = 4          # anti-aliasing; clamped to what the GPU offers
-    ui_scale: float = 1.0          # panel text size: 2.0 for the back of a lecture hall
+    show_global_axes: bool = setting(True, Boolean())   # world x/y/z in red/green/blue
+    show_local_axes: bool = setting(True, Boolean())    # the object's own frame, thinner
+    show_grid: bool = setting(True, Boolean())          # the x-z ground grid
+    show_cubes: bool = setting(True, Boolean())         # the lecture's four cubes
+    background: str = setting("light", Choice(*BACKGROUNDS))  # "light" projects best in a lit room
+    msaa_samples: int = setting(4, Choice(*MSAA_CHOICES))     # anti-aliasing; clamped to what the GPU offers
+    ui_scale: float = setting(1.0, Number(*UI_SCALE_RANGE))   # panel text size: 2.0 for a lecture hall
 
 
 @dataclass
@@ -71,9 +78,24 @@ class EulerSettings:
     (15, 90, 0) are one matrix.  On load they are used only if they give the
     orientation's matrix; otherwise the matrix wins.
     """
-    order: str = "ZYX"
-    intrinsic: bool = True
-    angles_deg: tuple = None
+    order: str = setting("ZYX", Choice(*rot.EULER_ORDERS))
+    intrinsic: bool = setting(True, Boolean())
+    angles_deg: tuple = setting(None, Optional(Vector(3)))
+
+
+#: The sections of the file that are settings dataclasses: (name in the file, dataclass).
+#: ViewerState has one attribute per core section; each mode's section is in
+#: ``ViewerState.mode_settings[mode name]``.
+CORE_SECTIONS = (("camera", Camera), ("display", Display), ("euler", EulerSettings))
+
+
+def mode_sections():
+    """(mode name, settings dataclass) of every registered mode that has settings."""
+    return tuple((mode.name, mode.settings) for mode in modes.REGISTRY.values() if mode.settings)
+
+
+def default_mode_settings():
+    return {name: cls() for name, cls in mode_sections()}
 
 
 def lecture_orientation():
@@ -83,15 +105,21 @@ def lecture_orientation():
 
 @dataclass
 class ViewerState:
-    """The one input of a frame."""
+    """Everything the viewer shows: the input of a mode's scene, saved as one file."""
     orientation: np.ndarray = field(default_factory=lecture_orientation)  # (3, 3) rotation
     camera: Camera = field(default_factory=Camera)
     display: Display = field(default_factory=Display)
     euler: EulerSettings = field(default_factory=EulerSettings)
     mode: str = "explore"
+    mode_settings: dict = field(default_factory=default_mode_settings)  # {mode name: its settings}
 
     def copy(self):
         return state_from_dict(state_to_dict(self))
+
+    def replace_with(self, other):
+        """Take every field of ``other`` (after loading a file: the same object, new contents)."""
+        for f in dataclasses.fields(self):
+            setattr(self, f.name, getattr(other, f.name))
 
 
 # --------------------------------------------------------------------------
@@ -100,52 +128,23 @@ class ViewerState:
 
 def state_to_dict(state):
     """A JSON-ready dict of ``state`` (matrix rows as lists of floats)."""
-    return {
-        "format": STATE_FORMAT,
-        "version": STATE_VERSION,
-        "orientation": {"matrix": np.asarray(state.orientation, dtype=float).tolist()},
-        "camera": {**dataclasses.asdict(state.camera), "target": list(state.camera.target)},
-        "display": dataclasses.asdict(state.display),
-        "euler": {"order": state.euler.order, "intrinsic": state.euler.intrinsic,
-                  **({"angles_deg": [float(a) for a in state.euler.angles_deg]}
-                     if state.euler.angles_deg is not None else {})},
-        "mode": state.mode,
-    }
-
-
-def _number(value, name, *, low=-math.inf, high=math.inf, low_open=False):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        raise StateError(f"field '{name}' must be a finite number, got {value!r}")
-    if value < low or value > high or (low_open and value == low):
-        bound = f"> {low}" if low_open else f">= {low}"
-        raise StateError(f"field '{name}' must be {bound} and <= {high}, got {value!r}")
-    return float(value)
-
-
-def _boolean(value, name):
-    if not isinstance(value, bool):
-        raise StateError(f"field '{name}' must be true or false, got {value!r}")
-    return value
-
-
-def _choice(value, name, choices):
-    if value not in choices:
-        raise StateError(f"field '{name}' must be one of {', '.join(map(repr, choices))}, got {value!r}")
-    return value
-
-
-def _section(data, name, known):
-    section = data.get(name, {})
-    if not isinstance(section, dict):
-        raise StateError(f"field '{name}' must be an object, got {type(section).__name__}")
-    unknown = sorted(set(section) - set(known))
-    if unknown:
-        raise StateError(f"unknown field '{name}.{unknown[0]}' (known: {', '.join(known)})")
-    return section
+    data = {"format": STATE_FORMAT, "version": STATE_VERSION,
+            "orientation": {"matrix": np.asarray(state.orientation, dtype=float).tolist()}}
+    for name, _ in CORE_SECTIONS:
+        data[name] = section_to_dict(getattr(state, name))
+    data["mode"] = state.mode
+    for name, _ in mode_sections():
+        data[name] = section_to_dict(state.mode_settings[name])
+    return data
 
 
 def _orientation(data):
-    section = _section(data, "orientation", ("matrix", "quaternion_wxyz"))
+    section = data.get("orientation", {})
+    if not isinstance(section, dict):
+        raise StateError(f"field 'orientation' must be an object, got {type(section).__name__}")
+    unknown = sorted(set(section) - {"matrix", "quaternion_wxyz"})
+    if unknown:
+        raise StateError(f"unknown field 'orientation.{unknown[0]}' (known: matrix, quaternion_wxyz)")
     if len(section) > 1:
         raise StateError("field 'orientation' must give either 'matrix' or 'quaternion_wxyz', not both")
     try:
@@ -160,53 +159,6 @@ def _orientation(data):
     return lecture_orientation()
 
 
-def _camera(data):
-    section = _section(data, "camera", [f.name for f in dataclasses.fields(Camera)])
-    c = Camera()
-    get = section.get
-    c.azimuth_deg = _number(get("azimuth_deg", c.azimuth_deg), "camera.azimuth_deg")
-    c.elevation_deg = _number(get("elevation_deg", c.elevation_deg), "camera.elevation_deg",
-                              low=-89.9, high=89.9)
-    c.distance = _number(get("distance", c.distance), "camera.distance", low=0.0, high=1e4, low_open=True)
-    target = get("target", list(c.target))
-    if not isinstance(target, (list, tuple)) or len(target) != 3:
-        raise StateError(f"field 'camera.target' must be a list of 3 numbers, got {target!r}")
-    c.target = tuple(_number(v, f"camera.target[{i}]") for i, v in enumerate(target))
-    c.fovy_deg = _number(get("fovy_deg", c.fovy_deg), "camera.fovy_deg", low=1.0, high=170.0)
-    c.near = _number(get("near", c.near), "camera.near", low=0.0, high=1e4, low_open=True)
-    c.far = _number(get("far", c.far), "camera.far", low=c.near, high=1e6, low_open=True)
-    return c
-
-
-def _display(data):
-    section = _section(data, "display", [f.name for f in dataclasses.fields(Display)])
-    d = Display()
-    for flag in ("show_global_axes", "show_local_axes", "show_grid", "show_cubes"):
-        setattr(d, flag, _boolean(section.get(flag, getattr(d, flag)), f"display.{flag}"))
-    d.background = _choice(section.get("background", d.background), "display.background", BACKGROUNDS)
-    samples = section.get("msaa_samples", d.msaa_samples)
-    if type(samples) is not int or samples not in MSAA_CHOICES:
-        raise StateError(f"field 'display.msaa_samples' must be one of "
-                         f"{', '.join(map(str, MSAA_CHOICES))}, got {samples!r}")
-    d.msaa_samples = samples
-    d.ui_scale = _number(section.get("ui_scale", d.ui_scale), "display.ui_scale", low=UI_SCALE_RANGE[0],
-                         high=UI_SCALE_RANGE[1])
-    return d
-
-
-def _euler(data):
-    section = _section(data, "euler", ("order", "intrinsic", "angles_deg"))
-    e = EulerSettings()
-    e.order = _choice(section.get("order", e.order), "euler.order", rot.EULER_ORDERS)
-    e.intrinsic = _boolean(section.get("intrinsic", e.intrinsic), "euler.intrinsic")
-    angles = section.get("angles_deg")
-    if angles is not None:
-        if not isinstance(angles, (list, tuple)) or len(angles) != 3:
-            raise StateError(f"field 'euler.angles_deg' must be a list of 3 numbers, got {angles!r}")
-        e.angles_deg = tuple(_number(v, f"euler.angles_deg[{i}]") for i, v in enumerate(angles))
-    return e
-
-
 def state_from_dict(data):
     """A ViewerState from a dict as written by :func:`state_to_dict`."""
     if not isinstance(data, dict):
@@ -219,12 +171,20 @@ def state_from_dict(data):
     if type(version) is not int or version != STATE_VERSION:
         raise StateError(f"field 'version' is {version!r}, but this viewer reads version "
                          f"{STATE_VERSION} only")
-    known = ("format", "version", "orientation", "camera", "display", "euler", "mode")
+    sections = CORE_SECTIONS + mode_sections()
+    known = ("format", "version", "orientation", *(name for name, _ in CORE_SECTIONS), "mode",
+             *(name for name, _ in mode_sections()))
     unknown = sorted(set(data) - set(known))
     if unknown:
         raise StateError(f"unknown field '{unknown[0]}' (known: {', '.join(known)})")
-    return ViewerState(orientation=_orientation(data), camera=_camera(data), display=_display(data),
-                       euler=_euler(data), mode=_choice(data.get("mode", "explore"), "mode", MODES))
+    try:
+        loaded = {name: section_from_dict(cls, data.get(name, {}), name) for name, cls in sections}
+        mode = Choice(*modes.names())(data.get("mode", "explore"), "mode")
+    except SettingsError as exc:
+        raise StateError(str(exc)) from None
+    return ViewerState(orientation=_orientation(data), mode=mode,
+                       **{name: loaded[name] for name, _ in CORE_SECTIONS},
+                       mode_settings={name: loaded[name] for name, _ in mode_sections()})
 
 
 # --------------------------------------------------------------------------

@@ -21,10 +21,3 @@ def set_matrix(program, name, M):
     """Set the mat4/mat3 uniform ``name`` of ``program`` to the numpy matrix M."""
     program[name].write(matrix_bytes(M))
 
-
-def model_matrix(R=np.eye(3), translation=(0.0, 0.0, 0.0), scale=1.0):
-    """4x4 model matrix  T(translation) [R * scale]: model space -> world space."""
-    M = np.eye(4)
-    M[:3, :3] = np.asarray(R, dtype=np.float64) * scale
-    M[:3, 3] = translation
-    return M

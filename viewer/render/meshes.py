@@ -69,6 +69,40 @@ def cone(segments=24):
     return np.array(vertices, dtype="f4"), np.array(indices, dtype="i4")
 
 
+def sphere(segments=32, rings=16):
+    """A sphere of radius 1 centred at the origin (latitude-longitude), smooth normals."""
+    theta = np.linspace(0.0, np.pi, rings + 1)               # from +z down to -z
+    phi = np.linspace(0.0, 2.0 * np.pi, segments + 1)        # the seam's vertices are doubled
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    points = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], axis=-1).reshape(-1, 3)
+    vertices = np.concatenate([points, points], axis=-1).astype("f4")  # normal = position
+    indices = []
+    for i in range(rings):
+        for j in range(segments):
+            a, b = i * (segments + 1) + j, (i + 1) * (segments + 1) + j
+            indices += [(a, b, b + 1), (a, b + 1, a + 1)]
+    return vertices, np.array(indices, dtype="i4")
+
+
+def torus(tube_radius=0.05, segments=96, tube_segments=16):
+    """A ring of radius 1 about the z axis (in the x-y plane), tube radius ``tube_radius``."""
+    if not 0.0 < tube_radius < 1.0:
+        raise ValueError(f"the tube radius must be in (0, 1), got {tube_radius!r}")
+    u = np.linspace(0.0, 2.0 * np.pi, segments + 1)          # around the ring
+    v = np.linspace(0.0, 2.0 * np.pi, tube_segments + 1)     # around the tube
+    uu, vv = np.meshgrid(u, v, indexing="ij")
+    ring_direction = np.stack([np.cos(uu), np.sin(uu), np.zeros_like(uu)], axis=-1)
+    normals = np.cos(vv)[..., None] * ring_direction + np.sin(vv)[..., None] * np.array([0.0, 0.0, 1.0])
+    points = ring_direction + tube_radius * normals
+    vertices = np.concatenate([points, normals], axis=-1).reshape(-1, 6).astype("f4")
+    indices = []
+    for i in range(segments):
+        for j in range(tube_segments):
+            a, b = i * (tube_segments + 1) + j, (i + 1) * (tube_segments + 1) + j
+            indices += [(a, b, b + 1), (a, b + 1, a + 1)]
+    return vertices, np.array(indices, dtype="i4")
+
+
 def grid_lines(half_size=2.0, step=0.25):
     """Line segments of a square grid in the x-z plane (y = 0): (n, 3) float32 endpoints."""
     ticks = np.arange(-half_size, half_size + step / 2, step)

@@ -31,9 +31,11 @@ def read_shader(filename):
 
 
 def load_program(ctx, name):
-    """Compile ``shaders/<name>.vert`` + ``shaders/<name>.frag`` into a moderngl Program."""
+    """Compile ``shaders/<name>.vert`` + ``.frag`` (and ``.geom`` if there is one) into a Program."""
+    geometry = f"{name}.geom" if (shader_dir() / f"{name}.geom").is_file() else None
     try:
         return ctx.program(vertex_shader=read_shader(f"{name}.vert"),
+                           geometry_shader=read_shader(geometry) if geometry else None,
                            fragment_shader=read_shader(f"{name}.frag"))
     except Exception as exc:  # moderngl raises its own Error with the GLSL log
         if isinstance(exc, ShaderError):

@@ -16,6 +16,27 @@ import numpy as np
 from .shaders import load_program
 
 
+def read_rgb(framebuffer):
+    """The pixels of a single-sampled ``framebuffer`` as (H, W, 3) uint8, top row first."""
+    width, height = framebuffer.size
+    raw = framebuffer.read(components=3, alignment=1)
+    return np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1].copy()
+
+
+def read_screen_rgb(ctx, size):
+    """The window's pixels (``ctx.screen``, ``size`` = its framebuffer size) as (H, W, 3) uint8.
+
+    Read through a plain framebuffer: should a driver make the window's own
+    one multisampled anyway, a direct read gives unblended pixels and a GL error.
+    """
+    plain = ctx.simple_framebuffer(tuple(size), components=4)
+    try:
+        ctx.copy_framebuffer(plain, ctx.screen)
+        return read_rgb(plain)
+    finally:
+        plain.release()
+
+
 class OffscreenTarget:
     """A colour + depth framebuffer of ``size = (width, height)``, MSAA if asked.
 
@@ -52,9 +73,7 @@ class OffscreenTarget:
     def read_rgb(self):
         """The rendered picture as an (H, W, 3) uint8 array, top row first."""
         self.resolve()
-        raw = self._resolved.read(components=3, alignment=1)
-        width, height = self.size
-        return np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1].copy()
+        return read_rgb(self._resolved)
 
     def present(self, framebuffer, origin=(0, 0)):
         """Copy the picture, pixel for pixel, into ``framebuffer`` with its corner at ``origin``."""

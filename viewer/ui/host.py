@@ -9,7 +9,8 @@ panels is the window's picture, pixel for pixel.
 from imgui_bundle import imgui
 
 from ..render import OffscreenTarget
-from .panels import apply_style, draw_panels
+from .panels import draw_panels
+from .style import apply_style
 
 BASE_FONT_SIZE = 17.0
 
@@ -25,7 +26,15 @@ def create_imgui(display):
 
 
 def draw_frame_ui(ui, display_size, dt):
-    """One imgui frame of panels for a window of ``display_size`` (logical pixels)."""
+    """One imgui frame of panels for a window of ``display_size`` (logical pixels).
+
+    The theme and text size follow the state: when a panel, a key or a
+    loaded file changed them, they are applied here, before the frame.
+    """
+    display = ui.state.display
+    if ui.applied_style != (display.ui_scale, display.background):
+        apply_style(display.ui_scale, display.background)
+        ui.applied_style = (display.ui_scale, display.background)
     io = imgui.get_io()
     io.display_size = imgui.ImVec2(*display_size)
     io.delta_time = max(dt, 1e-4)
@@ -59,9 +68,9 @@ class WindowFrame:
     scene.
     """
 
-    def __init__(self, ctx, scene):
+    def __init__(self, ctx, renderer):
         self.ctx = ctx
-        self.scene = scene
+        self.renderer = renderer  # a viewer.render.SceneRenderer
         self._target = None
 
     def _scene_target(self, size, samples):
@@ -76,7 +85,7 @@ class WindowFrame:
         """Draw into ``framebuffer``; returns the scene viewport (x, y, w, h)."""
         x, y, w, h = scene_viewport(ui, framebuffer_size, display_size)
         target = self._scene_target((w, h), ui.state.display.msaa_samples)
-        self.scene.render(ui.state, target.framebuffer)
+        self.renderer.render(ui.session.scene(), target.framebuffer)
         framebuffer.use()
         self.ctx.viewport = (0, 0, *framebuffer_size)
         framebuffer.clear(0.5, 0.5, 0.5, 1.0)

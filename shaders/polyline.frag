@@ -1,0 +1,10 @@
+#version 330 core
+// A flat colour: polylines are never lit.
+
+uniform vec4 u_color;
+
+out vec4 f_color;
+
+void main() {
+    f_color = u_color;
+}

@@ -1,0 +1,109 @@
+"""The one table of key bindings: the window's key handler and the help overlay both read it.
+
+Keys are named as the window reports them, with no glfw here: letters
+"A".."Z", digits "0".."9", "left" "right" "up" "down", "space", "escape",
+"+" and "-" (the main and the keypad keys alike), "F1".."F12".  An action is
+``action(ui, key, shift)``, with ``ui`` the panels' context
+(viewer.ui.panels.UIContext: the session, the host's actions and the help
+flag).  A mode adds rows through its registry entry (``Mode.keys``).
+"""
+
+from dataclasses import dataclass
+from typing import Callable
+
+from . import orbit
+
+
+@dataclass(frozen=True)
+class KeyBinding:
+    keys: tuple          # the key names that trigger it
+    label: str           # how the help overlay writes the keys
+    does: str            # what it does, for the help overlay
+    action: Callable     # (ui, key, shift) -> None
+    ctrl: bool = False   # True: only with ctrl held; False: only without
+
+
+# Mouse input is handled by the window itself; listed here so the help shows it.
+MOUSE_HELP = (
+    ("left drag", "orbit the camera"),
+    ("right/middle drag, shift+drag", "pan"),
+    ("wheel", "zoom"),
+)
+
+_ARROWS = {"left": "left", "right": "right", "up": "up", "down": "down"}
+_STEPS = {"1": (0, "global"), "2": (1, "global"), "3": (2, "global"),
+          "4": (0, "local"), "5": (1, "local"), "6": (2, "local")}
+
+
+def _arrow(ui, key, shift):
+    orbit.arrow_key(ui.state.camera, _ARROWS[key])
+
+
+def _step(ui, key, shift):
+    axis, frame = _STEPS[key]
+    ui.sync.step(axis, -ui.step_deg if shift else ui.step_deg, frame)
+
+
+def _text_size(ui, key, shift):
+    ui.session.scale_text(1.15 if key == "+" else 1 / 1.15)
+
+
+def _escape(ui, key, shift):
+    if ui.show_help:
+        ui.show_help = False
+    elif ui.actions.quit:
+        ui.actions.quit()
+
+
+def _toggle_help(ui, key, shift):
+    ui.show_help = not ui.show_help
+
+
+def _host(name, *args):
+    """An action that calls the host's ``name`` (fullscreen, screenshot, ...), if it has one."""
+    def action(ui, key, shift):
+        method = getattr(ui.actions, name)
+        if method:
+            method(*(getattr(ui, a) for a in args))
+    return action
+
+
+CAMERA_KEYS = (
+    KeyBinding(("left", "right"), "left/right arrows", "camera angle (as in the lecture)", _arrow),
+    KeyBinding(("up", "down"), "up/down arrows", "camera height (as in the lecture)", _arrow),
+    KeyBinding(("R",), "R", "reset the camera", lambda ui, key, shift: ui.session.reset_camera()),
+)
+
+ORIENTATION_KEYS = (
+    KeyBinding(("1", "2", "3"), "1 2 3 / shift+1 2 3", "turn +/- about global x y z", _step),
+    KeyBinding(("4", "5", "6"), "4 5 6 / shift+4 5 6", "turn +/- about local x y z", _step),
+)
+
+CLASSROOM_KEYS = (
+    KeyBinding(("+", "-"), "+ / -", "bigger / smaller text", _text_size),
+    KeyBinding(("F11", "F"), "F11 or F", "fullscreen", _host("toggle_fullscreen")),
+    KeyBinding(("F12", "P"), "F12 or P", "screenshot PNG of the window", _host("screenshot")),
+    KeyBinding(("S",), "ctrl+S", "save the state file", _host("save_state", "state_path"), ctrl=True),
+    KeyBinding(("O",), "ctrl+O", "load the state file", _host("load_state", "state_path"), ctrl=True),
+    KeyBinding(("H", "F1"), "H or F1", "this help", _toggle_help),
+    KeyBinding(("escape",), "Esc", "close help, or quit", _escape),
+)
+
+
+def bindings(mode):
+    """Every binding in force in ``mode`` (a viewer.modes.Mode), in the help's order."""
+    return CAMERA_KEYS + tuple(mode.keys) + ORIENTATION_KEYS + CLASSROOM_KEYS
+
+
+def help_rows(mode):
+    """(keys, what they do) rows for the help overlay: the mouse, then every key binding."""
+    return MOUSE_HELP + tuple((b.label, b.does) for b in bindings(mode))
+
+
+def press(ui, key, ctrl=False, shift=False):
+    """Run the binding of ``key`` in the session's current mode; True if there was one."""
+    for binding in bindings(ui.session.mode):
+        if key in binding.keys and binding.ctrl == bool(ctrl):
+            binding.action(ui, key, shift)
+            return True
+    return False

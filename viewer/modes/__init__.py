@@ -1,0 +1,50 @@
+"""The teaching modes and their registry: the one place that lists them.
+
+A mode is a module pair plus one entry in :data:`REGISTRY`:
+
+* ``viewer/modes/NAME.py`` turns the state at time t into a scene
+  description (``build_scene(state, t) -> viewer.scene.Scene``), numpy only;
+  it may own a settings dataclass (its section of the state file), an
+  ``advance(session, dt)`` for its animation and key bindings of its own;
+* ``viewer/ui/NAME_panel.py`` holds its panel sections (imgui).
+
+The window, headless mode, the command line and the renderer never ask
+which mode is on: they ask the registry for the current mode's functions.
+"""
+
+from dataclasses import dataclass
+from typing import Callable, Optional
+
+from . import explore
+
+
+@dataclass(frozen=True)
+class Mode:
+    name: str                    # the state's "mode" field and --mode NAME
+    title: str                   # the mode menu's entry
+    summary: str                 # one line for --help and the README
+    build_scene: Callable        # (state, t) -> viewer.scene.Scene
+    panel: str                   # the module in viewer/ui/ with the panel's SECTIONS
+    settings: Optional[type] = None        # dataclass: the mode's section of the state file
+    advance: Optional[Callable] = None     # (session, dt): move the mode's animation on
+    is_animating: Optional[Callable] = None  # (state) -> bool: frames must keep coming
+    keys: tuple = ()             # viewer.keys.KeyBinding rows the mode adds
+
+
+REGISTRY = {mode.name: mode for mode in (
+    Mode("explore", "Explore", "the lecture's cube scene: one orientation, every representation",
+         explore.build_scene, panel="explore_panel", settings=explore.ExploreSettings,
+         advance=explore.advance, is_animating=explore.is_animating, keys=explore.KEYS),
+)}
+
+
+def names():
+    return tuple(REGISTRY)
+
+
+def get(name):
+    """The mode called ``name``; ValueError naming the modes there are."""
+    try:
+        return REGISTRY[name]
+    except KeyError:
+        raise ValueError(f"unknown mode {name!r}; the modes are {', '.join(REGISTRY)}") from None

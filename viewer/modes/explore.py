@@ -1,0 +1,64 @@
+"""The explore mode: the lecture's practice scene, one orientation, every representation.
+
+The scene: the world axes, the lecture's four cubes turned by the
+orientation R, the object's own axes and the ground grid, seen by the orbit
+camera.  Its animation is the lecture's practice motion: one Euler angle
+follows time (``xang = t``, one radian per second).
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import scene as sd
+from ..keys import KeyBinding
+from ..representations import wrap180
+from ..settings import Boolean, Choice, Number, setting
+from . import parts
+
+
+@dataclass
+class ExploreSettings:
+    """The explore mode's section of the state: the practice animation."""
+    playing: bool = setting(False, Boolean())                     # space plays / pauses
+    speed_deg_per_s: float = setting(57.3, Number(-720.0, 720.0))  # xang = t: one radian per second
+    angle_index: int = setting(2, Choice(0, 1, 2))                # the third angle: roll (x) for ZYX
+
+
+def build_scene(state, t):
+    """The picture of ``state``: one view through the orbit camera (t plays no part here)."""
+    R = np.asarray(state.orientation, dtype=np.float64)
+    display = state.display
+    items = []
+    if display.show_global_axes:
+        items += parts.global_axes()
+    if display.show_cubes:
+        items += parts.lecture_cubes(parts.model_matrix(R))
+    if display.show_local_axes:
+        items += parts.local_axes(R)
+    if display.show_grid:
+        items.append(parts.ground_grid(display.background))
+    view = sd.View(sd.ViewCamera.orbit(state.camera), items)
+    return sd.Scene([view], background=parts.BACKGROUNDS[display.background])
+
+
+def advance(session, dt):
+    """Move the animated Euler angle by speed * dt, through the panels' sync model."""
+    settings = session.state.mode_settings["explore"]
+    if not settings.playing or dt <= 0:
+        return
+    angles = np.array(session.sync.euler_deg, dtype=float)
+    angles[settings.angle_index] = wrap180(angles[settings.angle_index] + settings.speed_deg_per_s * dt)
+    session.sync.set_euler(angles, keep_messages=True)
+
+
+def is_animating(state):
+    return state.mode_settings["explore"].playing
+
+
+def _toggle_play(ui, key, shift):
+    settings = ui.state.mode_settings["explore"]
+    settings.playing = not settings.playing
+
+
+KEYS = (KeyBinding(("space",), "space", "play / pause the animation", _toggle_play),)

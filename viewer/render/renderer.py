@@ -1,0 +1,299 @@
+"""Draws a scene description (``viewer.scene.Scene``) into a given framebuffer.
+
+The renderer knows meshes, lines, text and cameras, and nothing about
+states, modes, windows or panels.  Per view, in this order:
+
+1. opaque mesh items, in list order, depth-tested and depth-writing;
+2. grids, then opaque polylines (blended edges, no depth writes);
+3. transparent meshes and polylines, sorted back to front, no depth writes;
+4. labels and the view's caption, on top of everything.
+
+Normals go through the cofactor matrix of the model's 3x3 part, which is
+defined for every matrix (a shear, a scale, a singular flattening); where
+the matrix is invertible that is the inverse transpose (up to a scale the
+shader normalises away).
+"""
+
+from collections import OrderedDict
+
+import moderngl
+import numpy as np
+
+from .. import camera as cam
+from .. import scene as sd
+from . import meshes
+from .gl_matrix import set_matrix
+from .shaders import load_program
+from .text import text_mask
+
+# One point light, placed relative to the camera (up, right and behind it) so
+# that the faces the class sees are lit from every orbit angle.
+LIGHT_IN_EYE_SPACE = np.array([2.5, 4.0, 2.0])
+AMBIENT, DIFFUSE, SPECULAR, SHININESS = 0.22, 0.72, 0.30, 32.0
+
+# Where each mesh kind's centre lies in model space (for sorting transparent items).
+_MESH_CENTRES = {"cylinder": (0.0, 0.0, 0.5), "cone": (0.0, 0.0, 0.5)}
+_TEXT_CACHE_SIZE = 256   # text textures kept; labels whose numbers change make new ones
+_CAPTION_MARGIN = 8      # pixels between a view's corner and its caption
+
+
+def normal_matrix(M):
+    """The matrix that takes model-space normals to world space, for any 4x4 model matrix M.
+
+    The cofactor matrix cof(A) = det(A) A^-T of A = M[:3, :3] exists even
+    where A is singular; where A is invertible A^-T itself is used (the same
+    directions; the shader normalises).  Faces that a singular A flattens
+    edge-on get the zero normal, which the shader handles.
+    """
+    A = np.asarray(M, dtype=np.float64)[:3, :3]
+    scale = float(np.abs(A).max())
+    if scale > 0.0 and abs(np.linalg.det(A)) > 1e-9 * scale ** 3:
+        return np.linalg.inv(A).T
+    cofactor = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            minor = np.delete(np.delete(A, i, axis=0), j, axis=1)
+            cofactor[i, j] = (-1) ** (i + j) * (minor[0, 0] * minor[1, 1] - minor[0, 1] * minor[1, 0])
+    return cofactor
+
+
+class _Mesh:
+    def __init__(self, ctx, program, vertices, indices):
+        self.vbo = ctx.buffer(vertices.tobytes())
+        self.ibo = ctx.buffer(indices.tobytes())
+        self.vao = ctx.vertex_array(program, [(self.vbo, "3f 3f", "in_position", "in_normal")],
+                                    index_buffer=self.ibo)
+
+    def release(self):
+        for obj in (self.vao, self.vbo, self.ibo):
+            obj.release()
+
+
+def _mesh_data(kind, args):
+    if kind == "torus":
+        return meshes.torus(*args)
+    return getattr(meshes, kind)(*args)
+
+
+class SceneRenderer:
+    """Draws Scenes into framebuffers; owns only GL resources, never a context."""
+
+    def __init__(self, ctx):
+        self.ctx = ctx
+        self.mesh_program = load_program(ctx, "phong_mesh")
+        self.grid_program = load_program(ctx, "ground_grid")
+        self.line_program = load_program(ctx, "polyline")
+        self.text_program = load_program(ctx, "text_label")
+        for name, value in (("u_ambient", AMBIENT), ("u_diffuse", DIFFUSE),
+                            ("u_specular", SPECULAR), ("u_shininess", SHININESS)):
+            self.mesh_program[name].value = value  # the material and light never change
+        self._meshes = {}
+        self._grids = {}
+        self._texts = OrderedDict()
+        self._quad = ctx.vertex_array(self.text_program, [])
+        self._line_vbo = None
+
+    # -- resources, made on first use ------------------------------------------------
+
+    def _mesh(self, kind, args):
+        key = (kind, tuple(args))
+        if key not in self._meshes:
+            self._meshes[key] = _Mesh(self.ctx, self.mesh_program, *_mesh_data(kind, args))
+        return self._meshes[key]
+
+    def _grid(self, half_size, step):
+        key = (half_size, step)
+        if key not in self._grids:
+            lines = meshes.grid_lines(half_size, step)
+            vbo = self.ctx.buffer(lines.tobytes())
+            vao = self.ctx.vertex_array(self.grid_program, [(vbo, "3f", "in_position")])
+            self._grids[key] = (vbo, vao, float(np.abs(lines).max()) * 1.2)
+        return self._grids[key]
+
+    def _text(self, text, size):
+        key = (text, int(round(size)))
+        if key in self._texts:
+            self._texts.move_to_end(key)
+            return self._texts[key]
+        mask = text_mask(text, size)
+        texture = self.ctx.texture((mask.shape[1], mask.shape[0]), 1, mask.tobytes(), alignment=1)
+        texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        self._texts[key] = texture
+        if len(self._texts) > _TEXT_CACHE_SIZE:
+            _, oldest = self._texts.popitem(last=False)
+            oldest.release()
+        return texture
+
+    # -- drawing ---------------------------------------------------------------------
+
+    def render(self, scene, framebuffer):
+        """Draw ``scene`` (a viewer.scene.Scene) into the whole of ``framebuffer``."""
+        ctx = self.ctx
+        framebuffer.use()
+        width, height = framebuffer.size
+        ctx.viewport = (0, 0, width, height)
+        framebuffer.clear(*scene.background[:3], 1.0, depth=1.0)
+        for view in scene.views:
+            self._render_view(view, framebuffer, width, height)
+        ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
+        ctx.depth_mask = True
+
+    def _render_view(self, view, framebuffer, width, height):
+        ctx = self.ctx
+        x, top, w, h = view.pixel_rect(width, height)
+        y = height - top - h  # OpenGL counts rows from the bottom
+        ctx.viewport = (x, y, w, h)
+        if view.background is not None:
+            ctx.scissor = (x, y, w, h)
+            framebuffer.clear(*view.background[:3], 1.0, depth=1.0, viewport=(x, y, w, h))
+            ctx.scissor = None
+
+        # world -> eye space (V), eye -> clip space (P): the matrices the tests project with.
+        V = view.camera.view
+        P = view.camera.projection(w / max(h, 1))
+        eye = np.linalg.inv(V)[:3, 3]  # the camera position, world space
+
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.depth_func = "<"
+        program = self.mesh_program
+        set_matrix(program, "u_view", V)
+        set_matrix(program, "u_projection", P)
+        program["u_eye_position"].value = tuple(eye)
+        light = np.linalg.inv(V) @ np.append(LIGHT_IN_EYE_SPACE, 1.0)
+        program["u_light_position"].value = tuple(light[:3])
+
+        meshes_, grids, lines, labels = [], [], [], []
+        for item in view.items:
+            {sd.MeshItem: meshes_, sd.Grid: grids, sd.Polyline: lines, sd.Label: labels}[type(item)].append(item)
+        opaque = [m for m in meshes_ if m.color[3] >= 1.0]
+        for item in opaque:
+            self._draw_mesh(item)
+        ctx.disable(moderngl.CULL_FACE)
+
+        ctx.enable(moderngl.BLEND)
+        ctx.blend_func = moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA
+        ctx.depth_mask = False  # from here on nothing hides what is behind it
+        for grid in grids:
+            self._draw_grid(grid, V, P)
+        for line in lines:
+            if line.color[3] >= 1.0:
+                self._draw_polyline(line, V, P, (w, h))
+        see_through = [m for m in meshes_ if m.color[3] < 1.0] + [p for p in lines if p.color[3] < 1.0]
+        for item in sorted(see_through, key=lambda item: -self._distance(item, eye)):
+            if isinstance(item, sd.MeshItem):
+                self._draw_mesh(item)
+                ctx.disable(moderngl.CULL_FACE)
+            else:
+                self._draw_polyline(item, V, P, (w, h))
+        ctx.depth_mask = True
+
+        ctx.disable(moderngl.DEPTH_TEST)
+        for label in labels:
+            self._draw_label(label, V, P, (x, y, w, h))
+        if view.label:
+            caption = sd.Label(view.label, (0.0, 0.0, 0.0), view.label_color, view.label_size)
+            self._draw_text(caption, _CAPTION_MARGIN, h - _CAPTION_MARGIN, (x, y, w, h))
+        ctx.disable(moderngl.BLEND)
+
+    @staticmethod
+    def _distance(item, eye):
+        if isinstance(item, sd.MeshItem):
+            centre = item.model @ np.append(_MESH_CENTRES.get(item.mesh, (0.0, 0.0, 0.0)), 1.0)
+            return float(np.linalg.norm(centre[:3] - eye))
+        return float(np.linalg.norm(item.points.mean(axis=0) - eye))
+
+    def _draw_mesh(self, item):
+        program = self.mesh_program
+        M = item.model
+        # Culling back faces is right only where the matrix keeps the winding (det > 0).
+        if np.linalg.det(M[:3, :3]) > 0.0:
+            self.ctx.enable(moderngl.CULL_FACE)
+        else:
+            self.ctx.disable(moderngl.CULL_FACE)
+        set_matrix(program, "u_model", M)
+        set_matrix(program, "u_normal_matrix", normal_matrix(M))
+        program["u_color"].value = item.color
+        program["u_unlit"].value = item.unlit
+        self._mesh(item.mesh, item.mesh_args).vao.render(moderngl.TRIANGLES)
+
+    def _draw_grid(self, grid, V, P):
+        program = self.grid_program
+        _, vao, fade_radius = self._grid(grid.half_size, grid.step)
+        set_matrix(program, "u_view", V)
+        set_matrix(program, "u_projection", P)
+        program["u_color"].value = grid.color
+        program["u_fade_radius"].value = fade_radius
+        vao.render(moderngl.LINES)
+
+    def _draw_polyline(self, line, V, P, viewport_size):
+        if len(line.points) < 2:
+            return
+        # Segments as pairs of endpoints: (p0 p1) (p1 p2) ...
+        segments = np.repeat(line.points, 2, axis=0)[1:-1].astype("f4")
+        data = segments.tobytes()
+        if self._line_vbo is None or self._line_vbo.size < len(data):
+            if self._line_vbo is not None:
+                self._line_vao.release()
+                self._line_vbo.release()
+            self._line_vbo = self.ctx.buffer(reserve=max(len(data), 4096), dynamic=True)
+            self._line_vao = self.ctx.vertex_array(self.line_program, [(self._line_vbo, "3f", "in_position")])
+        self._line_vbo.write(data)
+        program = self.line_program
+        set_matrix(program, "u_view", V)
+        set_matrix(program, "u_projection", P)
+        program["u_viewport_size"].value = tuple(float(v) for v in viewport_size)
+        program["u_width"].value = float(line.width)
+        program["u_color"].value = line.color
+        self._line_vao.render(moderngl.LINES, vertices=len(segments))
+
+    def _draw_label(self, label, V, P, viewport):
+        _, _, w, h = viewport
+        clip = P @ V @ np.append(label.position, 1.0)
+        if clip[3] <= 0.0:
+            return  # behind the camera
+        px, py = cam.project_to_pixels(label.position, V, P, w, h)  # from the top-left
+        dx, dy = label.offset
+        self._draw_text(label, px + dx, h - (py + dy), viewport)
+
+    def _draw_text(self, label, anchor_x, anchor_y, viewport):
+        """Draw ``label``'s text with its anchor at viewport pixel (anchor_x, anchor_y), y up.
+
+        The anchor is the text's left, centre or right end (``label.align``),
+        half-way up its line.
+        """
+        x, y, w, h = viewport
+        texture = self._text(label.text, label.size)
+        tw, th = texture.size
+        shift = {"left": 0.0, "center": tw / 2.0, "right": float(tw)}[label.align]
+        left, bottom = round(anchor_x - shift), round(anchor_y - th / 2.0)  # whole pixels: texel = pixel
+        program = self.text_program
+        program["u_viewport_size"].value = (float(w), float(h))
+        program["u_viewport_origin"].value = (float(x), float(y))
+        if label.background is not None:
+            pad = max(2, int(th * 0.15))
+            program["u_rect"].value = (left - pad, bottom - pad // 2, left + tw + pad, bottom + th + pad // 2)
+            program["u_color"].value = label.background
+            program["u_use_mask"].value = 0
+            self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
+        program["u_rect"].value = (left, bottom, left + tw, bottom + th)
+        program["u_color"].value = label.color
+        program["u_use_mask"].value = 1
+        program["u_mask"].value = 0
+        texture.use(0)
+        self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
+
+    def release(self):
+        for mesh in self._meshes.values():
+            mesh.release()
+        for vbo, vao, _ in self._grids.values():
+            vao.release()
+            vbo.release()
+        for texture in self._texts.values():
+            texture.release()
+        if self._line_vbo is not None:
+            self._line_vao.release()
+            self._line_vbo.release()
+        self._quad.release()
+        for program in (self.mesh_program, self.grid_program, self.line_program, self.text_program):
+            program.release()
+        self._meshes, self._grids, self._texts = {}, {}, OrderedDict()

@@ -1,0 +1,33 @@
+"""Text as pixels: a label's coverage mask, rasterised with Pillow (no GL here).
+
+The same font and size give the same pixels in the window and headless, so
+labels look alike in both (the renderer draws the mask, one texel per pixel).
+"""
+
+from functools import lru_cache
+
+import numpy as np
+
+
+@lru_cache(maxsize=16)
+def _font(size_px):
+    from PIL import ImageFont
+
+    return ImageFont.load_default(size=size_px)  # Pillow's own scalable font (FreeType)
+
+
+def text_mask(text, size_px):
+    """(H, W) uint8 coverage of ``text`` at ``size_px`` pixels high, top row first.
+
+    One pixel of padding on every side keeps anti-aliased edges whole.
+    """
+    from PIL import Image, ImageDraw
+
+    size_px = max(int(round(size_px)), 6)
+    font = _font(size_px)
+    left, top, right, bottom = font.getbbox(text or " ")
+    ascent, descent = font.getmetrics()
+    width, height = max(right - left, 1) + 2, ascent + descent + 2  # one line height for every text
+    image = Image.new("L", (width, height), 0)
+    ImageDraw.Draw(image).text((1 - left, 1), text, fill=255, font=font)
+    return np.asarray(image, dtype=np.uint8)

@@ -1,0 +1,172 @@
+"""A frame described as plain data: what to draw, never how (numpy only).
+
+A teaching mode (``viewer/modes/``) turns the state at a time t into a
+:class:`Scene`; the renderer (``viewer.render``) turns a Scene into pixels.
+Neither side knows the other's insides, so a mode is tested without OpenGL
+and the renderer without any mode.
+
+    Scene(background, views=[View(camera, items, viewport, label), ...])
+
+Coordinates: every item is in world space (right-handed, y up); a mesh
+item's ``model`` matrix maps its mesh's model space to world space.  A
+view's ``viewport`` is a fraction of the frame, ``(x, y, w, h)`` measured from
+the frame's top-left corner, so one description fits any frame size.
+Colours are RGB or RGBA floats in [0, 1].
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import camera as cam
+
+#: The mesh kinds the renderer knows (``viewer.render.meshes``), all in model space:
+#: cube      side 2, centred at the origin (the lecture's glutSolidCube(2))
+#: cylinder  radius 1, from z = 0 to z = 1 (side only)
+#: cone      base radius 1 at z = 0, tip at z = 1
+#: sphere    radius 1, centred at the origin
+#: torus     ring radius 1 about the z axis, tube radius ``mesh_args[0]`` (default 0.05)
+MESH_KINDS = ("cube", "cylinder", "cone", "sphere", "torus")
+
+
+def rgba(color):
+    """A colour as an RGBA tuple of floats (alpha 1 when only RGB is given)."""
+    values = tuple(float(c) for c in color)
+    if len(values) == 3:
+        values += (1.0,)
+    if len(values) != 4:
+        raise ValueError(f"a colour has 3 or 4 components (RGB or RGBA), got {color!r}")
+    return values
+
+
+@dataclass
+class MeshItem:
+    """A mesh drawn with ``model`` (4, 4): any matrix, sheared, scaled or singular.
+
+    ``unlit`` = 0 is Phong-lit, 1 is the flat colour (mixed in between).
+    An item whose alpha is below 1 is drawn after the opaque ones, back to
+    front, and does not hide what lies behind it.
+    """
+    mesh: str
+    model: np.ndarray
+    color: tuple = (0.5, 0.5, 0.5, 1.0)
+    unlit: float = 0.0
+    mesh_args: tuple = ()
+
+    def __post_init__(self):
+        if self.mesh not in MESH_KINDS:
+            raise ValueError(f"unknown mesh {self.mesh!r}; the renderer draws {', '.join(MESH_KINDS)}")
+        self.model = np.asarray(self.model, dtype=np.float64)
+        if self.model.shape != (4, 4):
+            raise ValueError(f"a model matrix is (4, 4), got shape {self.model.shape}")
+        self.color = rgba(self.color)
+
+
+@dataclass
+class Polyline:
+    """Connected line segments through ``points`` (n, 3), ``width`` pixels wide, never lit."""
+    points: np.ndarray
+    color: tuple = (0.0, 0.0, 0.0, 1.0)
+    width: float = 2.0
+
+    def __post_init__(self):
+        self.points = np.asarray(self.points, dtype=np.float64)
+        if self.points.ndim != 2 or self.points.shape[1] != 3:
+            raise ValueError(f"polyline points are (n, 3), got shape {self.points.shape}")
+        self.color = rgba(self.color)
+
+
+@dataclass
+class Label:
+    """Text whose anchor sits at the world point ``position``, drawn on top of the scene.
+
+    ``size`` is the text height in pixels; ``offset`` moves the text by
+    (right, down) pixels from the anchor; ``align`` is "left", "center" or
+    "right" (which part of the text sits at the anchor); ``background``
+    (RGBA) draws a box behind the text so it reads on any colour.
+    """
+    text: str
+    position: tuple
+    color: tuple = (0.0, 0.0, 0.0, 1.0)
+    size: float = 16.0
+    offset: tuple = (0.0, 0.0)
+    align: str = "left"
+    background: tuple = None
+
+    def __post_init__(self):
+        self.position = np.asarray(self.position, dtype=np.float64).reshape(3)
+        self.color = rgba(self.color)
+        if self.background is not None:
+            self.background = rgba(self.background)
+        if self.align not in ("left", "center", "right"):
+            raise ValueError(f"align must be left, center or right, got {self.align!r}")
+
+
+@dataclass
+class Grid:
+    """A square grid of lines in the x-z plane (y = 0) that fades out towards its edge."""
+    half_size: float = 2.0
+    step: float = 0.25
+    color: tuple = (0.35, 0.38, 0.45, 0.6)
+
+    def __post_init__(self):
+        self.color = rgba(self.color)
+
+
+@dataclass
+class ViewCamera:
+    """Where a view looks from: a look-at view matrix and a perspective lens.
+
+    ``view`` maps world space to eye space; the projection is made for the
+    viewport's aspect ratio when the view is drawn.
+    """
+    view: np.ndarray
+    fovy_deg: float = 45.0
+    near: float = 0.1
+    far: float = 100.0
+
+    @classmethod
+    def orbit(cls, camera):
+        """The orbit camera of a ``viewer.state.Camera`` (azimuth, elevation, distance, target)."""
+        eye = cam.orbit_eye(camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.target)
+        return cls(cam.look_at(eye, camera.target), camera.fovy_deg, camera.near, camera.far)
+
+    def projection(self, aspect):
+        """P: eye space -> clip space for a viewport of aspect ratio w / h."""
+        return cam.perspective(self.fovy_deg, aspect, self.near, self.far)
+
+    @property
+    def eye(self):
+        """The camera position in world space."""
+        return np.linalg.inv(self.view)[:3, 3]
+
+
+@dataclass
+class View:
+    """One camera's picture of some items, in a rectangle of the frame.
+
+    ``items`` are MeshItem, Polyline, Label and Grid objects; opaque meshes
+    are drawn in list order.  ``label`` is a caption in the view's top-left
+    corner; ``background`` (RGB) fills the viewport first (None: the scene's).
+    """
+    camera: ViewCamera
+    items: list = field(default_factory=list)
+    viewport: tuple = (0.0, 0.0, 1.0, 1.0)
+    label: str = ""
+    background: tuple = None
+    label_size: float = 16.0
+    label_color: tuple = (0.1, 0.1, 0.12, 1.0)
+
+    def pixel_rect(self, width, height):
+        """The viewport in pixels of a ``width`` x ``height`` frame: (x, y, w, h) from the top-left."""
+        fx, fy, fw, fh = self.viewport
+        x0, y0 = int(round(fx * width)), int(round(fy * height))
+        x1, y1 = int(round((fx + fw) * width)), int(round((fy + fh) * height))
+        return x0, y0, max(x1 - x0, 1), max(y1 - y0, 1)
+
+
+@dataclass
+class Scene:
+    """Everything one frame shows: a background colour and one or more views."""
+    views: list
+    background: tuple = (0.93, 0.94, 0.955)

@@ -1,0 +1,73 @@
+"""The session: the state, the panels' sync model and the clock, in one object.
+
+The window and headless mode both drive a Session, so a headless snapshot
+at time t is the frame the window shows t seconds after it opened with the
+same state.  Time moves only through :meth:`Session.advance`; the current
+mode (``state.mode``, looked up in the registry ``viewer.modes``) decides
+what an advance does and what the frame shows.
+"""
+
+from . import modes
+from .state import UI_SCALE_RANGE, Camera, ViewerState
+from .sync import OrientationSync
+
+
+class Session:
+    def __init__(self, state=None):
+        self.state = state if state is not None else ViewerState()
+        self.sync = OrientationSync(self.state)
+        self.time = 0.0  # seconds of animation since the session began
+
+    @property
+    def mode(self):
+        """The current mode (a viewer.modes.Mode)."""
+        return modes.get(self.state.mode)
+
+    def set_mode(self, name):
+        modes.get(name)  # ValueError for an unknown name, before anything changes
+        self.state.mode = name
+
+    @property
+    def animating(self):
+        """True while the current mode's animation plays (frames must keep coming)."""
+        mode = self.mode
+        return bool(mode.is_animating and mode.is_animating(self.state))
+
+    def advance(self, dt):
+        """Let ``dt`` seconds pass: the clock and the current mode's animation move on."""
+        if dt < 0:
+            raise ValueError(f"time runs forwards only: dt = {dt}")
+        self.time += dt
+        if self.mode.advance:
+            self.mode.advance(self, dt)
+
+    def scene(self):
+        """The scene description of this moment (a viewer.scene.Scene)."""
+        return self.mode.build_scene(self.state, self.time)
+
+    def load(self, state):
+        """Show ``state`` instead (a loaded file): the same session, the clock keeps running."""
+        self.state.replace_with(state)
+        self.sync.reload()
+
+    def play(self):
+        """Start the current mode's animation, where its settings have a ``playing`` switch."""
+        settings = self.state.mode_settings.get(self.state.mode)
+        if hasattr(settings, "playing"):
+            settings.playing = True
+
+    def reset_camera(self):
+        self.state.camera = Camera()
+
+    def scale_text(self, factor):
+        low, high = UI_SCALE_RANGE
+        display = self.state.display
+        display.ui_scale = float(min(max(display.ui_scale * factor, low), high))
+
+
+def session_at(state, t):
+    """A new session on a copy of ``state``, advanced to time ``t`` (seconds) in one step."""
+    session = Session(state.copy())
+    if t:
+        session.advance(t)
+    return session

@@ -1,0 +1,28 @@
+"""The explore mode's panel: every representation of the one orientation, and the animation."""
+
+from imgui_bundle import imgui
+
+from .orientation_panels import (axis_angle_panel, compose_panel, euler_panel, matrix_panel, quaternion_panel,
+                                 rotvec_panel)
+
+
+def animation_panel(ui):
+    anim = ui.state.mode_settings["explore"]
+    _, anim.playing = imgui.checkbox("play (space)", anim.playing)
+    moved, speed = imgui.slider_float("speed", anim.speed_deg_per_s, -180.0, 180.0, "%.1f deg/s")
+    if moved:  # written back only when moved (imgui works in single precision)
+        anim.speed_deg_per_s = float(speed)
+    names = [f"{'first second third'.split()[n]} angle ({axis.lower()})"
+             for n, axis in enumerate(ui.state.euler.order)]
+    _, anim.angle_index = imgui.combo("animated", anim.angle_index, names)
+
+
+SECTIONS = (
+    ("Euler angles", euler_panel),
+    ("Axis-angle", axis_angle_panel),
+    ("Rotation vector", rotvec_panel),
+    ("Unit quaternion", quaternion_panel),
+    ("Rotation matrix", matrix_panel),
+    ("Compose a step", compose_panel),
+    ("Animate", animation_panel),
+)
