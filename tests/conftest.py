@@ -44,3 +44,18 @@ def render(headless):
 
     yield _render
     assert headless.ctx.error == "GL_NO_ERROR"
+
+
+@pytest.fixture
+def draw(headless):
+    """draw(scene, size, samples) -> (H, W, 3) uint8 of a viewer.scene.Scene, GL errors checked."""
+    assert headless.ctx.error == "GL_NO_ERROR"
+
+    def _draw(scene, size=(256, 192), samples=4):
+        image = headless.render_scene(scene, size, samples)
+        error = headless.ctx.error
+        assert error == "GL_NO_ERROR", f"OpenGL error while rendering: {error}"
+        return image
+
+    yield _draw
+    assert headless.ctx.error == "GL_NO_ERROR"

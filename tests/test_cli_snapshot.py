@@ -275,6 +275,7 @@ def test_output_folder_not_writable(tmp_path):
 
 
 def write_state(tmp_path, content):
+    tmp_path.mkdir(exist_ok=True)
     path = tmp_path / "state.json"
     path.write_text(content if isinstance(content, str) else json.dumps(content), encoding="utf-8")
     return path
@@ -460,3 +461,44 @@ def test_write_atomically_replaces_the_file(tmp_path):
     write_atomically(str(tmp_path / "other.png"), b"")
     assert (tmp_path / "other.png").read_bytes() == b""
     assert sorted(p.name for p in tmp_path.iterdir()) == ["other.png", "picture.png"]
+
+
+# --------------------------------------------------------------------------
+# Modes and time
+# --------------------------------------------------------------------------
+
+def test_mode_explore_is_the_default_picture(tmp_path, pictures):
+    assert_same_picture(snapshot(tmp_path, "explore.png", "--mode", "explore"), pictures["default"], "--mode explore")
+
+
+def test_time_moves_a_playing_animation_and_nothing_else(tmp_path):
+    still = write_state(tmp_path / "still", {**GOOD, "explore": {"playing": False}})
+    playing = write_state(tmp_path, {**GOOD, "explore": {"playing": True, "speed_deg_per_s": 90}})
+    a = snapshot(tmp_path, "a.png", "--size", SMALL, "--state", playing)
+    b = snapshot(tmp_path, "b.png", "--size", SMALL, "--state", playing, "--time", "1")
+    assert a != b, "--time 1 drew the same frame as time 0 although the animation plays"
+    assert_same_picture(snapshot(tmp_path, "c.png", "--size", SMALL, "--state", playing, "--time", "1"), b,
+                    "the same time twice")
+    # The frame at t = 1 is the lecture's orientation with the roll moved on by 90 degrees.
+    assert_same_picture(snapshot(tmp_path, "d.png", "--size", SMALL, "--euler", "ZYX", "30", "30", "90"), b,
+                    "--time 1 against the roll turned by hand")
+    assert_same_picture(snapshot(tmp_path, "e.png", "--size", SMALL, "--state", still, "--time", "5"),
+                    a, "a still state at t = 5")
+
+
+@pytest.mark.parametrize("args, needle", [
+    pytest.param(("--mode", "gimbal-lock"), "--mode", id="unknown-mode"),
+    pytest.param(("--time", "-1"), "--time", id="negative-time"),
+    pytest.param(("--time", "nan"), "--time", id="nan-time"),
+    pytest.param(("--time", "soon"), "--time", id="word-time"),
+])
+def test_bad_mode_or_time(tmp_path, args, needle):
+    out = tmp_path / "out.png"
+    result = run_viewer("snapshot", "--out", out, *args, cwd=tmp_path)
+    assert_clean_error(result, out, needle, argparse_usage=True)
+
+
+def test_help_lists_the_modes(tmp_path):
+    result = run_viewer("snapshot", "--help", cwd=tmp_path)
+    assert result.returncode == 0 and "--mode" in result.stdout and "explore" in result.stdout
+    assert "--time" in result.stdout

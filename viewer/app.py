@@ -143,7 +143,7 @@ class ViewerWindow:
         if options.play:
             self.session.play()
         self.frame = 0
-        self._drag = None           # (button, last x, last y, mode) while dragging the view
+        self._drag = None           # (button, last x, last y, "orbit" or "pan") while dragging the view
         self._cursor = None         # the pointer's last position, from the cursor callback
         self._screenshot_pending = False
         self._windowed_geometry = None
@@ -199,10 +199,10 @@ class ViewerWindow:
         self._cursor = (x, y)
         if not self._drag:
             return
-        button, last_x, last_y, mode = self._drag
-        self._drag = (button, x, y, mode)
+        button, last_x, last_y, gesture = self._drag
+        self._drag = (button, x, y, gesture)
         dx, dy = x - last_x, y - last_y
-        if mode == "orbit":
+        if gesture == "orbit":
             orbit.orbit(self.state.camera, dx, dy)
         else:
             orbit.pan(self.state.camera, dx, dy, self.glfw.get_window_size(window)[1])

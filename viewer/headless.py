@@ -72,8 +72,12 @@ class HeadlessRenderer:
         session = session_at(state, time)
         if panels:
             return self._render_with_panels(session, size)
-        target = self._target(size, session.state.display.msaa_samples)
-        self.renderer.render(session.scene(), target.framebuffer)
+        return self.render_scene(session.scene(), size, session.state.display.msaa_samples)
+
+    def render_scene(self, scene, size=(640, 480), samples=4):
+        """The picture of a scene description (viewer.scene.Scene): (H, W, 3) uint8."""
+        target = self._target(size, samples)
+        self.renderer.render(scene, target.framebuffer)
         return target.read_rgb()
 
     def _render_with_panels(self, session, size):

@@ -3,9 +3,12 @@
 The renderer knows meshes, lines, text and cameras, and nothing about
 states, modes, windows or panels.  Per view, in this order:
 
-1. opaque mesh items, in list order, depth-tested and depth-writing;
-2. grids, then opaque polylines (blended edges, no depth writes);
-3. transparent meshes and polylines, sorted back to front, no depth writes;
+1. opaque mesh items in list order, then opaque polylines, depth-tested
+   and depth-writing;
+2. grids (blended, and depth-writing so that crossing lines blend once);
+3. transparent meshes and polylines sorted back to front (by the distance
+   of their centres from the eye), without depth writes, so none of them
+   hides another;
 4. labels and the view's caption, on top of everything.
 
 Normals go through the cofactor matrix of the model's 3x3 part, which is
@@ -136,7 +139,6 @@ class SceneRenderer:
         for view in scene.views:
             self._render_view(view, framebuffer, width, height)
         ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
-        ctx.depth_mask = True
 
     def _render_view(self, view, framebuffer, width, height):
         ctx = self.ctx
@@ -170,14 +172,16 @@ class SceneRenderer:
             self._draw_mesh(item)
         ctx.disable(moderngl.CULL_FACE)
 
-        ctx.enable(moderngl.BLEND)
-        ctx.blend_func = moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA
-        ctx.depth_mask = False  # from here on nothing hides what is behind it
-        for grid in grids:
-            self._draw_grid(grid, V, P)
-        for line in lines:
+        for line in lines:  # opaque lines write depth too: the grid does not cross over them
             if line.color[3] >= 1.0:
                 self._draw_polyline(line, V, P, (w, h))
+        ctx.enable(moderngl.BLEND)
+        # Colours blend by alpha; the target's alpha stays 1 (the window shows no holes).
+        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+        # The grid writes depth too: where its lines cross they blend once, not twice.
+        for grid in grids:
+            self._draw_grid(grid, V, P)
+        framebuffer.depth_mask = False  # from here on nothing hides what is behind it
         see_through = [m for m in meshes_ if m.color[3] < 1.0] + [p for p in lines if p.color[3] < 1.0]
         for item in sorted(see_through, key=lambda item: -self._distance(item, eye)):
             if isinstance(item, sd.MeshItem):
@@ -185,7 +189,7 @@ class SceneRenderer:
                 ctx.disable(moderngl.CULL_FACE)
             else:
                 self._draw_polyline(item, V, P, (w, h))
-        ctx.depth_mask = True
+        framebuffer.depth_mask = True
 
         ctx.disable(moderngl.DEPTH_TEST)
         for label in labels:

@@ -1,0 +1,98 @@
+"""The layers, checked by reading every module's imports (design: data flows one way).
+
+* viewer.rotations imports numpy only (tests/test_rotations_imports.py checks it at run time too);
+* the scene description and viewer/modes/ import neither moderngl, imgui nor glfw (nor OpenGL);
+* viewer/render/ imports neither the state, the session, the modes, the UI nor glfw;
+* only viewer.app imports glfw; only viewer.headless creates an EGL context;
+* no module outside the registry asks which mode is on (no ``mode == "..."``).
+"""
+
+import ast
+import re
+import sys
+
+import pytest
+
+from subprocess_env import REPO_ROOT
+
+PACKAGE = REPO_ROOT / "viewer"
+MODULES = sorted(p for p in PACKAGE.rglob("*.py"))
+GL_GUI = {"moderngl", "glfw", "imgui_bundle", "OpenGL", "glcontext"}
+
+
+def module_name(path):
+    parts = path.relative_to(REPO_ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def imports(path):
+    """Absolute names of every module ``path`` imports, anywhere in it (also inside functions)."""
+    package = module_name(path) if path.name == "__init__.py" else module_name(path).rsplit(".", 1)[0]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[:len(base) - node.level + 1]
+                prefix = ".".join(base + ([node.module] if node.module else []))
+            else:
+                prefix = node.module
+            found.add(prefix)
+            found |= {f"{prefix}.{alias.name}" for alias in node.names}  # "from . import modes"
+    return found
+
+
+def top_levels(names):
+    return {name.split(".")[0] for name in names}
+
+
+def by_module():
+    return {module_name(p): imports(p) for p in MODULES}
+
+
+def test_the_import_reader_sees_relative_and_nested_imports():
+    table = by_module()
+    assert "viewer.rotations" in table["viewer.state"]
+    assert "viewer.render.meshes" in table["viewer.render.renderer"]
+    assert "glfw" in table["viewer.app"]                     # imported inside a function
+    assert "viewer.modes.explore" in table["viewer.modes"]
+
+
+def test_rotations_imports_numpy_and_the_standard_library_only():
+    names = top_levels(by_module()["viewer.rotations"])
+    assert names - set(sys.stdlib_module_names) == {"numpy"}
+
+
+@pytest.mark.parametrize("module", ["viewer.scene", "viewer.settings", "viewer.keys", "viewer.session",
+                                    "viewer.state", "viewer.sync", "viewer.representations", "viewer.camera",
+                                    "viewer.orbit"] + [module_name(p) for p in (PACKAGE / "modes").glob("*.py")])
+def test_the_description_modes_and_model_import_no_gl_and_no_gui(module):
+    names = by_module()[module]
+    assert not top_levels(names) & GL_GUI, f"{module} imports {sorted(top_levels(names) & GL_GUI)}"
+    assert not {n for n in names if n.startswith(("viewer.render", "viewer.ui", "viewer.app", "viewer.headless"))}
+
+
+@pytest.mark.parametrize("module", [module_name(p) for p in (PACKAGE / "render").glob("*.py")])
+def test_the_renderer_knows_no_state_mode_window_or_panel(module):
+    names = by_module()[module]
+    banned = ("viewer.state", "viewer.session", "viewer.sync", "viewer.modes", "viewer.ui", "viewer.app",
+              "viewer.headless", "viewer.keys")
+    assert not [n for n in names if n.startswith(banned)], module
+    assert not top_levels(names) & {"glfw", "imgui_bundle", "OpenGL"}, module
+
+
+def test_only_the_app_imports_glfw_and_only_headless_makes_an_egl_context():
+    table = by_module()
+    assert [m for m, names in table.items() if "glfw" in top_levels(names)] == ["viewer.app"]
+    egl = [module_name(p) for p in MODULES
+           if re.search(r"backend\s*=\s*[\"']egl[\"']|standalone\s*=\s*True", p.read_text(encoding="utf-8"))]
+    assert egl == ["viewer.headless"]
+
+
+def test_no_mode_branches_outside_the_registry():
+    pattern = re.compile(r"mode\s*[!=]=\s*[\"']|[\"']\w+[\"']\s*[!=]=\s*\w*mode\b")
+    offenders = [f"{p.relative_to(REPO_ROOT)}:{n}" for p in MODULES if p.parent.name != "modes"
+                 for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1) if pattern.search(line)]
+    assert offenders == []

@@ -1,0 +1,269 @@
+"""The renderer draws any scene description: the pixels are where the math puts them.
+
+Each test builds a small viewer.scene.Scene by hand (no mode, no state),
+renders it through the real EGL path and checks the picture against the
+camera math (viewer.camera), not against golden images: sheared and
+singular model matrices, transparency, polylines, labels and several views.
+Flat (unlit) colours on a white background make the expected colours exact.
+"""
+
+import numpy as np
+import pytest
+
+from viewer import camera as cam
+from viewer import scene as sd
+from viewer.render.renderer import normal_matrix
+
+SIZE = (256, 192)
+WHITE = (1.0, 1.0, 1.0)
+CORNERS = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
+
+
+def front_camera(distance=5.0, eye=None):
+    eye = (0.0, 0.0, distance) if eye is None else eye
+    return sd.ViewCamera(cam.look_at(eye, (0.0, 0.0, 0.0)))
+
+
+def one_view(items, camera=None):
+    return sd.Scene([sd.View(camera or front_camera(), items)], background=WHITE)
+
+
+def project(points, camera, size=SIZE):
+    w, h = size
+    return cam.project_to_pixels(points, camera.view, camera.projection(w / h), w, h)
+
+
+def convex_hull(points):
+    """Counter-clockwise hull of 2D points (Andrew's monotone chain)."""
+    pts = sorted(map(tuple, np.round(points, 9)))
+
+    def turn(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    def half(sequence):
+        chain = []
+        for p in sequence:
+            while len(chain) >= 2 and turn(chain[-2], chain[-1], p) <= 0:
+                chain.pop()
+            chain.append(p)
+        return chain[:-1]
+
+    return np.array(half(pts) + half(pts[::-1]))
+
+
+def signed_distance_to_hull(hull, size=SIZE):
+    """Per pixel centre: > 0 inside the convex polygon, the distance to its nearest edge (pixels)."""
+    w, h = size
+    ys, xs = np.mgrid[0:h, 0:w] + 0.5
+    distance = np.full((h, w), np.inf)
+    for a, b in zip(hull, np.roll(hull, -1, axis=0)):
+        edge = b - a
+        normal = np.array([-edge[1], edge[0]]) / np.linalg.norm(edge)  # inward in pixel coordinates
+        distance = np.minimum(distance, (xs - a[0]) * normal[0] + (ys - a[1]) * normal[1])
+    return distance if np.mean(distance > 0) < 0.5 else -distance  # orientation-proof
+
+
+def red_mask(image):
+    r, g, b = (image[..., c].astype(int) for c in range(3))
+    return (r - np.maximum(g, b)) > 60
+
+
+def test_normal_matrix_is_the_inverse_transpose_or_the_cofactor_matrix():
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        M = np.eye(4)
+        M[:3, :3] = rng.normal(size=(3, 3))
+        N = normal_matrix(M)
+        np.testing.assert_allclose(N, np.linalg.inv(M[:3, :3]).T, rtol=1e-12, atol=1e-12)
+    flattened = np.diag([0.6, 0.6, 0.0, 1.0])
+    np.testing.assert_allclose(normal_matrix(flattened), np.diag([0.0, 0.0, 0.36]), atol=1e-15)
+    shear = np.eye(4)
+    shear[0, 1] = 0.8
+    # Normals stay perpendicular to the transformed faces: (N n) . (A t) = 0 for n . t = 0.
+    A, N = shear[:3, :3], normal_matrix(shear)
+    for n, t in (((0, 1, 0), (1, 0, 0)), ((1, 0, 0), (0, 1, 0)), ((0, 0, 1), (1, 1, 0))):
+        assert abs(np.dot(N @ n, A @ t)) < 1e-12
+    assert np.all(np.isfinite(normal_matrix(np.zeros((4, 4)))))
+
+
+@pytest.mark.parametrize("unlit", [1.0, 0.0], ids=["flat", "lit"])
+def test_a_sheared_cube_fills_the_projection_of_its_corners(draw, unlit):
+    M = np.eye(4)
+    M[:3, :3] = np.array([[1.0, 0.8, 0.0], [0.0, 1.0, 0.0], [0.0, 0.3, 1.0]]) * 0.5
+    camera = front_camera(eye=(1.5, 2.0, 4.5))
+    image = draw(one_view([sd.MeshItem("cube", M, (1.0, 0.0, 0.0), unlit=unlit)], camera))
+    corners = (M[:3, :3] @ CORNERS.T).T
+    inside = signed_distance_to_hull(convex_hull(project(corners, camera)))
+    red = red_mask(image)
+    assert red[inside > 1.5].all(), "holes inside the sheared silhouette"
+    assert not red[inside < -1.5].any(), "red pixels outside the sheared silhouette"
+    if not unlit:  # lit: the faces get different shades, none black (a NaN normal would be)
+        shades = image[inside > 1.5][:, 0]
+        assert shades.min() > 40 and len(np.unique(shades // 16)) >= 3
+
+
+def test_a_singular_matrix_draws_the_flattened_cube_lit_without_nan(draw):
+    """diag(0.6, 0.6, 0): the cube squashed into the x-y plane; its sides have zero normals."""
+    M = np.diag([0.6, 0.6, 0.0, 1.0])
+    camera = front_camera(eye=(1.0, 1.5, 4.0))
+    image = draw(one_view([sd.MeshItem("cube", M, (1.0, 0.0, 0.0))], camera))
+    square = (M[:3, :3] @ CORNERS.T).T
+    inside = signed_distance_to_hull(convex_hull(project(square, camera)))
+    red = red_mask(image)
+    assert red[inside > 1.5].all() and not red[inside < -1.5].any()
+    shades = image[inside > 1.5].astype(int)
+    assert shades[:, 0].min() > 60, "the flattened face is not lit"
+    assert np.ptp(shades[:, 0]) < 60, "one flat face: one shade (apart from the specular light)"
+    # Nothing at all for the zero matrix, and no GL error.
+    blank = draw(one_view([sd.MeshItem("cube", np.zeros((4, 4)), (1.0, 0.0, 0.0))]))
+    assert (blank == 255).all()
+
+
+def _flat_square(x, y, z, half, color):
+    M = np.diag([half, half, 0.01, 1.0])
+    M[:3, 3] = (x, y, z)
+    return sd.MeshItem("cube", M, color, unlit=1.0)
+
+
+def test_a_half_transparent_item_behind_an_opaque_one(draw):
+    red = _flat_square(0.0, 0.0, 0.0, 0.5, (1.0, 0.0, 0.0, 1.0))
+    blue = _flat_square(0.4, 0.0, -1.0, 0.8, (0.0, 0.0, 1.0, 0.5))  # behind red, sticking out right
+    camera = front_camera()
+    for items in ([red, blue], [blue, red]):  # list order does not matter
+        image = draw(one_view(items, camera)).astype(int)
+        (x_red, y), = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
+        (x_blue, _), = np.round(project([(1.0, 0.0, -1.0)], camera)).astype(int)
+        np.testing.assert_allclose(image[y, x_red], (255, 0, 0), atol=1)   # the opaque one is not tinted
+        np.testing.assert_allclose(image[y, x_blue], (128, 128, 255), atol=2)  # half blue over white
+
+
+def test_transparent_items_are_blended_back_to_front_whatever_their_list_order(draw):
+    back = _flat_square(0.0, 0.0, -0.5, 0.6, (0.0, 0.0, 1.0, 0.5))
+    front = _flat_square(0.0, 0.0, 0.5, 0.4, (1.0, 0.0, 0.0, 0.6))
+    camera = front_camera()
+    first, second = draw(one_view([front, back], camera)), draw(one_view([back, front], camera))
+    assert first.tobytes() == second.tobytes()
+    (x, y), = np.round(project([(0.0, 0.0, 0.5)], camera)).astype(int)
+    behind = 0.5 * np.array([0, 0, 255]) + 0.5 * 255
+    expected = 0.6 * np.array([255, 0, 0]) + 0.4 * behind
+    np.testing.assert_allclose(first[y, x], expected, atol=3)
+
+
+def test_a_polyline_lies_on_the_projection_of_its_points(draw):
+    points = np.array([(-1.0, -0.5, 0.0), (1.0, 0.5, 0.0), (1.0, -0.6, 0.0)])
+    camera = front_camera()
+    width = 4.0
+    image = draw(one_view([sd.Polyline(points, (0.0, 0.0, 0.0), width=width)], camera))
+    dark = image.max(axis=-1) < 100
+    pixels = project(points, camera)
+    h, w = dark.shape
+    ys, xs = np.mgrid[0:h, 0:w] + 0.5
+    distance = np.full((h, w), np.inf)
+    for a, b in zip(pixels[:-1], pixels[1:]):
+        for s in np.linspace(0.0, 1.0, 25):
+            x, y = a + s * (b - a)
+            assert dark[int(y), int(x)], f"no line at pixel {(x, y)}"
+        t = np.clip(((xs - a[0]) * (b - a)[0] + (ys - a[1]) * (b - a)[1]) / np.sum((b - a) ** 2), 0, 1)
+        distance = np.minimum(distance, np.hypot(xs - a[0] - t * (b - a)[0], ys - a[1] - t * (b - a)[1]))
+    assert not dark[distance > width].any(), "line pixels far from the projected segments"
+    length = sum(np.linalg.norm(b - a) for a, b in zip(pixels[:-1], pixels[1:]))
+    assert 0.7 * length * width < dark.sum() < 1.4 * length * width + 4 * width ** 2
+
+
+def test_a_polyline_behind_an_opaque_cube_is_hidden_by_it(draw):
+    cube = _flat_square(0.0, 0.0, 0.0, 0.4, (1.0, 0.0, 0.0))
+    line = sd.Polyline([(-1.5, 0.0, -0.5), (1.5, 0.0, -0.5)], (0.0, 0.0, 0.0), width=5.0)
+    camera = front_camera()
+    image = draw(one_view([line, cube], camera))
+    (x, y), = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
+    (x_out, y_out), = np.round(project([(1.2, 0.0, -0.5)], camera)).astype(int)
+    np.testing.assert_array_equal(image[y, x], (255, 0, 0))
+    assert image[y_out, x_out].max() < 100
+
+
+def test_a_polyline_on_the_grid_is_drawn_over_it_and_the_grid_hides_no_transparent_item_in_front(draw):
+    camera = front_camera(eye=(2.0, 3.0, 4.0))
+    on_grid_line = sd.Polyline([(0.0, 0.0, -1.5), (0.0, 0.0, 1.5)], (0.0, 0.0, 0.0), width=3.0)
+    above = _flat_square(1.2, 0.3, -0.6, 0.25, (0.0, 0.0, 1.0, 0.5))
+    image = draw(one_view([sd.Grid(color=(1.0, 0.0, 0.0, 1.0)), on_grid_line, above], camera))
+    for z in np.linspace(-1.2, 1.2, 13):
+        (x, y), = np.round(project([(0.0, 0.0, z)], camera)).astype(int)
+        assert image[y, x].max() < 100, f"the grid hides the line at z = {z}: {image[y, x]}"
+    (x, y), = np.round(project([(1.2, 0.3, -0.59)], camera)).astype(int)
+    np.testing.assert_allclose(image[y, x], (128, 128, 255), atol=3)
+
+
+@pytest.mark.parametrize("align", ["left", "center", "right"])
+def test_a_label_is_drawn_at_the_projection_of_its_anchor(draw, align):
+    camera = front_camera()
+    anchor = (0.4, 0.3, 0.0)
+    label = sd.Label("yaw 30", anchor, (0.0, 0.0, 0.0), size=20, align=align)
+    image = draw(one_view([label], camera))
+    ys, xs = np.nonzero(image.max(axis=-1) < 128)
+    assert len(xs) > 40, "no text drawn"
+    (px, py), = project([anchor], camera)
+    assert abs((ys.min() + ys.max()) / 2 - py) < 5, (ys.min(), ys.max(), py)
+    edge = {"left": xs.min(), "center": (xs.min() + xs.max()) / 2, "right": xs.max()}[align]
+    assert abs(edge - px) < 4, (align, xs.min(), xs.max(), px)
+    assert 30 < xs.max() - xs.min() < 90 and 10 < ys.max() - ys.min() < 26
+
+
+def test_labels_are_drawn_over_the_scene_and_behind_the_camera_not_at_all(draw):
+    cube = _flat_square(0.0, 0.0, 0.0, 0.6, (1.0, 0.0, 0.0))
+    label = sd.Label("x", (0.0, 0.0, -3.0), (1.0, 1.0, 1.0), size=24, align="center")  # behind the cube
+    behind = sd.Label("never seen", (0.0, 0.0, 9.0), (0.0, 0.0, 0.0), size=24)       # behind the eye
+    image = draw(one_view([cube, label, behind]))
+    h, w = image.shape[:2]
+    centre = image[h // 2 - 8:h // 2 + 8, w // 2 - 8:w // 2 + 8]
+    assert (centre.min(axis=-1) > 200).any(), "the white label is hidden by the cube"
+    assert (image.max(axis=-1) < 100).sum() == 0, "a label behind the camera was drawn"
+
+
+def test_a_label_background_box_is_behind_its_text(draw):
+    label = sd.Label("box", (0.0, 0.0, 0.0), (1.0, 1.0, 1.0), size=20, align="center",
+                     background=(0.0, 0.0, 0.0, 1.0))
+    image = draw(one_view([label]))
+    dark = image.max(axis=-1) < 30
+    ys, xs = np.nonzero(dark)
+    assert dark.sum() > 400 and (xs.max() - xs.min()) > 30
+    box = image[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+    assert (box.min(axis=-1) > 200).sum() > 20, "no white text inside the black box"
+
+
+def test_two_views_side_by_side_each_show_their_own_camera(draw):
+    size = (320, 160)
+    red = _flat_square(0.6, 0.0, 0.0, 0.15, (1.0, 0.0, 0.0))
+    red.model[:3, :3] = np.eye(3) * 0.15  # a cube, seen from both cameras
+    from_z = front_camera()
+    from_x = sd.ViewCamera(cam.look_at((5.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
+    scene = sd.Scene([sd.View(from_z, [red], viewport=(0.0, 0.0, 0.5, 1.0), label="from +z"),
+                      sd.View(from_x, [red], viewport=(0.5, 0.0, 0.5, 1.0), background=(0.8, 0.9, 1.0))],
+                     background=WHITE)
+    image = draw(scene, size)
+    half = (size[0] // 2, size[1])
+    mask = red_mask(image)
+    for camera, x0 in ((from_z, 0), (from_x, half[0])):
+        part = mask[:, x0:x0 + half[0]]
+        ys, xs = np.nonzero(part)
+        (ex, ey), = project([(0.6, 0.0, 0.0)], camera, half)
+        assert np.hypot(xs.mean() - ex, ys.mean() - ey) < 1.5, (x0, xs.mean(), ys.mean(), ex, ey)
+    left_centroid = np.nonzero(mask[:, :half[0]])[1].mean()
+    assert left_centroid > half[0] / 2 + 20      # seen from +z, +x is to the right
+    assert abs(np.nonzero(mask[:, half[0]:])[1].mean() - half[0] / 2) < 2  # from +x it is straight ahead
+    np.testing.assert_allclose(image[5, -5], (204, 230, 255), atol=1)   # the right view's own background
+    np.testing.assert_array_equal(image[-5, 5], (255, 255, 255))
+    caption = image[:30, :80].max(axis=-1) < 128
+    assert caption.sum() > 30, "the left view's caption is missing"
+
+
+def test_bad_items_are_refused_when_described():
+    with pytest.raises(ValueError, match="unknown mesh"):
+        sd.MeshItem("teapot", np.eye(4))
+    with pytest.raises(ValueError, match=r"\(4, 4\)"):
+        sd.MeshItem("cube", np.eye(3))
+    with pytest.raises(ValueError, match=r"\(n, 3\)"):
+        sd.Polyline([[0, 0], [1, 1]])
+    with pytest.raises(ValueError, match="RGB or RGBA"):
+        sd.MeshItem("cube", np.eye(4), (1, 0))
+    with pytest.raises(ValueError, match="align"):
+        sd.Label("a", (0, 0, 0), align="middle")
