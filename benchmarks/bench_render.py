@@ -2,9 +2,11 @@
 
     python benchmarks/bench_render.py [--frames 300] [--runs 10]
 
-* frame: one SceneRenderer.render() of a state whose orientation changes
-  every frame, into a 4x MSAA framebuffer, plus the MSAA resolve, finished
-  with ctx.finish() so the (software) GPU work is inside the time;
+* frame: the explore mode's scene description of a state whose orientation
+  changes every frame, and one SceneRenderer.render() of it into a 4x MSAA
+  framebuffer, plus the MSAA resolve, finished with ctx.finish() so the
+  (software) GPU work is inside the time;
+* description: building the scene description alone (Python, no GL);
 * frame + read-back: the same plus reading the pixels into numpy;
 * snapshot CLI: the wall time of the whole process
   ``python -m viewer snapshot --out x.png --size 640x480``.
@@ -24,6 +26,7 @@ import numpy as np
 
 from viewer import rotations as rot
 from viewer.headless import create_egl_context
+from viewer.modes import explore
 from viewer.render import OffscreenTarget, SceneRenderer
 from viewer.state import ViewerState
 
@@ -41,7 +44,7 @@ def frame_times(frames, readback):
     for i in range(frames + 20):
         state.orientation = rot.euler_to_matrix([0.01 * i, 0.5, 0.02 * i], "ZYX")
         start = time.perf_counter()
-        scene.render(state, target.framebuffer)
+        scene.render(explore.build_scene(state, 0.0), target.framebuffer)
         if readback:
             target.read_rgb()
         else:
@@ -54,6 +57,17 @@ def frame_times(frames, readback):
     scene.release()
     ctx.release()
     return times, info
+
+
+def description_times(frames):
+    state = ViewerState()
+    times = []
+    for i in range(frames):
+        state.orientation = rot.euler_to_matrix([0.01 * i, 0.5, 0.02 * i], "ZYX")
+        start = time.perf_counter()
+        explore.build_scene(state, 0.0)
+        times.append(time.perf_counter() - start)
+    return times
 
 
 def cli_times(runs):
@@ -78,6 +92,9 @@ def main():
         label = "frame + read-back" if readback else "frame"
         print(f"{label:<18} 1280x720 {samples}x MSAA, {len(times)} frames on {renderer}: "
               f"median {statistics.median(times) * 1e3:.2f} ms, p95 {percentile(times, 95) * 1e3:.2f} ms")
+    times = description_times(args.frames)
+    print(f"{'description':<18} explore mode, {len(times)} frames: median {statistics.median(times) * 1e3:.3f} ms, "
+          f"p95 {percentile(times, 95) * 1e3:.3f} ms")
     times = cli_times(args.runs)
     print(f"snapshot CLI 640x480, {len(times)} runs: median {statistics.median(times):.3f} s, "
           f"p95 {percentile(times, 95):.3f} s, best {min(times):.3f} s")

@@ -267,3 +267,34 @@ def test_bad_items_are_refused_when_described():
         sd.MeshItem("cube", np.eye(4), (1, 0))
     with pytest.raises(ValueError, match="align"):
         sd.Label("a", (0, 0, 0), align="middle")
+
+
+@pytest.mark.parametrize("kind, args", [("cube", ()), ("cylinder", ()), ("cone", ()), ("sphere", ()),
+                                        ("torus", ()), ("torus", (0.2,))])
+def test_meshes_are_wound_counter_clockwise_seen_from_outside(kind, args):
+    """Back-face culling relies on it: every triangle's winding agrees with its vertex normals."""
+    from viewer.render import meshes
+
+    vertices, indices = getattr(meshes, kind)(*args)
+    positions, normals = vertices[:, :3].astype(float), vertices[:, 3:].astype(float)
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=1), 1.0, atol=1e-5)
+    a, b, c = (positions[indices[:, k]] for k in range(3))
+    winding = np.cross(b - a, c - a)
+    area = np.linalg.norm(winding, axis=1)
+    real = area > 1e-9  # the sphere's poles make zero-area triangles
+    agreement = np.einsum("ij,ij->i", winding[real], normals[indices[real]].mean(axis=1))
+    assert (agreement > 0).all(), f"{kind}: {(agreement <= 0).sum()} triangles wound the wrong way"
+
+
+def test_a_sphere_projects_to_a_disc(draw):
+    camera = front_camera()
+    image = draw(one_view([sd.MeshItem("sphere", np.diag([0.7, 0.7, 0.7, 1.0]), (1.0, 0.0, 0.0), unlit=1.0)],
+                          camera), samples=0)
+    red = red_mask(image)
+    h, w = red.shape
+    ys, xs = np.mgrid[0:h, 0:w] + 0.5
+    # The silhouette of a sphere of radius r at distance d: a disc of angular radius asin(r / d).
+    focal = (h / 2) / np.tan(np.radians(45.0) / 2)
+    radius = focal * np.tan(np.arcsin(0.7 / 5.0))
+    r = np.hypot(xs - w / 2, ys - h / 2)
+    assert red[r < radius - 1.5].all() and not red[r > radius + 1.5].any()

@@ -69,6 +69,20 @@ def cone(segments=24):
     return np.array(vertices, dtype="f4"), np.array(indices, dtype="i4")
 
 
+def _grid_triangles(rows, columns):
+    """Two triangles per cell of a (rows + 1) x (columns + 1) grid of vertices stored row by row.
+
+    Counter-clockwise seen from outside when the row parameter runs "down"
+    and the column parameter "right" of the outward normal (as below).
+    """
+    indices = []
+    for i in range(rows):
+        for j in range(columns):
+            a, b = i * (columns + 1) + j, (i + 1) * (columns + 1) + j
+            indices += [(a, b, b + 1), (a, b + 1, a + 1)]
+    return np.array(indices, dtype="i4")
+
+
 def sphere(segments=32, rings=16):
     """A sphere of radius 1 centred at the origin (latitude-longitude), smooth normals."""
     theta = np.linspace(0.0, np.pi, rings + 1)               # from +z down to -z
@@ -76,12 +90,7 @@ def sphere(segments=32, rings=16):
     t, p = np.meshgrid(theta, phi, indexing="ij")
     points = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], axis=-1).reshape(-1, 3)
     vertices = np.concatenate([points, points], axis=-1).astype("f4")  # normal = position
-    indices = []
-    for i in range(rings):
-        for j in range(segments):
-            a, b = i * (segments + 1) + j, (i + 1) * (segments + 1) + j
-            indices += [(a, b, b + 1), (a, b + 1, a + 1)]
-    return vertices, np.array(indices, dtype="i4")
+    return vertices, _grid_triangles(rings, segments)
 
 
 def torus(tube_radius=0.05, segments=96, tube_segments=16):
@@ -95,12 +104,7 @@ def torus(tube_radius=0.05, segments=96, tube_segments=16):
     normals = np.cos(vv)[..., None] * ring_direction + np.sin(vv)[..., None] * np.array([0.0, 0.0, 1.0])
     points = ring_direction + tube_radius * normals
     vertices = np.concatenate([points, normals], axis=-1).reshape(-1, 6).astype("f4")
-    indices = []
-    for i in range(segments):
-        for j in range(tube_segments):
-            a, b = i * (tube_segments + 1) + j, (i + 1) * (tube_segments + 1) + j
-            indices += [(a, b, b + 1), (a, b + 1, a + 1)]
-    return vertices, np.array(indices, dtype="i4")
+    return vertices, _grid_triangles(segments, tube_segments)
 
 
 def grid_lines(half_size=2.0, step=0.25):
