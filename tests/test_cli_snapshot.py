@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from subprocess_env import REPO_ROOT, viewer_env
+from subprocess_env import viewer_env
 
 
 # The 12 valid Euler orders, written out here (not imported from viewer.rotations).

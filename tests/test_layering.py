@@ -8,12 +8,14 @@
 """
 
 import ast
+import json
 import re
+import subprocess
 import sys
 
 import pytest
 
-from subprocess_env import REPO_ROOT
+from subprocess_env import REPO_ROOT, viewer_env
 
 PACKAGE = REPO_ROOT / "viewer"
 MODULES = sorted(p for p in PACKAGE.rglob("*.py"))
@@ -91,8 +93,27 @@ def test_only_the_app_imports_glfw_and_only_headless_makes_an_egl_context():
     assert egl == ["viewer.headless"]
 
 
+def test_importing_the_model_loads_no_gl_and_no_gui_module():
+    """The transitive check: what these modules import, and what those import, at run time."""
+    code = ("import json, sys; import viewer.session, viewer.modes, viewer.scene, viewer.keys; "
+            "print(json.dumps(sorted(sys.modules)))")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, env=viewer_env(),
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    loaded = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert sorted(m for m in loaded if m.split(".")[0] in GL_GUI) == []
+    assert not [m for m in loaded if m.startswith(("viewer.render", "viewer.ui", "viewer.app", "viewer.headless"))]
+
+
 def test_no_mode_branches_outside_the_registry():
-    pattern = re.compile(r"mode\s*[!=]=\s*[\"']|[\"']\w+[\"']\s*[!=]=\s*\w*mode\b")
+    name = r"(?:\w+\.)*(?:mode|mode\.name)"
+    # mode == "x", state.mode in ("x", ...), mode.name != 'x', "x" == mode, match state.mode:
+    pattern = re.compile(rf"\b{name}\s*(?:[!=]=|\bnot in\b|\bin\b)\s*[(\[{{]?\s*[\"']"
+                         rf"|[\"']\w+[\"']\s*[!=]=\s*{name}\b|\bmatch\s+{name}\s*:")
     offenders = [f"{p.relative_to(REPO_ROOT)}:{n}" for p in MODULES if p.parent.name != "modes"
                  for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1) if pattern.search(line)]
     assert offenders == []
+    for branch in ('if mode == "gimbal":', "elif state.mode in ('gimbal', 'x'):", 'if "gimbal" != session.mode.name:',
+                   "match state.mode:"):
+        assert pattern.search(branch), branch  # the pattern sees each kind of branch
+    assert not pattern.search("for mode in modes.REGISTRY.values():")

@@ -42,8 +42,12 @@ def _faster(ui, key, shift):
     ui.state.mode_settings["spin"].turns_per_s *= 2
 
 
+def _start_spinning(state):
+    state.mode_settings["spin"].spinning = True
+
+
 SPIN = modes.Mode("spin", "Spin", "a test mode", spin_scene, panel="explore_panel", settings=SpinSettings,
-                  is_animating=lambda state: state.mode_settings["spin"].spinning,
+                  is_animating=lambda state: state.mode_settings["spin"].spinning, play=_start_spinning,
                   keys=(keys.KeyBinding(("T",), "T", "spin faster", _faster),))
 
 
@@ -188,6 +192,9 @@ def test_a_registered_mode_is_drawn_headless_with_its_own_clock(with_spin, headl
     assert pictures[0].tobytes() == pictures[3].tobytes()  # four seconds: one whole turn
     session = Session(state)
     assert session.mode is SPIN and session.animating
+    session.state.mode_settings["spin"].spinning = False
+    session.play()
+    assert session.animating
 
 
 # --------------------------------------------------------------------------
@@ -210,18 +217,23 @@ def _ui(session=None):
     return ui
 
 
-def test_every_binding_is_in_the_help_and_no_key_is_bound_twice(with_spin):
+def test_every_key_is_one_the_window_reports_and_none_is_bound_twice(with_spin):
+    import glfw  # the key codes only: no window, no display needed
+
+    from viewer.app import key_name
+
+    names = {key_name(glfw, code) for code in range(512)} - {None}
     for mode in modes.REGISTRY.values():
-        rows = keys.help_rows(mode)
-        for binding in keys.bindings(mode):
-            assert (binding.label, binding.does) in rows
-        seen = {}
+        seen = set()
         for binding in keys.bindings(mode):
             for key in binding.keys:
-                assert (key, binding.ctrl) not in seen, f"{key} is bound twice in {mode.name}"
-                seen[key, binding.ctrl] = binding
+                assert key in names, f"{mode.name}: the window never reports a key called {key!r}"
+                ctrl = (True, False) if binding.ctrl is None else (binding.ctrl,)
+                assert not seen & {(key, c) for c in ctrl}, f"{key} is bound twice in {mode.name}"
+                seen |= {(key, c) for c in ctrl}
     assert ("T", "spin faster") in keys.help_rows(SPIN)
     assert ("T", "spin faster") not in keys.help_rows(modes.get("explore"))
+    assert keys.help_rows(SPIN)[:3] == keys.MOUSE_HELP
 
 
 def test_keys_do_what_the_help_says():
@@ -254,6 +266,18 @@ def test_keys_do_what_the_help_says():
     keys.press(ui, "escape")                  # ... then quits
     assert ui.actions.calls[-1] == ("quit",)
     assert keys.press(ui, "Q") is False and keys.press(ui, "1", ctrl=True) is False
+    keys.press(ui, "R", ctrl=True)            # keys that do not need ctrl ignore it
+    assert state.camera == type(state.camera)()
+
+
+def test_keys_for_actions_a_host_lacks_do_nothing():
+    from viewer.ui.panels import UIContext
+
+    ui = UIContext(session=Session())  # a headless host: no fullscreen, screenshot, files or quit
+    before = state_to_dict(ui.state)
+    for key, ctrl in (("F11", False), ("F12", False), ("S", True), ("O", True), ("escape", False)):
+        assert keys.press(ui, key, ctrl=ctrl)
+    assert state_to_dict(ui.state) == before
 
 
 def test_a_mode_key_works_only_in_its_mode(with_spin):

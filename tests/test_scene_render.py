@@ -77,12 +77,24 @@ def test_normal_matrix_is_the_inverse_transpose_or_the_cofactor_matrix():
         np.testing.assert_allclose(N, np.linalg.inv(M[:3, :3]).T, rtol=1e-12, atol=1e-12)
     flattened = np.diag([0.6, 0.6, 0.0, 1.0])
     np.testing.assert_allclose(normal_matrix(flattened), np.diag([0.0, 0.0, 0.36]), atol=1e-15)
+    # Normals stay perpendicular to the transformed faces, (N n) . (A t) = 0 wherever n . t = 0,
+    # for a shear, a singular (non-diagonal) matrix, and matrices either side of the switch-over.
     shear = np.eye(4)
     shear[0, 1] = 0.8
-    # Normals stay perpendicular to the transformed faces: (N n) . (A t) = 0 for n . t = 0.
-    A, N = shear[:3, :3], normal_matrix(shear)
-    for n, t in (((0, 1, 0), (1, 0, 0)), ((1, 0, 0), (0, 1, 0)), ((0, 0, 1), (1, 1, 0))):
-        assert abs(np.dot(N @ n, A @ t)) < 1e-12
+    singular = np.eye(4)
+    singular[:3, :3] = [[1.0, 0.8, 0.0], [0.0, 0.0, 0.0], [0.0, 0.3, 1.0]]
+    nearly = np.eye(4)
+    nearly[:3, :3] = np.diag([1.0, 1.0, 1e-8]) @ rng.normal(size=(3, 3))
+    barely = np.eye(4)
+    barely[:3, :3] = np.diag([1.0, 1.0, 1e-10]) @ rng.normal(size=(3, 3))
+    for M in (shear, singular, nearly, barely):
+        A, N = M[:3, :3], normal_matrix(M)
+        assert np.all(np.isfinite(N)) and np.abs(N).max() > 0
+        for n in np.eye(3):
+            for t in np.cross(n, np.eye(3)):  # directions in the face with normal n
+                assert abs(np.dot(N @ n, A @ t)) <= 1e-9 * np.linalg.norm(N @ n) * np.linalg.norm(A @ t) + 1e-15
+    # A maps everything into the plane y = 0: every face's normal becomes that plane's normal, +-y.
+    np.testing.assert_allclose(normal_matrix(singular)[[0, 2]], 0.0, atol=1e-15)
     assert np.all(np.isfinite(normal_matrix(np.zeros((4, 4)))))
 
 
@@ -256,6 +268,33 @@ def test_two_views_side_by_side_each_show_their_own_camera(draw):
     assert caption.sum() > 30, "the left view's caption is missing"
 
 
+def test_an_inset_view_is_not_hidden_by_the_depth_of_the_view_below_it(draw):
+    big = _flat_square(0.0, 0.0, 0.0, 2.0, (0.0, 0.0, 1.0))     # fills the whole frame, near the eye
+    far_red = _flat_square(0.0, 0.0, -3.0, 1.0, (1.0, 0.0, 0.0))  # far away: depth greater than big's
+    scene = sd.Scene([sd.View(front_camera(), [big]),
+                      sd.View(front_camera(), [far_red], viewport=(0.6, 0.0, 0.4, 0.4))], background=WHITE)
+    image = draw(scene, (200, 200), samples=0)
+    np.testing.assert_array_equal(image[40, 160], (255, 0, 0))   # the inset's cube is drawn
+    np.testing.assert_array_equal(image[150, 40], (0, 0, 255))   # the big view is still there
+
+
+def test_a_failed_render_leaves_no_gl_state_behind(draw, headless, monkeypatch):
+    scene = one_view([_flat_square(0.0, 0.0, 0.0, 0.5, (1.0, 0.0, 0.0)),
+                      _flat_square(0.2, 0.0, 0.5, 0.5, (0.0, 0.0, 1.0, 0.5)), sd.Grid()])
+    clean = draw(scene)
+    renderer = headless.renderer
+
+    def broken(*args):
+        raise RuntimeError("deliberate")
+
+    monkeypatch.setattr(renderer, "_distance", broken)  # fails with depth writes switched off
+    with pytest.raises(RuntimeError):
+        headless.render_scene(one_view([_flat_square(0.0, 0.0, 0.0, 0.5, (0.0, 0.0, 1.0, 0.4)),
+                                        sd.Label("x", (0.0, 0.0, 0.0))]), SIZE)
+    monkeypatch.undo()
+    assert draw(scene).tobytes() == clean.tobytes()
+
+
 def test_bad_items_are_refused_when_described():
     with pytest.raises(ValueError, match="unknown mesh"):
         sd.MeshItem("teapot", np.eye(4))
@@ -267,6 +306,10 @@ def test_bad_items_are_refused_when_described():
         sd.MeshItem("cube", np.eye(4), (1, 0))
     with pytest.raises(ValueError, match="align"):
         sd.Label("a", (0, 0, 0), align="middle")
+    with pytest.raises(ValueError, match="tube radius"):
+        sd.MeshItem("torus", np.eye(4), mesh_args=(1.5,))
+    with pytest.raises(ValueError, match="no mesh_args"):
+        sd.MeshItem("cube", np.eye(4), mesh_args=(2,))
 
 
 @pytest.mark.parametrize("kind, args", [("cube", ()), ("cylinder", ()), ("cone", ()), ("sphere", ()),

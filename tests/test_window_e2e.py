@@ -13,7 +13,6 @@ with a message saying what to install; they never skip.
 """
 
 import contextlib
-import os
 import subprocess
 import sys
 import time

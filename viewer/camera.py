@@ -53,12 +53,15 @@ def orbit_eye(azimuth_deg, elevation_deg, distance, target=(0.0, 0.0, 0.0)):
     return np.asarray(target, dtype=np.float64) + offset
 
 
+def orbit_view_matrix(camera):
+    """V of the orbit camera ``camera`` (a ``viewer.state.Camera``): world space -> eye space."""
+    eye = orbit_eye(camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.target)
+    return look_at(eye, camera.target)
+
+
 def view_projection(camera, aspect):
     """(V, P) for a ``viewer.state.Camera`` and a viewport aspect ratio w / h."""
-    eye = orbit_eye(camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.target)
-    V = look_at(eye, camera.target)
-    P = perspective(camera.fovy_deg, aspect, camera.near, camera.far)
-    return V, P
+    return orbit_view_matrix(camera), perspective(camera.fovy_deg, aspect, camera.near, camera.far)
 
 
 def project_to_pixels(points, V, P, width, height):

@@ -9,7 +9,7 @@ flag).  A mode adds rows through its registry entry (``Mode.keys``).
 """
 
 from dataclasses import dataclass
-from typing import Callable
+from typing import Callable, Optional
 
 from . import orbit
 
@@ -20,7 +20,7 @@ class KeyBinding:
     label: str           # how the help overlay writes the keys
     does: str            # what it does, for the help overlay
     action: Callable     # (ui, key, shift) -> None
-    ctrl: bool = False   # True: only with ctrl held; False: only without
+    ctrl: Optional[bool] = None   # True: only with ctrl held; False: only without; None: either
 
 
 # Mouse input is handled by the window itself; listed here so the help shows it.
@@ -75,8 +75,8 @@ CAMERA_KEYS = (
 )
 
 ORIENTATION_KEYS = (
-    KeyBinding(("1", "2", "3"), "1 2 3 / shift+1 2 3", "turn +/- about global x y z", _step),
-    KeyBinding(("4", "5", "6"), "4 5 6 / shift+4 5 6", "turn +/- about local x y z", _step),
+    KeyBinding(("1", "2", "3"), "1 2 3 / shift+1 2 3", "turn +/- about global x y z", _step, ctrl=False),
+    KeyBinding(("4", "5", "6"), "4 5 6 / shift+4 5 6", "turn +/- about local x y z", _step, ctrl=False),
 )
 
 CLASSROOM_KEYS = (
@@ -103,7 +103,7 @@ def help_rows(mode):
 def press(ui, key, ctrl=False, shift=False):
     """Run the binding of ``key`` in the session's current mode; True if there was one."""
     for binding in bindings(ui.session.mode):
-        if key in binding.keys and binding.ctrl == bool(ctrl):
+        if key in binding.keys and binding.ctrl in (None, bool(ctrl)):
             binding.action(ui, key, shift)
             return True
     return False

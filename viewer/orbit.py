@@ -30,8 +30,7 @@ def orbit(camera, dx, dy):
 
 def pan(camera, dx, dy, viewport_height):
     """Right/middle drag by (dx, dy) pixels: slide the target in the view plane, 1:1 at the target."""
-    eye = cam.orbit_eye(camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.target)
-    V = cam.look_at(eye, camera.target)
+    V = cam.orbit_view_matrix(camera)
     right, up = V[0, :3], V[1, :3]
     world_per_pixel = 2.0 * camera.distance * np.tan(np.radians(camera.fovy_deg) / 2.0) / max(viewport_height, 1)
     target = np.asarray(camera.target) - world_per_pixel * (dx * right - dy * up)

@@ -56,6 +56,11 @@ class MeshItem:
     def __post_init__(self):
         if self.mesh not in MESH_KINDS:
             raise ValueError(f"unknown mesh {self.mesh!r}; the renderer draws {', '.join(MESH_KINDS)}")
+        self.mesh_args = tuple(float(a) for a in self.mesh_args)
+        if self.mesh != "torus" and self.mesh_args:
+            raise ValueError(f"a {self.mesh} takes no mesh_args, got {self.mesh_args}")
+        if self.mesh == "torus" and (len(self.mesh_args) > 1 or not all(0 < a < 1 for a in self.mesh_args)):
+            raise ValueError(f"a torus takes mesh_args (tube radius,) with 0 < radius < 1, got {self.mesh_args}")
         self.model = np.asarray(self.model, dtype=np.float64)
         if self.model.shape != (4, 4):
             raise ValueError(f"a model matrix is (4, 4), got shape {self.model.shape}")
@@ -128,8 +133,7 @@ class ViewCamera:
     @classmethod
     def orbit(cls, camera):
         """The orbit camera of a ``viewer.state.Camera`` (azimuth, elevation, distance, target)."""
-        eye = cam.orbit_eye(camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.target)
-        return cls(cam.look_at(eye, camera.target), camera.fovy_deg, camera.near, camera.far)
+        return cls(cam.orbit_view_matrix(camera), camera.fovy_deg, camera.near, camera.far)
 
     def projection(self, aspect):
         """P: eye space -> clip space for a viewport of aspect ratio w / h."""

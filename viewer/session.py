@@ -2,7 +2,8 @@
 
 The window and headless mode both drive a Session, so a headless snapshot
 at time t is the frame the window shows t seconds after it opened with the
-same state.  Time moves only through :meth:`Session.advance`; the current
+same state (for an animation, a state whose mode is playing: the state
+file says so, e.g. ``"explore": {"playing": true}``).  Time moves only through :meth:`Session.advance`; the current
 mode (``state.mode``, looked up in the registry ``viewer.modes``) decides
 what an advance does and what the frame shows.
 """
@@ -51,10 +52,9 @@ class Session:
         self.sync.reload()
 
     def play(self):
-        """Start the current mode's animation, where its settings have a ``playing`` switch."""
-        settings = self.state.mode_settings.get(self.state.mode)
-        if hasattr(settings, "playing"):
-            settings.playing = True
+        """Start the current mode's animation (the window's --play); a mode without one stays still."""
+        if self.mode.play:
+            self.mode.play(self.state)
 
     def reset_camera(self):
         self.state.camera = Camera()

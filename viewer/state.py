@@ -89,13 +89,13 @@ class EulerSettings:
 CORE_SECTIONS = (("camera", Camera), ("display", Display), ("euler", EulerSettings))
 
 
-def mode_sections():
+def mode_settings_sections():
     """(mode name, settings dataclass) of every registered mode that has settings."""
     return tuple((mode.name, mode.settings) for mode in modes.REGISTRY.values() if mode.settings)
 
 
 def default_mode_settings():
-    return {name: cls() for name, cls in mode_sections()}
+    return {name: cls() for name, cls in mode_settings_sections()}
 
 
 def lecture_orientation():
@@ -110,7 +110,7 @@ class ViewerState:
     camera: Camera = field(default_factory=Camera)
     display: Display = field(default_factory=Display)
     euler: EulerSettings = field(default_factory=EulerSettings)
-    mode: str = "explore"
+    mode: str = modes.DEFAULT
     mode_settings: dict = field(default_factory=default_mode_settings)  # {mode name: its settings}
 
     def copy(self):
@@ -133,7 +133,7 @@ def state_to_dict(state):
     for name, _ in CORE_SECTIONS:
         data[name] = section_to_dict(getattr(state, name))
     data["mode"] = state.mode
-    for name, _ in mode_sections():
+    for name, _ in mode_settings_sections():
         data[name] = section_to_dict(state.mode_settings[name])
     return data
 
@@ -171,20 +171,20 @@ def state_from_dict(data):
     if type(version) is not int or version != STATE_VERSION:
         raise StateError(f"field 'version' is {version!r}, but this viewer reads version "
                          f"{STATE_VERSION} only")
-    sections = CORE_SECTIONS + mode_sections()
+    sections = CORE_SECTIONS + mode_settings_sections()
     known = ("format", "version", "orientation", *(name for name, _ in CORE_SECTIONS), "mode",
-             *(name for name, _ in mode_sections()))
+             *(name for name, _ in mode_settings_sections()))
     unknown = sorted(set(data) - set(known))
     if unknown:
         raise StateError(f"unknown field '{unknown[0]}' (known: {', '.join(known)})")
     try:
         loaded = {name: section_from_dict(cls, data.get(name, {}), name) for name, cls in sections}
-        mode = Choice(*modes.names())(data.get("mode", "explore"), "mode")
+        mode = Choice(*modes.names())(data.get("mode", modes.DEFAULT), "mode")
     except SettingsError as exc:
         raise StateError(str(exc)) from None
     return ViewerState(orientation=_orientation(data), mode=mode,
                        **{name: loaded[name] for name, _ in CORE_SECTIONS},
-                       mode_settings={name: loaded[name] for name, _ in mode_sections()})
+                       mode_settings={name: loaded[name] for name, _ in mode_settings_sections()})
 
 
 # --------------------------------------------------------------------------

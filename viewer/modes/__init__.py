@@ -28,14 +28,18 @@ class Mode:
     settings: Optional[type] = None        # dataclass: the mode's section of the state file
     advance: Optional[Callable] = None     # (session, dt): move the mode's animation on
     is_animating: Optional[Callable] = None  # (state) -> bool: frames must keep coming
+    play: Optional[Callable] = None        # (state): start the animation (--play)
     keys: tuple = ()             # viewer.keys.KeyBinding rows the mode adds
 
 
 REGISTRY = {mode.name: mode for mode in (
     Mode("explore", "Explore", "the lecture's cube scene: one orientation, every representation",
          explore.build_scene, panel="explore_panel", settings=explore.ExploreSettings,
-         advance=explore.advance, is_animating=explore.is_animating, keys=explore.KEYS),
+         advance=explore.advance, is_animating=explore.is_animating, play=explore.play, keys=explore.KEYS),
 )}
+
+#: The mode a new state starts in, and a state file without a "mode" field.
+DEFAULT = "explore"
 
 
 def names():

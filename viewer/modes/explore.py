@@ -56,6 +56,10 @@ def is_animating(state):
     return state.mode_settings["explore"].playing
 
 
+def play(state):
+    state.mode_settings["explore"].playing = True
+
+
 def _toggle_play(ui, key, shift):
     settings = ui.state.mode_settings["explore"]
     settings.playing = not settings.playing

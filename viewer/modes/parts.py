@@ -29,7 +29,6 @@ LOCAL_AXIS_LENGTH, LOCAL_AXIS_RADIUS = 1.15, 0.009
 # much as the whole scene, and a plain light gray projects just as well.
 BACKGROUNDS = {"light": (0.93, 0.94, 0.955), "dark": (0.11, 0.115, 0.135)}
 GRID_COLORS = {"light": (0.35, 0.38, 0.45, 0.6), "dark": (0.7, 0.72, 0.78, 0.4)}
-TEXT_COLORS = {"light": (0.08, 0.08, 0.10, 1.0), "dark": (0.92, 0.93, 0.95, 1.0)}
 
 # Rotations taking model +z (the direction of the cylinder and cone meshes)
 # to the x, y and z axes; each is a cyclic permutation of the axes.
@@ -74,16 +73,6 @@ def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0
     head = (model_matrix(frame, translation=origin + frame @ np.array([0.0, 0.0, length - head_length]))
             @ np.diag([head_radius, head_radius, head_length, 1.0]))
     return [sd.MeshItem("cylinder", shaft, color, unlit), sd.MeshItem("cone", head, color, unlit)]
-
-
-def frame_for_direction(direction):
-    """A rotation whose third column is the unit vector along ``direction`` (for :func:`arrow`)."""
-    z = np.asarray(direction, dtype=np.float64)
-    z = z / np.linalg.norm(z)
-    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    x = np.cross(helper, z)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, np.cross(z, x), z])
 
 
 def axis_arrows(R, length, radius, colors, unlit):

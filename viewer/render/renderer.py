@@ -36,17 +36,20 @@ AMBIENT, DIFFUSE, SPECULAR, SHININESS = 0.22, 0.72, 0.30, 32.0
 
 # Where each mesh kind's centre lies in model space (for sorting transparent items).
 _MESH_CENTRES = {"cylinder": (0.0, 0.0, 0.5), "cone": (0.0, 0.0, 0.5)}
-_TEXT_CACHE_SIZE = 256   # text textures kept; labels whose numbers change make new ones
-_CAPTION_MARGIN = 8      # pixels between a view's corner and its caption
+_CACHE_SIZE = 256     # GL objects of each kind kept (texts, meshes, grids); the least used go first
+_CAPTION_MARGIN = 8   # pixels between a view's corner and its caption
 
 
 def normal_matrix(M):
     """The matrix that takes model-space normals to world space, for any 4x4 model matrix M.
 
     The cofactor matrix cof(A) = det(A) A^-T of A = M[:3, :3] exists even
-    where A is singular; where A is invertible A^-T itself is used (the same
-    directions; the shader normalises).  Faces that a singular A flattens
-    edge-on get the zero normal, which the shader handles.
+    where A is singular, which is what it is used for; where A is invertible
+    A^-T itself is used (the shader normalises, so its length does not
+    matter).  cof(A) points the opposite way where det A < 0, and a mirrored
+    face is seen from its back: the shader turns every normal towards the
+    eye, so neither sign matters for the picture.  Faces that a singular A
+    flattens edge-on get the zero normal, which the shader also handles.
     """
     A = np.asarray(M, dtype=np.float64)[:3, :3]
     scale = float(np.abs(A).max())
@@ -72,10 +75,25 @@ class _Mesh:
             obj.release()
 
 
-def _mesh_data(kind, args):
-    if kind == "torus":
-        return meshes.torus(*args)
-    return getattr(meshes, kind)(*args)
+class _Cache:
+    """At most ``_CACHE_SIZE`` GL objects made by ``make(key)``; the least recently used is released."""
+
+    def __init__(self, make, release):
+        self.make, self.release_one, self.items = make, release, OrderedDict()
+
+    def get(self, key):
+        if key in self.items:
+            self.items.move_to_end(key)
+        else:
+            self.items[key] = self.make(key)
+            if len(self.items) > _CACHE_SIZE:
+                self.release_one(self.items.popitem(last=False)[1])
+        return self.items[key]
+
+    def release(self):
+        for value in self.items.values():
+            self.release_one(value)
+        self.items.clear()
 
 
 class SceneRenderer:
@@ -90,41 +108,28 @@ class SceneRenderer:
         for name, value in (("u_ambient", AMBIENT), ("u_diffuse", DIFFUSE),
                             ("u_specular", SPECULAR), ("u_shininess", SHININESS)):
             self.mesh_program[name].value = value  # the material and light never change
-        self._meshes = {}
-        self._grids = {}
-        self._texts = OrderedDict()
+        self._meshes = _Cache(self._make_mesh, _Mesh.release)
+        self._grids = _Cache(self._make_grid, lambda grid: [obj.release() for obj in grid[1::-1]])
+        self._texts = _Cache(self._make_text, lambda texture: texture.release())
         self._quad = ctx.vertex_array(self.text_program, [])
         self._line_vbo = None
 
     # -- resources, made on first use ------------------------------------------------
 
-    def _mesh(self, kind, args):
-        key = (kind, tuple(args))
-        if key not in self._meshes:
-            self._meshes[key] = _Mesh(self.ctx, self.mesh_program, *_mesh_data(kind, args))
-        return self._meshes[key]
+    def _make_mesh(self, key):
+        kind, args = key
+        return _Mesh(self.ctx, self.mesh_program, *getattr(meshes, kind)(*args))
 
-    def _grid(self, half_size, step):
-        key = (half_size, step)
-        if key not in self._grids:
-            lines = meshes.grid_lines(half_size, step)
-            vbo = self.ctx.buffer(lines.tobytes())
-            vao = self.ctx.vertex_array(self.grid_program, [(vbo, "3f", "in_position")])
-            self._grids[key] = (vbo, vao, float(np.abs(lines).max()) * 1.2)
-        return self._grids[key]
+    def _make_grid(self, key):
+        lines = meshes.grid_lines(*key)
+        vbo = self.ctx.buffer(lines.tobytes())
+        vao = self.ctx.vertex_array(self.grid_program, [(vbo, "3f", "in_position")])
+        return vbo, vao, float(np.abs(lines).max()) * 1.2  # the fade radius, world units
 
-    def _text(self, text, size):
-        key = (text, int(round(size)))
-        if key in self._texts:
-            self._texts.move_to_end(key)
-            return self._texts[key]
-        mask = text_mask(text, size)
+    def _make_text(self, key):
+        mask = text_mask(*key)
         texture = self.ctx.texture((mask.shape[1], mask.shape[0]), 1, mask.tobytes(), alignment=1)
         texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
-        self._texts[key] = texture
-        if len(self._texts) > _TEXT_CACHE_SIZE:
-            _, oldest = self._texts.popitem(last=False)
-            oldest.release()
         return texture
 
     # -- drawing ---------------------------------------------------------------------
@@ -136,24 +141,33 @@ class SceneRenderer:
         width, height = framebuffer.size
         ctx.viewport = (0, 0, width, height)
         framebuffer.clear(*scene.background[:3], 1.0, depth=1.0)
-        for view in scene.views:
-            self._render_view(view, framebuffer, width, height)
-        ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
+        try:
+            for view in scene.views:
+                self._render_view(view, framebuffer, width, height)
+        finally:  # also after an error: the next frame starts from a clean GL state
+            framebuffer.depth_mask = True
+            framebuffer.color_mask = (True, True, True, True)
+            framebuffer.use()
+            ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
 
     def _render_view(self, view, framebuffer, width, height):
         ctx = self.ctx
         x, top, w, h = view.pixel_rect(width, height)
         y = height - top - h  # OpenGL counts rows from the bottom
         ctx.viewport = (x, y, w, h)
-        if view.background is not None:
-            ctx.scissor = (x, y, w, h)
+        # Each view starts with a clear depth buffer: an inset is not hidden by the view below it.
+        if view.background is None:
+            framebuffer.color_mask = (False, False, False, False)
+            framebuffer.clear(depth=1.0, viewport=(x, y, w, h))
+            framebuffer.color_mask = (True, True, True, True)
+            framebuffer.use()  # moderngl applies a framebuffer's masks when it is bound
+        else:
             framebuffer.clear(*view.background[:3], 1.0, depth=1.0, viewport=(x, y, w, h))
-            ctx.scissor = None
 
         # world -> eye space (V), eye -> clip space (P): the matrices the tests project with.
         V = view.camera.view
         P = view.camera.projection(w / max(h, 1))
-        eye = np.linalg.inv(V)[:3, 3]  # the camera position, world space
+        eye = view.camera.eye  # world space
 
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.depth_func = "<"
@@ -196,7 +210,7 @@ class SceneRenderer:
             self._draw_label(label, V, P, (x, y, w, h))
         if view.label:
             caption = sd.Label(view.label, (0.0, 0.0, 0.0), view.label_color, view.label_size)
-            self._draw_text(caption, _CAPTION_MARGIN, h - _CAPTION_MARGIN, (x, y, w, h))
+            self._draw_text(caption, _CAPTION_MARGIN, h - _CAPTION_MARGIN, (x, y, w, h), from_top=True)
         ctx.disable(moderngl.BLEND)
 
     @staticmethod
@@ -218,11 +232,11 @@ class SceneRenderer:
         set_matrix(program, "u_normal_matrix", normal_matrix(M))
         program["u_color"].value = item.color
         program["u_unlit"].value = item.unlit
-        self._mesh(item.mesh, item.mesh_args).vao.render(moderngl.TRIANGLES)
+        self._meshes.get((item.mesh, tuple(item.mesh_args))).vao.render(moderngl.TRIANGLES)
 
     def _draw_grid(self, grid, V, P):
         program = self.grid_program
-        _, vao, fade_radius = self._grid(grid.half_size, grid.step)
+        _, vao, fade_radius = self._grids.get((grid.half_size, grid.step))
         set_matrix(program, "u_view", V)
         set_matrix(program, "u_projection", P)
         program["u_color"].value = grid.color
@@ -259,17 +273,18 @@ class SceneRenderer:
         dx, dy = label.offset
         self._draw_text(label, px + dx, h - (py + dy), viewport)
 
-    def _draw_text(self, label, anchor_x, anchor_y, viewport):
+    def _draw_text(self, label, anchor_x, anchor_y, viewport, from_top=False):
         """Draw ``label``'s text with its anchor at viewport pixel (anchor_x, anchor_y), y up.
 
         The anchor is the text's left, centre or right end (``label.align``),
-        half-way up its line.
+        half-way up its line (or at its top, ``from_top``).
         """
         x, y, w, h = viewport
-        texture = self._text(label.text, label.size)
+        texture = self._texts.get((label.text, max(int(round(label.size)), 6)))
         tw, th = texture.size
         shift = {"left": 0.0, "center": tw / 2.0, "right": float(tw)}[label.align]
-        left, bottom = round(anchor_x - shift), round(anchor_y - th / 2.0)  # whole pixels: texel = pixel
+        rise = th if from_top else th / 2.0
+        left, bottom = round(anchor_x - shift), round(anchor_y - rise)  # whole pixels: texel = pixel
         program = self.text_program
         program["u_viewport_size"].value = (float(w), float(h))
         program["u_viewport_origin"].value = (float(x), float(y))
@@ -287,17 +302,11 @@ class SceneRenderer:
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
 
     def release(self):
-        for mesh in self._meshes.values():
-            mesh.release()
-        for vbo, vao, _ in self._grids.values():
-            vao.release()
-            vbo.release()
-        for texture in self._texts.values():
-            texture.release()
+        for cache in (self._meshes, self._grids, self._texts):
+            cache.release()
         if self._line_vbo is not None:
             self._line_vao.release()
             self._line_vbo.release()
         self._quad.release()
         for program in (self.mesh_program, self.grid_program, self.line_program, self.text_program):
             program.release()
-        self._meshes, self._grids, self._texts = {}, {}, OrderedDict()

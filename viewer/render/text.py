@@ -17,13 +17,12 @@ def _font(size_px):
 
 
 def text_mask(text, size_px):
-    """(H, W) uint8 coverage of ``text`` at ``size_px`` pixels high, top row first.
+    """(H, W) uint8 coverage of ``text`` at ``size_px`` (a whole number) pixels high, top row first.
 
     One pixel of padding on every side keeps anti-aliased edges whole.
     """
     from PIL import Image, ImageDraw
 
-    size_px = max(int(round(size_px)), 6)
     font = _font(size_px)
     left, top, right, bottom = font.getbbox(text or " ")
     ascent, descent = font.getmetrics()

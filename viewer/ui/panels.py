@@ -58,7 +58,7 @@ class UIContext:
         return PANEL_WIDTH * self.state.display.ui_scale
 
 
-def mode_sections(mode):
+def mode_panel_sections(mode):
     """The (title, function) sections of ``mode``'s panel module."""
     return importlib.import_module(f"{__package__}.{mode.panel}").SECTIONS
 
@@ -79,7 +79,7 @@ def mode_menu(ui):
 
 
 def view_panel(ui):
-    state, camera, display = ui.state, ui.state.camera, ui.state.display
+    camera, display = ui.state.camera, ui.state.display
     for name, attribute, low, high, fmt in (("azimuth", "azimuth_deg", -180.0, 180.0, "%.0f deg"),
                                             ("elevation", "elevation_deg", -89.0, 89.0, "%.0f deg"),
                                             ("distance", "distance", 1.5, 20.0, "%.2f")):
@@ -139,7 +139,7 @@ def draw_panels(ui, height):
         imgui.push_item_width(-imgui.get_content_region_avail().x * 0.42)
         if len(modes.REGISTRY) > 1:  # a menu of one mode would only take room
             mode_menu(ui)
-        for title, panel in mode_sections(ui.session.mode) + COMMON_SECTIONS:
+        for title, panel in mode_panel_sections(ui.session.mode) + COMMON_SECTIONS:
             imgui.set_next_item_open(True, imgui.Cond_.once)
             if imgui.collapsing_header(title):
                 imgui.push_id(title)
