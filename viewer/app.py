@@ -12,6 +12,7 @@ import logging
 import os
 import time
 from dataclasses import dataclass, field
+from typing import Optional
 
 from . import keys, orbit
 from .session import Session
@@ -28,11 +29,11 @@ class WindowUnavailable(RuntimeError):
 class WindowOptions:
     size: tuple = (1280, 800)
     fullscreen: bool = False
-    state_path: str = None          # load at start, default target of ctrl+S / ctrl+O
+    state_path: Optional[str] = None  # load at start, default target of ctrl+S / ctrl+O
     screenshot_dir: str = "."
-    status_file: str = None         # tests and benchmarks: a JSON status after every frame
-    exit_after_frames: int = None   # tests and benchmarks: close after this many frames
-    frame_times_file: str = None    # benchmarks: per-frame times (ms), one per line, at exit
+    status_file: Optional[str] = None  # tests and benchmarks: a JSON status after every frame
+    exit_after_frames: Optional[int] = None  # tests and benchmarks: close after this many frames
+    frame_times_file: Optional[str] = None  # benchmarks: per-frame times (ms), one per line, at exit
     play: bool = False              # start with the mode's animation playing
     start_time: float = field(default_factory=time.perf_counter)
 

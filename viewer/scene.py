@@ -15,6 +15,7 @@ Colours are RGB or RGBA floats in [0, 1].
 """
 
 from dataclasses import dataclass, field
+from typing import Optional
 
 import numpy as np
 
@@ -96,7 +97,7 @@ class Label:
     size: float = 16.0
     offset: tuple = (0.0, 0.0)
     align: str = "left"
-    background: tuple = None
+    background: Optional[tuple] = None
 
     def __post_init__(self):
         self.position = np.asarray(self.position, dtype=np.float64).reshape(3)
@@ -157,7 +158,7 @@ class View:
     items: list = field(default_factory=list)
     viewport: tuple = (0.0, 0.0, 1.0, 1.0)
     label: str = ""
-    background: tuple = None
+    background: Optional[tuple] = None
     label_size: float = 16.0
     label_color: tuple = (0.1, 0.1, 0.12, 1.0)
 
