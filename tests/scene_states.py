@@ -30,6 +30,27 @@ NAMED_STATES = {
 }
 
 
+def gimbal_state(order, angles, intrinsic=True, grid=True):
+    """The gimbal mode at Euler angles (degrees), seen from where all four cubes show."""
+    state = ViewerState()
+    state.mode = "gimbal"
+    state.euler.order, state.euler.intrinsic = order, intrinsic
+    state.euler.angles_deg = tuple(float(a) for a in angles)
+    state.orientation = rot.euler_to_matrix(np.radians(angles), order, intrinsic=intrinsic)
+    state.camera.azimuth_deg, state.camera.elevation_deg, state.camera.distance = 40.0, 25.0, 5.2
+    state.display.show_grid = grid
+    return state
+
+
+NAMED_STATES.update({
+    "gimbal_zyx_30_40_20": lambda: gimbal_state("ZYX", (30, 40, 20)),
+    "gimbal_zyx_locked_40_90_25": lambda: gimbal_state("ZYX", (40, 90, 25)),
+    "gimbal_zxz_30_50_20": lambda: gimbal_state("ZXZ", (30, 50, 20)),
+    "gimbal_zxz_locked_40_0_25": lambda: gimbal_state("ZXZ", (40, 0, 25)),
+    "gimbal_xyz_extrinsic_locked_20_90_30": lambda: gimbal_state("XYZ", (20, 90, 30), intrinsic=False),
+})
+
+
 def cubes_only(R):
     """Only the four cubes on the plain background: for pixel-classifying tests."""
     return _state(R, show_global_axes=False, show_local_axes=False, show_grid=False)
@@ -59,7 +80,15 @@ def _gimbal_locked_dark():
     return state
 
 
+def _gimbal_mode_locked():
+    """The gimbal mode's panel at the ZYX lock: the meter, the exercise, the plot."""
+    state = gimbal_state("ZYX", (40, 90, 25))
+    state.display = panel_state().display
+    return state
+
+
 PANEL_STATES = {
     "panels_lecture": lambda: panel_state(),
     "panels_gimbal_locked_dark": _gimbal_locked_dark,
+    "panels_gimbal_mode_locked": _gimbal_mode_locked,
 }

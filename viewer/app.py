@@ -308,6 +308,7 @@ class ViewerWindow:
             "message": self.ui.message,
             "frame_error": self.ui.frame_error,
             "want_capture_mouse": bool(self.imgui.get_io().want_capture_mouse),
+            "mode_status": self.session.mode.status(self.state) if self.session.mode.status else {},
         }
         write_atomically(self.options.status_file, json.dumps(status).encode())
 
@@ -354,7 +355,9 @@ class ViewerWindow:
             write_atomically(self.options.frame_times_file,
                              "".join(f"{t:.3f}\n" for t in self.frame_times).encode())
         self.imgui_renderer.shutdown()
-        self.imgui.destroy_context()
+        from .ui.host import destroy_imgui
+
+        destroy_imgui()
         self.window_frame.release()
         self.renderer.release()
         self.glfw.destroy_window(self.window)

@@ -90,7 +90,7 @@ class HeadlessRenderer:
         from imgui_bundle import imgui
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
-        from .ui.host import WindowFrame, create_imgui, draw_frame_ui
+        from .ui.host import WindowFrame, create_imgui, destroy_imgui, draw_frame_ui
         from .ui.panels import UIContext
 
         ui = UIContext(session=session)
@@ -108,7 +108,7 @@ class HeadlessRenderer:
         finally:
             if imgui_renderer is not None:
                 imgui_renderer.shutdown()
-            imgui.destroy_context()
+            destroy_imgui()
             frame.release()
             window.release()
 

@@ -80,6 +80,7 @@ ORIENTATION_KEYS = (
 )
 
 CLASSROOM_KEYS = (
+    KeyBinding(("M",), "M", "next teaching mode", lambda ui, key, shift: ui.session.next_mode()),
     KeyBinding(("+", "-"), "+ / -", "bigger / smaller text", _text_size),
     KeyBinding(("F11", "F"), "F11 or F", "fullscreen", _host("toggle_fullscreen")),
     KeyBinding(("F12", "P"), "F12 or P", "screenshot PNG of the window", _host("screenshot")),

@@ -34,7 +34,7 @@ import numpy as np
 __all__ = [
     "EULER_ORDERS", "ROTATION_ATOL", "check_rotation_matrix",
     "rot_x", "rot_y", "rot_z", "skew",
-    "euler_to_matrix", "matrix_to_euler", "is_gimbal_locked",
+    "euler_to_matrix", "matrix_to_euler", "is_gimbal_locked", "euler_rate_matrix",
     "axis_angle_to_matrix", "matrix_to_axis_angle",
     "rotvec_to_matrix", "matrix_to_rotvec",
     "quat_to_matrix", "matrix_to_quat", "quat_multiply", "quat_conjugate",
@@ -390,6 +390,32 @@ def is_gimbal_locked(angles, order="ZYX", *, atol=1e-6):
     if order[0] == order[2]:
         return np.abs(np.sin(b)) <= atol
     return np.abs(np.cos(b)) <= atol
+
+
+def euler_rate_matrix(angles, order="ZYX", *, intrinsic=True):
+    """J with omega = J @ (da, db, dc)/dt: the world-frame angular velocity of Euler angle rates.
+
+    The columns of J are the world directions of the three rotation axes,
+    each carried by the rotations before it.  Intrinsic,
+    ``R = R1(a) R2(b) R3(c)``:  J = [e1,  R1(a) e2,  R1(a) R2(b) e3];
+    extrinsic, ``R = R3(c) R2(b) R1(a)``:  J = [R3(c) R2(b) e1,  R3(c) e2,  e3],
+    with e1, e2, e3 the unit vectors of ``order``'s letters.  (From
+    dR/dt R^T = [omega]x, differentiating the product factor by factor.)
+
+    At gimbal lock the first and third columns are parallel: J has rank 2,
+    and no choice of rates turns about the direction perpendicular to all
+    three columns (the "lost" direction).  ``angles``: (..., 3), radians;
+    returns (..., 3, 3).
+    """
+    order = _check_order(order)
+    angles = _as_array(angles, "angles", (3,))
+    axes = [np.eye(3)[_AXIS_INDEX[axis]] for axis in order]
+    R1, R2, R3 = (_ELEMENTARY[axis](angles[..., n]) for n, axis in enumerate(order))
+    if intrinsic:
+        columns = [np.broadcast_to(axes[0], angles.shape), R1 @ axes[1], R1 @ R2 @ axes[2]]
+    else:
+        columns = [R3 @ R2 @ axes[0], R3 @ axes[1], np.broadcast_to(axes[2], angles.shape)]
+    return np.stack(columns, axis=-1)
 
 
 # --------------------------------------------------------------------------

@@ -8,9 +8,14 @@ mode (``state.mode``, looked up in the registry ``viewer.modes``) decides
 what an advance does and what the frame shows.
 """
 
+from collections import deque
+
 from . import modes
 from .state import UI_SCALE_RANGE, Camera, ViewerState
 from .sync import OrientationSync
+
+
+HISTORY_LENGTH = 1200  # samples: 20 s at 60 frames a second
 
 
 class Session:
@@ -18,6 +23,8 @@ class Session:
         self.state = state if state is not None else ViewerState()
         self.sync = OrientationSync(self.state)
         self.time = 0.0  # seconds of animation since the session began
+        #: (time, Euler angles in degrees) after each advance while a motion plays, for plots
+        self.history = deque(maxlen=HISTORY_LENGTH)
 
     @property
     def mode(self):
@@ -27,6 +34,11 @@ class Session:
     def set_mode(self, name):
         modes.get(name)  # ValueError for an unknown name, before anything changes
         self.state.mode = name
+
+    def next_mode(self):
+        """Switch to the mode after the current one in the registry (the last wraps to the first)."""
+        names = modes.names()
+        self.set_mode(names[(names.index(self.state.mode) + 1) % len(names)])
 
     @property
     def animating(self):
@@ -41,6 +53,8 @@ class Session:
         self.time += dt
         if self.mode.advance:
             self.mode.advance(self, dt)
+        if self.animating:
+            self.history.append((self.time, tuple(float(a) for a in self.sync.euler_deg)))
 
     def scene(self):
         """The scene description of this moment (a viewer.scene.Scene)."""

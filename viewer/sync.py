@@ -150,9 +150,9 @@ class OrientationSync:
         self.matrix_draft = R
         self._apply(R, "matrix", R.copy(), "projected to the nearest rotation")
 
-    def set_matrix(self, R):
-        """Set the orientation from code (e.g. a lesson script); R must be a rotation."""
-        self._apply(rot.check_rotation_matrix(R))
+    def set_matrix(self, R, keep_messages=False):
+        """Set the orientation from code (a lesson script, a mode's motion); R must be a rotation."""
+        self._apply(rot.check_rotation_matrix(R), keep_messages=keep_messages)
 
     def step(self, axis_index, step_deg, frame):
         """Composition: turn about a global (R <- S R) or local (R <- R S) axis."""

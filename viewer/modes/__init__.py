@@ -15,7 +15,7 @@ which mode is on: they ask the registry for the current mode's functions.
 from dataclasses import dataclass
 from typing import Callable, Optional
 
-from . import explore
+from . import explore, gimbal
 
 
 @dataclass(frozen=True)
@@ -29,6 +29,7 @@ class Mode:
     advance: Optional[Callable] = None     # (session, dt): move the mode's animation on
     is_animating: Optional[Callable] = None  # (state) -> bool: frames must keep coming
     play: Optional[Callable] = None        # (state): start the animation (--play)
+    status: Optional[Callable] = None      # (state) -> dict for the window's status file
     keys: tuple = ()             # viewer.keys.KeyBinding rows the mode adds
 
 
@@ -36,6 +37,9 @@ REGISTRY = {mode.name: mode for mode in (
     Mode("explore", "Explore", "the lecture's cube scene: one orientation, every representation",
          explore.build_scene, panel="explore_panel", settings=explore.ExploreSettings,
          advance=explore.advance, is_animating=explore.is_animating, play=explore.play, keys=explore.KEYS),
+    Mode("gimbal", "Gimbal lock", "three nested rings that lock; the lost direction and the Euler rates",
+         gimbal.build_scene, panel="gimbal_panel", settings=gimbal.GimbalSettings, advance=gimbal.advance,
+         is_animating=gimbal.is_animating, play=gimbal.play, status=gimbal.status, keys=gimbal.KEYS),
 )}
 
 #: The mode a new state starts in, and a state file without a "mode" field.

@@ -6,7 +6,7 @@ ProgrammablePipelineRenderer headless); both call :func:`create_imgui`,
 panels is the window's picture, pixel for pixel.
 """
 
-from imgui_bundle import imgui
+from imgui_bundle import imgui, implot
 
 from ..render import OffscreenTarget
 from .panels import draw_panels
@@ -16,13 +16,20 @@ BASE_FONT_SIZE = 17.0
 
 
 def create_imgui(display):
-    """A fresh imgui context with a scalable font and our style; no imgui.ini file."""
+    """A fresh imgui context (and implot's, for the panels' plots), a scalable font, our style; no imgui.ini."""
     imgui.create_context()
+    implot.create_context()
     io = imgui.get_io()
     io.set_ini_filename(None)
     io.fonts.add_font_default_vector()
     imgui.get_style().font_size_base = BASE_FONT_SIZE
     apply_style(display.ui_scale, display.background)
+
+
+def destroy_imgui():
+    """The end of :func:`create_imgui`'s contexts."""
+    implot.destroy_context()
+    imgui.destroy_context()
 
 
 def draw_frame_ui(ui, display_size, dt):

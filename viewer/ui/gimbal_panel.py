@@ -1,0 +1,110 @@
+"""The gimbal mode's panel: the Euler angles, the lock meter, the exercise and the angles over time."""
+
+import numpy as np
+from imgui_bundle import imgui, implot
+
+from .. import rotations as rot
+from ..modes import gimbal
+from .orientation_panels import euler_panel
+from .style import GRAY, GREEN, ORANGE, RED, wrapped
+
+PLOT_COLOURS = ((0.86, 0.12, 0.12, 1.0), (0.10, 0.62, 0.16, 1.0), (0.12, 0.30, 0.90, 1.0))
+
+
+def _rig_reading(ui):
+    """One line that says which ring turns about what, outer first."""
+    euler = ui.state.euler
+    names = gimbal.angle_names(euler.order)
+    sequence = (0, 1, 2) if euler.intrinsic else (2, 1, 0)
+    rings = ", ".join(f"{where} {names[n]} about {euler.order[n]}"
+                      for where, n in zip(("outer", "middle", "inner"), sequence))
+    reading = ("intrinsic: each ring turns about an axis carried by the rings outside it"
+               if euler.intrinsic else
+               "extrinsic (fixed axes): the outer ring turns about the axis applied last, "
+               "so the rig is the reversed order's")
+    wrapped(GRAY, f"rings: {rings}. {reading}.")
+
+
+def meter_panel(ui):
+    euler = ui.state.euler
+    angles = np.array(ui.sync.euler_deg, dtype=float)
+    gauge = gimbal.meter(angles, euler.order, euler.intrinsic)
+    names = gimbal.angle_names(euler.order)
+    colour = RED if gauge.locked else ORANGE if gauge.warning else GREEN
+    imgui.text("smallest singular value of J:")
+    imgui.progress_bar(min(gauge.sigma_min, 1.0), imgui.ImVec2(-1, 0), f"{gauge.sigma_min:.3f}")
+    imgui.text_colored(colour, f"{names[1]} is {gauge.distance_deg:.1f} deg from the lock")
+    outer, inner = (names[0], names[2]) if euler.intrinsic else (names[2], names[0])
+    if gauge.locked:
+        wrapped(RED, f"GIMBAL LOCK: the {outer} ring (outer) and the {inner} ring (inner) turn about the "
+                     f"same axis. One degree of freedom is lost: no change of the three angles turns "
+                     f"about the magenta direction.")
+    elif gauge.warning:
+        wrapped(ORANGE, f"Near gimbal lock: the outer and inner axes are {gauge.distance_deg:.1f} deg apart; "
+                        f"turning about the magenta direction needs ever faster angle changes.")
+    _rig_reading(ui)
+    if imgui.tree_node("J, the Euler rate matrix"):
+        wrapped(GRAY, "omega = J d(angles)/dt; its columns are the rings' axes in the world.")
+        J = rot.euler_rate_matrix(np.radians(angles), euler.order, intrinsic=euler.intrinsic)
+        for row in J:
+            imgui.text("   " + "  ".join(f"{v:7.3f}" for v in row))
+        imgui.tree_pop()
+    settings = ui.state.mode_settings["gimbal"]
+    _, settings.show_rate_axes = imgui.checkbox("show the columns of J as arrows", settings.show_rate_axes)
+
+
+def exercise_panel(ui):
+    settings = ui.state.mode_settings["gimbal"]
+    session = ui.session
+    if imgui.button("lock it (L)"):
+        gimbal.lock(session)
+    imgui.same_line()
+    if imgui.button("show all four cubes (V)"):
+        gimbal.show_all_cubes(session)
+    for motion, label in (("sweep", "sweep through the lock (W)"), ("lost", "turn about the lost direction (T)"),
+                          ("build", "build up the three factors (B)")):
+        playing = settings.motion == motion
+        if imgui.button(("stop: " if playing else "") + label):
+            gimbal.start(session, "none" if playing else motion)
+    if settings.motion == "lost":
+        moved, speed = imgui.slider_float("turn speed", settings.lost_speed_deg_per_s, -90.0, 90.0, "%.0f deg/s")
+        if moved:
+            settings.lost_speed_deg_per_s = float(speed)
+    if settings.motion == "sweep":
+        moved, amplitude = imgui.slider_float("sweep +-", settings.sweep_amplitude_deg, 1.0, 60.0, "%.0f deg")
+        if moved:
+            settings.sweep_amplitude_deg = float(amplitude)
+    if settings.motion == "build":
+        step = min(int(settings.motion_time // settings.build_step_s), 2)
+        names = gimbal.angle_names(ui.state.euler.order)
+        wrapped(GRAY, f"factor {step + 1} of 3: turning {names[step if ui.state.euler.intrinsic else 2 - step]}")
+
+
+def plot_panel(ui):
+    history = ui.session.history
+    names = gimbal.angle_names(ui.state.euler.order)
+    if not history:
+        wrapped(GRAY, "Start a motion (W, T or B): the three Euler angles are plotted against time here. "
+                      "Turning about the lost direction makes them jump near the lock.")
+    height = 220.0 * ui.state.display.ui_scale
+    if implot.begin_plot("##euler angles", imgui.ImVec2(-1, height)):
+        implot.setup_axes("t (s)", "deg")
+        implot.setup_axis_limits(implot.ImAxis_.y1, -200.0, 200.0, implot.Cond_.always)
+        if history:
+            times = np.array([t for t, _ in history], dtype=float)
+            angles = np.array([a for _, a in history], dtype=float)
+            implot.setup_axis_limits(implot.ImAxis_.x1, float(times[0]), float(max(times[-1], times[0] + 1.0)),
+                                     implot.Cond_.always)
+            for n in range(3):
+                implot.push_style_color(implot.Col_.line, imgui.ImVec4(*PLOT_COLOURS[n]))
+                implot.plot_line(names[n], times, np.ascontiguousarray(angles[:, n]))
+                implot.pop_style_color()
+        implot.end_plot()
+
+
+SECTIONS = (
+    ("Euler angles", euler_panel),
+    ("Gimbal lock meter", meter_panel),
+    ("The lecture's exercise", exercise_panel),
+    ("Euler angles against time", plot_panel),
+)
