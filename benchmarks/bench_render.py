@@ -2,7 +2,7 @@
 
     python benchmarks/bench_render.py [--frames 300] [--runs 10]
 
-* frame: the explore mode's scene description of a state whose orientation
+* frame, for each mode: its scene description of a state whose orientation
   changes every frame, and one SceneRenderer.render() of it into a 4x MSAA
   framebuffer, plus the MSAA resolve, finished with ctx.finish() so the
   (software) GPU work is inside the time;
@@ -26,7 +26,7 @@ import numpy as np
 
 from viewer import rotations as rot
 from viewer.headless import create_egl_context
-from viewer.modes import explore
+from viewer import modes
 from viewer.render import OffscreenTarget, SceneRenderer
 from viewer.state import ViewerState
 
@@ -35,16 +35,22 @@ def percentile(values, p):
     return float(np.percentile(values, p))
 
 
-def frame_times(frames, readback):
+def _moving_state(mode, i):
+    state = ViewerState()
+    state.mode = mode.name
+    state.orientation = rot.euler_to_matrix([0.01 * i, 0.5 + 0.005 * i, 0.02 * i], "ZYX")
+    return state
+
+
+def frame_times(frames, readback, mode):
     ctx = create_egl_context()
     scene = SceneRenderer(ctx)
     target = OffscreenTarget(ctx, (1280, 720), samples=4)
-    state = ViewerState()
     times = []
     for i in range(frames + 20):
-        state.orientation = rot.euler_to_matrix([0.01 * i, 0.5, 0.02 * i], "ZYX")
+        state = _moving_state(mode, i)
         start = time.perf_counter()
-        scene.render(explore.build_scene(state, 0.0), target.framebuffer)
+        scene.render(mode.build_scene(state, 0.0), target.framebuffer)
         if readback:
             target.read_rgb()
         else:
@@ -59,13 +65,12 @@ def frame_times(frames, readback):
     return times, info
 
 
-def description_times(frames):
-    state = ViewerState()
+def description_times(frames, mode):
     times = []
     for i in range(frames):
-        state.orientation = rot.euler_to_matrix([0.01 * i, 0.5, 0.02 * i], "ZYX")
+        state = _moving_state(mode, i)
         start = time.perf_counter()
-        explore.build_scene(state, 0.0)
+        mode.build_scene(state, 0.0)
         times.append(time.perf_counter() - start)
     return times
 
@@ -87,14 +92,15 @@ def main():
     parser.add_argument("--runs", type=int, default=10)
     args = parser.parse_args()
     print(f"Python {platform.python_version()}, {platform.machine()}, {os.cpu_count()} cores")
-    for readback in (False, True):
-        times, (renderer, samples) = frame_times(args.frames, readback)
-        label = "frame + read-back" if readback else "frame"
-        print(f"{label:<18} 1280x720 {samples}x MSAA, {len(times)} frames on {renderer}: "
-              f"median {statistics.median(times) * 1e3:.2f} ms, p95 {percentile(times, 95) * 1e3:.2f} ms")
-    times = description_times(args.frames)
-    print(f"{'description':<18} explore mode, {len(times)} frames: median {statistics.median(times) * 1e3:.3f} ms, "
-          f"p95 {percentile(times, 95) * 1e3:.3f} ms")
+    for mode in modes.REGISTRY.values():
+        for readback in (False, True):
+            times, (renderer, samples) = frame_times(args.frames, readback, mode)
+            label = "frame + read-back" if readback else "frame"
+            print(f"{mode.name:<8} {label:<18} 1280x720 {samples}x MSAA, {len(times)} frames on {renderer}: "
+                  f"median {statistics.median(times) * 1e3:.2f} ms, p95 {percentile(times, 95) * 1e3:.2f} ms")
+        times = description_times(args.frames, mode)
+        print(f"{mode.name:<8} {'description':<18} {len(times)} frames: median "
+              f"{statistics.median(times) * 1e3:.3f} ms, p95 {percentile(times, 95) * 1e3:.3f} ms")
     times = cli_times(args.runs)
     print(f"snapshot CLI 640x480, {len(times)} runs: median {statistics.median(times):.3f} s, "
           f"p95 {percentile(times, 95):.3f} s, best {min(times):.3f} s")

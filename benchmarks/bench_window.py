@@ -1,6 +1,6 @@
 """The real window: frame time with all panels open, and cold start to the first frame.
 
-    python benchmarks/bench_window.py [--frames 300] [--starts 5]
+    python benchmarks/bench_window.py [--frames 300] [--starts 5] [--mode explore|gimbal]
 
 Runs ``python -m viewer`` in a real GLFW window at 1280x720 with every panel
 open and the animation playing, under the current DISPLAY or, if there is
@@ -65,6 +65,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=300)
     parser.add_argument("--starts", type=int, default=5)
+    parser.add_argument("--mode", default="explore", help="the teaching mode (its animation plays)")
     args = parser.parse_args()
     xvfb, display = start_xvfb()
     env = dict(os.environ, DISPLAY=display)
@@ -72,7 +73,8 @@ def main():
         with tempfile.TemporaryDirectory() as tmp:
             status, times_file = os.path.join(tmp, "status.json"), os.path.join(tmp, "times.txt")
             warmup = 30
-            command = [sys.executable, "-m", "viewer", "--size", "1280x720", "--play", "--status-file", status,
+            command = [sys.executable, "-m", "viewer", "--mode", args.mode, "--size", "1280x720", "--play",
+                       "--status-file", status,
                        "--frame-times", times_file, "--exit-after-frames", str(args.frames + warmup)]
             start = time.perf_counter()
             run = subprocess.run(command, env=env, cwd=tmp, capture_output=True, text=True)
@@ -80,7 +82,7 @@ def main():
                 sys.exit(f"the viewer failed (exit {run.returncode}):\n{run.stderr}")
             wall = time.perf_counter() - start
             times = np.loadtxt(times_file)[warmup:]
-            print(f"frame time, 1280x720, all panels, animation playing, {len(times)} frames: "
+            print(f"frame time, {args.mode} mode, 1280x720, all panels, animation playing, {len(times)} frames: "
                   f"median {statistics.median(times):.2f} ms, p95 {np.percentile(times, 95):.2f} ms")
             print(f"  ({args.frames + warmup} frames in {wall:.1f} s of process wall time, start-up included)")
 
@@ -88,7 +90,7 @@ def main():
             for _ in range(args.starts):
                 os.path.exists(status) and os.remove(status)
                 begin = time.perf_counter()
-                process = subprocess.Popen(command[:3] + ["--size", "1280x720", "--status-file", status],
+                process = subprocess.Popen(command[:5] + ["--size", "1280x720", "--status-file", status],
                                            env=env, cwd=tmp, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
                 try:
                     wait_for_frame(status, 1)

@@ -502,3 +502,18 @@ def test_help_lists_the_modes(tmp_path):
     result = run_viewer("snapshot", "--help", cwd=tmp_path)
     assert result.returncode == 0 and "--mode" in result.stdout and "explore" in result.stdout
     assert "--time" in result.stdout
+
+
+def test_the_gimbal_lock_picture_of_the_readme(tmp_path):
+    """python -m viewer snapshot --mode gimbal --euler ZYX 0 90 0 --out lock.png: the locked rig."""
+    png = snapshot(tmp_path, "lock.png", "--mode", "gimbal", "--euler", "ZYX", "0", "90", "0",
+                   "--save-state", tmp_path / "lock.json")
+    saved = json.loads((tmp_path / "lock.json").read_text())
+    assert saved["mode"] == "gimbal" and saved["euler"]["angles_deg"] == [0.0, 90.0, 0.0]
+    image = pixels(png)
+    orange = (image[..., 0] > 200) & (image[..., 1] > 110) & (image[..., 1] < 190) & (image[..., 2] < 60)
+    magenta = (image[..., 0] > 150) & (image[..., 1] < 80) & (image[..., 2] > 150)
+    assert orange.sum() > 200, "no highlight on the locked rings"
+    assert magenta.sum() > 30, "no lost direction"
+    free = pixels(snapshot(tmp_path, "free.png", "--mode", "gimbal", "--euler", "ZYX", "0", "40", "0"))
+    assert ((free[..., 0] > 150) & (free[..., 1] < 80) & (free[..., 2] > 150)).sum() == 0

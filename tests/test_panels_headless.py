@@ -66,3 +66,33 @@ def test_ui_scale_makes_the_panel_wider_and_moves_the_scene(render_panels):
     state.orientation = np.eye(3)
     image = render_panels(state)
     _scene_centroids_match(image, state, int(round(PANEL_WIDTH * 1.5)))
+
+
+def test_the_gimbal_panel_plots_the_euler_angles_of_a_running_motion(headless):
+    """A sweep 2 s on: the plot has samples, and its lines are drawn in the angles' colours."""
+    from scene_states import gimbal_state
+    from viewer.modes import gimbal
+
+    from viewer.session import Session
+
+    session = Session(gimbal_state("ZYX", (30, 60, 20)))
+    still = headless.render_session(session, (1024, 1400), panels=True)
+    gimbal.start(session, "lost")
+    for _ in range(120):
+        session.advance(1 / 30)
+    image = headless.render_session(session, (1024, 1400), panels=True)
+    assert headless.ctx.error == "GL_NO_ERROR"
+    assert len(session.history) == 120
+
+    def line_pixels(picture, colour):
+        panel = picture[:, : int(PANEL_WIDTH) - 10].astype(int)
+        return np.count_nonzero(np.abs(panel - np.array(colour) * 255).max(axis=-1) < 40)
+
+    for colour in gimbal_panel_colours():
+        assert line_pixels(image, colour) > line_pixels(still, colour) + 100, f"no plotted line in {colour}"
+
+
+def gimbal_panel_colours():
+    from viewer.ui.gimbal_panel import plot_colours
+
+    return plot_colours("ZYX")

@@ -518,3 +518,32 @@ def test_soak_animation_for_a_minute_without_memory_growth(xserver, tmp_path):
                                atol=MATRIX_TOL)
     print(f"soak: {samples[-1][1] - samples[0][1]} frames in {samples[-1][0] - t_start:.0f} s, "
           f"RSS growth after warm-up {growth / 1024:.2f} MB\n{table}")
+
+
+def test_gimbal_mode_key_m_then_l_locks_the_rig_and_the_meter_says_so(xserver, tmp_path):
+    """The lecture's exercise in the real window: switch mode, press the lock control, read the meter."""
+    with running_viewer(xserver, tmp_path) as viewer:
+        s0 = move_pointer_to_view(viewer, viewer.status())
+        assert s0["state"]["mode"] == "explore" and s0["mode_status"] == {}
+        viewer.key("m")
+        s1 = viewer.wait_until(lambda s: s["state"]["mode"] == "gimbal", after=s0["frame"], what="M to switch mode")
+        meter = s1["mode_status"]
+        assert not meter["locked"] and not meter["warning"] and meter["sigma_min"] > 0.4
+        assert meter["distance_deg"] == pytest.approx(60.0, abs=1e-6)  # the lecture's pitch 30: 60 from the lock
+        viewer.key("l")
+        s2 = viewer.wait_until(lambda s: s["mode_status"]["locked"], after=s1["frame"], what="L to lock the rig")
+        meter = s2["mode_status"]
+        assert meter["sigma_min"] < 1e-9 and meter["distance_deg"] < 1e-9 and meter["warning"]
+        assert s2["euler_deg"] == pytest.approx([30.0, 90.0, 0.0])
+        np.testing.assert_allclose(wd.orientation(s2), rot.euler_to_matrix(np.radians([30, 90, 0]), "ZYX"),
+                                   atol=1e-12)
+        J = rot.euler_rate_matrix(np.radians(s2["euler_deg"]), "ZYX")
+        np.testing.assert_allclose(np.array(meter["lost_direction"]) @ J, 0.0, atol=1e-9)
+        assert s2["state"]["camera"] != s1["state"]["camera"], "L did not turn to the camera that shows all cubes"
+        image = viewer.capture()
+        assert (wd.colour_mask(wd.scene_crop(image, s2), "red")).sum() > 200, "the red cube is hidden"
+        viewer.key("t")
+        s3 = viewer.wait_until(lambda s: s["mode_status"]["motion"] == "lost" and not s["mode_status"]["locked"],
+                               after=s2["frame"], min_frames=10, what="T to turn about the lost direction")
+        assert s3["frame_error"] == ""
+        viewer.assert_clean_exit()

@@ -69,7 +69,10 @@ class HeadlessRenderer:
         With ``panels``, the side panels are drawn too, as the window shows them.
         The state itself is not changed.
         """
-        session = session_at(state, time)
+        return self.render_session(session_at(state, time), size, panels)
+
+    def render_session(self, session, size=(640, 480), panels=False):
+        """The frame a viewer.session.Session shows now (its clock, its plots' history): (H, W, 3) uint8."""
         if panels:
             return self._render_with_panels(session, size)
         return self.render_scene(session.scene(), size, session.state.display.msaa_samples)

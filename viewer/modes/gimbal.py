@@ -99,7 +99,7 @@ def meter(angles_deg, order, intrinsic):
     J = rot.euler_rate_matrix(np.radians(angles_deg), order, intrinsic=intrinsic)
     U, sigma, _ = np.linalg.svd(J)
     lost = U[:, np.argmin(sigma)]
-    reference = np.cross(J[:, 0], J[:, 1])
+    reference = _cross(J[:, 0], J[:, 1])
     if np.dot(lost, reference) < 0:
         lost = -lost
     distance = lock_distance_deg(angles_deg[1], order)
@@ -132,6 +132,11 @@ class Ring:
     radius: float
 
 
+def _cross(a, b):
+    """a x b of two 3-vectors (np.cross costs ten times more on vectors this small)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
 def _elementary(letter, angle):
     return {"X": rot.rot_x, "Y": rot.rot_y, "Z": rot.rot_z}[letter](angle)
 
@@ -154,7 +159,7 @@ def rig(angles_deg, order, intrinsic):
             partner = np.eye(3)[AXIS_NAMES[letters[k + 1]]]
         else:  # the inner ring: the axis that is neither its own nor its parent's
             partner = np.eye(3)[3 - AXIS_NAMES[letters[2]] - AXIS_NAMES[letters[1]]]
-        rings.append(Ring(n, letters[k], frame.copy(), frame @ own, frame @ np.cross(own, partner),
+        rings.append(Ring(n, letters[k], frame.copy(), frame @ own, frame @ _cross(own, partner),
                           RING_RADII[k]))
     return rings
 
@@ -162,29 +167,28 @@ def rig(angles_deg, order, intrinsic):
 def _ring_model(ring):
     """Torus model matrix: model z -> the ring's normal, model x -> its hinge axis, scaled to its radius."""
     x, z = ring.axis, ring.normal
-    return parts.model_matrix(np.column_stack([x, np.cross(z, x), z]), scale=ring.radius)
+    return parts.model_matrix(np.column_stack([x, _cross(z, x), z]), scale=ring.radius)
+
+
+def _frame_along(direction):
+    """A rotation whose third column is the unit vector along ``direction`` (model +z -> direction)."""
+    z = np.asarray(direction, float) / np.linalg.norm(direction)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = _cross(helper, z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, _cross(z, x), z])
 
 
 def _rod(start, end, radius, color, unlit=0.0):
     """A cylinder from ``start`` to ``end`` (world points)."""
     start, end = np.asarray(start, float), np.asarray(end, float)
-    direction = end - start
-    length = float(np.linalg.norm(direction))
-    z = direction / length
-    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    x = np.cross(helper, z)
-    x /= np.linalg.norm(x)
-    frame = np.column_stack([x, np.cross(z, x), z])
-    M = parts.model_matrix(frame, translation=start) @ np.diag([radius, radius, length, 1.0])
+    length = float(np.linalg.norm(end - start))
+    M = parts.model_matrix(_frame_along(end - start), translation=start) @ np.diag([radius, radius, length, 1.0])
     return sd.MeshItem("cylinder", M, color, unlit)
 
 
 def _direction_arrow(direction, length, radius, color, unlit=0.15):
-    z = np.asarray(direction, float) / np.linalg.norm(direction)
-    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    x = np.cross(helper, z)
-    x /= np.linalg.norm(x)
-    return parts.arrow(np.column_stack([x, np.cross(z, x), z]), length, radius, color, unlit)
+    return parts.arrow(_frame_along(direction), length, radius, color, unlit)
 
 
 def label_anchors(rings, camera, avoid=None):
@@ -203,7 +207,7 @@ def label_anchors(rings, camera, avoid=None):
     angles = np.radians(np.arange(15.0, 360.0, 30.0))
     anchors = []
     for ring in rings:
-        in_plane = np.cross(ring.normal, ring.axis)
+        in_plane = _cross(ring.normal, ring.axis)
         points = ring.radius * (np.cos(angles)[:, None] * ring.axis + np.sin(angles)[:, None] * in_plane)
         pixels = cam.project_to_pixels(points, V, P, 640, 480)
         room = np.min([np.linalg.norm(pixels - t, axis=1) for t in taken], axis=0)

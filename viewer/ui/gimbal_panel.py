@@ -4,11 +4,19 @@ import numpy as np
 from imgui_bundle import imgui, implot
 
 from .. import rotations as rot
-from ..modes import gimbal
+from ..modes import gimbal, parts
 from .orientation_panels import euler_panel
 from .style import GRAY, GREEN, ORANGE, RED, wrapped
 
-PLOT_COLOURS = ((0.86, 0.12, 0.12, 1.0), (0.10, 0.62, 0.16, 1.0), (0.12, 0.30, 0.90, 1.0))
+
+
+def plot_colours(order):
+    """Each angle's line in the colour of the axis it turns about (as its ring); a proper Euler
+    order's third angle, about the first angle's axis again, in a lighter shade of it."""
+    colours = [parts.AXIS_COLORS[gimbal.AXIS_NAMES[letter]] for letter in order]
+    if order[0] == order[2]:
+        colours[2] = tuple(0.55 * c + 0.45 for c in colours[2])
+    return colours
 
 
 def _rig_reading(ui):
@@ -95,10 +103,9 @@ def plot_panel(ui):
             angles = np.array([a for _, a in history], dtype=float)
             implot.setup_axis_limits(implot.ImAxis_.x1, float(times[0]), float(max(times[-1], times[0] + 1.0)),
                                      implot.Cond_.always)
-            for n in range(3):
-                implot.push_style_color(implot.Col_.line, imgui.ImVec4(*PLOT_COLOURS[n]))
-                implot.plot_line(names[n], times, np.ascontiguousarray(angles[:, n]))
-                implot.pop_style_color()
+            for n, colour in enumerate(plot_colours(ui.state.euler.order)):
+                spec = implot.Spec(line_color=imgui.ImVec4(*colour, 1.0), line_weight=2.0 * ui.state.display.ui_scale)
+                implot.plot_line(names[n], times, np.ascontiguousarray(angles[:, n]), spec=spec)
         implot.end_plot()
 
 
