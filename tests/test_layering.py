@@ -67,7 +67,7 @@ def test_rotations_imports_numpy_and_the_standard_library_only():
     assert names - set(sys.stdlib_module_names) == {"numpy"}
 
 
-@pytest.mark.parametrize("module", ["viewer.scene", "viewer.settings", "viewer.keys", "viewer.session",
+@pytest.mark.parametrize("module", ["viewer.scene", "viewer.settings", "viewer.keys", "viewer.session", "viewer.interpolation",
                                     "viewer.state", "viewer.sync", "viewer.representations", "viewer.camera",
                                     "viewer.orbit"] + [module_name(p) for p in (PACKAGE / "modes").glob("*.py")])
 def test_the_description_modes_and_model_import_no_gl_and_no_gui(module):

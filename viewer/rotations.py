@@ -41,7 +41,7 @@ __all__ = [
     "quat_inverse", "quat_normalize", "quat_rotate", "axis_angle_to_quat",
     "quat_to_axis_angle", "quat_to_xyzw", "quat_from_xyzw",
     "is_rotation_matrix", "rotation_defects", "orthonormalize", "geodesic_angle",
-    "slerp", "quat_slerp", "nlerp", "lerp_matrix", "lerp_euler", "lerp_rotvec",
+    "slerp", "quat_slerp", "nlerp", "lerp_quat", "lerp_matrix", "lerp_euler", "lerp_rotvec",
 ]
 
 #: The 12 valid Euler orders: the same axis never appears twice in a row.
@@ -604,7 +604,7 @@ def quat_rotate(q, v):
 
 
 @_in_blocks((4,))
-def quat_to_matrix(q):
+def quat_to_matrix(q, *, normalize=True):
     """Rotation matrix of the quaternion q = (w, x, y, z), normalised first.
 
     R = I + 2 w [v]x + 2 [v]x^2 with v = (x, y, z), written out:
@@ -612,8 +612,15 @@ def quat_to_matrix(q):
      [2(xy + wz),       1 - 2(x^2 + z^2), 2(yz - wx)],
      [2(xz - wy),       2(yz + wx),       1 - 2(x^2 + y^2)]].
     For a non-unit q every 2 becomes 2 / |q|^2.  q and -q give the same matrix.
+
+    ``normalize=False``: the matrix of the map p -> q p q* itself, which for
+    a non-unit q is |q|^2 times the rotation of q / |q| (a rotation and a
+    uniform scale; the zero matrix for q = 0):
+    [[w^2 + x^2 - y^2 - z^2, 2(xy - wz), 2(xz + wy)], [2(xy + wz), w^2 - x^2 + y^2 - z^2, ...], ...].
     ``q``: (..., 4); returns (..., 3, 3).
     """
+    if not normalize:
+        return _quat_sandwich_matrix(_as_quat(q))
     q = _as_quat(q)
     n2 = q[..., 0] ** 2 + q[..., 1] ** 2 + q[..., 2] ** 2 + q[..., 3] ** 2
     if not np.all((n2 > 1e-290) & (n2 < 1e290)):
@@ -636,6 +643,23 @@ def quat_to_matrix(q):
     R[..., 2, 1] = yz + wx
     R[..., 2, 2] = 1 - (xx + yy)
     return R
+
+
+def _quat_sandwich_matrix(q):
+    """The matrix of p -> q p q* for any quaternion q (..., 4), not normalised."""
+    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    ww, xx, yy, zz = w * w, x * x, y * y, z * z
+    M = np.empty(q.shape[:-1] + (3, 3))
+    M[..., 0, 0] = ww + xx - yy - zz
+    M[..., 0, 1] = 2 * (x * y - w * z)
+    M[..., 0, 2] = 2 * (x * z + w * y)
+    M[..., 1, 0] = 2 * (x * y + w * z)
+    M[..., 1, 1] = ww - xx + yy - zz
+    M[..., 1, 2] = 2 * (y * z - w * x)
+    M[..., 2, 0] = 2 * (x * z - w * y)
+    M[..., 2, 1] = 2 * (y * z + w * x)
+    M[..., 2, 2] = ww - xx - yy + zz
+    return M
 
 
 def _canonical_quat(q):
@@ -837,6 +861,20 @@ def nlerp(q0, q1, t):
     t = _times(t)[..., None]
     q1 = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
     return quat_normalize((1.0 - t) * q0 + t * q1)
+
+
+def lerp_quat(q0, q1, t, *, shortest=True):
+    """Naive component-wise lerp (1 - t) q0 + t q1 of quaternions (w, x, y, z): NOT unit length.
+
+    With ``shortest`` q1 -> -q1 when q0 . q1 < 0 (as nlerp and slerp do).  The
+    result leaves the unit sphere between the ends (|q| < 1), which is why
+    nlerp normalises it.  q0, q1 are normalised first; shapes (..., 4).
+    """
+    q0, q1 = quat_normalize(q0), quat_normalize(q1)
+    t = _times(t)[..., None]
+    if shortest:
+        q1 = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
+    return _lerp(q0, q1, t)
 
 
 def _lerp(x0, x1, t):
