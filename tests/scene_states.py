@@ -51,6 +51,26 @@ NAMED_STATES.update({
 })
 
 
+def interpolate_state(preset, t=0.5, methods=None):
+    """The interpolation lab on one of the lecture's cases at t, all methods (or ``methods``) shown."""
+    from viewer.interpolation import METHODS
+    from viewer.modes import interpolate
+
+    state = ViewerState()
+    state.mode = "interpolate"
+    settings = state.mode_settings["interpolate"]
+    interpolate.apply_preset(settings, preset)
+    settings.t = t
+    for method in METHODS:
+        setattr(settings, method, methods is None or method in methods)
+    return state
+
+
+NAMED_STATES.update({f"interpolate_{name.replace('-', '_')}": (lambda name=name: interpolate_state(name))
+                     for name in ("identity-to-x90", "equal-rotvecs", "near-gimbal-lock", "dot-below-zero",
+                                  "near-half-turn")})
+
+
 def cubes_only(R):
     """Only the four cubes on the plain background: for pixel-classifying tests."""
     return _state(R, show_global_axes=False, show_local_axes=False, show_grid=False)
@@ -87,7 +107,15 @@ def _gimbal_mode_locked():
     return state
 
 
+def _interpolate_mode():
+    """The interpolation lab's panel on the lecture's matrix example, charts included."""
+    state = interpolate_state("identity-to-x90")
+    state.display = panel_state().display
+    return state
+
+
 PANEL_STATES = {
+    "panels_interpolate_mode": _interpolate_mode,
     "panels_lecture": lambda: panel_state(),
     "panels_gimbal_locked_dark": _gimbal_locked_dark,
     "panels_gimbal_mode_locked": _gimbal_mode_locked,

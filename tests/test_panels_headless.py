@@ -96,3 +96,16 @@ def gimbal_panel_colours():
     from viewer.ui.gimbal_panel import plot_colours
 
     return plot_colours("ZYX")
+
+
+def test_the_interpolation_panel_charts_every_shown_method(headless):
+    """The charts against t: a line in each method's colour (the panel drawn tall enough to show them)."""
+    from scene_states import interpolate_state
+    from viewer.modes.interpolate import COLORS
+
+    state = interpolate_state("near-gimbal-lock")
+    image = headless.render(state, (1024, 1500), panels=True)
+    panel = image[:, : int(PANEL_WIDTH) - 10].astype(int)
+    for method, colour in COLORS.items():
+        near = np.abs(panel - np.array(colour) * 255).max(axis=-1) < 30
+        assert near.sum() > 150, f"no {method} line in the charts ({near.sum()} pixels)"

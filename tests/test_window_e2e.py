@@ -547,3 +547,25 @@ def test_gimbal_mode_key_m_then_l_locks_the_rig_and_the_meter_says_so(xserver, t
                                after=s2["frame"], min_frames=10, what="T to turn about the lost direction")
         assert s3["frame_error"] == ""
         viewer.assert_clean_exit()
+
+
+def test_interpolation_lab_plays_t_and_the_frames_keep_coming(xserver, tmp_path):
+    """M twice reaches the lab; space plays t at its speed; the view shows one labelled view per method."""
+    with running_viewer(xserver, tmp_path) as viewer:
+        s0 = move_pointer_to_view(viewer, viewer.status())
+        viewer.key("m", "m")
+        s1 = viewer.wait_until(lambda s: s["state"]["mode"] == "interpolate", after=s0["frame"],
+                               what="M M to reach the interpolation lab")
+        assert s1["mode_status"]["t"] == 0.5 and not s1["mode_status"]["playing"]
+        assert s1["mode_status"]["methods"] == ["slerp", "nlerp", "quat_lerp", "matrix_lerp", "euler_lerp",
+                                                "rotvec_lerp"]
+        viewer.key("space")
+        s2 = viewer.wait_until(lambda s: s["mode_status"]["playing"] and s["mode_status"]["t"] != 0.5,
+                               after=s1["frame"], what="space to play t")
+        s3 = viewer.wait_until(lambda s: s["frame"] >= s2["frame"] + 10, after=s2["frame"], what="more frames")
+        speed = s3["state"]["interpolate"]["speed_per_s"]
+        dt = s3["time"] - s2["time"]
+        moved = (s3["mode_status"]["t"] - s2["mode_status"]["t"]) % 1.0
+        assert moved == pytest.approx(speed * dt, abs=1e-6)
+        assert s3["frame_error"] == ""
+        viewer.assert_clean_exit()

@@ -60,6 +60,9 @@ def _state_from_args(args):
     from .state import StateError, ViewerState, load_state, state_from_dict, state_to_dict
 
     state = load_state(args.state) if args.state else ViewerState()
+    for mode in modes.REGISTRY.values():  # a mode's own options (they choose that mode)
+        if mode.apply_arguments:
+            mode.apply_arguments(state, args)
     if args.mode:
         state.mode = args.mode
     chosen = _orientation_from_args(args)
@@ -249,6 +252,9 @@ def build_parser():
     look.add_argument("--no-cubes", action="store_true", help="hide the four cubes")
     look.add_argument("--background", choices=("light", "dark"))
     look.add_argument("--samples", type=int, choices=MSAA_CHOICES, help="MSAA samples (default 4)")
+    for mode in modes.REGISTRY.values():
+        if mode.add_arguments:
+            mode.add_arguments(snap.add_argument_group(f"{mode.name} mode ({mode.summary})"))
     snap.add_argument("--panels", action="store_true",
                       help="draw the side panels too: the full window as the viewer shows it")
     snap.add_argument("--save-state", metavar="FILE.json", help="also save the state that was drawn")

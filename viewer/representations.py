@@ -109,6 +109,7 @@ def readout(R, order="ZYX", intrinsic=True, previous=None):
     quat = rot.matrix_to_quat(R)
     if previous is not None and np.dot(quat, previous.quat) < 0:
         quat = -quat
+    euler = euler + 0.0  # no "-0.0" on screen
     locked = bool(rot.is_gimbal_locked(np.radians(euler), order))
     return Readout(matrix=R, euler_deg=euler, order=order, intrinsic=intrinsic, axis=axis,
                    angle_deg=angle_deg, rotvec_deg=rotvec, quat=quat, gimbal_locked=locked)

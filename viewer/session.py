@@ -25,6 +25,8 @@ class Session:
         self.time = 0.0  # seconds of animation since the session began
         #: (time, Euler angles in degrees) after each advance while a motion plays, for plots
         self.history = deque(maxlen=HISTORY_LENGTH)
+        #: objects a mode's panel keeps between frames and never saves (e.g. edit models); loading clears it
+        self.mode_data = {}
 
     @property
     def mode(self):
@@ -64,6 +66,7 @@ class Session:
         """Show ``state`` instead (a loaded file): the same session, the clock keeps running."""
         self.state.replace_with(state)
         self.sync.reload()
+        self.mode_data.clear()
 
     def play(self):
         """Start the current mode's animation (the window's --play); a mode without one stays still."""

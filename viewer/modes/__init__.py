@@ -15,7 +15,7 @@ which mode is on: they ask the registry for the current mode's functions.
 from dataclasses import dataclass
 from typing import Callable, Optional
 
-from . import explore, gimbal
+from . import explore, gimbal, interpolate
 
 
 @dataclass(frozen=True)
@@ -30,6 +30,8 @@ class Mode:
     is_animating: Optional[Callable] = None  # (state) -> bool: frames must keep coming
     play: Optional[Callable] = None        # (state): start the animation (--play)
     status: Optional[Callable] = None      # (state) -> dict for the window's status file
+    add_arguments: Optional[Callable] = None    # (argparse group): the mode's options of `snapshot`
+    apply_arguments: Optional[Callable] = None  # (state, args): take those options into the state
     keys: tuple = ()             # viewer.keys.KeyBinding rows the mode adds
 
 
@@ -40,6 +42,11 @@ REGISTRY = {mode.name: mode for mode in (
     Mode("gimbal", "Gimbal lock", "three nested rings that lock; the lost direction and the Euler rates",
          gimbal.build_scene, panel="gimbal_panel", settings=gimbal.GimbalSettings, advance=gimbal.advance,
          is_animating=gimbal.is_animating, play=gimbal.play, status=gimbal.status, keys=gimbal.KEYS),
+    Mode("interpolate", "Interpolation lab", "slerp against every naive lerp, side by side, with trails and charts",
+         interpolate.build_scene, panel="interpolate_panel", settings=interpolate.InterpolateSettings,
+         advance=interpolate.advance, is_animating=interpolate.is_animating, play=interpolate.play,
+         status=interpolate.status, keys=interpolate.KEYS, add_arguments=interpolate.add_arguments,
+         apply_arguments=interpolate.apply_arguments),
 )}
 
 #: The mode a new state starts in, and a state file without a "mode" field.

@@ -99,7 +99,7 @@ def meter(angles_deg, order, intrinsic):
     J = rot.euler_rate_matrix(np.radians(angles_deg), order, intrinsic=intrinsic)
     U, sigma, _ = np.linalg.svd(J)
     lost = U[:, np.argmin(sigma)]
-    reference = _cross(J[:, 0], J[:, 1])
+    reference = parts.cross3(J[:, 0], J[:, 1])
     if np.dot(lost, reference) < 0:
         lost = -lost
     distance = lock_distance_deg(angles_deg[1], order)
@@ -132,11 +132,6 @@ class Ring:
     radius: float
 
 
-def _cross(a, b):
-    """a x b of two 3-vectors (np.cross costs ten times more on vectors this small)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-
-
 def _elementary(letter, angle):
     return {"X": rot.rot_x, "Y": rot.rot_y, "Z": rot.rot_z}[letter](angle)
 
@@ -159,7 +154,7 @@ def rig(angles_deg, order, intrinsic):
             partner = np.eye(3)[AXIS_NAMES[letters[k + 1]]]
         else:  # the inner ring: the axis that is neither its own nor its parent's
             partner = np.eye(3)[3 - AXIS_NAMES[letters[2]] - AXIS_NAMES[letters[1]]]
-        rings.append(Ring(n, letters[k], frame.copy(), frame @ own, frame @ _cross(own, partner),
+        rings.append(Ring(n, letters[k], frame.copy(), frame @ own, frame @ parts.cross3(own, partner),
                           RING_RADII[k]))
     return rings
 
@@ -167,28 +162,19 @@ def rig(angles_deg, order, intrinsic):
 def _ring_model(ring):
     """Torus model matrix: model z -> the ring's normal, model x -> its hinge axis, scaled to its radius."""
     x, z = ring.axis, ring.normal
-    return parts.model_matrix(np.column_stack([x, _cross(z, x), z]), scale=ring.radius)
-
-
-def _frame_along(direction):
-    """A rotation whose third column is the unit vector along ``direction`` (model +z -> direction)."""
-    z = np.asarray(direction, float) / np.linalg.norm(direction)
-    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    x = _cross(helper, z)
-    x /= np.linalg.norm(x)
-    return np.column_stack([x, _cross(z, x), z])
+    return parts.model_matrix(np.column_stack([x, parts.cross3(z, x), z]), scale=ring.radius)
 
 
 def _rod(start, end, radius, color, unlit=0.0):
     """A cylinder from ``start`` to ``end`` (world points)."""
     start, end = np.asarray(start, float), np.asarray(end, float)
     length = float(np.linalg.norm(end - start))
-    M = parts.model_matrix(_frame_along(end - start), translation=start) @ np.diag([radius, radius, length, 1.0])
+    M = parts.model_matrix(parts.frame_along(end - start), translation=start) @ np.diag([radius, radius, length, 1.0])
     return sd.MeshItem("cylinder", M, color, unlit)
 
 
 def _direction_arrow(direction, length, radius, color, unlit=0.15):
-    return parts.arrow(_frame_along(direction), length, radius, color, unlit)
+    return parts.arrow(parts.frame_along(direction), length, radius, color, unlit)
 
 
 def label_anchors(rings, camera, avoid=None):
@@ -207,7 +193,7 @@ def label_anchors(rings, camera, avoid=None):
     angles = np.radians(np.arange(15.0, 360.0, 30.0))
     anchors = []
     for ring in rings:
-        in_plane = _cross(ring.normal, ring.axis)
+        in_plane = parts.cross3(ring.normal, ring.axis)
         points = ring.radius * (np.cos(angles)[:, None] * ring.axis + np.sin(angles)[:, None] * in_plane)
         pixels = cam.project_to_pixels(points, V, P, 640, 480)
         room = np.min([np.linalg.norm(pixels - t, axis=1) for t in taken], axis=0)

@@ -75,6 +75,20 @@ def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0
     return [sd.MeshItem("cylinder", shaft, color, unlit), sd.MeshItem("cone", head, color, unlit)]
 
 
+def cross3(a, b):
+    """a x b of two 3-vectors (np.cross costs ten times more on vectors this small)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+
+
+def frame_along(direction):
+    """A rotation whose third column is the unit vector along ``direction`` (model +z -> direction)."""
+    z = np.asarray(direction, float) / np.linalg.norm(direction)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(z[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    x = cross3(helper, z)
+    x /= np.linalg.norm(x)
+    return np.column_stack([x, cross3(z, x), z])
+
+
 def axis_arrows(R, length, radius, colors, unlit):
     """Three arrows along the columns of R (x, y, z), coloured ``colors``."""
     items = []

@@ -1,0 +1,203 @@
+"""The interpolation lab mode: presets, charts, trails, pictures, the ends' editing, the command line."""
+
+import json
+
+import numpy as np
+import pytest
+
+from pixel_checks import centroid
+from scene_states import interpolate_state
+from subprocess_env import viewer_env
+from viewer import camera as cam
+from viewer import interpolation as interp
+from viewer import rotations as rot
+from viewer.modes import interpolate
+from viewer.session import Session
+from viewer.state import StateError, state_from_dict
+
+
+@pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
+def test_presets_set_the_two_ends(preset):
+    state = interpolate_state(preset)
+    R0, R1 = state.mode_settings["interpolate"].ends()
+    P0, P1, note = interpolate.PRESETS[preset]
+    np.testing.assert_allclose(R0, P0, atol=1e-12)
+    np.testing.assert_allclose(R1, P1, atol=1e-12)
+    assert note
+
+
+def test_the_lectures_matrix_example_is_what_the_lab_draws_at_t_half():
+    state = interpolate_state("identity-to-x90")
+    R0, R1 = state.mode_settings["interpolate"].ends()
+    np.testing.assert_allclose(interp.interpolate("matrix_lerp", R0, R1, 0.5),
+                               [[1, 0, 0], [0, 0.5, -0.5], [0, 0.5, 0.5]], atol=1e-15)
+    caption = [v.label for v in interpolate.build_scene(state, 0.0).views if v.label.startswith("matrix_lerp")]
+    assert caption == ["matrix_lerp   det 0.50"]
+
+
+@pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
+def test_the_charted_values_are_what_viewer_interpolation_computes(preset):
+    state = interpolate_state(preset)
+    R0, R1 = state.mode_settings["interpolate"].ends()
+    data = interpolate.session_curves(state)
+    t = np.linspace(0, 1, interpolate.SAMPLES)
+    for method in interp.METHODS:
+        M = interp.interpolate(method, R0, R1, t)
+        np.testing.assert_allclose(data[method]["matrices"], M, atol=0)
+        np.testing.assert_allclose(data[method]["det"], np.linalg.det(M), atol=1e-12)
+        speed_t, speed = interp.angular_speed(M, t)
+        np.testing.assert_allclose(data[method]["speed"][1], speed, atol=0)
+        np.testing.assert_allclose(data[method]["to_end"][-1], 0.0, atol=1e-6)
+    np.testing.assert_allclose(data["slerp"]["speed"][1], rot.geodesic_angle(R0, R1), atol=1e-9)  # the flat line
+    q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
+    if np.dot(q0, q1) < 0:
+        q1 = -q1
+    np.testing.assert_allclose(data["quat_lerp"]["q_norm"],
+                               np.linalg.norm((1 - t)[:, None] * q0 + t[:, None] * q1, axis=1), atol=1e-12)
+
+
+@pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
+def test_slerps_trail_lies_on_a_circle_about_its_axis(preset):
+    state = interpolate_state(preset)
+    R0, R1 = state.mode_settings["interpolate"].ends()
+    trail = interpolate.session_curves(state)["slerp"]["trail"]
+    axis, _ = rot.matrix_to_axis_angle(R0.T @ R1)
+    world_axis = R0 @ axis
+    along = trail @ world_axis
+    radial = np.linalg.norm(trail - along[:, None] * world_axis, axis=1)
+    assert np.ptp(along) < 1e-12 and np.ptp(radial) < 1e-12 and radial.min() > 0.2
+    if preset != "identity-to-x90":
+        matrix = interpolate.session_curves(state)["matrix_lerp"]["trail"]
+        assert np.ptp(np.linalg.norm(matrix - (matrix @ world_axis)[:, None] * world_axis, axis=1)) > 0.05
+
+
+def test_each_shown_method_has_a_labelled_view_and_its_trail():
+    state = interpolate_state("near-gimbal-lock", methods=("slerp", "euler_lerp", "matrix_lerp"))
+    scene = interpolate.build_scene(state, 0.0)
+    assert [v.label.split()[0] for v in scene.views] == ["slerp", "matrix_lerp", "euler_lerp"]
+    assert len({v.viewport for v in scene.views}) == 3
+    for view in scene.views:
+        trails = [i for i in view.items if type(i).__name__ == "Polyline" and i.color[:3] == interpolate.COLORS[view.label.split()[0]]]
+        assert len(trails) == 1 and len(trails[0].points) == interpolate.SAMPLES
+
+
+def test_t_moves_at_the_set_speed_and_loops_or_stops():
+    session = Session(interpolate_state("identity-to-x90"))
+    settings = session.state.mode_settings["interpolate"]
+    settings.t, settings.playing, settings.speed_per_s = 0.9, True, 0.5
+    session.advance(0.1)
+    assert settings.t == pytest.approx(0.95)
+    session.advance(0.2)
+    assert settings.t == pytest.approx(0.05) and settings.playing       # looped
+    settings.loop, settings.t = False, 0.9
+    session.advance(0.5)
+    assert settings.t == 1.0 and not settings.playing                    # stopped at the end
+    assert not session.animating
+
+
+def test_the_ends_are_edited_through_the_same_sync_model():
+    from viewer.ui.interpolate_panel import _End
+    from viewer.sync import OrientationSync
+
+    state = interpolate_state("identity-to-x90")
+    settings = state.mode_settings["interpolate"]
+    end = _End(settings, "end_wxyz", state.euler)
+    sync = OrientationSync(end)
+    np.testing.assert_allclose(sync.euler_deg, [0, 0, 90], atol=1e-12)
+    sync.set_euler([10, 20, 30])
+    np.testing.assert_allclose(settings.ends()[1], rot.euler_to_matrix(np.radians([10, 20, 30]), "ZYX"),
+                               atol=1e-12)
+    assert not sync.set_quaternion([0, 0, 0, 0]) and sync.errors["quaternion"]   # refused, end unchanged
+    np.testing.assert_allclose(settings.ends()[1], rot.euler_to_matrix(np.radians([10, 20, 30]), "ZYX"),
+                               atol=1e-12)
+
+
+def test_the_mode_section_is_saved_and_checked():
+    with pytest.raises(StateError, match="'interpolate.t'"):
+        state_from_dict({"version": 1, "interpolate": {"t": 1.5}})
+    with pytest.raises(StateError, match="'interpolate.start_wxyz'"):
+        state_from_dict({"version": 1, "interpolate": {"start_wxyz": [0, 0, 0, 0]}})
+    with pytest.raises(StateError, match="'interpolate.matrix_lerp'"):
+        state_from_dict({"version": 1, "interpolate": {"matrix_lerp": "yes"}})
+
+
+# --------------------------------------------------------------------------
+# Pictures
+# --------------------------------------------------------------------------
+
+def _side_view(state):
+    state.camera.azimuth_deg, state.camera.elevation_deg, state.camera.distance = 90.0, 0.0, 5.0  # along -x
+    state.display.show_global_axes = state.display.show_grid = False
+    return state
+
+
+def test_matrix_lerp_shrinks_the_cubes_by_what_its_determinant_says(headless):
+    """identity-to-x90 at t = 0.5, seen along x: matrix lerp scales the y-z plane by sqrt(det) = 0.707."""
+    size = (320, 320)
+    slerp = headless.render(_side_view(interpolate_state("identity-to-x90", methods=("slerp",))), size)
+    lerp = headless.render(_side_view(interpolate_state("identity-to-x90", methods=("matrix_lerp",))), size)
+    det = 0.5
+    # The gray cube stays at the centre; the green cube's distance from it shrinks by sqrt(det).
+    def solid_green(image):  # not the faint ghost of slerp's cubes
+        r, g, b = (image[..., c].astype(int) for c in range(3))
+        return (g - np.maximum(r, b)) > 110
+
+    centre = np.array(size) / 2
+    d_slerp = np.linalg.norm(centroid(solid_green(slerp)) - centre)
+    mask = solid_green(lerp)
+    d_lerp = np.linalg.norm(centroid(mask) - centre)
+    assert d_lerp / d_slerp == pytest.approx(np.sqrt(det), rel=0.04)
+    area_ratio = mask.sum() / solid_green(slerp).sum()
+    assert area_ratio < 0.8  # visibly smaller (the face shrinks in both directions, the ghost stays full size)
+
+
+def test_a_matrix_lerp_through_a_singular_matrix_renders(draw):
+    state = interpolate_state("identity-to-x90", methods=("matrix_lerp",))
+    settings = state.mode_settings["interpolate"]
+    settings.end_wxyz = tuple(rot.matrix_to_quat(rot.axis_angle_to_matrix([1, 1, 0], np.pi)))
+    R0, R1 = settings.ends()
+    assert abs(np.linalg.det(interp.interpolate("matrix_lerp", R0, R1, 0.5))) < 1e-12
+    image = draw(interpolate.build_scene(state, 0.0), (160, 120))
+    assert image.std() > 1.0  # something is drawn, and no GL error (checked by the fixture)
+
+
+# --------------------------------------------------------------------------
+# The command line
+# --------------------------------------------------------------------------
+
+def _run(tmp_path, *args):
+    import subprocess
+    import sys
+
+    return subprocess.run([sys.executable, "-m", "viewer", "snapshot", *map(str, args)], cwd=tmp_path,
+                          env=viewer_env(), capture_output=True, text=True, timeout=120)
+
+
+def test_the_readme_command_writes_the_lab_picture(tmp_path):
+    result = _run(tmp_path, "--mode", "interpolate", "--preset", "identity-to-x90", "--t", "0.5",
+                  "--out", tmp_path / "lerp.png", "--save-state", tmp_path / "lerp.json", "--size", "480x320")
+    assert result.returncode == 0, result.stderr
+    saved = json.loads((tmp_path / "lerp.json").read_text())
+    assert saved["mode"] == "interpolate" and saved["interpolate"]["t"] == 0.5
+    np.testing.assert_allclose(rot.quat_to_matrix(saved["interpolate"]["end_wxyz"]), rot.rot_x(np.pi / 2), atol=1e-12)
+    result = _run(tmp_path, "--preset", "dot-below-zero", "--methods", "slerp,nlerp", "--out", tmp_path / "two.png",
+                  "--save-state", tmp_path / "two.json")
+    assert result.returncode == 0, result.stderr
+    saved = json.loads((tmp_path / "two.json").read_text())["interpolate"]
+    assert [m for m in interp.METHODS if saved[m]] == ["slerp", "nlerp"]
+
+
+@pytest.mark.parametrize("args, needle", [
+    (("--preset", "x-to-y"), "--preset"), (("--methods", "slerp,squad"), "squad"),
+    (("--t", "1.5"), "--t"), (("--t", "nan"), "--t"), (("--methods", ","), "methods")])
+def test_bad_presets_methods_and_t_are_one_line_errors(tmp_path, args, needle):
+    out = tmp_path / "out.png"
+    result = _run(tmp_path, "--out", out, *args)
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    last = result.stderr.strip().splitlines()[-1]
+    assert "error:" in last and needle in last, result.stderr
+    assert not out.exists()
+    if args[0] == "--methods" and args[1] != ",":
+        assert "slerp, nlerp, quat_lerp, matrix_lerp, euler_lerp, rotvec_lerp" in last
+    if args[0] == "--preset":
+        assert "identity-to-x90" in last

@@ -1,0 +1,283 @@
+"""The interpolation lab: slerp against every naive lerp, side by side, with trails.
+
+Between a start R0 and an end R1 (the mode's settings, as quaternions
+(w, x, y, z)), each method of ``viewer.interpolation`` gets a small labelled
+view of its own, all seen by the one orbit camera: the lecture's cubes
+carried by the method's matrix at t (a shear or a shrink is drawn as it
+is), the trail of the red cube for t in [0, 1], and, faint, slerp's cubes
+and trail to compare with.  The trail follows the red cube, or the cube
+farthest from slerp's axis when the red one sits on it.  The dark arrow is
+the rotation axis of R0^T R1 in the world (R0 times it), the axis slerp
+turns about.
+
+Separate views rather than ghosts in one scene: six half-transparent cube
+sets on top of each other cannot be told apart from the back of a lecture
+hall, while a labelled view per method can, and each view keeps its
+cube's true shape.
+"""
+
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from .. import interpolation as interp
+from .. import rotations as rot
+from .. import scene as sd
+from ..keys import KeyBinding
+from ..settings import Boolean, Number, SettingsError, Vector, setting
+from . import parts
+
+SAMPLES = 101            # t samples of the trails and charts
+COLORS = {"slerp": (0.10, 0.55, 0.20), "nlerp": (0.15, 0.45, 0.85), "quat_lerp": (0.55, 0.25, 0.80),
+          "matrix_lerp": (0.85, 0.35, 0.05), "euler_lerp": (0.75, 0.15, 0.45), "rotvec_lerp": (0.45, 0.45, 0.10)}
+AXIS_COLOR = (0.35, 0.35, 0.38)
+
+
+def _quat(R):
+    return tuple(float(v) for v in rot.matrix_to_quat(R))
+
+
+#: The lecture's cases: name -> (R0, R1, what it shows).
+PRESETS = {
+    "identity-to-x90": (np.eye(3), rot.rot_x(np.pi / 2),
+                        "the lecture's matrix example: at t = 0.5 element-wise lerp gives "
+                        "[[1,0,0],[0,.5,-.5],[0,.5,.5]], no rotation"),
+    "equal-rotvecs": (rot.rotvec_to_matrix(np.radians([170.0, 0.0, 0.0])),
+                      rot.rotvec_to_matrix(np.radians([0.0, 170.0, 0.0])),
+                      "two rotation vectors of equal length: evenly spaced vectors, unevenly spaced turns"),
+    "near-gimbal-lock": (rot.euler_to_matrix(np.radians([10.0, 85.0, 0.0]), "ZYX"),
+                         rot.euler_to_matrix(np.radians([170.0, 85.0, 30.0]), "ZYX"),
+                         "near gimbal lock: Euler lerp makes a long detour"),
+    "dot-below-zero": (rot.quat_to_matrix([0.8, 0.0, 0.0, 0.6]), rot.quat_to_matrix([0.3, 0.0, 0.3, -0.9]),
+                       "q0 . q1 < 0: without the shortest-path switch the quaternion methods go the long way"),
+    "near-half-turn": (np.eye(3), rot.axis_angle_to_matrix([1.0, 1.0, 0.0], np.radians(179.0)),
+                       "a near half-turn: element-wise lerp nearly collapses the cube"),
+}
+
+
+@dataclass
+class InterpolateSettings:
+    """The interpolation lab's section of the state: the two ends, t, the methods shown."""
+    start_wxyz: tuple = setting((1.0, 0.0, 0.0, 0.0), Vector(4))
+    end_wxyz: tuple = setting(_quat(rot.rot_x(np.pi / 2)), Vector(4))
+    t: float = setting(0.5, Number(0.0, 1.0))
+    playing: bool = setting(False, Boolean())
+    speed_per_s: float = setting(0.25, Number(0.01, 10.0))   # t per second: 4 s from start to end
+    loop: bool = setting(True, Boolean())                     # start again at t = 0 after t = 1
+    shortest: bool = setting(True, Boolean())                 # the quaternion methods flip q1 when q0 . q1 < 0
+    slerp: bool = setting(True, Boolean())                    # one switch per method: shown or not
+    nlerp: bool = setting(True, Boolean())
+    quat_lerp: bool = setting(True, Boolean())
+    matrix_lerp: bool = setting(True, Boolean())
+    euler_lerp: bool = setting(True, Boolean())
+    rotvec_lerp: bool = setting(True, Boolean())
+
+    def check_together(self, name):
+        for field in ("start_wxyz", "end_wxyz"):
+            if not any(getattr(self, field)):
+                raise SettingsError(f"field '{name}.{field}' is the zero quaternion, which is no rotation")
+
+    def methods(self):
+        return tuple(m for m in interp.METHODS if getattr(self, m))
+
+    def ends(self):
+        """(R0, R1): the start and end rotation matrices."""
+        return rot.quat_to_matrix(self.start_wxyz), rot.quat_to_matrix(self.end_wxyz)
+
+
+def apply_preset(settings, name):
+    if name not in PRESETS:
+        raise ValueError(f"unknown preset {name!r}; the presets are {', '.join(PRESETS)}")
+    R0, R1, _ = PRESETS[name]
+    settings.start_wxyz, settings.end_wxyz = _quat(R0), _quat(R1)
+
+
+@lru_cache(maxsize=32)
+def curves(start_wxyz, end_wxyz, order, intrinsic, shortest):
+    """Everything the trails and charts need, for SAMPLES values of t; computed once per input.
+
+    {method: {"t", "matrices", "trail" (the centre of the cube trailed_cube names), "speed" (t_mid, rad per unit t),
+    "to_end" (geodesic angle to R1 of the nearest rotation), "q_norm" (quat_lerp's |q|),
+    "orthogonality" and "det" (matrix_lerp's)}}.
+    """
+    R0, R1 = rot.quat_to_matrix(start_wxyz), rot.quat_to_matrix(end_wxyz)
+    t = np.linspace(0.0, 1.0, SAMPLES)
+    tracked = parts.CUBE_SCALE * np.array(parts.CUBE_CENTERS[trailed_cube(R0, R1)])
+    out = {}
+    for method in interp.METHODS:
+        M = interp.interpolate(method, R0, R1, t, order=order, intrinsic=intrinsic, shortest=shortest)
+        nearest = rot.orthonormalize(M)
+        orthogonality, det = rot.rotation_defects(M)
+        entry = {"t": t, "matrices": M, "trail": M @ tracked, "speed": interp.angular_speed(M, t),
+                 "to_end": rot.geodesic_angle(nearest, np.broadcast_to(R1, nearest.shape)),
+                 "orthogonality": orthogonality, "det": det}
+        if method == "quat_lerp":
+            q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
+            entry["q_norm"] = np.linalg.norm(rot.lerp_quat(q0, q1, t, shortest=shortest), axis=-1)
+        out[method] = entry
+    return out
+
+
+def trailed_cube(R0, R1):
+    """The cube whose trail shows most: the red one, unless it sits on slerp's axis (then the one farthest from it)."""
+    axis, angle = rot.matrix_to_axis_angle(R0.T @ R1)
+    def distance_from_axis(name):
+        c = np.array(parts.CUBE_CENTERS[name])
+        return np.linalg.norm(c - np.dot(c, axis) * axis)
+    if angle < 1e-9 or distance_from_axis("red") > 0.5 * parts.CUBE_OFFSET:
+        return "red"
+    return max(("green", "blue"), key=distance_from_axis)
+
+
+@lru_cache(maxsize=8)
+def at_t(start_wxyz, end_wxyz, order, intrinsic, shortest, t):
+    """{method: its matrix at t} and quat_lerp's |q| at t: made once per t (a paused lab costs nothing)."""
+    R0, R1 = rot.quat_to_matrix(start_wxyz), rot.quat_to_matrix(end_wxyz)
+    matrices = {m: interp.interpolate(m, R0, R1, t, order=order, intrinsic=intrinsic, shortest=shortest)
+                for m in interp.METHODS}
+    q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
+    return matrices, float(np.linalg.norm(rot.lerp_quat(q0, q1, t, shortest=shortest)))
+
+
+def session_curves(state):
+    s = state.mode_settings["interpolate"]
+    return curves(tuple(s.start_wxyz), tuple(s.end_wxyz), state.euler.order, state.euler.intrinsic, s.shortest)
+
+
+def _layout(n):
+    """Viewports for n views: up to three a row, filled row by row from the top."""
+    columns = min(n, 3)
+    rows = -(-n // columns)
+    return [((k % columns) / columns, (k // columns) / rows, 1.0 / columns, 1.0 / rows) for k in range(n)]
+
+
+def caption(method, M, q_norm):
+    """A view's caption: the method and the number that shows what goes wrong."""
+    if method == "matrix_lerp":
+        return f"matrix_lerp   det {np.linalg.det(M):.2f}"
+    if method == "quat_lerp":
+        return f"quat_lerp   |q| {q_norm:.2f}"
+    return method
+
+
+def build_scene(state, t):
+    """One labelled view per method shown, each with its cubes at the settings' t and its trail."""
+    settings = state.mode_settings["interpolate"]
+    display = state.display
+    R0, R1 = settings.ends()
+    data = session_curves(state)
+    axis, angle = rot.matrix_to_axis_angle(R0.T @ R1)
+    camera = sd.ViewCamera.orbit(state.camera)
+    matrices, q_norm = at_t(tuple(settings.start_wxyz), tuple(settings.end_wxyz), state.euler.order,
+                            state.euler.intrinsic, settings.shortest, settings.t)
+    slerp_now = matrices["slerp"]
+    methods = settings.methods() or ("slerp",)
+    views = []
+    for method, viewport in zip(methods, _layout(len(methods))):
+        M = matrices[method]
+        model = np.eye(4)
+        model[:3, :3] = M
+        items = parts.lecture_cubes(model)
+        if method != "slerp":
+            slerp_model = np.eye(4)
+            slerp_model[:3, :3] = slerp_now
+            items += parts.lecture_cubes(slerp_model, alpha=0.22)
+            items.append(sd.Polyline(data["slerp"]["trail"], (0.55, 0.55, 0.58, 0.8), width=2.0))
+        items.append(sd.Polyline(data[method]["trail"], COLORS[method], width=3.0 * display.ui_scale))
+        if angle > 1e-9:
+            items += parts.arrow(parts.frame_along(R0 @ axis), 1.6, 0.016, AXIS_COLOR, unlit=0.3)
+        if display.show_global_axes:
+            items += parts.global_axes()
+        if display.show_grid:
+            items.append(parts.ground_grid(display.background))
+        text = "dark" if display.background == "light" else "light"
+        views.append(sd.View(camera, items, viewport=viewport, label=caption(method, M, q_norm),
+                             label_size=15.0 * display.ui_scale,
+                             label_color=parts.BACKGROUNDS[text] + (1.0,)))
+    return sd.Scene(views, background=parts.BACKGROUNDS[display.background])
+
+
+def advance(session, dt):
+    """Move t on at the set speed; at the end start again (loop) or stop."""
+    settings = session.state.mode_settings["interpolate"]
+    if not settings.playing or dt <= 0:
+        return
+    t = settings.t + settings.speed_per_s * dt
+    if t > 1.0:
+        if settings.loop:
+            t %= 1.0
+        else:
+            t, settings.playing = 1.0, False
+    settings.t = float(t)
+
+
+def is_animating(state):
+    return state.mode_settings["interpolate"].playing
+
+
+def play(state):
+    state.mode_settings["interpolate"].playing = True
+
+
+def status(state):
+    settings = state.mode_settings["interpolate"]
+    return {"t": settings.t, "methods": list(settings.methods()), "playing": settings.playing}
+
+
+def _toggle_play(ui, key, shift):
+    settings = ui.state.mode_settings["interpolate"]
+    settings.playing = not settings.playing
+
+
+KEYS = (KeyBinding(("space",), "space", "play / pause t", _toggle_play),)
+
+
+# --------------------------------------------------------------------------
+# The command line: --preset, --t, --methods (added to `snapshot` by the CLI through the registry)
+# --------------------------------------------------------------------------
+
+def _t_value(text):
+    import argparse
+
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"t must be a number from 0 to 1, got {text!r}") from None
+    if not 0.0 <= value <= 1.0:  # also refuses nan
+        raise argparse.ArgumentTypeError(f"t must be from 0 to 1, got {text!r}")
+    return value
+
+
+def _method_list(text):
+    import argparse
+
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    unknown = [n for n in names if n not in interp.METHODS]
+    if unknown or not names:
+        raise argparse.ArgumentTypeError(f"unknown method {(unknown or [text])[0]!r}; the methods are "
+                                         f"{', '.join(interp.METHODS)}")
+    return names
+
+
+def add_arguments(group):
+    group.add_argument("--preset", choices=tuple(PRESETS), help="start and end from one of the lecture's cases")
+    group.add_argument("--t", type=_t_value, metavar="T", help="the interpolation parameter, 0 to 1")
+    group.add_argument("--methods", type=_method_list, metavar="M1,M2",
+                       help="the methods shown, comma-separated: " + ",".join(interp.METHODS))
+
+
+def apply_arguments(state, args):
+    """Take --preset, --t and --methods into the state (any of them chooses this mode)."""
+    given = [a for a in (args.preset, args.t, args.methods) if a is not None]
+    if not given:
+        return
+    state.mode = "interpolate"
+    settings = state.mode_settings["interpolate"]
+    if args.preset:
+        apply_preset(settings, args.preset)
+    if args.t is not None:
+        settings.t = args.t
+    if args.methods:
+        for method in interp.METHODS:
+            setattr(settings, method, method in args.methods)

@@ -1,0 +1,155 @@
+"""The interpolation lab's panel: the two ends, t and the methods, and the charts against t."""
+
+import numpy as np
+from imgui_bundle import imgui, implot
+
+from .. import interpolation as interp
+from .. import rotations as rot
+from ..modes import interpolate
+from ..state import EulerSettings
+from ..sync import OrientationSync
+from .orientation_panels import axis_angle_panel, euler_panel, quaternion_panel
+from .style import GRAY, wrapped
+
+
+class _End:
+    """One end of the interpolation, as the orientation panels see a state: ``orientation`` and ``euler``."""
+
+    def __init__(self, settings, field, euler):
+        self.settings, self.field = settings, field
+        self.euler = EulerSettings(order=euler.order, intrinsic=euler.intrinsic)
+
+    @property
+    def orientation(self):
+        return rot.quat_to_matrix(getattr(self.settings, self.field))
+
+    @orientation.setter
+    def orientation(self, R):
+        setattr(self.settings, self.field, tuple(float(v) for v in rot.matrix_to_quat(R)))
+
+
+class _EndUI:
+    """The panels' context with ``state`` and ``sync`` swapped for one end's."""
+
+    def __init__(self, ui, end, sync):
+        self._ui, self.state, self.sync = ui, end, sync
+
+    def __getattr__(self, name):
+        return getattr(self._ui, name)
+
+
+def _ends(ui):
+    """The two ends' sync models, kept in the session while the settings object lives."""
+    settings = ui.state.mode_settings["interpolate"]
+    ends = ui.session.mode_data.get("interpolate")
+    if ends is None or ends["settings"] is not settings:
+        ends = {"settings": settings, "editing": "start"}
+        for field, name in (("start_wxyz", "start"), ("end_wxyz", "end")):
+            end = _End(settings, field, ui.state.euler)
+            ends[name] = (end, OrientationSync(end))
+        ui.session.mode_data["interpolate"] = ends
+    return ends
+
+
+def _reload(ends):
+    for name in ("start", "end"):
+        ends[name][1].reload()
+
+
+def ends_panel(ui):
+    settings = ui.state.mode_settings["interpolate"]
+    ends = _ends(ui)
+    if imgui.begin_combo("preset", "choose a lecture case"):
+        for name, (_, _, note) in interpolate.PRESETS.items():
+            if imgui.selectable(name, False)[0]:
+                interpolate.apply_preset(settings, name)
+                _reload(ends)
+            if imgui.is_item_hovered():
+                imgui.set_tooltip(note)
+        imgui.end_combo()
+    for name in ("start", "end"):
+        if imgui.radio_button(f"edit the {name}", ends["editing"] == name):
+            ends["editing"] = name
+        imgui.same_line()
+    if imgui.button("set from current"):
+        end, sync = ends[ends["editing"]]
+        sync.set_matrix(ui.state.orientation)
+    if imgui.is_item_hovered():
+        imgui.set_tooltip("the orientation of the other modes becomes this end")
+    end, sync = ends[ends["editing"]]
+    end.euler.order, end.euler.intrinsic = ui.state.euler.order, ui.state.euler.intrinsic
+    proxy = _EndUI(ui, end, sync)
+    for title, panel in (("Euler angles", euler_panel), ("axis-angle", axis_angle_panel),
+                         ("quaternion", quaternion_panel)):
+        imgui.push_id(title)
+        imgui.text_colored(GRAY, f"{ends['editing']}: {title}")
+        panel(proxy)
+        imgui.pop_id()
+
+
+def t_panel(ui):
+    settings = ui.state.mode_settings["interpolate"]
+    moved, t = imgui.slider_float("t", settings.t, 0.0, 1.0, "%.3f")
+    if moved:  # the window clamps: the slider cannot leave [0, 1]
+        settings.t = float(min(max(t, 0.0), 1.0))
+    _, settings.playing = imgui.checkbox("play (space)", settings.playing)
+    imgui.same_line()
+    _, settings.loop = imgui.checkbox("loop", settings.loop)
+    moved, speed = imgui.slider_float("speed", settings.speed_per_s, 0.05, 2.0, "%.2f t/s")
+    if moved:
+        settings.speed_per_s = float(speed)
+    _, settings.shortest = imgui.checkbox("shortest path (flip q1 when q0 . q1 < 0)", settings.shortest)
+    for k, method in enumerate(interp.METHODS):
+        if k % 2:
+            imgui.same_line(ui.panel_width() * 0.5)
+        colour = imgui.ImVec4(*interpolate.COLORS[method], 1.0)
+        imgui.push_style_color(imgui.Col_.check_mark, colour)
+        _, shown = imgui.checkbox(method, getattr(settings, method))
+        imgui.pop_style_color()
+        setattr(settings, method, shown)
+
+
+def _plot(title, ylabel, series, ui, y_limits=None):
+    """One implot chart against t of ``series``: [(label, colour, xs, ys)]; a marker at the current t."""
+    height = 210.0 * ui.state.display.ui_scale
+    if implot.begin_plot(title, imgui.ImVec2(-1, height)):
+        implot.setup_legend(implot.Location_.south, implot.LegendFlags_.horizontal | implot.LegendFlags_.outside)
+        implot.setup_axes("t", ylabel)
+        implot.setup_axis_limits(implot.ImAxis_.x1, 0.0, 1.0, implot.Cond_.always)
+        if y_limits:
+            implot.setup_axis_limits(implot.ImAxis_.y1, *y_limits, implot.Cond_.always)
+        for label, colour, xs, ys in series:
+            spec = implot.Spec(line_color=imgui.ImVec4(*colour, 1.0), line_weight=2.0 * ui.state.display.ui_scale)
+            implot.plot_line(label, np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(ys, dtype=float),
+                             spec=spec)
+        t = ui.state.mode_settings["interpolate"].t
+        implot.plot_inf_lines("##t", np.array([t], dtype=float))
+        implot.end_plot()
+
+
+def charts_panel(ui):
+    settings = ui.state.mode_settings["interpolate"]
+    data = interpolate.session_curves(ui.state)
+    shown = settings.methods()
+    wrapped(GRAY, "Angular speed: slerp's line is flat. Geodesic angle to the end (of the nearest rotation).")
+    _plot("angular speed##speed", "deg per unit t",
+          [(m, interpolate.COLORS[m], data[m]["speed"][0], np.degrees(data[m]["speed"][1])) for m in shown], ui)
+    _plot("to the end##to_end", "deg",
+          [(m, interpolate.COLORS[m], data[m]["t"], np.degrees(data[m]["to_end"])) for m in shown], ui)
+    series = []
+    if "quat_lerp" in shown:
+        series.append(("|q| (quat_lerp)", interpolate.COLORS["quat_lerp"], data["quat_lerp"]["t"],
+                       data["quat_lerp"]["q_norm"]))
+    if "matrix_lerp" in shown:
+        m = data["matrix_lerp"]
+        series += [("det M (matrix_lerp)", interpolate.COLORS["matrix_lerp"], m["t"], m["det"]),
+                   ("max|MM^T - I|", (0.5, 0.5, 0.5), m["t"], m["orthogonality"])]
+    if series:
+        _plot("leaving the rotations##defects", "", series, ui, y_limits=(-0.05, 1.25))
+
+
+SECTIONS = (
+    ("Start and end", ends_panel),
+    ("t and the methods", t_panel),
+    ("Charts against t", charts_panel),
+)
