@@ -166,7 +166,8 @@ def test_file_is_pretty_json_with_format_and_version(tmp_path):
     assert list(data)[:2] == ["format", "version"], "format and version should head the file"
     assert data["format"] == STATE_FORMAT == "rotation-viewer-state"
     assert data["version"] == STATE_VERSION == 1 and type(data["version"]) is int
-    assert set(data) == {"format", "version", "orientation", "camera", "display", "euler", "mode", "explore", "gimbal"}
+    assert set(data) == {"format", "version", "orientation", "camera", "display", "euler", "mode", "explore", "gimbal",
+                         "interpolate"}
     assert text.endswith("\n")
     lines = text.splitlines()
     assert len(lines) > 20, "not pretty-printed"
