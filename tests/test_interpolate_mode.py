@@ -201,3 +201,34 @@ def test_bad_presets_methods_and_t_are_one_line_errors(tmp_path, args, needle):
         assert "slerp, nlerp, quat_lerp, matrix_lerp, euler_lerp, rotvec_lerp" in last
     if args[0] == "--preset":
         assert "identity-to-x90" in last
+
+
+def test_a_convention_changed_anywhere_re_expresses_both_ends():
+    from viewer.ui.interpolate_panel import _ends, follow_convention
+    from viewer.ui.panels import UIContext
+
+    ui = UIContext(session=Session(interpolate_state("near-gimbal-lock")))
+    ends = _ends(ui)
+    R0, R1 = ui.state.mode_settings["interpolate"].ends()
+    ui.sync.set_convention(order="XYZ")             # changed in another panel
+    follow_convention(ui, ends)
+    for name, R in (("start", R0), ("end", R1)):
+        end, sync = ends[name]
+        assert end.euler.order == "XYZ"
+        np.testing.assert_allclose(rot.euler_to_matrix(np.radians(sync.euler_deg), "XYZ"), R, atol=1e-9)
+        sync.set_euler(list(sync.euler_deg))        # re-typing the shown angles changes nothing
+        np.testing.assert_allclose(end.orientation, R, atol=1e-9)
+    end, sync = ends["end"]
+    sync.set_convention(order="ZXZ", intrinsic=False)  # chosen in the end's own Euler panel
+    follow_convention(ui, ends, edited=end)
+    assert (ui.state.euler.order, ui.state.euler.intrinsic) == ("ZXZ", False)
+    assert ends["start"][0].euler.order == "ZXZ"
+    np.testing.assert_allclose(ends["start"][0].orientation, R0, atol=1e-9)
+
+
+def test_play_starts_again_from_zero_when_it_stopped_at_the_end():
+    state = interpolate_state("identity-to-x90", t=1.0)
+    settings = state.mode_settings["interpolate"]
+    settings.loop = False
+    interpolate.play(state)
+    assert settings.playing and settings.t == 0.0

@@ -164,3 +164,29 @@ def test_unknown_methods_and_bad_input_are_refused():
         it.interpolate("slerp", np.eye(3), np.eye(3), np.nan)
     with pytest.raises(ValueError, match="not a rotation"):
         it.interpolate("slerp", np.eye(3) * 2, np.eye(3), 0.5)
+
+
+@pytest.mark.parametrize("pair", sorted(HARD_PAIRS))
+def test_slerp_the_long_way_on_every_hard_pair(pair):
+    R0, R1 = HARD_PAIRS[pair]
+    path = it.interpolate("slerp", R0, R1, T, shortest=False)
+    np.testing.assert_allclose(path[0], R0, atol=1e-12)
+    np.testing.assert_allclose(path[-1], R1, atol=1e-9)
+    _, speed = it.angular_speed(path, T)
+    long_angle = 2 * np.pi - rot.geodesic_angle(R0, R1)
+    # constant speed of 2 pi minus the short angle (each step is below pi, so it is measured right)
+    np.testing.assert_allclose(speed, long_angle, atol=1e-6)
+
+
+def test_at_an_exact_half_turn_slerp_and_nlerp_turn_the_same_way():
+    R0, R1 = rot.rot_x(2.0), rot.rot_x(2.0 + np.pi)
+    half_s, half_n = it.interpolate("slerp", R0, R1, 0.5), it.interpolate("nlerp", R0, R1, 0.5)
+    np.testing.assert_allclose(half_s, half_n, atol=1e-12)   # both through the same half-way orientation
+
+
+def test_quat_lerp_without_the_switch_takes_the_other_sign():
+    R0, R1 = HARD_PAIRS["dot-below-zero"]
+    q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
+    q = 0.5 * q0 + 0.5 * q1                                     # no flip: the long way
+    expected = (q @ q) * Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix()
+    np.testing.assert_allclose(it.interpolate("quat_lerp", R0, R1, 0.5, shortest=False), expected, atol=1e-12)

@@ -5,7 +5,7 @@ for one of :data:`METHODS`; only slerp is a rotation turning at constant
 speed.  The lecture's last section, method by method:
 
 * ``slerp``       R0 (R0^T R1)^t, the geodesic; ``shortest=False`` goes the
-                  long way round (the great arc from q0 to -q1, 2 pi minus the angle);
+                  long way round (2 pi minus the angle, the other way about the same axis);
 * ``nlerp``       normalize((1 - t) q0 + t q1): the same path as slerp, uneven speed;
 * ``quat_lerp``   (1 - t) q0 + t q1 unnormalised, drawn honestly as the map
                   p -> q p q*: |q|^2 times a rotation, so the cube shrinks where |q| < 1;
@@ -31,6 +31,25 @@ def _quaternions(R0, R1, shortest):
     return q0, np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
 
 
+def _slerp(R0, R1, t, shortest):
+    """R0 Rot(u, t theta), or the long way R0 Rot(u, t (theta - 2 pi)).
+
+    u and theta come from the relative quaternion r = q0* q1 (q1 flipped so
+    that q0 . q1 >= 0, as for the other quaternion methods, so that at an
+    exact half-turn slerp and nlerp turn the same way).  Equal ends have no
+    relative axis: the long way is then a full turn about x.
+    """
+    q0, q1 = _quaternions(R0, R1, shortest=True)
+    r = rot.quat_multiply(rot.quat_conjugate(q0), q1)
+    sin_half = np.linalg.norm(r[..., 1:], axis=-1)
+    theta = 2.0 * np.arctan2(sin_half, r[..., 0])
+    axis = np.where(sin_half[..., None] > 0, r[..., 1:] / np.where(sin_half > 0, sin_half, 1.0)[..., None],
+                    np.array([1.0, 0.0, 0.0]))
+    angle = t * (theta if shortest else theta - 2.0 * np.pi)
+    axis = np.broadcast_to(axis, np.shape(angle) + (3,))
+    return R0 @ rot.axis_angle_to_matrix(axis, angle)
+
+
 def interpolate(method, R0, R1, t, *, order="ZYX", intrinsic=True, shortest=True):
     """The (..., 3, 3) matrix of ``method`` between rotations R0 and R1 at ``t`` (broadcast over t).
 
@@ -44,12 +63,7 @@ def interpolate(method, R0, R1, t, *, order="ZYX", intrinsic=True, shortest=True
     if not np.all(np.isfinite(t)):
         raise ValueError("t must be finite numbers (no NaN or infinity)")
     if method == "slerp":
-        if shortest:
-            return rot.slerp(R0, R1, t)
-        q0, q1 = _quaternions(R0, R1, shortest=True)
-        # The long way round: towards -q1, the other quaternion of the same end (R0 = R1: a full
-        # turn about no particular axis, which quat_slerp refuses).
-        return rot.quat_to_matrix(rot.quat_slerp(q0, -q1, t, shortest=False))
+        return _slerp(R0, R1, t, shortest)
     if method == "nlerp":
         q0, q1 = _quaternions(R0, R1, shortest)
         return rot.quat_to_matrix(rot.quat_normalize(rot.lerp_quat(q0, q1, t, shortest=False)))

@@ -217,7 +217,11 @@ def is_animating(state):
 
 
 def play(state):
-    state.mode_settings["interpolate"].playing = True
+    """Play t; from the end again when it stopped there (loop off)."""
+    settings = state.mode_settings["interpolate"]
+    if settings.t >= 1.0 and not settings.loop:
+        settings.t = 0.0
+    settings.playing = True
 
 
 def status(state):
@@ -227,7 +231,10 @@ def status(state):
 
 def _toggle_play(ui, key, shift):
     settings = ui.state.mode_settings["interpolate"]
-    settings.playing = not settings.playing
+    if settings.playing:
+        settings.playing = False
+    else:
+        play(ui.state)
 
 
 KEYS = (KeyBinding(("space",), "space", "play / pause t", _toggle_play),)

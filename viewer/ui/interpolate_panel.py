@@ -56,6 +56,22 @@ def _reload(ends):
         ends[name][1].reload()
 
 
+def follow_convention(ui, ends, edited=None):
+    """One Euler convention for the lab: the state's (it also drives euler_lerp).
+
+    A convention chosen in an end's Euler panel (``edited``) becomes the
+    state's; then both ends re-express their orientation in it, through
+    their sync models, so the angles shown never change meaning.
+    """
+    euler = ui.state.euler
+    if edited is not None and (edited.euler.order, edited.euler.intrinsic) != (euler.order, euler.intrinsic):
+        ui.sync.set_convention(order=edited.euler.order, intrinsic=edited.euler.intrinsic)
+    for name in ("start", "end"):
+        end, sync = ends[name]
+        if (end.euler.order, end.euler.intrinsic) != (euler.order, euler.intrinsic):
+            sync.set_convention(order=euler.order, intrinsic=euler.intrinsic)
+
+
 def ends_panel(ui):
     settings = ui.state.mode_settings["interpolate"]
     ends = _ends(ui)
@@ -70,14 +86,14 @@ def ends_panel(ui):
     for name in ("start", "end"):
         if imgui.radio_button(f"edit the {name}", ends["editing"] == name):
             ends["editing"] = name
-        imgui.same_line()
-    if imgui.button("set from current"):
-        end, sync = ends[ends["editing"]]
+        if name == "start":
+            imgui.same_line()
+    end, sync = ends[ends["editing"]]
+    if imgui.button(f"set the {ends['editing']} from the current orientation"):
         sync.set_matrix(ui.state.orientation)
     if imgui.is_item_hovered():
         imgui.set_tooltip("the orientation of the other modes becomes this end")
-    end, sync = ends[ends["editing"]]
-    end.euler.order, end.euler.intrinsic = ui.state.euler.order, ui.state.euler.intrinsic
+    follow_convention(ui, ends)
     proxy = _EndUI(ui, end, sync)
     for title, panel in (("Euler angles", euler_panel), ("axis-angle", axis_angle_panel),
                          ("quaternion", quaternion_panel)):
@@ -85,6 +101,7 @@ def ends_panel(ui):
         imgui.text_colored(GRAY, f"{ends['editing']}: {title}")
         panel(proxy)
         imgui.pop_id()
+    follow_convention(ui, ends, edited=end)
 
 
 def t_panel(ui):
@@ -92,7 +109,12 @@ def t_panel(ui):
     moved, t = imgui.slider_float("t", settings.t, 0.0, 1.0, "%.3f")
     if moved:  # the window clamps: the slider cannot leave [0, 1]
         settings.t = float(min(max(t, 0.0), 1.0))
-    _, settings.playing = imgui.checkbox("play (space)", settings.playing)
+    clicked, playing = imgui.checkbox("play (space)", settings.playing)
+    if clicked:
+        if playing:
+            interpolate.play(ui.state)
+        else:
+            settings.playing = False
     imgui.same_line()
     _, settings.loop = imgui.checkbox("loop", settings.loop)
     moved, speed = imgui.slider_float("speed", settings.speed_per_s, 0.05, 2.0, "%.2f t/s")
