@@ -11,7 +11,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from rotation_helpers import (ALL_ORDERS, CONVENTION_IDS, CONVENTIONS, elementary, gimbal_lock_middle_angles,
+from rotation_helpers import (CONVENTION_IDS, CONVENTIONS, elementary, gimbal_lock_middle_angles,
                               reference_euler_matrix, scipy_sequence)
 from scene_states import gimbal_state
 from viewer import camera as cam

@@ -8,7 +8,6 @@ import pytest
 from pixel_checks import centroid
 from scene_states import interpolate_state
 from subprocess_env import viewer_env
-from viewer import camera as cam
 from viewer import interpolation as interp
 from viewer import rotations as rot
 from viewer.modes import interpolate

@@ -90,7 +90,6 @@ class HeadlessRenderer:
         elif os.environ.get("PYOPENGL_PLATFORM") != "egl":
             raise HeadlessUnavailable("PyOpenGL was already loaded for another platform; headless "
                                       "panels need PYOPENGL_PLATFORM=egl set before it is imported")
-        from imgui_bundle import imgui
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
         from .ui.host import WindowFrame, create_imgui, destroy_imgui, draw_frame_ui
