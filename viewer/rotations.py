@@ -33,7 +33,7 @@ import numpy as np
 
 __all__ = [
     "EULER_ORDERS", "ROTATION_ATOL", "check_rotation_matrix",
-    "rot_x", "rot_y", "rot_z", "skew",
+    "rot_x", "rot_y", "rot_z", "rot_about", "skew",
     "euler_to_matrix", "matrix_to_euler", "is_gimbal_locked", "euler_rate_matrix",
     "axis_angle_to_matrix", "matrix_to_axis_angle",
     "rotvec_to_matrix", "matrix_to_rotvec",
@@ -256,6 +256,13 @@ def rot_z(angle):
 
 
 _ELEMENTARY = {"X": rot_x, "Y": rot_y, "Z": rot_z}
+
+
+def rot_about(axis, angle):
+    """Rx, Ry or Rz by ``angle`` (radians) for ``axis`` "X", "Y" or "Z" (an Euler order's letters)."""
+    if axis not in _ELEMENTARY:
+        raise ValueError(f"axis must be 'X', 'Y' or 'Z', got {axis!r}")
+    return _ELEMENTARY[axis](angle)
 
 
 def skew(v):

@@ -59,8 +59,7 @@ class OrientationSync:
 
     def euler_factors(self):
         """The elementary factors of the Euler panel, e.g. [("Rz(30.0)", Rz), ...], left to right."""
-        elementary = {"X": rot.rot_x, "Y": rot.rot_y, "Z": rot.rot_z}
-        factors = [(f"R{axis.lower()}({angle:.1f})", elementary[axis](np.radians(angle)))
+        factors = [(f"R{axis.lower()}({angle:.1f})", rot.rot_about(axis, np.radians(angle)))
                    for axis, angle in zip(self.state.euler.order, self.euler_deg)]
         return factors if self.state.euler.intrinsic else factors[::-1]
 

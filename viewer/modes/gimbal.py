@@ -87,6 +87,7 @@ class Meter:
     locked: bool
     warning: bool           # within WARNING_DEG of the lock (locked included)
     lost_direction: np.ndarray   # unit world vector of the weakest turn (exactly lost at the lock)
+    J: np.ndarray                # the Euler rate matrix it was read from
 
 
 def meter(angles_deg, order, intrinsic):
@@ -103,7 +104,7 @@ def meter(angles_deg, order, intrinsic):
     if np.dot(lost, reference) < 0:
         lost = -lost
     distance = lock_distance_deg(angles_deg[1], order)
-    return Meter(float(abs(sigma.min())), distance, distance <= LOCK_DEG, distance <= WARNING_DEG, lost)
+    return Meter(float(abs(sigma.min())), distance, distance <= LOCK_DEG, distance <= WARNING_DEG, lost, J)
 
 
 def angle_names(order):
@@ -132,10 +133,6 @@ class Ring:
     radius: float
 
 
-def _elementary(letter, angle):
-    return {"X": rot.rot_x, "Y": rot.rot_y, "Z": rot.rot_z}[letter](angle)
-
-
 def rig(angles_deg, order, intrinsic):
     """The three rings, outer first, for Euler angles (degrees) in ``order``.
 
@@ -148,7 +145,7 @@ def rig(angles_deg, order, intrinsic):
     frame = np.eye(3)
     rings = []
     for k, n in enumerate(sequence):
-        frame = frame @ _elementary(letters[k], angles[n])
+        frame = frame @ rot.rot_about(letters[k], angles[n])
         own = np.eye(3)[AXIS_NAMES[letters[k]]]
         if k < 2:
             partner = np.eye(3)[AXIS_NAMES[letters[k + 1]]]
@@ -248,7 +245,7 @@ def build_scene(state, t):
                 items.append(sd.MeshItem("torus", rail, HIGHLIGHT, unlit=0.6,
                                          mesh_args=(0.5 * TUBE_RADIUS / (ring.radius + offset),)))
     if settings.show_rate_axes:
-        J = rot.euler_rate_matrix(np.radians(angles), euler.order, intrinsic=euler.intrinsic)
+        J = gauge.J
         for n in range(3):
             color = parts.AXIS_COLORS[AXIS_NAMES[euler.order[n]]]
             items += _direction_arrow(J[:, n], 0.98 + 0.06 * n, 0.014, color, unlit=0.4)

@@ -3,7 +3,6 @@
 import numpy as np
 from imgui_bundle import imgui, implot
 
-from .. import rotations as rot
 from ..modes import gimbal, parts
 from .orientation_panels import euler_panel
 from .style import GRAY, GREEN, ORANGE, RED, wrapped
@@ -53,8 +52,7 @@ def meter_panel(ui):
     _rig_reading(ui)
     if imgui.tree_node("J, the Euler rate matrix"):
         wrapped(GRAY, "omega = J d(angles)/dt; its columns are the rings' axes in the world.")
-        J = rot.euler_rate_matrix(np.radians(angles), euler.order, intrinsic=euler.intrinsic)
-        for row in J:
+        for row in gauge.J:
             imgui.text("   " + "  ".join(f"{v:7.3f}" for v in row))
         imgui.tree_pop()
     settings = ui.state.mode_settings["gimbal"]
