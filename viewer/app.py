@@ -35,6 +35,8 @@ class WindowOptions:
     exit_after_frames: Optional[int] = None  # tests and benchmarks: close after this many frames
     frame_times_file: Optional[str] = None  # benchmarks: per-frame times (ms), one per line, at exit
     play: bool = False              # start with the mode's animation playing
+    lesson_path: Optional[str] = None  # run this lesson file (reloaded when it is saved)
+    lesson_step: int = 0            # ... starting at this step (0-based)
     start_time: float = field(default_factory=time.perf_counter)
 
 
@@ -96,7 +98,8 @@ def key_name(glfw, key):
         return f"F{key - glfw.KEY_F1 + 1}"
     return {glfw.KEY_LEFT: "left", glfw.KEY_RIGHT: "right", glfw.KEY_UP: "up", glfw.KEY_DOWN: "down",
             glfw.KEY_SPACE: "space", glfw.KEY_ESCAPE: "escape", glfw.KEY_EQUAL: "+", glfw.KEY_KP_ADD: "+",
-            glfw.KEY_MINUS: "-", glfw.KEY_KP_SUBTRACT: "-"}.get(key)
+            glfw.KEY_MINUS: "-", glfw.KEY_KP_SUBTRACT: "-", glfw.KEY_PAGE_UP: "page_up",
+            glfw.KEY_PAGE_DOWN: "page_down", glfw.KEY_HOME: "home", glfw.KEY_END: "end"}.get(key)
 
 
 class ViewerWindow:
@@ -143,6 +146,12 @@ class ViewerWindow:
             self.ui.state_path = options.state_path
         if options.play:
             self.session.play()
+        if options.lesson_path:
+            from .lesson_player import LessonPlayer
+
+            player = self.session.lesson = LessonPlayer(options.lesson_path)
+            player.begin(self.session, options.lesson_step, keep_camera=False)
+            self.glfw.set_window_title(self.window, f"{player.title} - Rotation viewer")
         self.frame = 0
         self._drag = None           # (button, last x, last y, "orbit" or "pan") while dragging the view
         self._cursor = None         # the pointer's last position, from the cursor callback
@@ -310,6 +319,11 @@ class ViewerWindow:
             "want_capture_mouse": bool(self.imgui.get_io().want_capture_mouse),
             "mode_status": self.session.mode.status(self.state) if self.session.mode.status else {},
         }
+        player = self.session.lesson
+        if player is not None:
+            status["lesson"] = {"title": player.title, "step": player.index, "steps": len(player.steps),
+                                "step_time": player.step_time, "paused": player.paused,
+                                "error": str(player.error) if player.error else "", "message": player.message}
         write_atomically(self.options.status_file, json.dumps(status).encode())
 
     def run(self):
@@ -323,6 +337,11 @@ class ViewerWindow:
             self._idle_frames = 0 if self._input_seen else self._idle_frames + 1
             self._input_seen = False
             self.imgui_renderer.process_inputs()
+            if self.session.lesson is not None:
+                try:
+                    self.session.lesson.reload_if_changed(self.session)
+                except Exception as exc:  # the lesson's own errors are kept by the player
+                    self._report_error(exc)
             now = time.perf_counter()
             dt, last = now - last, now
             try:

@@ -138,7 +138,7 @@ def _snapshot(args):
     return 0
 
 
-def _window(args):
+def _window(args, lesson_path=None, lesson_step=0):
     import logging
 
     from .app import WindowOptions, WindowUnavailable, run_window
@@ -160,10 +160,10 @@ def _window(args):
         state.display.ui_scale = args.ui_scale
     if args.screenshot_dir and not os.path.isdir(args.screenshot_dir):
         raise CommandError(f"--screenshot-dir {args.screenshot_dir} is not a folder")
-    options = WindowOptions(size=args.size, fullscreen=args.fullscreen, state_path=args.state,
+    options = WindowOptions(size=args.size or (1280, 800), fullscreen=args.fullscreen, state_path=args.state,
                             screenshot_dir=args.screenshot_dir or ".", status_file=args.status_file,
                             exit_after_frames=args.exit_after_frames, frame_times_file=args.frame_times,
-                            play=args.play)
+                            play=args.play, lesson_path=lesson_path, lesson_step=lesson_step)
     from .render.shaders import ShaderError
 
     try:
@@ -188,10 +188,104 @@ def _add_mode_option(parser):
 
 
 def _check(args):
+    if args.path:
+        from .exercises import check_file
+        from .lesson_player import LessonError
+
+        try:
+            return check_file(args.path)
+        except LessonError as exc:
+            return _lesson_failed(exc, args)
     from .selfcheck import run_self_check
 
     print(f"rotation-viewer {__version__}: self-check of the math core (viewer.rotations)")
     return 0 if run_self_check() else 1
+
+
+def _lesson_failed(exc, args):
+    """A lesson's error on one line (its traceback first with --traceback); exit code 2."""
+    if args.traceback and exc.details:
+        print(exc.details.rstrip(), file=sys.stderr)
+    print(f"error: {exc}", file=sys.stderr)
+    return 2
+
+
+def _lesson(args):
+    from .lesson_player import LessonError
+
+    exports = [flag for flag in ("snapshot", "handout", "record") if getattr(args, flag)]
+    if not exports:
+        if args.seconds is not None or args.fps is not None:
+            raise CommandError("--seconds and --fps go with --record FILE.gif")
+        return _lesson_window(args)
+    if args.record and args.step is None:
+        raise CommandError("--record needs --step N: the step whose animation to record")
+    if args.fps is not None and not (1.0 <= args.fps <= 50.0):
+        raise CommandError(f"--fps must be from 1 to 50 (a GIF counts in hundredths of a second), got {args.fps}")
+    if args.seconds is not None and not (0.0 < args.seconds <= 600.0):
+        raise CommandError(f"--seconds must be from 0 to 600, got {args.seconds}")
+    if args.record:
+        folder = os.path.dirname(os.path.abspath(args.record))
+        if not os.path.isdir(folder):
+            raise CommandError(f"cannot write {args.record}: the folder {folder} does not exist")
+    from .headless import HeadlessRenderer, HeadlessUnavailable
+    from .render.shaders import ShaderError
+
+    try:
+        renderer = HeadlessRenderer()
+    except (HeadlessUnavailable, ShaderError) as exc:
+        raise CommandError(str(exc)) from None
+    try:
+        return _lesson_export(args, renderer)
+    except LessonError as exc:
+        return _lesson_failed(exc, args)
+    except OSError as exc:
+        raise CommandError(f"cannot write the output: {exc.strerror or exc}") from None
+    finally:
+        renderer.release()
+
+
+def _lesson_export(args, renderer):
+    from . import lesson_export
+
+    size = args.size or (640, 480)
+    if args.record:
+        from tqdm import tqdm
+
+        bars = []
+
+        def progress(done, total):  # a bar on the terminal (stderr), made once the frame count is known
+            if not bars:
+                bars.append(tqdm(total=total, desc=f"recording step {args.step}", unit="frame", file=sys.stderr))
+            bars[0].update(1)
+        try:
+            data, frames = lesson_export.record_gif(renderer, args.path, args.step, args.seconds,
+                                                    args.fps or 20.0, size, progress)
+        finally:
+            for bar in bars:
+                bar.close()
+        from .state import write_atomically
+
+        write_atomically(args.record, data)
+        print(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
+        return 0
+    lesson, pictures = lesson_export.render_steps(renderer, args.path, size)
+    if args.handout:
+        paths = lesson_export.write_handout(args.handout, lesson, pictures)
+        print(f"wrote {len(paths) - 1} pictures and {paths[-1]}")
+    else:
+        paths = lesson_export.write_snapshots(args.snapshot, pictures)
+        print(f"wrote {len(paths)} pictures to {args.snapshot}")
+    return 0
+
+
+def _lesson_window(args):
+    if not os.path.isfile(args.path):
+        raise CommandError(f"no such lesson file: {args.path}")
+    args.state = None
+    args.mode = None
+    args.play = False
+    return _window(args, lesson_path=args.path, lesson_step=(args.step or 1) - 1)
 
 
 def build_parser():
@@ -216,8 +310,37 @@ def build_parser():
     testing.add_argument("--frame-times", metavar="FILE", help="write each frame's time (ms) at exit")
     window.set_defaults(run=_window)
 
-    check = commands.add_parser("check", help="print the version and a self-check of the math")
+    check = commands.add_parser(
+        "check", help="check an exercise (check PATH), or without PATH a self-check of the math",
+        description="With PATH: run the exercise cases of a lesson file (one line per case, a hint for "
+                    "each wrong answer; exit code 1 if any fails). Without: print the version and a "
+                    "self-check of the math core.")
+    check.add_argument("path", nargs="?", metavar="PATH", help="a lesson file with exercises")
+    check.add_argument("--traceback", action="store_true", help="print the Python traceback of an error")
     check.set_defaults(run=_check)
+
+    lesson = commands.add_parser(
+        "lesson", help="run a lesson file in the window, or render it headless",
+        description="Open the viewer on a lesson (space / arrows / page up-down move through its steps), "
+                    "or render it headless: every step to PNGs, a handout, or one step's animation to a GIF.")
+    lesson.add_argument("path", metavar="PATH", help="the lesson file, e.g. lessons/02_euler_angles.py")
+    lesson.add_argument("--step", type=int, metavar="N", help="start at step N (with --record: the step to record)")
+    lesson.add_argument("--size", type=_size, metavar="WxH", help="default 1280x800 (window), 640x480 (headless)")
+    out = lesson.add_mutually_exclusive_group()
+    out.add_argument("--snapshot", metavar="DIR", help="render every step headless to DIR/01-name.png, ...")
+    out.add_argument("--handout", metavar="DIR", help="the PNGs and DIR/handout.md with the captions")
+    out.add_argument("--record", metavar="FILE.gif", help="render one step's animation (--step N) to a GIF")
+    lesson.add_argument("--seconds", type=float, metavar="S", help="with --record: how long (default: the step's)")
+    lesson.add_argument("--fps", type=float, metavar="F", help="with --record: frames a second (default 20)")
+    lesson.add_argument("--traceback", action="store_true", help="print the Python traceback of a lesson's error")
+    lesson.add_argument("--fullscreen", action="store_true")
+    lesson.add_argument("--ui-scale", type=float, help="panel text size, e.g. 2 for a lecture hall")
+    lesson.add_argument("--screenshot-dir", metavar="DIR", help="where F12 saves screenshots (default: .)")
+    testing = lesson.add_argument_group("for tests and benchmarks")
+    testing.add_argument("--status-file", metavar="FILE.json", help="write a JSON status after every frame")
+    testing.add_argument("--exit-after-frames", type=int, metavar="N", help="close after N frames")
+    testing.add_argument("--frame-times", metavar="FILE", help="write each frame's time (ms) at exit")
+    lesson.set_defaults(run=_lesson)
 
     snap = commands.add_parser(
         "snapshot", help="render the scene headless (EGL, no display) to a PNG",

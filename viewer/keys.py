@@ -2,7 +2,10 @@
 
 Keys are named as the window reports them, with no glfw here: letters
 "A".."Z", digits "0".."9", "left" "right" "up" "down", "space", "escape",
-"+" and "-" (the main and the keypad keys alike), "F1".."F12".  An action is
+"page_up" "page_down" "home" "end", "+" and "-" (the main and the keypad
+keys alike), "F1".."F12".  While a lesson runs its keys come first, so
+space, the left/right arrows and page up/down (what a presenter's clicker
+sends) move through its steps.  An action is
 ``action(ui, key, shift)``, with ``ui`` the panels' context
 (viewer.ui.panels.UIContext: the session, the host's actions and the help
 flag).  A mode adds rows through its registry entry (``Mode.keys``).
@@ -91,19 +94,45 @@ CLASSROOM_KEYS = (
 )
 
 
-def bindings(mode):
-    """Every binding in force in ``mode`` (a viewer.modes.Mode), in the help's order."""
-    return CAMERA_KEYS + tuple(mode.keys) + ORIENTATION_KEYS + CLASSROOM_KEYS
+def _lesson(name):
+    """An action that calls the lesson player's ``name`` (next, previous, restart) on the session."""
+    def action(ui, key, shift):
+        getattr(ui.session.lesson, name)(ui.session)
+    return action
 
 
-def help_rows(mode):
+def _pause_lesson(ui, key, shift):
+    ui.session.lesson.paused = not ui.session.lesson.paused
+
+
+LESSON_KEYS = (
+    KeyBinding(("space", "right", "page_down"), "space, right, page down", "next step of the lesson",
+               _lesson("next"), ctrl=False),
+    KeyBinding(("left", "page_up"), "left, page up", "previous step", _lesson("previous"), ctrl=False),
+    KeyBinding(("home",), "Home", "this step again from its start", _lesson("restart")),
+    KeyBinding(("A",), "A", "pause / go on with the step's animation", _pause_lesson, ctrl=False),
+)
+
+
+def bindings(mode, lesson=False):
+    """Every binding in force in ``mode`` (a viewer.modes.Mode), in the help's order; a lesson's keys first."""
+    return (LESSON_KEYS if lesson else ()) + CAMERA_KEYS + tuple(mode.keys) + ORIENTATION_KEYS + CLASSROOM_KEYS
+
+
+def help_rows(mode, lesson=False):
     """(keys, what they do) rows for the help overlay: the mouse, then every key binding."""
-    return MOUSE_HELP + tuple((b.label, b.does) for b in bindings(mode))
+    rows, taken = [], set()
+    for b in bindings(mode, lesson):  # a key the lesson took is not listed again for the mode
+        free = [k for k in b.keys if (k, b.ctrl) not in taken]
+        taken.update((k, b.ctrl) for k in b.keys)
+        if free:
+            rows.append((b.label, b.does))
+    return MOUSE_HELP + tuple(rows)
 
 
 def press(ui, key, ctrl=False, shift=False):
-    """Run the binding of ``key`` in the session's current mode; True if there was one."""
-    for binding in bindings(ui.session.mode):
+    """Run the binding of ``key`` in the session's current mode (and lesson); True if there was one."""
+    for binding in bindings(ui.session.mode, ui.session.lesson is not None):
         if key in binding.keys and binding.ctrl in (None, bool(ctrl)):
             binding.action(ui, key, shift)
             return True

@@ -5,7 +5,7 @@ A teaching mode (``viewer/modes/``) turns the state at a time t into a
 Neither side knows the other's insides, so a mode is tested without OpenGL
 and the renderer without any mode.
 
-    Scene(background, views=[View(camera, items, viewport, label), ...])
+    Scene(background, views=[View(camera, items, viewport, label), ...], caption=Caption(...))
 
 Coordinates: every item is in world space (right-handed, y up); a mesh
 item's ``model`` matrix maps its mesh's model space to world space.  A
@@ -171,7 +171,36 @@ class View:
 
 
 @dataclass
+class Caption:
+    """Words on a band across the bottom of the frame, over every view: a lesson step's text.
+
+    ``title`` is one line, a quarter bigger than the text; ``text`` is wrapped
+    to the frame's width (a blank line starts a new paragraph, a newline a
+    new line).  ``size`` is the text's height as a fraction of the frame's
+    height, so the caption reads the same from the back of a room at any
+    window size (1/30: 27 pixels in an 800-pixel frame); the renderer
+    shrinks it, down to ``min_size`` pixels, when the band would cover more
+    than half of the frame.  The default font draws Latin-1 text: write
+    formulas in plain text (``R^T R = I``, ``theta``, ``pi``).
+    """
+    text: str = ""
+    title: str = ""
+    size: float = 1.0 / 30.0
+    min_size: float = 12.0
+    color: tuple = (0.08, 0.08, 0.1, 1.0)
+    title_color: tuple = (0.05, 0.22, 0.55, 1.0)
+    background: tuple = (1.0, 1.0, 1.0, 0.86)
+
+    def __post_init__(self):
+        if not 0.0 < self.size <= 0.25:
+            raise ValueError(f"a caption's size is a fraction of the frame height in (0, 0.25], got {self.size!r}")
+        self.color, self.title_color, self.background = (rgba(c) for c in (self.color, self.title_color,
+                                                                           self.background))
+
+
+@dataclass
 class Scene:
-    """Everything one frame shows: a background colour and one or more views."""
+    """Everything one frame shows: a background colour, one or more views and an optional caption."""
     views: list
     background: tuple = (0.93, 0.94, 0.955)
+    caption: Optional[Caption] = None

@@ -27,6 +27,8 @@ class Session:
         self.history = deque(maxlen=HISTORY_LENGTH)
         #: objects a mode's panel keeps between frames and never saves (e.g. edit models); loading clears it
         self.mode_data = {}
+        #: the lesson being shown (a viewer.lesson_player.LessonPlayer), or None
+        self.lesson = None
 
     @property
     def mode(self):
@@ -46,6 +48,8 @@ class Session:
     def animating(self):
         """True while the current mode's animation plays (frames must keep coming)."""
         mode = self.mode
+        if self.lesson is not None and self.lesson.animating:
+            return True
         return bool(mode.is_animating and mode.is_animating(self.state))
 
     def advance(self, dt):
@@ -55,12 +59,15 @@ class Session:
         self.time += dt
         if self.mode.advance:
             self.mode.advance(self, dt)
+        if self.lesson is not None:
+            self.lesson.advance(self, dt)
         if self.animating:
             self.history.append((self.time, tuple(float(a) for a in self.sync.euler_deg)))
 
     def scene(self):
-        """The scene description of this moment (a viewer.scene.Scene)."""
-        return self.mode.build_scene(self.state, self.time)
+        """The scene description of this moment (a viewer.scene.Scene), with the lesson's drawings if any."""
+        scene = self.mode.build_scene(self.state, self.time)
+        return self.lesson.decorate(scene) if self.lesson is not None else scene
 
     def load(self, state):
         """Show ``state`` instead (a loaded file): the same session, the clock keeps running."""

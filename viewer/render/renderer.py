@@ -11,6 +11,9 @@ states, modes, windows or panels.  Per view, in this order:
    hides another;
 4. labels and the view's caption, on top of everything.
 
+Last, over all views, the scene's caption (a band of wrapped text across
+the bottom of the frame).
+
 Normals go through the cofactor matrix of the model's 3x3 part, which is
 defined for every matrix (a shear, a scale, a singular flattening); where
 the matrix is invertible that is the inverse transpose (up to a scale the
@@ -27,7 +30,7 @@ from .. import scene as sd
 from . import meshes
 from .gl_matrix import set_matrix
 from .shaders import load_program
-from .text import text_mask
+from .text import text_mask, wrap_lines
 
 # One point light, placed relative to the camera (up, right and behind it) so
 # that the faces the class sees are lit from every orbit angle.
@@ -144,6 +147,8 @@ class SceneRenderer:
         try:
             for view in scene.views:
                 self._render_view(view, framebuffer, width, height)
+            if scene.caption is not None and (scene.caption.text or scene.caption.title):
+                self._draw_caption(scene.caption, width, height)
         finally:  # also after an error: the next frame starts from a clean GL state
             framebuffer.depth_mask = True
             framebuffer.color_mask = (True, True, True, True)
@@ -300,6 +305,47 @@ class SceneRenderer:
         program["u_mask"].value = 0
         texture.use(0)
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
+
+    def _caption_layout(self, caption, width, height):
+        """(text size px, [(line, size px, colour)]) of the caption, shrunk to fit half the frame."""
+        margin = 2 * _CAPTION_MARGIN
+        size = max(caption.size * height, caption.min_size)
+        while True:
+            px = max(int(round(size)), 6)
+            title_px = max(int(round(px * 1.25)), 6)
+            rows = [(line, title_px, caption.title_color) for line in
+                    wrap_lines(caption.title, title_px, width - 2 * margin) if caption.title]
+            rows += [(line, px, caption.color) for line in wrap_lines(caption.text, px, width - 2 * margin)
+                     if caption.text]
+            band = sum(self._texts.get((line, p)).size[1] for line, p, _ in rows) + margin
+            if band <= height * 0.5 or size <= caption.min_size:
+                return rows
+            size = max(size * 0.85, caption.min_size)
+
+    def _draw_caption(self, caption, width, height):
+        """The caption's band across the bottom of the whole frame, its lines from the top down."""
+        ctx = self.ctx
+        ctx.viewport = (0, 0, width, height)
+        ctx.disable(moderngl.DEPTH_TEST)
+        ctx.enable(moderngl.BLEND)
+        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+        rows = self._caption_layout(caption, width, height)
+        heights = [self._texts.get((line, px)).size[1] for line, px, _ in rows]
+        band = sum(heights) + 2 * _CAPTION_MARGIN
+        program = self.text_program
+        program["u_viewport_size"].value = (float(width), float(height))
+        program["u_viewport_origin"].value = (0.0, 0.0)
+        program["u_rect"].value = (0.0, 0.0, float(width), float(band))
+        program["u_color"].value = caption.background
+        program["u_use_mask"].value = 0
+        self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
+        top = band - _CAPTION_MARGIN
+        for (line, px, color), line_height in zip(rows, heights):
+            if line:
+                label = sd.Label(line, (0.0, 0.0, 0.0), color, px)
+                self._draw_text(label, 2 * _CAPTION_MARGIN, top, (0, 0, width, height), from_top=True)
+            top -= line_height
+        ctx.disable(moderngl.BLEND)
 
     def release(self):
         for cache in (self._meshes, self._grids, self._texts):

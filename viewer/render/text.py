@@ -30,3 +30,31 @@ def text_mask(text, size_px):
     image = Image.new("L", (width, height), 0)
     ImageDraw.Draw(image).text((1 - left, 1), text, fill=255, font=font)
     return np.asarray(image, dtype=np.uint8)
+
+
+def line_width(text, size_px):
+    """The width in pixels of ``text`` drawn at ``size_px``."""
+    return float(_font(size_px).getlength(text))
+
+
+def wrap_lines(text, size_px, max_width):
+    """``text`` broken into lines no wider than ``max_width`` pixels at ``size_px``.
+
+    A newline always breaks; a blank line stays as an empty line (between
+    paragraphs); a single word wider than the line gets a line of its own.
+    """
+    lines = []
+    for paragraph in text.split("\n"):
+        words = paragraph.split()
+        if not words:
+            lines.append("")
+            continue
+        line = words[0]
+        for word in words[1:]:
+            if line_width(line + " " + word, size_px) <= max_width:
+                line += " " + word
+            else:
+                lines.append(line)
+                line = word
+        lines.append(line)
+    return lines

@@ -1,8 +1,9 @@
-"""The imgui side panel column: the mode's sections, then the view and classroom ones.
+"""The imgui side panel column: the lesson's and the mode's sections, then the view and classroom ones.
 
-``draw_panels(ui, height)`` draws one frame of panels.  The current mode's
-sections come from its panel module (``viewer/ui/<Mode.panel>.py``, a tuple
-``SECTIONS`` of (title, function)); every function takes the one
+``draw_panels(ui, height)`` draws one frame of panels: a running lesson's
+section first (viewer/ui/lesson_panel.py), then the current mode's sections
+from its panel module (``viewer/ui/<Mode.panel>.py``, a tuple ``SECTIONS``
+of (title, function)), then the view and classroom ones; every function takes the one
 :class:`UIContext`.  Panels read and edit the orientation only through
 ``ui.sync``, the rest of the state through ``ui.state``, and ask the host
 (window or headless) for host things through ``ui.actions``.  No glfw and no
@@ -61,6 +62,13 @@ class UIContext:
 def mode_panel_sections(mode):
     """The (title, function) sections of ``mode``'s panel module."""
     return importlib.import_module(f"{__package__}.{mode.panel}").SECTIONS
+
+
+def sections(session):
+    """Every section the column shows now: the lesson's (if one runs), the mode's, then the common ones."""
+    from .lesson_panel import SECTIONS as LESSON_SECTIONS
+
+    return (LESSON_SECTIONS if session.lesson is not None else ()) + mode_panel_sections(session.mode) + COMMON_SECTIONS
 
 
 # --------------------------------------------------------------------------
@@ -139,7 +147,7 @@ def draw_panels(ui, height):
         imgui.push_item_width(-imgui.get_content_region_avail().x * 0.42)
         if len(modes.REGISTRY) > 1:  # a menu of one mode would only take room
             mode_menu(ui)
-        for title, panel in mode_panel_sections(ui.session.mode) + COMMON_SECTIONS:
+        for title, panel in sections(ui.session):
             imgui.set_next_item_open(True, imgui.Cond_.once)
             if imgui.collapsing_header(title):
                 imgui.push_id(title)
@@ -163,7 +171,7 @@ def help_overlay(ui):
     opened, keep = imgui.begin("Keys", True, imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_collapse)
     if opened:
         if imgui.begin_table("keys", 2):
-            for key, meaning in keys.help_rows(ui.session.mode):
+            for key, meaning in keys.help_rows(ui.session.mode, ui.session.lesson is not None):
                 imgui.table_next_row()
                 imgui.table_next_column()
                 imgui.text(key)

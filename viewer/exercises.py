@@ -1,0 +1,345 @@
+"""Exercises: functions a student writes in a copy of a lesson file, checked case by case.
+
+An exercise knows its cases, the reference answer (``viewer.rotations``)
+and the typical wrong answers, each with a hint.  ``python -m viewer check
+PATH`` runs every exercise a lesson file declares (``lesson.exercise(name,
+function)``) and prints one line per case.  Answers are compared as
+rotations, never digit by digit:
+
+* matrices by the geodesic angle between them, angle(R_yours^T R_expected);
+* rotation vectors by the rotations they give (at a half-turn v and -v are
+  the same rotation) and the rule that the log's angle is in [0, pi];
+* quaternions up to sign (q and -q are one orientation), and they must be unit.
+
+A case passes when that angle is below :data:`TOLERANCE_RAD`.
+"""
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from . import rotations as rot
+
+TOLERANCE_RAD = 1e-6  # the geodesic angle between an answer and the expected rotation that still passes
+MATCH_ATOL = 1e-6     # an answer "is" a typical mistake when it equals that mistake's answer this closely
+
+
+@dataclass(frozen=True)
+class Case:
+    name: str
+    args: tuple
+    nan_hint: str = ""  # what a NaN or inf here usually means
+
+
+@dataclass(frozen=True)
+class Exercise:
+    name: str
+    title: str
+    signature: str          # what the student writes, e.g. "rodrigues(axis, angle) -> 3x3 matrix"
+    kind: str               # "matrix", "rotvec" or "quaternion": how answers are compared
+    reference: Callable
+    cases: tuple
+    mistakes: tuple = ()    # (hint, function of the case's args giving that wrong answer)
+
+
+@dataclass(frozen=True)
+class Result:
+    case: Case
+    passed: bool
+    message: str            # "" when passed; else what is off and a hint
+
+
+# --------------------------------------------------------------------------
+# Comparing answers as rotations
+# --------------------------------------------------------------------------
+
+_SHAPES = {"matrix": (3, 3), "rotvec": (3,), "quaternion": (4,)}
+_NOUNS = {"matrix": "a 3x3 matrix", "rotvec": "a rotation vector of 3 numbers",
+          "quaternion": "a quaternion of 4 numbers (w, x, y, z)"}
+
+
+def as_matrix(kind, answer):
+    """The 3x3 matrix an answer stands for (not checked: a wrong answer may be no rotation)."""
+    answer = np.asarray(answer, dtype=float)
+    if kind == "matrix":
+        return answer
+    if kind == "rotvec":
+        return rot.rotvec_to_matrix(answer)
+    return rot.quat_to_matrix(answer, normalize=False)  # a non-unit q scales: q v q* = |q|^2 R v
+
+
+def _structure(kind, answer):
+    """(the answer as a float array, or None, and what is wrong with its shape or type)."""
+    try:
+        array = np.asarray(answer, dtype=float)
+    except (TypeError, ValueError):
+        return None, f"expected {_NOUNS[kind]}, got {type(answer).__name__} {answer!r:.60}"
+    if array.shape != _SHAPES[kind]:
+        return None, f"expected {_NOUNS[kind]} (shape {_SHAPES[kind]}), got shape {array.shape}"
+    return array, ""
+
+
+def rotation_error(kind, answer, expected):
+    """The angle (radians) between the rotations of two well-formed answers, or None if ``answer`` is none."""
+    if kind == "quaternion":
+        if abs(np.linalg.norm(answer) - 1.0) > 1e-6:
+            return None
+        a, b = answer / np.linalg.norm(answer), expected / np.linalg.norm(expected)
+        # Half the rotation angle between them: atan2(|vec(a* b)|, |w(a* b)|), the same for b and -b.
+        d = rot.quat_multiply(rot.quat_conjugate(a), b)
+        return float(2.0 * np.arctan2(np.linalg.norm(d[1:]), abs(d[0])))
+    R = as_matrix(kind, answer)
+    if not rot.is_rotation_matrix(R, atol=1e-6):
+        return None
+    return float(rot.geodesic_angle(rot.orthonormalize(R), as_matrix(kind, expected)))
+
+
+def _same(kind, a, b):
+    """True when two answers are the same to MATCH_ATOL (quaternions up to sign)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if a.shape != b.shape or not np.all(np.isfinite(b)):
+        return False
+    if kind == "quaternion":
+        return min(np.abs(a - b).max(), np.abs(a + b).max()) < MATCH_ATOL
+    return np.abs(a - b).max() < MATCH_ATOL
+
+
+def _general_hint(kind, answer, expected):
+    """What is off, for a wrong answer that matches none of the exercise's typical mistakes."""
+    if kind == "matrix":
+        orthogonality, det = (float(d) for d in rot.rotation_defects(answer))
+        if orthogonality > 1e-6 or abs(det - 1.0) > 1e-6:
+            return (f"your matrix is not a rotation: the largest entry of R R^T - I is "
+                    f"{orthogonality:.3g} and det R = {det:.4g} (a rotation has 0 and 1)")
+        if _same(kind, answer, np.asarray(expected).T):
+            return "your matrix is the transpose of the expected one: it turns the other way"
+    if kind == "quaternion":
+        norm = float(np.linalg.norm(answer))
+        if abs(norm - 1.0) > 1e-6:
+            return f"your quaternion is not unit: |q| = {norm:.6g}; a rotation is a unit quaternion"
+        if _same(kind, answer, rot.quat_conjugate(expected)):
+            return "your quaternion is the conjugate of the expected one: the inverse rotation"
+        if _same(kind, answer, np.roll(expected, -1)):
+            return "your quaternion is in (x, y, z, w) order; here it is (w, x, y, z), scalar first"
+    if kind == "rotvec":
+        length = float(np.linalg.norm(answer))
+        if length > np.pi + 1e-9:
+            return f"your rotation vector is {length:.4g} long: the log's angle is in [0, pi]"
+        if _same(kind, answer, -np.asarray(expected)):
+            return "your rotation vector points the wrong way: the inverse rotation"
+    return ""
+
+
+def judge(exercise, case, answer):
+    """The Result of ``answer`` to ``case``."""
+    kind = exercise.kind
+    expected = np.asarray(exercise.reference(*case.args), dtype=float)
+    array, problem = _structure(kind, answer)
+    if problem:
+        return Result(case, False, problem)
+    if not np.all(np.isfinite(array)):
+        return Result(case, False, "your answer has NaN or inf in it" + (f": {case.nan_hint}" if case.nan_hint else ""))
+    error = rotation_error(kind, array, expected)
+    principal = kind != "rotvec" or np.linalg.norm(array) <= np.pi + 1e-9  # the log's angle is in [0, pi]
+    if error is not None and error < TOLERANCE_RAD and principal:
+        return Result(case, True, "")
+    off = f"{np.degrees(error):.4g} deg from the expected rotation" if error is not None else "not a rotation"
+    for hint, mistake in exercise.mistakes:
+        wrong = np.asarray(mistake(*case.args), dtype=float)
+        if _same(kind, wrong, expected) or (rotation_error(kind, wrong, expected) or 1.0) < TOLERANCE_RAD:
+            continue  # this mistake gives the right answer here: it cannot be told apart
+        if _same(kind, array, wrong):
+            return Result(case, False, f"{off}. Hint: {hint}")
+    hint = _general_hint(kind, array, expected)
+    return Result(case, False, f"{off}. Hint: {hint}" if hint else off)
+
+
+# --------------------------------------------------------------------------
+# The exercises
+# --------------------------------------------------------------------------
+
+def _unit(v):
+    v = np.asarray(v, dtype=float)
+    return v / np.linalg.norm(v)
+
+
+def _rodrigues_without_one_minus_cos(axis, angle):
+    u = _unit(axis)
+    return np.cos(angle) * np.eye(3) + np.sin(angle) * rot.skew(u) + np.outer(u, u)
+
+
+def _rodrigues_without_outer(axis, angle):
+    return np.cos(angle) * np.eye(3) + np.sin(angle) * rot.skew(_unit(axis))
+
+
+def _slerp_with(weights):
+    def slerp(q0, q1, t):
+        q0, q1 = _unit(q0), _unit(q1)
+        if q0 @ q1 < 0:
+            q1 = -q1
+        return weights(q0, q1, t)
+    return slerp
+
+
+def _slerp_rotation_angle(q0, q1, t):
+    """The mistake of using the rotation angle 2 acos(q0 . q1) for Omega in slerp's weights."""
+    omega = 2.0 * np.arccos(np.clip(q0 @ q1, -1.0, 1.0))
+    if abs(np.sin(omega)) < 1e-12:
+        return q0
+    return (np.sin((1 - t) * omega) * q0 + np.sin(t * omega) * q1) / np.sin(omega)
+
+
+EXERCISES = {exercise.name: exercise for exercise in (
+    Exercise(
+        "rodrigues", "Rodrigues' formula", "rodrigues(axis, angle) -> 3x3 matrix (axis a unit vector, angle in radians)",
+        "matrix", lambda axis, angle: rot.axis_angle_to_matrix(axis, angle),
+        cases=(
+            Case("a quarter turn about z", ((0.0, 0.0, 1.0), np.pi / 2)),
+            Case("30 deg about (1, 2, 2)/3", (_unit([1, 2, 2]), np.radians(30.0))),
+            Case("120 deg about (1, 1, 1)/sqrt(3): x -> y -> z -> x", (_unit([1, 1, 1]), np.radians(120.0))),
+            Case("-50 deg about x", ((1.0, 0.0, 0.0), np.radians(-50.0))),
+            Case("no turn at all", ((0.0, 1.0, 0.0), 0.0)),
+            Case("a tiny turn, 1e-9 rad about y", ((0.0, 1.0, 0.0), 1e-9)),
+            Case("a half-turn about (0, 0.6, 0.8)", ((0.0, 0.6, 0.8), np.pi)),
+            Case("179.9 deg about (1, -2, 2)/3", (_unit([1, -2, 2]), np.radians(179.9))),
+        ),
+        mistakes=(
+            ("your matrix is the transpose of the expected one: it turns by -theta. Check the sign of the "
+             "sin(theta) [u]x term ([u]x has -u_z in row 1, column 2)",
+             lambda axis, angle: rot.axis_angle_to_matrix(axis, -angle)),
+            ("your angle is treated as degrees: the angle comes in radians (no np.radians here)",
+             lambda axis, angle: rot.axis_angle_to_matrix(axis, np.radians(angle))),
+            ("your angle was converted to degrees: np.cos and np.sin take radians, as the angle already is",
+             lambda axis, angle: rot.axis_angle_to_matrix(axis, np.degrees(angle))),
+            ("your angle is halved: theta/2 belongs to the quaternion; the matrix turns by theta",
+             lambda axis, angle: rot.axis_angle_to_matrix(axis, angle / 2)),
+            ("the u u^T term needs its factor (1 - cos theta): R = cos(theta) I + sin(theta) [u]x + "
+             "(1 - cos(theta)) u u^T", _rodrigues_without_one_minus_cos),
+            ("the (1 - cos theta) u u^T term is missing: without it the axis itself shrinks by cos(theta)",
+             _rodrigues_without_outer),
+        )),
+    Exercise(
+        "matrix_log", "The log of a rotation matrix", "matrix_log(R) -> rotation vector theta * omega (3 numbers)",
+        "rotvec", rot.matrix_to_rotvec,
+        cases=(
+            Case("a quarter turn about z", (rot.rot_z(np.pi / 2),)),
+            Case("60 deg about (1, 1, 1)/sqrt(3)", (rot.axis_angle_to_matrix(_unit([1, 1, 1]), np.radians(60.0)),)),
+            Case("150 deg about (-1, 2, 2)/3", (rot.axis_angle_to_matrix(_unit([-1, 2, 2]), np.radians(150.0)),)),
+            Case("the identity (case i: theta = 0)", (np.eye(3),),
+                 "at R = I, theta = 0 and sin(theta) = 0: return the zero vector (the lecture's case i)"),
+            Case("a tiny turn, 1e-7 rad about x", (rot.rot_x(1e-7),),
+                 "for a tiny theta, sin(theta) is tiny too: make sure only theta = 0 exactly is case i"),
+            Case("a half-turn about x (case ii)", (rot.rot_x(np.pi),),
+                 "at theta = pi, sin(theta) = 0 and (R - R^T) / (2 sin theta) is 0 / 0: use the lecture's "
+                 "case ii, omega from a column of (R + I) / 2"),
+            Case("a half-turn about (1, 1, 0)/sqrt(2) (case ii)", (rot.axis_angle_to_matrix(_unit([1, 1, 0]), np.pi),),
+                 "at theta = pi use case ii; pick the column whose 1 + r_ii is largest (it is 0 for r_33 here)"),
+            Case("a half-turn about (0, 0.6, 0.8) (case ii)", (rot.axis_angle_to_matrix((0.0, 0.6, 0.8), np.pi),),
+                 "at theta = pi use case ii; pick the column whose 1 + r_ii is largest (it is 0 for r_11 here)"),
+            Case("179.99 deg about (2, -1, 2)/3", (rot.axis_angle_to_matrix(_unit([2, -1, 2]), np.radians(179.99)),)),
+        ),
+        mistakes=(
+            ("your angle is in degrees: the log's theta is in radians",
+             lambda R: np.degrees(rot.matrix_to_rotvec(R))),
+            ("you return the unit axis omega; the rotation vector is theta * omega",
+             lambda R: _unit(rot.matrix_to_rotvec(R)) if np.linalg.norm(rot.matrix_to_rotvec(R)) > 0 else np.zeros(3)),
+            ("your vector points the wrong way: [omega] = (R - R^T) / (2 sin theta), not (R^T - R)",
+             lambda R: -rot.matrix_to_rotvec(R)),
+        )),
+    Exercise(
+        "slerp", "Slerp of unit quaternions", "slerp(q0, q1, t) -> unit quaternion (w, x, y, z)",
+        "quaternion", lambda q0, q1, t: rot.quat_slerp(q0, q1, t),
+        cases=(
+            Case("identity to a quarter turn about x, t = 0.25", ((1.0, 0.0, 0.0, 0.0), rot.matrix_to_quat(rot.rot_x(np.pi / 2)), 0.25)),
+            Case("t = 0 gives q0", ((0.8, 0.0, 0.6, 0.0), (0.0, 0.6, 0.0, 0.8), 0.0)),
+            Case("t = 1 gives q1", ((0.8, 0.0, 0.6, 0.0), (0.0, 0.6, 0.0, 0.8), 1.0)),
+            Case("a big turn, 160 deg about z, t = 0.3", ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 0, 1), np.radians(160.0)), 0.3)),
+            Case("q0 . q1 < 0: the short way, t = 0.3", ((0.8, 0.0, 0.0, 0.6), (0.3, 0.0, 0.3, -0.9) / np.linalg.norm([0.3, 0.3, 0.9]), 0.3)),
+            Case("almost equal ends (1e-9 rad apart), t = 0.5",
+                 ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 1, 0), 1e-9), 0.5),
+                 "q0 and q1 are almost equal, so sin(Omega) is almost 0: fall back to (normalised) lerp there"),
+        ),
+        mistakes=(
+            ("your result is on the right arc but at the wrong place: that is nlerp, which does not turn at "
+             "a constant speed; slerp weights q0 and q1 by sin((1-t) Omega)/sin(Omega) and sin(t Omega)/sin(Omega)",
+             lambda q0, q1, t: rot.nlerp(q0, q1, t)),
+            ("your quaternion is plain lerp: (1-t) q0 + t q1 is not unit; slerp's sin weights keep it on the sphere",
+             lambda q0, q1, t: rot.lerp_quat(q0, q1, t)),
+            ("your slerp takes the long way round: when q0 . q1 < 0, use -q1 (the same orientation) instead",
+             lambda q0, q1, t: rot.quat_slerp(q0, q1, t, shortest=False)),
+            ("t runs backwards: t = 0 must give q0 and t = 1 must give q1",
+             lambda q0, q1, t: rot.quat_slerp(q0, q1, 1.0 - t)),
+            ("Omega is the angle between the quaternions, acos(q0 . q1), not the rotation angle 2 acos(q0 . q1)",
+             _slerp_with(_slerp_rotation_angle)),
+        )),
+)}
+
+
+def get(name):
+    try:
+        return EXERCISES[name]
+    except KeyError:
+        raise ValueError(f"unknown exercise {name!r}; the exercises are {', '.join(EXERCISES)}") from None
+
+
+# --------------------------------------------------------------------------
+# A student's attempt: checked by `check`, shown by a lesson step
+# --------------------------------------------------------------------------
+
+class Attempt:
+    """A student's function for the exercise ``name`` (made by ``Lesson.exercise``)."""
+
+    def __init__(self, name, function):
+        self.exercise = get(name)
+        if not callable(function):
+            raise TypeError(f"lesson.exercise({name!r}, ...) takes the student's function, got {function!r}")
+        self.function = function
+
+    def run(self, case):
+        """The Result of the student's function on ``case`` (an exception is a failed case)."""
+        try:
+            answer = self.function(*case.args)
+        except Exception as exc:
+            return Result(case, False, f"your {self.function.__name__}() raised {type(exc).__name__}: {exc}")
+        return judge(self.exercise, case, answer)
+
+    def show(self, s, *args, left=(-1.1, 0.0, 0.0), right=(1.1, 0.0, 0.0)):
+        """Draw the student's answer for ``args`` (left) next to the reference (right), and say how it went."""
+        exercise = self.exercise
+        expected = exercise.reference(*args)
+        s.body(as_matrix(exercise.kind, expected), at=right, size=0.7, label="reference")
+        result = self.run(Case("this step's input", args))
+        try:
+            answer = self.function(*args)
+            drawn = as_matrix(exercise.kind, _structure(exercise.kind, answer)[0])
+            if not np.all(np.isfinite(drawn)):
+                raise ValueError("not finite")
+        except Exception:
+            drawn = None
+        if drawn is not None:
+            s.body(drawn, at=left, size=0.7, label="yours", color=(0.85, 0.55, 0.2))
+        else:
+            s.label("yours: nothing to draw", left, align="center")
+        s.say(f"yours: {'right' if result.passed else result.message}")
+
+
+def check_file(path, out=print):
+    """``python -m viewer check PATH``: run every exercise of a lesson file; 0 if all pass, else 1."""
+    from .lesson_player import LessonError, load_lesson
+
+    lesson = load_lesson(path)
+    if not lesson.exercises:
+        raise LessonError(path, None, "this lesson has no exercises (lesson.exercise(name, function))")
+    failed = total = 0
+    for attempt in lesson.exercises:
+        exercise = attempt.exercise
+        out(f"{exercise.title}: {exercise.signature}")
+        for case in exercise.cases:
+            result = attempt.run(case)
+            total += 1
+            failed += not result.passed
+            out(f"  {'PASS' if result.passed else 'FAIL'}  {case.name}" + ("" if result.passed else f": {result.message}"))
+    out(f"{total - failed} of {total} cases pass (rotations compared by geodesic angle, tolerance "
+        f"{TOLERANCE_RAD:g} rad; q and -q count as one)")
+    return 1 if failed else 0

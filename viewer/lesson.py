@@ -1,0 +1,289 @@
+"""Lessons: short Python scripts that walk a class through the lecture, step by step.
+
+A lesson is a plain Python file (see ``lessons/``)::
+
+    from viewer.lesson import Lesson
+
+    lesson = Lesson("Euler angles, one factor at a time")
+
+    @lesson.step
+    def yaw(s):
+        \"\"\"Yaw: turn about z by 30 degrees.
+
+        ZYX Euler angles start with a turn about the z axis.\"\"\"
+        s.euler("ZYX", 30, 0, 0)
+
+    @lesson.step(seconds=3)
+    def pitch(s, t):
+        \"\"\"Pitch: then about the new y axis.\"\"\"
+        s.euler("ZYX", 30, 10 * min(t, 3), 0)
+
+    if __name__ == "__main__":
+        lesson.main()
+
+A step is a function of the stage ``s`` (a :class:`Stage`: the viewer's
+state, with setters in the panels' units, degrees, and drawings to add).
+Its docstring is its caption: the first line is the title, the rest the
+text shown on screen (plain text; a blank line starts a paragraph).
+
+* ``step(s)`` runs once, when the step begins;
+* ``step(s, t)`` runs when the step begins (t = 0) and then every frame,
+  with t the seconds since the step began; ``seconds=`` stops the clock
+  there (the end of the animation).  Set the state only ``if t == 0`` to
+  leave it to the class after the first frame.
+
+Every step begins from the viewer's default state (the lecture's scene), so
+a step says everything it needs and can be shown on its own.  In the
+window the panels stay live; the camera the class moved stays, unless the
+step sets one.  ``python lessons/NN_name.py --help`` lists what the same
+file does headless (PNGs, a handout, a GIF).
+"""
+
+import inspect
+import sys
+from dataclasses import dataclass, field
+from typing import Callable, Optional
+
+import numpy as np
+
+from . import rotations as rot
+from . import scene as sd
+from .modes import get as get_mode
+from .modes import parts
+from .settings import SettingsError, section_from_dict, section_to_dict
+
+# Colours for drawings (RGB, 0..1); the axes keep the lecture's x/y/z = red/green/blue.
+RED, GREEN, BLUE = parts.AXIS_COLORS
+GRAY = (0.45, 0.45, 0.5)
+ORANGE = (0.95, 0.55, 0.1)
+PURPLE = (0.55, 0.25, 0.75)
+TEAL = (0.0, 0.55, 0.55)
+BLACK = (0.1, 0.1, 0.12)
+
+
+@dataclass
+class Step:
+    """One step of a lesson: its function, its words and how long it animates."""
+    function: Callable
+    title: str
+    text: str
+    animated: bool            # the function takes (s, t) and runs every frame
+    seconds: Optional[float]  # the animation stops at t = seconds (None: it runs on)
+    snapshot: float           # the t of the step's picture in --snapshot, --handout
+
+    @property
+    def name(self):
+        return self.function.__name__
+
+    @property
+    def line(self):
+        """The line of the step's ``def`` in the lesson file."""
+        return self.function.__code__.co_firstlineno
+
+
+def _step_from(function, seconds, snapshot):
+    if not callable(function):
+        raise TypeError(f"@lesson.step decorates a function, got {function!r}")
+    arguments = len(inspect.signature(function).parameters)
+    if arguments not in (1, 2):
+        raise TypeError(f"a step takes (s) or (s, t), but {function.__name__}() takes {arguments} arguments")
+    if seconds is not None and not (0.0 < float(seconds) <= 3600.0):
+        raise ValueError(f"seconds= must be from 0 to 3600, got {seconds!r}")
+    if arguments == 1 and seconds is not None:
+        raise ValueError(f"{function.__name__}(s) does not animate: give it a t argument to use seconds=")
+    doc = inspect.cleandoc(function.__doc__ or "")
+    title, _, text = doc.partition("\n")
+    title = title.strip() or function.__name__.replace("_", " ").capitalize()
+    if snapshot is None:
+        snapshot = float(seconds) if seconds is not None else 0.0
+    return Step(function, title, text.strip(), arguments == 2,
+                None if seconds is None else float(seconds), float(snapshot))
+
+
+class Lesson:
+    """A titled, ordered list of steps (and, in an exercise, the functions a student writes)."""
+
+    def __init__(self, title, intro=""):
+        self.title = str(title)
+        self.intro = inspect.cleandoc(intro)  # a paragraph under the title of the handout
+        self.steps = []
+        self.exercises = []  # viewer.exercises.Attempt, in the order they were declared
+
+    def step(self, function=None, *, seconds=None, snapshot=None):
+        """Decorator: add a step (``@lesson.step`` or ``@lesson.step(seconds=4)``).
+
+        ``snapshot`` is the t of the step's still picture (default: the end of
+        the animation, or 0).
+        """
+        def add(f):
+            self.steps.append(_step_from(f, seconds, snapshot))
+            return f
+        return add(function) if function is not None else add
+
+    def exercise(self, name, function):
+        """Declare that ``function`` is the student's answer to the exercise ``name`` (viewer.exercises).
+
+        Returns the attempt; ``attempt.show(s, *args)`` in a step draws the
+        student's answer next to the reference.
+        """
+        from .exercises import Attempt
+
+        attempt = Attempt(name, function)
+        self.exercises.append(attempt)
+        return attempt
+
+    def main(self, argv=None):
+        """``python lessons/NN_name.py [options]``: run this file as ``python -m viewer lesson FILE``."""
+        from .cli import main
+
+        path = inspect.getfile(sys.modules["__main__"])
+        sys.exit(main(["lesson", path, *(sys.argv[1:] if argv is None else argv)]))
+
+
+class Stage:
+    """What a step works on: the viewer's state (``s.state``), plus drawings and notes for this frame.
+
+    Angles are in degrees, as on the panels; matrices are 3x3 rotations
+    (``viewer.rotations`` makes them from radians).
+    """
+
+    def __init__(self, state, t=0.0):
+        self.state = state
+        self.t = float(t)
+        self.drawings = []  # viewer.scene items drawn over the mode's first view
+        self.notes = []     # lines under the caption
+
+    # -- the orientation ---------------------------------------------------------
+
+    @property
+    def orientation(self):
+        """The orientation shown (a copy of the 3x3 matrix R)."""
+        return np.array(self.state.orientation, dtype=np.float64)
+
+    @orientation.setter
+    def orientation(self, R):
+        self.state.orientation = np.array(rot.check_rotation_matrix(R, "the orientation"), dtype=np.float64)
+        self.state.euler.angles_deg = None  # the panels re-derive their Euler angles
+
+    def euler(self, order, a, b, c, intrinsic=True):
+        """Set the orientation from Euler angles in degrees; the Euler panel shows them as given."""
+        angles = (float(a), float(b), float(c))
+        self.orientation = rot.euler_to_matrix(np.radians(angles), order, intrinsic=intrinsic)
+        euler = self.state.euler
+        euler.order, euler.intrinsic, euler.angles_deg = order, bool(intrinsic), angles
+
+    def quaternion(self, w, x, y, z):
+        """Set the orientation from a quaternion, scalar first (normalised)."""
+        self.orientation = rot.quat_to_matrix([w, x, y, z])
+
+    def axis_angle(self, axis, angle_deg):
+        """Set the orientation to a turn of ``angle_deg`` degrees about ``axis`` (normalised)."""
+        self.orientation = rot.axis_angle_to_matrix(axis, np.radians(angle_deg))
+
+    # -- the mode, the camera, what is shown --------------------------------------
+
+    def mode(self, name, **settings):
+        """Switch to the teaching mode ``name`` and set fields of its settings (as in a state file).
+
+        E.g. ``s.mode("gimbal", motion="sweep")`` or ``s.mode("interpolate", t=0.25, euler_lerp=False)``.
+        """
+        mode = get_mode(name)
+        self.state.mode = name
+        if not settings:
+            return
+        if mode.settings is None:
+            raise ValueError(f"the {name} mode has no settings, got {', '.join(settings)}")
+        data = section_to_dict(self.state.mode_settings[name])
+        data.update({key: list(value) if isinstance(value, (tuple, np.ndarray)) else value
+                     for key, value in settings.items()})
+        try:
+            self.state.mode_settings[name] = section_from_dict(mode.settings, data, name)
+        except SettingsError as exc:
+            raise ValueError(str(exc)) from None
+
+    def camera(self, azimuth=None, elevation=None, distance=None, fov=None, target=None):
+        """Move the orbit camera: degrees about y from +z, degrees up, distance, field of view, target."""
+        camera = self.state.camera
+        for value, attribute in ((azimuth, "azimuth_deg"), (elevation, "elevation_deg"),
+                                 (distance, "distance"), (fov, "fovy_deg")):
+            if value is not None:
+                setattr(camera, attribute, float(value))
+        if target is not None:
+            camera.target = tuple(float(v) for v in np.asarray(target, dtype=float).reshape(3))
+
+    def show(self, global_axes=None, local_axes=None, grid=None, cubes=None, background=None):
+        """Show or hide parts of the scene (True/False), or set the background ("light" or "dark")."""
+        display = self.state.display
+        for value, attribute in ((global_axes, "show_global_axes"), (local_axes, "show_local_axes"),
+                                 (grid, "show_grid"), (cubes, "show_cubes")):
+            if value is not None:
+                setattr(display, attribute, bool(value))
+        if background is not None:
+            if background not in parts.BACKGROUNDS:
+                raise ValueError(f"background must be light or dark, got {background!r}")
+            display.background = background
+
+    # -- drawings over the scene ---------------------------------------------------
+
+    def ghost(self, R=np.eye(3), alpha=0.3):
+        """The lecture's four cubes at orientation R, see-through: a reference to compare with."""
+        self.drawings += parts.lecture_cubes(parts.model_matrix(R), alpha=alpha)
+
+    def body(self, R, at=(0.0, 0.0, 0.0), size=0.35, color=GRAY, label=None, alpha=1.0):
+        """One cube of side ``size`` at ``at``, turned by R, with its own x/y/z axes and a label."""
+        at = np.asarray(at, dtype=float)
+        self.drawings.append(sd.MeshItem("cube", parts.model_matrix(R, at, size / 2.0), (*color[:3], alpha)))
+        for axis in range(3):
+            self.drawings += parts.arrow(np.asarray(R) @ parts.AXIS_FRAMES[axis], size * 1.3, size * 0.035,
+                                         parts.AXIS_COLORS[axis], unlit=0.3, origin=at)
+        if label:
+            self.label(label, at + np.array([0.0, size * 1.1, 0.0]), align="center")
+
+    def arrow(self, vector, origin=(0.0, 0.0, 0.0), color=BLACK, label=None, radius=0.02):
+        """An arrow from ``origin`` along ``vector`` (its length in world units)."""
+        vector = np.asarray(vector, dtype=float)
+        length = float(np.linalg.norm(vector))
+        if length < 1e-9:
+            return
+        self.drawings += parts.arrow(parts.frame_along(vector), length, radius, color, unlit=0.3, origin=origin)
+        if label:
+            self.label(label, np.asarray(origin, dtype=float) + vector * 1.08)
+
+    def axis(self, direction, color=BLACK, length=2.2, width=3.0, label=None):
+        """The line through the origin along ``direction``, ``length`` long each way."""
+        d = np.asarray(direction, dtype=float)
+        d = d / np.linalg.norm(d)
+        self.line([-length * d, length * d], color, width)
+        if label:
+            self.label(label, length * d)
+
+    def arc(self, axis, angle_deg, start, radius=1.0, color=BLACK, width=3.0, label=None, center=(0.0, 0.0, 0.0)):
+        """The path of the point ``radius`` along ``start`` turned about ``axis`` through ``angle_deg``."""
+        axis = np.asarray(axis, dtype=float)
+        start = np.asarray(start, dtype=float)
+        start = start - axis * (start @ axis) / (axis @ axis)  # perpendicular to the axis
+        if np.linalg.norm(start) < 1e-9 or abs(angle_deg) < 1e-9:
+            return
+        start = radius * start / np.linalg.norm(start)
+        angles = np.radians(np.linspace(0.0, angle_deg, max(8, int(abs(angle_deg) / 3))))
+        points = rot.axis_angle_to_matrix(np.broadcast_to(axis, (len(angles), 3)), angles) @ start
+        self.line(points + np.asarray(center, dtype=float), color, width)
+        if label:
+            self.label(label, points[len(points) // 2] * 1.12 + np.asarray(center, dtype=float))
+
+    def line(self, points, color=BLACK, width=3.0):
+        """A polyline through world points (n, 3), ``width`` pixels wide."""
+        self.drawings.append(sd.Polyline(np.asarray(points, dtype=float), (*color[:3], 1.0), width))
+
+    def point(self, position, color=BLACK, radius=0.04):
+        """A small ball at ``position``."""
+        self.drawings.append(sd.MeshItem("sphere", parts.model_matrix(translation=position, scale=radius),
+                                         color, unlit=0.2))
+
+    def label(self, text, at, color=BLACK, size=18.0, align="left"):
+        """Text anchored at the world point ``at``, on a light box so it reads on anything."""
+        self.drawings.append(sd.Label(str(text), at, color, size, align=align, background=(1.0, 1.0, 1.0, 0.75)))
+
+    def say(self, text):
+        """A line under the caption for this frame (numbers that follow the state, a result)."""
+        self.notes.append(str(text))

@@ -1,0 +1,239 @@
+"""Running a lesson file: loading it, its steps, its clock, reloading it when it is saved.
+
+:func:`load_lesson` runs a lesson file and returns its ``Lesson``; any
+error (a syntax error, an exception at load or in a step) becomes a
+:class:`LessonError` that names the file, the line and the message.
+
+A :class:`LessonPlayer` sits on a viewer.session.Session (``session.lesson``):
+the session calls :meth:`LessonPlayer.advance` after each advance of its
+clock and :meth:`LessonPlayer.decorate` on each scene, so the window and
+headless mode show the same step at the same time.  A failing step keeps the
+last good picture and reports the error; a failing reload keeps the last
+good lesson.
+"""
+
+import os
+import runpy
+import traceback
+
+from . import scene as sd
+from .lesson import Lesson, Stage
+from .state import ViewerState
+
+
+class LessonError(Exception):
+    """A lesson that failed: ``path``, ``line`` (or None) and ``message``; ``details`` is the traceback."""
+
+    def __init__(self, path, line, message, details=""):
+        super().__init__(message)
+        self.path, self.line, self.message, self.details = path, line, message, details
+
+    def __str__(self):
+        where = f"{self.path}, line {self.line}" if self.line else self.path
+        return f"{where}: {self.message}"
+
+
+def lesson_error(exc, path):
+    """The LessonError for an exception raised by the lesson file ``path`` (its own innermost line)."""
+    if isinstance(exc, LessonError):
+        return exc
+    details = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
+    message = f"{type(exc).__name__}: {exc}"
+    if isinstance(exc, SyntaxError) and exc.filename and os.path.abspath(exc.filename) == os.path.abspath(path):
+        return LessonError(path, exc.lineno, f"SyntaxError: {exc.msg}", details)
+    line = None
+    for frame in traceback.extract_tb(exc.__traceback__):
+        if os.path.abspath(frame.filename) == os.path.abspath(path):
+            line = frame.lineno  # the lesson's own line nearest the error
+    return LessonError(path, line, message, details)
+
+
+def load_lesson(path):
+    """Run the lesson file ``path``; its ``Lesson`` (the one named ``lesson``, or the only one)."""
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise LessonError(path, None, "no such lesson file" if not os.path.exists(path) else "not a file")
+    try:
+        namespace = runpy.run_path(path, run_name="__lesson__")
+    except BaseException as exc:  # SystemExit and KeyboardInterrupt in a lesson are its errors too
+        if isinstance(exc, KeyboardInterrupt):
+            raise
+        raise lesson_error(exc, path) from None
+    lessons = [value for value in namespace.values() if isinstance(value, Lesson)]
+    lesson = namespace.get("lesson") if isinstance(namespace.get("lesson"), Lesson) else None
+    if lesson is None and len(lessons) == 1:
+        lesson = lessons[0]
+    if lesson is None:
+        found = "no Lesson" if not lessons else f"{len(lessons)} Lessons and none named 'lesson'"
+        raise LessonError(path, None, f"the file defines {found}; write lesson = Lesson(\"title\")")
+    if not lesson.steps:
+        raise LessonError(path, None, f"the lesson {lesson.title!r} has no steps; add one with @lesson.step")
+    return lesson
+
+
+def _stamp(path):
+    """What changes when the file is saved (its modification time and size), or None if it is gone."""
+    try:
+        info = os.stat(path)
+    except OSError:
+        return None
+    return info.st_mtime_ns, info.st_size
+
+
+class LessonPlayer:
+    """One lesson file on a session: the current step, its clock, its drawings and its errors."""
+
+    def __init__(self, path, lesson=None):
+        self.path = os.fspath(path)
+        self.error = None     # the LessonError to show, or None
+        self.message = ""     # e.g. "reloaded at 10:42:07"
+        self.index = 0
+        self.step_time = 0.0  # seconds since the current step began
+        self.paused = False
+        self._stage = Stage(ViewerState())  # the drawings and notes of the last good call
+        self._stamp = _stamp(self.path)
+        if lesson is None:
+            try:
+                lesson = load_lesson(self.path)
+            except LessonError as exc:
+                self.error = exc
+        self.lesson = lesson  # the last good lesson (None if the file never loaded)
+
+    # -- the steps -------------------------------------------------------------------
+
+    @property
+    def steps(self):
+        return self.lesson.steps if self.lesson else []
+
+    @property
+    def step(self):
+        return self.steps[self.index] if self.steps else None
+
+    @property
+    def notes(self):
+        """The lines the step added with ``s.say`` in its last good call."""
+        return list(self._stage.notes)
+
+    @property
+    def title(self):
+        return self.lesson.title if self.lesson else os.path.basename(self.path)
+
+    def begin(self, session, index, keep_camera=True):
+        """Show step ``index`` (clamped to the lesson) from its start: a fresh state, then the step."""
+        if not self.steps:
+            return
+        self.index = min(max(int(index), 0), len(self.steps) - 1)
+        self.step_time, self.paused = 0.0, False
+        fresh = ViewerState()
+        stage = self._run(fresh, 0.0)
+        if stage is None:
+            return
+        live = session.state
+        if keep_camera and fresh.camera == ViewerState().camera:
+            fresh.camera = live.camera  # the step did not choose a view: keep the class's
+        fresh.display.ui_scale = live.display.ui_scale  # the room's text size is the instructor's
+        session.load(fresh)
+        session.history.clear()
+        self._stage = stage
+
+    def next(self, session):
+        if self.index + 1 < len(self.steps):
+            self.begin(session, self.index + 1)
+
+    def previous(self, session):
+        if self.index > 0:
+            self.begin(session, self.index - 1)
+
+    def restart(self, session):
+        self.begin(session, self.index)
+
+    def _run(self, state, t):
+        """Call the current step on ``state`` at ``t``: its Stage, or None (and self.error) if it failed."""
+        step = self.step
+        stage = Stage(state, t)
+        try:
+            if step.animated:
+                step.function(stage, t)
+            else:
+                step.function(stage)
+        except Exception as exc:
+            self.error = lesson_error(exc, self.path)
+            return None
+        self.error = None
+        return stage
+
+    # -- the clock ----------------------------------------------------------------------
+
+    @property
+    def animating(self):
+        """True while the step's animation runs (frames must keep coming)."""
+        step = self.step
+        if step is None or not step.animated or self.paused or self.error:
+            return False
+        return step.seconds is None or self.step_time < step.seconds
+
+    def advance(self, session, dt):
+        """After the session's clock moved by ``dt``: an animated step runs again at its new t."""
+        step = self.step
+        if step is None or not step.animated:
+            return
+        if not self.paused:
+            self.step_time += dt
+            if step.seconds is not None:
+                self.step_time = min(self.step_time, step.seconds)
+        state = session.state
+        before = (state.orientation.copy(), state.euler.order, state.euler.intrinsic, state.euler.angles_deg)
+        stage = self._run(state, self.step_time)
+        if stage is None:
+            return
+        self._stage = stage
+        after = (state.orientation, state.euler.order, state.euler.intrinsic, state.euler.angles_deg)
+        if not ((before[0] == after[0]).all() and before[1:] == after[1:]):
+            session.sync.reload()  # the step moved the orientation: the panels follow
+
+    def decorate(self, scene):
+        """The step's drawings over the first view, and its words as the scene's caption."""
+        if scene.views:
+            view = scene.views[0]
+            view.items = [*view.items, *self._stage.drawings]  # a new list: a mode may cache its own
+        scene.caption = self.caption()
+        return scene
+
+    def caption(self):
+        """The caption band: the step's title and text and its notes, or the error to fix."""
+        if self.error:
+            kept = "the last good version stays on screen" if self.lesson else "nothing to show yet"
+            return sd.Caption(title=f"Error in {self.error}",
+                              text=f"Fix the file and save it: the viewer reloads it ({kept}).",
+                              title_color=(0.75, 0.05, 0.05, 1.0))
+        step = self.step
+        if step is None:
+            return None
+        text = "\n".join(filter(None, [step.text, *self._stage.notes]))
+        return sd.Caption(title=f"{self.index + 1}/{len(self.steps)}  {step.title}", text=text)
+
+    # -- reloading ----------------------------------------------------------------------
+
+    def reload_if_changed(self, session):
+        """If the file was saved since it was read, load it again; True if it was reloaded.
+
+        A good file replaces the lesson and shows the same step again (same
+        camera); a broken one leaves the last good lesson running and sets
+        ``error``.
+        """
+        stamp = _stamp(self.path)
+        if stamp == self._stamp or stamp is None:
+            return False
+        self._stamp = stamp
+        try:
+            lesson = load_lesson(self.path)
+        except LessonError as exc:
+            self.error = exc
+            return False
+        import time
+
+        first_load = self.lesson is None
+        self.lesson, self.error = lesson, None
+        self.begin(session, 0 if first_load else self.index)
+        self.message = f"reloaded {os.path.basename(self.path)} at {time.strftime('%H:%M:%S')}"
+        return True

@@ -1,0 +1,38 @@
+"""The lesson's panel section: where the class is in the lesson, the buttons to move, the errors."""
+
+from imgui_bundle import imgui
+
+from .style import GRAY, GREEN, show_error, wrapped
+
+
+def lesson_panel(ui):
+    player, session = ui.session.lesson, ui.session
+    imgui.text(player.title)
+    step = player.step
+    if step is not None:
+        wrapped(GRAY, f"step {player.index + 1} of {len(player.steps)}: {step.title}")
+    if imgui.button("< previous (left)"):
+        player.previous(session)
+    imgui.same_line()
+    if imgui.button("next (space) >"):
+        player.next(session)
+    imgui.same_line()
+    if imgui.button("again (Home)"):
+        player.restart(session)
+    if step is not None and step.animated:
+        _, player.paused = imgui.checkbox("pause the animation (A)", player.paused)
+        imgui.same_line()
+        imgui.text(f"t = {player.step_time:.1f} s" + (f" of {step.seconds:g}" if step.seconds else ""))
+    if imgui.tree_node("all steps"):
+        for index, each in enumerate(player.steps):
+            clicked, _ = imgui.selectable(f"{index + 1}. {each.title}", index == player.index)
+            if clicked:
+                player.begin(session, index)
+        imgui.tree_pop()
+    if player.error:
+        show_error(str(player.error))
+        wrapped(GRAY, "Fix the file and save it: the viewer reloads it and stays at this step.")
+    wrapped(GREEN, player.message)
+
+
+SECTIONS = (("Lesson", lesson_panel),)
