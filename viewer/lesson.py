@@ -41,7 +41,7 @@ file does headless (PNGs, a handout, a GIF).
 
 import inspect
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Optional
 
 import numpy as np
@@ -59,6 +59,12 @@ ORANGE = (0.95, 0.55, 0.1)
 PURPLE = (0.55, 0.25, 0.75)
 TEAL = (0.0, 0.55, 0.55)
 BLACK = (0.1, 0.1, 0.12)
+
+
+def ease(t, start=0.0, length=1.0):
+    """0 before ``start``, 1 after ``start + length``, a smooth S-curve in between (for animations)."""
+    x = min(max((float(t) - start) / length, 0.0), 1.0)
+    return x * x * (3.0 - 2.0 * x)
 
 
 @dataclass

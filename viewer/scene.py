@@ -172,11 +172,11 @@ class View:
 
 @dataclass
 class Caption:
-    """Words on a band across the bottom of the frame, over every view: a lesson step's text.
+    """Words on a band across the bottom of the frame, below every view: a lesson step's text.
 
     ``title`` is one line, a quarter bigger than the text; ``text`` is wrapped
     to the frame's width (a blank line starts a new paragraph, a newline a
-    new line).  ``size`` is the text's height as a fraction of the frame's
+    new line).  The views share the frame above the band.  ``size`` is the text's height as a fraction of the frame's
     height, so the caption reads the same from the back of a room at any
     window size (1/30: 27 pixels in an 800-pixel frame); the renderer
     shrinks it, down to ``min_size`` pixels, when the band would cover more

@@ -11,8 +11,8 @@ states, modes, windows or panels.  Per view, in this order:
    hides another;
 4. labels and the view's caption, on top of everything.
 
-Last, over all views, the scene's caption (a band of wrapped text across
-the bottom of the frame).
+The scene's caption is a band of wrapped text across the bottom of the
+frame; the views share the frame above it, so it never hides the scene.
 
 Normals go through the cofactor matrix of the model's 3x3 part, which is
 defined for every matrix (a shear, a scale, a singular flattening); where
@@ -145,20 +145,24 @@ class SceneRenderer:
         ctx.viewport = (0, 0, width, height)
         framebuffer.clear(*scene.background[:3], 1.0, depth=1.0)
         try:
-            for view in scene.views:
-                self._render_view(view, framebuffer, width, height)
-            if scene.caption is not None and (scene.caption.text or scene.caption.title):
-                self._draw_caption(scene.caption, width, height)
+            caption = scene.caption if scene.caption is not None and (scene.caption.text or scene.caption.title) else None
+            rows = self._caption_layout(caption, width, height) if caption else []
+            band = self._band_height(rows) if caption else 0
+            for view in scene.views:  # the views share the frame above the caption's band
+                self._render_view(view, framebuffer, width, height - band, bottom=band)
+            if caption:
+                self._draw_caption(caption, rows, width, height)
         finally:  # also after an error: the next frame starts from a clean GL state
             framebuffer.depth_mask = True
             framebuffer.color_mask = (True, True, True, True)
             framebuffer.use()
             ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
 
-    def _render_view(self, view, framebuffer, width, height):
+    def _render_view(self, view, framebuffer, width, height, bottom=0):
+        """Draw ``view`` into the ``width`` x ``height`` area whose lowest row is ``bottom``."""
         ctx = self.ctx
         x, top, w, h = view.pixel_rect(width, height)
-        y = height - top - h  # OpenGL counts rows from the bottom
+        y = bottom + height - top - h  # OpenGL counts rows from the bottom
         ctx.viewport = (x, y, w, h)
         # Each view starts with a clear depth buffer: an inset is not hidden by the view below it.
         if view.background is None:
@@ -307,7 +311,7 @@ class SceneRenderer:
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
 
     def _caption_layout(self, caption, width, height):
-        """(text size px, [(line, size px, colour)]) of the caption, shrunk to fit half the frame."""
+        """The caption's lines [(text, size px, colour)], title first, shrunk until the band fits half the frame."""
         margin = 2 * _CAPTION_MARGIN
         size = max(caption.size * height, caption.min_size)
         while True:
@@ -317,21 +321,21 @@ class SceneRenderer:
                     wrap_lines(caption.title, title_px, width - 2 * margin) if caption.title]
             rows += [(line, px, caption.color) for line in wrap_lines(caption.text, px, width - 2 * margin)
                      if caption.text]
-            band = sum(self._texts.get((line, p)).size[1] for line, p, _ in rows) + margin
-            if band <= height * 0.5 or size <= caption.min_size:
+            if self._band_height(rows) <= height * 0.5 or size <= caption.min_size:
                 return rows
             size = max(size * 0.85, caption.min_size)
 
-    def _draw_caption(self, caption, width, height):
+    def _band_height(self, rows):
+        return sum(self._texts.get((line, px)).size[1] for line, px, _ in rows) + 2 * _CAPTION_MARGIN
+
+    def _draw_caption(self, caption, rows, width, height):
         """The caption's band across the bottom of the whole frame, its lines from the top down."""
         ctx = self.ctx
         ctx.viewport = (0, 0, width, height)
         ctx.disable(moderngl.DEPTH_TEST)
         ctx.enable(moderngl.BLEND)
         ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
-        rows = self._caption_layout(caption, width, height)
-        heights = [self._texts.get((line, px)).size[1] for line, px, _ in rows]
-        band = sum(heights) + 2 * _CAPTION_MARGIN
+        band = self._band_height(rows)
         program = self.text_program
         program["u_viewport_size"].value = (float(width), float(height))
         program["u_viewport_origin"].value = (0.0, 0.0)
@@ -340,11 +344,11 @@ class SceneRenderer:
         program["u_use_mask"].value = 0
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
         top = band - _CAPTION_MARGIN
-        for (line, px, color), line_height in zip(rows, heights):
+        for line, px, color in rows:
             if line:
                 label = sd.Label(line, (0.0, 0.0, 0.0), color, px)
                 self._draw_text(label, 2 * _CAPTION_MARGIN, top, (0, 0, width, height), from_top=True)
-            top -= line_height
+            top -= self._texts.get((line, px)).size[1]
         ctx.disable(moderngl.BLEND)
 
     def release(self):
