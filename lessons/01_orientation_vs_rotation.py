@@ -75,3 +75,7 @@ def degrees_of_freedom(s):
     also moves (3 more), 6 in all. Drag with the mouse, or type in the panels:
     the panels show this one orientation in every representation."""
     s.euler("ZYX", 30, 30, 0)
+
+
+if __name__ == "__main__":
+    lesson.main()

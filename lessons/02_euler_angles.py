@@ -84,3 +84,7 @@ def the_practice_scene(s, t):
     s.euler("ZYX", 30, 30, roll)
     R = s.orientation
     s.say(f"xang = {t:.2f} rad;  M[:3,:3] row 1 = ({R[0, 0]:.3f}, {R[0, 1]:.3f}, {R[0, 2]:.3f})")
+
+
+if __name__ == "__main__":
+    lesson.main()

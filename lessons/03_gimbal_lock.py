@@ -75,3 +75,7 @@ def other_orders(s):
     No choice of three axes escapes it; quaternions and matrices have no lock."""
     s.mode("gimbal")
     s.euler("ZXZ", 40, 0, 25)
+
+
+if __name__ == "__main__":
+    lesson.main()

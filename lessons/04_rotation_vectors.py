@@ -83,3 +83,7 @@ def many_vectors_one_rotation(s):
     s.arrow(SHOW * v1, origin=(-1.0, 0.3, 0.0), color=PURPLE)
     s.arrow(SHOW * v2, origin=(1.0, 0.3, 0.0), color=PURPLE)
     s.say(f"angle between the two rotations: {np.degrees(rot.geodesic_angle(R1, R2)):.1e} deg")
+
+
+if __name__ == "__main__":
+    lesson.main()

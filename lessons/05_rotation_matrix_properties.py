@@ -98,3 +98,7 @@ def lengths_kept(s, t):
     angle = lambda p, q: np.degrees(np.arccos(p @ q / np.linalg.norm(p) / np.linalg.norm(q)))
     s.say(f"|a| = {np.linalg.norm(a):.6f}, |R a| = {np.linalg.norm(R @ a):.6f};  "
           f"angle(a, b) = {angle(a, b):.6f} deg, angle(R a, R b) = {angle(R @ a, R @ b):.6f} deg")
+
+
+if __name__ == "__main__":
+    lesson.main()

@@ -55,9 +55,9 @@ def one_turn_one_axis(s, t):
 def naive_against_rodrigues(s, t):
     """The naive way (left) against Rodrigues (right)
 
-    Left, in three steps: (1) turn u onto the z axis, (2) turn theta about z,
-    (3) turn z back onto u: R = A^T Rz(theta) A (gray: z). Right: one turn about u.
-    They start and end in the same place; only Rodrigues goes straight."""
+    Left, in three steps: (1) turn u onto z (gray), (2) turn theta about z, (3) turn
+    z back onto u: R = A^T Rz(theta) A. Right: one turn about u. Same start, same
+    end; only Rodrigues goes straight."""
     s.show(cubes=False, local_axes=False)
     for centre in (LEFT, RIGHT):
         s.line([centre - 1.1 * U, centre + 1.1 * U], BLACK, 4.0)
@@ -81,3 +81,7 @@ def the_formula(s):
     A = align_with_z(U)
     difference = np.abs(R - A.T @ rot.rot_z(THETA) @ A).max()
     s.say(f"largest |Rodrigues - A^T Rz(theta) A| = {difference:.1e}")
+
+
+if __name__ == "__main__":
+    lesson.main()

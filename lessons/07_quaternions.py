@@ -92,3 +92,7 @@ def order_still_matters(s):
     s.body(rot.quat_to_matrix(rot.quat_multiply(q1, q2)), at=(-0.9, 0.35, 0.0), size=0.6, color=ORANGE, label="q1 q2")
     s.body(rot.quat_to_matrix(rot.quat_multiply(q2, q1)), at=(0.9, 0.35, 0.0), size=0.6, color=PURPLE, label="q2 q1")
     s.say(f"q1 q2 = {fmt(rot.quat_multiply(q1, q2))},  q2 q1 = {fmt(rot.quat_multiply(q2, q1))}")
+
+
+if __name__ == "__main__":
+    lesson.main()

@@ -88,3 +88,7 @@ def other_libraries(s):
     s.euler("ZYX", 30, 30, 0)
     q = rot.matrix_to_quat(s.orientation)
     s.say(f"(w, x, y, z) = {fmt(q)}    (x, y, z, w) = {fmt(rot.quat_to_xyzw(q))}")
+
+
+if __name__ == "__main__":
+    lesson.main()

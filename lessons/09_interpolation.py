@@ -133,3 +133,7 @@ def constant_speed(s):
     the ends (see the speed chart in the panel). Slerp: q(t) = q0 (q0^-1 q1)^t."""
     lab(s, np.eye(3), rot.axis_angle_to_matrix([1, 1, 0], np.radians(170)),
         quat_lerp=False, matrix_lerp=False, euler_lerp=False, rotvec_lerp=False)
+
+
+if __name__ == "__main__":
+    lesson.main()

@@ -84,3 +84,7 @@ def exp_log_make_slerp(s, t):
     s.ghost(R0, alpha=0.2)
     s.ghost(R1, alpha=0.2)
     s.say(f"t = {f:.2f}")
+
+
+if __name__ == "__main__":
+    lesson.main()

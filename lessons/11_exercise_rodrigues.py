@@ -52,3 +52,7 @@ def all_the_way_round(s, t):
     s.axis(AXIS, label="u")
     attempt.show(s, AXIS, np.radians(60.0 * t))
     s.say(f"angle = {60.0 * t:.0f} deg")
+
+
+if __name__ == "__main__":
+    lesson.main()

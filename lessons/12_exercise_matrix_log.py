@@ -70,3 +70,7 @@ def half_turn(s):
     s.show(cubes=False, local_axes=False)
     attempt.show(s, R)
     arrows(s, R)
+
+
+if __name__ == "__main__":
+    lesson.main()

@@ -52,3 +52,7 @@ def the_short_way(s, t):
     s.show(cubes=False, local_axes=False)
     attempt.show(s, Q0, -Q1, t / 4.0)
     s.say(f"t = {t / 4.0:.2f},  q0 . q1 = {Q0 @ -Q1:+.3f}")
+
+
+if __name__ == "__main__":
+    lesson.main()

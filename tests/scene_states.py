@@ -120,3 +120,21 @@ PANEL_STATES = {
     "panels_gimbal_locked_dark": _gimbal_locked_dark,
     "panels_gimbal_mode_locked": _gimbal_mode_locked,
 }
+
+
+#: Golden images of one step per lesson: name -> (lesson file from the repository root, step index).
+LESSON_GOLDENS = {
+    "lesson_01_the_rotation_between": ("lessons/01_orientation_vs_rotation.py", 2),
+    "lesson_02_intrinsic_or_extrinsic": ("lessons/02_euler_angles.py", 4),
+    "lesson_03_pitch_ninety": ("lessons/03_gimbal_lock.py", 2),
+    "lesson_04_the_flip_at_pi": ("lessons/04_rotation_vectors.py", 2),
+    "lesson_05_determinant_one": ("lessons/05_rotation_matrix_properties.py", 3),
+    "lesson_06_naive_against_rodrigues": ("lessons/06_arbitrary_axis.py", 1),
+    "lesson_07_composition": ("lessons/07_quaternions.py", 3),
+    "lesson_08_round_trip_at_the_lock": ("lessons/08_conversions.py", 2),
+    "lesson_09_nearest_neighbour": ("lessons/09_interpolation.py", 1),
+    "lesson_10_log_case_half_turn": ("lessons/10_exp_and_log.py", 2),
+    "lesson_11_exercise_rodrigues": ("lessons/11_exercise_rodrigues.py", 0),
+    "lesson_12_exercise_matrix_log": ("lessons/12_exercise_matrix_log.py", 0),
+    "lesson_13_exercise_slerp": ("lessons/13_exercise_slerp.py", 0),
+}

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 
 from image_compare import SNAPSHOTS, check_against_baseline, compare
-from scene_states import NAMED_STATES, PANEL_STATES
+from scene_states import LESSON_GOLDENS, NAMED_STATES, PANEL_STATES
 
 SIZE = (256, 192)
 
@@ -24,7 +24,7 @@ def test_snapshot_matches_baseline(name, render, headless, request):
 
 
 def test_every_baseline_has_a_named_state():
-    stale = {p.stem for p in SNAPSHOTS.glob("*.png")} - set(NAMED_STATES) - set(PANEL_STATES)
+    stale = {p.stem for p in SNAPSHOTS.glob("*.png")} - set(NAMED_STATES) - set(PANEL_STATES) - set(LESSON_GOLDENS)
     assert not stale, f"baselines without a named state: {sorted(stale)}"
 
 

@@ -341,3 +341,37 @@ def test_a_sphere_projects_to_a_disc(draw):
     radius = focal * np.tan(np.arcsin(0.7 / 5.0))
     r = np.hypot(xs - w / 2, ys - h / 2)
     assert red[r < radius - 1.5].all() and not red[r > radius + 1.5].any()
+
+
+def test_a_caption_takes_a_band_at_the_bottom_and_the_view_shares_the_rest(draw):
+    cube = sd.MeshItem("cube", np.eye(4), (0.2, 0.4, 0.9), unlit=1.0)
+    plain = draw(one_view([cube]))
+    scene = one_view([cube])
+    scene.caption = sd.Caption(text="R^T R = I", title="A title", size=0.08,
+                               background=(1.0, 0.9, 0.6, 1.0), color=(0, 0, 0, 1), title_color=(0.8, 0, 0, 1))
+    image = draw(scene)
+    band = np.all(image == (255, 230, 153), axis=-1)
+    rows = np.flatnonzero(band.mean(axis=1) > 0.5)  # rows mostly of the band's colour
+    assert rows.max() == SIZE[1] - 1 and rows.min() > SIZE[1] * 0.6, "a band across the bottom"
+    top = rows.min()
+    below = image[top:]
+    assert np.count_nonzero(np.all(below < 60, axis=-1)) > 20, "the text is drawn in the band"
+    assert np.count_nonzero((below[..., 0] > 150) & (below[..., 1] < 60)) > 20, "the title in its own colour"
+    blue = lambda img: np.flatnonzero(np.all(img == (51, 102, 230), axis=-1).any(axis=1))
+    # The view now fits above the band: the cube is smaller and centred higher up.
+    assert blue(image).max() < top and len(blue(image)) < len(blue(plain))
+    centre = (blue(image).min() + blue(image).max()) / 2
+    assert centre == pytest.approx(top / 2, abs=2)
+
+
+def test_a_long_caption_shrinks_to_leave_the_scene_most_of_the_frame(draw):
+    scene = one_view([])
+    scene.caption = sd.Caption(text=" ".join(["words"] * 400), size=0.06, background=(0, 0, 0, 1))
+    image = draw(scene)
+    band_rows = np.flatnonzero(np.all(image < 30, axis=-1).mean(axis=1) > 0.5)
+    assert 0.3 * SIZE[1] < len(band_rows) <= 0.4 * SIZE[1]
+
+
+def test_a_caption_is_refused_a_size_that_is_not_a_fraction_of_the_frame():
+    with pytest.raises(ValueError, match="fraction of the frame height"):
+        sd.Caption(text="x", size=12)

@@ -144,7 +144,7 @@ class Viewer:
         self.stdout_path = self.cwd / "viewer-stdout.txt"
         env = viewer_env(**x.env)
         env.pop("WAYLAND_DISPLAY", None)
-        command = [sys.executable, "-m", "viewer", "--status-file", str(self.status_path), *map(str, args)]
+        command = [sys.executable, "-m", "viewer", *map(str, args), "--status-file", str(self.status_path)]
         with open(self.stdout_path, "wb") as out, open(self.stderr_path, "wb") as err:
             self.proc = subprocess.Popen(command, cwd=self.cwd, env=env, stdin=subprocess.DEVNULL,
                                          stdout=out, stderr=err)
@@ -156,7 +156,8 @@ class Viewer:
     def start(self):
         """Wait for the window and the first frames; focus the window. Returns the status."""
         status = self.wait_until(lambda s: True, after=0, what="the first frames")
-        ids = self.x.xdotool("search", "--sync", "--onlyvisible", "--name", f"^{WINDOW_TITLE}$").split()
+        # The title ends in the viewer's name (a lesson's window starts with the lesson's title).
+        ids = self.x.xdotool("search", "--sync", "--onlyvisible", "--name", f"{WINDOW_TITLE}$").split()
         assert len(ids) == 1, f"expected one window titled {WINDOW_TITLE!r}, found {ids}"
         self.window = ids[0]
         self.x.xdotool("windowfocus", "--sync", self.window)

@@ -150,7 +150,7 @@ class ViewerWindow:
             from .lesson_player import LessonPlayer
 
             player = self.session.lesson = LessonPlayer(options.lesson_path)
-            player.begin(self.session, options.lesson_step, keep_camera=False)
+            player.begin(self.session, options.lesson_step, camera="step")
             self.glfw.set_window_title(self.window, f"{player.title} - Rotation viewer")
         self.frame = 0
         self._drag = None           # (button, last x, last y, "orbit" or "pan") while dragging the view

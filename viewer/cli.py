@@ -169,7 +169,9 @@ def _window(args, lesson_path=None, lesson_step=0):
     try:
         return run_window(state, options)
     except (WindowUnavailable, ShaderError) as exc:
-        raise CommandError(str(exc)) from None
+        hint = (f" A lesson renders without a window too: python -m viewer lesson {lesson_path} --snapshot DIR"
+                if lesson_path and isinstance(exc, WindowUnavailable) else "")
+        raise CommandError(f"{exc}{hint}") from None
 
 
 def _seconds(text):
@@ -269,7 +271,7 @@ def _lesson_export(args, renderer):
         write_atomically(args.record, data)
         print(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
-    lesson, pictures = lesson_export.render_steps(renderer, args.path, size)
+    lesson, pictures = lesson_export.render_steps(renderer, args.path, size, captions=not args.handout)
     if args.handout:
         paths = lesson_export.write_handout(args.handout, lesson, pictures)
         print(f"wrote {len(paths) - 1} pictures and {paths[-1]}")
@@ -397,3 +399,6 @@ def main(argv=None):
     except CommandError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. `check FILE | head`: the reader left early, which is no error of ours
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0

@@ -29,7 +29,7 @@ MATCH_ATOL = 1e-6     # an answer "is" a typical mistake when it equals that mis
 class Case:
     name: str
     args: tuple
-    nan_hint: str = ""  # what a NaN or inf here usually means
+    hint: str = ""  # what a NaN, or a wrong answer that is no typical mistake, usually means here
 
 
 @dataclass(frozen=True)
@@ -139,7 +139,7 @@ def judge(exercise, case, answer):
     if problem:
         return Result(case, False, problem)
     if not np.all(np.isfinite(array)):
-        return Result(case, False, "your answer has NaN or inf in it" + (f": {case.nan_hint}" if case.nan_hint else ""))
+        return Result(case, False, "your answer has NaN or inf in it" + (f": {case.hint}" if case.hint else ""))
     error = rotation_error(kind, array, expected)
     principal = kind != "rotvec" or np.linalg.norm(array) <= np.pi + 1e-9  # the log's angle is in [0, pi]
     if error is not None and error < TOLERANCE_RAD and principal:
@@ -151,7 +151,7 @@ def judge(exercise, case, answer):
             continue  # this mistake gives the right answer here: it cannot be told apart
         if _same(kind, array, wrong):
             return Result(case, False, f"{off}. Hint: {hint}")
-    hint = _general_hint(kind, array, expected)
+    hint = _general_hint(kind, array, expected) or case.hint
     return Result(case, False, f"{off}. Hint: {hint}" if hint else off)
 
 
@@ -162,6 +162,12 @@ def judge(exercise, case, answer):
 def _unit(v):
     v = np.asarray(v, dtype=float)
     return v / np.linalg.norm(v)
+
+
+def _half_turn(axis):
+    """The half-turn about ``axis`` as a student builds it, R = 2 u u^T - I: exactly symmetric (R - R^T = 0)."""
+    u = _unit(axis)
+    return 2.0 * np.outer(u, u) - np.eye(3)
 
 
 def _rodrigues_without_one_minus_cos(axis, angle):
@@ -230,12 +236,12 @@ EXERCISES = {exercise.name: exercise for exercise in (
                  "at R = I, theta = 0 and sin(theta) = 0: return the zero vector (the lecture's case i)"),
             Case("a tiny turn, 1e-7 rad about x", (rot.rot_x(1e-7),),
                  "for a tiny theta, sin(theta) is tiny too: make sure only theta = 0 exactly is case i"),
-            Case("a half-turn about x (case ii)", (rot.rot_x(np.pi),),
+            Case("a half-turn about x (case ii)", (_half_turn([1, 0, 0]),),
                  "at theta = pi, sin(theta) = 0 and (R - R^T) / (2 sin theta) is 0 / 0: use the lecture's "
                  "case ii, omega from a column of (R + I) / 2"),
-            Case("a half-turn about (1, 1, 0)/sqrt(2) (case ii)", (rot.axis_angle_to_matrix(_unit([1, 1, 0]), np.pi),),
+            Case("a half-turn about (1, 1, 0)/sqrt(2) (case ii)", (_half_turn([1, 1, 0]),),
                  "at theta = pi use case ii; pick the column whose 1 + r_ii is largest (it is 0 for r_33 here)"),
-            Case("a half-turn about (0, 0.6, 0.8) (case ii)", (rot.axis_angle_to_matrix((0.0, 0.6, 0.8), np.pi),),
+            Case("a half-turn about (0, 0.6, 0.8) (case ii)", (_half_turn([0.0, 0.6, 0.8]),),
                  "at theta = pi use case ii; pick the column whose 1 + r_ii is largest (it is 0 for r_11 here)"),
             Case("179.99 deg about (2, -1, 2)/3", (rot.axis_angle_to_matrix(_unit([2, -1, 2]), np.radians(179.99)),)),
         ),

@@ -107,10 +107,10 @@ def _pause_lesson(ui, key, shift):
 
 LESSON_KEYS = (
     KeyBinding(("space", "right", "page_down"), "space, right, page down", "next step of the lesson",
-               _lesson("next"), ctrl=False),
-    KeyBinding(("left", "page_up"), "left, page up", "previous step", _lesson("previous"), ctrl=False),
+               _lesson("next")),
+    KeyBinding(("left", "page_up"), "left, page up", "previous step", _lesson("previous")),
     KeyBinding(("home",), "Home", "this step again from its start", _lesson("restart")),
-    KeyBinding(("A",), "A", "pause / go on with the step's animation", _pause_lesson, ctrl=False),
+    KeyBinding(("A",), "A", "pause / go on with the step's animation", _pause_lesson),
 )
 
 

@@ -83,7 +83,7 @@ class Step:
 
     @property
     def line(self):
-        """The line of the step's ``def`` in the lesson file."""
+        """The line where the step begins in the lesson file (its decorator)."""
         return self.function.__code__.co_firstlineno
 
 
@@ -100,6 +100,8 @@ def _step_from(function, seconds, snapshot):
     doc = inspect.cleandoc(function.__doc__ or "")
     title, _, text = doc.partition("\n")
     title = title.strip() or function.__name__.replace("_", " ").capitalize()
+    # Lines of a paragraph flow together (the caption wraps them to the frame); a blank line starts the next.
+    text = "\n\n".join(" ".join(paragraph.split()) for paragraph in text.strip().split("\n\n"))
     if snapshot is None:
         snapshot = float(seconds) if seconds is not None else 0.0
     return Step(function, title, text.strip(), arguments == 2,

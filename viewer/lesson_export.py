@@ -23,7 +23,7 @@ GIF_FPS_RANGE = (1.0, 50.0)  # a GIF counts frame delays in hundredths of a seco
 def _session_on(player, index):
     session = Session()
     session.lesson = player
-    player.begin(session, index, keep_camera=False)
+    player.begin(session, index, camera="step")
     _raise_if_failed(player)
     return session
 
@@ -37,9 +37,13 @@ def step_file_name(index, step):
     return f"{index + 1:02d}-{step.name.replace('_', '-')}.png"
 
 
-def render_steps(renderer, path, size):
-    """[(step, its picture (H, W, 3) uint8, the notes it showed)] of every step of the lesson file ``path``."""
+def render_steps(renderer, path, size, captions=True):
+    """The lesson of the file ``path`` and [(step, its picture (H, W, 3) uint8, its notes)] for every step.
+
+    ``captions=False`` leaves the step's words off the pictures (a handout prints them beside).
+    """
     player = LessonPlayer(path)
+    player.show_caption = captions
     _raise_if_failed(player)
     pictures = []
     for index, step in enumerate(player.steps):

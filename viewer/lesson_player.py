@@ -85,19 +85,26 @@ class LessonPlayer:
 
     def __init__(self, path, lesson=None):
         self.path = os.fspath(path)
-        self.error = None     # the LessonError to show, or None
+        self.load_error = None  # a LessonError from reading the file (the last good lesson runs on)
+        self.step_error = None  # a LessonError from running the current step
         self.message = ""     # e.g. "reloaded at 10:42:07"
         self.index = 0
         self.step_time = 0.0  # seconds since the current step began
         self.paused = False
+        self.show_caption = True  # False: the words stay off the picture (a handout prints them beside it)
         self._stage = Stage(ViewerState())  # the drawings and notes of the last good call
         self._stamp = _stamp(self.path)
         if lesson is None:
             try:
                 lesson = load_lesson(self.path)
             except LessonError as exc:
-                self.error = exc
+                self.load_error = exc
         self.lesson = lesson  # the last good lesson (None if the file never loaded)
+
+    @property
+    def error(self):
+        """The LessonError to show (the file's first, then the step's), or None."""
+        return self.load_error or self.step_error
 
     # -- the steps -------------------------------------------------------------------
 
@@ -118,8 +125,13 @@ class LessonPlayer:
     def title(self):
         return self.lesson.title if self.lesson else os.path.basename(self.path)
 
-    def begin(self, session, index, keep_camera=True):
-        """Show step ``index`` (clamped to the lesson) from its start: a fresh state, then the step."""
+    def begin(self, session, index, camera="class"):
+        """Show step ``index`` (clamped to the lesson) from its start: a fresh state, then the step.
+
+        ``camera``: "class" keeps the camera the class moved unless the step
+        sets one (moving between steps); "keep" keeps it always (a reload);
+        "step" takes the step's (the first step, headless pictures).
+        """
         if not self.steps:
             return
         self.index = min(max(int(index), 0), len(self.steps) - 1)
@@ -129,8 +141,8 @@ class LessonPlayer:
         if stage is None:
             return
         live = session.state
-        if keep_camera and fresh.camera == ViewerState().camera:
-            fresh.camera = live.camera  # the step did not choose a view: keep the class's
+        if camera == "keep" or (camera == "class" and fresh.camera == ViewerState().camera):
+            fresh.camera = live.camera  # a reload, or the step did not choose a view: keep the class's
         fresh.display.ui_scale = live.display.ui_scale  # the room's text size is the instructor's
         session.load(fresh)
         session.history.clear()
@@ -148,7 +160,7 @@ class LessonPlayer:
         self.begin(session, self.index)
 
     def _run(self, state, t):
-        """Call the current step on ``state`` at ``t``: its Stage, or None (and self.error) if it failed."""
+        """Call the current step on ``state`` at ``t``: its Stage, or None (and step_error) if it failed."""
         step = self.step
         stage = Stage(state, t)
         try:
@@ -157,9 +169,9 @@ class LessonPlayer:
             else:
                 step.function(stage)
         except Exception as exc:
-            self.error = lesson_error(exc, self.path)
+            self.step_error = lesson_error(exc, self.path)
             return None
-        self.error = None
+        self.step_error = None
         return stage
 
     # -- the clock ----------------------------------------------------------------------
@@ -168,7 +180,7 @@ class LessonPlayer:
     def animating(self):
         """True while the step's animation runs (frames must keep coming)."""
         step = self.step
-        if step is None or not step.animated or self.paused or self.error:
+        if step is None or not step.animated or self.paused or self.step_error:
             return False
         return step.seconds is None or self.step_time < step.seconds
 
@@ -196,7 +208,8 @@ class LessonPlayer:
         if scene.views:
             view = scene.views[0]
             view.items = [*view.items, *self._stage.drawings]  # a new list: a mode may cache its own
-        scene.caption = self.caption()
+        if self.show_caption or self.error:
+            scene.caption = self.caption()
         return scene
 
     def caption(self):
@@ -219,7 +232,7 @@ class LessonPlayer:
 
         A good file replaces the lesson and shows the same step again (same
         camera); a broken one leaves the last good lesson running and sets
-        ``error``.
+        ``load_error``.
         """
         stamp = _stamp(self.path)
         if stamp == self._stamp or stamp is None:
@@ -228,12 +241,12 @@ class LessonPlayer:
         try:
             lesson = load_lesson(self.path)
         except LessonError as exc:
-            self.error = exc
+            self.load_error = exc
             return False
         import time
 
         first_load = self.lesson is None
-        self.lesson, self.error = lesson, None
-        self.begin(session, 0 if first_load else self.index)
+        self.lesson, self.load_error = lesson, None
+        self.begin(session, 0 if first_load else self.index, camera="step" if first_load else "keep")
         self.message = f"reloaded {os.path.basename(self.path)} at {time.strftime('%H:%M:%S')}"
         return True

@@ -180,7 +180,7 @@ class Caption:
     height, so the caption reads the same from the back of a room at any
     window size (1/30: 27 pixels in an 800-pixel frame); the renderer
     shrinks it, down to ``min_size`` pixels, when the band would cover more
-    than half of the frame.  The default font draws Latin-1 text: write
+    than 40 % of the frame, and cuts what still does not fit.  The default font draws Latin-1 text: write
     formulas in plain text (``R^T R = I``, ``theta``, ``pi``).
     """
     text: str = ""

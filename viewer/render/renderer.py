@@ -311,7 +311,7 @@ class SceneRenderer:
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
 
     def _caption_layout(self, caption, width, height):
-        """The caption's lines [(text, size px, colour)], title first, shrunk until the band fits half the frame."""
+        """The caption's lines [(text, size px, colour)], title first, shrunk (then cut) until the band fits 40 % of the frame."""
         margin = 2 * _CAPTION_MARGIN
         size = max(caption.size * height, caption.min_size)
         while True:
@@ -321,7 +321,13 @@ class SceneRenderer:
                     wrap_lines(caption.title, title_px, width - 2 * margin) if caption.title]
             rows += [(line, px, caption.color) for line in wrap_lines(caption.text, px, width - 2 * margin)
                      if caption.text]
-            if self._band_height(rows) <= height * 0.5 or size <= caption.min_size:
+            if self._band_height(rows) <= height * 0.4:
+                return rows
+            if size <= caption.min_size:  # still too long at the smallest size: cut it, and say so
+                while len(rows) > 1 and self._band_height(rows) > height * 0.4:
+                    rows.pop()
+                line, px, color = rows[-1]
+                rows[-1] = (line + " ...", px, color)
                 return rows
             size = max(size * 0.85, caption.min_size)
 
