@@ -37,8 +37,9 @@ def built_ring_by_ring(s):
 def pitch_ninety(s):
     """Pitch 90 deg: the outer and inner rings line up
 
-    At pitch = 90 deg the yaw axis and the roll axis point the same way: turning
-    either ring does the same thing. The meter turns red: locked."""
+    At pitch = 90 deg the roll axis lies along the yaw axis (pointing the other
+    way): both rings turn about one line, so only yaw - roll matters. One degree
+    of freedom is gone; the meter turns red: locked."""
     s.mode("gimbal")
     s.euler("ZYX", 40, 90, 25)
 
@@ -71,8 +72,9 @@ def sweep_through(s):
 def other_orders(s):
     """Every order locks somewhere
 
-    ZXZ locks when its middle angle is 0 or 180 deg: then the two z turns add up.
-    No choice of three axes escapes it; quaternions and matrices have no lock."""
+    ZXZ locks when its middle angle is 0 or 180 deg: then both z turns are about
+    one line, and only their sum (at 0) or difference (at 180) matters. No choice
+    of three axes escapes it; quaternions and matrices have no lock."""
     s.mode("gimbal")
     s.euler("ZXZ", 40, 0, 25)
 

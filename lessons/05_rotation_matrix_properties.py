@@ -34,8 +34,8 @@ def columns_are_axes(s):
 def transpose_is_inverse(s):
     """R^T undoes R
 
-    The lecture's check: R = Rz @ Ry @ Rx.T turns x the other way. And R^T R: the
-    see-through cubes are R, the solid ones R^T R, back at the reference."""
+    The see-through cubes are turned by R = Rz(30) Ry(30) Rx(40); the solid ones by
+    R^T R: back at the reference. Turning by R, then by R^T, undoes the turn."""
     R = rot.euler_to_matrix(np.radians([30, 30, 40]), "ZYX")
     s.orientation = R.T @ R
     s.ghost(R)

@@ -70,8 +70,8 @@ def round_trip_at_half_turn(s):
     """At a half-turn the axis may flip
 
     A turn of 180 deg about u is the same as 180 deg about -u. The log returns one
-    of the two (here, by a fixed sign rule); both are right."""
-    u = np.array([1.0, -1.0, 0.0]) / np.sqrt(2.0)
+    of the two by a fixed sign rule, here -u; both are right."""
+    u = np.array([-0.8, 0.6, 0.0])
     R = rot.axis_angle_to_matrix(u, np.pi)
     s.orientation = R
     axis, angle = rot.matrix_to_axis_angle(R)

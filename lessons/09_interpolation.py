@@ -110,9 +110,10 @@ def lerp_every_representation(s):
 def near_gimbal_lock(s):
     """Near gimbal lock, Euler lerp takes a detour
 
-    ZYX (10, 85, 0) to (170, 85, 30): the Euler angles change a lot for a modest
-    turn, and lerping them swings the cubes far out of the way."""
-    lab(s, rot.euler_to_matrix(np.radians([10, 85, 0]), "ZYX"), rot.euler_to_matrix(np.radians([170, 85, 30]), "ZYX"))
+    ZYX (10, 85, 0) to (170, 85, 160) is a turn of only 10 deg, yet yaw and roll
+    each change by 160 deg: lerping the angles swings the cubes far round and
+    back, while slerp makes the short turn."""
+    lab(s, rot.euler_to_matrix(np.radians([10, 85, 0]), "ZYX"), rot.euler_to_matrix(np.radians([170, 85, 160]), "ZYX"))
 
 
 @lesson.step(snapshot=2.0)

@@ -46,7 +46,8 @@ def log_case_half_turn(s):
     """log, case (ii): tr R = -1, a half-turn
 
     theta = pi and sin(theta) = 0, so (R - R^T) / (2 sin theta) is 0/0. Instead
-    take omega from a column of (R + I) / 2. Both omega pi and -omega pi are right."""
+    take omega as a normalised column of (R + I) / 2. Both omega pi and -omega pi
+    are right."""
     u = np.array([0.0, 0.6, 0.8])
     R = rot.axis_angle_to_matrix(u, np.pi)
     s.orientation = R

@@ -140,6 +140,12 @@ def test_a_typical_wrong_answer_fails_with_the_hint_that_names_it(tmp_path, name
     assert failed and hint in failed[0], "\n".join(lines)
 
 
+def test_an_answer_that_changes_its_input_in_place_is_judged_on_its_own(tmp_path):
+    body = "R += np.eye(3)\nR /= 2\nR = 2 * R - np.eye(3)\n" + textwrap.dedent(SOLUTIONS["matrix_log"]).strip()
+    code, lines = check(student_copy(tmp_path, "matrix_log", body))
+    assert code == 0, "\n".join(lines)
+
+
 def test_check_is_a_command_that_exits_1_on_a_failure_and_0_when_solved(tmp_path):
     def run(path):
         return subprocess.run([sys.executable, "-m", "viewer", "check", str(path)], env=viewer_env(),

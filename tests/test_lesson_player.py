@@ -13,6 +13,7 @@ from PIL import Image
 
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import keys
+from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.lesson import Lesson, Stage
 from viewer.lesson_player import LessonError, LessonPlayer, load_lesson
@@ -83,7 +84,6 @@ def test_a_step_takes_its_title_and_flowing_text_from_its_docstring(lesson_file)
     assert first.text == "Turn 30 deg about z; this text flows onto one line.\n\nA second paragraph."
     assert not first.animated and first.snapshot == 0.0
     assert second.animated and second.seconds == 2.0 and second.snapshot == 2.0
-    assert first.line == GOOD.splitlines().index("def first(s):")  # the @lesson.step line above it
 
 
 @pytest.mark.parametrize("bad, message", [
@@ -171,6 +171,13 @@ def test_the_drawings_and_caption_join_the_modes_scene(lesson_file):
     assert "flows onto one line" in scene.caption.text
 
 
+def test_the_caption_grows_with_the_instructors_text_size(lesson_file):
+    session, _ = session_on(lesson_file, 0)
+    small = session.scene().caption.size
+    session.scale_text(2.0)  # the + key
+    assert session.scene().caption.size == pytest.approx(small * session.state.display.ui_scale)
+
+
 def test_lesson_keys_step_through_and_leave_the_rest_to_the_mode(lesson_file):
     session, player = session_on(lesson_file)
     ui = UIContext(session=session)
@@ -224,6 +231,58 @@ def test_an_exception_in_a_step_keeps_the_last_good_picture(lesson_file):
     assert error.line == GOOD.splitlines().index('    s.say(f"pitch = {10 * t:.1f}")') + 1
     assert session.scene().caption.title.startswith("Error in")
     assert not session.animating  # a failing animation does not spin the CPU
+
+
+def test_a_step_that_fails_as_it_begins_stays_failed_and_leaves_the_state_alone(lesson_file):
+    write(lesson_file, GOOD.replace('s.euler("ZYX", 30, 10 * t, 0)', 's.euler("ZYX", 30, 10 * t, 0) if t else 1 / 0'))
+    session, player = session_on(lesson_file, 0)
+    player.next(session)
+    assert player.index == 1 and "ZeroDivisionError" in str(player.error)
+    session.advance(0.5)  # at t = 0.5 the step would succeed: it must not run on the first step's state
+    assert "ZeroDivisionError" in str(player.error) and not session.animating
+    np.testing.assert_allclose(session.sync.euler_deg, [30, 0, 0], atol=1e-9)
+
+
+def test_a_failing_frame_leaves_the_state_as_the_last_good_frame_made_it(lesson_file):
+    write(lesson_file, GOOD.replace('    s.camera(azimuth=80)\n', '    s.camera(azimuth=80)\n    assert t < 1\n'))
+    session, player = session_on(lesson_file, 1)
+    session.advance(0.5)
+    session.advance(0.75)  # sets pitch 12.5, then fails
+    assert "AssertionError" in str(player.error)
+    np.testing.assert_allclose(session.state.orientation, rot.euler_to_matrix(np.radians([30, 5, 0]), "ZYX"), atol=1e-12)
+    np.testing.assert_allclose(session.sync.euler_deg, [30, 5, 0], atol=1e-9)
+
+
+def test_after_its_last_frame_or_paused_a_step_leaves_the_state_to_the_class(lesson_file):
+    session, player = session_on(lesson_file, 1)
+    session.advance(3.0)  # past seconds = 2: the last call was at t = 2
+    session.sync.set_euler([60, 0, 0])
+    session.advance(0.5)
+    np.testing.assert_allclose(session.sync.euler_deg, [60, 0, 0], atol=1e-9)
+    player.restart(session)
+    player.paused = True
+    session.sync.set_euler([70, 0, 0])
+    session.advance(0.5)
+    np.testing.assert_allclose(session.sync.euler_deg, [70, 0, 0], atol=1e-9)
+    assert player.step_time == 0.0
+
+
+@pytest.mark.parametrize("call, message", [
+    (lambda s: s.axis((0, 0, 0)), "must not be the zero vector"),
+    (lambda s: s.label("x", (np.nan, 0, 0)), "must be finite"),
+    (lambda s: s.line([[0, 0, 0], [np.inf, 0, 0]]), "must be finite"),
+    (lambda s: s.camera(distance=-1), "camera.distance"),
+    (lambda s: s.camera(elevation=120), "camera.elevation_deg"),
+    (lambda s: s.body(np.full((3, 3), np.nan)), "must be finite"),
+])
+def test_the_stage_refuses_what_the_renderer_could_not_draw(call, message):
+    with pytest.raises(ValueError, match=re.escape(message)):
+        call(Stage(ViewerState()))
+
+
+def test_an_unguarded_main_call_does_nothing_when_the_viewer_loads_the_file(tmp_path):
+    path = write(tmp_path / "unguarded.py", GOOD + "\nlesson.main()\n")
+    assert load_lesson(path).title == "A test lesson"
 
 
 @pytest.mark.parametrize("text, message", [
@@ -318,6 +377,7 @@ def test_a_broken_lesson_exits_2_with_file_line_and_message_on_one_line(lesson_f
     (["--record", "x.gif", "--step", "9"], "--step must be from 1 to 3"),
     (["--record", "x.gif", "--step", "1", "--fps", "80"], "--fps must be from 1 to 50"),
     (["--fps", "10"], "--seconds and --fps go with --record"),
+    (["--snapshot", "out", "--step", "2"], "--step, --seconds and --fps go with --record"),
     (["--record", "/no/such/folder/x.gif", "--step", "1"], "the folder /no/such/folder does not exist"),
 ])
 def test_bad_export_options_exit_2_with_one_line(lesson_file, tmp_path, args, message):

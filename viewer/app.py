@@ -99,7 +99,7 @@ def key_name(glfw, key):
     return {glfw.KEY_LEFT: "left", glfw.KEY_RIGHT: "right", glfw.KEY_UP: "up", glfw.KEY_DOWN: "down",
             glfw.KEY_SPACE: "space", glfw.KEY_ESCAPE: "escape", glfw.KEY_EQUAL: "+", glfw.KEY_KP_ADD: "+",
             glfw.KEY_MINUS: "-", glfw.KEY_KP_SUBTRACT: "-", glfw.KEY_PAGE_UP: "page_up",
-            glfw.KEY_PAGE_DOWN: "page_down", glfw.KEY_HOME: "home", glfw.KEY_END: "end"}.get(key)
+            glfw.KEY_PAGE_DOWN: "page_down", glfw.KEY_HOME: "home"}.get(key)
 
 
 class ViewerWindow:
@@ -149,7 +149,7 @@ class ViewerWindow:
         if options.lesson_path:
             from .lesson_player import LessonPlayer
 
-            player = self.session.lesson = LessonPlayer(options.lesson_path)
+            player = self.session.lesson = LessonPlayer(options.lesson_path, start=options.lesson_step)
             player.begin(self.session, options.lesson_step, camera="step")
             self.glfw.set_window_title(self.window, f"{player.title} - Rotation viewer")
         self.frame = 0

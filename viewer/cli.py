@@ -220,10 +220,16 @@ def _lesson(args):
         if args.seconds is not None or args.fps is not None:
             raise CommandError("--seconds and --fps go with --record FILE.gif")
         return _lesson_window(args)
+    from .lesson_export import GIF_FPS_RANGE
+
     if args.record and args.step is None:
         raise CommandError("--record needs --step N: the step whose animation to record")
-    if args.fps is not None and not (1.0 <= args.fps <= 50.0):
-        raise CommandError(f"--fps must be from 1 to 50 (a GIF counts in hundredths of a second), got {args.fps}")
+    if not args.record and (args.step is not None or args.seconds is not None or args.fps is not None):
+        raise CommandError("--snapshot and --handout draw every step: --step, --seconds and --fps go with --record")
+    low, high = GIF_FPS_RANGE
+    if args.fps is not None and not (low <= args.fps <= high):
+        raise CommandError(f"--fps must be from {low:g} to {high:g} (a GIF counts in hundredths of a second), "
+                           f"got {args.fps}")
     if args.seconds is not None and not (0.0 < args.seconds <= 600.0):
         raise CommandError(f"--seconds must be from 0 to 600, got {args.seconds}")
     if args.record:
@@ -242,7 +248,8 @@ def _lesson(args):
     except LessonError as exc:
         return _lesson_failed(exc, args)
     except OSError as exc:
-        raise CommandError(f"cannot write the output: {exc.strerror or exc}") from None
+        where = f" {exc.filename}" if exc.filename else ""
+        raise CommandError(f"cannot write{where}: {exc.strerror or exc}") from None
     finally:
         renderer.release()
 
@@ -399,6 +406,6 @@ def main(argv=None):
     except CommandError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
-    except BrokenPipeError:  # e.g. `check FILE | head`: the reader left early, which is no error of ours
+    except BrokenPipeError:  # e.g. `check FILE | head`: the reader left before the end; stay quiet
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 0
+        return 1  # what was not read may have been a failure

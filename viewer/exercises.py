@@ -147,7 +147,8 @@ def judge(exercise, case, answer):
     off = f"{np.degrees(error):.4g} deg from the expected rotation" if error is not None else "not a rotation"
     for hint, mistake in exercise.mistakes:
         wrong = np.asarray(mistake(*case.args), dtype=float)
-        if _same(kind, wrong, expected) or (rotation_error(kind, wrong, expected) or 1.0) < TOLERANCE_RAD:
+        wrong_error = rotation_error(kind, wrong, expected)
+        if _same(kind, wrong, expected) or (wrong_error is not None and wrong_error < TOLERANCE_RAD):
             continue  # this mistake gives the right answer here: it cannot be told apart
         if _same(kind, array, wrong):
             return Result(case, False, f"{off}. Hint: {hint}")
@@ -234,11 +235,11 @@ EXERCISES = {exercise.name: exercise for exercise in (
             Case("150 deg about (-1, 2, 2)/3", (rot.axis_angle_to_matrix(_unit([-1, 2, 2]), np.radians(150.0)),)),
             Case("the identity (case i: theta = 0)", (np.eye(3),),
                  "at R = I, theta = 0 and sin(theta) = 0: return the zero vector (the lecture's case i)"),
-            Case("a tiny turn, 1e-7 rad about x", (rot.rot_x(1e-7),),
-                 "for a tiny theta, sin(theta) is tiny too: make sure only theta = 0 exactly is case i"),
+            Case("a small turn, 1e-4 rad about x", (rot.rot_x(1e-4),),
+                 "for a small theta, sin(theta) is small but not 0: only R = I exactly is case i"),
             Case("a half-turn about x (case ii)", (_half_turn([1, 0, 0]),),
                  "at theta = pi, sin(theta) = 0 and (R - R^T) / (2 sin theta) is 0 / 0: use the lecture's "
-                 "case ii, omega from a column of (R + I) / 2"),
+                 "case ii, omega from the column of (R + I) / 2 whose 1 + r_ii is largest (1 + r_33 is 0 here)"),
             Case("a half-turn about (1, 1, 0)/sqrt(2) (case ii)", (_half_turn([1, 1, 0]),),
                  "at theta = pi use case ii; pick the column whose 1 + r_ii is largest (it is 0 for r_33 here)"),
             Case("a half-turn about (0, 0.6, 0.8) (case ii)", (_half_turn([0.0, 0.6, 0.8]),),
@@ -258,8 +259,8 @@ EXERCISES = {exercise.name: exercise for exercise in (
         "quaternion", lambda q0, q1, t: rot.quat_slerp(q0, q1, t),
         cases=(
             Case("identity to a quarter turn about x, t = 0.25", ((1.0, 0.0, 0.0, 0.0), rot.matrix_to_quat(rot.rot_x(np.pi / 2)), 0.25)),
-            Case("t = 0 gives q0", ((0.8, 0.0, 0.6, 0.0), (0.0, 0.6, 0.0, 0.8), 0.0)),
-            Case("t = 1 gives q1", ((0.8, 0.0, 0.6, 0.0), (0.0, 0.6, 0.0, 0.8), 1.0)),
+            Case("t = 0 gives q0", ((0.8, 0.0, 0.6, 0.0), (0.6, 0.0, 0.0, 0.8), 0.0)),
+            Case("t = 1 gives q1", ((0.8, 0.0, 0.6, 0.0), (0.6, 0.0, 0.0, 0.8), 1.0)),
             Case("a big turn, 160 deg about z, t = 0.3", ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 0, 1), np.radians(160.0)), 0.3)),
             Case("q0 . q1 < 0: the short way, t = 0.3", ((0.8, 0.0, 0.0, 0.6), (0.3, 0.0, 0.3, -0.9) / np.linalg.norm([0.3, 0.3, 0.9]), 0.3)),
             Case("almost equal ends (1e-9 rad apart), t = 0.5",
@@ -302,10 +303,15 @@ class Attempt:
             raise TypeError(f"lesson.exercise({name!r}, ...) takes the student's function, got {function!r}")
         self.function = function
 
+    def call(self, args):
+        """The student's function on copies of ``args`` (an answer may change its inputs in place)."""
+        return self.function(*(np.array(a, dtype=float) if isinstance(a, (np.ndarray, list, tuple)) else a
+                               for a in args))
+
     def run(self, case):
         """The Result of the student's function on ``case`` (an exception is a failed case)."""
         try:
-            answer = self.function(*case.args)
+            answer = self.call(case.args)
         except Exception as exc:
             return Result(case, False, f"your {self.function.__name__}() raised {type(exc).__name__}: {exc}")
         return judge(self.exercise, case, answer)
@@ -317,7 +323,7 @@ class Attempt:
         s.body(as_matrix(exercise.kind, expected), at=right, size=0.7, label="reference")
         result = self.run(Case("this step's input", args))
         try:
-            answer = self.function(*args)
+            answer = self.call(args)
             drawn = as_matrix(exercise.kind, _structure(exercise.kind, answer)[0])
             if not np.all(np.isfinite(drawn)):
                 raise ValueError("not finite")

@@ -2,7 +2,7 @@
 
 Keys are named as the window reports them, with no glfw here: letters
 "A".."Z", digits "0".."9", "left" "right" "up" "down", "space", "escape",
-"page_up" "page_down" "home" "end", "+" and "-" (the main and the keypad
+"page_up" "page_down" "home", "+" and "-" (the main and the keypad
 keys alike), "F1".."F12".  While a lesson runs its keys come first, so
 space, the left/right arrows and page up/down (what a presenter's clicker
 sends) move through its steps.  An action is

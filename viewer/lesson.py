@@ -51,6 +51,7 @@ from . import scene as sd
 from .modes import get as get_mode
 from .modes import parts
 from .settings import SettingsError, section_from_dict, section_to_dict
+from .state import Camera
 
 # Colours for drawings (RGB, 0..1); the axes keep the lecture's x/y/z = red/green/blue.
 RED, GREEN, BLUE = parts.AXIS_COLORS
@@ -80,11 +81,6 @@ class Step:
     @property
     def name(self):
         return self.function.__name__
-
-    @property
-    def line(self):
-        """The line where the step begins in the lesson file (its decorator)."""
-        return self.function.__code__.co_firstlineno
 
 
 def _step_from(function, seconds, snapshot):
@@ -141,7 +137,13 @@ class Lesson:
         return attempt
 
     def main(self, argv=None):
-        """``python lessons/NN_name.py [options]``: run this file as ``python -m viewer lesson FILE``."""
+        """``python lessons/NN_name.py [options]``: run this file as ``python -m viewer lesson FILE``.
+
+        Does nothing when the file is not the script being run (the viewer
+        itself loading it, or an import): write it under ``if __name__ == "__main__":``.
+        """
+        if sys._getframe(1).f_globals.get("__name__") != "__main__":
+            return
         from .cli import main
 
         path = inspect.getfile(sys.modules["__main__"])
@@ -210,14 +212,19 @@ class Stage:
             raise ValueError(str(exc)) from None
 
     def camera(self, azimuth=None, elevation=None, distance=None, fov=None, target=None):
-        """Move the orbit camera: degrees about y from +z, degrees up, distance, field of view, target."""
-        camera = self.state.camera
-        for value, attribute in ((azimuth, "azimuth_deg"), (elevation, "elevation_deg"),
-                                 (distance, "distance"), (fov, "fovy_deg")):
+        """Move the orbit camera: degrees about y from +z, degrees up, distance, field of view, target.
+
+        The values are checked as a state file's are (elevation within +-89.9, ...).
+        """
+        data = section_to_dict(self.state.camera)
+        for value, name in ((azimuth, "azimuth_deg"), (elevation, "elevation_deg"), (distance, "distance"),
+                            (fov, "fovy_deg"), (target, "target")):
             if value is not None:
-                setattr(camera, attribute, float(value))
-        if target is not None:
-            camera.target = tuple(float(v) for v in np.asarray(target, dtype=float).reshape(3))
+                data[name] = np.asarray(value, dtype=float).tolist()
+        try:
+            self.state.camera = section_from_dict(Camera, data, "camera")
+        except SettingsError as exc:
+            raise ValueError(str(exc)) from None
 
     def show(self, global_axes=None, local_axes=None, grid=None, cubes=None, background=None):
         """Show or hide parts of the scene (True/False), or set the background ("light" or "dark")."""
@@ -233,13 +240,26 @@ class Stage:
 
     # -- drawings over the scene ---------------------------------------------------
 
+    def _point(self, p, what):
+        """``p`` as a finite 3-vector, or ValueError naming ``what`` (a NaN would reach the renderer)."""
+        p = np.asarray(p, dtype=float).reshape(3)
+        if not np.all(np.isfinite(p)):
+            raise ValueError(f"{what} must be finite, got {p}")
+        return p
+
     def ghost(self, R=np.eye(3), alpha=0.3):
         """The lecture's four cubes at orientation R, see-through: a reference to compare with."""
         self.drawings += parts.lecture_cubes(parts.model_matrix(R), alpha=alpha)
 
     def body(self, R, at=(0.0, 0.0, 0.0), size=0.35, color=GRAY, label=None, alpha=1.0):
-        """One cube of side ``size`` at ``at``, turned by R, with its own x/y/z axes and a label."""
-        at = np.asarray(at, dtype=float)
+        """One cube of side ``size`` at ``at``, turned by R, with its own x/y/z axes and a label.
+
+        R may be any 3x3 matrix: a mirror (det -1) or a student's wrong answer is drawn as the shape it makes.
+        """
+        at = self._point(at, "at")
+        R = np.asarray(R, dtype=float).reshape(3, 3)  # any matrix: a mirror or a shear is drawn as it is
+        if not np.all(np.isfinite(R)):
+            raise ValueError("the body's matrix must be finite")
         self.drawings.append(sd.MeshItem("cube", parts.model_matrix(R, at, size / 2.0), (*color[:3], alpha)))
         for axis in range(3):
             self.drawings += parts.arrow(np.asarray(R) @ parts.AXIS_FRAMES[axis], size * 1.3, size * 0.035,
@@ -249,17 +269,19 @@ class Stage:
 
     def arrow(self, vector, origin=(0.0, 0.0, 0.0), color=BLACK, label=None, radius=0.02):
         """An arrow from ``origin`` along ``vector`` (its length in world units)."""
-        vector = np.asarray(vector, dtype=float)
+        vector, origin = self._point(vector, "the arrow's vector"), self._point(origin, "the arrow's origin")
         length = float(np.linalg.norm(vector))
         if length < 1e-9:
-            return
+            return  # a zero vector: nothing to point
         self.drawings += parts.arrow(parts.frame_along(vector), length, radius, color, unlit=0.3, origin=origin)
         if label:
-            self.label(label, np.asarray(origin, dtype=float) + vector * 1.08)
+            self.label(label, origin + vector * 1.08)
 
     def axis(self, direction, color=BLACK, length=2.2, width=3.0, label=None):
         """The line through the origin along ``direction``, ``length`` long each way."""
-        d = np.asarray(direction, dtype=float)
+        d = self._point(direction, "the axis direction")
+        if np.linalg.norm(d) < 1e-12:
+            raise ValueError("the axis direction must not be the zero vector")
         d = d / np.linalg.norm(d)
         self.line([-length * d, length * d], color, width)
         if label:
@@ -267,29 +289,36 @@ class Stage:
 
     def arc(self, axis, angle_deg, start, radius=1.0, color=BLACK, width=3.0, label=None, center=(0.0, 0.0, 0.0)):
         """The path of the point ``radius`` along ``start`` turned about ``axis`` through ``angle_deg``."""
-        axis = np.asarray(axis, dtype=float)
-        start = np.asarray(start, dtype=float)
+        axis, start = self._point(axis, "the arc's axis"), self._point(start, "the arc's start")
+        center = self._point(center, "the arc's center")
+        if np.linalg.norm(axis) < 1e-12:
+            raise ValueError("the arc's axis must not be the zero vector")
         start = start - axis * (start @ axis) / (axis @ axis)  # perpendicular to the axis
         if np.linalg.norm(start) < 1e-9 or abs(angle_deg) < 1e-9:
             return
         start = radius * start / np.linalg.norm(start)
         angles = np.radians(np.linspace(0.0, angle_deg, max(8, int(abs(angle_deg) / 3))))
         points = rot.axis_angle_to_matrix(np.broadcast_to(axis, (len(angles), 3)), angles) @ start
-        self.line(points + np.asarray(center, dtype=float), color, width)
+        self.line(points + center, color, width)
         if label:
-            self.label(label, points[len(points) // 2] * 1.12 + np.asarray(center, dtype=float))
+            self.label(label, points[len(points) // 2] * 1.12 + center)
 
     def line(self, points, color=BLACK, width=3.0):
         """A polyline through world points (n, 3), ``width`` pixels wide."""
-        self.drawings.append(sd.Polyline(np.asarray(points, dtype=float), (*color[:3], 1.0), width))
+        points = np.asarray(points, dtype=float)
+        if not np.all(np.isfinite(points)):
+            raise ValueError("a line's points must be finite")
+        self.drawings.append(sd.Polyline(points, (*color[:3], 1.0), width))
 
     def point(self, position, color=BLACK, radius=0.04):
         """A small ball at ``position``."""
+        position = self._point(position, "the point")
         self.drawings.append(sd.MeshItem("sphere", parts.model_matrix(translation=position, scale=radius),
                                          color, unlit=0.2))
 
     def label(self, text, at, color=BLACK, size=18.0, align="left"):
         """Text anchored at the world point ``at``, on a light box so it reads on anything."""
+        at = self._point(at, "the label's position")
         self.drawings.append(sd.Label(str(text), at, color, size, align=align, background=(1.0, 1.0, 1.0, 0.75)))
 
     def say(self, text):

@@ -14,11 +14,14 @@ good lesson.
 
 import os
 import runpy
+import time
 import traceback
 
 from . import scene as sd
 from .lesson import Lesson, Stage
 from .state import ViewerState
+
+CAPTION_SIZE = 1.0 / 30.0  # the caption's text height as a fraction of the frame's, at text size 1x
 
 
 class LessonError(Exception):
@@ -83,14 +86,16 @@ def _stamp(path):
 class LessonPlayer:
     """One lesson file on a session: the current step, its clock, its drawings and its errors."""
 
-    def __init__(self, path, lesson=None):
+    def __init__(self, path, lesson=None, start=0):
         self.path = os.fspath(path)
+        self.start = start    # the step to show first (also when a broken file first loads later)
         self.load_error = None  # a LessonError from reading the file (the last good lesson runs on)
         self.step_error = None  # a LessonError from running the current step
         self.message = ""     # e.g. "reloaded at 10:42:07"
         self.index = 0
         self.step_time = 0.0  # seconds since the current step began
         self.paused = False
+        self.running = False  # the current step began well: its animation may run
         self.show_caption = True  # False: the words stay off the picture (a handout prints them beside it)
         self._stage = Stage(ViewerState())  # the drawings and notes of the last good call
         self._stamp = _stamp(self.path)
@@ -138,8 +143,9 @@ class LessonPlayer:
         self.step_time, self.paused = 0.0, False
         fresh = ViewerState()
         stage = self._run(fresh, 0.0)
+        self.running = stage is not None
         if stage is None:
-            return
+            return  # the last good picture stays, with the error, until the step is fixed or left
         live = session.state
         if camera == "keep" or (camera == "class" and fresh.camera == ViewerState().camera):
             fresh.camera = live.camera  # a reload, or the step did not choose a view: keep the class's
@@ -180,36 +186,48 @@ class LessonPlayer:
     def animating(self):
         """True while the step's animation runs (frames must keep coming)."""
         step = self.step
-        if step is None or not step.animated or self.paused or self.step_error:
+        if step is None or not step.animated or self.paused or not self.running:
             return False
         return step.seconds is None or self.step_time < step.seconds
 
     def advance(self, session, dt):
-        """After the session's clock moved by ``dt``: an animated step runs again at its new t."""
-        step = self.step
-        if step is None or not step.animated:
+        """After the session's clock moved by ``dt``: an animated step runs again at its new t.
+
+        Paused, or after its last frame (t = seconds), the step leaves the
+        state to the class.  A call that fails leaves the state as it was.
+        """
+        if not self.animating:
             return
-        if not self.paused:
-            self.step_time += dt
-            if step.seconds is not None:
-                self.step_time = min(self.step_time, step.seconds)
+        step = self.step
+        self.step_time += dt
+        if step.seconds is not None:
+            self.step_time = min(self.step_time, step.seconds)
         state = session.state
+        backup = state.copy()
         before = (state.orientation.copy(), state.euler.order, state.euler.intrinsic, state.euler.angles_deg)
         stage = self._run(state, self.step_time)
         if stage is None:
+            self.running = False
+            state.replace_with(backup)
+            session.sync.reload()
             return
         self._stage = stage
         after = (state.orientation, state.euler.order, state.euler.intrinsic, state.euler.angles_deg)
         if not ((before[0] == after[0]).all() and before[1:] == after[1:]):
             session.sync.reload()  # the step moved the orientation: the panels follow
 
-    def decorate(self, scene):
-        """The step's drawings over the first view, and its words as the scene's caption."""
+    def decorate(self, scene, state):
+        """The step's drawings over the first view, and its words as the scene's caption.
+
+        The caption grows with the text size the instructor set (``display.ui_scale``).
+        """
         if scene.views:
             view = scene.views[0]
             view.items = [*view.items, *self._stage.drawings]  # a new list: a mode may cache its own
         if self.show_caption or self.error:
             scene.caption = self.caption()
+            if scene.caption is not None:
+                scene.caption.size = min(CAPTION_SIZE * state.display.ui_scale, 0.25)
         return scene
 
     def caption(self):
@@ -243,10 +261,8 @@ class LessonPlayer:
         except LessonError as exc:
             self.load_error = exc
             return False
-        import time
-
         first_load = self.lesson is None
         self.lesson, self.load_error = lesson, None
-        self.begin(session, 0 if first_load else self.index, camera="step" if first_load else "keep")
+        self.begin(session, self.start if first_load else self.index, camera="step" if first_load else "keep")
         self.message = f"reloaded {os.path.basename(self.path)} at {time.strftime('%H:%M:%S')}"
         return True

@@ -67,7 +67,7 @@ class Session:
     def scene(self):
         """The scene description of this moment (a viewer.scene.Scene), with the lesson's drawings if any."""
         scene = self.mode.build_scene(self.state, self.time)
-        return self.lesson.decorate(scene) if self.lesson is not None else scene
+        return self.lesson.decorate(scene, self.state) if self.lesson is not None else scene
 
     def load(self, state):
         """Show ``state`` instead (a loaded file): the same session, the clock keeps running."""
