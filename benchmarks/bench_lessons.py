@@ -2,9 +2,12 @@
 
     .venv/bin/python benchmarks/bench_lessons.py
 
-1. Every step of lessons/02_euler_angles.py at 640x480, rendered as its
-   lesson step (drawings and caption) and as a plain snapshot of the state
-   the step made (HeadlessRenderer.render), alternately, 30 rounds each.
+1. Every step of lessons/02_euler_angles.py at 640x480, 30 rounds, three
+   ways in turn: as a lesson step (the step run, its scene decorated and
+   drawn: what --snapshot does per step); the same picture as a plain scene
+   snapshot (HeadlessRenderer.render_scene of that scene: the lesson
+   machinery left out); and a snapshot of the state alone (no drawings, no
+   caption), for scale.
 2. ``python lessons/02_euler_angles.py --record zxz.gif --step 4 --seconds 3
    --fps 20`` (640x480, 60 frames): the whole process, 3 runs.
 """
@@ -41,21 +44,25 @@ def step_sessions():
 def main():
     renderer = HeadlessRenderer()
     player, sessions = step_sessions()
-    lesson_ms, plain_ms = [], []
+    lesson_ms, scene_ms, state_ms = [], [], []
     for _ in range(30):
         for index, session in sessions:
-            player.begin(session, index, camera="step")
             start = time.perf_counter()
+            player.begin(session, index, camera="step")
             renderer.render_session(session, SIZE)
             lesson_ms.append((time.perf_counter() - start) * 1e3)
-            state = session.state
+            scene = session.scene()
             start = time.perf_counter()
-            renderer.render(state, SIZE)
-            plain_ms.append((time.perf_counter() - start) * 1e3)
+            renderer.render_scene(scene, SIZE)
+            scene_ms.append((time.perf_counter() - start) * 1e3)
+            start = time.perf_counter()
+            renderer.render(session.state, SIZE)
+            state_ms.append((time.perf_counter() - start) * 1e3)
     renderer.release()
-    for name, values in (("lesson step", lesson_ms), ("plain snapshot", plain_ms)):
+    for name, values in (("lesson step", lesson_ms), ("the same scene, snapshot", scene_ms),
+                         ("the state alone, snapshot", state_ms)):
         values.sort()
-        print(f"{name:15s} 640x480: median {statistics.median(values):.1f} ms, "
+        print(f"{name:26s} 640x480: median {statistics.median(values):.1f} ms, "
               f"p95 {values[int(len(values) * 0.95)]:.1f} ms ({len(values)} frames)")
     runs = []
     with tempfile.TemporaryDirectory() as folder:

@@ -9,7 +9,9 @@ rotations, never digit by digit:
 * matrices by the geodesic angle between them, angle(R_yours^T R_expected);
 * rotation vectors by the rotations they give (at a half-turn v and -v are
   the same rotation) and the rule that the log's angle is in [0, pi];
-* quaternions up to sign (q and -q are one orientation), and they must be unit.
+* quaternions up to sign (q and -q are one orientation), and they must be unit;
+* Euler angles by the matrix they make: at gimbal lock many triples make
+  one matrix, and each of them is right.
 
 A case passes when that angle is below :data:`TOLERANCE_RAD`.
 """
@@ -54,9 +56,10 @@ class Result:
 # Comparing answers as rotations
 # --------------------------------------------------------------------------
 
-_SHAPES = {"matrix": (3, 3), "rotvec": (3,), "quaternion": (4,)}
+_SHAPES = {"matrix": (3, 3), "rotvec": (3,), "quaternion": (4,), "euler_zyx": (3,)}
 _NOUNS = {"matrix": "a 3x3 matrix", "rotvec": "a rotation vector of 3 numbers",
-          "quaternion": "a quaternion of 4 numbers (w, x, y, z)"}
+          "quaternion": "a quaternion of 4 numbers (w, x, y, z)",
+          "euler_zyx": "3 angles (yaw, pitch, roll) in radians"}
 
 
 def as_matrix(kind, answer):
@@ -66,6 +69,8 @@ def as_matrix(kind, answer):
         return answer
     if kind == "rotvec":
         return rot.rotvec_to_matrix(answer)
+    if kind == "euler_zyx":
+        return rot.euler_to_matrix(answer, "ZYX")  # intrinsic: Rz(yaw) Ry(pitch) Rx(roll)
     return rot.quat_to_matrix(answer, normalize=False)  # a non-unit q scales: q v q* = |q|^2 R v
 
 
@@ -180,6 +185,18 @@ def _rodrigues_without_outer(axis, angle):
     return np.cos(angle) * np.eye(3) + np.sin(angle) * rot.skew(_unit(axis))
 
 
+def _euler_degrees(R):
+    return np.degrees(rot.matrix_to_euler(R, "ZYX"))
+
+
+def _euler_reversed(R):
+    return rot.matrix_to_euler(R, "ZYX")[::-1]
+
+
+def _euler_transposed(R):
+    return rot.matrix_to_euler(np.asarray(R).T, "ZYX")
+
+
 def _slerp_with(weights):
     def slerp(q0, q1, t):
         q0, q1 = _unit(q0), _unit(q1)
@@ -281,6 +298,30 @@ EXERCISES = {exercise.name: exercise for exercise in (
              _slerp_with(_slerp_rotation_angle)),
         )),
 )}
+
+
+EXERCISES["euler_zyx"] = Exercise(
+    "euler_zyx", "ZYX Euler angles of a matrix", "euler_zyx(R) -> (yaw, pitch, roll) in radians, R = Rz Ry Rx",
+    "euler_zyx", lambda R: rot.matrix_to_euler(R, "ZYX"),
+    cases=(
+        Case("the lecture's practice angles (30, 30, 0) deg", (rot.euler_to_matrix(np.radians([30, 30, 0]), "ZYX"),)),
+        Case("(40, -20, 75) deg", (rot.euler_to_matrix(np.radians([40, -20, 75]), "ZYX"),)),
+        Case("(-150, 60, -100) deg: yaw beyond 90", (rot.euler_to_matrix(np.radians([-150, 60, -100]), "ZYX"),)),
+        Case("the identity", (np.eye(3),)),
+        Case("gimbal lock: pitch 90 (any yaw and roll with the same yaw - roll)",
+             (rot.euler_to_matrix(np.radians([40, 90, 25]), "ZYX"),),
+             "at pitch = +-90 deg cos(pitch) = 0 and atan2 of two zeros gives nothing: choose roll = 0 and find "
+             "yaw from the other entries (only yaw - roll, or yaw + roll at -90, is fixed)"),
+        Case("gimbal lock: pitch -90", (rot.euler_to_matrix(np.radians([10, -90, 30]), "ZYX"),),
+             "at pitch = +-90 deg cos(pitch) = 0: choose roll = 0 and find yaw from the other entries"),
+    ),
+    mistakes=(
+        ("your angles are in degrees: return radians", _euler_degrees),
+        ("your angles are in the order (roll, pitch, yaw); return (yaw, pitch, roll) for R = Rz(yaw) Ry(pitch) Rx(roll)",
+         _euler_reversed),
+        ("your angles are those of R^T (the inverse rotation): check which entries you read, e.g. "
+         "pitch = -asin(r31), not -asin(r13)", _euler_transposed),
+    ))
 
 
 def get(name):

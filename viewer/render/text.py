@@ -32,29 +32,35 @@ def text_mask(text, size_px):
     return np.asarray(image, dtype=np.uint8)
 
 
-def line_width(text, size_px):
-    """The width in pixels of ``text`` drawn at ``size_px``."""
-    return float(_font(size_px).getlength(text))
+@lru_cache(maxsize=4096)
+def word_width(word, size_px):
+    """The width in pixels of one word (or a space) drawn at ``size_px``."""
+    return float(_font(size_px).getlength(word))
 
 
+@lru_cache(maxsize=512)
 def wrap_lines(text, size_px, max_width):
-    """``text`` broken into lines no wider than ``max_width`` pixels at ``size_px``.
+    """``text`` broken into lines no wider than ``max_width`` pixels at ``size_px`` (a tuple of lines).
 
     A newline always breaks; a blank line stays as an empty line (between
     paragraphs); a single word wider than the line gets a line of its own.
+    Widths add up word by word (measuring each word once), with two pixels
+    to spare for the kerning between them.
     """
+    space = word_width(" ", size_px)
     lines = []
     for paragraph in text.split("\n"):
         words = paragraph.split()
         if not words:
             lines.append("")
             continue
-        line = words[0]
+        line, width = words[0], word_width(words[0], size_px)
         for word in words[1:]:
-            if line_width(line + " " + word, size_px) <= max_width:
-                line += " " + word
+            extra = space + word_width(word, size_px)
+            if width + extra <= max_width - 2:
+                line, width = line + " " + word, width + extra
             else:
                 lines.append(line)
-                line = word
+                line, width = word, word_width(word, size_px)
         lines.append(line)
-    return lines
+    return tuple(lines)
