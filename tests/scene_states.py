@@ -137,4 +137,5 @@ LESSON_GOLDENS = {
     "lesson_11_exercise_rodrigues": ("lessons/11_exercise_rodrigues.py", 0),
     "lesson_12_exercise_matrix_log": ("lessons/12_exercise_matrix_log.py", 0),
     "lesson_13_exercise_slerp": ("lessons/13_exercise_slerp.py", 0),
+    "lesson_14_exercise_euler_angles": ("lessons/14_exercise_euler_angles.py", 1),
 }

@@ -19,7 +19,7 @@ from viewer.lesson_player import LessonPlayer
 from viewer.session import Session
 
 FILES = {"rodrigues": "lessons/11_exercise_rodrigues.py", "matrix_log": "lessons/12_exercise_matrix_log.py",
-         "slerp": "lessons/13_exercise_slerp.py"}
+         "slerp": "lessons/13_exercise_slerp.py", "euler_zyx": "lessons/14_exercise_euler_angles.py"}
 
 SOLUTIONS = {
     "rodrigues": """
@@ -46,6 +46,12 @@ SOLUTIONS = {
             q = (1 - t) * q0 + t * q1
             return q / np.linalg.norm(q)
         return (np.sin((1 - t) * W) * q0 + np.sin(t * W) * q1) / np.sin(W)
+    """,
+    "euler_zyx": """
+        pitch = -np.arcsin(np.clip(R[2, 0], -1, 1))
+        if abs(R[2, 0]) < 1 - 1e-12:
+            return np.array([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])
+        return np.array([np.arctan2(-R[0, 1], R[1, 1]), pitch, 0.0])  # the lock: roll = 0
     """,
 }
 
@@ -94,6 +100,15 @@ WRONG = [
         return (np.sin((1 - t) * W) * q0 + np.sin(t * W) * q1) / np.sin(W)
      """, "almost equal ends (1e-9 rad apart), t = 0.5", "fall back to (normalised) lerp"),
     ("slerp", "return (1 - t) * q0 + t * q1", "a big turn, 160 deg about z, t = 0.3", "plain lerp"),
+    ("euler_zyx", """
+        return np.array([np.arctan2(R[1, 0], R[0, 0]), -np.arcsin(R[2, 0]), np.arctan2(R[2, 1], R[2, 2])])
+     """, "gimbal lock: pitch 90 (any yaw and roll with the same yaw - roll)", "choose roll = 0"),
+    ("euler_zyx", SOLUTIONS["euler_zyx"].replace("return np.array([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])",
+                                                 "return np.degrees([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])"),
+     "(40, -20, 75) deg", "in degrees"),
+    ("euler_zyx", SOLUTIONS["euler_zyx"].replace("return np.array([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])",
+                                                 "return np.array([np.arctan2(R[2, 1], R[2, 2]), pitch, np.arctan2(R[1, 0], R[0, 0])])"),
+     "(40, -20, 75) deg", "order (roll, pitch, yaw)"),
     ("slerp", SOLUTIONS["slerp"].replace("np.sin((1 - t) * W) * q0 + np.sin(t * W) * q1",
                                          "np.sin(t * W) * q0 + np.sin((1 - t) * W) * q1"),
      "t = 0 gives q0", "t runs backwards"),
@@ -183,6 +198,11 @@ def test_answers_are_compared_as_rotations():
     assert judge(slerp, ends, -q).passed                       # q and -q: one orientation
     assert "not unit" in judge(slerp, ends, 2 * q).message
     assert "(x, y, z, w) order" in judge(slerp, ends, np.roll(q, -1)).message
+    euler = EXERCISES["euler_zyx"]
+    lock = Case("lock", (rot.euler_to_matrix(np.radians([40, 90, 25]), "ZYX"),))
+    for angles in ([40, 90, 25], [15, 90, 0], [-5, 90, -20]):  # one matrix: every split of yaw - roll is right
+        assert judge(euler, lock, np.radians(angles)).passed, angles
+    assert not judge(euler, lock, np.radians([40, 90, 0])).passed
 
 
 def test_the_exercise_step_draws_the_students_answer_beside_the_reference(tmp_path, headless):

@@ -380,10 +380,14 @@ def test_a_broken_lesson_exits_2_with_file_line_and_message_on_one_line(lesson_f
     (["--snapshot", "out", "--step", "2"], "--step, --seconds and --fps go with --record"),
     (["--record", "/no/such/folder/x.gif", "--step", "1"], "the folder /no/such/folder does not exist"),
 ])
-def test_bad_export_options_exit_2_with_one_line(lesson_file, tmp_path, args, message):
-    result = run_viewer("lesson", lesson_file, *args, cwd=tmp_path)
-    assert result.returncode == 2 and message in result.stderr and result.stderr.count("\n") == 1, result.stderr
-    assert not (tmp_path / "x.gif").exists()
+def test_bad_export_options_exit_2_with_one_line(lesson_file, tmp_path, args, message, capsys, monkeypatch):
+    from viewer.cli import main
+
+    monkeypatch.chdir(tmp_path)  # the subprocess tests above run the same main(); these fail before any GL
+    assert main(["lesson", str(lesson_file), *args]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1, err
+    assert not (tmp_path / "x.gif").exists() and not (tmp_path / "out").exists()
 
 
 def test_running_a_lesson_file_as_a_script_is_the_lesson_command(tmp_path):

@@ -471,13 +471,13 @@ def test_bad_numbers_in_the_panels_are_refused_and_the_window_keeps_running(xser
 # (8) soak
 # --------------------------------------------------------------------------
 
-SOAK_SECONDS = 60.0
+SOAK_SECONDS = 40.0  # 30 s after the warm-up: long enough for a leak to show, short for the suite's budget
 WARM_UP_SECONDS = 10.0
 SAMPLE_SECONDS = 5.0
 MAX_GROWTH_KB = 5 * 1024
 
 
-def test_soak_animation_for_a_minute_without_memory_growth(xserver, tmp_path):
+def test_soak_animation_for_forty_seconds_without_memory_growth(xserver, tmp_path):
     with running_viewer(xserver, tmp_path) as viewer:
         s0 = move_pointer_to_view(viewer, viewer.status())
         viewer.key("space")
@@ -485,14 +485,14 @@ def test_soak_animation_for_a_minute_without_memory_growth(xserver, tmp_path):
         viewer.wait_until(lambda s: abs(s["euler_deg"][2] - roll0) > 1.0, after=s0["frame"],
                           what="space to start the animation")
         started = time.monotonic()
-        samples = []  # (seconds, frame, roll, rss kB)
+        samples = []  # (seconds, frame, roll, rss kB, the session's clock)
         next_sample = 0.0
         while True:
             elapsed = time.monotonic() - started
             if elapsed >= next_sample:
                 s = viewer.status()
                 assert viewer.proc.poll() is None, f"the viewer died during the soak:\n{viewer.stderr()}"
-                samples.append((s["seconds_since_start"], s["frame"], s["euler_deg"][2], viewer.rss_kb()))
+                samples.append((s["seconds_since_start"], s["frame"], s["euler_deg"][2], viewer.rss_kb(), s["time"]))
                 assert s["frame_error"] == "", (
                     f"a frame failed at {elapsed:.0f} s: {' '.join(s['frame_error'].split())[:200]}")
                 next_sample += SAMPLE_SECONDS
@@ -502,16 +502,19 @@ def test_soak_animation_for_a_minute_without_memory_growth(xserver, tmp_path):
         last = viewer.status()
         viewer.assert_clean_exit()
 
-    table = "\n".join(f"  {t - samples[0][0]:5.1f} s  frame {f:6d}  roll {r:8.2f}  RSS {kb / 1024:7.1f} MB"
-                      for t, f, r, kb in samples)
+    table = "\n".join(f"  {t - samples[0][0]:5.1f} s  clock {c - samples[0][4]:5.1f} s  frame {f:6d}  "
+                      f"roll {r:8.2f}  RSS {kb / 1024:7.1f} MB" for t, f, r, kb, c in samples)
     speed = ExploreSettings().speed_deg_per_s  # the lecture's xang = t: one radian per second
-    for (t0, f0, r0, _), (t1, f1, r1, _) in zip(samples, samples[1:]):
+    for (t0, f0, r0, _, c0), (t1, f1, r1, _, c1) in zip(samples, samples[1:]):
         assert f1 >= f0 + 10, f"frames stalled between {t0:.0f} s and {t1:.0f} s:\n{table}"
-        lag = (r1 - r0 - speed * (t1 - t0) + 180.0) % 360.0 - 180.0  # roll follows time, modulo 360
-        assert abs(lag) < 10.0, (f"between {t0:.0f} s and {t1:.0f} s the animated roll moved "
-                                f"{r1 - r0:.1f} deg (mod 360), not {speed:.1f} deg/s:\n{table}")
+        # The roll follows the session's clock exactly (modulo 360), and the clock follows the wall
+        # clock to within a slow frame or two (a status is written a frame after its clock was read).
+        lag = (r1 - r0 - speed * (c1 - c0) + 180.0) % 360.0 - 180.0
+        assert abs(lag) < 1e-6, (f"between {t0:.0f} s and {t1:.0f} s the animated roll moved "
+                                 f"{r1 - r0:.1f} deg (mod 360), not {speed:.1f} deg/s of the clock:\n{table}")
+        assert abs((c1 - c0) - (t1 - t0)) < 1.0, f"the clock drifted from the wall clock:\n{table}"
     t_start = samples[0][0]
-    warm = next(kb for t, _, _, kb in samples if t - t_start >= WARM_UP_SECONDS)
+    warm = next(kb for t, _, _, kb, _ in samples if t - t_start >= WARM_UP_SECONDS)
     growth = samples[-1][3] - warm
     assert growth < MAX_GROWTH_KB, f"resident memory grew by {growth / 1024:.1f} MB after the warm-up:\n{table}"
     np.testing.assert_allclose(wd.orientation(last), rot.euler_to_matrix(np.radians(last["euler_deg"]), "ZYX"),

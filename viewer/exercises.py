@@ -185,6 +185,13 @@ def _rodrigues_without_outer(axis, angle):
     return np.cos(angle) * np.eye(3) + np.sin(angle) * rot.skew(_unit(axis))
 
 
+def _exact_lock(yaw_deg, pitch_deg, roll_deg):
+    """Rz(yaw) Ry(+-90) Rx(roll) with the exact zeros a hand-built matrix has (cos 90 is 0 here, not 6e-17)."""
+    s = np.sign(pitch_deg)
+    Ry = np.array([[0.0, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, 0.0]])
+    return rot.rot_z(np.radians(yaw_deg)) @ Ry @ rot.rot_x(np.radians(roll_deg))
+
+
 def _euler_degrees(R):
     return np.degrees(rot.matrix_to_euler(R, "ZYX"))
 
@@ -309,10 +316,10 @@ EXERCISES["euler_zyx"] = Exercise(
         Case("(-150, 60, -100) deg: yaw beyond 90", (rot.euler_to_matrix(np.radians([-150, 60, -100]), "ZYX"),)),
         Case("the identity", (np.eye(3),)),
         Case("gimbal lock: pitch 90 (any yaw and roll with the same yaw - roll)",
-             (rot.euler_to_matrix(np.radians([40, 90, 25]), "ZYX"),),
+             (_exact_lock(40, 90, 25),),
              "at pitch = +-90 deg cos(pitch) = 0 and atan2 of two zeros gives nothing: choose roll = 0 and find "
              "yaw from the other entries (only yaw - roll, or yaw + roll at -90, is fixed)"),
-        Case("gimbal lock: pitch -90", (rot.euler_to_matrix(np.radians([10, -90, 30]), "ZYX"),),
+        Case("gimbal lock: pitch -90", (_exact_lock(10, -90, 30),),
              "at pitch = +-90 deg cos(pitch) = 0: choose roll = 0 and find yaw from the other entries"),
     ),
     mistakes=(
