@@ -374,7 +374,6 @@ def test_a_broken_lesson_exits_2_with_file_line_and_message_on_one_line(lesson_f
 
 @pytest.mark.parametrize("args, message", [
     (["--record", "x.gif"], "--record needs --step N"),
-    (["--record", "x.gif", "--step", "9"], "--step must be from 1 to 3"),
     (["--record", "x.gif", "--step", "1", "--fps", "80"], "--fps must be from 1 to 50"),
     (["--fps", "10"], "--seconds and --fps go with --record"),
     (["--snapshot", "out", "--step", "2"], "--step, --seconds and --fps go with --record"),
@@ -383,11 +382,19 @@ def test_a_broken_lesson_exits_2_with_file_line_and_message_on_one_line(lesson_f
 def test_bad_export_options_exit_2_with_one_line(lesson_file, tmp_path, args, message, capsys, monkeypatch):
     from viewer.cli import main
 
-    monkeypatch.chdir(tmp_path)  # the subprocess tests above run the same main(); these fail before any GL
+    # In-process: these fail before any GL context is made (a second EGL context made and
+    # released in this process would take the tests' shared one down with it).
+    monkeypatch.chdir(tmp_path)
     assert main(["lesson", str(lesson_file), *args]) == 2
     err = capsys.readouterr().err
     assert message in err and err.count("\n") == 1, err
     assert not (tmp_path / "x.gif").exists() and not (tmp_path / "out").exists()
+
+
+def test_recording_a_step_the_lesson_does_not_have_exits_2(lesson_file, tmp_path):
+    result = run_viewer("lesson", lesson_file, "--record", "x.gif", "--step", 9, cwd=tmp_path)
+    assert result.returncode == 2 and result.stderr == f"error: {lesson_file}: --step must be from 1 to 3, got 9\n"
+    assert not (tmp_path / "x.gif").exists()
 
 
 def test_running_a_lesson_file_as_a_script_is_the_lesson_command(tmp_path):
