@@ -103,18 +103,27 @@ def test_presenter_keys_step_through_and_a_broken_save_is_shown_then_fixed_at_th
         assert step_of(status) == 1 and status["state"]["camera"] == camera
         assert status["euler_deg"][0] == pytest.approx(25)
         assert red_caption_pixels(viewer.capture(), status) < 20
-        viewer.assert_clean_exit()
 
-
-def test_a_step_that_raises_keeps_the_window_running(xserver, tmp_path):
-    path = tmp_path / "lesson.py"
-    path.write_text(LESSON.replace('s.euler("ZYX", 30, 0, 0)', "s.euler('ZYX', 30, 0, 0) / 0"), encoding="utf-8")
-    with lesson_window(xserver, tmp_path, "lesson", "lesson.py", "--step", "3", "--size", "900x600") as viewer:
-        status = viewer.wait_until(lambda s: "TypeError" in s["lesson"]["error"], after=0, what="the step's error")
+        # A step that raises: its error shows, the window runs on, the step before still works.
+        path.write_text(LESSON.replace('s.euler("ZYX", 30, 0, 0)', "s.euler('ZYX', 30, 0, 0) / 0"), encoding="utf-8")
+        viewer.wait_until(lambda s: s["lesson"]["message"] != status["lesson"]["message"], after=viewer.frame(),
+                          what="the second save to reload")
+        frame = viewer.frame()
+        viewer.key("Right")
+        status = viewer.wait_until(lambda s: "TypeError" in s["lesson"]["error"], after=frame, what="the step's error")
         line = LESSON.splitlines().index('    s.euler("ZYX", 30, 0, 0)') + 1
-        assert status["lesson"]["error"].startswith(f"lesson.py, line {line}: ")
+        assert step_of(status) == 2 and status["lesson"]["error"].startswith(f"lesson.py, line {line}: ")
         frame = viewer.frame()
         viewer.key("Left")
-        status = viewer.wait_until(lambda s: step_of(s) == 1 and not s["lesson"]["error"], after=frame,
-                                   what="the step before to show")
+        viewer.wait_until(lambda s: step_of(s) == 1 and not s["lesson"]["error"], after=frame,
+                          what="the step before to show")
         viewer.assert_clean_exit()
+
+
+def test_a_lesson_window_opens_at_the_step_asked_for(xserver, tmp_path):
+    (tmp_path / "lesson.py").write_text(LESSON, encoding="utf-8")
+    with lesson_window(xserver, tmp_path, "lesson", "lesson.py", "--step", "3", "--size", "640x400",
+                       "--exit-after-frames", "4") as viewer:
+        status = viewer.wait_until(lambda s: True, after=0, min_frames=1, what="a frame")
+        assert step_of(status) == 2 and status["euler_deg"][0] == pytest.approx(30)
+        assert viewer.proc.wait(30) == 0
