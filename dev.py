@@ -1,15 +1,16 @@
 #!/usr/bin/env python3
-"""The project's two commands, for a fresh machine that has only python3.
+"""The project's two commands, for a fresh machine that has only Python.
 
     python3 dev.py run  [viewer arguments...]   run the viewer (python -m viewer ...)
     python3 dev.py test [pytest arguments...]   run the whole test suite
 
-Both create (or reuse) the virtual environment ``.venv`` beside this file and
-install the project into it (editable, so edits take effect at once); the
-install is redone only when pyproject.toml changes.  ``test`` also installs
-the test extra and, on Debian/Ubuntu as root, the system OpenGL/EGL/Xvfb
-packages that the rendering and window tests need.
-Uses the standard library only.
+(On Windows: ``py dev.py run`` / ``py dev.py test``.)  Both create (or reuse)
+the virtual environment ``.venv`` beside this file and install the project
+into it (editable, so edits take effect at once); the install is redone only
+when pyproject.toml changes.  ``test`` also installs the test extra and, on
+Debian/Ubuntu as root, the system OpenGL/EGL/Xvfb packages that the
+rendering and window tests need; elsewhere it says what, if anything, to
+install.  Uses the standard library only.
 """
 
 import hashlib
@@ -69,6 +70,27 @@ def venv_python():
     return VENV / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
 
 
+def system_name():
+    """The system: "linux", "darwin" or "win32" (as viewer.gl_platform counts them)."""
+    if sys.platform.startswith("darwin"):
+        return "darwin"
+    if sys.platform.startswith(("win32", "cygwin")):
+        return "win32"
+    return "linux"
+
+
+#: What the tests need from the system where dev.py cannot install it, per system.
+SYSTEM_NOTES = {
+    "darwin": "macOS has what the tests need (OpenGL through CGL); the window tests drive an X server "
+              "(Xvfb, xdotool) and are left out on macOS",
+    "win32": "Windows needs a graphics driver with OpenGL 3.3 (or Mesa's opengl32.dll from mesa-dist-win); "
+             "the window tests drive an X server (Xvfb, xdotool) and are left out on Windows",
+    "linux": "install Mesa's EGL and OpenGL drivers, the X11 libraries GLFW loads, Xvfb, xdotool and "
+             "ImageMagick with your system's package manager (on Debian/Ubuntu: "
+             "apt-get install " + " ".join(SYSTEM_PACKAGES) + ")",
+}
+
+
 def ensure_venv():
     if venv_python().exists():
         return
@@ -82,8 +104,9 @@ def ensure_venv():
         shutil.rmtree(VENV, ignore_errors=True)
         if run([sys.executable, "-m", "venv", VENV]).returncode == 0:
             return
-    sys.exit("dev.py: could not create a virtual environment. On Debian/Ubuntu install it with "
-             "'sudo apt-get install python3-venv' and try again.")
+    hint = ("On Debian/Ubuntu install it with 'sudo apt-get install python3-venv' and try again."
+            if system_name() == "linux" else "Install Python from python.org (it includes venv) and try again.")
+    sys.exit(f"dev.py: could not create a virtual environment. {hint}")
 
 
 def ensure_installed(extra):
@@ -102,6 +125,10 @@ def ensure_installed(extra):
 
 
 def ensure_system_packages():
+    system = system_name()
+    if system != "linux" or not shutil.which("dpkg-query"):
+        say(SYSTEM_NOTES[system])  # not Debian/Ubuntu: say what is needed, install nothing
+        return
     missing = missing_debian_packages(SYSTEM_PACKAGES)
     if not missing:
         return

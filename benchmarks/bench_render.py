@@ -25,7 +25,7 @@ import time
 import numpy as np
 
 from viewer import rotations as rot
-from viewer.headless import create_egl_context
+from viewer.headless import create_headless_context
 from viewer import modes
 from viewer.render import OffscreenTarget, SceneRenderer
 from viewer.state import ViewerState
@@ -43,7 +43,7 @@ def _moving_state(mode, i):
 
 
 def frame_times(frames, readback, mode):
-    ctx = create_egl_context()
+    ctx = create_headless_context()
     scene = SceneRenderer(ctx)
     target = OffscreenTarget(ctx, (1280, 720), samples=4)
     times = []

@@ -16,6 +16,18 @@ settings.register_profile("dev", max_examples=1000, deadline=None)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 
 
+# The window tests drive an X server (Xvfb, xdotool, ImageMagick), which exists on Linux only.  On
+# macOS and Windows they are left out, and the run's header says so; on Linux they never are
+# (without Xvfb they fail, saying what to install).
+X_SERVER_TESTS = ["test_window_e2e.py", "test_lesson_window.py", "test_window_frame_errors.py"]
+collect_ignore = [] if sys.platform.startswith("linux") else X_SERVER_TESTS
+
+
+def pytest_report_header(config):
+    if collect_ignore:
+        return f"left out on {sys.platform}: {', '.join(collect_ignore)} (they need an X server: Linux only)"
+
+
 def pytest_addoption(parser):
     parser.addoption("--update-snapshots", action="store_true",
                      help="rewrite the golden images in tests/snapshots/ from the current renderer")

@@ -14,7 +14,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Optional
 
-from . import keys, orbit
+from . import gl_platform, keys, orbit
 from .session import Session
 from .state import StateError, ViewerState, load_state, save_state, state_to_dict, write_atomically
 
@@ -41,10 +41,9 @@ class WindowOptions:
 
 
 def _import_glfw():
-    # The X11 build of GLFW keeps Wayland desktops and CI on the same code path;
-    # PyOpenGL (imgui's renderer) must then use GLX, the API of GLFW's context.
-    variant = os.environ.setdefault("PYGLFW_LIBRARY_VARIANT", "x11")
-    os.environ["PYOPENGL_PLATFORM"] = "egl" if variant == "wayland" else "glx"  # not inherited: decided here
+    # GLFW's build and PyOpenGL's platform (imgui's renderer) must match the
+    # window's context: viewer.gl_platform decides, before either is imported.
+    gl_platform.use_for_window(gl_platform.current())
     import glfw
     return glfw
 
@@ -58,12 +57,14 @@ def create_window(glfw, options):
     if not glfw.init():
         code, description = glfw.get_error()
         description = description.decode() if isinstance(description, bytes) else description
-        hint = ""
-        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-            hint = " No display was found (DISPLAY is not set)."
+        platform = gl_platform.current()
+        if platform.system == "linux":
+            hint = "" if platform.has_display else " No display was found (DISPLAY is not set)."
+            hint += " Run the viewer on a desktop, or under a virtual display (xvfb-run -a python -m viewer),"
+        else:
+            hint = " Run the viewer from a desktop session (not over plain ssh), with a current graphics driver,"
         raise WindowUnavailable(
-            f"cannot open a window: GLFW could not start ({description}).{hint} Run the viewer on a "
-            f"desktop, or under a virtual display (xvfb-run -a python -m viewer), or render without "
+            f"cannot open a window: GLFW could not start ({description}).{hint} or render without "
             f"a window: python -m viewer snapshot --out view.png")
     glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
     glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
@@ -102,11 +103,17 @@ def key_name(glfw, key):
             glfw.KEY_PAGE_DOWN: "page_down", glfw.KEY_HOME: "home"}.get(key)
 
 
+def shortcut_mods(glfw, platform):
+    """The GLFW modifier bits that count as "ctrl" in the key table: ctrl, and cmd (super) on macOS."""
+    return glfw.MOD_CONTROL | (glfw.MOD_SUPER if platform.shortcut == "cmd" else 0)
+
+
 class ViewerWindow:
     """One window: owns the GL context, the scene renderer, imgui and the input state."""
 
     def __init__(self, state, options):
         self.glfw = glfw = _import_glfw()  # first: it decides PyOpenGL's platform for imgui
+        self.gl_platform = gl_platform.current()
         self.options = options
         self.session = Session(state)
         self.window = create_window(glfw, options)
@@ -227,7 +234,7 @@ class ViewerWindow:
             return
         name = key_name(glfw, key)
         if name:
-            keys.press(self.ui, name, ctrl=mods & glfw.MOD_CONTROL, shift=mods & glfw.MOD_SHIFT)
+            keys.press(self.ui, name, ctrl=mods & shortcut_mods(glfw, self.gl_platform), shift=mods & glfw.MOD_SHIFT)
 
     # -- host actions ----------------------------------------------------------------
 

@@ -1,6 +1,8 @@
-"""Headless rendering through EGL: no display, no window, no GPU needed.
+"""Headless rendering: no display, no window, no GPU needed.
 
-On machines without a GPU, Mesa's llvmpipe renders in software; its output is
+The context is EGL on Linux and moderngl's native standalone context on
+macOS (CGL) and Windows (WGL); viewer.gl_platform decides.  On machines
+without a GPU, Mesa's llvmpipe renders in software; its output is
 the same picture the window shows, because both drive a viewer.session.Session
 and hand its scene description to the same ``SceneRenderer.render``.  A
 state is drawn at any time t: the session is advanced by t seconds first
@@ -9,10 +11,10 @@ state is drawn at any time t: the session is advanced by t seconds first
 
 import io
 import os
-import sys
 
 import numpy as np
 
+from . import gl_platform
 from .render import OffscreenTarget, SceneRenderer
 from .session import session_at
 from .state import write_atomically
@@ -21,35 +23,44 @@ from .state import write_atomically
 EGL_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2"
 
 
+#: What to do when no headless context can be made, per system.
+HEADLESS_HELP = {
+    "linux": f"Install Mesa's EGL and OpenGL drivers, on Debian/Ubuntu: sudo apt-get install {EGL_PACKAGES}",
+    "darwin": "OpenGL comes with macOS (up to 4.1); run from a logged-in desktop session, not over plain ssh",
+    "win32": "Install your graphics card's driver (Windows' basic display driver has no OpenGL 3.3), or put "
+             "Mesa's opengl32.dll for Windows (the mesa-dist-win project) next to python.exe",
+}
+
+
 class HeadlessUnavailable(RuntimeError):
-    """No EGL/OpenGL 3.3 context could be made; the message says what to install."""
+    """No OpenGL 3.3 context could be made without a window; the message says what to install."""
 
 
-def create_egl_context():
-    """A standalone moderngl context (OpenGL >= 3.3 core) through EGL.
+def create_headless_context(platform=None):
+    """A standalone moderngl context (OpenGL >= 3.3 core) of the system's headless kind.
 
-    ``ROTATION_VIEWER_LIBEGL`` may name the EGL library to load (default:
-    the system's libEGL.so.1).
+    On Linux it is EGL; ``ROTATION_VIEWER_LIBEGL`` may name the EGL library
+    to load (default: the system's libEGL.so.1).
     """
     import moderngl
 
-    options = {}
-    if os.environ.get("ROTATION_VIEWER_LIBEGL"):
+    platform = platform or gl_platform.current()
+    options = {"backend": platform.headless_backend} if platform.headless_backend else {}
+    if platform.headless_backend == "egl" and os.environ.get("ROTATION_VIEWER_LIBEGL"):
         options["libegl"] = os.environ["ROTATION_VIEWER_LIBEGL"]
     try:
-        return moderngl.create_context(standalone=True, backend="egl", require=330, **options)
+        return moderngl.create_context(standalone=True, require=330, **options)
     except Exception as exc:  # glcontext raises plain Exceptions for missing libraries
         raise HeadlessUnavailable(
-            f"could not create a headless OpenGL 3.3 context through EGL ({exc}). "
-            f"Install Mesa's EGL and OpenGL drivers, on Debian/Ubuntu: "
-            f"sudo apt-get install {EGL_PACKAGES}") from None
+            f"could not create a headless OpenGL 3.3 context through {platform.headless_name} ({exc}). "
+            f"{HEADLESS_HELP[platform.system]}") from None
 
 
 class HeadlessRenderer:
     """Renders ViewerStates to (H, W, 3) uint8 arrays in an EGL context of its own."""
 
     def __init__(self, ctx=None):
-        self.ctx = ctx or create_egl_context()
+        self.ctx = ctx or create_headless_context()
         try:
             self.renderer = SceneRenderer(self.ctx)
         except Exception:
@@ -84,12 +95,12 @@ class HeadlessRenderer:
         return target.read_rgb()
 
     def _render_with_panels(self, session, size):
-        # PyOpenGL (used by imgui's renderer) must talk to the EGL context we made.
-        if "OpenGL" not in sys.modules:
-            os.environ["PYOPENGL_PLATFORM"] = "egl"
-        elif os.environ.get("PYOPENGL_PLATFORM") != "egl":
-            raise HeadlessUnavailable("PyOpenGL was already loaded for another platform; headless "
-                                      "panels need PYOPENGL_PLATFORM=egl set before it is imported")
+        # PyOpenGL (used by imgui's renderer) must talk to the context we made.
+        platform = gl_platform.current()
+        conflict = gl_platform.pyopengl_conflict(platform)
+        if conflict:
+            raise HeadlessUnavailable(conflict)
+        gl_platform.use_for_headless(platform)
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
         from .ui.host import WindowFrame, create_imgui, destroy_imgui, draw_frame_ui

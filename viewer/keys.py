@@ -23,7 +23,7 @@ class KeyBinding:
     label: str           # how the help overlay writes the keys
     does: str            # what it does, for the help overlay
     action: Callable     # (ui, key, shift) -> None
-    ctrl: Optional[bool] = None   # True: only with ctrl held; False: only without; None: either
+    ctrl: Optional[bool] = None   # True: only with ctrl (cmd on macOS) held; False: only without; None: either
 
 
 # Mouse input is handled by the window itself; listed here so the help shows it.
@@ -119,14 +119,17 @@ def bindings(mode, lesson=False):
     return (LESSON_KEYS if lesson else ()) + CAMERA_KEYS + tuple(mode.keys) + ORIENTATION_KEYS + CLASSROOM_KEYS
 
 
-def help_rows(mode, lesson=False):
-    """(keys, what they do) rows for the help overlay: the mouse, then every key binding."""
+def help_rows(mode, lesson=False, shortcut="ctrl"):
+    """(keys, what they do) rows for the help overlay: the mouse, then every key binding.
+
+    ``shortcut`` is how the user's system names the modifier ("cmd" on macOS).
+    """
     rows, taken = [], set()
     for b in bindings(mode, lesson):  # a key the lesson took is not listed again for the mode
         free = [k for k in b.keys if (k, b.ctrl) not in taken]
         taken.update((k, b.ctrl) for k in b.keys)
         if free:
-            rows.append((b.label, b.does))
+            rows.append((b.label.replace("ctrl+", f"{shortcut}+"), b.does))
     return MOUSE_HELP + tuple(rows)
 
 

@@ -17,7 +17,7 @@ from typing import Callable, Optional
 
 from imgui_bundle import imgui
 
-from .. import keys, modes
+from .. import gl_platform, keys, modes
 from ..session import Session
 from ..state import UI_SCALE_RANGE
 from .style import GRAY, RED, wrapped
@@ -123,10 +123,11 @@ def classroom_panel(ui):
         ui.show_help = not ui.show_help
     _, ui.state_path = imgui.input_text("state file", ui.state_path)
     if actions.save_state and actions.load_state:
-        if imgui.button("save (ctrl+S)"):
+        shortcut = gl_platform.current().shortcut
+        if imgui.button(f"save ({shortcut}+S)"):
             actions.save_state(ui.state_path)
         imgui.same_line()
-        if imgui.button("load (ctrl+O)"):
+        if imgui.button(f"load ({shortcut}+O)"):
             actions.load_state(ui.state_path)
     wrapped(GRAY, ui.message)
 
@@ -171,7 +172,8 @@ def help_overlay(ui):
     opened, keep = imgui.begin("Keys", True, imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_collapse)
     if opened:
         if imgui.begin_table("keys", 2):
-            for key, meaning in keys.help_rows(ui.session.mode, ui.session.lesson is not None):
+            for key, meaning in keys.help_rows(ui.session.mode, ui.session.lesson is not None,
+                                               gl_platform.current().shortcut):
                 imgui.table_next_row()
                 imgui.table_next_column()
                 imgui.text(key)
