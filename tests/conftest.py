@@ -9,6 +9,8 @@ from subprocess_env import REPO_ROOT
 # The tests import this checkout's viewer, installed (editable) or not.
 sys.path.insert(0, str(REPO_ROOT))
 
+from viewer import gl_platform  # noqa: E402
+
 # "ci" (the default) is reproducible: the same examples every run, no example database.
 # HYPOTHESIS_PROFILE=dev runs more random examples while you work on the code.
 settings.register_profile("ci", max_examples=150, deadline=None, derandomize=True, database=None)
@@ -20,7 +22,7 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 # macOS and Windows they are left out, and the run's header says so; on Linux they never are
 # (without Xvfb they fail, saying what to install).
 X_SERVER_TESTS = ["test_window_e2e.py", "test_lesson_window.py", "test_window_frame_errors.py"]
-collect_ignore = [] if sys.platform.startswith("linux") else X_SERVER_TESTS
+collect_ignore = [] if gl_platform.current().system == "linux" else X_SERVER_TESTS
 
 
 def pytest_report_header(config):

@@ -23,6 +23,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from viewer import gl_platform
+
 from subprocess_env import viewer_env
 
 
@@ -30,6 +32,9 @@ from subprocess_env import viewer_env
 EULER_ORDERS = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ")
 EGL_PACKAGES = ("libegl1", "libegl-mesa0", "libgl1-mesa-dri")
 NO_EGL = {"ROTATION_VIEWER_LIBEGL": "/nonexistent/libEGL.so.1"}
+# A missing EGL library can only be faked where EGL is the headless context (Linux; CI runs there).
+EGL_ONLY = pytest.mark.skipif(gl_platform.current().headless_backend != "egl",
+                              reason="headless rendering here is not EGL (macOS: CGL, Windows: WGL)")
 SMALL = "160x120"  # for comparisons: the context set-up, not the pixel count, costs the time
 COS45 = repr(math.cos(math.radians(45)))
 SIN45 = repr(math.sin(math.radians(45)))
@@ -330,6 +335,7 @@ def test_unwritable_save_state_leaves_no_png(tmp_path):
     assert_clean_error(result, out, "cannot write", "state.json")
 
 
+@EGL_ONLY
 def test_no_egl_says_what_to_install(tmp_path):
     out = tmp_path / "out.png"
     result = run_viewer("snapshot", "--out", out, cwd=tmp_path, extra_env=NO_EGL)
@@ -341,7 +347,7 @@ def test_no_egl_says_what_to_install(tmp_path):
 # --------------------------------------------------------------------------
 
 @pytest.mark.parametrize("args, extra_env", [
-    pytest.param((), NO_EGL, id="no-egl"),
+    pytest.param((), NO_EGL, id="no-egl", marks=EGL_ONLY),
     pytest.param(("--state", "bad.json"), None, id="bad-state-file"),
     pytest.param(("--quat", "0", "0", "0", "0"), None, id="zero-quaternion"),
 ])

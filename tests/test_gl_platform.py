@@ -5,6 +5,7 @@ system's name and the environment, and dev.py's commands are recorded, not run.
 """
 
 import importlib.util
+import os
 import re
 import subprocess
 import sys
@@ -31,12 +32,41 @@ LINUX_WAYLAND = {"WAYLAND_DISPLAY": "wayland-0", "DISPLAY": ":0", "PYGLFW_LIBRAR
     ("darwin", {}, ("darwin", None, None, None, None, "cmd", True)),
     ("darwin", {"PYGLFW_LIBRARY_VARIANT": "x11"}, ("darwin", None, None, None, None, "cmd", True)),
     ("win32", {}, ("win32", None, None, None, None, "ctrl", True)),
-    ("cygwin", {}, ("win32", None, None, None, None, "ctrl", True)),
+    ("cygwin", LINUX_X11, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),  # an X11 Unix, like the BSDs
 ])
 def test_the_decision_for_each_system(platform, environ, expected):
     decided = gl_platform.decide(platform, environ)
     assert (decided.system, decided.glfw_variant, decided.window_pyopengl, decided.headless_backend,
             decided.headless_pyopengl, decided.shortcut, decided.has_display) == expected
+
+
+def test_one_glfw_library_and_display_scaling_where_each_system_needs_them():
+    mac, windows, linux = (gl_platform.decide(p, LINUX_X11) for p in ("darwin", "win32", "linux"))
+    assert mac.glfw_from_imgui_bundle and windows.glfw_from_imgui_bundle and not linux.glfw_from_imgui_bundle
+    assert not mac.scale_panels and windows.scale_panels and linux.scale_panels  # Retina is in the framebuffer
+
+
+@pytest.mark.parametrize("environ, hint", [
+    ({}, "No display was found (DISPLAY is not set)."),
+    ({"WAYLAND_DISPLAY": "wayland-0"}, "set PYGLFW_LIBRARY_VARIANT=wayland"),
+    ({"PYGLFW_LIBRARY_VARIANT": "wayland", "DISPLAY": ":0"}, "(WAYLAND_DISPLAY is not set)"),
+    (LINUX_X11, ""),
+])
+def test_without_a_display_linux_says_which_variable_it_looked_at(environ, hint):
+    decided = gl_platform.decide("linux", environ)
+    assert (hint in decided.display_hint) if hint else decided.display_hint == ""
+    assert decided.has_display == (hint == "")
+
+
+def test_the_panels_grow_with_the_display_scaling():
+    from viewer.session import Session
+    from viewer.ui.panels import PANEL_WIDTH, UIContext
+
+    ui = UIContext(session=Session())
+    ui.state.display.ui_scale = 1.5
+    ui.content_scale = 2.0  # Windows at 200 %
+    assert ui.text_scale == 3.0 and ui.panel_width() == PANEL_WIDTH * 3.0
+    assert ui.state.display.ui_scale == 1.5  # the state file keeps the instructor's own choice
 
 
 @pytest.mark.parametrize("platform", ["darwin", "win32"])
@@ -77,7 +107,7 @@ def test_no_other_module_reads_or_sets_the_platform_variables():
 
 @pytest.mark.parametrize("platform, kwargs, words", [
     ("darwin", {}, ["CGL", "comes with macOS"]),
-    ("win32", {}, ["WGL", "graphics card's driver", "mesa-dist-win"]),
+    ("win32", {}, ["WGL", "graphics card's driver", "GLCONTEXT_WIN_LIBGL", "mesa-dist-win"]),
     ("linux", {"backend": "egl"}, ["EGL", "apt-get install libegl1"]),
 ])
 def test_the_headless_context_is_the_systems_own_and_its_failure_says_what_to_do(monkeypatch, platform, kwargs, words):
@@ -123,7 +153,7 @@ for module in ("glfw", "OpenGL", "imgui_bundle"):
     assert module not in sys.modules, module + " was imported before a window was asked for"
 for name in ("PYOPENGL_PLATFORM", "PYGLFW_LIBRARY_VARIANT"):
     assert name not in os.environ, name
-maps = open("/proc/self/maps").read()
+maps = open("/proc/self/maps").read() if os.path.exists("/proc/self/maps") else ""  # Linux shows what is loaded
 loaded = [name for name in ("libEGL", "libX11", "libGLX", "libGL.", "libGL-", "libglfw") if name in maps]
 assert not loaded, f"{{loaded}} loaded before a context was asked for"
 viewer.cli.build_parser().parse_args(["lesson", "x.py", "--snapshot", "out"])

@@ -43,7 +43,10 @@ class WindowOptions:
 def _import_glfw():
     # GLFW's build and PyOpenGL's platform (imgui's renderer) must match the
     # window's context: viewer.gl_platform decides, before either is imported.
-    gl_platform.use_for_window(gl_platform.current())
+    platform = gl_platform.current()
+    gl_platform.use_for_window(platform)
+    if platform.glfw_from_imgui_bundle:
+        import imgui_bundle  # noqa: F401  (points pyGLFW at imgui-bundle's own GLFW: one GLFW in the process)
     import glfw
     return glfw
 
@@ -59,7 +62,7 @@ def create_window(glfw, options):
         description = description.decode() if isinstance(description, bytes) else description
         platform = gl_platform.current()
         if platform.system == "linux":
-            hint = "" if platform.has_display else " No display was found (DISPLAY is not set)."
+            hint = f" {platform.display_hint}" if platform.display_hint else ""
             hint += " Run the viewer on a desktop, or under a virtual display (xvfb-run -a python -m viewer),"
         else:
             hint = " Run the viewer from a desktop session (not over plain ssh), with a current graphics driver,"
@@ -298,6 +301,8 @@ class ViewerWindow:
         from .ui.host import draw_frame_ui
 
         glfw = self.glfw
+        if self.gl_platform.scale_panels:  # Windows display scaling, a HiDPI X11 desktop: the text grows
+            self.ui.content_scale = float(glfw.get_window_content_scale(self.window)[0]) or 1.0
         self.session.advance(dt)
         display_size = glfw.get_window_size(self.window)
         framebuffer_size = glfw.get_framebuffer_size(self.window)

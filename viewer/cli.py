@@ -352,8 +352,9 @@ def build_parser():
     lesson.set_defaults(run=_lesson)
 
     snap = commands.add_parser(
-        "snapshot", help="render the scene headless (EGL, no display) to a PNG",
-        description="Render the viewer's scene headless (EGL) to a PNG, as the window shows it. "
+        "snapshot", help="render the scene headless (no display) to a PNG",
+        description="Render the viewer's scene headless (EGL on Linux, CGL on macOS, WGL on Windows) to a "
+                    "PNG, as the window shows it. "
                     "Angles are in degrees.")
     snap.add_argument("--out", required=True, metavar="FILE.png", help="the PNG to write")
     snap.add_argument("--size", type=_size, default=(640, 480), metavar="WxH", help="default 640x480")

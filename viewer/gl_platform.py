@@ -11,7 +11,14 @@ From the operating system and the environment, :func:`decide` chooses
   Linux; on macOS and Windows PyOpenGL's own choice (CGL, WGL), never forced.
 * the headless context: EGL on Linux (no display needed), moderngl's
   native standalone context elsewhere (CGL on macOS, WGL on Windows).
-* the shortcut modifier: cmd on macOS, ctrl elsewhere.
+* the shortcut modifier: cmd on macOS, ctrl elsewhere;
+* whose GLFW library pyGLFW loads: on macOS and Windows imgui-bundle's own
+  (importing imgui_bundle first points pyGLFW at it), so that one GLFW
+  runs the window; two GLFWs in one process clash on macOS.  On Linux
+  pyGLFW's X11 or Wayland build, as chosen above.
+* whether the panels follow the system's display scaling: on Windows and
+  Linux the window's content scale multiplies the text size; on macOS
+  Retina is already in the framebuffer's scale.
 
 :func:`use_for_window` and :func:`use_for_headless` write the choice into
 the environment before glfw or PyOpenGL are imported; no other module reads
@@ -35,6 +42,9 @@ class GLPlatform:
     headless_pyopengl: Optional[str]  # PYOPENGL_PLATFORM for headless panels: "egl" on Linux, else None
     shortcut: str                    # the modifier of ctrl+S and ctrl+O: "cmd" on macOS, else "ctrl"
     has_display: bool                # a desktop to open a window on (always True on macOS and Windows)
+    glfw_from_imgui_bundle: bool     # import imgui_bundle before glfw: one GLFW library (macOS, Windows)
+    scale_panels: bool               # multiply the text size by the window's content scale (not macOS)
+    display_hint: str = ""           # why no window can open here, when has_display is False
 
     @property
     def headless_name(self):
@@ -43,9 +53,10 @@ class GLPlatform:
 
 
 def _system(platform):
+    """macOS, Windows, or (every other system: Linux, the BSDs, Cygwin) X11/Wayland with EGL."""
     if platform.startswith("darwin"):
         return "darwin"
-    if platform.startswith(("win32", "cygwin")):
+    if platform.startswith("win32"):
         return "win32"
     return "linux"
 
@@ -55,12 +66,20 @@ def decide(platform=None, environ=None):
     system = _system(sys.platform if platform is None else platform)
     environ = os.environ if environ is None else environ
     if system != "linux":
-        return GLPlatform(system, None, None, None, None, "cmd" if system == "darwin" else "ctrl", True)
+        return GLPlatform(system, None, None, None, None, "cmd" if system == "darwin" else "ctrl", True,
+                          glfw_from_imgui_bundle=True, scale_panels=system != "darwin")
     variant = environ.get("PYGLFW_LIBRARY_VARIANT", "").lower()
     if variant not in GLFW_VARIANTS:
         variant = "x11"
-    display = bool(environ.get("WAYLAND_DISPLAY") if variant == "wayland" else environ.get("DISPLAY"))
-    return GLPlatform(system, variant, "egl" if variant == "wayland" else "glx", "egl", "egl", "ctrl", display)
+    needed = "WAYLAND_DISPLAY" if variant == "wayland" else "DISPLAY"
+    display = bool(environ.get(needed))
+    hint = ""
+    if not display:
+        hint = f"No display was found ({needed} is not set)."
+        if variant == "x11" and environ.get("WAYLAND_DISPLAY"):
+            hint += " On a Wayland desktop without XWayland, set PYGLFW_LIBRARY_VARIANT=wayland."
+    return GLPlatform(system, variant, "egl" if variant == "wayland" else "glx", "egl", "egl", "ctrl", display,
+                      glfw_from_imgui_bundle=False, scale_panels=True, display_hint=hint)
 
 
 def current():

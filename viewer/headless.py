@@ -27,8 +27,8 @@ EGL_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2"
 HEADLESS_HELP = {
     "linux": f"Install Mesa's EGL and OpenGL drivers, on Debian/Ubuntu: sudo apt-get install {EGL_PACKAGES}",
     "darwin": "OpenGL comes with macOS (up to 4.1); run from a logged-in desktop session, not over plain ssh",
-    "win32": "Install your graphics card's driver (Windows' basic display driver has no OpenGL 3.3), or put "
-             "Mesa's opengl32.dll for Windows (the mesa-dist-win project) next to python.exe",
+    "win32": "Install your graphics card's driver (Windows' basic display driver has no OpenGL 3.3), or "
+             "point GLCONTEXT_WIN_LIBGL at Mesa's opengl32.dll for Windows (the mesa-dist-win project)",
 }
 
 
@@ -57,7 +57,7 @@ def create_headless_context(platform=None):
 
 
 class HeadlessRenderer:
-    """Renders ViewerStates to (H, W, 3) uint8 arrays in an EGL context of its own."""
+    """Renders ViewerStates to (H, W, 3) uint8 arrays in a headless context of its own (EGL, CGL, WGL)."""
 
     def __init__(self, ctx=None):
         self.ctx = ctx or create_headless_context()
@@ -147,7 +147,7 @@ def save_png(image, path):
 
 
 def render_state(state, size=(640, 480), time=0.0):
-    """One-shot convenience: render ``state`` (at ``time`` seconds) in a fresh EGL context."""
+    """One-shot convenience: render ``state`` (at ``time`` seconds) in a fresh headless context."""
     renderer = HeadlessRenderer()
     try:
         return renderer.render(state, size, time=time)

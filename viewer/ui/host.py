@@ -39,9 +39,9 @@ def draw_frame_ui(ui, display_size, dt):
     loaded file changed them, they are applied here, before the frame.
     """
     display = ui.state.display
-    if ui.applied_style != (display.ui_scale, display.background):
-        apply_style(display.ui_scale, display.background)
-        ui.applied_style = (display.ui_scale, display.background)
+    if ui.applied_style != (ui.text_scale, display.background):
+        apply_style(ui.text_scale, display.background)
+        ui.applied_style = (ui.text_scale, display.background)
     io = imgui.get_io()
     io.display_size = imgui.ImVec2(*display_size)
     io.delta_time = max(dt, 1e-4)

@@ -45,7 +45,8 @@ class UIContext:
     message: str = ""              # last host message ("saved ...", errors)
     frame_error: str = ""          # the last exception of a frame, shown until dismissed
     show_help: bool = False
-    applied_style: tuple = ()      # (ui_scale, background) last given to apply_style
+    applied_style: tuple = ()      # (text scale, background) last given to apply_style
+    content_scale: float = 1.0     # the display's scaling (Windows 150 %, a HiDPI X11 desktop); 1 headless
 
     @property
     def state(self):
@@ -55,8 +56,13 @@ class UIContext:
     def sync(self):
         return self.session.sync
 
+    @property
+    def text_scale(self):
+        """The panels' text size: the state's UI scale times the display's scaling."""
+        return self.state.display.ui_scale * self.content_scale
+
     def panel_width(self):
-        return PANEL_WIDTH * self.state.display.ui_scale
+        return PANEL_WIDTH * self.text_scale
 
 
 def mode_panel_sections(mode):
