@@ -27,7 +27,12 @@ VENV = ROOT / ".venv"
 # server for the real window, and the tools the window tests drive it with.
 SYSTEM_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libgl1", "libglx-mesa0",
                    "libx11-6", "libxrandr2", "libxcursor1", "libxi6", "libxinerama1", "libxext6",
-                   "xvfb", "xdotool", "imagemagick", "x11-utils"]
+                   "xvfb", "xdotool", "imagemagick", "x11-utils",
+                   "g++", "libeigen3-dev"]  # Blender's mathutils (a test target) builds from source with Eigen
+# Node.js runs the three.js snippets of the conventions tests; three.js comes from the npm registry.
+NODE_PACKAGES = ["nodejs", "npm"]
+THREE_JS = "three@0.187.0"
+NPM_DIR = ROOT / ".npm"
 
 
 def say(message):
@@ -138,6 +143,24 @@ def ensure_system_packages():
             "    sudo apt-get install " + " ".join(missing))
 
 
+def ensure_node_and_three():
+    """Node.js (from apt on Debian/Ubuntu, when missing) and three.js in .npm/ (once)."""
+    if not (shutil.which("node") and shutil.which("npm")):
+        say("installing Node.js for the three.js tests: " + " ".join(NODE_PACKAGES))
+        if not apt_install(NODE_PACKAGES):
+            say("could not install Node.js; install it (https://nodejs.org) for the three.js tests")
+            return
+    stamp = NPM_DIR / f".installed-{THREE_JS}"
+    if stamp.exists():
+        return
+    NPM_DIR.mkdir(exist_ok=True)
+    npm = shutil.which("npm")
+    if run([npm, "install", "--no-audit", "--no-fund", "--silent", "--prefix", NPM_DIR, THREE_JS]).returncode == 0:
+        stamp.write_text(THREE_JS)
+    else:
+        say(f"could not install {THREE_JS} from the npm registry; the three.js tests will say so")
+
+
 def main(argv):
     if not argv or argv[0] not in ("run", "test"):
         print(__doc__.strip())
@@ -148,6 +171,7 @@ def main(argv):
         ensure_installed(None)
         return run([venv_python(), "-m", "viewer", *rest]).returncode  # relative paths: the user's folder
     ensure_system_packages()
+    ensure_node_and_three()
     ensure_installed("test")
     return run([venv_python(), "-m", "pytest", *rest], cwd=ROOT).returncode
 

@@ -200,6 +200,7 @@ def test_dev_py_on_each_system(monkeypatch, platform, os_name, tools, root, pyth
     monkeypatch.setattr(dev.subprocess, "run", lambda command, **kw: subprocess.CompletedProcess(command, 0, "", ""))
     monkeypatch.setattr(dev, "ensure_venv", lambda: None)
     monkeypatch.setattr(dev, "ensure_installed", lambda extra: None)
+    monkeypatch.setattr(dev, "ensure_node_and_three", lambda: None)  # its own test: test_conventions.py
 
     assert dev.venv_python() == dev.VENV / python_path
     assert dev.main(["test", "-k", "x"]) == 0

@@ -297,6 +297,63 @@ def _lesson_window(args):
     return _window(args, lesson_path=args.path, lesson_step=(args.step or 1) - 1)
 
 
+def _add_orientation_options(parser):
+    """--euler / --quat / --axis-angle / --rotvec and --extrinsic: one orientation (snapshot, convert)."""
+    which = parser.add_mutually_exclusive_group()
+    which.add_argument("--euler", nargs=4, metavar=("ORDER", "A", "B", "C"),
+                       help="Euler angles in degrees, ORDER one of " + " ".join(rot.EULER_ORDERS))
+    which.add_argument("--quat", nargs=4, metavar=("W", "X", "Y", "Z"),
+                       help="quaternion, scalar first (normalised)")
+    which.add_argument("--axis-angle", nargs=4, metavar=("X", "Y", "Z", "ANGLE"),
+                       help="rotation axis (normalised) and angle in degrees")
+    which.add_argument("--rotvec", nargs=3, metavar=("X", "Y", "Z"),
+                       help="rotation vector, its length the angle in degrees")
+    parser.add_argument("--extrinsic", action="store_true",
+                        help="with --euler: rotate about the fixed global axes (default: intrinsic)")
+
+
+def _convert(args):
+    """Every representation of one orientation and code that rebuilds it in other libraries."""
+    import json
+
+    from . import conventions
+    from .state import lecture_orientation
+
+    if args.to is not None and args.to not in conventions.TARGETS:
+        raise CommandError(f"--to must be one of {', '.join(conventions.TARGETS)}, got {args.to!r}"[:200])
+    chosen = _orientation_from_args(args)
+    R, euler = chosen if chosen is not None else (lecture_orientation(), None)
+    order, intrinsic = euler or (args.order, not args.extrinsic)
+    if order not in rot.EULER_ORDERS:
+        raise CommandError(f"--order must be one of {' '.join(rot.EULER_ORDERS)}, got {order!r}"[:200])
+    angles = [float(a) for a in args.euler[1:]] if args.euler else None
+    code = conventions.snippets(R, order, intrinsic, angles)
+    if args.json:
+        data = {"representations": conventions.representations(R, order, intrinsic),
+                "conventions": conventions.conventions(order, intrinsic)}
+        data["snippets"] = {args.to: code[args.to]} if args.to else code
+        print(json.dumps(data, indent=2))
+    elif args.to:
+        print(code[args.to], end="")
+    else:
+        reps = conventions.representations(R, order, intrinsic)
+        fmt = lambda values: "(" + ", ".join(f"{v:.6f}" for v in values) + ")"
+        print("matrix:")
+        for row in reps["matrix"]:
+            print("  " + fmt(row))
+        kind = "intrinsic" if intrinsic else "extrinsic"
+        print(f"Euler {order} {kind} (deg): {fmt(reps['euler']['angles_deg'])}")
+        print(f"axis-angle: axis {fmt(reps['axis_angle']['axis'])}, angle {reps['axis_angle']['angle_deg']:.6f} deg")
+        print(f"rotation vector (deg): {fmt(reps['rotvec_deg'])}")
+        print(f"quaternion (w, x, y, z): {fmt(reps['quaternion_wxyz'])}")
+        print("\nconventions:")
+        for line in conventions.conventions(order, intrinsic):
+            print("  " + line)
+        for target, snippet in code.items():
+            print(f"\n--- {target} ---\n{snippet}", end="")
+    return 0
+
+
 def build_parser():
     parser = argparse.ArgumentParser(
         prog="python -m viewer",
@@ -362,17 +419,7 @@ def build_parser():
     _add_mode_option(snap)
     snap.add_argument("--time", type=_seconds, default=0.0, metavar="SECONDS",
                       help="draw the frame this many seconds on: the mode's animation, if playing, moves on")
-    which = snap.add_mutually_exclusive_group()
-    which.add_argument("--euler", nargs=4, metavar=("ORDER", "A", "B", "C"),
-                       help="Euler angles in degrees, ORDER one of " + " ".join(rot.EULER_ORDERS))
-    which.add_argument("--quat", nargs=4, metavar=("W", "X", "Y", "Z"),
-                       help="quaternion, scalar first (normalised)")
-    which.add_argument("--axis-angle", nargs=4, metavar=("X", "Y", "Z", "ANGLE"),
-                       help="rotation axis (normalised) and angle in degrees")
-    which.add_argument("--rotvec", nargs=3, metavar=("X", "Y", "Z"),
-                       help="rotation vector, its length the angle in degrees")
-    snap.add_argument("--extrinsic", action="store_true",
-                      help="with --euler: rotate about the fixed global axes (default: intrinsic)")
+    _add_orientation_options(snap)
     view = snap.add_argument_group("camera (orbit around the origin)")
     view.add_argument("--azimuth", type=float, help="degrees about the world y axis, from +z to +x")
     view.add_argument("--elevation", type=float, help="degrees above the x-z plane")
@@ -392,6 +439,20 @@ def build_parser():
                       help="draw the side panels too: the full window as the viewer shows it")
     snap.add_argument("--save-state", metavar="FILE.json", help="also save the state that was drawn")
     snap.set_defaults(run=_snapshot)
+
+    from .conventions import TARGETS
+
+    convert = commands.add_parser(
+        "convert", help="print every representation of an orientation, and code for other libraries",
+        description="Print one orientation (the same options as snapshot; default: the lecture's ZYX 30 30 0) "
+                    "in every representation, our conventions, and code that rebuilds it in " + ", ".join(TARGETS)
+                    + ". Angles are in degrees.")
+    _add_orientation_options(convert)
+    convert.add_argument("--order", default="ZYX", metavar="ORDER",
+                         help="the Euler order of the output when the input is not --euler (default ZYX)")
+    convert.add_argument("--to", metavar="NAME", help="only this target's code, ready to run: " + ", ".join(TARGETS))
+    convert.add_argument("--json", action="store_true", help="machine-readable output")
+    convert.set_defaults(run=_convert)
     return parser
 
 

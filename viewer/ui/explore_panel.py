@@ -2,6 +2,7 @@
 
 from imgui_bundle import imgui
 
+from .conventions_panel import conventions_panel
 from .orientation_panels import (axis_angle_panel, compose_panel, euler_panel, matrix_panel, quaternion_panel,
                                  rotvec_panel)
 
@@ -25,4 +26,5 @@ SECTIONS = (
     ("Rotation matrix", matrix_panel),
     ("Compose a step", compose_panel),
     ("Animate", animation_panel),
+    ("Conventions and code", conventions_panel),
 )

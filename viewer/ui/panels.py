@@ -46,6 +46,7 @@ class UIContext:
     frame_error: str = ""          # the last exception of a frame, shown until dismissed
     show_help: bool = False
     applied_style: tuple = ()      # (text scale, background) last given to apply_style
+    code_target: str = "scipy"     # the library the conventions section writes code for
     content_scale: float = 1.0     # the display's scaling (Windows 150 %, a HiDPI X11 desktop); 1 headless
 
     @property

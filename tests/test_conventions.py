@@ -1,0 +1,165 @@
+"""Every "copy as code" snippet is run against its real library, and gives our rotation.
+
+For seeded random orientations and the hard ones (identity, gimbal lock, a
+half-turn), in all 24 Euler conventions, each Python snippet is executed
+and its rotation read back in the library's own storage order; the three.js
+snippets run under Node.js with the ``three`` package that
+``python3 dev.py test`` installs (into ``.npm/``).  Double-precision targets
+must agree to 1e-9, PyGLM and mathutils (single precision inside) to 1e-6.
+"""
+
+import contextlib
+import io
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from subprocess_env import REPO_ROOT, viewer_env
+from viewer import conventions
+from viewer import rotations as rot
+
+CONVENTIONS = [(order, intrinsic) for order in rot.EULER_ORDERS for intrinsic in (True, False)]
+NPM = REPO_ROOT / ".npm"
+SINGLE_PRECISION = ("pyglm", "mathutils")  # float32 inside: 1e-6
+
+
+def orientations():
+    rng = np.random.default_rng(20261216)
+    q = rng.normal(size=(3, 4))
+    cases = [rot.quat_to_matrix(v) for v in q]
+    cases += [np.eye(3), rot.euler_to_matrix(np.radians([40.0, 90.0, 25.0]), "ZYX"),
+              rot.axis_angle_to_matrix([0.0, 0.6, 0.8], np.pi)]
+    return cases
+
+
+def read_back(target, r):
+    """The library's rotation as a (3, 3) array, read in its own storage order."""
+    if target == "scipy":
+        return r.as_matrix()
+    if target == "pyglm":
+        return np.array([[r[column][row] for column in range(3)] for row in range(3)])  # column-major
+    if target == "mathutils":
+        return np.array([list(row) for row in r.to_matrix()])  # mathutils indexes m[row][column]
+    return np.asarray(r, dtype=float)
+
+
+def run_python(code):
+    namespace = {}
+    with contextlib.redirect_stdout(io.StringIO()):
+        exec(compile(code, "<snippet>", "exec"), namespace)
+    return namespace["r"]
+
+
+@pytest.mark.parametrize("target", [t for t in conventions.TARGETS if t != "threejs"])
+def test_every_python_snippet_rebuilds_the_rotation_in_its_library(target):
+    tolerance = 1e-6 if target in SINGLE_PRECISION else 1e-9
+    for R in orientations():
+        for order, intrinsic in CONVENTIONS:
+            code = conventions.snippets(R, order, intrinsic)[target]
+            got = read_back(target, run_python(code))
+            assert np.abs(got - R).max() < tolerance, f"{target} {order} intrinsic={intrinsic}:\n{code}\n{got}\n{R}"
+
+
+def test_blenders_euler_form_in_the_mathutils_snippet_is_the_same_rotation():
+    """The commented Euler line, checked with mathutils' own axis rotations (its Euler class cannot take an
+    order string in the standalone 3.3 build); the meaning of the modes with Euler's default mode, XYZ."""
+    import math
+    import re
+
+    from mathutils import Euler, Matrix
+
+    angles = (0.3, -0.7, 1.1)
+    default = np.array([list(row) for row in Euler(angles).to_matrix()])  # mode 'XYZ': x first, about fixed axes
+    np.testing.assert_allclose(default, rot.rot_z(1.1) @ rot.rot_y(-0.7) @ rot.rot_x(0.3), atol=1e-6)
+    for R in orientations():
+        for order, intrinsic in CONVENTIONS:
+            code = conventions.snippets(R, order, intrinsic)["mathutils"]
+            found = re.search(r"# r = Euler\(\[math.radians\(v\) for v in \[(.*)\]\], '(\w{3})'\)", code)
+            if order[0] == order[2]:
+                assert found is None and "no Euler form" in code
+                continue
+            per_axis = [math.radians(float(v)) for v in found.group(1).split(",")]
+            mode = found.group(2)
+            M = Matrix.Identity(3)
+            for axis in mode:  # the first letter turns first, about the fixed axes
+                M = Matrix.Rotation(per_axis["XYZ".index(axis)], 3, axis) @ M
+            got = np.array([list(row) for row in M])
+            assert np.abs(got - R).max() < 1e-6, f"Blender Euler {mode} for {order} intrinsic={intrinsic}"
+
+
+def test_every_threejs_snippet_rebuilds_the_rotation_under_node(tmp_path):
+    node = shutil.which("node")
+    assert node, "Node.js is not installed; python3 dev.py test installs it (apt-get install nodejs npm)"
+    assert (NPM / "node_modules" / "three").is_dir(), "three.js is missing: python3 dev.py test installs it into .npm/"
+    (tmp_path / "node_modules").symlink_to(NPM / "node_modules", target_is_directory=True)
+    blocks, expected = [], []
+    for R in orientations():
+        for order, intrinsic in CONVENTIONS:
+            code = conventions.snippets(R, order, intrinsic)["threejs"]
+            body = code.replace("import * as THREE from 'three';\n", "").replace(
+                "console.log(m.elements);", "out.push(m.elements);")
+            blocks.append("{\n" + body + "}\n")
+            expected.append((order, intrinsic, R))
+    script = tmp_path / "snippets.mjs"
+    script.write_text("import * as THREE from 'three';\nconst out = [];\n" + "".join(blocks)
+                      + "console.log(JSON.stringify(out));\n", encoding="utf-8")
+    result = subprocess.run([node, str(script)], capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    for elements, (order, intrinsic, R) in zip(json.loads(result.stdout), expected):
+        m = np.array(elements).reshape(4, 4).T  # elements are column-major: elements[4 * column + row]
+        assert np.abs(m[:3, :3] - R).max() < 1e-9, f"three.js {order} intrinsic={intrinsic}"
+
+
+def test_the_given_angles_are_kept_at_gimbal_lock():
+    R = rot.euler_to_matrix(np.radians([40.0, 90.0, 25.0]), "ZYX")
+    code = conventions.snippets(R, "ZYX", True, angles_deg=[40.0, 90.0, 25.0])["scipy"]
+    assert "[40, 90, 25]" in code
+    assert np.abs(read_back("scipy", run_python(code)) - R).max() < 1e-9
+
+
+def test_the_conventions_say_the_composition_and_each_librarys_reading():
+    lines = conventions.conventions("ZYX", False)
+    text = "\n".join(lines)
+    assert "R = Rx(c) Ry(b) Rz(a)" in text and "'zyx'" in text and "axes='szyx'" in text
+    assert "mode 'ZYX'" in text and "order 'XYZ'" in text  # Blender: extrinsic as it is; three.js: intrinsic form
+    assert "use the quaternion" in "\n".join(conventions.conventions("ZXZ", True))
+
+
+def run_viewer(*args):
+    return subprocess.run([sys.executable, "-m", "viewer", *map(str, args)], env=viewer_env(),
+                          capture_output=True, text=True, timeout=120)
+
+
+def test_convert_prints_everything_and_one_target_ready_to_run(tmp_path):
+    result = run_viewer("convert", "--euler", "ZXZ", "10", "20", "30")
+    assert result.returncode == 0, result.stderr
+    for word in ("matrix:", "Euler ZXZ intrinsic (deg): (10.000000, 20.000000, 30.000000)", "quaternion (w, x, y, z)",
+                 *(f"--- {t} ---" for t in conventions.TARGETS)):
+        assert word in result.stdout, word
+    result = run_viewer("convert", "--quat", "0.9", "0.1", "0.3", "-0.2", "--to", "scipy")
+    assert result.returncode == 0 and result.stdout.startswith("from scipy.spatial.transform import Rotation")
+    ran = subprocess.run([sys.executable, "-c", result.stdout], capture_output=True, text=True, timeout=60)
+    R = rot.quat_to_matrix([0.9, 0.1, 0.3, -0.2])
+    printed = np.array([float(v) for v in ran.stdout.replace("[", " ").replace("]", " ").split()]).reshape(3, 3)
+    assert np.abs(printed - R).max() < 1e-6
+    result = run_viewer("convert", "--axis-angle", "1", "1", "0", "180", "--json")
+    data = json.loads(result.stdout)
+    assert set(data["snippets"]) == set(conventions.TARGETS)
+    np.testing.assert_allclose(data["representations"]["matrix"],
+                               rot.axis_angle_to_matrix([1, 1, 0], np.pi), atol=1e-12)
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--to", "blender3d"], "--to must be one of numpy, scipy"),
+    (["--quat", "0", "0", "0", "0"], "quaternion"),
+    (["--euler", "ZYQ", "1", "2", "3"], "order"),
+    (["--order", "ABC"], "--order must be one of"),
+])
+def test_convert_refuses_bad_input_with_one_line(args, message):
+    result = run_viewer("convert", *args)
+    assert result.returncode == 2 and message in result.stderr and result.stderr.count("\n") == 1, result.stderr
