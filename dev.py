@@ -28,6 +28,7 @@ VENV = ROOT / ".venv"
 SYSTEM_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libgl1", "libglx-mesa0",
                    "libx11-6", "libxrandr2", "libxcursor1", "libxi6", "libxinerama1", "libxext6",
                    "xvfb", "xdotool", "imagemagick", "x11-utils",
+                   "xclip",                 # reads the clipboard in the copy-as-code window test
                    "g++", "libeigen3-dev"]  # Blender's mathutils (a test target) builds from source with Eigen
 # Node.js runs the three.js snippets of the conventions tests; three.js comes from the npm registry.
 NODE_PACKAGES = ["nodejs", "npm"]

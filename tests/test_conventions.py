@@ -163,3 +163,22 @@ def test_convert_prints_everything_and_one_target_ready_to_run(tmp_path):
 def test_convert_refuses_bad_input_with_one_line(args, message):
     result = run_viewer("convert", *args)
     assert result.returncode == 2 and message in result.stderr and result.stderr.count("\n") == 1, result.stderr
+
+
+def test_the_misreadings_are_what_scipy_makes_of_the_same_numbers():
+    import re
+
+    from scipy.spatial.transform import Rotation
+
+    def degrees_in(line):
+        return float(re.search(r"([0-9.]+) deg off", line).group(1))
+
+    for R in orientations()[:3]:
+        for order, intrinsic in CONVENTIONS:
+            angles = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
+            euler, quat, transpose = conventions.misreadings(R, order, intrinsic, angles)
+            other = Rotation.from_euler(order.lower() if intrinsic else order, angles, degrees=True).as_matrix()
+            assert degrees_in(euler) == pytest.approx(np.degrees(rot.geodesic_angle(R, other)), abs=0.06)
+            as_xyzw = Rotation.from_quat(rot.matrix_to_quat(R)).as_matrix()  # scipy reads (x, y, z, w)
+            assert degrees_in(quat) == pytest.approx(np.degrees(rot.geodesic_angle(R, as_xyzw)), abs=0.06)
+            assert degrees_in(transpose) == pytest.approx(np.degrees(rot.geodesic_angle(R, R.T)), abs=0.06)

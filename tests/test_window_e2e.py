@@ -13,6 +13,8 @@ with a message saying what to install; they never skip.
 """
 
 import contextlib
+import os
+import shutil
 import subprocess
 import sys
 import time
@@ -571,4 +573,22 @@ def test_interpolation_lab_plays_t_and_the_frames_keep_coming(xserver, tmp_path)
         moved = (s3["mode_status"]["t"] - s2["mode_status"]["t"]) % 1.0
         assert moved == pytest.approx(speed * dt, abs=1e-6)
         assert s3["frame_error"] == ""
+        viewer.assert_clean_exit()
+
+
+def test_c_copies_the_orientation_as_scipy_code_that_rebuilds_it(xserver, tmp_path):
+    assert shutil.which("xclip"), "xclip is not installed: apt-get install xclip (python3 dev.py test installs it)"
+    state = state_file(tmp_path / "state.json", euler_deg=(40.0, 20.0, 10.0))
+    with running_viewer(xserver, tmp_path, "--state", state) as viewer:
+        s0 = move_pointer_to_view(viewer, viewer.status())
+        viewer.key("c")
+        status = viewer.wait_until(lambda s: s["message"].startswith("copied the scipy code"), after=s0["frame"],
+                                   what="C to copy the code")
+        pasted = subprocess.run(["xclip", "-o", "-selection", "clipboard"], env={**os.environ, **xserver.env},
+                                capture_output=True, text=True, timeout=30)
+        assert pasted.returncode == 0 and pasted.stdout.startswith("from scipy.spatial.transform import Rotation")
+        ran = subprocess.run([sys.executable, "-c", pasted.stdout], capture_output=True, text=True, timeout=60)
+        assert ran.returncode == 0, ran.stderr
+        printed = np.array([float(v) for v in ran.stdout.replace("[", " ").replace("]", " ").split()]).reshape(3, 3)
+        np.testing.assert_allclose(printed, wd.orientation(status), atol=1e-6)
         viewer.assert_clean_exit()

@@ -150,6 +150,7 @@ class ViewerWindow:
         io.config_error_recovery_enable_assert = False  # a broken panel must not stop the class
         self.imgui_renderer = GlfwRenderer(self.window, attach_callbacks=True)
         actions = HostActions(toggle_fullscreen=self.toggle_fullscreen, screenshot=self.request_screenshot,
+                              copy_text=lambda text: self.glfw.set_clipboard_string(self.window, text),
                               save_state=self.save_state, load_state=self.load_state, quit=self.quit)
         self.ui = UIContext(session=self.session, actions=actions)
         if options.state_path:

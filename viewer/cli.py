@@ -330,7 +330,8 @@ def _convert(args):
     code = conventions.snippets(R, order, intrinsic, angles)
     if args.json:
         data = {"representations": conventions.representations(R, order, intrinsic),
-                "conventions": conventions.conventions(order, intrinsic)}
+                "conventions": conventions.conventions(order, intrinsic),
+                "misreadings": conventions.misreadings(R, order, intrinsic, angles)}
         data["snippets"] = {args.to: code[args.to]} if args.to else code
         print(json.dumps(data, indent=2))
     elif args.to:
@@ -348,6 +349,9 @@ def _convert(args):
         print(f"quaternion (w, x, y, z): {fmt(reps['quaternion_wxyz'])}")
         print("\nconventions:")
         for line in conventions.conventions(order, intrinsic):
+            print("  " + line)
+        print("\nthe same numbers, misread:")
+        for line in conventions.misreadings(R, order, intrinsic, angles):
             print("  " + line)
         for target, snippet in code.items():
             print(f"\n--- {target} ---\n{snippet}", end="")

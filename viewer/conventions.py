@@ -64,6 +64,30 @@ def conventions(order, intrinsic):
     return lines
 
 
+def misreadings(R, order, intrinsic, angles_deg=None):
+    """What the same numbers would be if handed to another library as they are: lines with the angle by which
+    each misreading misses R (the usual conventions mix-ups)."""
+    R = rot.check_rotation_matrix(R, "the orientation")
+    if angles_deg is None:
+        angles_deg = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
+    angles = np.radians(np.asarray(angles_deg, dtype=float))
+    q = rot.matrix_to_quat(R)
+    missed = lambda M: float(np.degrees(rot.geodesic_angle(R, M)))
+    other = "extrinsic" if intrinsic else "intrinsic"
+    seq = order.lower() if intrinsic else order  # the other letter case in scipy
+    # Blender's Euler modes are extrinsic, three.js's intrinsic: the one of the other kind misreads.
+    library = f"Blender's Euler mode {order!r}" if intrinsic else f"three.js order {order!r}"
+    lines = [
+        f"The same angles read {other} (scipy '{seq}', {library}): "
+        f"{missed(rot.euler_to_matrix(angles, order, intrinsic=not intrinsic)):.1f} deg off.",
+        f"Our quaternion (w, x, y, z) read as (x, y, z, w) (scipy from_quat, three.js, PyGLM's storage): "
+        f"{missed(rot.quat_to_matrix(np.roll(q, -1))):.1f} deg off.",
+        f"The matrix read as row vectors (v' = v R, or a column-major array read row by row): "
+        f"{missed(np.asarray(R).T):.1f} deg off (the inverse rotation).",
+    ]
+    return lines
+
+
 def representations(R, order, intrinsic):
     """Every representation of R: {name: numbers} (angles in degrees, quaternion wxyz)."""
     axis, angle = rot.matrix_to_axis_angle(R)
@@ -76,6 +100,12 @@ def representations(R, order, intrinsic):
         "quaternion_wxyz": rot.matrix_to_quat(R).tolist(),
         "quaternion_xyzw": rot.quat_to_xyzw(rot.matrix_to_quat(R)).tolist(),
     }
+
+
+def code_for(state, euler_deg, target):
+    """The snippet for ``target`` of a viewer state's orientation, with the Euler angles the panels show."""
+    euler = state.euler
+    return snippets(state.orientation, euler.order, euler.intrinsic, [float(a) for a in euler_deg])[target]
 
 
 def snippets(R, order="ZYX", intrinsic=True, angles_deg=None):

@@ -58,6 +58,14 @@ def _escape(ui, key, shift):
         ui.actions.quit()
 
 
+def _copy_code(ui, key, shift):
+    from .conventions import code_for
+
+    if ui.actions.copy_text:
+        ui.actions.copy_text(code_for(ui.state, ui.sync.euler_deg, ui.code_target))
+        ui.message = f"copied the {ui.code_target} code for this orientation"
+
+
 def _toggle_help(ui, key, shift):
     ui.show_help = not ui.show_help
 
@@ -87,6 +95,8 @@ CLASSROOM_KEYS = (
     KeyBinding(("+", "-"), "+ / -", "bigger / smaller text", _text_size),
     KeyBinding(("F11", "F"), "F11 or F", "fullscreen", _host("toggle_fullscreen")),
     KeyBinding(("F12", "P"), "F12 or P", "screenshot PNG of the window", _host("screenshot")),
+    KeyBinding(("C",), "C", "copy the orientation as code (the library chosen under Conventions and code)",
+               _copy_code, ctrl=False),
     KeyBinding(("S",), "ctrl+S", "save the state file", _host("save_state", "state_path"), ctrl=True),
     KeyBinding(("O",), "ctrl+O", "load the state file", _host("load_state", "state_path"), ctrl=True),
     KeyBinding(("H", "F1"), "H or F1", "this help", _toggle_help),

@@ -33,6 +33,7 @@ class HostActions:
     save_state: Optional[Callable[[str], None]] = None   # (path) -> None
     load_state: Optional[Callable[[str], None]] = None   # (path) -> None
     quit: Optional[Callable[[], None]] = None
+    copy_text: Optional[Callable[[str], None]] = None    # (text) -> None: onto the system clipboard
 
 
 @dataclass
