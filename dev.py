@@ -28,8 +28,8 @@ VENV = ROOT / ".venv"
 SYSTEM_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libgl1", "libglx-mesa0",
                    "libx11-6", "libxrandr2", "libxcursor1", "libxi6", "libxinerama1", "libxext6",
                    "xvfb", "xdotool", "imagemagick", "x11-utils",
-                   "xclip",                 # reads the clipboard in the copy-as-code window test
-                   "g++", "libeigen3-dev"]  # Blender's mathutils (a test target) builds from source with Eigen
+                   "xclip",                           # reads the clipboard in the copy-as-code window test
+                   "gcc", "libc6-dev", "python3-dev"]  # Blender's mathutils (a test target) builds from C source
 # Node.js runs the three.js snippets of the conventions tests; three.js comes from the npm registry.
 NODE_PACKAGES = ["nodejs", "npm"]
 THREE_JS = "three@0.187.0"
@@ -156,7 +156,7 @@ def ensure_node_and_three():
         return
     NPM_DIR.mkdir(exist_ok=True)
     npm = shutil.which("npm")
-    if run([npm, "install", "--no-audit", "--no-fund", "--silent", "--prefix", NPM_DIR, THREE_JS]).returncode == 0:
+    if run([npm, "install", "--no-audit", "--no-fund", "--loglevel=error", "--prefix", NPM_DIR, THREE_JS]).returncode == 0:
         stamp.write_text(THREE_JS)
     else:
         say(f"could not install {THREE_JS} from the npm registry; the three.js tests will say so")

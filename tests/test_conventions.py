@@ -101,7 +101,7 @@ def test_every_threejs_snippet_rebuilds_the_rotation_under_node(tmp_path):
     for R in orientations():
         for order, intrinsic in CONVENTIONS:
             code = conventions.snippets(R, order, intrinsic)["threejs"]
-            body = code.replace("import * as THREE from 'three';\n", "").replace(
+            body = code.split("import * as THREE from 'three';\n", 1)[1].replace(
                 "console.log(m.elements);", "out.push(m.elements);")
             blocks.append("{\n" + body + "}\n")
             expected.append((order, intrinsic, R))
@@ -159,6 +159,7 @@ def test_convert_prints_everything_and_one_target_ready_to_run(tmp_path):
     (["--quat", "0", "0", "0", "0"], "quaternion"),
     (["--euler", "ZYQ", "1", "2", "3"], "order"),
     (["--order", "ABC"], "--order must be one of"),
+    (["--euler", "ZYX", "1", "2", "3", "--order", "XYZ"], "--euler has its own"),
 ])
 def test_convert_refuses_bad_input_with_one_line(args, message):
     result = run_viewer("convert", *args)
@@ -181,4 +182,20 @@ def test_the_misreadings_are_what_scipy_makes_of_the_same_numbers():
             assert degrees_in(euler) == pytest.approx(np.degrees(rot.geodesic_angle(R, other)), abs=0.06)
             as_xyzw = Rotation.from_quat(rot.matrix_to_quat(R)).as_matrix()  # scipy reads (x, y, z, w)
             assert degrees_in(quat) == pytest.approx(np.degrees(rot.geodesic_angle(R, as_xyzw)), abs=0.06)
-            assert degrees_in(transpose) == pytest.approx(np.degrees(rot.geodesic_angle(R, R.T)), abs=0.06)
+            row_vectors = (Rotation.from_matrix(R).inv() * Rotation.from_matrix(R.T)).magnitude()
+            assert degrees_in(transpose) == pytest.approx(np.degrees(row_vectors), abs=0.06)
+            if order[0] == order[2]:  # neither Blender nor three.js has a proper Euler order to misread
+                assert "Blender" not in euler and "three.js" not in euler
+
+
+@pytest.mark.parametrize("target", ["scipy", "pytransform3d", "transforms3d"])
+def test_the_commented_quaternion_alternative_runs_too(target):
+    """Each snippet's "# the same from the quaternion" line, uncommented, gives the same rotation."""
+    for R in orientations():
+        code = conventions.snippets(R, "ZYX", True)[target]
+        lines = code.splitlines()
+        at = next(i for i, line in enumerate(lines) if "the same from the quaternion" in line)
+        alternative = [line[2:] for line in lines[at + 1:] if line.startswith("# ")]
+        rebuilt = "\n".join([line for line in lines if not line.startswith("#") and "print" not in line]
+                            + alternative)
+        assert np.abs(read_back(target, run_python(rebuilt)) - R).max() < 1e-9, rebuilt

@@ -323,7 +323,9 @@ def _convert(args):
         raise CommandError(f"--to must be one of {', '.join(conventions.TARGETS)}, got {args.to!r}"[:200])
     chosen = _orientation_from_args(args)
     R, euler = chosen if chosen is not None else (lecture_orientation(), None)
-    order, intrinsic = euler or (args.order, not args.extrinsic)
+    if euler and args.order:
+        raise CommandError("--order is the output's order for --quat, --axis-angle and --rotvec; --euler has its own")
+    order, intrinsic = euler or (args.order or "ZYX", not args.extrinsic)
     if order not in rot.EULER_ORDERS:
         raise CommandError(f"--order must be one of {' '.join(rot.EULER_ORDERS)}, got {order!r}"[:200])
     angles = [float(a) for a in args.euler[1:]] if args.euler else None
@@ -452,7 +454,7 @@ def build_parser():
                     "in every representation, our conventions, and code that rebuilds it in " + ", ".join(TARGETS)
                     + ". Angles are in degrees.")
     _add_orientation_options(convert)
-    convert.add_argument("--order", default="ZYX", metavar="ORDER",
+    convert.add_argument("--order", metavar="ORDER",
                          help="the Euler order of the output when the input is not --euler (default ZYX)")
     convert.add_argument("--to", metavar="NAME", help="only this target's code, ready to run: " + ", ".join(TARGETS))
     convert.add_argument("--json", action="store_true", help="machine-readable output")

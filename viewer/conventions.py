@@ -75,13 +75,18 @@ def misreadings(R, order, intrinsic, angles_deg=None):
     missed = lambda M: float(np.degrees(rot.geodesic_angle(R, M)))
     other = "extrinsic" if intrinsic else "intrinsic"
     seq = order.lower() if intrinsic else order  # the other letter case in scipy
-    # Blender's Euler modes are extrinsic, three.js's intrinsic: the one of the other kind misreads.
-    library = f"Blender's Euler mode {order!r}" if intrinsic else f"three.js order {order!r}"
+    # Blender's Euler modes are extrinsic, three.js's intrinsic (both Tait-Bryan only, angles placed per
+    # axis): the one of the other kind misreads.
+    if order[0] == order[2]:
+        library = ""
+    else:
+        library = (f", Blender's Euler mode {order!r}" if intrinsic else f", three.js order {order!r}") + \
+            " with the angles placed per axis"
     lines = [
-        f"The same angles read {other} (scipy '{seq}', {library}): "
+        f"The same angles read {other} (scipy '{seq}'{library}): "
         f"{missed(rot.euler_to_matrix(angles, order, intrinsic=not intrinsic)):.1f} deg off.",
-        f"Our quaternion (w, x, y, z) read as (x, y, z, w) (scipy from_quat, three.js, PyGLM's storage): "
-        f"{missed(rot.quat_to_matrix(np.roll(q, -1))):.1f} deg off.",
+        f"Our quaternion (w, x, y, z) read as (x, y, z, w) (scipy's from_quat, three.js's Quaternion): "
+        f"{missed(rot.quat_to_matrix(np.roll(q, 1))):.1f} deg off.",  # their (x, y, z, w) = our four numbers
         f"The matrix read as row vectors (v' = v R, or a column-major array read row by row): "
         f"{missed(np.asarray(R).T):.1f} deg off (the inverse rotation).",
     ]
@@ -122,7 +127,7 @@ def snippets(R, order="ZYX", intrinsic=True, angles_deg=None):
     code = {}
     code["numpy"] = (
         "import numpy as np\n"
-        "from viewer import rotations as rot\n"
+        "from viewer import rotations as rot  # runs where the viewer is installed (its .venv)\n"
         f"# Euler {order}, {kind}: {composition(order, intrinsic)}\n"
         f"r = rot.euler_to_matrix(np.radians({_list(a)}), {order!r}, intrinsic={bool(intrinsic)})\n"
         "print(r)\n")
@@ -139,21 +144,21 @@ def snippets(R, order="ZYX", intrinsic=True, angles_deg=None):
         "import pytransform3d.rotations as pr\n"
         f"# axes {order} as indices ({i}, {j}, {k}); extrinsic={not intrinsic}: {kind}\n"
         f"r = pr.matrix_from_euler(np.radians({_list(a)}), {i}, {j}, {k}, extrinsic={not intrinsic})\n"
-        f"# the same from the quaternion (w, x, y, z): pr.matrix_from_quaternion({_list([w, x, y, z])})\n"
+        f"# the same from the quaternion (w, x, y, z):\n"
+        f"# r = pr.matrix_from_quaternion({_list([w, x, y, z])})\n"
         "print(r)\n")
     code["transforms3d"] = (
         "import numpy as np\n"
         "from transforms3d.euler import euler2mat\n"
         f"# axes: 'r' + axes = rotating (intrinsic), 's' + axes = static (extrinsic)\n"
         f"r = euler2mat(*np.radians({_list(a)}), axes={(('r' if intrinsic else 's') + order.lower())!r})\n"
-        f"# the same from the quaternion (w, x, y, z): transforms3d.quaternions.quat2mat({_list([w, x, y, z])})\n"
+        f"# the same from the quaternion (w, x, y, z):\n"
+        f"# from transforms3d.quaternions import quat2mat; r = quat2mat({_list([w, x, y, z])})\n"
         "print(r)\n")
     code["pyglm"] = (
         "from pyglm import glm  # PyGLM 2.8+ (older: import glm)\n"
         "# glm.quat takes (w, x, y, z); glm matrices are column-major: r[column][row]\n"
         f"r = glm.mat3_cast(glm.quat({_num(w)}, {_num(x)}, {_num(y)}, {_num(z)}))\n"
-        f"# Euler {order} {kind} is glm.eulerAngle{in_order}(a, b, c) with the angles of the intrinsic form "
-        f"{_list(in_angles)} deg (in radians)\n"
         "print(r)\n")
     # mathutils: the quaternion runs in every mathutils (the standalone 3.3 build for Python < 3.13
     # refuses every Euler order string); Blender's Euler mode for the same rotation is given beside it.
@@ -183,6 +188,7 @@ def snippets(R, order="ZYX", intrinsic=True, angles_deg=None):
                  f"R{in_order[2].lower()}, angles per axis (x, y, z). This is {kind} {order}.\n"
                  f"const r = new THREE.Euler({xs}, {ys}, {zs}, {in_order!r});\n"
                  "const m = new THREE.Matrix4().makeRotationFromEuler(r);\n")
-    code["threejs"] = ("import * as THREE from 'three';\n" + three
+    code["threejs"] = ("// save as r.mjs where three.js is installed (npm install three), then: node r.mjs\n"
+                       "import * as THREE from 'three';\n" + three
                        + "console.log(m.elements);  // column-major: elements[4 * column + row]\n")
     return code
