@@ -37,7 +37,7 @@ NPM_DIR = ROOT / ".npm"
 
 
 def say(message):
-    print(f"[dev.py] {message}", flush=True)
+    print(f"[dev.py] {message}", file=sys.stderr, flush=True)  # stdout stays the command's own (pipes)
 
 
 def run(command, **kwargs):
