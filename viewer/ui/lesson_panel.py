@@ -22,7 +22,7 @@ def lesson_panel(ui):
     if step is not None and step.animated:
         _, player.paused = imgui.checkbox("pause the animation (A)", player.paused)
         imgui.same_line()
-        imgui.text(f"t = {player.step_time:.1f} s" + (f" of {step.seconds:g}" if step.seconds else ""))
+        imgui.text(f"   t = {player.step_time:.1f} s" + (f" of {step.seconds:g}" if step.seconds else ""))
     if imgui.tree_node("all steps"):
         for index, each in enumerate(player.steps):
             clicked, _ = imgui.selectable(f"{index + 1}. {each.title}", index == player.index)
