@@ -83,9 +83,10 @@ def _as_array(x, name, trailing=()):
 
 
 def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
-    """``R`` as a float64 ``(..., 3, 3)`` array, or ValueError if it is not a rotation.
+    """``R`` as a C-contiguous float64 ``(..., 3, 3)`` array, or ValueError if it is not a rotation.
 
     The message says what fails (R R^T = I or det R = +1) and how to fix it.
+    An input that is already such an array is returned as it is (not copied).
     """
     R = _as_array(R, name, (3, 3))
     ok = is_rotation_matrix(R, atol=atol)
@@ -95,7 +96,7 @@ def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
             f"{name} is not a rotation matrix: max |R R^T - I| = {ortho:.3g}, "
             f"det R = {det:.6g} (need R R^T = I and det R = +1 "
             f"within {atol:g}); orthonormalize(R) gives the nearest rotation")
-    return R
+    return np.ascontiguousarray(R)
 
 
 # Below this, sin(theta) or |w| of a unit quaternion is rounding noise of a
@@ -351,7 +352,8 @@ def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
     R = check_rotation_matrix(R)
     if not intrinsic:
         # R = R_o3(c) R_o2(b) R_o1(a) is the intrinsic reversed order with (c, b, a).
-        return matrix_to_euler(R, order[::-1], intrinsic=True)[..., ::-1]
+        # (a copy: a reversed view has negative strides, which np.frombuffer and serialisers refuse)
+        return np.ascontiguousarray(matrix_to_euler(R, order[::-1], intrinsic=True)[..., ::-1])
 
     i, j = _AXIS_INDEX[order[0]], _AXIS_INDEX[order[1]]
     proper = order[0] == order[2]
@@ -607,7 +609,7 @@ def quat_rotate(q, v):
     q = quat_normalize(q)
     v = _as_array(v, "v", (3,))
     p = np.concatenate([np.zeros(v.shape[:-1] + (1,)), v], axis=-1)
-    return quat_multiply(quat_multiply(q, p), quat_conjugate(q))[..., 1:]
+    return np.ascontiguousarray(quat_multiply(quat_multiply(q, p), quat_conjugate(q))[..., 1:])
 
 
 @_in_blocks((4,))
