@@ -106,8 +106,9 @@ def test_presenter_keys_step_through_and_a_broken_save_is_shown_then_fixed_at_th
 
         # A step that raises: its error shows, the window runs on, the step before still works.
         path.write_text(LESSON.replace('s.euler("ZYX", 30, 0, 0)', "s.euler('ZYX', 30, 0, 0) / 0"), encoding="utf-8")
-        viewer.wait_until(lambda s: s["lesson"]["message"] != status["lesson"]["message"], after=viewer.frame(),
-                          what="the second save to reload")
+        reloads = status["lesson"]["reloads"]
+        viewer.wait_until(lambda s: s["lesson"]["reloads"] > reloads, after=viewer.frame(),
+                          what="the second save to reload")  # (its message may read the same second)
         frame = viewer.frame()
         viewer.key("Right")
         status = viewer.wait_until(lambda s: "TypeError" in s["lesson"]["error"], after=frame, what="the step's error")

@@ -336,7 +336,8 @@ class ViewerWindow:
         if player is not None:
             status["lesson"] = {"title": player.title, "step": player.index, "steps": len(player.steps),
                                 "step_time": player.step_time, "paused": player.paused,
-                                "error": str(player.error) if player.error else "", "message": player.message}
+                                "error": str(player.error) if player.error else "", "message": player.message,
+                                "reloads": player.reloads}
         write_atomically(self.options.status_file, json.dumps(status).encode())
 
     def run(self):

@@ -92,6 +92,7 @@ class LessonPlayer:
         self.load_error = None  # a LessonError from reading the file (the last good lesson runs on)
         self.step_error = None  # a LessonError from running the current step
         self.message = ""     # e.g. "reloaded at 10:42:07"
+        self.reloads = 0      # how many times a saved file was loaded again
         self.index = 0
         self.step_time = 0.0  # seconds since the current step began
         self.paused = False
@@ -264,5 +265,6 @@ class LessonPlayer:
         first_load = self.lesson is None
         self.lesson, self.load_error = lesson, None
         self.begin(session, self.start if first_load else self.index, camera="step" if first_load else "keep")
+        self.reloads += 1
         self.message = f"reloaded {os.path.basename(self.path)} at {time.strftime('%H:%M:%S')}"
         return True
