@@ -1,7 +1,5 @@
 """A lesson in the real window under Xvfb: the presenter's keys, a broken save, the fix, the same step and camera."""
 
-import contextlib
-
 import numpy as np
 import pytest
 
@@ -40,23 +38,8 @@ if __name__ == "__main__":
 '''
 
 
-@pytest.fixture(scope="module")
-def xserver():
-    server = wd.start_xserver()
-    try:
-        yield server
-    finally:
-        server.stop()
-
-
-@contextlib.contextmanager
-def lesson_window(xserver, cwd, *args):
-    viewer = wd.Viewer(xserver, cwd, *args)
-    try:
-        viewer.start()
-        yield viewer
-    finally:
-        viewer.kill()
+xserver = wd.xserver                # the module's Xvfb (a pytest fixture)
+lesson_window = wd.running_viewer   # a started, focused viewer, killed at the end
 
 
 def step_of(status):

@@ -12,7 +12,6 @@ Xvfb, xdotool and ImageMagick are required: if one is missing the tests FAIL
 with a message saying what to install; they never skip.
 """
 
-import contextlib
 import os
 import shutil
 import subprocess
@@ -36,25 +35,8 @@ SILHOUETTE_TOL = 1.0  # px: a cube's pixel centroid vs the centroid of its proje
 CENTRE_TOL = 6.0      # px: ... vs the projected centre (perspective moves the centroid by up to ~5 px)
 
 
-@pytest.fixture(scope="module")
-def xserver():
-    """One Xvfb for the module; without Xvfb each test FAILS with the reason (see wd.Viewer)."""
-    server = wd.start_xserver()
-    try:
-        yield server
-    finally:
-        server.stop()
-
-
-@contextlib.contextmanager
-def running_viewer(xserver, cwd, *args):
-    """A started, focused viewer; killed in the finally block whatever happens."""
-    viewer = wd.Viewer(xserver, cwd, *args)
-    try:
-        viewer.start()
-        yield viewer
-    finally:
-        viewer.kill()
+xserver = wd.xserver                # the module's Xvfb (a pytest fixture)
+running_viewer = wd.running_viewer  # a started, focused viewer, killed at the end
 
 
 def state_file(path, euler_deg=None, cubes_only=True, camera=None):

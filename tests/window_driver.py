@@ -12,6 +12,7 @@ does, and keys and text then go to the viewer.  Mouse positions are given
 relative to the viewer's window (``mousemove --window``).
 """
 
+import contextlib
 import io
 import json
 import os
@@ -125,6 +126,27 @@ def start_xserver():
         return XServer()
     except XServerUnavailable as exc:
         return MissingXServer(str(exc))
+
+
+@pytest.fixture(scope="module")
+def xserver():
+    """One Xvfb per test module; without Xvfb each test FAILS with the reason (see Viewer)."""
+    server = start_xserver()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+@contextlib.contextmanager
+def running_viewer(x, cwd, *args):
+    """A started, focused viewer; killed in the finally block whatever happens."""
+    viewer = Viewer(x, cwd, *args)
+    try:
+        viewer.start()
+        yield viewer
+    finally:
+        viewer.kill()
 
 
 # --------------------------------------------------------------------------

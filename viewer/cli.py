@@ -98,6 +98,17 @@ def _state_from_args(args):
         raise CommandError(message) from None
 
 
+def _headless_renderer():
+    """A HeadlessRenderer, or CommandError saying why none can be made here."""
+    from .headless import HeadlessRenderer, HeadlessUnavailable
+    from .render.shaders import ShaderError
+
+    try:
+        return HeadlessRenderer()
+    except (HeadlessUnavailable, ShaderError) as exc:
+        raise CommandError(str(exc)) from None
+
+
 def _snapshot(args):
     from .state import StateError
 
@@ -112,13 +123,9 @@ def _snapshot(args):
         if not os.access(folder, os.W_OK):
             raise CommandError(f"cannot write {path}: the folder {folder} is not writable")
 
-    from .headless import HeadlessRenderer, HeadlessUnavailable, save_png
-    from .render.shaders import ShaderError
+    from .headless import save_png
 
-    try:
-        renderer = HeadlessRenderer()
-    except (HeadlessUnavailable, ShaderError) as exc:
-        raise CommandError(str(exc)) from None
+    renderer = _headless_renderer()
     try:
         image = renderer.render(state, args.size, panels=args.panels, time=args.time)
     finally:
@@ -236,13 +243,7 @@ def _lesson(args):
         folder = os.path.dirname(os.path.abspath(args.record))
         if not os.path.isdir(folder):
             raise CommandError(f"cannot write {args.record}: the folder {folder} does not exist")
-    from .headless import HeadlessRenderer, HeadlessUnavailable
-    from .render.shaders import ShaderError
-
-    try:
-        renderer = HeadlessRenderer()
-    except (HeadlessUnavailable, ShaderError) as exc:
-        raise CommandError(str(exc)) from None
+    renderer = _headless_renderer()
     try:
         return _lesson_export(args, renderer)
     except LessonError as exc:

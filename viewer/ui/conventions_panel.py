@@ -1,23 +1,35 @@
 """The conventions section: what the numbers mean here and elsewhere, and the orientation as code to copy."""
 
+from functools import lru_cache
+
+import numpy as np
 from imgui_bundle import imgui
 
 from .. import conventions
 from .style import GRAY, ORANGE, wrapped
 
 
+@lru_cache(maxsize=8)
+def _texts(matrix_bytes, order, intrinsic, angles, target):
+    """(statements, misreadings, code): made once per orientation, not every frame."""
+    R = np.frombuffer(matrix_bytes).reshape(3, 3)
+    return (conventions.conventions(order, intrinsic), conventions.misreadings(R, order, intrinsic, angles),
+            conventions.snippets(R, order, intrinsic, angles)[target])
+
+
 def conventions_panel(ui):
     euler = ui.state.euler
-    for line in conventions.conventions(euler.order, euler.intrinsic):
-        wrapped(GRAY, line)
-    angles = [float(a) for a in ui.sync.euler_deg]
-    for line in conventions.misreadings(ui.state.orientation, euler.order, euler.intrinsic, angles):
-        wrapped(ORANGE, line)
     targets = list(conventions.TARGETS)
     index = targets.index(ui.code_target) if ui.code_target in targets else 0
+    statements, misreadings, code = _texts(
+        np.ascontiguousarray(ui.state.orientation, dtype=float).tobytes(), euler.order, euler.intrinsic,
+        tuple(float(a) for a in ui.sync.euler_deg), targets[index])
+    for line in statements:
+        wrapped(GRAY, line)
+    for line in misreadings:
+        wrapped(ORANGE, line)
     changed, index = imgui.combo("code for", index, targets)
     ui.code_target = targets[index]
-    code = conventions.code_for(ui.state, ui.sync.euler_deg, ui.code_target)
     lines = code.count("\n") + 1
     imgui.input_text_multiline("##code", code, imgui.ImVec2(-1, imgui.get_text_line_height() * (lines + 0.5)),
                                imgui.InputTextFlags_.read_only)
