@@ -92,15 +92,11 @@ def assert_clean_error(result, out, *needles, argparse_usage=False):
     assert "Traceback" not in stderr, stderr
     lines = stderr.strip().splitlines()
     assert lines, "no message on stderr"
-    if argparse_usage:
-        # argparse's own errors print the usage block first, then one
-        # "prog: error: ..." line; that last line is the message.
-        assert lines[0].startswith("usage:"), stderr
-        assert [line for line in lines if "error:" in line] == [lines[-1]], stderr
-    else:
-        assert len(lines) == 1, f"want one line on stderr, got {len(lines)}:\n{stderr}"
-        assert lines[0].startswith("error: "), stderr
+    assert len(lines) == 1, f"want one line on stderr, got {len(lines)}:\n{stderr}"
+    assert lines[0].startswith("error: "), stderr
     message = lines[-1]
+    if argparse_usage:  # argparse's errors, made one line, point at the usage
+        assert message.endswith("--help"), message
     for needle in needles:
         assert needle in message, f"{needle!r} not in the message {message!r}"
     assert not Path(out).exists(), f"{out} was created by a failed run"
@@ -393,80 +389,6 @@ class HalfWrite:
         self.f.write(data[:len(data) // 2])
         self.f.flush()
         raise OSError(28, "No space left on device")
-
-
-@pytest.mark.parametrize("failure", ["write", "fsync", "replace", "interrupt"])
-def test_write_atomically_failing_midway_keeps_the_old_file(tmp_path, monkeypatch, failure):
-    import viewer.state as state_module
-
-    target = tmp_path / "picture.png"
-    target.write_bytes(b"the good old picture")
-    (tmp_path / "neighbour.txt").write_text("untouched")
-
-    def fail(*args, **kwargs):
-        raise KeyboardInterrupt() if failure == "interrupt" else OSError(5, "Input/output error")
-
-    if failure == "write":
-        real_fdopen = os.fdopen
-        monkeypatch.setattr(state_module.os, "fdopen", lambda *a, **k: HalfWrite(real_fdopen(*a, **k)))
-    else:
-        monkeypatch.setattr(state_module.os, "replace" if failure == "replace" else "fsync", fail)
-
-    expected = KeyboardInterrupt if failure == "interrupt" else OSError
-    with pytest.raises(expected):
-        state_module.write_atomically(target, b"new picture, " * 1000)
-    monkeypatch.undo()
-    assert target.read_bytes() == b"the good old picture"
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["neighbour.txt", "picture.png"]
-
-
-def test_write_atomically_failing_creates_no_file(tmp_path, monkeypatch):
-    import viewer.state as state_module
-
-    def fail(*args, **kwargs):
-        raise OSError(5, "Input/output error")
-
-    monkeypatch.setattr(state_module.os, "fsync", fail)
-    with pytest.raises(OSError):
-        state_module.write_atomically(tmp_path / "new.png", b"data")
-    monkeypatch.undo()
-    assert list(tmp_path.iterdir()) == []
-
-
-def test_save_png_and_save_state_write_atomically(tmp_path, monkeypatch):
-    """The snapshot's two outputs go through the atomic write (no GL context needed)."""
-    import viewer.state as state_module
-    from viewer.headless import save_png
-
-    png, state = tmp_path / "a.png", tmp_path / "s.json"
-    png.write_bytes(b"old png")
-    state.write_text("old state")
-
-    def fail(*args, **kwargs):
-        raise OSError(28, "No space left on device")
-
-    monkeypatch.setattr(state_module.os, "fsync", fail)
-    with pytest.raises(OSError):
-        save_png(np.zeros((4, 6, 3), np.uint8), png)
-    with pytest.raises(OSError):
-        state_module.save_state(state_module.ViewerState(), state)
-    monkeypatch.undo()
-    assert png.read_bytes() == b"old png" and state.read_text() == "old state"
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.png", "s.json"]
-    save_png(np.zeros((4, 6, 3), np.uint8), png)
-    assert decode(png.read_bytes()).size == (6, 4)
-
-
-def test_write_atomically_replaces_the_file(tmp_path):
-    from viewer.state import write_atomically
-
-    target = tmp_path / "picture.png"
-    target.write_bytes(b"old")
-    write_atomically(target, b"new contents")
-    assert target.read_bytes() == b"new contents"
-    write_atomically(str(tmp_path / "other.png"), b"")
-    assert (tmp_path / "other.png").read_bytes() == b""
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["other.png", "picture.png"]
 
 
 # --------------------------------------------------------------------------

@@ -6,6 +6,7 @@ viewer.rotations), so a convention mistake there cannot hide in the oracle.
 
 import copy
 import json
+import re
 import math
 
 import numpy as np
@@ -277,7 +278,8 @@ def test_validation_error_names_the_field(changes, field):
     data = {"format": STATE_FORMAT, "version": STATE_VERSION, **changes}
     with pytest.raises(StateError) as caught:
         state_from_dict(data)
-    assert f"'{field}'" in str(caught.value), f"{str(caught.value)!r} does not name '{field}'"
+    assert re.search(rf"'{re.escape(field)}(\[\d+\])*'", str(caught.value)), \
+        f"{str(caught.value)!r} does not name '{field}'"
     assert "\n" not in str(caught.value)
 
 

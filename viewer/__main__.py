@@ -2,7 +2,10 @@
 
 import sys
 
-from .cli import main
-
 if __name__ == "__main__":
+    try:
+        from .cli import main
+    except KeyboardInterrupt:  # Ctrl+C while numpy loads: still one line, not a traceback
+        print("error: interrupted (Ctrl+C)", file=sys.stderr)
+        sys.exit(130)
     sys.exit(main())

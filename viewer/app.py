@@ -15,8 +15,9 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from . import gl_platform, keys, orbit
+from .files import write_atomically
 from .session import Session
-from .state import StateError, ViewerState, load_state, save_state, state_to_dict, write_atomically
+from .state import StateError, ViewerState, load_state, save_state, state_to_dict
 
 log = logging.getLogger("viewer.app")
 

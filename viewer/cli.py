@@ -1,17 +1,24 @@
 """The command line: ``python -m viewer [command] [options]``.
 
 Angles on the command line are in degrees.  Bad input prints one clear line
-to stderr and exits with code 2, with no traceback.
+to stderr and exits with code 2, with no traceback: argparse's errors too
+(the line names the option and what it takes; ``--help`` shows the usage).
+Numbers may be negative in any notation (``-1e1``, ``-.5``, ``-inf`` is
+refused as not finite, not as an unknown option).  Ctrl+C exits with code 130
+and one line.  Once a command's files are written, a closed or full stdout
+does not make it fail.
 """
 
 import argparse
 import os
+import re
 import sys
 
 import numpy as np
 
 from . import __version__, modes
 from . import rotations as rot
+from .messages import VALUE_CHARS, one_line, shown
 from .state import MSAA_CHOICES, UI_SCALE_RANGE
 
 
@@ -19,18 +26,42 @@ class CommandError(Exception):
     """A user-facing error: printed as one line, exit code 2."""
 
 
+# A value that starts with "-" is a number, not an option, if it reads as one
+# (argparse alone takes only -1 and -1.5 for numbers, not -1e1, -.5e-3 or -inf).
+_NEGATIVE_NUMBER = re.compile(r"^-(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$|^-(inf|infinity|nan)$", re.IGNORECASE)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but an error is a CommandError (one line) that names the option and what it takes."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self._negative_number_matcher = _NEGATIVE_NUMBER
+
+    def error(self, message):
+        match = re.match(r"argument ([^:]+): ", message)
+        action = self._option_string_actions.get(match.group(1).split("/")[-1]) if match else None
+        takes = ""
+        if action is not None and action.nargs != 0 and "choose from" not in message:
+            metavar = self._get_formatter()._format_args(action, action.dest.upper())
+            takes = f" ({action.option_strings[-1]} {metavar})"
+        message = re.sub(r"'[^']{%d,}'" % (VALUE_CHARS - 1), lambda m: shown(m.group()[1:-1]), message)
+        raise CommandError(f"{message}{takes}; see {self.prog} --help")
+
+
 def _size(text):
     try:
         width, height = (int(part) for part in text.lower().split("x"))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"size must look like 640x480, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"size must look like 640x480, got {shown(text)}") from None
     if not (1 <= width <= 8192 and 1 <= height <= 8192):
-        raise argparse.ArgumentTypeError(f"width and height must be from 1 to 8192, got {text!r}")
+        raise argparse.ArgumentTypeError(f"width and height must be from 1 to 8192, got {shown(text)}")
     return width, height
 
 
 def _orientation_from_args(args):
     """The rotation matrix asked for by --euler / --quat / --axis-angle / --rotvec, or None."""
+    option = next((name for name in ("euler", "quat", "axis_angle", "rotvec") if getattr(args, name)), None)
     try:
         if args.euler:
             order, *angles = args.euler
@@ -45,7 +76,7 @@ def _orientation_from_args(args):
         if args.rotvec:
             return rot.rotvec_to_matrix(np.radians(_floats(args.rotvec, "--rotvec"))), None
     except ValueError as exc:
-        raise CommandError(str(exc)) from None
+        raise CommandError(f"--{option.replace('_', '-')}: {exc}") from None
     return None
 
 
@@ -53,7 +84,7 @@ def _floats(values, option):
     try:
         return [float(v) for v in values]
     except ValueError:
-        raise CommandError(f"{option} takes numbers, got {' '.join(values)}") from None
+        raise CommandError(f"{option} takes numbers, got {shown(' '.join(values))}") from None
 
 
 def _state_from_args(args):
@@ -116,33 +147,59 @@ def _snapshot(args):
         state = _state_from_args(args)
     except StateError as exc:
         raise CommandError(str(exc)) from None
-    for path in filter(None, (args.out, args.save_state)):  # check both before any work
-        folder = os.path.dirname(os.path.abspath(path))
-        if not os.path.isdir(folder):
-            raise CommandError(f"cannot write {path}: the folder {folder} does not exist")
-        if not os.access(folder, os.W_OK):
-            raise CommandError(f"cannot write {path}: the folder {folder} is not writable")
+    outputs = [path for path in (args.out, args.save_state) if path]
+    _check_outputs(outputs)  # before the slow part: a bad path fails at once
 
-    from .headless import save_png
+    import json
+
+    from .headless import png_bytes
+    from .state import state_to_dict
 
     renderer = _headless_renderer()
     try:
-        image = renderer.render(state, args.size, panels=args.panels, time=args.time)
+        image = _rendered(lambda: renderer.render(state, args.size, panels=args.panels, time=args.time))
     finally:
         renderer.release()
-    try:
-        save_png(image, args.out)
-    except OSError as exc:
-        raise CommandError(f"cannot write {args.out}: {exc.strerror or exc}") from None
+    files = [(args.out, png_bytes(image))]
     if args.save_state:
-        from .state import save_state
-
-        try:
-            save_state(state, args.save_state)
-        except OSError as exc:
-            raise CommandError(f"cannot write {args.save_state}: {exc.strerror or exc}") from None
-    print(f"wrote {args.out} ({args.size[0]}x{args.size[1]})")
+        files.append((args.save_state, (json.dumps(state_to_dict(state), indent=2) + "\n").encode("utf-8")))
+    _write(files)
+    report(f"wrote {' and '.join(outputs)} ({args.size[0]}x{args.size[1]})")
     return 0
+
+
+def _cannot_write(exc):
+    return CommandError(f"cannot write {exc.filename}: {exc.strerror or exc}")
+
+
+def _check_outputs(paths):
+    """CommandError for the first of ``paths`` that cannot be written (see viewer.files.check_outputs)."""
+    from .files import check_outputs
+
+    try:
+        check_outputs(paths)
+    except OSError as exc:
+        raise _cannot_write(exc) from None
+
+
+def _write(files):
+    """Write every (path, bytes) of ``files``, all or nothing; CommandError says which failed and why."""
+    from .files import write_files
+
+    try:
+        write_files(files)
+    except OSError as exc:
+        raise _cannot_write(exc) from None
+
+
+def _rendered(render):
+    """``render()``, with a frame the GL driver cannot allocate as a CommandError that says what to try."""
+    from .render import FrameTooLarge
+
+    try:
+        return render()
+    except FrameTooLarge as exc:
+        raise CommandError(f"{exc}; try a smaller --size, or --samples 0") from None
 
 
 def _window(args, lesson_path=None, lesson_step=0):
@@ -167,6 +224,9 @@ def _window(args, lesson_path=None, lesson_step=0):
         state.display.ui_scale = args.ui_scale
     if args.screenshot_dir and not os.path.isdir(args.screenshot_dir):
         raise CommandError(f"--screenshot-dir {args.screenshot_dir} is not a folder")
+    if args.exit_after_frames is not None and args.exit_after_frames < 1:
+        raise CommandError(f"--exit-after-frames must be at least 1, got {args.exit_after_frames}")
+    _check_outputs([path for path in (args.status_file, args.frame_times) if path])
     options = WindowOptions(size=args.size or (1280, 800), fullscreen=args.fullscreen, state_path=args.state,
                             screenshot_dir=args.screenshot_dir or ".", status_file=args.status_file,
                             exit_after_frames=args.exit_after_frames, frame_times_file=args.frame_times,
@@ -185,9 +245,9 @@ def _seconds(text):
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"time must be a number of seconds, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"time must be a number of seconds, got {shown(text)}") from None
     if not (0.0 <= value <= 1e6):  # also refuses nan and inf
-        raise argparse.ArgumentTypeError(f"time must be from 0 to 1e6 seconds, got {text!r}")
+        raise argparse.ArgumentTypeError(f"time must be from 0 to 1e6 seconds, got {shown(text)}")
     return value
 
 
@@ -240,17 +300,21 @@ def _lesson(args):
     if args.seconds is not None and not (0.0 < args.seconds <= 600.0):
         raise CommandError(f"--seconds must be from 0 to 600, got {args.seconds}")
     if args.record:
-        folder = os.path.dirname(os.path.abspath(args.record))
-        if not os.path.isdir(folder):
-            raise CommandError(f"cannot write {args.record}: the folder {folder} does not exist")
+        _check_outputs([args.record])
+    else:
+        folder = args.snapshot or args.handout
+        if os.path.exists(folder) and not os.path.isdir(folder):
+            raise CommandError(f"cannot write into {folder}: it exists and is not a folder")
+        parent = os.path.dirname(os.path.abspath(folder))
+        if not os.path.isdir(parent):
+            raise CommandError(f"cannot make the folder {folder}: the folder {parent} does not exist")
     renderer = _headless_renderer()
     try:
-        return _lesson_export(args, renderer)
+        return _rendered(lambda: _lesson_export(args, renderer))
     except LessonError as exc:
         return _lesson_failed(exc, args)
     except OSError as exc:
-        where = f" {exc.filename}" if exc.filename else ""
-        raise CommandError(f"cannot write{where}: {exc.strerror or exc}") from None
+        raise _cannot_write(exc) from None
     finally:
         renderer.release()
 
@@ -274,24 +338,24 @@ def _lesson_export(args, renderer):
         finally:
             for bar in bars:
                 bar.close()
-        from .state import write_atomically
-
-        write_atomically(args.record, data)
-        print(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
+        _write([(args.record, data)])
+        report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
     lesson, pictures = lesson_export.render_steps(renderer, args.path, size, captions=not args.handout)
     if args.handout:
-        paths = lesson_export.write_handout(args.handout, lesson, pictures)
-        print(f"wrote {len(paths) - 1} pictures and {paths[-1]}")
+        paths = lesson_export.write_into_folder(args.handout,
+                                                lesson_export.handout_files(args.handout, lesson, pictures))
+        report(f"wrote {len(paths) - 1} pictures and {paths[-1]}")
     else:
-        paths = lesson_export.write_snapshots(args.snapshot, pictures)
-        print(f"wrote {len(paths)} pictures to {args.snapshot}")
+        paths = lesson_export.write_into_folder(args.snapshot, lesson_export.snapshot_files(args.snapshot, pictures))
+        report(f"wrote {len(paths)} pictures to {args.snapshot}")
     return 0
 
 
 def _lesson_window(args):
     if not os.path.isfile(args.path):
-        raise CommandError(f"no such lesson file: {args.path}")
+        why = "is not a regular file" if os.path.exists(args.path) else "does not exist"
+        raise CommandError(f"the lesson file {args.path} {why}")
     args.state = None
     args.mode = None
     args.play = False
@@ -321,14 +385,14 @@ def _convert(args):
     from .state import lecture_orientation
 
     if args.to is not None and args.to not in conventions.TARGETS:
-        raise CommandError(f"--to must be one of {', '.join(conventions.TARGETS)}, got {args.to!r}"[:200])
+        raise CommandError(f"--to must be one of {', '.join(conventions.TARGETS)}, got {shown(args.to)}")
     chosen = _orientation_from_args(args)
     R, euler = chosen if chosen is not None else (lecture_orientation(), None)
     if euler and args.order:
         raise CommandError("--order is the output's order for --quat, --axis-angle and --rotvec; --euler has its own")
     order, intrinsic = euler or (args.order or "ZYX", not args.extrinsic)
     if order not in rot.EULER_ORDERS:
-        raise CommandError(f"--order must be one of {' '.join(rot.EULER_ORDERS)}, got {order!r}"[:200])
+        raise CommandError(f"--order must be one of {' '.join(rot.EULER_ORDERS)}, got {shown(order)}")
     angles = [float(a) for a in args.euler[1:]] if args.euler else None
     code = conventions.snippets(R, order, intrinsic, angles)
     if args.json:
@@ -362,7 +426,7 @@ def _convert(args):
 
 
 def build_parser():
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="python -m viewer",
         description="Interactive OpenGL teaching viewer for 3D orientation and rotation.")
     parser.add_argument("--version", action="version", version=f"rotation-viewer {__version__}")
@@ -463,18 +527,50 @@ def build_parser():
     return parser
 
 
-def main(argv=None):
-    parser = build_parser()
-    argv = list(sys.argv[1:] if argv is None else argv)
-    if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
-        argv.insert(0, "window")  # `python -m viewer [--state F]` opens the window
-    args = parser.parse_args(argv)
-    run = args.run
+def _silence_stdout():
+    """Point stdout at the null device, so that Python's flush at exit cannot fail again."""
     try:
-        return run(args)
-    except CommandError as exc:
-        print(f"error: {exc}", file=sys.stderr)
-        return 2
-    except BrokenPipeError:  # e.g. `check FILE | head`: the reader left before the end; stay quiet
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return 1  # what was not read may have been a failure
+    except (OSError, ValueError):
+        pass
+
+
+def report(text):
+    """Print a command's closing message ("wrote x.png"); its files are written, so a stdout
+    that is closed (``| head``) or full (``> /dev/full``) is no failure."""
+    try:
+        print(text, flush=True)
+    except OSError:
+        _silence_stdout()
+
+
+def main(argv=None):
+    """Run one command; its exit code (0 done, 1 a check failed, 2 an error, 130 Ctrl+C)."""
+    try:
+        argv = list(sys.argv[1:] if argv is None else argv)
+        if not argv or (argv[0].startswith("-") and argv[0] not in ("-h", "--help", "--version")):
+            argv.insert(0, "window")  # `python -m viewer [--state F]` opens the window
+        try:
+            args = build_parser().parse_args(argv)
+            code = args.run(args)
+            sys.stdout.flush()  # what the command printed is its product: it must arrive
+            return code
+        except CommandError as exc:
+            print(f"error: {one_line(exc)}", file=sys.stderr)
+            return 2
+        except BrokenPipeError:  # e.g. `check FILE | head`: the reader left before the end; stay quiet
+            _silence_stdout()
+            return 1  # what was not read may have been a failure
+        except OSError as exc:
+            if exc.filename is not None:
+                print(f"error: {one_line(exc.filename)}: {one_line(exc.strerror or exc)}", file=sys.stderr)
+                return 2
+            _silence_stdout()  # a full disk under `convert > out.txt`
+            print(f"error: cannot write to standard output: {exc.strerror or exc}", file=sys.stderr)
+            return 2
+        except MemoryError:
+            print("error: out of memory; try a smaller --size", file=sys.stderr)
+            return 2
+    except KeyboardInterrupt:
+        print("error: interrupted (Ctrl+C)", file=sys.stderr)
+        return 130

@@ -17,7 +17,7 @@ import numpy as np
 from . import gl_platform
 from .render import OffscreenTarget, SceneRenderer
 from .session import session_at
-from .state import write_atomically
+from .files import write_atomically
 
 # Debian/Ubuntu packages that provide headless EGL rendering with Mesa.
 EGL_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2"

@@ -3,19 +3,20 @@
 Each step is drawn as the window shows it: a new session on the step, its
 clock advanced to the step's picture time (``Step.snapshot``) or, for a
 GIF, frame by frame.  Everything is rendered before anything is written, and
-every file is written atomically, so a lesson that fails half-way leaves no
-half-written output.
+the files are written all or nothing (viewer.files), so a lesson that fails
+half-way, or a disk that fills, leaves no half-written output.
 """
 
+import errno
 import io
 import os
 
 import numpy as np
 
+from .files import write_files
 from .headless import png_bytes
 from .lesson_player import LessonError, LessonPlayer
 from .session import Session
-from .state import write_atomically
 
 GIF_FPS_RANGE = (1.0, 50.0)  # a GIF counts frame delays in hundredths of a second, 2 at least
 
@@ -57,21 +58,10 @@ def render_steps(renderer, path, size, captions=True):
     return player.lesson, pictures
 
 
-def _prepare_folder(folder):
-    if os.path.exists(folder) and not os.path.isdir(folder):
-        raise OSError(f"{folder} exists and is not a folder")
-    os.makedirs(folder, exist_ok=True)
-
-
-def write_snapshots(folder, pictures):
-    """Write the pictures as folder/01-name.png, ...; the paths written."""
-    _prepare_folder(folder)
-    paths = []
-    for index, (step, image, _) in enumerate(pictures):
-        path = os.path.join(folder, step_file_name(index, step))
-        write_atomically(path, png_bytes(image))
-        paths.append(path)
-    return paths
+def snapshot_files(folder, pictures):
+    """The (path, PNG bytes) of each picture: folder/01-name.png, ..."""
+    return [(os.path.join(folder, step_file_name(index, step)), png_bytes(image))
+            for index, (step, image, _) in enumerate(pictures)]
 
 
 def handout_markdown(lesson, pictures):
@@ -89,12 +79,30 @@ def handout_markdown(lesson, pictures):
     return "\n".join(lines)
 
 
-def write_handout(folder, lesson, pictures):
-    """The PNGs and folder/handout.md; the paths written."""
-    paths = write_snapshots(folder, pictures)
+def handout_files(folder, lesson, pictures):
+    """The pictures' (path, PNG bytes) without captions, and folder/handout.md's."""
     page = os.path.join(folder, "handout.md")
-    write_atomically(page, handout_markdown(lesson, pictures).encode("utf-8"))
-    return paths + [page]
+    return snapshot_files(folder, pictures) + [(page, handout_markdown(lesson, pictures).encode("utf-8"))]
+
+
+def write_into_folder(folder, files):
+    """Write ``files`` (path, bytes) all or nothing (viewer.files), making ``folder`` if needed.
+
+    A folder made here is removed again if the writing fails.
+    """
+    if os.path.exists(folder) and not os.path.isdir(folder):
+        raise OSError(errno.ENOTDIR, "exists and is not a folder", folder)
+    made = not os.path.exists(folder)
+    os.makedirs(folder, exist_ok=True)
+    try:
+        return write_files(files)
+    except BaseException:
+        if made:
+            try:
+                os.rmdir(folder)
+            except OSError:
+                pass
+        raise
 
 
 def gif_delays_ms(frames, fps):

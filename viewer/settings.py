@@ -15,6 +15,8 @@ tie fields together (a camera's far plane beyond its near plane).
 import dataclasses
 import math
 
+from .messages import shown
+
 
 class SettingsError(ValueError):
     """A section or field that cannot be used; the message names the field."""
@@ -35,17 +37,20 @@ class Number:
 
     def __call__(self, value, name):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise SettingsError(f"field '{name}' must be a finite number, got {value!r}")
+            raise SettingsError(f"field '{name}' must be a finite number, got {shown(value)}")
         if value < self.low or value > self.high or (self.low_open and value == self.low):
             bound = f"> {self.low}" if self.low_open else f">= {self.low}"
-            raise SettingsError(f"field '{name}' must be {bound} and <= {self.high}, got {value!r}")
+            raise SettingsError(f"field '{name}' must be {bound} and <= {self.high}, got {shown(value)}")
         return float(value)
+
+    def describe(self):
+        return "numbers"
 
 
 class Boolean:
     def __call__(self, value, name):
         if not isinstance(value, bool):
-            raise SettingsError(f"field '{name}' must be true or false, got {value!r}")
+            raise SettingsError(f"field '{name}' must be true or false, got {shown(value)}")
         return value
 
 
@@ -58,20 +63,24 @@ class Choice:
     def __call__(self, value, name):
         if not any(type(value) is type(c) and value == c for c in self.choices):
             raise SettingsError(f"field '{name}' must be one of {', '.join(map(repr, self.choices))}, "
-                                f"got {value!r}")
+                                f"got {shown(value)}")
         return value
 
 
 class Vector:
-    """A list of ``length`` finite numbers; loaded as a tuple of floats."""
+    """A list of ``length`` finite numbers (or of what ``element`` checks); loaded as a tuple."""
 
     def __init__(self, length, element=None):
         self.length, self.element = length, element or Number()
 
     def __call__(self, value, name):
         if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)) or len(value) != self.length:
-            raise SettingsError(f"field '{name}' must be a list of {self.length} numbers, got {value!r}")
+            raise SettingsError(f"field '{name}' must be a list of {self.length} {self.element.describe()}, "
+                                f"got {shown(value)}")
         return tuple(self.element(v, f"{name}[{i}]") for i, v in enumerate(value))
+
+    def describe(self):
+        return f"lists of {self.length} {self.element.describe()}"
 
 
 class Optional:
@@ -102,7 +111,7 @@ def section_from_dict(cls, data, name):
     known = [f.name for f in dataclasses.fields(cls)]
     unknown = sorted(set(data) - set(known))
     if unknown:
-        raise SettingsError(f"unknown field '{name}.{unknown[0]}' (known: {', '.join(known)})")
+        raise SettingsError(f"unknown field '{name}.{shown(unknown[0])[1:-1]}' (known: {', '.join(known)})")
     values = {}
     for f in dataclasses.fields(cls):
         value = data.get(f.name, f.default)

@@ -14,24 +14,31 @@ scripts change one.  The file format:
 
 "version" is required; every other section and field is optional on load
 (defaults fill in).  An unknown field, a wrong type or an out-of-range value
-is an error that names the field.
+is an error that names the field.  Reading is bounded: a state file is a
+regular file of at most ``STATE_FILE_LIMIT`` bytes, nested at most
+``STATE_NESTING_LIMIT`` deep, its numbers JSON numbers of at most
+``NUMBER_DIGITS_LIMIT`` characters, each key once per object.
 """
 
 import dataclasses
 import json
-import os
-import tempfile
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from . import modes
 from . import rotations as rot
+from .files import read_bounded, write_atomically
+from .messages import shown
 from .settings import (Boolean, Choice, Number, Optional, SettingsError, Vector, section_from_dict,
                        section_to_dict, setting)
 
 STATE_FORMAT = "rotation-viewer-state"
 STATE_VERSION = 1
+STATE_FILE_LIMIT = 1 << 20     # bytes; a state is a few hundred
+STATE_NESTING_LIMIT = 8        # a state nests 3 deep (orientation.matrix rows)
+NUMBER_DIGITS_LIMIT = 40       # characters of one number literal; json.dumps writes at most 24
 BACKGROUNDS = ("light", "dark")
 MSAA_CHOICES = (0, 2, 4, 8, 16)  # more than the GPU offers is clamped to what it offers
 UI_SCALE_RANGE = (0.5, 4.0)      # the text-size slider, the +/- keys and --ui-scale share it
@@ -44,10 +51,10 @@ class StateError(SettingsError):
 @dataclass
 class Camera:
     """Orbit camera around ``target`` (see viewer.camera.orbit_eye)."""
-    azimuth_deg: float = setting(35.0, Number())                        # about world y, from +z towards +x
+    azimuth_deg: float = setting(35.0, Number(-1e6, 1e6))               # about world y, from +z towards +x
     elevation_deg: float = setting(20.0, Number(-89.9, 89.9))           # above the x-z plane
     distance: float = setting(4.6, Number(0.0, 1e4, low_open=True))     # from the target, world units
-    target: tuple = setting((0.0, 0.0, 0.0), Vector(3))
+    target: tuple = setting((0.0, 0.0, 0.0), Vector(3, Number(-1e4, 1e4)))
     fovy_deg: float = setting(45.0, Number(1.0, 170.0))                 # gluPerspective(45, ...) as in the lecture
     near: float = setting(0.1, Number(0.0, 1e4, low_open=True))
     far: float = setting(100.0, Number(0.0, 1e6, low_open=True))
@@ -138,25 +145,33 @@ def state_to_dict(state):
     return data
 
 
+_QUATERNION = Vector(4)
+_MATRIX = Vector(3, Vector(3))
+
+
 def _orientation(data):
+    """The rotation matrix of the section 'orientation': exactly one quaternion or one 3x3 matrix."""
     section = data.get("orientation", {})
     if not isinstance(section, dict):
         raise StateError(f"field 'orientation' must be an object, got {type(section).__name__}")
     unknown = sorted(set(section) - {"matrix", "quaternion_wxyz"})
     if unknown:
-        raise StateError(f"unknown field 'orientation.{unknown[0]}' (known: matrix, quaternion_wxyz)")
+        raise StateError(f"unknown field 'orientation.{shown(unknown[0])[1:-1]}' (known: matrix, quaternion_wxyz)")
     if len(section) > 1:
         raise StateError("field 'orientation' must give either 'matrix' or 'quaternion_wxyz', not both")
+    if not section:
+        return lecture_orientation()
+    key = next(iter(section))
+    check = _QUATERNION if key == "quaternion_wxyz" else _MATRIX
     try:
-        if "quaternion_wxyz" in section:
-            return rot.quat_to_matrix(section["quaternion_wxyz"])
-        if "matrix" in section:
-            R = rot.check_rotation_matrix(section["matrix"], "the matrix")
-            return np.array(R, dtype=np.float64)
+        values = np.array(check(section[key], f"orientation.{key}"), dtype=np.float64)
+        if key == "quaternion_wxyz":
+            return rot.quat_to_matrix(values)
+        return rot.check_rotation_matrix(values, "the matrix")
+    except SettingsError as exc:
+        raise StateError(str(exc)) from None
     except ValueError as exc:
-        key = next(iter(section))
         raise StateError(f"field 'orientation.{key}': {exc}") from None
-    return lecture_orientation()
 
 
 def state_from_dict(data):
@@ -164,19 +179,19 @@ def state_from_dict(data):
     if not isinstance(data, dict):
         raise StateError(f"a state must be a JSON object, got {type(data).__name__}")
     if data.get("format", STATE_FORMAT) != STATE_FORMAT:
-        raise StateError(f"field 'format' must be {STATE_FORMAT!r}, got {data.get('format')!r}")
+        raise StateError(f"field 'format' must be {STATE_FORMAT!r}, got {shown(data.get('format'))}")
     if "version" not in data:
         raise StateError(f"field 'version' is missing (this viewer reads version {STATE_VERSION})")
     version = data["version"]
     if type(version) is not int or version != STATE_VERSION:
-        raise StateError(f"field 'version' is {version!r}, but this viewer reads version "
+        raise StateError(f"field 'version' is {shown(version)}, but this viewer reads version "
                          f"{STATE_VERSION} only")
     sections = CORE_SECTIONS + mode_settings_sections()
     known = ("format", "version", "orientation", *(name for name, _ in CORE_SECTIONS), "mode",
              *(name for name, _ in mode_settings_sections()))
     unknown = sorted(set(data) - set(known))
     if unknown:
-        raise StateError(f"unknown field '{unknown[0]}' (known: {', '.join(known)})")
+        raise StateError(f"unknown field '{shown(unknown[0])[1:-1]}' (known: {', '.join(known)})")
     try:
         loaded = {name: section_from_dict(cls, data.get(name, {}), name) for name, cls in sections}
         mode = Choice(*modes.names())(data.get("mode", modes.DEFAULT), "mode")
@@ -191,48 +206,62 @@ def state_from_dict(data):
 # Files
 # --------------------------------------------------------------------------
 
+def _number(text, kind):
+    if len(text) > NUMBER_DIGITS_LIMIT:
+        raise StateError(f"the number {shown(text)[1:-1]} has {len(text):,} characters; a state's numbers "
+                         f"have at most {NUMBER_DIGITS_LIMIT}")
+    return kind(text)
+
+
+def _unique_keys(pairs):
+    data = {}
+    for key, value in pairs:
+        if key in data:
+            raise StateError(f"the key {shown(key)} appears twice in one object")
+        data[key] = value
+    return data
+
+
+_JSON_STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
+
+
+def _nesting_depth(text):
+    """How deep the arrays and objects of the JSON ``text`` nest (brackets inside strings do not count)."""
+    skeleton = np.frombuffer(_JSON_STRING.sub("", text).encode("utf-8"), dtype=np.uint8)
+    steps = np.isin(skeleton, (ord("["), ord("{"))).astype(np.int64) - np.isin(skeleton, (ord("]"), ord("}")))
+    return int(np.cumsum(steps).max(initial=0))
+
+
+def parse_state_json(text):
+    """The JSON value of ``text``, within the bounds of a state file; StateError otherwise."""
+    depth = _nesting_depth(text)
+    if depth > STATE_NESTING_LIMIT:
+        raise StateError(f"it nests {depth:,} levels deep; a state nests at most {STATE_NESTING_LIMIT}")
+    try:
+        return json.loads(text, parse_int=lambda t: _number(t, int), parse_float=lambda t: _number(t, float),
+                          object_pairs_hook=_unique_keys)
+    except json.JSONDecodeError as exc:
+        raise StateError(f"it is not valid JSON: {exc}") from None
+
+
 def load_state(path):
     """Read a ViewerState from a JSON file; StateError names the file and the field."""
     try:
-        with open(path, encoding="utf-8") as f:
-            data = json.load(f)
+        raw = read_bounded(path, STATE_FILE_LIMIT, "state file")
     except OSError as exc:
         raise StateError(f"cannot read state file {path}: {exc.strerror or exc}") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise StateError(f"state file {path} is not valid JSON: {exc}") from None
     try:
-        return state_from_dict(data)
+        text = raw.decode("utf-8-sig")  # Windows editors may put a byte-order mark first
+    except UnicodeDecodeError as exc:
+        raise StateError(f"state file {path} is not valid JSON: it is not UTF-8 text ({exc.reason} "
+                         f"at byte {exc.start})") from None
+    try:
+        return state_from_dict(parse_state_json(text))
     except StateError as exc:
         raise StateError(f"state file {path}: {exc}") from None
 
 
-def write_atomically(path, data: bytes):
-    """Write ``data`` to ``path`` via a temporary file and a rename.
-
-    A failed write never leaves a half-written file and never replaces a good
-    one.  Raises OSError with the reason.
-    """
-    path = os.fspath(path)
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(dir=directory, prefix=".tmp-", suffix=os.path.splitext(path)[1])
-    try:
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the usual permissions
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-
-
 def save_state(state, path):
-    """Write ``state`` as pretty JSON, atomically."""
+    """Write ``state`` as pretty JSON, atomically (see viewer.files)."""
     text = json.dumps(state_to_dict(state), indent=2) + "\n"
     write_atomically(path, text.encode("utf-8"))

@@ -19,6 +19,7 @@ import dataclasses
 import numpy as np
 
 from . import representations as rep
+from .messages import shown
 from . import rotations as rot
 
 PANELS = ("euler", "axis_angle", "rotvec", "quaternion", "matrix")
@@ -161,7 +162,7 @@ class OrientationSync:
         """Switch the Euler order / intrinsic flag: the same orientation, re-expressed."""
         if order is not None:
             if order not in rot.EULER_ORDERS:
-                raise ValueError(f"unknown Euler order {order!r}; use one of {', '.join(rot.EULER_ORDERS)}")
+                raise ValueError(f"unknown Euler order {shown(order)}; use one of {', '.join(rot.EULER_ORDERS)}")
             self.state.euler.order = order
         if intrinsic is not None:
             self.state.euler.intrinsic = bool(intrinsic)

@@ -15,6 +15,7 @@ which mode is on: they ask the registry for the current mode's functions.
 from dataclasses import dataclass
 from typing import Callable, Optional
 
+from ..messages import shown
 from . import explore, gimbal, interpolate
 
 
@@ -62,4 +63,4 @@ def get(name):
     try:
         return REGISTRY[name]
     except KeyError:
-        raise ValueError(f"unknown mode {name!r}; the modes are {', '.join(REGISTRY)}") from None
+        raise ValueError(f"unknown mode {shown(name)}; the modes are {', '.join(REGISTRY)}") from None

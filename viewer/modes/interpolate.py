@@ -25,6 +25,7 @@ from .. import interpolation as interp
 from .. import rotations as rot
 from .. import scene as sd
 from ..keys import KeyBinding
+from ..messages import shown
 from ..settings import Boolean, Number, SettingsError, Vector, setting
 from . import parts
 
@@ -250,9 +251,9 @@ def _t_value(text):
     try:
         value = float(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"t must be a number from 0 to 1, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"t must be a number from 0 to 1, got {shown(text)}") from None
     if not 0.0 <= value <= 1.0:  # also refuses nan
-        raise argparse.ArgumentTypeError(f"t must be from 0 to 1, got {text!r}")
+        raise argparse.ArgumentTypeError(f"t must be from 0 to 1, got {shown(text)}")
     return value
 
 
@@ -262,7 +263,7 @@ def _method_list(text):
     names = [n.strip() for n in text.split(",") if n.strip()]
     unknown = [n for n in names if n not in interp.METHODS]
     if unknown or not names:
-        raise argparse.ArgumentTypeError(f"unknown method {(unknown or [text])[0]!r}; the methods are "
+        raise argparse.ArgumentTypeError(f"unknown method {shown((unknown or [text])[0])}; the methods are "
                                          f"{', '.join(interp.METHODS)}")
     return names
 

@@ -7,6 +7,6 @@ to draw into.
 """
 
 from .renderer import SceneRenderer
-from .target import OffscreenTarget
+from .target import FrameTooLarge, OffscreenTarget
 
-__all__ = ["SceneRenderer", "OffscreenTarget"]
+__all__ = ["SceneRenderer", "OffscreenTarget", "FrameTooLarge"]

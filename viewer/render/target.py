@@ -37,6 +37,10 @@ def read_screen_rgb(ctx, size):
         plain.release()
 
 
+class FrameTooLarge(RuntimeError):
+    """The GL driver (or the memory) cannot hold a frame of this size and sampling."""
+
+
 class OffscreenTarget:
     """A colour + depth framebuffer of ``size = (width, height)``, MSAA if asked.
 
@@ -54,16 +58,29 @@ class OffscreenTarget:
         self.samples = max(0, min(int(samples), ctx.max_samples))
         if self.samples == 1:
             self.samples = 0
-        self.texture = ctx.texture(self.size, 4)  # the resolved picture
-        self._resolved = ctx.framebuffer(color_attachments=[self.texture],
-                                         depth_attachment=ctx.depth_renderbuffer(self.size))
-        if self.samples:
-            self.framebuffer = ctx.framebuffer(
-                color_attachments=[ctx.renderbuffer(self.size, components=4, samples=self.samples)],
-                depth_attachment=ctx.depth_renderbuffer(self.size, samples=self.samples))
-        else:
-            self.framebuffer = self._resolved
         self._present = None
+        made = []
+
+        def make(obj):
+            made.append(obj)
+            return obj
+        try:
+            self.texture = make(ctx.texture(self.size, 4))  # the resolved picture
+            self._resolved = make(ctx.framebuffer(color_attachments=[self.texture],
+                                                  depth_attachment=make(ctx.depth_renderbuffer(self.size))))
+            if self.samples:
+                self.framebuffer = make(ctx.framebuffer(
+                    color_attachments=[make(ctx.renderbuffer(self.size, components=4, samples=self.samples))],
+                    depth_attachment=make(ctx.depth_renderbuffer(self.size, samples=self.samples))))
+            else:
+                self.framebuffer = self._resolved
+        except (moderngl.Error, MemoryError) as exc:
+            for obj in made[::-1]:
+                obj.release()
+            megabytes = self.size[0] * self.size[1] * 8 * (1 + self.samples) / 2 ** 20
+            sampled = f" with {self.samples}x multisampling" if self.samples else ""
+            raise FrameTooLarge(f"the GL driver cannot allocate a {self.size[0]}x{self.size[1]} frame{sampled} "
+                                f"(about {megabytes:,.0f} MB): {exc or type(exc).__name__}") from None
 
     def resolve(self):
         """Average the samples into :attr:`texture` (nothing to do without MSAA)."""
