@@ -157,10 +157,11 @@ def _snapshot(args):
 
     renderer = _headless_renderer()
     try:
-        image = _rendered(lambda: renderer.render(state, args.size, panels=args.panels, time=args.time))
+        png = _rendered(lambda: png_bytes(renderer.render(state, args.size, panels=args.panels, time=args.time)),
+                        args.size, state.display.msaa_samples)
     finally:
         renderer.release()
-    files = [(args.out, png_bytes(image))]
+    files = [(args.out, png)]
     if args.save_state:
         files.append((args.save_state, (json.dumps(state_to_dict(state), indent=2) + "\n").encode("utf-8")))
     _write(files)
@@ -192,14 +193,17 @@ def _write(files):
         raise _cannot_write(exc) from None
 
 
-def _rendered(render):
-    """``render()``, with a frame the GL driver cannot allocate as a CommandError that says what to try."""
+def _rendered(render, size, samples=0):
+    """``render()``, with a frame that the GL driver or the memory cannot hold as a CommandError
+    that says which size failed and what to try."""
     from .render import FrameTooLarge
 
     try:
         return render()
-    except FrameTooLarge as exc:
-        raise CommandError(f"{exc}; try a smaller --size, or --samples 0") from None
+    except (FrameTooLarge, MemoryError) as exc:
+        why = exc if isinstance(exc, FrameTooLarge) else f"not enough memory for a {size[0]}x{size[1]} frame"
+        fewer = ", or --samples 0" if samples else ""
+        raise CommandError(f"{why}; try a smaller --size{fewer}") from None
 
 
 def _window(args, lesson_path=None, lesson_step=0):
@@ -310,7 +314,7 @@ def _lesson(args):
             raise CommandError(f"cannot make the folder {folder}: the folder {parent} does not exist")
     renderer = _headless_renderer()
     try:
-        return _rendered(lambda: _lesson_export(args, renderer))
+        return _rendered(lambda: _lesson_export(args, renderer), args.size or (640, 480))
     except LessonError as exc:
         return _lesson_failed(exc, args)
     except OSError as exc:

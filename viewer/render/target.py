@@ -19,8 +19,12 @@ from .shaders import load_program
 def read_rgb(framebuffer):
     """The pixels of a single-sampled ``framebuffer`` as (H, W, 3) uint8, top row first."""
     width, height = framebuffer.size
-    raw = framebuffer.read(components=3, alignment=1)
-    return np.frombuffer(raw, dtype=np.uint8).reshape(height, width, 3)[::-1].copy()
+    try:  # our own buffer: moderngl's read() does not check its allocation, and crashes when it fails
+        pixels = np.empty((height, width, 3), dtype=np.uint8)
+        framebuffer.read_into(pixels, components=3, alignment=1)
+        return np.ascontiguousarray(pixels[::-1])
+    except MemoryError:
+        raise FrameTooLarge(f"not enough memory to read back a {width}x{height} frame") from None
 
 
 def read_screen_rgb(ctx, size):
