@@ -14,6 +14,7 @@ with a message saying what to install; they never skip.
 
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -116,6 +117,15 @@ def test_window_opens_at_its_default_size_and_quits_cleanly_on_escape(xserver, t
     finally:
         viewer.kill()
     assert viewer.proc.returncode == 0
+
+
+def test_ctrl_c_in_the_terminal_closes_the_window_with_one_line_and_exit_code_130(xserver, tmp_path):
+    with running_viewer(xserver, tmp_path) as viewer:
+        viewer.proc.send_signal(signal.SIGINT)
+        code = viewer.proc.wait(wd.TIMEOUT)
+    stderr = viewer.stderr()
+    assert code == 130, stderr
+    assert stderr.strip().splitlines()[-1] == "error: interrupted (Ctrl+C)" and "Traceback" not in stderr, stderr
 
 
 # --------------------------------------------------------------------------

@@ -55,7 +55,7 @@ def load_lesson(path):
     """Run the lesson file ``path``; its ``Lesson`` (the one named ``lesson``, or the only one)."""
     path = os.fspath(path)
     if not os.path.isfile(path):
-        raise LessonError(path, None, "no such lesson file" if not os.path.exists(path) else "not a file")
+        raise LessonError(path, None, "no such lesson file" if not os.path.exists(path) else "not a regular file")
     try:
         namespace = runpy.run_path(path, run_name="__lesson__")
     except BaseException as exc:  # SystemExit and KeyboardInterrupt in a lesson are its errors too
