@@ -23,6 +23,7 @@ from viewer import cli, files
 from viewer.state import StateError, load_state
 
 POSIX = os.name == "posix"
+pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")  # no numpy warning may leak on any input
 
 
 def run_viewer(*args, cwd, stdout=subprocess.PIPE, preexec_fn=None):

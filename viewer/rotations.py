@@ -22,12 +22,26 @@ Conventions (the same table is in README.md):
   ``ValueError`` saying what was wrong and what is accepted.  Nothing is
   silently returned as NaN and nothing is silently orthonormalised: call
   :func:`orthonormalize` yourself to project a matrix to the nearest rotation.
+  Input that is not real numbers (bool, complex, strings, other objects) raises
+  ``TypeError``.
+
+Magnitudes: every finite double is valid input, from the smallest subnormal
+(5e-324) to the largest (1.8e308), also mixed in one vector.  The fast formulas
+run with floating-point errors raising; the inputs that trip them are recomputed
+on a careful path: quaternions and vectors scaled by a power of two (exact)
+before a norm is taken, the quaternion product term by term as mantissa and
+exponent, angles beyond pi reduced modulo 2 pi exactly as ``atan2(sin a, cos a)``
+(numpy's sin and cos reduce any finite argument correctly).  Where the true
+result is no finite double (``|rotvec|`` or a quaternion product above 1.8e308,
+the inverse of a quaternion of norm 1e-320, slerp at ``t = 1e308``) a
+``ValueError`` says so.  No public function lets a numpy ``RuntimeWarning`` escape.
 
 This module imports numpy only; it knows nothing of OpenGL, windows or panels.
 """
 
 import functools
 import math
+import numbers
 
 import numpy as np
 
@@ -64,15 +78,118 @@ _LOCK_TOL = 1e-13
 
 
 # --------------------------------------------------------------------------
-# Input checking: one place that turns user input into float64 arrays.
+# Input checking (one place turns user input into float64 arrays) and
+# floating-point errors.
 # --------------------------------------------------------------------------
 
-def _as_array(x, name, trailing=()):
-    """``x`` as a finite float64 array whose shape ends with ``trailing``."""
+# The fast formulas run under this: any overflow, underflow, 0/0 or x/0 stops
+# them with a FloatingPointError, and those inputs are recomputed on a scaled
+# path (``_scaled``) under np.errstate(all="ignore").  Entering it costs a few
+# microseconds a call (a block of 4096 rotations takes ~100 us).
+_STRICT = {"over": "raise", "under": "raise", "invalid": "raise", "divide": "raise"}
+
+# np.frexp exponent given to zero terms, so they never decide a scale.
+_NO_EXPONENT = -(2 ** 30)
+
+
+def _public(function):
+    """Decorator of every public function: no numpy RuntimeWarning escapes it.
+
+    The function runs with overflow, invalid operations (0/0, inf - inf) and
+    division by zero raising; underflow to a subnormal or zero is a correct
+    rounding and stays silent.  Each function catches the FloatingPointErrors
+    of its fast formulas itself and recomputes (see ``_STRICT``); one that
+    still gets here means the input has no finite answer: a ValueError.
+    """
+    @functools.wraps(function)
+    def public(*args, **kwargs):
+        try:
+            with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+                return function(*args, **kwargs)
+        except FloatingPointError as exc:
+            raise ValueError(f"{function.__name__}: no finite double-precision result "
+                             f"for this input ({exc})") from None
+    return public
+
+
+# Python's own number types, which np.asarray turns into int64/float64 as they are.
+_PLAIN_NUMBERS = frozenset((float, int))
+
+
+def _reject_non_real(x, name):
+    """TypeError unless ``x`` (anything but an ndarray) holds only real numbers.
+
+    Looked at before numpy converts ``x``, because ``np.asarray([1.0, True])``
+    silently gives a float array.  A flat list of floats and ints costs one
+    ``set(map(type, x))``; nested lists are walked list by list.  Types numpy
+    may still convert (array-likes, numpy scalars) are left to the dtype check.
+    """
+    kind = type(x)
+    if kind in _PLAIN_NUMBERS:
+        return
+    if kind is list or kind is tuple:
+        if not set(map(type, x)) <= _PLAIN_NUMBERS:
+            for element in x:
+                if type(element) not in _PLAIN_NUMBERS:
+                    _reject_non_real(element, name)
+        return
+    if isinstance(x, (bool, np.bool_)):
+        raise TypeError(f"{name} must be real numbers (int or float), not the bool {x!r}")
+    if isinstance(x, (str, bytes)) or (isinstance(x, numbers.Complex) and not isinstance(x, numbers.Real)):
+        raise TypeError(f"{name} must be real numbers (int or float), not the "
+                        f"{type(x).__name__} {x!r}")
+    if isinstance(x, np.ndarray) and x.dtype.kind not in "fiu":
+        _check_real_dtype(x, name)
+
+
+def _check_real_dtype(a, name):
+    """TypeError unless the array ``a`` holds real numbers: an int or float dtype, or objects that are.
+
+    bool, complex, string, void, datetime ... arrays are refused; an object
+    array passes only if every element is a ``numbers.Real`` that is not a bool.
+    """
+    kind = a.dtype.kind
+    if kind in "fiu":
+        return
+    if kind == "O":
+        for element in a.flat:
+            if type(element) not in _PLAIN_NUMBERS and (
+                    isinstance(element, (bool, np.bool_)) or not isinstance(element, numbers.Real)):
+                raise TypeError(f"{name} must be real numbers (int or float), but it holds "
+                                f"the {type(element).__name__} {element!r}")
+        return
+    raise TypeError(f"{name} must be real numbers (int or float), not an array of dtype {a.dtype}")
+
+
+def _real_array(x, name):
+    """``x`` as a float64 array (any values, any shape); TypeError if it is not real numbers."""
+    if type(x) is not np.ndarray:
+        _reject_non_real(x, name)
+        try:
+            x = np.asarray(x)
+        except (TypeError, ValueError) as exc:  # ragged nesting and the like
+            raise ValueError(f"{name} must be an array of real numbers ({exc})") from None
+    if x.dtype == np.float64:
+        return x
+    _check_real_dtype(x, name)
     try:
-        a = np.asarray(x, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"{name} must be an array of real numbers ({exc})") from None
+        with np.errstate(over="ignore"):  # a long double beyond the range: refused just below
+            a = x.astype(np.float64)
+    except (OverflowError, TypeError, ValueError) as exc:  # e.g. a Python int of 400 digits
+        raise ValueError(f"{name} holds a number outside the range of a double "
+                         f"(|x| <= 1.8e308) ({exc})") from None
+    if x.dtype.kind == "f" and not np.isfinite(a).all() and np.isfinite(x).all():
+        raise ValueError(f"{name} holds a number outside the range of a double (|x| <= 1.8e308)")
+    return a
+
+
+def _as_array(x, name, trailing=()):
+    """``x`` as a finite float64 array whose shape ends with ``trailing``.
+
+    The one input gate: TypeError for anything but real numbers, ValueError
+    for a wrong trailing shape or NaN/infinity.
+    """
+    a = _real_array(x, name)
     n = len(trailing)
     if a.ndim < n or a.shape[a.ndim - n:] != tuple(trailing):
         want = "(..., " + ", ".join(map(str, trailing)) + ")" if n else "any shape"
@@ -82,16 +199,19 @@ def _as_array(x, name, trailing=()):
     return a
 
 
+@_public
 def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
     """``R`` as a C-contiguous float64 ``(..., 3, 3)`` array, or ValueError if it is not a rotation.
 
     The message says what fails (R R^T = I or det R = +1) and how to fix it.
     An input that is already such an array is returned as it is (not copied).
+    Magnitudes: any finite R (a huge or tiny one is reported as no rotation).
     """
     R = _as_array(R, name, (3, 3))
-    ok = is_rotation_matrix(R, atol=atol)
+    error, det = _defects(R)
+    ok = (error <= atol) & (np.abs(det - 1.0) <= atol)
     if not np.all(ok):
-        ortho, det = rotation_defects(R[~ok][0] if R.ndim > 2 else R)
+        ortho, det = error[~ok][0], det[~ok][0]
         raise ValueError(
             f"{name} is not a rotation matrix: max |R R^T - I| = {ortho:.3g}, "
             f"det R = {det:.6g} (need R R^T = I and det R = +1 "
@@ -115,21 +235,24 @@ def _in_blocks(*trailing_shapes):
     gives the same numbers.  It is 2-3x faster because numpy's temporaries
     then stay in the CPU cache.  ``trailing_shapes`` gives the core shape of
     each leading positional argument, e.g. ``(4,)`` for quaternions.
-    Inputs of the wrong shape go straight to the function, which names them.
+    Inputs of the wrong shape or type go straight to the function, which names them.
     """
     def decorate(function):
         @functools.wraps(function)
         def blocked(*args, **kwargs):
             n = len(trailing_shapes)
-            arrays = [np.asarray(a) for a in args[:n]]
+            try:
+                arrays = [_real_array(a, "input") for a in args[:n]]
+            except (TypeError, ValueError):
+                return function(*args, **kwargs)  # which raises, naming the argument
             if len(arrays) < n or any(
-                    a.ndim < len(t) or a.shape[a.ndim - len(t):] != t or a.dtype == object
+                    a.ndim < len(t) or a.shape[a.ndim - len(t):] != t
                     for a, t in zip(arrays, trailing_shapes)):
                 return function(*args, **kwargs)
             lead = np.broadcast_shapes(*(a.shape[:a.ndim - len(t)] for a, t in zip(arrays, trailing_shapes)))
             size = math.prod(lead)
             if size <= 2 * _BLOCK:
-                return function(*args, **kwargs)
+                return function(*arrays, *args[n:], **kwargs)
             flat = [np.broadcast_to(a, lead + t).reshape((size,) + t) for a, t in zip(arrays, trailing_shapes)]
             outputs = None
             for start in range(0, size, _BLOCK):
@@ -154,36 +277,53 @@ def _check_order(order):
     return order
 
 
-def _norm(v):
-    """Euclidean norm over the last axis, safe for tiny and huge vectors.
+def _scaled(v):
+    """``(s, e)`` with ``v = s 2^e`` row by row, ``max |s_i|`` in [0.5, 1) (s = 0, e = 0 for a zero row).
 
-    Where ``sum v_i^2`` under- or overflows, ``|v| = m |v / m|`` with
-    ``m = max |v_i|`` is used instead, so a vector of 1e-200s is not zero.
+    Scaling by a power of two is exact, except for components more than 2^1074
+    times smaller than the largest, which underflow; they are below the last
+    digit of anything computed from the row (a norm, a unit vector).  Call under
+    np.errstate(all="ignore").
     """
-    with np.errstate(over="ignore", under="ignore"):  # rescued just below
-        n = np.array(np.sqrt(sum(v[..., i] * v[..., i] for i in range(v.shape[-1]))))
-    rescue = (n < 1e-150) | ~np.isfinite(n)
-    if np.any(rescue):
-        w = v[rescue]
-        m = np.max(np.abs(w), axis=-1)
-        safe = np.where(m > 0, m, 1.0)
-        n[rescue] = m * np.sqrt(np.sum((w / safe[..., None]) ** 2, axis=-1))
+    e = np.frexp(np.max(np.abs(v), axis=-1))[1]
+    return np.ldexp(v, -e[..., None]), e
+
+
+def _sum_squares(v):
+    """sum v_i^2 over a short last axis (faster than np.sum there)."""
+    return sum(v[..., i] * v[..., i] for i in range(v.shape[-1]))
+
+
+def _norm(v):
+    """Euclidean norm over the last axis, exact for tiny and huge vectors.
+
+    Where ``sum v_i^2`` under- or overflows, ``|v| = 2^e |s|`` with
+    ``v = 2^e s`` (see ``_scaled``) is used instead, so a vector of 1e-200s is
+    not zero.  inf only where |v| itself exceeds the largest double.
+    """
+    with np.errstate(all="ignore"):  # rescued just below
+        n = np.array(np.sqrt(_sum_squares(v)))
+        rescue = (n < 1e-150) | ~np.isfinite(n)
+        if np.any(rescue):
+            s, e = _scaled(v[rescue])
+            n[rescue] = np.ldexp(np.sqrt(_sum_squares(s)), e)
     return n
 
 
 def _unit(v, fallback):
     """v / |v| over the last axis, or ``fallback`` where v is zero.
 
-    Subnormal vectors (|v| < 1e-150) are scaled by their largest component
-    first, so the result is a unit vector even for v ~ 1e-320.
+    Tiny and huge vectors (|v| outside [1e-150, 1e150]) are scaled by a power of
+    two first, so the result is a unit vector for v ~ 1e-320 and v ~ 1e308.
     """
-    n = _norm(v)
-    safe = np.where(n > 0, n, 1.0)[..., None]
-    u = np.where(n[..., None] > 0, v / safe, fallback)
-    tiny = (n > 0) & (n < 1e-150)
-    if np.any(tiny):
-        w = v[tiny] / np.max(np.abs(v[tiny]), axis=-1, keepdims=True)
-        u[tiny] = w / np.sqrt(np.sum(w * w, axis=-1, keepdims=True))
+    with np.errstate(all="ignore"):  # the bad rows are redone just below
+        n = np.sqrt(_sum_squares(v))[..., None]
+        u = v / n
+        bad = ~((n > 1e-150) & (n < 1e150))[..., 0]
+        if np.any(bad):
+            s, _ = _scaled(v[bad])
+            ns = np.sqrt(_sum_squares(s))[..., None]
+            u[bad] = np.where(ns > 0, s / np.where(ns > 0, ns, 1.0), fallback)
     return u
 
 
@@ -241,35 +381,52 @@ def _elementary(axis, angle):
     return R
 
 
+@_public
 def rot_x(angle):
-    """Rx(t) = [[1, 0, 0], [0, cos t, -sin t], [0, sin t, cos t]]; shape (..., 3, 3)."""
+    """Rx(t) = [[1, 0, 0], [0, cos t, -sin t], [0, sin t, cos t]]; shape (..., 3, 3).
+
+    Magnitudes: any finite angle (sin and cos reduce it exactly).
+    """
     return _elementary(0, angle)
 
 
+@_public
 def rot_y(angle):
-    """Ry(t) = [[cos t, 0, sin t], [0, 1, 0], [-sin t, 0, cos t]]; shape (..., 3, 3)."""
+    """Ry(t) = [[cos t, 0, sin t], [0, 1, 0], [-sin t, 0, cos t]]; shape (..., 3, 3).
+
+    Magnitudes: any finite angle (sin and cos reduce it exactly).
+    """
     return _elementary(1, angle)
 
 
+@_public
 def rot_z(angle):
-    """Rz(t) = [[cos t, -sin t, 0], [sin t, cos t, 0], [0, 0, 1]]; shape (..., 3, 3)."""
+    """Rz(t) = [[cos t, -sin t, 0], [sin t, cos t, 0], [0, 0, 1]]; shape (..., 3, 3).
+
+    Magnitudes: any finite angle (sin and cos reduce it exactly).
+    """
     return _elementary(2, angle)
 
 
-_ELEMENTARY = {"X": rot_x, "Y": rot_y, "Z": rot_z}
+_ELEMENTARY = {letter: functools.partial(_elementary, n) for letter, n in _AXIS_INDEX.items()}
 
 
+@_public
 def rot_about(axis, angle):
-    """Rx, Ry or Rz by ``angle`` (radians) for ``axis`` "X", "Y" or "Z" (an Euler order's letters)."""
-    if axis not in _ELEMENTARY:
+    """Rx, Ry or Rz by ``angle`` (radians) for ``axis`` "X", "Y" or "Z" (an Euler order's letters).
+
+    Magnitudes: any finite angle.
+    """
+    if not isinstance(axis, str) or axis not in _ELEMENTARY:
         raise ValueError(f"axis must be 'X', 'Y' or 'Z', got {axis!r}")
     return _ELEMENTARY[axis](angle)
 
 
+@_public
 def skew(v):
     """The cross-product matrix [v]x, with [v]x w = v x w; shape (..., 3, 3).
 
-    [v]x = [[0, -z, y], [z, 0, -x], [-y, x, 0]].
+    [v]x = [[0, -z, y], [z, 0, -x], [-y, x, 0]].  Magnitudes: any finite v (entries are copied).
     """
     v = _as_array(v, "v", (3,))
     x, y, z = v[..., 0], v[..., 1], v[..., 2]
@@ -295,6 +452,7 @@ def _transpose(R):
 # Euler angles
 # --------------------------------------------------------------------------
 
+@_public
 @_in_blocks((3,))
 def euler_to_matrix(angles, order="ZYX", *, intrinsic=True):
     """Rotation matrix of Euler angles ``(a, b, c)`` (radians) in ``order``.
@@ -309,7 +467,7 @@ def euler_to_matrix(angles, order="ZYX", *, intrinsic=True):
     ``R = R_o3(c) R_o2(b) R_o1(a)``.  (Extrinsic XYZ equals intrinsic ZYX with
     the angles reversed.)
 
-    ``angles``: (..., 3); returns (..., 3, 3).
+    ``angles``: (..., 3); returns (..., 3, 3).  Magnitudes: any finite angles.
     """
     order = _check_order(order)
     angles = _as_array(angles, "angles", (3,))
@@ -327,6 +485,7 @@ def _wrap_pi(angle):
     return np.where(angle <= -np.pi, angle + 2 * np.pi, angle)
 
 
+@_public
 @_in_blocks((3, 3))
 def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
     """Euler angles ``(a, b, c)`` (radians) of the rotation ``R`` in ``order``.
@@ -347,6 +506,7 @@ def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
     ``j`` of ``R R_m(c)^T = R_i(a) R_j(b)``.  That last step absorbs any
     rounding in ``c``, which keeps the result exact even next to gimbal lock.
     ``R``: (..., 3, 3), must be a rotation; returns (..., 3).
+    Magnitudes: a rotation's entries are at most 1; tiny angles keep their digits.
     """
     order = _check_order(order)
     R = check_rotation_matrix(R)
@@ -386,6 +546,7 @@ def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
     return np.stack([_wrap_pi(a), b, _wrap_pi(c)], axis=-1)
 
 
+@_public
 def is_gimbal_locked(angles, order="ZYX", *, atol=1e-6):
     """True where the middle Euler angle sits at a singular value of ``order``.
 
@@ -393,6 +554,7 @@ def is_gimbal_locked(angles, order="ZYX", *, atol=1e-6):
     orders at ``b = 0`` or ``pi`` (``|sin b| <= atol``): then the first and third
     rotation axes line up and one degree of freedom is lost.  Intrinsic and
     extrinsic lock at the same middle angle.  ``angles``: (..., 3).
+    Magnitudes: any finite angles.
     """
     order = _check_order(order)
     b = _as_array(angles, "angles", (3,))[..., 1]
@@ -401,6 +563,7 @@ def is_gimbal_locked(angles, order="ZYX", *, atol=1e-6):
     return np.abs(np.cos(b)) <= atol
 
 
+@_public
 def euler_rate_matrix(angles, order="ZYX", *, intrinsic=True):
     """J with omega = J @ (da, db, dc)/dt: the world-frame angular velocity of Euler angle rates.
 
@@ -414,7 +577,7 @@ def euler_rate_matrix(angles, order="ZYX", *, intrinsic=True):
     At gimbal lock the first and third columns are parallel: J has rank 2,
     and no choice of rates turns about the direction perpendicular to all
     three columns (the "lost" direction).  ``angles``: (..., 3), radians;
-    returns (..., 3, 3).
+    returns (..., 3, 3).  Magnitudes: any finite angles.
     """
     order = _check_order(order)
     angles = _as_array(angles, "angles", (3,))
@@ -432,18 +595,33 @@ def euler_rate_matrix(angles, order="ZYX", *, intrinsic=True):
 # --------------------------------------------------------------------------
 
 def _unit_axis(axis, angle, name="axis"):
-    """Normalise ``axis`` (..., 3); a zero axis is allowed only with angle 0."""
+    """Normalise ``axis`` (..., 3) at any magnitude; a zero axis is allowed only with angle 0."""
     axis = _as_array(axis, name, (3,))
     angle = _as_array(angle, "angle")
-    n = _norm(axis)
-    if np.any((n == 0) & (angle != 0)):
+    if np.any(np.all(axis == 0, axis=-1) & (angle != 0)):
         raise ValueError(f"{name} is the zero vector, which has no direction; "
                          f"give a non-zero axis (it is normalised) or angle 0")
-    x_axis = np.array([1.0, 0.0, 0.0])
-    safe = np.where(n > 0, n, 1.0)[..., None]
-    return np.where(n[..., None] > 0, axis / safe, x_axis), angle
+    return _unit(axis, np.array([1.0, 0.0, 0.0])), angle
 
 
+def _reduce_angle(angle):
+    """``angle`` modulo 2 pi into (-pi, pi] where ``|angle| > pi``: ``atan2(sin a, cos a)``.
+
+    Exact for any finite angle, because numpy's sin and cos reduce their
+    argument with all the digits of pi (a float ``2 * np.pi`` could not).
+    """
+    turns = np.abs(angle) > np.pi
+    if not np.any(turns):
+        return angle
+    return np.where(turns, np.arctan2(np.sin(angle), np.cos(angle)), angle)
+
+
+def _axis_angle_matrix(u, angle):
+    """Rodrigues for a unit axis ``u`` (..., 3) and any finite angle (...)."""
+    return _rotvec_matrix(u * _reduce_angle(angle)[..., None])
+
+
+@_public
 @_in_blocks((3,), ())
 def axis_angle_to_matrix(axis, angle):
     """Rotation by ``angle`` (radians) about ``axis``: Rodrigues' formula.
@@ -452,11 +630,13 @@ def axis_angle_to_matrix(axis, angle):
     written out, this is the lecture's matrix with entries such as
     R11 = cos t + ux^2 (1 - cos t) and R12 = ux uy (1 - cos t) - uz sin t.
     A zero axis is accepted only with angle 0.  (..., 3), (...) -> (..., 3, 3).
+    Magnitudes: any finite axis and angle (an angle beyond pi is reduced modulo 2 pi first).
     """
     u, angle = _unit_axis(axis, angle)
-    return rotvec_to_matrix(u * angle[..., None])
+    return _axis_angle_matrix(u, angle)
 
 
+@_public
 @_in_blocks((3,))
 def rotvec_to_matrix(v):
     """exp: the rotation by angle t = |v| about v / |v|; v (..., 3) -> (..., 3, 3).
@@ -465,10 +645,35 @@ def rotvec_to_matrix(v):
     R = I + A [v]x + B [v]x^2,  A = sin(t) / t,  B = (1 - cos t) / t^2,
     with [v]x^2 = v v^T - t^2 I.  For tiny t the Taylor series of A and B are
     used, so the zero vector gives the identity and tiny vectors are exact
-    (no 0/0).
+    (no 0/0).  Magnitudes: exact from 5e-324 up; |v| beyond ~1e154 is reduced
+    modulo 2 pi first; ValueError where |v| itself exceeds the largest double.
     """
-    v = _as_array(v, "rotvec", (3,))
-    t = _norm(v)
+    return _rotvec_matrix(_as_array(v, "rotvec", (3,)))
+
+
+def _rotvec_matrix(v):
+    try:
+        with np.errstate(**_STRICT):
+            return _rodrigues(v, np.sqrt(_dot(v, v)))
+    except FloatingPointError:  # a tiny or huge |v|: scale it, reduce t modulo 2 pi
+        pass
+    with np.errstate(all="ignore"):
+        s, e = _scaled(v)
+        ns = np.sqrt(_dot(s, s))
+        t = np.ldexp(ns, e)
+        if not np.all(np.isfinite(t)):
+            raise ValueError("rotvec is too long: its length |v| exceeds the largest double "
+                             "(1.8e308), so its angle is not a number")
+        turns = t > np.pi
+        if np.any(turns):
+            angle = np.arctan2(np.sin(t), np.cos(t))
+            v = np.where(turns[..., None], s / ns[..., None] * angle[..., None], v)
+            t = np.where(turns, np.abs(angle), t)
+        return _rodrigues(v, t)
+
+
+def _rodrigues(v, t):
+    """R = I + A [v]x + B [v]x^2 for rotation vectors v (..., 3) of length t (...)."""
     small = t < 1e-6
     safe_t = np.where(small, 1.0, t)
     A = np.asarray(np.sin(safe_t) / safe_t)
@@ -494,6 +699,7 @@ def rotvec_to_matrix(v):
     return R
 
 
+@_public
 @_in_blocks((3, 3))
 def matrix_to_axis_angle(R):
     """``(unit_axis, angle)`` of the rotation ``R``, angle in [0, pi].
@@ -508,7 +714,8 @@ def matrix_to_axis_angle(R):
       (iii) otherwise u = v / |v|.
     At exactly theta = pi, u and -u are the same rotation: the tie-break makes
     the largest-magnitude component of u positive.
-    ``R``: (..., 3, 3), must be a rotation.
+    ``R``: (..., 3, 3), must be a rotation.  Magnitudes: a tiny angle keeps its
+    digits, down to subnormal ones.
     """
     R = check_rotation_matrix(R)
     v = _vee(R)
@@ -536,11 +743,13 @@ def matrix_to_axis_angle(R):
     return u, theta
 
 
+@_public
 @_in_blocks((3, 3))
 def matrix_to_rotvec(R):
     """log: the rotation vector ``theta u`` of ``R``, with theta in [0, pi].
 
     See :func:`matrix_to_axis_angle` for the algorithm and the sign at pi.
+    Magnitudes: R must be a rotation; a tiny rotation keeps its digits (1e-320 stays 1e-320).
     """
     u, theta = matrix_to_axis_angle(R)
     return u * theta[..., None]
@@ -554,45 +763,104 @@ def _as_quat(q, name="q"):
     return _as_array(q, name, (4,))
 
 
+_ZERO_QUATERNION = ("q is the zero quaternion (0, 0, 0, 0), which is no rotation; "
+                    "give a non-zero quaternion (w, x, y, z) (it is normalised)")
+
+
+@_public
 def quat_normalize(q):
     """q / |q| for quaternions (w, x, y, z); the zero quaternion is an error.
 
-    The norm is safe for tiny and huge values (see ``_norm``), so a tiny but
-    valid quaternion such as 1e-200 * (1, 2, 3, 4) normalises fine.
+    Magnitudes: exact for any finite q from 5e-324 to 1.8e308 (a tiny or huge q
+    is divided by a power of two near its largest component first).
+    """
+    return _normalize_quat(_as_quat(q))
+
+
+def _normalize_quat(q):
+    try:
+        with np.errstate(**_STRICT):
+            return q / np.sqrt(_sum_squares(q))[..., None]
+    except FloatingPointError:  # |q|^2 under- or overflows, or q = 0
+        pass
+    with np.errstate(all="ignore"):
+        s, _ = _scaled(q)
+        n = np.sqrt(_sum_squares(s))[..., None]  # in [0.5, 2], or 0
+    if np.any(n == 0):
+        raise ValueError(_ZERO_QUATERNION)
+    return s / n
+
+
+_CONJUGATE = np.array([1.0, -1.0, -1.0, -1.0])
+
+
+@_public
+def quat_conjugate(q):
+    """q* = (w, -x, -y, -z) for quaternions (w, x, y, z).  Magnitudes: any finite q."""
+    q = _as_quat(q)
+    return q * _CONJUGATE
+
+
+@_public
+def quat_inverse(q):
+    """q^-1 = q* / |q|^2 for quaternions (w, x, y, z); equals q* for unit q.
+
+    Magnitudes: exact for any finite q (tiny results underflow to subnormals or
+    0); ValueError where 1 / |q| overflows (|q| below ~5.6e-309).
     """
     q = _as_quat(q)
-    n = _norm(q)
-    if np.any(n == 0):
-        raise ValueError("q is the zero quaternion (0, 0, 0, 0), which is no rotation; "
-                         "give a non-zero quaternion (w, x, y, z) (it is normalised)")
-    unit = q / n[..., None]
-    bad = ~np.isfinite(unit).all(axis=-1) if np.any(n < 1e-290) else False
-    if np.any(bad):  # 1 / n overflowed: divide by the largest component first
-        m = np.max(np.abs(q[bad]), axis=-1, keepdims=True)
-        unit[bad] = (q[bad] / m) / (n[bad][..., None] / m)
-    return unit
+    try:
+        with np.errstate(**_STRICT):
+            return q * _CONJUGATE / _sum_squares(q)[..., None]
+    except FloatingPointError:
+        pass
+    with np.errstate(all="ignore"):
+        s, e = _scaled(q)  # q^-1 = 2^-e s* / |s|^2
+        n2 = _sum_squares(s)[..., None]
+        if np.any(n2 == 0):
+            raise ValueError(_ZERO_QUATERNION)
+        inverse = np.ldexp(s * _CONJUGATE / n2, -e[..., None])
+    if not np.all(np.isfinite(inverse)):
+        raise ValueError("q is too small to invert: 1 / |q| overflows double precision "
+                         "(|q| must be above ~5.6e-309); normalise q first")
+    return inverse
 
 
-def quat_conjugate(q):
-    """q* = (w, -x, -y, -z) for quaternions (w, x, y, z)."""
-    q = _as_quat(q)
-    return q * np.array([1.0, -1.0, -1.0, -1.0])
+# The Hamilton product term by term: component c of a b is the sum of sign a_i b_j.
+_HAMILTON_TERMS = (
+    ((1, 0, 0), (-1, 1, 1), (-1, 2, 2), (-1, 3, 3)),
+    ((1, 0, 1), (1, 1, 0), (1, 2, 3), (-1, 3, 2)),
+    ((1, 0, 2), (-1, 1, 3), (1, 2, 0), (1, 3, 1)),
+    ((1, 0, 3), (1, 1, 2), (-1, 2, 1), (1, 3, 0)),
+)
 
 
-def quat_inverse(q):
-    """q^-1 = q* / |q|^2 for quaternions (w, x, y, z); equals q* for unit q."""
-    q = _as_quat(q)
-    return quat_conjugate(quat_normalize(q)) / _norm(q)[..., None]
-
-
+@_public
 @_in_blocks((4,), (4,))
 def quat_multiply(a, b):
     """Hamilton product a b of quaternions (w, x, y, z).
 
     (w1, v1)(w2, v2) = (w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2), with
     i^2 = j^2 = k^2 = ijk = -1.  The rotation of a b applies b first.
+    Magnitudes: exact for any finite a, b (q times the identity is q, bit for
+    bit); tiny products underflow to subnormals or 0; ValueError where the
+    product itself overflows (|a| |b| above ~1.8e308).
     """
     a, b = _as_quat(a, "a"), _as_quat(b, "b")
+    try:
+        with np.errstate(**_STRICT):
+            return _hamilton(a, b)
+    except FloatingPointError:
+        pass
+    with np.errstate(all="ignore"):
+        product = _hamilton_scaled(a, b)
+    if not np.all(np.isfinite(product)):
+        raise ValueError("the product a b overflows double precision (|a| |b| is above "
+                         "1.8e308); normalise a or b first")
+    return product
+
+
+def _hamilton(a, b):
     w1, x1, y1, z1 = (a[..., n] for n in range(4))
     w2, x2, y2, z2 = (b[..., n] for n in range(4))
     return np.stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
@@ -601,17 +869,57 @@ def quat_multiply(a, b):
                      w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], axis=-1)
 
 
+def _hamilton_scaled(a, b):
+    """The Hamilton product with no intermediate over- or underflow.
+
+    Each term a_i b_j is kept as mantissa times 2^exponent (np.frexp); the four
+    terms of a component are added at the scale of the largest, in the order
+    of ``_hamilton``, and only the sum is scaled back (np.ldexp, one rounding
+    into the double range: inf where the component overflows).
+    """
+    fa, ea = np.frexp(a)
+    fb, eb = np.frexp(b)
+    components = []
+    for terms in _HAMILTON_TERMS:
+        f = [sign * fa[..., i] * fb[..., j] for sign, i, j in terms]
+        e = [np.where(fk == 0, _NO_EXPONENT, ea[..., i] + eb[..., j]) for fk, (_, i, j) in zip(f, terms)]
+        top = functools.reduce(np.maximum, e)
+        total = sum(np.ldexp(fk, ek - top) for fk, ek in zip(f, e))
+        components.append(np.ldexp(total, top))
+    return np.stack(components, axis=-1)
+
+
+@_public
 def quat_rotate(q, v):
     """Rotate vectors v (..., 3) by quaternions q (w, x, y, z): p' = q p q^-1, p = (0, v).
 
-    q need not be unit (it is normalised).
+    q need not be unit (it is normalised).  Magnitudes: any finite q and v (v
+    is scaled by a power of two while it turns); ValueError where a rotated
+    component overflows (|v| above 1.8e308).
     """
-    q = quat_normalize(q)
+    q = _normalize_quat(_as_quat(q))
     v = _as_array(v, "v", (3,))
+    try:
+        with np.errstate(**_STRICT):
+            return _rotate(q, v)
+    except FloatingPointError:
+        pass
+    with np.errstate(all="ignore"):
+        s, e = _scaled(v)
+        rotated = np.ldexp(_rotate(q, s), e[..., None])
+    if not np.all(np.isfinite(rotated)):
+        raise ValueError("the rotated vector overflows double precision: a component of "
+                         "R v exceeds 1.8e308 (|v| is too large)")
+    return rotated
+
+
+def _rotate(q, v):
+    """q (0, v) q* for unit q, without its w component."""
     p = np.concatenate([np.zeros(v.shape[:-1] + (1,)), v], axis=-1)
-    return np.ascontiguousarray(quat_multiply(quat_multiply(q, p), quat_conjugate(q))[..., 1:])
+    return np.ascontiguousarray(_hamilton(_hamilton(q, p), q * _CONJUGATE)[..., 1:])
 
 
+@_public
 @_in_blocks((4,))
 def quat_to_matrix(q, *, normalize=True):
     """Rotation matrix of the quaternion q = (w, x, y, z), normalised first.
@@ -627,16 +935,28 @@ def quat_to_matrix(q, *, normalize=True):
     uniform scale; the zero matrix for q = 0):
     [[w^2 + x^2 - y^2 - z^2, 2(xy - wz), 2(xz + wy)], [2(xy + wz), w^2 - x^2 + y^2 - z^2, ...], ...].
     ``q``: (..., 4); returns (..., 3, 3).
+    Magnitudes: any finite q from 5e-324 to 1.8e308 gives its rotation; with
+    ``normalize=False``, ValueError where |q|^2 overflows.
     """
-    if not normalize:
-        return _quat_sandwich_matrix(_as_quat(q))
     q = _as_quat(q)
-    n2 = q[..., 0] ** 2 + q[..., 1] ** 2 + q[..., 2] ** 2 + q[..., 3] ** 2
-    if not np.all((n2 > 1e-290) & (n2 < 1e290)):
-        q = quat_normalize(q)  # zero is an error; tiny or huge is rescaled first
-        n2 = np.ones(q.shape[:-1])
+    if not normalize:
+        return _quat_sandwich_matrix(q)
+    try:
+        with np.errstate(**_STRICT):
+            return _quat_matrix(q, 2.0 / _sum_squares(q))
+    except FloatingPointError:  # zero, tiny or huge |q|^2, or a tiny product
+        pass
+    with np.errstate(all="ignore"):
+        s, _ = _scaled(q)  # 2^k q gives the same matrix as q, bit for bit
+        n2 = _sum_squares(s)
+        if np.any(n2 == 0):
+            raise ValueError(_ZERO_QUATERNION)
+        return _quat_matrix(s, 2.0 / n2)
+
+
+def _quat_matrix(q, s):
+    """The rotation matrix of q, with ``s = 2 / |q|^2``."""
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    s = 2.0 / n2
     xs, ys, zs = x * s, y * s, z * s
     xx, yy, zz = x * xs, y * ys, z * zs
     xy, xz, yz = x * ys, x * zs, y * zs
@@ -655,7 +975,25 @@ def quat_to_matrix(q, *, normalize=True):
 
 
 def _quat_sandwich_matrix(q):
-    """The matrix of p -> q p q* for any quaternion q (..., 4), not normalised."""
+    """The matrix of p -> q p q* for any quaternion q (..., 4), not normalised.
+
+    Tiny or huge q: M(2^e s) = 4^e M(s); ValueError where an entry overflows.
+    """
+    try:
+        with np.errstate(**_STRICT):
+            return _sandwich(q)
+    except FloatingPointError:
+        pass
+    with np.errstate(all="ignore"):
+        s, e = _scaled(q)
+        M = np.ldexp(_sandwich(s), 2 * e[..., None, None])
+    if not np.all(np.isfinite(M)):
+        raise ValueError("q is too large for normalize=False: the matrix of p -> q p q* "
+                         "has entries of size |q|^2, which overflow double precision")
+    return M
+
+
+def _sandwich(q):
     w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
     M = np.empty(q.shape[:-1] + (3, 3))
@@ -680,6 +1018,7 @@ def _canonical_quat(q):
     return q * sign[..., None]
 
 
+@_public
 @_in_blocks((3, 3))
 def matrix_to_quat(R):
     """Unit quaternion (w, x, y, z) of the rotation ``R``, with w >= 0.
@@ -695,6 +1034,7 @@ def matrix_to_quat(R):
     the best conditioned, so q = that row, normalised.  At w = 0 (half-turns)
     the largest-magnitude of x, y, z is made positive.
     ``R``: (..., 3, 3), must be a rotation; returns (..., 4).
+    Magnitudes: a rotation's entries are at most 1; a tiny rotation keeps its digits.
     """
     R = check_rotation_matrix(R)
     d0, d1, d2 = R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]
@@ -711,22 +1051,28 @@ def matrix_to_quat(R):
     return _canonical_quat(q)
 
 
+@_public
 def axis_angle_to_quat(axis, angle):
-    """q = (cos(theta/2), u sin(theta/2)) with u = axis / |axis|; (..., 3), (...) -> (..., 4)."""
+    """q = (cos(theta/2), u sin(theta/2)) with u = axis / |axis|; (..., 3), (...) -> (..., 4).
+
+    Magnitudes: any finite axis and angle (sin and cos reduce theta/2 exactly).
+    """
     u, angle = _unit_axis(axis, angle)
     half = 0.5 * np.asarray(angle)[..., None]
     u, half = np.broadcast_arrays(u, half)
     return np.concatenate([np.cos(half[..., :1]), u * np.sin(half)], axis=-1)
 
 
+@_public
 def quat_to_axis_angle(q):
     """``(unit_axis, angle)`` of the quaternion q = (w, x, y, z), angle in [0, pi].
 
     q is normalised and replaced by -q if w < 0 (q and -q are one rotation),
     then theta = 2 atan2(|v|, w) and u = v / |v|.  At angle 0 the axis is
     (1, 0, 0); at angle pi the largest-magnitude component of u is positive.
+    Magnitudes: any finite non-zero q (normalised exactly, see :func:`quat_normalize`).
     """
-    q = _canonical_quat(quat_normalize(q))
+    q = _canonical_quat(_normalize_quat(_as_quat(q)))
     v = q[..., 1:]
     theta = 2.0 * np.arctan2(_norm(v), q[..., 0])
     u = _unit(v, np.array([1.0, 0.0, 0.0]))
@@ -735,14 +1081,16 @@ def quat_to_axis_angle(q):
     return np.where(half_turn[..., None], u * _half_turn_sign(u)[..., None], u), theta
 
 
+@_public
 def quat_to_xyzw(q):
-    """Reorder (w, x, y, z) -> (x, y, z, w), the order of scipy and glTF."""
+    """Reorder (w, x, y, z) -> (x, y, z, w), the order of scipy and glTF.  Magnitudes: any finite q."""
     q = _as_quat(q)
     return np.concatenate([q[..., 1:], q[..., :1]], axis=-1)
 
 
+@_public
 def quat_from_xyzw(q):
-    """Reorder (x, y, z, w) (scipy, glTF) -> (w, x, y, z), the order used here."""
+    """Reorder (x, y, z, w) (scipy, glTF) -> (w, x, y, z), the order used here.  Magnitudes: any finite q."""
     q = _as_quat(q)
     return np.concatenate([q[..., 3:], q[..., :3]], axis=-1)
 
@@ -751,15 +1099,35 @@ def quat_from_xyzw(q):
 # Properties of rotation matrices
 # --------------------------------------------------------------------------
 
-@_in_blocks((3, 3))
+@_public
 def rotation_defects(R):
     """How far R is from a rotation: (max |R R^T - I|, det R), each of shape (...).
 
     R R^T = I says the rows are unit vectors at right angles to each other;
     det R = r1 . (r2 x r3) = +1 excludes reflections.  A rotation gives
     (0, 1) up to rounding.  ``R``: (..., 3, 3) finite.
+    Magnitudes: any finite R; where R R^T or det R overflows (entries above
+    ~1e102) that defect is inf or -inf, never NaN: the matrix is no rotation.
     """
-    R = _as_array(R, "R", (3, 3))
+    return _defects(_as_array(R, "R", (3, 3)))
+
+
+@_in_blocks((3, 3))
+def _defects(R):
+    """(max |R R^T - I|, det R) for any finite R: inf where they overflow, never NaN."""
+    try:
+        with np.errstate(over="raise", invalid="raise", under="ignore"):
+            return _defects_formula(R)
+    except FloatingPointError:
+        pass
+    with np.errstate(all="ignore"):
+        error, _ = _defects_formula(R)  # inf - inf = NaN only where R R^T overflows anyway
+        s, e = _scaled(R.reshape(R.shape[:-2] + (9,)))  # det(2^e S) = 2^(3e) det(S)
+        _, det = _defects_formula(s.reshape(R.shape))
+        return np.where(np.isnan(error), np.inf, error), np.ldexp(det, 3 * e)
+
+
+def _defects_formula(R):
     r1, r2, r3 = R[..., 0, :], R[..., 1, :], R[..., 2, :]
     error = np.abs(_dot(r1, r1) - 1.0)
     for a, b, want in ((r2, r2, 1.0), (r3, r3, 1.0), (r1, r2, 0.0), (r1, r3, 0.0), (r2, r3, 0.0)):
@@ -767,21 +1135,25 @@ def rotation_defects(R):
     return error, _dot(r1, np.cross(r2, r3))
 
 
+@_public
 def is_rotation_matrix(R, *, atol=ROTATION_ATOL):
     """True where R R^T = I and det R = +1, both within ``atol`` (see :func:`rotation_defects`).
 
     ``R``: (..., 3, 3) finite; returns a bool array of shape (...).
+    Magnitudes: any finite R (huge or tiny entries are simply not a rotation).
     """
-    error, det = rotation_defects(R)
+    error, det = _defects(_as_array(R, "R", (3, 3)))
     return (error <= atol) & (np.abs(det - 1.0) <= atol)
 
 
+@_public
 def orthonormalize(R):
     """The rotation matrix nearest to R (in the Frobenius norm).
 
     R = U S V^T (SVD)  ->  U diag(1, 1, det(U V^T)) V^T, the special
     orthogonal polar factor.  The det term keeps the result a rotation
     (det +1) even when R is a reflection.  ``R``: (..., 3, 3).
+    Magnitudes: any finite R (LAPACK's SVD scales tiny and huge matrices itself).
     """
     R = _as_array(R, "R", (3, 3))
     U, _, Vt = np.linalg.svd(R)
@@ -792,11 +1164,13 @@ def orthonormalize(R):
     return U @ Vt
 
 
+@_public
 @_in_blocks((3, 3), (3, 3))
 def geodesic_angle(R0, R1):
     """The angle in [0, pi] of the rotation R0^T R1 (the distance on SO(3)).
 
     theta = atan2(|v|/2, (tr M - 1)/2) for M = R0^T R1: accurate at 0 and pi.
+    Magnitudes: R0 and R1 must be rotations; a tiny angle keeps its digits.
     """
     R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
     M = _transpose(R0) @ R1
@@ -813,6 +1187,12 @@ def _times(t):
     return _as_array(t, "t")
 
 
+# Beyond this |t|, quat_slerp turns by the angle t W directly: its everyday
+# formula loses digits there (1 - t absorbs the 1 from |t| = 2^53 on).
+_FAR_T = 1e3
+
+
+@_public
 @_in_blocks((3, 3), (3, 3), ())
 def slerp(R0, R1, t):
     """Spherical linear interpolation of rotation matrices: R0 (R0^T R1)^t.
@@ -822,13 +1202,21 @@ def slerp(R0, R1, t):
     the angular speed is constant.  ``t`` may be a scalar or an array that
     broadcasts against the leading dimensions of R0 and R1.  At a difference of
     exactly pi the direction follows the sign rule of :func:`matrix_to_rotvec`.
+    Magnitudes: any finite t (the angle t theta is reduced modulo 2 pi);
+    ValueError where t theta overflows.
     """
     R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
     t = _times(t)
-    v = matrix_to_rotvec(_transpose(R0) @ R1)
-    return R0 @ rotvec_to_matrix(t[..., None] * v)
+    u, theta = matrix_to_axis_angle(_transpose(R0) @ R1)
+    with np.errstate(over="ignore"):
+        angle = t * theta
+    if not np.all(np.isfinite(angle)):
+        raise ValueError("t is too large: t times the angle between R0 and R1 overflows "
+                         "double precision (above 1.8e308 radians), so slerp has no finite answer")
+    return R0 @ _axis_angle_matrix(u, angle)
 
 
+@_public
 @_in_blocks((4,), (4,), ())
 def quat_slerp(q0, q1, t, *, shortest=True):
     """Slerp of quaternions (w, x, y, z): the great-circle arc from q0 to q1.
@@ -840,8 +1228,10 @@ def quat_slerp(q0, q1, t, *, shortest=True):
     With ``shortest=False`` the path may be the long way round; exactly
     antipodal q0, q1 then have no unique arc and raise ValueError.
     Returns unit quaternions, shape broadcast of (..., 4) and t.
+    Magnitudes: any finite q0, q1 and t (beyond |t| = 1e3 as
+    cos(t W) q0 + sin(t W) q_perp); ValueError where t W overflows.
     """
-    q0, q1 = quat_normalize(q0), quat_normalize(q1)
+    q0, q1 = _normalize_quat(_as_quat(q0, "q0")), _normalize_quat(_as_quat(q1, "q1"))
     t = _times(t)[..., None]
     dot = np.sum(q0 * q1, axis=-1, keepdims=True)
     if shortest:
@@ -851,35 +1241,60 @@ def quat_slerp(q0, q1, t, *, shortest=True):
                          "is a full turn about no particular axis; use shortest=True")
     # W = 2 atan2(|q1 - q0|, |q1 + q0|): accurate for W near 0 and near pi.
     W = 2.0 * np.arctan2(_norm(q1 - q0), _norm(q1 + q0))[..., None]
-    sin_W = np.sin(W)
-    tiny = W < 1e-9
-    safe = np.where(tiny, 1.0, sin_W)
-    w0 = np.where(tiny, 1.0 - t, np.sin((1.0 - t) * W) / safe)
-    w1 = np.where(tiny, t, np.sin(t * W) / safe)
-    q = w0 * q0 + w1 * q1
-    return q / np.sqrt(np.sum(q * q, axis=-1, keepdims=True))
+    far = np.abs(t) > _FAR_T
+    with np.errstate(all="ignore"):  # the far rows are redone below
+        tiny = W < 1e-9
+        safe = np.where(tiny, 1.0, np.sin(W))
+        w0, w1 = np.sin((1.0 - t) * W) / safe, np.sin(t * W) / safe
+        # nearly equal ends: (1 - t) q0 + t q1, as q0 + t (q1 - q0), which is q0 where q1 = q0
+        q = np.where(tiny, q0 + t * (q1 - q0), w0 * q0 + w1 * q1)
+    if np.any(far):
+        with np.errstate(over="ignore"):
+            angle = t * W
+        if not np.all(np.isfinite(angle)):
+            raise ValueError("t is too large: t times the angle between q0 and q1 overflows "
+                             "double precision, so slerp has no finite answer")
+        # q_perp: the unit quaternion at right angles to q0 towards q1 (0 where q1 = q0).
+        d = q1 - q0
+        perp = _unit(d - np.sum(q0 * d, axis=-1, keepdims=True) * q0, np.zeros(4))
+        q = np.where(far, np.cos(angle) * q0 + np.sin(angle) * perp, q)
+    return _normalize_quat(q)
 
 
+@_public
 def nlerp(q0, q1, t):
     """Normalised lerp of quaternions (w, x, y, z) along the shorter arc.
 
     normalize((1 - t) q0 + t q1), with q1 -> -q1 if q0 . q1 < 0.  Same path as
     slerp, but the angular speed is not constant.
+    Magnitudes: any finite q0, q1 and t (beyond |t| = 1 as q0 + t (q1 - q0), which is
+    q0 for q1 = q0, scaled down by |t| where it overflows).
     """
-    q0, q1 = quat_normalize(q0), quat_normalize(q1)
+    q0, q1 = _normalize_quat(_as_quat(q0, "q0")), _normalize_quat(_as_quat(q1, "q1"))
     t = _times(t)[..., None]
     q1 = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
-    return quat_normalize((1.0 - t) * q0 + t * q1)
+    far = np.abs(t) > 1
+    with np.errstate(all="ignore"):  # the far rows are redone just below
+        q = (1.0 - t) * q0 + t * q1
+        if np.any(far):
+            d = q1 - q0
+            along = q0 + t * d
+            # where t d overflows: the same direction, divided by |t|
+            along = np.where(np.isfinite(along), along, q0 / np.abs(t) + np.sign(t) * d)
+            q = np.where(far, along, q)
+    return _normalize_quat(q)
 
 
+@_public
 def lerp_quat(q0, q1, t, *, shortest=True):
     """Naive component-wise lerp (1 - t) q0 + t q1 of quaternions (w, x, y, z): NOT unit length.
 
     With ``shortest`` q1 -> -q1 when q0 . q1 < 0 (as nlerp and slerp do).  The
     result leaves the unit sphere between the ends (|q| < 1), which is why
     nlerp normalises it.  q0, q1 are normalised first; shapes (..., 4).
+    Magnitudes: any finite t; ValueError where the result overflows.
     """
-    q0, q1 = quat_normalize(q0), quat_normalize(q1)
+    q0, q1 = _normalize_quat(_as_quat(q0, "q0")), _normalize_quat(_as_quat(q1, "q1"))
     t = _times(t)[..., None]
     if shortest:
         q1 = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
@@ -887,34 +1302,56 @@ def lerp_quat(q0, q1, t, *, shortest=True):
 
 
 def _lerp(x0, x1, t):
-    return (1.0 - t) * x0 + t * x1
+    """(1 - t) x0 + t x1, exact at t = 0 and 1; ValueError where the result overflows.
+
+    For |t| > 1, or where the lecture's formula overflows on the way, it is
+    x0 + t (x1 - x0), which keeps x0 for x0 = x1 at any t; where that overflows
+    on the way too, (x0 + t h) + t h with h = x1 / 2 - x0 / 2, which does not.
+    """
+    with np.errstate(all="ignore"):  # every overflow is redone or refused below
+        x = (1.0 - t) * x0 + t * x1
+        redo = (np.abs(t) > 1) | ~np.isfinite(x)
+        if np.any(redo):
+            y = x0 + t * (x1 - x0)
+            h = 0.5 * x1 - 0.5 * x0
+            y = np.where(np.isfinite(y), y, (x0 + t * h) + t * h)
+            x = np.where(redo, y, x)
+    if not np.all(np.isfinite(x)):
+        raise ValueError("t is too large: (1 - t) x0 + t x1 overflows double precision "
+                         "(above 1.8e308), so the lerp has no finite answer")
+    return x
 
 
+@_public
 def lerp_matrix(R0, R1, t):
     """Naive element-wise lerp (1 - t) R0 + t R1 of matrices: NOT a rotation.
 
     The lecture's warning: lerp(I, Rx(90 deg), 0.5) = [[1, 0, 0], [0, .5, -.5],
     [0, .5, .5]], for which R R^T != I.  Shapes (..., 3, 3).
+    Magnitudes: any finite inputs; ValueError where the result overflows.
     """
     R0, R1 = _as_array(R0, "R0", (3, 3)), _as_array(R1, "R1", (3, 3))
     return _lerp(R0, R1, _times(t)[..., None, None])
 
 
+@_public
 def lerp_euler(a0, a1, t):
     """Naive element-wise lerp of Euler angle triples (..., 3).
 
     A rotation at every t, but the angular speed is not constant, and near
     gimbal lock the motion is jerky (the lecture's warning).
+    Magnitudes: any finite inputs; ValueError where the result overflows.
     """
     a0, a1 = _as_array(a0, "a0", (3,)), _as_array(a1, "a1", (3,))
     return _lerp(a0, a1, _times(t)[..., None])
 
 
+@_public
 def lerp_rotvec(v0, v1, t):
     """Naive element-wise lerp of rotation vectors (..., 3).
 
     Evenly spaced vectors, but not evenly spaced orientations (the lecture's
-    warning).
+    warning).  Magnitudes: any finite inputs; ValueError where the result overflows.
     """
     v0, v1 = _as_array(v0, "v0", (3,)), _as_array(v1, "v1", (3,))
     return _lerp(v0, v1, _times(t)[..., None])
