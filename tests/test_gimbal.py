@@ -82,7 +82,7 @@ def test_rate_matrix_columns_are_the_carried_axes_and_it_broadcasts():
     ([0.0, 0.0, np.nan], "ZYX", "NaN"), ([0.0, 0.0], "ZYX", "3"), ([0.0, 0.0, 0.0], "ZZY", "XYZ"),
     ([0.0, 0.0, 0.0], "zyx", "ZYX"), ("abc", "ZYX", "angles")])
 def test_rate_matrix_refuses_bad_input(angles, order, match):
-    with pytest.raises(ValueError, match=match):
+    with pytest.raises((TypeError, ValueError), match=match):  # a string is a TypeError (not numbers at all)
         rot.euler_rate_matrix(angles, order)
 
 

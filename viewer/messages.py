@@ -9,7 +9,7 @@ most ``LINE_CHARS`` characters.
 import re
 
 VALUE_CHARS = 60   # a quoted value is cut to this many characters, "..." included
-LINE_CHARS = 400   # an error line is never longer than this
+LINE_CHARS = 1500  # an error line is never longer than this (a useful one may name two paths and a hint)
 WORD_CHARS = 160   # the last resort for a value nobody quoted with shown(): paths stay whole
 
 
