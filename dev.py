@@ -7,10 +7,12 @@
 (On Windows: ``py dev.py run`` / ``py dev.py test``.)  Both create (or reuse)
 the virtual environment ``.venv`` beside this file and install the project
 into it (editable, so edits take effect at once); the install is redone only
-when pyproject.toml changes.  ``test`` also installs the test extra and, on
-Debian/Ubuntu as root, the system OpenGL/EGL/Xvfb packages that the
-rendering and window tests need; elsewhere it says what, if anything, to
-install.  Uses the standard library only.
+when pyproject.toml changes.  On Debian/Ubuntu as root both also install the
+system packages they need: ``run`` the OpenGL/EGL and X11 libraries the
+viewer loads (so ``dev.py run snapshot --out x.png`` works right after a
+clone), ``test`` those and Xvfb and the tools the window tests drive it with;
+elsewhere they say what, if anything, to install.  ``test`` also installs the
+test extra.  Uses the standard library only.
 """
 
 import hashlib
@@ -23,11 +25,12 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent
 VENV = ROOT / ".venv"
 
-# Debian packages: headless EGL rendering (Mesa llvmpipe), the virtual X
-# server for the real window, and the tools the window tests drive it with.
-SYSTEM_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libgl1", "libglx-mesa0",
-                   "libx11-6", "libxrandr2", "libxcursor1", "libxi6", "libxinerama1", "libxext6",
-                   "xvfb", "xdotool", "imagemagick", "x11-utils",
+# Debian packages the viewer itself loads: headless EGL rendering (Mesa llvmpipe where there is
+# no GPU) and the X11 libraries GLFW opens the window with.
+RUN_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libgl1", "libglx-mesa0",
+                "libx11-6", "libxrandr2", "libxcursor1", "libxi6", "libxinerama1", "libxext6"]
+# ... and for the tests: the virtual X server for the real window, and the tools the tests drive it with.
+SYSTEM_PACKAGES = RUN_PACKAGES + ["xvfb", "xdotool", "imagemagick", "x11-utils",
                    "xclip",                           # reads the clipboard in the copy-as-code window test
                    "gcc", "libc6-dev", "python3-dev"]  # Blender's mathutils (a test target) builds from C source
 # Node.js runs the three.js snippets of the conventions tests; three.js comes from the npm registry.
@@ -130,12 +133,13 @@ def ensure_installed(extra):
     stamp.write_text(digest)
 
 
-def ensure_system_packages():
+def ensure_system_packages(packages=SYSTEM_PACKAGES, quiet_elsewhere=False):
     system = system_name()
     if system != "linux" or not shutil.which("dpkg-query"):
-        say(SYSTEM_NOTES[system])  # not Debian/Ubuntu: say what is needed, install nothing
+        if not quiet_elsewhere:
+            say(SYSTEM_NOTES[system])  # not Debian/Ubuntu: say what is needed, install nothing
         return
-    missing = missing_debian_packages(SYSTEM_PACKAGES)
+    missing = missing_debian_packages(packages)
     if not missing:
         return
     say("installing system packages: " + " ".join(missing))
@@ -169,6 +173,7 @@ def main(argv):
     command, rest = argv[0], argv[1:]
     ensure_venv()
     if command == "run":
+        ensure_system_packages(RUN_PACKAGES, quiet_elsewhere=True)  # macOS and Windows have their own GL
         ensure_installed(None)
         return run([venv_python(), "-m", "viewer", *rest]).returncode  # relative paths: the user's folder
     ensure_system_packages()

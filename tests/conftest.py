@@ -21,7 +21,8 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 # The window tests drive an X server (Xvfb, xdotool, ImageMagick), which exists on Linux only.  On
 # macOS and Windows they are left out, and the run's header says so; on Linux they never are
 # (without Xvfb they fail, saying what to install).
-X_SERVER_TESTS = ["test_window_e2e.py", "test_lesson_window.py", "test_window_frame_errors.py"]
+X_SERVER_TESTS = ["test_window_e2e.py", "test_lesson_window.py", "test_window_frame_errors.py",
+                  "test_window_classroom.py"]
 collect_ignore = [] if gl_platform.current().system == "linux" else X_SERVER_TESTS
 
 

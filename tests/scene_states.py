@@ -71,14 +71,19 @@ NAMED_STATES.update({f"interpolate_{name.replace('-', '_')}": (lambda name=name:
                                   "near-half-turn")})
 
 
+def _without_rotation_axis(state):
+    state.mode_settings["explore"].show_rotation_axis = False  # its orange and purple would count as colours
+    return state
+
+
 def cubes_only(R):
     """Only the four cubes on the plain background: for pixel-classifying tests."""
-    return _state(R, show_global_axes=False, show_local_axes=False, show_grid=False)
+    return _without_rotation_axis(_state(R, show_global_axes=False, show_local_axes=False, show_grid=False))
 
 
 def axes_only():
-    """Only the global axes: for checking where each axis is drawn."""
-    return _state(np.eye(3), show_cubes=False, show_local_axes=False, show_grid=False)
+    """Only the global axes (and their x, y, z labels): for checking where each axis is drawn."""
+    return _without_rotation_axis(_state(np.eye(3), show_cubes=False, show_local_axes=False, show_grid=False))
 
 
 # Full-window snapshots with the side panels (tests/test_panels_headless.py).

@@ -65,7 +65,8 @@ def test_the_panels_grow_with_the_display_scaling():
     ui = UIContext(session=Session())
     ui.state.display.ui_scale = 1.5
     ui.content_scale = 2.0  # Windows at 200 %
-    assert ui.text_scale == 3.0 and ui.panel_width() == PANEL_WIDTH * 3.0
+    assert ui.text_scale == 3.0 and ui.panel_width(4000) == PANEL_WIDTH * 3.0
+    assert ui.panel_width(1280) == 0.45 * 1280  # ... but never wider than 45 % of the window
     assert ui.state.display.ui_scale == 1.5  # the state file keeps the instructor's own choice
 
 
@@ -211,5 +212,11 @@ def test_dev_py_on_each_system(monkeypatch, platform, os_name, tools, root, pyth
         assert any("left out" in line for line in said), said
     elif not tools:
         assert any("package manager" in line for line in said), said
+    commands.clear()
     assert dev.main(["run", "--version"]) == 0
     assert commands[-1] == [str(dev.VENV / python_path), "-m", "viewer", "--version"]
+    # `run` brings the libraries the viewer loads (not the test tools), so a snapshot works after a clone
+    installed = [c for c in commands if c[:2] == ["apt-get", "install"]]
+    assert bool(installed) == installs, commands
+    if installed:
+        assert set(installed[0]) >= set(dev.RUN_PACKAGES) and "xvfb" not in installed[0], installed

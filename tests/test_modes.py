@@ -18,7 +18,8 @@ from viewer import scene as sd
 from viewer.modes import explore, parts
 from viewer.session import Session, session_at
 from viewer.settings import Boolean, Number, setting
-from viewer.state import StateError, ViewerState, load_state, save_state, state_from_dict, state_to_dict
+from viewer.state import (Camera, StateError, ViewerState, lecture_orientation, load_state, save_state,
+                          state_from_dict, state_to_dict)
 
 
 # --------------------------------------------------------------------------
@@ -233,7 +234,7 @@ def test_every_key_is_one_the_window_reports_and_none_is_bound_twice(with_spin):
                 seen |= {(key, c) for c in ctrl}
     assert ("T", "spin faster") in keys.help_rows(SPIN)
     assert ("T", "spin faster") not in keys.help_rows(modes.get("explore"))
-    assert keys.help_rows(SPIN)[:3] == keys.MOUSE_HELP
+    assert keys.help_rows(SPIN)[:len(keys.MOUSE_HELP)] == keys.MOUSE_HELP
 
 
 def test_keys_do_what_the_help_says():
@@ -251,7 +252,7 @@ def test_keys_do_what_the_help_says():
     keys.press(ui, "right")
     assert state.camera.azimuth_deg == pytest.approx(-175.0)
     keys.press(ui, "R")
-    assert state.camera.azimuth_deg == 35.0
+    assert state.camera.azimuth_deg == Camera().azimuth_deg
     keys.press(ui, "+")
     assert state.display.ui_scale == pytest.approx(1.15)
     keys.press(ui, "S")                       # S alone does nothing ...
@@ -263,11 +264,36 @@ def test_keys_do_what_the_help_says():
     assert ui.show_help
     keys.press(ui, "escape")                  # Esc closes the help first ...
     assert not ui.show_help and ui.actions.calls[-1] == ("screenshot",)
-    keys.press(ui, "escape")                  # ... then quits
+    keys.press(ui, "escape")                  # ... then asks (the panels say "press Esc again") ...
+    assert keys.quit_pending(ui) and ui.actions.calls[-1] != ("quit",)
+    keys.press(ui, "1")                       # ... any other key and the class stays ...
+    assert not keys.quit_pending(ui)
+    keys.press(ui, "escape")
+    keys.press(ui, "escape")                  # ... and only a second Esc quits
     assert ui.actions.calls[-1] == ("quit",)
+    R = state.orientation.copy()
+    keys.press(ui, "0")                       # 0: back to the lecture's orientation
+    np.testing.assert_allclose(state.orientation, lecture_orientation(), atol=1e-15)
+    assert not np.allclose(R, state.orientation)
+    assert ui.panels_shown
+    keys.press(ui, "tab")                     # Tab hides the panels, and shows them again
+    assert not ui.panels_shown and ui.panel_width() == 0
+    keys.press(ui, "tab")
+    assert ui.panels_shown
     assert keys.press(ui, "Q") is False and keys.press(ui, "1", ctrl=True) is False
     keys.press(ui, "R", ctrl=True)            # keys that do not need ctrl ignore it
     assert state.camera == type(state.camera)()
+
+
+def test_esc_in_fullscreen_leaves_fullscreen_and_never_quits():
+    ui = _ui()
+    fullscreen = [True]
+    ui.actions.is_fullscreen = lambda: fullscreen[0]
+    ui.actions.toggle_fullscreen = lambda: fullscreen.__setitem__(0, not fullscreen[0])
+    keys.press(ui, "escape")
+    assert fullscreen == [False] and not keys.quit_pending(ui) and ("quit",) not in ui.actions.calls
+    keys.press(ui, "escape")
+    assert keys.quit_pending(ui) and ("quit",) not in ui.actions.calls
 
 
 def test_keys_for_actions_a_host_lacks_do_nothing():

@@ -144,7 +144,7 @@ def test_pan_moves_the_target_point_by_exactly_the_dragged_pixels(camera, dx, dy
     assert np.allclose(before, [width / 2, height / 2], atol=1e-9 * max(width, height))
     eye_before = eye_of(camera)
 
-    orbit.pan(camera, dx, dy, height)
+    orbit.pan(camera, dx, dy, height, width)
     after = pixels(camera, point, width, height)
     moved = after - before
     tolerance = 1e-6 * max(1.0, math.hypot(dx, dy))
@@ -158,7 +158,8 @@ def test_pan_moves_the_target_point_by_exactly_the_dragged_pixels(camera, dx, dy
     assert np.allclose(eye_of(camera) - eye_before, shift, atol=1e-9)
     forward = (np.array(before_cam.target) - eye_before) / before_cam.distance
     assert abs(np.dot(shift, forward)) <= 1e-9 * max(1.0, np.linalg.norm(shift)), "left the view plane"
-    world_per_pixel = 2 * camera.distance * math.tan(math.radians(camera.fovy_deg) / 2) / height
+    # fovy spans the viewport's narrower side (a portrait viewport widens it to fit its width)
+    world_per_pixel = 2 * camera.distance * math.tan(math.radians(camera.fovy_deg) / 2) / min(width, height)
     assert np.linalg.norm(shift) == pytest.approx(world_per_pixel * math.hypot(dx, dy), rel=1e-9, abs=1e-12)
 
 

@@ -65,7 +65,8 @@ def test_ui_scale_makes_the_panel_wider_and_moves_the_scene(render_panels):
     state = panel_state(show_global_axes=False, show_local_axes=False, show_grid=False, ui_scale=1.5)
     state.orientation = np.eye(3)
     image = render_panels(state)
-    _scene_centroids_match(image, state, int(round(PANEL_WIDTH * 1.5)))
+    # 1.5 times as wide, but never more than 45 % of the window (here 461 of 1024 pixels)
+    _scene_centroids_match(image, state, int(round(min(PANEL_WIDTH * 1.5, 0.45 * SIZE[0]))))
 
 
 def test_the_gimbal_panel_plots_the_euler_angles_of_a_running_motion(headless):

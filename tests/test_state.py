@@ -384,3 +384,32 @@ def test_failed_save_keeps_the_old_file(tmp_path):
         save_state(broken, path)
     assert path.read_bytes() == before
     assert sorted(p.name for p in tmp_path.iterdir()) == ["state.json"]
+
+
+# --------------------------------------------------------------------------
+# The shipped example states
+# --------------------------------------------------------------------------
+
+def test_every_shipped_example_loads_and_shows_its_lecture_situation():
+    from viewer.state import EXAMPLES_DIR, example_names, resolve_state_path
+    from viewer import rotations as rot
+
+    names = example_names()
+    assert {"practice", "gimbal-lock", "zxz-lock", "arbitrary-axis", "half-turn", "double-cover",
+            "slerp-vs-lerp", "near-half-turn-lerp"} <= set(names)
+    states = {name: load_state(resolve_state_path(name)) for name in names}
+    lock = states["gimbal-lock"]
+    assert lock.mode == "gimbal" and lock.euler.angles_deg == (40.0, 90.0, 25.0)
+    assert rot.is_gimbal_locked(np.radians(lock.euler.angles_deg), "ZYX")
+    zxz = states["zxz-lock"]
+    assert zxz.euler.order == "ZXZ" and rot.is_gimbal_locked(np.radians(zxz.euler.angles_deg), "ZXZ")
+    np.testing.assert_allclose(zxz.orientation, rot.euler_to_matrix(np.radians(zxz.euler.angles_deg), "ZXZ"),
+                               atol=1e-12)
+    _, angle = rot.matrix_to_axis_angle(states["half-turn"].orientation)
+    assert angle == pytest.approx(np.pi, abs=1e-12)
+    assert states["practice"].mode_settings["explore"].playing
+    assert states["slerp-vs-lerp"].mode == "interpolate"
+    assert resolve_state_path(str(EXAMPLES_DIR / "practice.json")) == str(EXAMPLES_DIR / "practice.json")
+    assert resolve_state_path("mine.json") == "mine.json"  # a new file the window will save to
+    with pytest.raises(StateError, match="no state file and no example named 'gimbal'; the examples are"):
+        resolve_state_path("gimbal")

@@ -40,13 +40,18 @@ xserver = wd.xserver                # the module's Xvfb (a pytest fixture)
 running_viewer = wd.running_viewer  # a started, focused viewer, killed at the end
 
 
-def state_file(path, euler_deg=None, cubes_only=True, camera=None):
+# The camera these tests' orientations were chosen for (each keeps three cubes unoccluded).
+TEST_CAMERA = {"azimuth_deg": 35.0, "elevation_deg": 20.0}
+
+
+def state_file(path, euler_deg=None, cubes_only=True, camera=TEST_CAMERA):
     """Write a state with the ZYX Euler orientation ``euler_deg`` (only the cubes drawn)."""
     state = ViewerState()
     if euler_deg is not None:
         state.orientation = rot.euler_to_matrix(np.radians(euler_deg), "ZYX")
     if cubes_only:
         state.display.show_global_axes = state.display.show_local_axes = state.display.show_grid = False
+        state.mode_settings["explore"].show_rotation_axis = False
     if camera:
         for name, value in camera.items():
             setattr(state.camera, name, value)
@@ -80,10 +85,7 @@ def assert_cubes_where_the_math_puts_them(image, status, what, at_least=3):
             f"{centre.round(1)} ({off_centre:.1f} px off)")
 
 
-def move_pointer_to_view(viewer, status):
-    viewer.move(*wd.scene_view_center(status))
-    return viewer.wait_until(lambda s: not s["want_capture_mouse"], after=viewer.frame(),
-                             what="the pointer over the 3D view (want_capture_mouse false)")
+move_pointer_to_view = wd.pointer_to_view
 
 
 def euler_section(viewer, status):
@@ -180,7 +182,8 @@ def test_resizing_the_window_resizes_the_scene_viewport_and_keeps_drawing(xserve
         after = viewer.wait_until(lambda s: s["window_size"] == [900, 600], after=start["frame"],
                                   what="the window to become 900x600")
         assert after["framebuffer_size"] == [900, 600]
-        assert after["scene_viewport"] == [460, 0, 900 - 460, 600], after["scene_viewport"]
+        panel = 405  # the column never takes more than 45 % of the window (460 px would at 1280)
+        assert after["panel_width"] == panel and after["scene_viewport"] == [panel, 0, 900 - panel, 600], after
         later = viewer.wait_frames(5)
         assert later["frame_error"] == "", later["frame_error"]  # the new offscreen target works
         viewer.assert_clean_exit()

@@ -195,8 +195,11 @@ class Viewer:
             pass
 
     def quit_with_escape(self, timeout=TIMEOUT):
-        """Press Esc; the process must end by itself. Returns its exit code."""
+        """Press Esc twice (the first only asks); the process must end by itself. Returns its exit code."""
         self.wait_frames(2)  # earlier input first: a key in the frame a slider is released goes to imgui
+        frame = self.frame()
+        self.key("Escape")
+        self.wait_until(lambda s: s["quit_pending"], after=frame, min_frames=1, what="the first Esc to ask")
         self.key("Escape")
         try:
             self.returncode = self.proc.wait(timeout)
@@ -353,6 +356,13 @@ def scene_view_center(status):
     ratio = status["framebuffer_size"][0] / status["window_size"][0]
     fb_h = status["framebuffer_size"][1]
     return (x + w / 2) / ratio, (fb_h - (y + h / 2)) / ratio
+
+
+def pointer_to_view(viewer, status):
+    """Move the pointer to the 3D view's centre; the status once imgui no longer wants the mouse."""
+    viewer.move(*scene_view_center(status))
+    return viewer.wait_until(lambda s: not s["want_capture_mouse"], after=viewer.frame(),
+                             what="the pointer over the 3D view (want_capture_mouse false)")
 
 
 def scene_crop(image, status):

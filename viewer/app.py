@@ -102,7 +102,7 @@ def key_name(glfw, key):
     if glfw.KEY_F1 <= key <= glfw.KEY_F25:
         return f"F{key - glfw.KEY_F1 + 1}"
     return {glfw.KEY_LEFT: "left", glfw.KEY_RIGHT: "right", glfw.KEY_UP: "up", glfw.KEY_DOWN: "down",
-            glfw.KEY_SPACE: "space", glfw.KEY_ESCAPE: "escape", glfw.KEY_EQUAL: "+", glfw.KEY_KP_ADD: "+",
+            glfw.KEY_SPACE: "space", glfw.KEY_ESCAPE: "escape", glfw.KEY_TAB: "tab", glfw.KEY_EQUAL: "+", glfw.KEY_KP_ADD: "+",
             glfw.KEY_MINUS: "-", glfw.KEY_KP_SUBTRACT: "-", glfw.KEY_PAGE_UP: "page_up",
             glfw.KEY_PAGE_DOWN: "page_down", glfw.KEY_HOME: "home"}.get(key)
 
@@ -151,6 +151,7 @@ class ViewerWindow:
         io.config_error_recovery_enable_assert = False  # a broken panel must not stop the class
         self.imgui_renderer = GlfwRenderer(self.window, attach_callbacks=True)
         actions = HostActions(toggle_fullscreen=self.toggle_fullscreen, screenshot=self.request_screenshot,
+                              is_fullscreen=lambda: bool(self.glfw.get_window_monitor(self.window)),
                               copy_text=lambda text: self.glfw.set_clipboard_string(self.window, text),
                               save_state=self.save_state, load_state=self.load_state, quit=self.quit)
         self.ui = UIContext(session=self.session, actions=actions)
@@ -202,16 +203,20 @@ class ViewerWindow:
         glfw.set_scroll_callback(w, chained("scroll", self._on_scroll))
         glfw.set_key_callback(w, chained("key", self._on_key))
 
+    def _over_panels(self, x, y):
+        """True when the pointer at window (x, y) (logical pixels) is over the panels or an overlay, now."""
+        return self.ui.takes_pointer(x, y, self.glfw.get_window_size(self.window)[0])
+
     def _on_mouse_button(self, window, button, action, mods):
         glfw = self.glfw
         if action == glfw.RELEASE:
             if self._drag and self._drag[0] == button:
                 self._drag = None
             return
-        if self.imgui.get_io().want_capture_mouse:
-            return  # the click is for a panel
         # Where the pointer was at the press: a fast drag's motion may already be queued.
         x, y = self._cursor or glfw.get_cursor_pos(window)
+        if self._over_panels(x, y):
+            return  # the click is for a panel (decided by the position now: imgui's flag is a frame old)
         if button == glfw.MOUSE_BUTTON_LEFT and not (mods & glfw.MOD_SHIFT):
             self._drag = (button, x, y, "orbit")
         elif button in (glfw.MOUSE_BUTTON_RIGHT, glfw.MOUSE_BUTTON_MIDDLE, glfw.MOUSE_BUTTON_LEFT):
@@ -227,10 +232,13 @@ class ViewerWindow:
         if gesture == "orbit":
             orbit.orbit(self.state.camera, dx, dy)
         else:
-            orbit.pan(self.state.camera, dx, dy, self.glfw.get_window_size(window)[1])
+            width, height = self.glfw.get_window_size(window)
+            orbit.pan(self.state.camera, dx, dy, height, width - self.ui.panel_width(width))  # the scene's size
 
     def _on_scroll(self, window, dx, dy):
-        if not self.imgui.get_io().want_capture_mouse:
+        # The wheel goes to what the pointer is over when it turns: imgui's want_capture_mouse is from the
+        # last frame, so a turn just as the pointer enters the panels would zoom without the position test.
+        if not self._over_panels(*self.glfw.get_cursor_pos(window)):
             orbit.zoom(self.state.camera, dy)
 
     def _on_key(self, window, key, scancode, action, mods):
@@ -325,6 +333,9 @@ class ViewerWindow:
             "framebuffer_size": list(self.glfw.get_framebuffer_size(self.window)),
             "scene_viewport": list(getattr(self, "viewport", (0, 0, 0, 0))),
             "panel_width": self.ui.panel_width(),
+            "panels_shown": self.ui.panels_shown, "panels_collapsed": self.ui.panels_collapsed,
+            "quit_pending": keys.quit_pending(self.ui), "drafts": sorted(name for name, _ in self.ui.drafts),
+            "fullscreen": bool(self.glfw.get_window_monitor(self.window)),
             "state": state_to_dict(self.state),
             "euler_deg": [float(a) for a in self.ui.sync.euler_deg],
             "errors": {k: v for k, v in self.ui.sync.errors.items() if v},
@@ -345,7 +356,7 @@ class ViewerWindow:
         glfw = self.glfw
         last = time.perf_counter()
         while not glfw.window_should_close(self.window):
-            if self._idle_frames > 3 and not self.session.animating:
+            if self._idle_frames > 3 and not (self.session.animating or self.ui.drafts or keys.quit_pending(self.ui)):
                 glfw.wait_events_timeout(0.25)  # nothing moves: 4 frames a second until input
             else:
                 glfw.poll_events()

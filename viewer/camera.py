@@ -59,9 +59,21 @@ def orbit_view_matrix(camera):
     return look_at(eye, camera.target)
 
 
+def fitted_fovy(fovy_deg, aspect):
+    """The vertical field of view that gives ``fovy_deg`` across the viewport's narrower side.
+
+    A landscape viewport (aspect w / h >= 1) keeps ``fovy_deg`` as it is, as
+    gluPerspective does; a portrait one (a panel beside a narrow window) widens
+    it so that the horizontal field is ``fovy_deg``: the scene fits its width.
+    """
+    if aspect >= 1.0:
+        return fovy_deg
+    return float(np.degrees(2.0 * np.arctan(np.tan(np.radians(fovy_deg) / 2.0) / aspect)))
+
+
 def view_projection(camera, aspect):
     """(V, P) for a ``viewer.state.Camera`` and a viewport aspect ratio w / h."""
-    return orbit_view_matrix(camera), perspective(camera.fovy_deg, aspect, camera.near, camera.far)
+    return orbit_view_matrix(camera), perspective(fitted_fovy(camera.fovy_deg, aspect), aspect, camera.near, camera.far)
 
 
 def project_to_pixels(points, V, P, width, height):

@@ -88,9 +88,9 @@ def _floats(values, option):
 
 
 def _state_from_args(args):
-    from .state import StateError, ViewerState, load_state, state_from_dict, state_to_dict
+    from .state import StateError, ViewerState, load_state, resolve_state_path, state_from_dict, state_to_dict
 
-    state = load_state(args.state) if args.state else ViewerState()
+    state = load_state(resolve_state_path(args.state)) if args.state else ViewerState()
     for mode in modes.REGISTRY.values():  # a mode's own options (they choose that mode)
         if mode.apply_arguments:
             mode.apply_arguments(state, args)
@@ -117,12 +117,14 @@ def _state_from_args(args):
         display.background = args.background
     if args.samples is not None:
         display.msaa_samples = args.samples
+    if args.ui_scale is not None:
+        display.ui_scale = args.ui_scale
     # One set of rules for every field: the state file's (NaN, inf and ranges included).
     try:
         return state_from_dict(state_to_dict(state))
     except StateError as exc:
         flags = {"camera.azimuth_deg": "--azimuth", "camera.elevation_deg": "--elevation",
-                 "camera.distance": "--distance", "camera.fovy_deg": "--fov"}
+                 "camera.distance": "--distance", "camera.fovy_deg": "--fov", "display.ui_scale": "--ui-scale"}
         message = str(exc)
         for field, flag in flags.items():
             message = message.replace(f"field '{field}'", flag)
@@ -210,15 +212,18 @@ def _window(args, lesson_path=None, lesson_step=0):
     import logging
 
     from .app import WindowOptions, WindowUnavailable, run_window
-    from .state import StateError, ViewerState, load_state
+    from .state import EXAMPLES_DIR, StateError, ViewerState, load_state, resolve_state_path
 
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     logging.getLogger("viewer").setLevel(logging.INFO)
     try:
+        path = resolve_state_path(args.state) if args.state else None
         # A --state file that does not exist yet is where ctrl+S will save.
-        state = load_state(args.state) if args.state and os.path.exists(args.state) else ViewerState()
+        state = load_state(path) if path and os.path.exists(path) else ViewerState()
     except StateError as exc:
         raise CommandError(str(exc)) from None
+    if path and os.path.dirname(os.path.abspath(path)) == str(EXAMPLES_DIR):
+        args.state = os.path.basename(path)  # ctrl+S saves a copy here, never over the shipped example
     if args.mode:
         state.mode = args.mode
     if args.ui_scale is not None:
@@ -253,6 +258,12 @@ def _seconds(text):
     if not (0.0 <= value <= 1e6):  # also refuses nan and inf
         raise argparse.ArgumentTypeError(f"time must be from 0 to 1e6 seconds, got {shown(text)}")
     return value
+
+
+def _example_names():
+    from .state import example_names
+
+    return example_names()
 
 
 def _add_mode_option(parser):
@@ -438,7 +449,8 @@ def build_parser():
 
     window = commands.add_parser("window", help="open the interactive window (the default command)",
                                  description="Open the interactive viewer window.")
-    window.add_argument("--state", metavar="FILE.json", help="open a saved state (also the file ctrl+S writes)")
+    window.add_argument("--state", metavar="FILE.json", help="open a saved state (also the file ctrl+S writes), "
+                        "or a shipped example by name: " + ", ".join(_example_names()))
     _add_mode_option(window)
     window.add_argument("--size", type=_size, default=(1280, 800), metavar="WxH", help="default 1280x800")
     window.add_argument("--fullscreen", action="store_true")
@@ -490,7 +502,8 @@ def build_parser():
                     "Angles are in degrees.")
     snap.add_argument("--out", required=True, metavar="FILE.png", help="the PNG to write")
     snap.add_argument("--size", type=_size, default=(640, 480), metavar="WxH", help="default 640x480")
-    snap.add_argument("--state", metavar="FILE.json", help="start from a saved viewer state")
+    snap.add_argument("--state", metavar="FILE.json", help="start from a saved viewer state, or a shipped example "
+                      "by name: " + ", ".join(_example_names()))
     _add_mode_option(snap)
     snap.add_argument("--time", type=_seconds, default=0.0, metavar="SECONDS",
                       help="draw the frame this many seconds on: the mode's animation, if playing, moves on")
@@ -507,6 +520,9 @@ def build_parser():
     look.add_argument("--no-cubes", action="store_true", help="hide the four cubes")
     look.add_argument("--background", choices=("light", "dark"))
     look.add_argument("--samples", type=int, choices=MSAA_CHOICES, help="MSAA samples (default 4)")
+    look.add_argument("--ui-scale", type=float, metavar="S",
+                      help=f"text size of the labels, captions and panels, {UI_SCALE_RANGE[0]:g} to "
+                           f"{UI_SCALE_RANGE[1]:g} (2 for a lecture hall)")
     for mode in modes.REGISTRY.values():
         if mode.add_arguments:
             mode.add_arguments(snap.add_argument_group(f"{mode.name} mode ({mode.summary})"))

@@ -1,7 +1,7 @@
 """The one table of key bindings: the window's key handler and the help overlay both read it.
 
 Keys are named as the window reports them, with no glfw here: letters
-"A".."Z", digits "0".."9", "left" "right" "up" "down", "space", "escape",
+"A".."Z", digits "0".."9", "left" "right" "up" "down", "space", "escape", "tab",
 "page_up" "page_down" "home", "+" and "-" (the main and the keypad
 keys alike), "F1".."F12".  While a lesson runs its keys come first, so
 space, the left/right arrows and page up/down (what a presenter's clicker
@@ -11,6 +11,7 @@ sends) move through its steps.  An action is
 flag).  A mode adds rows through its registry entry (``Mode.keys``).
 """
 
+import time
 from dataclasses import dataclass
 from typing import Callable, Optional
 
@@ -29,7 +30,8 @@ class KeyBinding:
 # Mouse input is handled by the window itself; listed here so the help shows it.
 MOUSE_HELP = (
     ("left drag", "orbit the camera"),
-    ("right/middle drag, shift+drag", "pan"),
+    ("right or middle drag", "pan"),
+    ("shift + left drag", "pan"),
     ("wheel", "zoom"),
 )
 
@@ -51,11 +53,31 @@ def _text_size(ui, key, shift):
     ui.session.scale_text(1.15 if key == "+" else 1 / 1.15)
 
 
+QUIT_CONFIRM_SECONDS = 3.0  # a second Esc within this quits
+
+
 def _escape(ui, key, shift):
+    """Esc undoes one thing at a time: the help, then fullscreen, and only a second Esc quits."""
+    now = time.monotonic()
     if ui.show_help:
         ui.show_help = False
+    elif ui.actions.is_fullscreen and ui.actions.is_fullscreen() and ui.actions.toggle_fullscreen:
+        ui.actions.toggle_fullscreen()
+    elif ui.quit_asked_at is not None and now - ui.quit_asked_at <= QUIT_CONFIRM_SECONDS:
+        ui.quit_asked_at = None
+        if ui.actions.quit:
+            ui.actions.quit()
     elif ui.actions.quit:
-        ui.actions.quit()
+        ui.quit_asked_at = now  # the panels show "press Esc again to quit" until then
+
+
+def quit_pending(ui):
+    """True while a second Esc would quit."""
+    return ui.quit_asked_at is not None and time.monotonic() - ui.quit_asked_at <= QUIT_CONFIRM_SECONDS
+
+
+def _toggle_panels(ui, key, shift):
+    ui.panels_shown = not ui.panels_shown
 
 
 def _copy_code(ui, key, shift):
@@ -85,6 +107,11 @@ CAMERA_KEYS = (
     KeyBinding(("R",), "R", "reset the camera", lambda ui, key, shift: ui.session.reset_camera()),
 )
 
+RESET_KEYS = (
+    KeyBinding(("0",), "0", "reset the orientation (the lecture's ZYX 30, 30, 0)",
+               lambda ui, key, shift: ui.session.reset_orientation(), ctrl=False),
+)
+
 ORIENTATION_KEYS = (
     KeyBinding(("1", "2", "3"), "1 2 3 / shift+1 2 3", "turn +/- about global x y z", _step, ctrl=False),
     KeyBinding(("4", "5", "6"), "4 5 6 / shift+4 5 6", "turn +/- about local x y z", _step, ctrl=False),
@@ -92,6 +119,7 @@ ORIENTATION_KEYS = (
 
 CLASSROOM_KEYS = (
     KeyBinding(("M",), "M", "next teaching mode", lambda ui, key, shift: ui.session.next_mode()),
+    KeyBinding(("tab",), "Tab", "hide / show the panels (a full-window scene)", _toggle_panels),
     KeyBinding(("+", "-"), "+ / -", "bigger / smaller text", _text_size),
     KeyBinding(("F11", "F"), "F11 or F", "fullscreen", _host("toggle_fullscreen")),
     KeyBinding(("F12", "P"), "F12 or P", "screenshot PNG of the window", _host("screenshot")),
@@ -100,7 +128,7 @@ CLASSROOM_KEYS = (
     KeyBinding(("S",), "ctrl+S", "save the state file", _host("save_state", "state_path"), ctrl=True),
     KeyBinding(("O",), "ctrl+O", "load the state file", _host("load_state", "state_path"), ctrl=True),
     KeyBinding(("H", "F1"), "H or F1", "this help", _toggle_help),
-    KeyBinding(("escape",), "Esc", "close help, or quit", _escape),
+    KeyBinding(("escape",), "Esc", "close the help, leave fullscreen; twice: quit", _escape),
 )
 
 
@@ -126,7 +154,8 @@ LESSON_KEYS = (
 
 def bindings(mode, lesson=False):
     """Every binding in force in ``mode`` (a viewer.modes.Mode), in the help's order; a lesson's keys first."""
-    return (LESSON_KEYS if lesson else ()) + CAMERA_KEYS + tuple(mode.keys) + ORIENTATION_KEYS + CLASSROOM_KEYS
+    return ((LESSON_KEYS if lesson else ()) + CAMERA_KEYS + RESET_KEYS + tuple(mode.keys) + ORIENTATION_KEYS
+            + CLASSROOM_KEYS)
 
 
 def help_rows(mode, lesson=False, shortcut="ctrl"):
@@ -145,6 +174,8 @@ def help_rows(mode, lesson=False, shortcut="ctrl"):
 
 def press(ui, key, ctrl=False, shift=False):
     """Run the binding of ``key`` in the session's current mode (and lesson); True if there was one."""
+    if key != "escape":
+        ui.quit_asked_at = None  # any other key: the class stays
     for binding in bindings(ui.session.mode, ui.session.lesson is not None):
         if key in binding.keys and binding.ctrl in (None, bool(ctrl)):
             binding.action(ui, key, shift)

@@ -226,8 +226,14 @@ class Stage:
         except SettingsError as exc:
             raise ValueError(str(exc)) from None
 
-    def show(self, global_axes=None, local_axes=None, grid=None, cubes=None, background=None):
-        """Show or hide parts of the scene (True/False), or set the background ("light" or "dark")."""
+    def show(self, global_axes=None, local_axes=None, grid=None, cubes=None, background=None, rotation_axis=None):
+        """Show or hide parts of the scene (True/False), or set the background ("light" or "dark").
+
+        ``rotation_axis``: the explore mode's drawing of the orientation's axis, angle and rotation
+        vector (off in a lesson unless a step asks for it).
+        """
+        if rotation_axis is not None:
+            self.state.mode_settings["explore"].show_rotation_axis = bool(rotation_axis)
         display = self.state.display
         for value, attribute in ((global_axes, "show_global_axes"), (local_axes, "show_local_axes"),
                                  (grid, "show_grid"), (cubes, "show_cubes")):

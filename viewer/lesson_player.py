@@ -51,6 +51,14 @@ def lesson_error(exc, path):
     return LessonError(path, line, message, details)
 
 
+def step_state():
+    """The state every step starts from: the default one, without the explore mode's drawing of the
+    rotation axis (a step draws what it explains; ``s.show(rotation_axis=True)`` brings it back)."""
+    state = ViewerState()
+    state.mode_settings["explore"].show_rotation_axis = False
+    return state
+
+
 def load_lesson(path):
     """Run the lesson file ``path``; its ``Lesson`` (the one named ``lesson``, or the only one)."""
     path = os.fspath(path)
@@ -98,7 +106,7 @@ class LessonPlayer:
         self.paused = False
         self.running = False  # the current step began well: its animation may run
         self.show_caption = True  # False: the words stay off the picture (a handout prints them beside it)
-        self._stage = Stage(ViewerState())  # the drawings and notes of the last good call
+        self._stage = Stage(step_state())  # the drawings and notes of the last good call
         self._stamp = _stamp(self.path)
         if lesson is None:
             try:
@@ -142,7 +150,7 @@ class LessonPlayer:
             return
         self.index = min(max(int(index), 0), len(self.steps) - 1)
         self.step_time, self.paused = 0.0, False
-        fresh = ViewerState()
+        fresh = step_state()
         stage = self._run(fresh, 0.0)
         self.running = stage is not None
         if stage is None:

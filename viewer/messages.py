@@ -35,3 +35,11 @@ def one_line(message):
     text = "".join(" " if ch < " " or ch == "\x7f" else ch for ch in str(message)[:4 * LINE_CHARS])
     text = _LONG_WORD.sub(lambda m: shorten(m.group(), WORD_CHARS), text)
     return shorten(" ".join(text.split()), LINE_CHARS)
+
+
+def fixed(value, decimals, width=0):
+    """``value`` with ``decimals`` places (right-aligned in ``width``), never "-0.0": -0.04 is "0.0"."""
+    value = float(value)
+    if abs(value) < 0.5 * 10.0 ** -decimals:
+        value = 0.0
+    return f"{value:{width}.{decimals}f}"

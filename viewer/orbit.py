@@ -28,11 +28,16 @@ def orbit(camera, dx, dy):
                                   -MAX_ELEVATION, MAX_ELEVATION)
 
 
-def pan(camera, dx, dy, viewport_height):
-    """Right/middle drag by (dx, dy) pixels: slide the target in the view plane, 1:1 at the target."""
+def pan(camera, dx, dy, viewport_height, viewport_width=None):
+    """Right/middle drag by (dx, dy) pixels: slide the target in the view plane, 1:1 at the target.
+
+    The lens keeps its field of view across the viewport's narrower side
+    (camera.fitted_fovy), so a pixel at the target is 2 d tan(fovy / 2) / min(w, h).
+    """
     V = cam.orbit_view_matrix(camera)
     right, up = V[0, :3], V[1, :3]
-    world_per_pixel = 2.0 * camera.distance * np.tan(np.radians(camera.fovy_deg) / 2.0) / max(viewport_height, 1)
+    side = min(viewport_height, viewport_width or viewport_height)
+    world_per_pixel = 2.0 * camera.distance * np.tan(np.radians(camera.fovy_deg) / 2.0) / max(side, 1)
     target = np.asarray(camera.target) - world_per_pixel * (dx * right - dy * up)
     camera.target = tuple(float(t) for t in target)
 

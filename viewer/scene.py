@@ -90,6 +90,9 @@ class Label:
     (right, down) pixels from the anchor; ``align`` is "left", "center" or
     "right" (which part of the text sits at the anchor); ``background``
     (RGBA) draws a box behind the text so it reads on any colour.
+    ``away_from`` (a world point) puts the text just beyond the anchor, on
+    the screen ray from that point through the anchor: a label at an arrow's
+    tip, away from the arrow's start, never covers the arrow head.
     """
     text: str
     position: tuple
@@ -98,9 +101,12 @@ class Label:
     offset: tuple = (0.0, 0.0)
     align: str = "left"
     background: Optional[tuple] = None
+    away_from: Optional[tuple] = None
 
     def __post_init__(self):
         self.position = np.asarray(self.position, dtype=np.float64).reshape(3)
+        if self.away_from is not None:
+            self.away_from = np.asarray(self.away_from, dtype=np.float64).reshape(3)
         self.color = rgba(self.color)
         if self.background is not None:
             self.background = rgba(self.background)
@@ -137,8 +143,8 @@ class ViewCamera:
         return cls(cam.orbit_view_matrix(camera), camera.fovy_deg, camera.near, camera.far)
 
     def projection(self, aspect):
-        """P: eye space -> clip space for a viewport of aspect ratio w / h."""
-        return cam.perspective(self.fovy_deg, aspect, self.near, self.far)
+        """P: eye space -> clip space for a viewport of aspect ratio w / h (see camera.fitted_fovy)."""
+        return cam.perspective(cam.fitted_fovy(self.fovy_deg, aspect), aspect, self.near, self.far)
 
     @property
     def eye(self):

@@ -11,7 +11,7 @@ what an advance does and what the frame shows.
 from collections import deque
 
 from . import modes
-from .state import UI_SCALE_RANGE, Camera, ViewerState
+from .state import UI_SCALE_RANGE, Camera, ViewerState, lecture_orientation
 from .sync import OrientationSync
 
 
@@ -82,6 +82,12 @@ class Session:
 
     def reset_camera(self):
         self.state.camera = Camera()
+
+    def reset_orientation(self):
+        """Back to the lecture's orientation (ZYX 30, 30, 0), shown in the panels' current Euler order."""
+        self.state.orientation = lecture_orientation()
+        self.state.euler.angles_deg = None
+        self.sync.reload()
 
     def scale_text(self, factor):
         low, high = UI_SCALE_RANGE

@@ -6,7 +6,7 @@ scripts change one.  The file format:
 
     {"format": "rotation-viewer-state", "version": 1,
      "orientation": {"matrix": [[...], [...], [...]]},   # or {"quaternion_wxyz": [w, x, y, z]}
-     "camera":  {"azimuth_deg": 35, "elevation_deg": 20, "distance": 4.6, ...},
+     "camera":  {"azimuth_deg": 65, "elevation_deg": 20, "distance": 4.6, ...},
      "display": {"show_global_axes": true, ...},
      "euler":   {"order": "ZYX", "intrinsic": true, "angles_deg": [30, 30, 0]},
      "mode": "explore",
@@ -22,8 +22,10 @@ regular file of at most ``STATE_FILE_LIMIT`` bytes, nested at most
 
 import dataclasses
 import json
+import os
 import re
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 
@@ -51,7 +53,8 @@ class StateError(SettingsError):
 @dataclass
 class Camera:
     """Orbit camera around ``target`` (see viewer.camera.orbit_eye)."""
-    azimuth_deg: float = setting(35.0, Number(-1e6, 1e6))               # about world y, from +z towards +x
+    azimuth_deg: float = setting(65.0, Number(-1e6, 1e6))               # about world y, from +z towards +x;
+    # 65 / 20: all four cubes show at the lecture's orientation, at ZYX pitch 90 and at the identity
     elevation_deg: float = setting(20.0, Number(-89.9, 89.9))           # above the x-z plane
     distance: float = setting(4.6, Number(0.0, 1e4, low_open=True))     # from the target, world units
     target: tuple = setting((0.0, 0.0, 0.0), Vector(3, Number(-1e4, 1e4)))
@@ -259,6 +262,32 @@ def load_state(path):
         return state_from_dict(parse_state_json(text))
     except StateError as exc:
         raise StateError(f"state file {path}: {exc}") from None
+
+
+#: The example states of the lecture's situations, shipped with the viewer: ``--state NAME`` opens one.
+EXAMPLES_DIR = Path(__file__).resolve().parent / "states"
+
+
+def example_names():
+    """The names of the shipped example states (``gimbal-lock``, ...), sorted."""
+    return tuple(sorted(p.stem for p in EXAMPLES_DIR.glob("*.json")))
+
+
+def resolve_state_path(name_or_path):
+    """The file ``--state`` means: an existing path as it is, else the shipped example of that name.
+
+    A name that is neither is returned as it is when it looks like a path (the
+    window saves a new state file there); otherwise StateError lists the examples.
+    """
+    text = os.fspath(name_or_path)
+    if os.path.exists(text):
+        return text
+    if text in example_names():
+        return str(EXAMPLES_DIR / f"{text}.json")
+    if text.endswith(".json") or os.sep in text or (os.altsep and os.altsep in text):
+        return text
+    raise StateError(f"no state file and no example named {shown(text)}; the examples are "
+                     f"{', '.join(example_names())} (or give a path to a .json file)")
 
 
 def save_state(state, path):

@@ -19,7 +19,7 @@ import dataclasses
 import numpy as np
 
 from . import representations as rep
-from .messages import shown
+from .messages import fixed, shown
 from . import rotations as rot
 
 PANELS = ("euler", "axis_angle", "rotvec", "quaternion", "matrix")
@@ -60,7 +60,7 @@ class OrientationSync:
 
     def euler_factors(self):
         """The elementary factors of the Euler panel, e.g. [("Rz(30.0)", Rz), ...], left to right."""
-        factors = [(f"R{axis.lower()}({angle:.1f})", rot.rot_about(axis, np.radians(angle)))
+        factors = [(f"R{axis.lower()}({fixed(angle, 1)})", rot.rot_about(axis, np.radians(angle)))
                    for axis, angle in zip(self.state.euler.order, self.euler_deg)]
         return factors if self.state.euler.intrinsic else factors[::-1]
 

@@ -23,6 +23,7 @@ class ExploreSettings:
     playing: bool = setting(False, Boolean())                     # space plays / pauses
     speed_deg_per_s: float = setting(57.3, Number(-720.0, 720.0))  # xang = t: one radian per second
     angle_index: int = setting(2, Choice(0, 1, 2))                # the third angle: roll (x) for ZYX
+    show_rotation_axis: bool = setting(True, Boolean())           # the axis u, the angle's arc, v = angle u
 
 
 def build_scene(state, t):
@@ -31,11 +32,13 @@ def build_scene(state, t):
     display = state.display
     items = []
     if display.show_global_axes:
-        items += parts.global_axes()
+        items += parts.global_axes(True, display.background, display.ui_scale)
     if display.show_cubes:
         items += parts.lecture_cubes(parts.model_matrix(R))
     if display.show_local_axes:
-        items += parts.local_axes(R)
+        items += parts.local_axes(R, display.background, True, display.ui_scale)
+    if state.mode_settings["explore"].show_rotation_axis:
+        items += parts.rotation_axis(R, display.background, display.ui_scale)
     if display.show_grid:
         items.append(parts.ground_grid(display.background))
     view = sd.View(sd.ViewCamera.orbit(state.camera), items)

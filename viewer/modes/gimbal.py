@@ -33,6 +33,7 @@ from .. import camera as cam
 from .. import rotations as rot
 from .. import scene as sd
 from ..keys import KeyBinding
+from ..messages import fixed
 from ..settings import Boolean, Choice, Number, Vector, setting
 from . import parts
 
@@ -235,7 +236,7 @@ def build_scene(state, t):
     lost_tip = 1.5 * gauge.lost_direction if gauge.warning else None
     for ring, anchor in zip(rings, label_anchors(rings, state.camera, lost_tip)):
         value = angles[ring.angle_index]
-        items.append(sd.Label(f"{names[ring.angle_index]} {value:.1f}\N{DEGREE SIGN}", anchor,
+        items.append(sd.Label(f"{names[ring.angle_index]} {fixed(value, 1)}\N{DEGREE SIGN}", anchor,
                               LABEL_TEXT[display.background], size=16 * display.ui_scale, align="center",
                               background=LABEL_BOX[display.background]))
     if gauge.warning:  # the two rings whose axes come together, the outer and the inner one: orange rails

@@ -25,7 +25,7 @@ from .. import interpolation as interp
 from .. import rotations as rot
 from .. import scene as sd
 from ..keys import KeyBinding
-from ..messages import shown
+from ..messages import fixed, shown
 from ..settings import Boolean, Number, SettingsError, Vector, setting
 from . import parts
 
@@ -156,7 +156,7 @@ def _layout(n):
 def caption(method, M, q_norm):
     """A view's caption: the method and the number that shows what goes wrong."""
     if method == "matrix_lerp":
-        return f"matrix_lerp   det {np.linalg.det(M):.2f}"
+        return f"matrix_lerp   det {fixed(np.linalg.det(M), 2)}"
     if method == "quat_lerp":
         return f"quat_lerp   |q| {q_norm:.2f}"
     return method

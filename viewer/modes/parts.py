@@ -5,6 +5,7 @@ All sizes are in world units; every function returns ``viewer.scene`` items.
 
 import numpy as np
 
+from .. import rotations as rot
 from .. import scene as sd
 
 # The lecture's practice code: glScalef(.25, .25, .25), cubes at 2.5 along each axis.
@@ -21,9 +22,15 @@ CUBE_CENTERS = {"gray": (0.0, 0.0, 0.0), "red": (CUBE_OFFSET, 0.0, 0.0),
                 "green": (0.0, CUBE_OFFSET, 0.0), "blue": (0.0, 0.0, CUBE_OFFSET)}
 
 AXIS_COLORS = ((0.86, 0.12, 0.12), (0.10, 0.62, 0.16), (0.12, 0.30, 0.90))   # x, y, z
-LOCAL_AXIS_COLORS = ((0.55, 0.05, 0.05), (0.04, 0.38, 0.08), (0.05, 0.15, 0.55))
+# The object's own axes: darker than the world's on the light background, lighter on the dark one,
+# so that on both they stand apart from the world axes (and from the background).
+LOCAL_AXIS_COLORS = {"light": ((0.50, 0.02, 0.02), (0.02, 0.34, 0.06), (0.03, 0.10, 0.50)),
+                     "dark": ((1.00, 0.58, 0.58), (0.62, 1.00, 0.62), (0.62, 0.74, 1.00))}
 GLOBAL_AXIS_LENGTH, GLOBAL_AXIS_RADIUS = 1.35, 0.014
-LOCAL_AXIS_LENGTH, LOCAL_AXIS_RADIUS = 1.15, 0.009
+LOCAL_AXIS_LENGTH, LOCAL_AXIS_RADIUS = 1.2, 0.010
+AXIS_NAMES, LOCAL_AXIS_NAMES = ("x", "y", "z"), ("x'", "y'", "z'")
+AXIS_LABEL_SIZE = 20.0  # pixels at UI scale 1
+LABEL_BACKGROUNDS = {"light": (1.0, 1.0, 1.0, 0.75), "dark": (0.0, 0.0, 0.0, 0.55)}
 
 # A flat clear colour: on llvmpipe a full-screen gradient pass would cost as
 # much as the whole scene, and a plain light gray projects just as well.
@@ -97,15 +104,74 @@ def axis_arrows(R, length, radius, colors, unlit):
     return items
 
 
-def global_axes():
-    """The world x/y/z axes in red/green/blue."""
-    return axis_arrows(np.eye(3), GLOBAL_AXIS_LENGTH, GLOBAL_AXIS_RADIUS, AXIS_COLORS, unlit=0.35)
+def axis_labels(R, length, names, colors, background="light", ui_scale=1.0):
+    """Labels ``names`` just beyond the tips of the arrows along the columns of R."""
+    R = np.asarray(R, dtype=np.float64)
+    if background == "dark":  # on a dark box the axis colour is lightened, so the letter stays readable
+        colors = [tuple(0.55 * np.asarray(c) + 0.45) for c in colors]
+    return [sd.Label(names[axis], R[:, axis] * length, colors[axis], size=AXIS_LABEL_SIZE * ui_scale,
+                     align="center", background=LABEL_BACKGROUNDS[background], away_from=(0.0, 0.0, 0.0))
+            for axis in range(3)]
 
 
-def local_axes(R):
-    """The object's own frame: thinner, darker axes along the columns of R."""
-    return axis_arrows(R, LOCAL_AXIS_LENGTH, LOCAL_AXIS_RADIUS, LOCAL_AXIS_COLORS, unlit=0.2)
+def global_axes(labels=False, background="light", ui_scale=1.0):
+    """The world x/y/z axes in red/green/blue; with ``labels``, named x, y, z at their tips."""
+    items = axis_arrows(np.eye(3), GLOBAL_AXIS_LENGTH, GLOBAL_AXIS_RADIUS, AXIS_COLORS, unlit=0.35)
+    if labels:
+        items += axis_labels(np.eye(3), GLOBAL_AXIS_LENGTH, AXIS_NAMES, AXIS_COLORS, background, ui_scale)
+    return items
+
+
+def local_axes(R, background="light", labels=False, ui_scale=1.0):
+    """The object's own frame along the columns of R: thinner arrows, in the background's local shades;
+    with ``labels``, named x', y', z' at their tips."""
+    colors = LOCAL_AXIS_COLORS[background]
+    items = axis_arrows(R, LOCAL_AXIS_LENGTH, LOCAL_AXIS_RADIUS, colors, unlit=0.2 if background == "light" else 0.6)
+    if labels:
+        items += axis_labels(R, LOCAL_AXIS_LENGTH, LOCAL_AXIS_NAMES, colors, background, ui_scale)
+    return items
 
 
 def ground_grid(background):
     return sd.Grid(color=GRID_COLORS[background])
+
+
+# The rotation's own axis (explore mode): orange for the axis and its angle, purple for v = angle * axis.
+ROTATION_AXIS_COLOR = (0.95, 0.50, 0.0)
+ROTATION_VECTOR_COLOR = (0.55, 0.15, 0.75)
+ROTATION_AXIS_HALF_LENGTH = 1.8
+ARC_RADIUS, ARC_CENTER = 0.3, 1.45   # the angle's arc: around the axis, this far out along it
+
+
+def rotation_axis(R, background="light", ui_scale=1.0):
+    """The axis-angle form of R drawn: the axis u through the origin, an arc of the angle theta around
+    it (right-hand rule: the arrow head shows the sense), and the rotation vector v = theta u as an arrow
+    theta world units long (theta in radians).  Nothing for the identity, whose axis is undefined."""
+    u, theta = rot.matrix_to_axis_angle(R)
+    if theta < 1e-6:
+        return []
+    label_size = AXIS_LABEL_SIZE * ui_scale
+    box = LABEL_BACKGROUNDS[background]
+    half = max(ROTATION_AXIS_HALF_LENGTH, theta + 0.35)  # past the tip of v, which is theta long
+    items = [sd.Polyline([-half * u, half * u], (*ROTATION_AXIS_COLOR, 0.9), width=2.5 * ui_scale),
+             sd.Label("u", half * u, ROTATION_AXIS_COLOR, size=label_size, align="center",
+                      background=box, away_from=(0.0, 0.0, 0.0))]
+    # The arc starts on the world axis least aligned with u, made perpendicular to it.
+    helper = np.eye(3)[int(np.argmin(np.abs(u)))]
+    start = helper - u * (helper @ u)
+    start /= np.linalg.norm(start)
+    center = ARC_CENTER * u
+    steps = np.linspace(0.0, theta, max(8, int(np.degrees(theta) / 4)))
+    ring = [center + ARC_RADIUS * (rot.axis_angle_to_matrix(u, a) @ start) for a in steps]
+    items.append(sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.0 * ui_scale))
+    tangent = rot.axis_angle_to_matrix(u, theta) @ cross3(u, start)  # the arc's direction at its end
+    head_length, head_radius = 0.08, 0.03
+    items.append(sd.MeshItem("cone", model_matrix(frame_along(tangent), ring[-1] - 0.5 * head_length * tangent)
+                             @ np.diag([head_radius, head_radius, head_length, 1.0]), ROTATION_AXIS_COLOR, 0.5))
+    middle = center + 1.35 * ARC_RADIUS * (rot.axis_angle_to_matrix(u, theta / 2) @ start)
+    items.append(sd.Label(f"{np.degrees(theta):.1f} deg", middle, ROTATION_AXIS_COLOR, size=label_size,
+                          align="center", background=box, away_from=center))
+    items += arrow(frame_along(u), theta, 0.012, ROTATION_VECTOR_COLOR, unlit=0.4)
+    items.append(sd.Label("v", theta * u, ROTATION_VECTOR_COLOR, size=label_size, align="center",
+                          background=box, away_from=(0.0, 0.0, 0.0)))
+    return items

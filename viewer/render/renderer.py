@@ -280,7 +280,22 @@ class SceneRenderer:
             return  # behind the camera
         px, py = cam.project_to_pixels(label.position, V, P, w, h)  # from the top-left
         dx, dy = label.offset
+        if label.away_from is not None:
+            px, py = self._beyond(label, (px, py), cam.project_to_pixels(label.away_from, V, P, w, h))
         self._draw_text(label, px + dx, h - (py + dy), viewport)
+
+    def _beyond(self, label, anchor, start):
+        """Where ``label``'s anchor goes so that its box lies just beyond ``anchor``, seen from ``start``."""
+        direction = np.subtract(anchor, start)
+        length = np.hypot(*direction)
+        if length < 1e-6:
+            return anchor
+        ux, uy = direction / length
+        tw, th = self._texts.get((label.text, max(int(round(label.size)), 6))).size
+        half_w, half_h = tw / 2.0 + max(2, int(th * 0.15)), th / 2.0 + 2
+        reach = min(half_w / abs(ux) if ux else np.inf, half_h / abs(uy) if uy else np.inf) + 3.0
+        shift = {"left": -tw / 2.0, "center": 0.0, "right": tw / 2.0}[label.align]  # the box's centre, then
+        return anchor[0] + reach * ux + shift, anchor[1] + reach * uy
 
     def _draw_text(self, label, anchor_x, anchor_y, viewport, from_top=False):
         """Draw ``label``'s text with its anchor at viewport pixel (anchor_x, anchor_y), y up.

@@ -7,6 +7,22 @@ from .orientation_panels import (axis_angle_panel, compose_panel, euler_panel, m
                                  rotvec_panel)
 
 
+def rotation_axis_switch(ui):
+    """The drawing of the axis, the angle's arc and v = angle * axis in the scene (on by default)."""
+    settings = ui.state.mode_settings["explore"]
+    _, settings.show_rotation_axis = imgui.checkbox("draw the axis, the angle and v", settings.show_rotation_axis)
+
+
+def axis_angle_section(ui):
+    axis_angle_panel(ui)
+    rotation_axis_switch(ui)
+
+
+def rotvec_section(ui):
+    rotvec_panel(ui)
+    rotation_axis_switch(ui)
+
+
 def animation_panel(ui):
     anim = ui.state.mode_settings["explore"]
     _, anim.playing = imgui.checkbox("play (space)", anim.playing)
@@ -20,8 +36,8 @@ def animation_panel(ui):
 
 SECTIONS = (
     ("Euler angles", euler_panel),
-    ("Axis-angle", axis_angle_panel),
-    ("Rotation vector", rotvec_panel),
+    ("Axis-angle", axis_angle_section),
+    ("Rotation vector", rotvec_section),
     ("Unit quaternion", quaternion_panel),
     ("Rotation matrix", matrix_panel),
     ("Compose a step", compose_panel),

@@ -3,6 +3,7 @@
 import numpy as np
 from imgui_bundle import imgui, implot
 
+from ..messages import fixed
 from ..modes import gimbal, parts
 from .orientation_panels import euler_panel
 from .style import GRAY, GREEN, ORANGE, RED, wrapped
@@ -53,7 +54,7 @@ def meter_panel(ui):
     if imgui.tree_node("J, the Euler rate matrix"):
         wrapped(GRAY, "omega = J d(angles)/dt; its columns are the rings' axes in the world.")
         for row in gauge.J:
-            imgui.text("   " + "  ".join(f"{v:7.3f}" for v in row))
+            imgui.text("   " + "  ".join(fixed(v, 3, 7) for v in row))
         imgui.tree_pop()
     settings = ui.state.mode_settings["gimbal"]
     _, settings.show_rate_axes = imgui.checkbox("show the columns of J as arrows", settings.show_rate_axes)

@@ -45,6 +45,7 @@ def draw_frame_ui(ui, display_size, dt):
     io = imgui.get_io()
     io.display_size = imgui.ImVec2(*display_size)
     io.delta_time = max(dt, 1e-4)
+    ui.display_width = float(display_size[0])
     imgui.new_frame()
     draw_panels(ui, display_size[1])
     imgui.render()
@@ -61,7 +62,7 @@ def scene_viewport(ui, framebuffer_size, display_size, panels=True):
     if not panels:
         return 0, 0, fb_w, fb_h
     ratio = fb_w / max(display_size[0], 1)
-    left = min(int(round(ui.panel_width() * ratio)), fb_w - 1)
+    left = min(int(round(ui.panel_width(display_size[0]) * ratio)), fb_w - 1)
     return left, 0, fb_w - left, fb_h
 
 

@@ -2,18 +2,32 @@
 
 They read and edit the orientation only through ``ui.sync``
 (viewer.sync.OrientationSync), so every other panel follows at once; any
-mode may show them among its sections.
+mode may show them among its sections.  Typed rows are committed as a row
+(viewer.ui.rows); notes and errors have a place of their own that never
+changes height (viewer.ui.style.message_area), so nothing moves under the mouse.
 """
 
 import numpy as np
 from imgui_bundle import imgui
 
 from .. import rotations as rot
-from .style import GRAY, GREEN, RED, show_error, show_note
+from ..messages import fixed
+from .rows import edit_row
+from .style import GRAY, GREEN, ORANGE, RED, message_area, no_minus_zero, same_line_if_fits
 
 # ZYX (yaw-pitch-roll) and ZXZ first, as the lecture introduces them.
 ORDER_MENU = ("ZYX", "ZXZ") + tuple(o for o in rot.EULER_ORDERS if o not in ("ZYX", "ZXZ"))
 ORDER_LABELS = {"ZYX": "ZYX (yaw-pitch-roll)", "ZXZ": "ZXZ (classic Euler)"}
+
+
+def slider_range(value_deg):
+    """The 360 degrees an Euler slider spans: the turn its value is in, so the range always holds it.
+
+    The readout keeps angles continuous (an animation past 180 reads 181, not
+    -179); the slider then shows [180, 540] instead of pinning its handle at 180.
+    """
+    low = 360.0 * round(value_deg / 360.0) - 180.0
+    return low, low + 360.0
 
 
 def euler_panel(ui):
@@ -26,28 +40,28 @@ def euler_panel(ui):
         imgui.end_combo()
     if imgui.radio_button("intrinsic (new axes)", euler.intrinsic):
         sync.set_convention(intrinsic=True)
-    imgui.same_line()
+    same_line_if_fits("extrinsic (fixed)")
     if imgui.radio_button("extrinsic (fixed)", not euler.intrinsic):
         sync.set_convention(intrinsic=False)
 
-    angles = [float(a) for a in sync.euler_deg]
+    angles = no_minus_zero(sync.euler_deg, 1)  # what the sliders show
     names = {"ZYX": ("yaw (z)", "pitch (y)", "roll (x)")}.get(
         euler.order, tuple(f"{'abc'[n]} ({axis.lower()})" for n, axis in enumerate(euler.order)))
-    edited = list(angles)
+    edited = [float(a) for a in sync.euler_deg]  # the unmoved sliders keep full precision
     changed = False
     for n in range(3):
-        moved, value = imgui.slider_float(names[n], angles[n], -180.0, 180.0, "%.1f deg")
+        moved, value = imgui.slider_float(names[n], angles[n], *slider_range(angles[n]), "%.1f deg")
         if moved:  # only the moved slider: the others keep full precision
             edited[n], changed = value, True
-    typed, values = imgui.input_float3("type (deg)", angles, "%.2f",
-                                       imgui.InputTextFlags_.enter_returns_true)
-    if typed:
-        edited, changed = list(values), True
+    imgui.text("type the angles (deg):")
+    typed = edit_row(ui, "euler", [float(a) for a in sync.euler_deg], "%.2f")
+    if typed is not None:
+        edited, changed = typed, True
     if changed:
         sync.set_euler(edited)
-    show_error(sync.errors["euler"])
-    if sync.readout.gimbal_locked:
-        show_note("GIMBAL LOCK: the first and third axes line up; one degree of freedom is lost")
+    lock = ("GIMBAL LOCK: the first and third axes line up; one degree of freedom is lost"
+            if sync.readout.gimbal_locked else "")
+    message_area("euler", [(RED, sync.errors["euler"]), (ORANGE, lock)])
 
     factors = sync.euler_factors()
     formula = "R = " + " ".join(name for name, _ in factors)
@@ -56,46 +70,43 @@ def euler_panel(ui):
         for name, M in factors + [("R", ui.state.orientation)]:
             imgui.text(name + " =")
             for row in M:
-                imgui.text("   " + "  ".join(f"{v:7.3f}" for v in row))
+                imgui.text("   " + "  ".join(fixed(v, 3, 7) for v in row))
         imgui.tree_pop()
 
 
 def axis_angle_panel(ui):
     sync = ui.sync
     axis, angle = sync.axis_angle
-    typed, new_axis = imgui.input_float3("axis", [float(a) for a in axis], "%.3f",
-                                         imgui.InputTextFlags_.enter_returns_true)
+    imgui.text("axis (x, y, z), made unit when applied:")
+    typed = edit_row(ui, "axis", [float(a) for a in axis], "%.3f")
     moved, new_angle = imgui.slider_float("angle", float(angle), 0.0, 360.0, "%.1f deg")
-    if typed or moved:
-        sync.set_axis_angle(new_axis if typed else axis, new_angle)
-    show_note(sync.notes["axis_angle"])
-    show_error(sync.errors["axis_angle"])
+    if typed is not None or moved:
+        sync.set_axis_angle(typed if typed is not None else axis, new_angle if moved else angle)
+    message_area("axis_angle", [(RED, sync.errors["axis_angle"]), (ORANGE, sync.notes["axis_angle"])], lines=1)
 
 
 def rotvec_panel(ui):
     sync = ui.sync
     v = [float(a) for a in sync.rotvec_deg]
-    typed, new_v = imgui.input_float3("v = angle * axis", v, "%.2f", imgui.InputTextFlags_.enter_returns_true)
-    if typed:
-        sync.set_rotvec(new_v)
+    imgui.text("v = angle * axis (deg):")
+    typed = edit_row(ui, "rotvec", v, "%.2f")
+    if typed is not None:
+        sync.set_rotvec(typed)
     imgui.text_colored(GRAY, f"|v| = {np.linalg.norm(v):.2f} deg (angles in degrees)")
-    show_error(sync.errors["rotvec"])
+    message_area("rotvec", [(RED, sync.errors["rotvec"])], lines=1)
 
 
 def quaternion_panel(ui):
     sync = ui.sync
-    q = [float(a) for a in sync.quat]
-    # imgui's ImVec4 has fields x, y, z, w; here they simply carry w, x, y, z in that order.
-    typed, fields = imgui.input_float4("(w, x, y, z)", imgui.ImVec4(*q), "%.3f",
-                                       imgui.InputTextFlags_.enter_returns_true)
-    if typed:
-        sync.set_quaternion([fields.x, fields.y, fields.z, fields.w])
+    imgui.text("(w, x, y, z), made unit when applied:")
+    typed = edit_row(ui, "quaternion", [float(a) for a in sync.quat], "%.3f")
+    if typed is not None:
+        sync.set_quaternion(typed)
     if imgui.button("show -q"):
         sync.negate_quaternion()
     imgui.same_line()
     imgui.text_colored(GRAY, "q and -q: one orientation")
-    show_note(sync.notes["quaternion"])
-    show_error(sync.errors["quaternion"])
+    message_area("quaternion", [(RED, sync.errors["quaternion"]), (ORANGE, sync.notes["quaternion"])], lines=1)
 
 
 def matrix_panel(ui):
@@ -103,20 +114,21 @@ def matrix_panel(ui):
     draft = np.array(sync.matrix_draft, dtype=float)
     edited = draft.copy()
     changed = False
+    imgui.text("rows (applied when they make a rotation):")
     for i in range(3):
-        typed, row = imgui.input_float3(f"row {i + 1}", [float(v) for v in draft[i]], "%.4f",
-                                        imgui.InputTextFlags_.enter_returns_true)
-        if typed:
-            edited[i], changed = row, True
+        typed = edit_row(ui, f"matrix row {i + 1}", [float(v) for v in draft[i]], "%.4f")
+        if typed is not None:
+            edited[i], changed = typed, True
     if changed:
         sync.edit_matrix(edited)
     orthogonality, det = rot.rotation_defects(sync.matrix_draft)
     colour = RED if sync.errors["matrix"] else GREEN
-    imgui.text_colored(colour, f"max |R R^T - I| = {orthogonality:.2e}   det R = {det:.6f}")
-    show_error(sync.errors["matrix"])  # typed NaN, or not a rotation
-    if sync.matrix_problems and imgui.button("project to the nearest rotation"):
+    imgui.text_colored(colour, f"max |R R^T - I| = {orthogonality:.2e}   det R = {fixed(det, 6)}")
+    imgui.begin_disabled(not sync.matrix_problems)  # always there, so nothing below it moves
+    if imgui.button("project to the nearest rotation"):
         sync.project_matrix()
-    show_note(sync.notes["matrix"])
+    imgui.end_disabled()
+    message_area("matrix", [(RED, sync.errors["matrix"]), (ORANGE, sync.notes["matrix"])], lines=2)
 
 
 def compose_panel(ui):

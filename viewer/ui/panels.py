@@ -20,15 +20,19 @@ from imgui_bundle import imgui
 from .. import gl_platform, keys, modes
 from ..session import Session
 from ..state import UI_SCALE_RANGE
-from .style import GRAY, RED, wrapped
+from .style import GRAY, RED, same_line_if_fits, wrapped
 
-PANEL_WIDTH = 460.0  # at UI scale 1
+PANEL_WIDTH = 460.0        # at UI scale 1, in a window wide enough
+MIN_PANEL_WIDTH = 220.0    # at UI scale 1: the narrowest the user may drag it
+MAX_PANEL_FRACTION = 0.45  # of the window's width: the scene keeps the rest, whatever the text size
+STRIP_WIDTH = 34.0         # at UI scale 1: the collapsed panel, one button wide
 
 
 @dataclass
 class HostActions:
     """What the panels and keys may ask of the host; a host that cannot do one leaves it None."""
     toggle_fullscreen: Optional[Callable[[], None]] = None
+    is_fullscreen: Optional[Callable[[], bool]] = None
     screenshot: Optional[Callable[[], str]] = None       # () -> a message for the panel
     save_state: Optional[Callable[[str], None]] = None   # (path) -> None
     load_state: Optional[Callable[[str], None]] = None   # (path) -> None
@@ -49,6 +53,13 @@ class UIContext:
     applied_style: tuple = ()      # (text scale, background) last given to apply_style
     code_target: str = "scipy"     # the library the conventions section writes code for
     content_scale: float = 1.0     # the display's scaling (Windows 150 %, a HiDPI X11 desktop); 1 headless
+    display_width: float = 1280.0  # the window's width in logical pixels, set every frame by the host
+    panels_shown: bool = True      # Tab hides the panel column (a full-window scene) and shows it again
+    panels_collapsed: bool = False # the column as a strip one button wide
+    panel_user_width: Optional[float] = None  # the width the user dragged the edge to, at UI scale 1
+    quit_asked_at: Optional[float] = None     # when Esc last asked "quit?" (viewer clock), or None
+    drafts: dict = field(default_factory=dict)  # rows being typed, not yet committed (viewer.ui.rows)
+    overlay_rects: list = field(default_factory=list)  # (x, y, w, h) of the windows over the scene, last frame
 
     @property
     def state(self):
@@ -63,8 +74,28 @@ class UIContext:
         """The panels' text size: the state's UI scale times the display's scaling."""
         return self.state.display.ui_scale * self.content_scale
 
-    def panel_width(self):
-        return PANEL_WIDTH * self.text_scale
+    def takes_pointer(self, x, y, display_width=None):
+        """True when the pointer at (x, y) (window pixels) is over the panels or a window over the scene.
+
+        The window asks this at the moment of a click or a wheel turn: imgui's
+        own want_capture_mouse is a frame old, so a turn just as the pointer
+        crosses the panel's edge would go to the wrong side.
+        """
+        if x < self.panel_width(display_width):
+            return True
+        return any(left <= x < left + w and top <= y < top + h for left, top, w, h in self.overlay_rects)
+
+    def panel_width(self, display_width=None):
+        """The panel column's width in logical pixels: it grows with the text size, but never takes
+        more than MAX_PANEL_FRACTION of the window; 0 when hidden, a strip when collapsed."""
+        width = self.display_width if display_width is None else display_width
+        if not self.panels_shown:
+            return 0.0
+        if self.panels_collapsed:
+            return min(STRIP_WIDTH * self.text_scale, 0.5 * width)
+        wanted = (self.panel_user_width or PANEL_WIDTH) * self.text_scale
+        low = min(MIN_PANEL_WIDTH * self.text_scale, MAX_PANEL_FRACTION * width)
+        return float(round(min(max(wanted, low), MAX_PANEL_FRACTION * width)))
 
 
 def mode_panel_sections(mode):
@@ -104,10 +135,13 @@ def view_panel(ui):
             setattr(camera, attribute, float(value))
     if imgui.button("reset camera (R)"):
         ui.session.reset_camera()
+    same_line_if_fits("reset orientation (0)", box=False)
+    if imgui.button("reset orientation (0)"):
+        ui.session.reset_orientation()
     _, display.show_global_axes = imgui.checkbox("global axes", display.show_global_axes)
-    imgui.same_line()
+    same_line_if_fits("local axes")
     _, display.show_local_axes = imgui.checkbox("local axes", display.show_local_axes)
-    imgui.same_line()
+    same_line_if_fits("grid")
     _, display.show_grid = imgui.checkbox("grid", display.show_grid)
     changed, dark = imgui.checkbox("dark background", display.background == "dark")
     if changed:
@@ -122,11 +156,11 @@ def classroom_panel(ui):
     if actions.toggle_fullscreen:  # a headless host has no window to make fullscreen
         if imgui.button("fullscreen (F11)"):
             actions.toggle_fullscreen()
-        imgui.same_line()
+        same_line_if_fits("screenshot (F12)" if actions.screenshot else "help (H)", box=False)
     if actions.screenshot:
         if imgui.button("screenshot (F12)"):
             ui.message = actions.screenshot()
-        imgui.same_line()
+        same_line_if_fits("help (H)", box=False)
     if imgui.button("help (H)"):
         ui.show_help = not ui.show_help
     _, ui.state_path = imgui.input_text("state file", ui.state_path)
@@ -146,13 +180,72 @@ COMMON_SECTIONS = (
 )
 
 
+def _remember_overlay():
+    """Call inside an overlay's begin/end: its rectangle, for UIContext.takes_pointer."""
+    pos, size = imgui.get_window_pos(), imgui.get_window_size()
+    return pos.x, pos.y, size.x, size.y
+
+
 def draw_panels(ui, height):
-    """All panels in one column at the left edge, ``height`` pixels tall."""
+    """All panels in one column at the left edge, ``height`` pixels tall (none when hidden with Tab)."""
+    ui.overlay_rects = []
+    if ui.panels_shown and ui.panels_collapsed:
+        _strip(ui, height)
+    elif ui.panels_shown:
+        _column(ui, height)
+    if ui.show_help:
+        help_overlay(ui)
+    if ui.frame_error:
+        error_overlay(ui)
+    if keys.quit_pending(ui):
+        quit_overlay(ui)
+
+
+def quit_overlay(ui):
+    """Esc was pressed once: say that a second one quits, in the middle of the scene."""
+    io = imgui.get_io()
+    scene_left = ui.panel_width()
+    imgui.set_next_window_pos(imgui.ImVec2(scene_left + (io.display_size.x - scene_left) * 0.5,
+                                           io.display_size.y * 0.5), imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
+    flags = (imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_collapse | imgui.WindowFlags_.no_move
+             | imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_inputs)
+    imgui.begin("Quit?", None, flags)
+    imgui.text_colored(RED, "Press Esc again to quit.")
+    imgui.text("Any other key: stay.")
+    imgui.end()
+
+
+def _strip(ui, height):
+    """The collapsed column: one button that opens it again."""
     imgui.set_next_window_pos(imgui.ImVec2(0, 0), imgui.Cond_.always)
     imgui.set_next_window_size(imgui.ImVec2(ui.panel_width(), height), imgui.Cond_.always)
-    flags = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
+    flags = (imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
+             | imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_scrollbar)
+    imgui.begin("Panels (collapsed)", None, flags)
+    if imgui.button(">"):
+        ui.panels_collapsed = False
+    if imgui.is_item_hovered():
+        imgui.set_tooltip("show the panels (Tab hides them, for a full-window scene)")
+    imgui.end()
+
+
+def _column(ui, height):
+    width = ui.panel_width()
+    imgui.set_next_window_pos(imgui.ImVec2(0, 0), imgui.Cond_.always)
+    imgui.set_next_window_size(imgui.ImVec2(width, height), imgui.Cond_.always)
+    low = min(MIN_PANEL_WIDTH * ui.text_scale, MAX_PANEL_FRACTION * ui.display_width)
+    imgui.set_next_window_size_constraints(imgui.ImVec2(low, height),
+                                           imgui.ImVec2(MAX_PANEL_FRACTION * ui.display_width, height))
+    flags = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_collapse
     imgui.begin("Orientation", None, flags)
     try:
+        dragged = imgui.get_window_width()
+        if abs(dragged - width) > 0.5:  # the user dragged the right edge: keep that width (per text size)
+            ui.panel_user_width = dragged / ui.text_scale
+        if imgui.small_button("<< collapse"):
+            ui.panels_collapsed = True
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("fold the panels to a strip; Tab hides them all; drag the right edge to resize")
         imgui.push_item_width(-imgui.get_content_region_avail().x * 0.42)
         if len(modes.REGISTRY) > 1:  # a menu of one mode would only take room
             mode_menu(ui)
@@ -167,27 +260,39 @@ def draw_panels(ui, height):
         imgui.pop_item_width()
     finally:
         imgui.end()
-    if ui.show_help:
-        help_overlay(ui)
-    if ui.frame_error:
-        error_overlay(ui)
 
 
 def help_overlay(ui):
+    """The keys, in a window that fits the screen at any text size: the keys' column as wide as its
+    longest entry, the other column wrapped when the window would be wider than 90 % of the screen;
+    taller than the screen, it scrolls."""
     io = imgui.get_io()
+    rows = keys.help_rows(ui.session.mode, ui.session.lesson is not None, gl_platform.current().shortcut)
+    gap, pad = 12.0 * ui.text_scale, imgui.get_style().window_padding.x
+    key_width = max(imgui.calc_text_size(key).x for key, _ in rows)
+    meaning_width = max(imgui.calc_text_size(meaning).x for _, meaning in rows)
+    natural = key_width + meaning_width + 4 * gap + 2 * pad + imgui.get_style().scrollbar_size
+    width = min(natural, io.display_size.x * 0.9)
     imgui.set_next_window_pos(imgui.ImVec2(io.display_size.x * 0.5, io.display_size.y * 0.5),
                               imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
-    opened, keep = imgui.begin("Keys", True, imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_collapse)
+    imgui.set_next_window_size(imgui.ImVec2(width, 0.0), imgui.Cond_.always)  # height 0: fits its rows
+    imgui.set_next_window_size_constraints(imgui.ImVec2(width, 0), imgui.ImVec2(width, io.display_size.y * 0.9))
+    opened, keep = imgui.begin("Keys", True, imgui.WindowFlags_.no_collapse | imgui.WindowFlags_.no_resize)
     if opened:
-        if imgui.begin_table("keys", 2):
-            for key, meaning in keys.help_rows(ui.session.mode, ui.session.lesson is not None,
-                                               gl_platform.current().shortcut):
+        flags = imgui.TableFlags_.sizing_fixed_fit | imgui.TableFlags_.row_bg | imgui.TableFlags_.pad_outer_x
+        imgui.push_style_var(imgui.StyleVar_.cell_padding, imgui.ImVec2(gap, 2.0 * ui.text_scale))
+        if imgui.begin_table("keys", 2, flags):
+            imgui.table_setup_column("key", imgui.TableColumnFlags_.width_fixed, key_width)
+            imgui.table_setup_column("does", imgui.TableColumnFlags_.width_stretch)
+            for key, meaning in rows:
                 imgui.table_next_row()
                 imgui.table_next_column()
                 imgui.text(key)
                 imgui.table_next_column()
-                imgui.text(meaning)
+                imgui.text_wrapped(meaning)
             imgui.end_table()
+        imgui.pop_style_var()
+    ui.overlay_rects.append(_remember_overlay())
     imgui.end()
     if keep is False:
         ui.show_help = False
@@ -202,4 +307,5 @@ def error_overlay(ui):
     imgui.text("The viewer keeps running; details are in the log.")
     if imgui.button("dismiss"):
         ui.frame_error = ""
+    ui.overlay_rects.append(_remember_overlay())
     imgui.end()
