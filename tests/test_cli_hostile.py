@@ -314,3 +314,24 @@ def test_snapshot_writes_through_a_symlink_and_keeps_the_mode(tmp_path):
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "figure.png").is_symlink() and real.read_bytes().startswith(b"\x89PNG")
     assert os.stat(real).st_mode & 0o777 == 0o604
+
+
+def test_an_unterminated_string_is_refused_at_once_not_after_hours(tmp_path):
+    """A string that never closes, full of escaped quotes: a backtracking scan would take minutes here."""
+    path = tmp_path / "s.json"
+    path.write_text('{"version": 1, "mode": "' + '\\\\"' * 100_000, encoding="utf-8")
+    with pytest.raises(StateError, match="not valid JSON"):
+        load_state(path)
+
+
+def test_convert_never_prints_minus_zero(main):
+    code, stdout, _ = main("convert", "--euler", "ZYX", "90", "0", "0")
+    assert code == 0 and "-0.000000" not in stdout and "(-0" not in stdout and "[-0," not in stdout, stdout
+
+
+@pytest.mark.skipif(not POSIX, reason="closing fd 1 for the child is POSIX")
+def test_a_snapshot_started_with_stdout_closed_still_writes_its_png(tmp_path):
+    result = run_viewer("snapshot", "--out", tmp_path / "a.png", "--size", "16x12", cwd=tmp_path,
+                        stdout=None, preexec_fn=lambda: os.close(1))
+    assert result.returncode == 0 and "Traceback" not in result.stderr, result.stderr
+    assert (tmp_path / "a.png").read_bytes().startswith(b"\x89PNG")

@@ -283,3 +283,31 @@ def test_a_writer_killed_at_any_moment_never_leaves_half_a_file(tmp_path):
             assert len(data) == 1_600_000 and data == data[:8] * 200_000, "a half-written file"
         write_atomically(tmp_path / "other.json", b"{}")
         assert leftovers(tmp_path) == [], "the killed writer's temporary file was not cleaned up"
+
+
+def test_a_rollback_that_cannot_put_a_file_back_keeps_the_old_copy_and_says_where(tmp_path, monkeypatch):
+    (tmp_path / "a.json").write_bytes(b"old a")
+    real_replace, calls = os.replace, []
+
+    def replace(src, dst):
+        calls.append(os.path.basename(dst))
+        if len(calls) == 2:                 # the second output fails ...
+            raise OSError(28, "No space left on device")
+        if len(calls) == 3:                 # ... and putting a.json back fails too
+            raise PermissionError(13, "Permission denied")
+        return real_replace(src, dst)
+
+    monkeypatch.setattr(files.os, "replace", replace)
+    with pytest.raises(OSError, match="could not be undone: the old .*a.json is kept as") as caught:
+        write_files([(tmp_path / "a.json", b"new a"), (tmp_path / "b.png", b"new b")])
+    monkeypatch.undo()
+    kept = [p for p in tmp_path.iterdir() if p.name.startswith(TEMP_PREFIX)]
+    assert len(kept) == 1 and kept[0].read_bytes() == b"old a", "the only copy of the old file was deleted"
+    assert str(kept[0]) in str(caught.value)
+
+
+def test_a_temporary_name_with_no_real_pid_never_breaks_a_write(tmp_path):
+    odd = tmp_path / f"{TEMP_PREFIX}99999999999999999999999-x.png"
+    odd.write_bytes(b"?")
+    write_atomically(tmp_path / "picture.png", b"new")
+    assert (tmp_path / "picture.png").read_bytes() == b"new" and not odd.exists()

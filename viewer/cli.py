@@ -18,7 +18,7 @@ import numpy as np
 
 from . import __version__, modes
 from . import rotations as rot
-from .messages import VALUE_CHARS, one_line, shown
+from .messages import VALUE_CHARS, fixed, one_line, shown
 from .state import MSAA_CHOICES, UI_SCALE_RANGE
 
 
@@ -222,7 +222,7 @@ def _window(args, lesson_path=None, lesson_step=0):
         state = load_state(path) if path and os.path.exists(path) else ViewerState()
     except StateError as exc:
         raise CommandError(str(exc)) from None
-    if path and os.path.dirname(os.path.abspath(path)) == str(EXAMPLES_DIR):
+    if path and os.path.exists(path) and os.path.samefile(os.path.dirname(os.path.realpath(path)), EXAMPLES_DIR):
         args.state = os.path.basename(path)  # ctrl+S saves a copy here, never over the shipped example
     if args.mode:
         state.mode = args.mode
@@ -420,7 +420,7 @@ def _convert(args):
         print(code[args.to], end="")
     else:
         reps = conventions.representations(R, order, intrinsic)
-        fmt = lambda values: "(" + ", ".join(f"{v:.6f}" for v in values) + ")"
+        fmt = lambda values: "(" + ", ".join(fixed(v, 6) for v in values) + ")"
         print("matrix:")
         for row in reps["matrix"]:
             print("  " + fmt(row))
@@ -549,6 +549,8 @@ def build_parser():
 
 def _silence_stdout():
     """Point stdout at the null device, so that Python's flush at exit cannot fail again."""
+    if sys.stdout is None:  # started with stdout closed (>&-): nothing to silence
+        return
     try:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
     except (OSError, ValueError):
@@ -573,7 +575,8 @@ def main(argv=None):
         try:
             args = build_parser().parse_args(argv)
             code = args.run(args)
-            sys.stdout.flush()  # what the command printed is its product: it must arrive
+            if sys.stdout is not None:  # None when started with stdout closed (>&-)
+                sys.stdout.flush()  # what the command printed is its product: it must arrive
             return code
         except CommandError as exc:
             print(f"error: {one_line(exc)}", file=sys.stderr)

@@ -20,7 +20,7 @@ _AXIS = {"X": 0, "Y": 1, "Z": 2}
 
 def _num(x):
     """A float as code: 15 significant digits, without numpy's type around it."""
-    return f"{float(x):.15g}"  # 15 significant digits: exact to ~1e-15, and 30.0 reads 30
+    return f"{float(x) + 0.0:.15g}"  # 15 significant digits: exact to ~1e-15, 30.0 reads 30; + 0.0: no "-0"
 
 
 def _list(values):

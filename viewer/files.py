@@ -119,7 +119,7 @@ def _pid_running(pid):
         return True
     try:
         os.kill(pid, 0)  # signal 0: only asks whether the process exists
-    except ProcessLookupError:
+    except (ProcessLookupError, OverflowError, ValueError):  # gone, or no PID at all (a crafted name)
         return False
     except OSError:  # PermissionError: it runs as another user
         return True
@@ -171,7 +171,8 @@ def _temporary_beside(target, data):
             os.umask(umask)
             os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a new file gets the usual permissions
         else:
-            os.chmod(tmp, stat.S_IMODE(old.st_mode))
+            if sys.platform != "win32":  # Windows has only a read-only bit, which would block the rename
+                os.chmod(tmp, stat.S_IMODE(old.st_mode))
             if hasattr(os, "chown") and (old.st_uid, old.st_gid) != (os.getuid(), os.getgid()):
                 try:
                     os.chown(tmp, old.st_uid, old.st_gid)
@@ -189,6 +190,8 @@ def _backup(target):
         return None
     backup = os.path.join(os.path.dirname(target), f"{TEMP_PREFIX}{os.getpid()}-old-{secrets.token_hex(8)}")
     try:
+        if sys.platform == "win32":  # a link keeps the old mtime, which Windows' stale test reads
+            raise OSError(errno.EPERM, "copy instead")
         os.link(target, backup)  # fails rather than overwrite if the name is taken
     except OSError:  # no hard links here (FAT, some network drives): copy it instead
         with open(target, "rb") as f:
@@ -237,7 +240,8 @@ def write_files(outputs):
             except OSError as exc:
                 raise OSError(exc.errno, exc.strerror, path) from None
         if len(outputs) > 1:  # one file is replaced atomically; several need the old ones to undo
-            backups = [_backup(target) for target in targets]
+            for target in targets:
+                backups.append(_backup(target))  # one by one: a Ctrl+C here leaves none behind
         for (path, _), target, tmp in zip(outputs, targets, temporaries):
             try:
                 os.replace(tmp, target)
@@ -246,15 +250,23 @@ def write_files(outputs):
             done.append(target)
         for folder in {os.path.dirname(t) for t in targets}:
             _sync_folder(folder)
-    except BaseException:
+    except BaseException as exc:
+        kept = []
         for target, backup in zip(done, backups):  # undo: put the old files back, remove the new ones
             if backup is None:
                 _unlink_quietly(target)
-            else:
-                try:
-                    os.replace(backup, target)
-                except OSError:
-                    pass
+                continue
+            try:
+                os.replace(backup, target)
+            except OSError:
+                kept.append((target, backup))  # never delete the only copy of the old file
+        if kept:
+            backups = [b for b in backups if b not in {k for _, k in kept}]
+            where = "; ".join(f"the old {t} is kept as {k}" for t, k in kept)
+            code = exc.errno if isinstance(exc, OSError) else errno.EIO
+            why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc) or type(exc).__name__
+            raise OSError(code, f"{why}, and it could not be undone: {where}",
+                          getattr(exc, "filename", None)) from None
         raise
     finally:
         for path in temporaries + [b for b in backups if b]:

@@ -39,7 +39,5 @@ def one_line(message):
 
 def fixed(value, decimals, width=0):
     """``value`` with ``decimals`` places (right-aligned in ``width``), never "-0.0": -0.04 is "0.0"."""
-    value = float(value)
-    if abs(value) < 0.5 * 10.0 ** -decimals:
-        value = 0.0
+    value = round(float(value), decimals) + 0.0  # + 0.0 turns -0.0 into 0.0
     return f"{value:{width}.{decimals}f}"

@@ -225,7 +225,8 @@ def _unique_keys(pairs):
     return data
 
 
-_JSON_STRING = re.compile(r'"(?:[^"\\]|\\.)*"', re.DOTALL)
+# A string, or an unterminated one up to the end (so a lone quote never makes the match backtrack: linear).
+_JSON_STRING = re.compile(r'"(?:[^"\\]|\\.)*(?:"|\\?\Z)', re.DOTALL)
 
 
 def _nesting_depth(text):

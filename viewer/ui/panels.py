@@ -60,6 +60,7 @@ class UIContext:
     quit_asked_at: Optional[float] = None     # when Esc last asked "quit?" (viewer clock), or None
     drafts: dict = field(default_factory=dict)  # rows being typed, not yet committed (viewer.ui.rows)
     overlay_rects: list = field(default_factory=list)  # (x, y, w, h) of the windows over the scene, last frame
+    frames_drawn: int = 0          # draw_panels calls: a row's draft is dropped when its row was not drawn
 
     @property
     def state(self):
@@ -189,6 +190,7 @@ def _remember_overlay():
 def draw_panels(ui, height):
     """All panels in one column at the left edge, ``height`` pixels tall (none when hidden with Tab)."""
     ui.overlay_rects = []
+    ui.frames_drawn += 1
     if ui.panels_shown and ui.panels_collapsed:
         _strip(ui, height)
     elif ui.panels_shown:
@@ -199,6 +201,10 @@ def draw_panels(ui, height):
         error_overlay(ui)
     if keys.quit_pending(ui):
         quit_overlay(ui)
+    # A row that was not drawn this frame (its section folded, the panels hidden, another mode) drops
+    # its draft: it could neither be committed nor be seen, and must not apply itself later.
+    for key in [key for key, draft in ui.drafts.items() if draft["drawn"] != ui.frames_drawn]:
+        del ui.drafts[key]
 
 
 def quit_overlay(ui):
@@ -245,7 +251,7 @@ def _column(ui, height):
         if imgui.small_button("<< collapse"):
             ui.panels_collapsed = True
         if imgui.is_item_hovered():
-            imgui.set_tooltip("fold the panels to a strip; Tab hides them all; drag the right edge to resize")
+            imgui.set_tooltip("fold the panels to a strip; Tab hides them all; drag the bottom-right corner to resize")
         imgui.push_item_width(-imgui.get_content_region_avail().x * 0.42)
         if len(modes.REGISTRY) > 1:  # a menu of one mode would only take room
             mode_menu(ui)

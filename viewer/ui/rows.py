@@ -39,6 +39,7 @@ def edit_row(ui, key, values, fmt="%.3f"):
         draft["values"] = [float(v) for v in typed]
     if draft is None:
         return None
+    draft["drawn"] = ui.frames_drawn
     if draft["was_active"] and not active:  # just left a field: by Tab (maybe to the next one) or else
         if imgui.is_key_pressed(imgui.Key.escape):
             del drafts[key]  # Esc: the row goes back to what it shows
