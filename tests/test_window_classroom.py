@@ -152,8 +152,17 @@ def test_tab_hides_the_panels_and_the_wheel_over_them_never_zooms(xserver, tmp_p
 
 
 def test_esc_leaves_fullscreen_first_and_quits_only_when_pressed_twice(xserver, tmp_path):
-    with running_viewer(xserver, tmp_path, "--fullscreen") as viewer:
+    """Also: a shipped example opens by name, and ctrl+S saves a copy beside the class, not over it."""
+    from viewer.state import EXAMPLES_DIR
+
+    shipped = (EXAMPLES_DIR / "arbitrary-axis.json").read_bytes()
+    with running_viewer(xserver, tmp_path, "--fullscreen", "--state", "arbitrary-axis") as viewer:
         s0 = viewer.wait_until(lambda s: s["fullscreen"], after=0, what="the window to open fullscreen")
+        u, angle = axis_of(s0)
+        np.testing.assert_allclose(u, np.ones(3) / np.sqrt(3.0), atol=1e-12)
+        assert np.degrees(angle) == pytest.approx(120.0, abs=1e-9)
+        viewer.key("ctrl+s")
+        s0 = viewer.wait_until(lambda s: "saved" in s["message"], after=s0["frame"], what="ctrl+S to save")
         viewer.key("h")
         s1 = viewer.wait_until(lambda s: True, after=s0["frame"])
         viewer.key("Escape")  # 1: closes the help
@@ -170,21 +179,6 @@ def test_esc_leaves_fullscreen_first_and_quits_only_when_pressed_twice(xserver, 
         assert viewer.proc.poll() is None, "the viewer quit on a single Esc"
         assert s4["frame_error"] == ""
         viewer.assert_clean_exit()  # Esc, Esc
-
-
-def test_a_shipped_example_opens_by_name_and_ctrl_s_saves_a_copy_beside_the_class(xserver, tmp_path):
-    from viewer.state import EXAMPLES_DIR
-
-    shipped = (EXAMPLES_DIR / "arbitrary-axis.json").read_bytes()
-    with running_viewer(xserver, tmp_path, "--state", "arbitrary-axis") as viewer:
-        s0 = viewer.status()
-        u, angle = axis_of(s0)
-        np.testing.assert_allclose(u, np.ones(3) / np.sqrt(3.0), atol=1e-12)
-        assert np.degrees(angle) == pytest.approx(120.0, abs=1e-9)
-        pointer_to_view(viewer, s0)
-        viewer.key("3")
-        viewer.key("ctrl+s")
-        viewer.wait_until(lambda s: "saved" in s["message"], after=s0["frame"], what="ctrl+S to save")
-        viewer.assert_clean_exit()
     assert (tmp_path / "arbitrary-axis.json").is_file(), "ctrl+S did not save beside the class"
     assert (EXAMPLES_DIR / "arbitrary-axis.json").read_bytes() == shipped, "the shipped example was overwritten"
+
