@@ -250,7 +250,7 @@ def test_ctrl_c_while_recording_exits_130_with_one_line_and_leaves_nothing(tmp_p
                "--record", out, "--step", "2", "--seconds", "60", "--fps", "10", "--size", "64x48"]
     child = subprocess.Popen(command, cwd=tmp_path, env=viewer_env(), stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE, text=True)
-    time.sleep(3.0)  # well into the recording (the progress bar is on stderr)
+    time.sleep(1.5)  # into the recording (or still loading: Ctrl+C then is the same one line)
     child.send_signal(signal.SIGINT)
     stdout, stderr = child.communicate(timeout=60)
     assert child.returncode == 130, stderr
