@@ -366,31 +366,6 @@ def test_successful_run_replaces_the_png_and_leaves_no_temporary_files(tmp_path,
     assert temp_leftovers(tmp_path) == []
 
 
-class HalfWrite:
-    """A file that writes half of what it is given, then fails like a full disk."""
-
-    def __init__(self, f):
-        self.f = f
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.f.close()
-        return False
-
-    def fileno(self):
-        return self.f.fileno()
-
-    def flush(self):
-        self.f.flush()
-
-    def write(self, data):
-        self.f.write(data[:len(data) // 2])
-        self.f.flush()
-        raise OSError(28, "No space left on device")
-
-
 # --------------------------------------------------------------------------
 # Modes and time
 # --------------------------------------------------------------------------

@@ -246,9 +246,9 @@ class ViewerWindow:
         if action not in (glfw.PRESS, glfw.REPEAT) or self.imgui.get_io().want_capture_keyboard:
             return
         name = key_name(glfw, key)
-        if name != "escape" and key not in (glfw.KEY_LEFT_SHIFT, glfw.KEY_RIGHT_SHIFT, glfw.KEY_LEFT_CONTROL,
-                                            glfw.KEY_RIGHT_CONTROL, glfw.KEY_LEFT_SUPER, glfw.KEY_RIGHT_SUPER):
-            self.ui.quit_asked_at = None  # any other key, named or not, cancels "press Esc again to quit"
+        if name is None and key not in (glfw.KEY_LEFT_SHIFT, glfw.KEY_RIGHT_SHIFT, glfw.KEY_LEFT_CONTROL,
+                                        glfw.KEY_RIGHT_CONTROL, glfw.KEY_LEFT_SUPER, glfw.KEY_RIGHT_SUPER):
+            self.ui.quit_asked_at = None  # keys.press cancels "press Esc again" for the keys it names; this, the rest
         if name:
             keys.press(self.ui, name, ctrl=mods & shortcut_mods(glfw, self.gl_platform), shift=mods & glfw.MOD_SHIFT)
 

@@ -37,7 +37,12 @@ def one_line(message):
     return shorten(" ".join(text.split()), LINE_CHARS)
 
 
+def no_minus_zero(value, decimals):
+    """``value``, or 0.0 where it would print as -0.0 with ``decimals`` places (-0.04 at 1 place)."""
+    value = float(value)
+    return 0.0 if round(value, decimals) == 0.0 else value
+
+
 def fixed(value, decimals, width=0):
     """``value`` with ``decimals`` places (right-aligned in ``width``), never "-0.0": -0.04 is "0.0"."""
-    value = round(float(value), decimals) + 0.0  # + 0.0 turns -0.0 into 0.0
-    return f"{value:{width}.{decimals}f}"
+    return f"{no_minus_zero(value, decimals):{width}.{decimals}f}"

@@ -277,6 +277,24 @@ def _check_order(order):
     return order
 
 
+def _fast_or_careful(fast, careful, overflow):
+    """``fast()`` with floating-point errors raising; on one, ``careful()`` (the scaled path) instead.
+
+    ValueError(``overflow``) where even the careful result is not finite: the
+    true answer is no double.
+    """
+    try:
+        with np.errstate(**_STRICT):
+            return fast()
+    except FloatingPointError:
+        pass
+    with np.errstate(all="ignore"):
+        result = careful()
+    if not np.all(np.isfinite(result)):
+        raise ValueError(overflow)
+    return result
+
+
 def _scaled(v):
     """``(s, e)`` with ``v = s 2^e`` row by row, ``max |s_i|`` in [0.5, 1) (s = 0, e = 0 for a zero row).
 
@@ -809,21 +827,16 @@ def quat_inverse(q):
     0); ValueError where 1 / |q| overflows (|q| below ~5.6e-309).
     """
     q = _as_quat(q)
-    try:
-        with np.errstate(**_STRICT):
-            return q * _CONJUGATE / _sum_squares(q)[..., None]
-    except FloatingPointError:
-        pass
-    with np.errstate(all="ignore"):
+
+    def careful():
         s, e = _scaled(q)  # q^-1 = 2^-e s* / |s|^2
         n2 = _sum_squares(s)[..., None]
         if np.any(n2 == 0):
             raise ValueError(_ZERO_QUATERNION)
-        inverse = np.ldexp(s * _CONJUGATE / n2, -e[..., None])
-    if not np.all(np.isfinite(inverse)):
-        raise ValueError("q is too small to invert: 1 / |q| overflows double precision "
-                         "(|q| must be above ~5.6e-309); normalise q first")
-    return inverse
+        return np.ldexp(s * _CONJUGATE / n2, -e[..., None])
+    return _fast_or_careful(lambda: q * _CONJUGATE / _sum_squares(q)[..., None], careful,
+                            "q is too small to invert: 1 / |q| overflows double precision "
+                            "(|q| must be above ~5.6e-309); normalise q first")
 
 
 # The Hamilton product term by term: component c of a b is the sum of sign a_i b_j.
@@ -847,17 +860,9 @@ def quat_multiply(a, b):
     product itself overflows (|a| |b| above ~1.8e308).
     """
     a, b = _as_quat(a, "a"), _as_quat(b, "b")
-    try:
-        with np.errstate(**_STRICT):
-            return _hamilton(a, b)
-    except FloatingPointError:
-        pass
-    with np.errstate(all="ignore"):
-        product = _hamilton_scaled(a, b)
-    if not np.all(np.isfinite(product)):
-        raise ValueError("the product a b overflows double precision (|a| |b| is above "
-                         "1.8e308); normalise a or b first")
-    return product
+    return _fast_or_careful(lambda: _hamilton(a, b), lambda: _hamilton_scaled(a, b),
+                            "the product a b overflows double precision (|a| |b| is above "
+                            "1.8e308); normalise a or b first")
 
 
 def _hamilton(a, b):
@@ -899,18 +904,13 @@ def quat_rotate(q, v):
     """
     q = _normalize_quat(_as_quat(q))
     v = _as_array(v, "v", (3,))
-    try:
-        with np.errstate(**_STRICT):
-            return _rotate(q, v)
-    except FloatingPointError:
-        pass
-    with np.errstate(all="ignore"):
+
+    def careful():
         s, e = _scaled(v)
-        rotated = np.ldexp(_rotate(q, s), e[..., None])
-    if not np.all(np.isfinite(rotated)):
-        raise ValueError("the rotated vector overflows double precision: a component of "
-                         "R v exceeds 1.8e308 (|v| is too large)")
-    return rotated
+        return np.ldexp(_rotate(q, s), e[..., None])
+    return _fast_or_careful(lambda: _rotate(q, v), careful,
+                            "the rotated vector overflows double precision: a component of "
+                            "R v exceeds 1.8e308 (|v| is too large)")
 
 
 def _rotate(q, v):
@@ -979,18 +979,12 @@ def _quat_sandwich_matrix(q):
 
     Tiny or huge q: M(2^e s) = 4^e M(s); ValueError where an entry overflows.
     """
-    try:
-        with np.errstate(**_STRICT):
-            return _sandwich(q)
-    except FloatingPointError:
-        pass
-    with np.errstate(all="ignore"):
+    def careful():
         s, e = _scaled(q)
-        M = np.ldexp(_sandwich(s), 2 * e[..., None, None])
-    if not np.all(np.isfinite(M)):
-        raise ValueError("q is too large for normalize=False: the matrix of p -> q p q* "
-                         "has entries of size |q|^2, which overflow double precision")
-    return M
+        return np.ldexp(_sandwich(s), 2 * e[..., None, None])
+    return _fast_or_careful(lambda: _sandwich(q), careful,
+                            "q is too large for normalize=False: the matrix of p -> q p q* "
+                            "has entries of size |q|^2, which overflow double precision")
 
 
 def _sandwich(q):

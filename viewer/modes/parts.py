@@ -162,7 +162,7 @@ def rotation_axis(R, background="light", ui_scale=1.0):
     start /= np.linalg.norm(start)
     center = ARC_CENTER * u
     steps = np.linspace(0.0, theta, max(8, int(np.degrees(theta) / 4)))
-    ring = [center + ARC_RADIUS * (rot.axis_angle_to_matrix(u, a) @ start) for a in steps]
+    ring = center + ARC_RADIUS * (rot.axis_angle_to_matrix(u, steps) @ start)  # one batched call a frame
     items.append(sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.0 * ui_scale))
     tangent = rot.axis_angle_to_matrix(u, theta) @ cross3(u, start)  # the arc's direction at its end
     head_length, head_radius = 0.08, 0.03

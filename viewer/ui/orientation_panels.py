@@ -11,9 +11,9 @@ import numpy as np
 from imgui_bundle import imgui
 
 from .. import rotations as rot
-from ..messages import fixed
+from ..messages import fixed, no_minus_zero
 from .rows import edit_row
-from .style import GRAY, GREEN, ORANGE, RED, message_area, no_minus_zero, same_line_if_fits
+from .style import GRAY, GREEN, ORANGE, RED, message_area, same_line_if_fits
 
 # ZYX (yaw-pitch-roll) and ZXZ first, as the lecture introduces them.
 ORDER_MENU = ("ZYX", "ZXZ") + tuple(o for o in rot.EULER_ORDERS if o not in ("ZYX", "ZXZ"))
@@ -44,7 +44,7 @@ def euler_panel(ui):
     if imgui.radio_button("extrinsic (fixed)", not euler.intrinsic):
         sync.set_convention(intrinsic=False)
 
-    angles = no_minus_zero(sync.euler_deg, 1)  # what the sliders show
+    angles = [no_minus_zero(a, 1) for a in sync.euler_deg]  # what the sliders show
     names = {"ZYX": ("yaw (z)", "pitch (y)", "roll (x)")}.get(
         euler.order, tuple(f"{'abc'[n]} ({axis.lower()})" for n, axis in enumerate(euler.order)))
     edited = [float(a) for a in sync.euler_deg]  # the unmoved sliders keep full precision

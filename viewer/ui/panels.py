@@ -95,8 +95,13 @@ class UIContext:
         if self.panels_collapsed:
             return min(STRIP_WIDTH * self.text_scale, 0.5 * width)
         wanted = (self.panel_user_width or PANEL_WIDTH) * self.text_scale
-        low = min(MIN_PANEL_WIDTH * self.text_scale, MAX_PANEL_FRACTION * width)
-        return float(round(min(max(wanted, low), MAX_PANEL_FRACTION * width)))
+        low, high = self.panel_width_limits(width)
+        return float(round(min(max(wanted, low), high)))
+
+    def panel_width_limits(self, display_width):
+        """(narrowest, widest) the open column may be, in logical pixels."""
+        high = MAX_PANEL_FRACTION * display_width
+        return min(MIN_PANEL_WIDTH * self.text_scale, high), high
 
 
 def mode_panel_sections(mode):
@@ -239,9 +244,8 @@ def _column(ui, height):
     width = ui.panel_width()
     imgui.set_next_window_pos(imgui.ImVec2(0, 0), imgui.Cond_.always)
     imgui.set_next_window_size(imgui.ImVec2(width, height), imgui.Cond_.always)
-    low = min(MIN_PANEL_WIDTH * ui.text_scale, MAX_PANEL_FRACTION * ui.display_width)
-    imgui.set_next_window_size_constraints(imgui.ImVec2(low, height),
-                                           imgui.ImVec2(MAX_PANEL_FRACTION * ui.display_width, height))
+    low, high = ui.panel_width_limits(ui.display_width)
+    imgui.set_next_window_size_constraints(imgui.ImVec2(low, height), imgui.ImVec2(high, height))
     flags = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_collapse
     imgui.begin("Orientation", None, flags)
     try:

@@ -10,7 +10,7 @@ Esc in a field drops it.
 
 from imgui_bundle import imgui
 
-from .style import no_minus_zero
+from ..messages import no_minus_zero
 
 # A row that is no longer active has been left (Enter, a click elsewhere) once it stays inactive this
 # many frames.  Tab moves the focus over a few frames (imgui's navigation), so a row left by Tab waits
@@ -29,7 +29,7 @@ def edit_row(ui, key, values, fmt="%.3f"):
     key = (key, imgui.get_id(label))  # the same row in two panels (the lab's two ends) has two drafts
     draft = drafts.get(key)
     decimals = int(fmt.split(".")[1][0]) if "." in fmt else 0
-    shown = no_minus_zero(draft["values"] if draft else values, decimals)
+    shown = [no_minus_zero(v, decimals) for v in (draft["values"] if draft else values)]
     widget = {3: imgui.input_float3, 4: imgui.input_float4}[len(shown)]
     imgui.set_next_item_width(-1.0)
     changed, typed = widget(label, shown, fmt)

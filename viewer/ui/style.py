@@ -60,12 +60,6 @@ def message_area(name, messages, lines=2):
         imgui.set_tooltip(full)
 
 
-def no_minus_zero(values, decimals):
-    """``values`` with those that would print as -0.00 (``decimals`` places) made 0.0."""
-    limit = 0.5 * 10.0 ** -decimals
-    return [0.0 if abs(float(v)) < limit else float(v) for v in values]
-
-
 def same_line_if_fits(label, box=True):
     """Put the next widget (a button, checkbox or radio button called ``label``) on this line if it fits.
 
