@@ -54,7 +54,7 @@ def frame_times(frames, readback, mode):
         if readback:
             target.read_rgb()
         else:
-            ctx.copy_framebuffer(target._resolved, target.framebuffer)
+            target.resolve()
             ctx.finish()
         if i >= 20:  # warm-up frames: shader compilation, first allocations
             times.append(time.perf_counter() - start)

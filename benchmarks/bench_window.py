@@ -1,21 +1,36 @@
-"""The real window: frame time with all panels open, and cold start to the first frame.
+"""The real window against the lecture's own practice code, in one run, at 1280x720.
 
-    python benchmarks/bench_window.py [--frames 300] [--starts 5] [--mode explore|gimbal]
+    python benchmarks/bench_window.py [--frames 240] [--starts 5]
 
-Runs ``python -m viewer`` in a real GLFW window at 1280x720 with every panel
-open and the animation playing, under the current DISPLAY or, if there is
-none, under an Xvfb it starts itself.
-* frame time: each frame's time from the start of the frame (after event
-  polling) to the end of the buffer swap, as written by --frame-times; the
-  swap is included because llvmpipe rasterises the queued draw calls there;
-* cold start: wall time from launching the process to the first presented
-  frame (the status file reports frame >= 1).
-Not a test: run by hand and copy the numbers into README.md.
+Everything runs under the same X server (the current DISPLAY, or an Xvfb
+this script starts) at the same size, one after the other:
+
+* the anchor: ``benchmarks/lecture_practice.py``, the lecture's practice code
+  (legacy glBegin / glMultMatrixf drawing, no anti-aliasing, no panels);
+* the viewer's window (``python -m viewer``) with every panel open:
+  - the animation playing (the explore mode, then the gimbal and the
+    interpolation modes);
+  - the camera dragged with the mouse (xdotool: real X pointer events);
+  - still: the pointer moving over the panels, so that frames keep coming
+    while the scene does not change;
+* the scene alone: panels hidden (--hide-panels), no anti-aliasing
+  (--samples 0), the animation playing: the same job as the anchor's;
+* cold start: launching the viewer to its first presented frame;
+* ``python -m viewer snapshot --size 640x480``, the whole process.
+
+A frame's time runs from the end of event polling to the end of the buffer
+swap (llvmpipe rasterises there), for the viewer and the anchor alike.  The
+viewer's --frame-times file splits it into Python (the mode's advance, the
+panels' imgui frame, the scene description) and GL (drawing the scene and
+the panels, the swap), and says how the scene was drawn (without MSAA while
+it moves, with MSAA once it settled, or copied again).  Not a test: run by
+hand and copy the table into README.md.
 """
 
 import argparse
 import json
 import os
+import platform
 import shutil
 import statistics
 import subprocess
@@ -24,6 +39,11 @@ import tempfile
 import time
 
 import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SIZE = "1280x720"
+WARMUP = 30           # frames dropped from the start of each run: shader compilation, first allocations
+MOVING, SETTLED, KEPT = 0, 1, 2   # the --frame-times file's last column
 
 
 def start_xvfb():
@@ -61,49 +81,168 @@ def wait_for_frame(status_path, frame, timeout=60):
     raise TimeoutError(f"the viewer did not reach frame {frame} in {timeout} s")
 
 
+class Bench:
+    def __init__(self, env, tmp, frames):
+        self.env, self.tmp, self.frames = env, tmp, frames
+        self.rows = []
+        self.anchor = None
+
+    def _viewer(self, *args, frames=None):
+        """``python -m viewer`` at 1280x720 for ``frames`` frames (+ warm-up); returns the Popen and its files."""
+        times, status = os.path.join(self.tmp, "times.txt"), os.path.join(self.tmp, "status.json")
+        for path in (times, status):
+            os.path.exists(path) and os.remove(path)
+        command = [sys.executable, "-m", "viewer", "--size", SIZE, "--frame-times", times, "--status-file", status,
+                   "--exit-after-frames", str((frames or self.frames) + WARMUP), *args]
+        process = subprocess.Popen(command, env=self.env, cwd=self.tmp, stdout=subprocess.DEVNULL,
+                                   stderr=subprocess.PIPE, text=True)
+        return process, times, status
+
+    @staticmethod
+    def _finish(process, what):
+        _, stderr = process.communicate(timeout=600)
+        if process.returncode:
+            sys.exit(f"{what}: the viewer failed (exit {process.returncode}):\n{stderr}")
+
+    def _row(self, what, times, python=None, note=""):
+        times = np.asarray(times)
+        row = {"what": what, "frames": len(times), "median": float(np.median(times)),
+               "p95": float(np.percentile(times, 95)), "note": note,
+               "python": None if python is None else float(np.median(python))}
+        self.rows.append(row)
+        print(f"  {what}: median {row['median']:.2f} ms, p95 {row['p95']:.2f} ms"
+              + (f", Python {row['python']:.2f} ms" if python is not None else "") + f" ({len(times)} frames)",
+              flush=True)
+        return row
+
+    def anchor_run(self):
+        times = os.path.join(self.tmp, "practice.txt")
+        run = subprocess.run([sys.executable, os.path.join(HERE, "lecture_practice.py"), "--size", SIZE,
+                              "--frames", str(self.frames + WARMUP), "--frame-times", times],
+                             env=self.env, cwd=self.tmp, capture_output=True, text=True)
+        if run.returncode:
+            sys.exit(f"the lecture's practice code failed (exit {run.returncode}):\n{run.stderr}")
+        self.anchor = self._row("lecture practice code (legacy GL, no AA, no panels)",
+                                np.loadtxt(times)[WARMUP:])
+
+    def playing(self, mode, *args, what=None):
+        process, times, _ = self._viewer("--mode", mode, "--play", *args)
+        self._finish(process, mode)
+        data = np.loadtxt(times)[WARMUP:]
+        moving = data[data[:, 3] == MOVING]
+        return self._row(what or f"{mode}, all panels, animation playing", moving[:, 0], moving[:, 1],
+                         note=_paths(data))
+
+    def with_pointer(self, what, gesture, *args):
+        """The explore mode, not playing, while xdotool moves the pointer (``gesture``: "drag" or "hover")."""
+        process, times, status = self._viewer(*args, frames=self.frames)
+        try:
+            wait_for_frame(status, 3)
+            window = _xdotool(self.env, "search", "--sync", "--onlyvisible", "--name", "Rotation viewer$").split()[0]
+            # Scene pixels for the drag (right of the panel column), panel pixels for the hover.
+            start = (900, 400) if gesture == "drag" else (200, 300)
+            _xdotool(self.env, "mousemove", "--window", window, *start)
+            chain = ["mousedown", "1"] if gesture == "drag" else []
+            step = 4 if gesture == "drag" else 3
+            for n in range(4000):  # back and forth, about 80 pointer events a second
+                chain += ["mousemove_relative", "--", str(step if (n // 60) % 2 == 0 else -step),
+                          "0" if gesture == "drag" else str(1 if (n // 60) % 2 == 0 else -1), "sleep", "0.012"]
+            mover = subprocess.Popen(["xdotool", *chain], env=self.env, stdout=subprocess.DEVNULL,
+                                     stderr=subprocess.DEVNULL)
+            try:
+                self._finish(process, what)
+            finally:
+                mover.kill()
+                mover.wait()
+                subprocess.run(["xdotool", "mouseup", "1"], env=self.env, capture_output=True)
+        finally:
+            if process.poll() is None:
+                process.kill()
+        data = np.loadtxt(times)[WARMUP:]
+        path = MOVING if gesture == "drag" else KEPT
+        chosen = data[data[:, 3] == path]
+        return self._row(what, chosen[:, 0], chosen[:, 1], note=_paths(data))
+
+    def cold_starts(self, runs):
+        starts = []
+        for _ in range(runs):
+            process, _, status = self._viewer()
+            begin = time.perf_counter()
+            try:
+                wait_for_frame(status, 1)
+                starts.append(time.perf_counter() - begin)
+            finally:
+                process.terminate()
+                process.communicate(timeout=60)
+        return starts
+
+    def snapshots(self, runs):
+        out = os.path.join(self.tmp, "x.png")
+        times = []
+        for _ in range(runs):
+            begin = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "viewer", "snapshot", "--out", out, "--size", "640x480"],
+                           env=self.env, cwd=self.tmp, check=True, capture_output=True)
+            times.append(time.perf_counter() - begin)
+        return times
+
+
+def _paths(data):
+    counts = np.bincount(data[:, 3].astype(int).clip(0), minlength=3)
+    return f"{counts[MOVING]} moving, {counts[SETTLED]} settled (MSAA), {counts[KEPT]} kept"
+
+
+def _xdotool(env, *args):
+    return subprocess.run(["xdotool", *map(str, args)], env=env, check=True, capture_output=True, text=True).stdout
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--frames", type=int, default=300)
-    parser.add_argument("--starts", type=int, default=5)
-    parser.add_argument("--mode", default="explore", help="the teaching mode (its animation plays)")
+    parser.add_argument("--frames", type=int, default=240, help="frames measured per run (after 30 of warm-up)")
+    parser.add_argument("--starts", type=int, default=5, help="cold starts and snapshot runs")
     args = parser.parse_args()
+    if not shutil.which("xdotool"):
+        sys.exit("xdotool is needed for the drag (Debian: apt-get install xdotool)")
     xvfb, display = start_xvfb()
     env = dict(os.environ, DISPLAY=display)
+    env["PYTHONPATH"] = os.path.dirname(HERE) + os.pathsep + env.get("PYTHONPATH", "")
+    print(f"{platform.node()}: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+          f"Python {platform.python_version()}, {time.strftime('%Y-%m-%d %H:%M')}", flush=True)
     try:
         with tempfile.TemporaryDirectory() as tmp:
-            status, times_file = os.path.join(tmp, "status.json"), os.path.join(tmp, "times.txt")
-            warmup = 30
-            command = [sys.executable, "-m", "viewer", "--mode", args.mode, "--size", "1280x720", "--play",
-                       "--status-file", status,
-                       "--frame-times", times_file, "--exit-after-frames", str(args.frames + warmup)]
-            start = time.perf_counter()
-            run = subprocess.run(command, env=env, cwd=tmp, capture_output=True, text=True)
-            if run.returncode:
-                sys.exit(f"the viewer failed (exit {run.returncode}):\n{run.stderr}")
-            wall = time.perf_counter() - start
-            times = np.loadtxt(times_file)[warmup:]
-            print(f"frame time, {args.mode} mode, 1280x720, all panels, animation playing, {len(times)} frames: "
-                  f"median {statistics.median(times):.2f} ms, p95 {np.percentile(times, 95):.2f} ms")
-            print(f"  ({args.frames + warmup} frames in {wall:.1f} s of process wall time, start-up included)")
-
-            starts = []
-            for _ in range(args.starts):
-                os.path.exists(status) and os.remove(status)
-                begin = time.perf_counter()
-                process = subprocess.Popen(command[:5] + ["--size", "1280x720", "--status-file", status],
-                                           env=env, cwd=tmp, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-                try:
-                    wait_for_frame(status, 1)
-                    starts.append(time.perf_counter() - begin)
-                finally:
-                    process.terminate()
-                    process.wait(timeout=30)
-            print(f"cold start to the first presented frame, {len(starts)} runs: "
-                  f"median {statistics.median(starts):.3f} s, best {min(starts):.3f} s, worst {max(starts):.3f} s")
+            bench = Bench(env, tmp, args.frames)
+            bench.anchor_run()
+            explore = bench.playing("explore")
+            drag = bench.with_pointer("explore, all panels, dragging the camera", "drag")
+            still = bench.with_pointer("explore, all panels, still (pointer over the panels)", "hover")
+            scene = bench.playing("explore", "--hide-panels", "--samples", "0",
+                                  what="explore, scene only (panels hidden, no AA), playing")
+            for mode in ("gimbal", "interpolate"):
+                bench.playing(mode)
+            starts = bench.cold_starts(args.starts)
+            snaps = bench.snapshots(args.starts)
+            with open(os.path.join(tmp, "status.json")) as f:
+                renderer = json.load(f).get("gl_renderer", "?")
     finally:
         if xvfb:
             xvfb.terminate()
             xvfb.wait()
+
+    anchor = bench.anchor["median"]
+    print(f"\nGL renderer: {renderer}; frame times in ms at {SIZE}; ratio = median / the practice code's median\n")
+    print("| what | median | p95 | Python (median) | ratio to the practice code | scene drawn |")
+    print("|---|---|---|---|---|---|")
+    for row in bench.rows:
+        python = "" if row["python"] is None else f"{row['python']:.1f}"
+        print(f"| {row['what']} | {row['median']:.1f} | {row['p95']:.1f} | {python} | "
+              f"{row['median'] / anchor:.2f} | {row['note']} |")
+    print(f"\ngoals: window p95 <= 16.7 ms playing ({explore['p95']:.1f}) and dragging ({drag['p95']:.1f}); "
+          f"scene only <= 1.0x the practice code ({scene['median'] / anchor:.2f}x); Python <= 4 ms "
+          f"({explore['python']:.1f} playing, {still['python']:.1f} still)")
+    print(f"cold start to the first frame, {len(starts)} runs: median {statistics.median(starts):.3f} s, "
+          f"worst {max(starts):.3f} s (goal <= 1.0 s)")
+    print(f"snapshot 640x480, whole process, {len(snaps)} runs: median {statistics.median(snaps):.3f} s, "
+          f"worst {max(snaps):.3f} s (goal <= 0.5 s)")
 
 
 if __name__ == "__main__":

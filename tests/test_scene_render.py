@@ -12,7 +12,7 @@ import pytest
 
 from viewer import camera as cam
 from viewer import scene as sd
-from viewer.render.renderer import normal_matrix
+from viewer.render.renderer import normal_matrices, normal_matrix
 
 SIZE = (256, 192)
 WHITE = (1.0, 1.0, 1.0)
@@ -68,15 +68,21 @@ def red_mask(image):
     return (r - np.maximum(g, b)) > 60
 
 
-def test_normal_matrix_is_the_inverse_transpose_or_the_cofactor_matrix():
+def test_normal_matrix_is_the_inverse_transpose_up_to_scale_or_the_cofactor_matrix():
     rng = np.random.default_rng(3)
+    models = []
     for _ in range(20):
         M = np.eye(4)
-        M[:3, :3] = rng.normal(size=(3, 3))
-        N = normal_matrix(M)
-        np.testing.assert_allclose(N, np.linalg.inv(M[:3, :3]).T, rtol=1e-12, atol=1e-12)
+        M[:3, :3] = rng.normal(size=(3, 3)) * 10.0 ** rng.uniform(-30, 30)
+        models.append(M)
+        N, inverse_transpose = normal_matrix(M), np.linalg.inv(M[:3, :3]).T
+        factor = np.sum(N * inverse_transpose) / np.sum(inverse_transpose ** 2)  # det(A / max|A|)
+        np.testing.assert_allclose(N, factor * inverse_transpose, rtol=1e-10, atol=1e-12 * np.abs(N).max())
+        assert np.sign(factor) == np.sign(np.linalg.det(M[:3, :3]))  # the renderer culls by this sign
+        assert 1e-6 < np.abs(N).max() < 10.0  # in single precision's range, whatever the scale
+    np.testing.assert_allclose(normal_matrices(np.array(models)), [normal_matrix(M) for M in models], rtol=0, atol=0)
     flattened = np.diag([0.6, 0.6, 0.0, 1.0])
-    np.testing.assert_allclose(normal_matrix(flattened), np.diag([0.0, 0.0, 0.36]), atol=1e-15)
+    np.testing.assert_allclose(normal_matrix(flattened), np.diag([0.0, 0.0, 1.0]), atol=1e-15)
     # Normals stay perpendicular to the transformed faces, (N n) . (A t) = 0 wherever n . t = 0,
     # for a shear, a singular (non-diagonal) matrix, and matrices either side of the switch-over.
     shear = np.eye(4)

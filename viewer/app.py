@@ -15,11 +15,20 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from . import gl_platform, keys, orbit
+from .antialiasing import effective_policy
 from .files import write_atomically
 from .session import Session
 from .state import StateError, ViewerState, load_state, save_state, state_to_dict
 
 log = logging.getLogger("viewer.app")
+
+
+#: The --frame-times file: a line a frame, from the end of event polling to the end of the buffer swap.
+FRAME_TIMES_HEADER = ("# frame_ms python_ms gl_ms scene: python = the mode's advance, the panels (imgui) and the "
+                      "scene description; gl = drawing the scene and the panels and the swap; scene: 0 drawn "
+                      "without MSAA (moving), 1 drawn into the target (MSAA when still or every frame), "
+                      "2 the target copied again (nothing changed)\n")
+_SCENE_PATHS = {"direct": 0, "msaa": 1, "plain": 1, "kept": 2}
 
 
 class WindowUnavailable(RuntimeError):
@@ -34,7 +43,8 @@ class WindowOptions:
     screenshot_dir: str = "."
     status_file: Optional[str] = None  # tests and benchmarks: a JSON status after every frame
     exit_after_frames: Optional[int] = None  # tests and benchmarks: close after this many frames
-    frame_times_file: Optional[str] = None  # benchmarks: per-frame times (ms), one per line, at exit
+    frame_times_file: Optional[str] = None  # benchmarks: per-frame times (ms), one line a frame, at exit
+    panels_shown: bool = True       # False: start with the panel column hidden (Tab shows it)
     play: bool = False              # start with the mode's animation playing
     lesson_path: Optional[str] = None  # run this lesson file (reloaded when it is saved)
     lesson_step: int = 0            # ... starting at this step (0-based)
@@ -157,6 +167,8 @@ class ViewerWindow:
         self.ui = UIContext(session=self.session, actions=actions)
         if options.state_path:
             self.ui.state_path = options.state_path
+        self.ui.panels_shown = options.panels_shown
+        self.ui.antialiasing_auto = effective_policy("auto", self.window_frame.software)
         if options.play:
             self.session.play()
         if options.lesson_path:
@@ -322,6 +334,8 @@ class ViewerWindow:
         if min(framebuffer_size) <= 0:
             return  # minimised
         draw_data = draw_frame_ui(self.ui, display_size, dt)
+        self.session.scene()  # the scene description (kept while the state does not change): Python, no GL
+        self._python_done = time.perf_counter()
         self.viewport = self.window_frame.draw(self.ui, self.ctx.screen, framebuffer_size, display_size,
                                                draw_data, self.imgui_renderer)
 
@@ -339,6 +353,9 @@ class ViewerWindow:
             "panels_shown": self.ui.panels_shown, "panels_collapsed": self.ui.panels_collapsed,
             "quit_pending": keys.quit_pending(self.ui), "drafts": sorted(name for name, _ in self.ui.drafts),
             "fullscreen": bool(self.glfw.get_window_monitor(self.window)),
+            "antialiasing": self.window_frame.policy(self.state.display),  # what "auto" came to here
+            "scene_drawn": self.window_frame.last_path,  # direct / msaa / plain / kept: see ui.host.WindowFrame
+            "gl_renderer": self.ctx.info.get("GL_RENDERER", ""),
             "state": state_to_dict(self.state),
             "euler_deg": [float(a) for a in self.ui.sync.euler_deg],
             "errors": {k: v for k, v in self.ui.sync.errors.items() if v},
@@ -359,8 +376,9 @@ class ViewerWindow:
         glfw = self.glfw
         last = time.perf_counter()
         while not glfw.window_should_close(self.window):
+            settle = self.window_frame.settle_in(self.state.display)  # the still picture's smooth frame
             if self._idle_frames > 3 and not (self.session.animating or self.ui.drafts or keys.quit_pending(self.ui)):
-                glfw.wait_events_timeout(0.25)  # nothing moves: 4 frames a second until input
+                glfw.wait_events_timeout(0.25 if settle is None else max(settle, 0.001))  # else 4 frames a second
             else:
                 glfw.poll_events()
             self._idle_frames = 0 if self._input_seen else self._idle_frames + 1
@@ -373,6 +391,7 @@ class ViewerWindow:
                     self._report_error(exc)
             now = time.perf_counter()
             dt, last = now - last, now
+            self._python_done = None
             try:
                 self._frame(dt)
                 if self._screenshot_pending:
@@ -383,7 +402,10 @@ class ViewerWindow:
                 self._recover_imgui_frame()
             glfw.swap_buffers(self.window)
             if self.options.frame_times_file:  # incl. the swap: llvmpipe rasterises there
-                self.frame_times.append((time.perf_counter() - now) * 1e3)
+                end = time.perf_counter()
+                python = (self._python_done or end) - now
+                self.frame_times.append((end - now, python, end - now - python,
+                                         _SCENE_PATHS.get(self.window_frame.last_path, -1)))
             self.frame += 1
             if self.options.status_file:
                 self._write_status()
@@ -400,8 +422,9 @@ class ViewerWindow:
 
     def close(self):
         if self.options.frame_times_file:
-            write_atomically(self.options.frame_times_file,
-                             "".join(f"{t:.3f}\n" for t in self.frame_times).encode())
+            lines = [FRAME_TIMES_HEADER] + [f"{total * 1e3:.3f} {python * 1e3:.3f} {gl * 1e3:.3f} {path}\n"
+                                            for total, python, gl, path in self.frame_times]
+            write_atomically(self.options.frame_times_file, "".join(lines).encode())
         self.imgui_renderer.shutdown()
         from .ui.host import destroy_imgui
 

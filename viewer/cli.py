@@ -19,6 +19,7 @@ import numpy as np
 from . import __version__, modes
 from . import rotations as rot
 from .messages import VALUE_CHARS, fixed, one_line, shown
+from .antialiasing import ANTIALIASING_CHOICES
 from .state import MSAA_CHOICES, UI_SCALE_RANGE
 
 
@@ -231,6 +232,10 @@ def _window(args, lesson_path=None, lesson_step=0):
         if not low <= args.ui_scale <= high:
             raise CommandError(f"--ui-scale must be from {low} to {high}, got {args.ui_scale}")
         state.display.ui_scale = args.ui_scale
+    if args.samples is not None:
+        state.display.msaa_samples = args.samples
+    if args.antialiasing is not None:
+        state.display.antialiasing = args.antialiasing
     if args.screenshot_dir and not os.path.isdir(args.screenshot_dir):
         raise CommandError(f"--screenshot-dir {args.screenshot_dir} is not a folder")
     if args.exit_after_frames is not None and args.exit_after_frames < 1:
@@ -239,7 +244,8 @@ def _window(args, lesson_path=None, lesson_step=0):
     options = WindowOptions(size=args.size or (1280, 800), fullscreen=args.fullscreen, state_path=args.state,
                             screenshot_dir=args.screenshot_dir or ".", status_file=args.status_file,
                             exit_after_frames=args.exit_after_frames, frame_times_file=args.frame_times,
-                            play=args.play, lesson_path=lesson_path, lesson_step=lesson_step)
+                            play=args.play, lesson_path=lesson_path, lesson_step=lesson_step,
+                            panels_shown=not args.hide_panels)
     from .render.shaders import ShaderError
 
     try:
@@ -440,6 +446,15 @@ def _convert(args):
     return 0
 
 
+def _add_window_display_options(parser):
+    parser.add_argument("--hide-panels", action="store_true", help="start with the panel column hidden (Tab shows it)")
+    parser.add_argument("--samples", type=int, choices=MSAA_CHOICES,
+                        help="MSAA samples of the scene (default: the state's, 4); 0: no anti-aliasing")
+    parser.add_argument("--antialiasing", choices=ANTIALIASING_CHOICES, metavar="WHEN",
+                        help="when the scene is anti-aliased: " + ", ".join(f"'{c}'" for c in ANTIALIASING_CHOICES)
+                        + " (default: the state's, auto = 'when still' on software OpenGL, else 'every frame')")
+
+
 def build_parser():
     parser = _Parser(
         prog="python -m viewer",
@@ -457,6 +472,7 @@ def build_parser():
     window.add_argument("--ui-scale", type=float, help="panel text size, e.g. 2 for a lecture hall")
     window.add_argument("--play", action="store_true", help="start with the mode's animation playing")
     window.add_argument("--screenshot-dir", metavar="DIR", help="where F12 saves screenshots (default: .)")
+    _add_window_display_options(window)
     testing = window.add_argument_group("for tests and benchmarks")
     testing.add_argument("--status-file", metavar="FILE.json", help="write a JSON status after every frame")
     testing.add_argument("--exit-after-frames", type=int, metavar="N", help="close after N frames")
@@ -489,6 +505,7 @@ def build_parser():
     lesson.add_argument("--fullscreen", action="store_true")
     lesson.add_argument("--ui-scale", type=float, help="panel text size, e.g. 2 for a lecture hall")
     lesson.add_argument("--screenshot-dir", metavar="DIR", help="where F12 saves screenshots (default: .)")
+    _add_window_display_options(lesson)
     testing = lesson.add_argument_group("for tests and benchmarks")
     testing.add_argument("--status-file", metavar="FILE.json", help="write a JSON status after every frame")
     testing.add_argument("--exit-after-frames", type=int, metavar="N", help="close after N frames")

@@ -108,7 +108,7 @@ class HeadlessRenderer:
 
         ui = UIContext(session=session)
         window = OffscreenTarget(self.ctx, size, samples=0)  # like the window's own framebuffer
-        frame = WindowFrame(self.ctx, self.renderer)
+        frame = WindowFrame(self.ctx, self.renderer, interactive=False)  # a picture: full anti-aliasing
         imgui_renderer = None
         create_imgui(session.state.display)
         try:

@@ -225,6 +225,15 @@ class LessonPlayer:
         if not ((before[0] == after[0]).all() and before[1:] == after[1:]):
             session.sync.reload()  # the step moved the orientation: the panels follow
 
+    def decoration_key(self):
+        """What :meth:`decorate` adds depends on this alone (the session's scene cache keys on it).
+
+        The stage itself is in it, not its id: a new stage (each frame of an
+        animated step) is never mistaken for a freed one at the same address.
+        """
+        return (_Same(self._stage), self.index, self.show_caption, str(self.error) if self.error else None,
+                self.reloads, len(self.steps))
+
     def decorate(self, scene, state):
         """The step's drawings over the first view, and its words as the scene's caption.
 
@@ -276,3 +285,18 @@ class LessonPlayer:
         self.reloads += 1
         self.message = f"reloaded {os.path.basename(self.path)} at {time.strftime('%H:%M:%S')}"
         return True
+
+
+class _Same:
+    """Wraps an object so that two wrappers are equal only when they hold the very same object."""
+
+    __slots__ = ("obj",)
+
+    def __init__(self, obj):
+        self.obj = obj
+
+    def __eq__(self, other):
+        return isinstance(other, _Same) and other.obj is self.obj
+
+    def __hash__(self):
+        return id(self.obj)

@@ -12,6 +12,7 @@ from collections import deque
 
 from . import modes
 from .state import UI_SCALE_RANGE, Camera, ViewerState, lecture_orientation
+from .state import fingerprint as state_fingerprint
 from .sync import OrientationSync
 
 
@@ -29,6 +30,7 @@ class Session:
         self.mode_data = {}
         #: the lesson being shown (a viewer.lesson_player.LessonPlayer), or None
         self.lesson = None
+        self._scene = None  # (key, the scene description built for it): see scene()
 
     @property
     def mode(self):
@@ -65,9 +67,22 @@ class Session:
             self.history.append((self.time, tuple(float(a) for a in self.sync.euler_deg)))
 
     def scene(self):
-        """The scene description of this moment (a viewer.scene.Scene), with the lesson's drawings if any."""
-        scene = self.mode.build_scene(self.state, self.time)
-        return self.lesson.decorate(scene, self.state) if self.lesson is not None else scene
+        """The scene description of this moment (a viewer.scene.Scene), with the lesson's drawings if any.
+
+        A mode's picture is a function of the state alone (``build_scene``'s t
+        is the session's clock, for modes that would want it; none of ours
+        does), so it is built again only when the state (or the lesson's
+        stage) changed since the last call.  Otherwise the very same object
+        comes back: the window takes that to mean the picture is still.
+        """
+        lesson = self.lesson.decoration_key() if self.lesson is not None else None
+        key = (state_fingerprint(self.state), lesson)
+        if self._scene is None or self._scene[0] != key:
+            scene = self.mode.build_scene(self.state, self.time)
+            if self.lesson is not None:
+                scene = self.lesson.decorate(scene, self.state)
+            self._scene = (key, scene)
+        return self._scene[1]
 
     def load(self, state):
         """Show ``state`` instead (a loaded file): the same session, the clock keeps running."""

@@ -33,6 +33,7 @@ from . import modes
 from . import rotations as rot
 from .files import read_bounded, write_atomically
 from .messages import shown
+from .antialiasing import ANTIALIASING_CHOICES
 from .settings import (Boolean, Choice, Number, Optional, SettingsError, Vector, section_from_dict,
                        section_to_dict, setting)
 
@@ -76,6 +77,7 @@ class Display:
     show_cubes: bool = setting(True, Boolean())         # the lecture's four cubes
     background: str = setting("light", Choice(*BACKGROUNDS))  # "light" projects best in a lit room
     msaa_samples: int = setting(4, Choice(*MSAA_CHOICES))     # anti-aliasing; clamped to what the GPU offers
+    antialiasing: str = setting("auto", Choice(*ANTIALIASING_CHOICES))  # "when still" on software GL (viewer/antialiasing.py)
     ui_scale: float = setting(1.0, Number(*UI_SCALE_RANGE))   # panel text size: 2.0 for a lecture hall
 
 
@@ -146,6 +148,45 @@ def state_to_dict(state):
     for name, _ in mode_settings_sections():
         data[name] = section_to_dict(state.mode_settings[name])
     return data
+
+
+def fingerprint(state):
+    """A hashable value that is equal for two states exactly when every field of them is.
+
+    The session keys its scene description on it (a frame whose state did
+    not change reuses the last one), so it is made every frame: it reads
+    the fields and copies nothing but the matrix's 72 bytes.  0.0 and -0.0
+    count as equal, as they do in the state file's numbers.
+    """
+    parts = [np.asarray(state.orientation, dtype=np.float64).tobytes(), state.mode]
+    for name, _ in CORE_SECTIONS:
+        parts.append(_section_values(getattr(state, name)))
+    for name in sorted(state.mode_settings):
+        parts.append((name, _section_values(state.mode_settings[name])))
+    return tuple(parts)
+
+
+def _section_values(section):
+    return tuple(_frozen(getattr(section, name)) for name in _field_names(type(section)))
+
+
+_FIELD_NAMES = {}
+
+
+def _field_names(cls):
+    if cls not in _FIELD_NAMES:
+        _FIELD_NAMES[cls] = tuple(f.name for f in dataclasses.fields(cls))
+    return _FIELD_NAMES[cls]
+
+
+def _frozen(value):
+    if isinstance(value, np.ndarray):
+        return value.shape, str(value.dtype), value.tobytes()
+    if isinstance(value, (list, tuple)):
+        return tuple(_frozen(v) for v in value)
+    if isinstance(value, dict):
+        return tuple(sorted((k, _frozen(v)) for k, v in value.items()))
+    return value
 
 
 _QUATERNION = Vector(4)

@@ -3,6 +3,8 @@
 All sizes are in world units; every function returns ``viewer.scene`` items.
 """
 
+from functools import lru_cache
+
 import numpy as np
 
 from .. import rotations as rot
@@ -116,10 +118,19 @@ def axis_labels(R, length, names, colors, background="light", ui_scale=1.0):
 
 def global_axes(labels=False, background="light", ui_scale=1.0):
     """The world x/y/z axes in red/green/blue; with ``labels``, named x, y, z at their tips."""
+    return list(_global_axes(bool(labels), background, float(ui_scale)))
+
+
+@lru_cache(maxsize=16)
+def _global_axes(labels, background, ui_scale):
+    """The world axes never move: made once per look, not every frame (a tuple: nobody changes it)."""
     items = axis_arrows(np.eye(3), GLOBAL_AXIS_LENGTH, GLOBAL_AXIS_RADIUS, AXIS_COLORS, unlit=0.35)
     if labels:
         items += axis_labels(np.eye(3), GLOBAL_AXIS_LENGTH, AXIS_NAMES, AXIS_COLORS, background, ui_scale)
-    return items
+    for item in items:
+        if isinstance(item, sd.MeshItem):
+            item.model.flags.writeable = False  # shared by every frame's scene
+    return tuple(items)
 
 
 def local_axes(R, background="light", labels=False, ui_scale=1.0):
@@ -162,13 +173,15 @@ def rotation_axis(R, background="light", ui_scale=1.0):
     start /= np.linalg.norm(start)
     center = ARC_CENTER * u
     steps = np.linspace(0.0, theta, max(8, int(np.degrees(theta) / 4)))
-    ring = center + ARC_RADIUS * (rot.axis_angle_to_matrix(u, steps) @ start)  # one batched call a frame
+    # One batched call a frame: the arc's turns (the last one by theta itself), then the one by theta / 2.
+    turns = rot.axis_angle_to_matrix(u, np.append(steps, theta / 2))
+    ring = center + ARC_RADIUS * (turns[:-1] @ start)
     items.append(sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.0 * ui_scale))
-    tangent = rot.axis_angle_to_matrix(u, theta) @ cross3(u, start)  # the arc's direction at its end
+    tangent = turns[-2] @ cross3(u, start)  # the arc's direction at its end
     head_length, head_radius = 0.08, 0.03
     items.append(sd.MeshItem("cone", model_matrix(frame_along(tangent), ring[-1] - 0.5 * head_length * tangent)
                              @ np.diag([head_radius, head_radius, head_length, 1.0]), ROTATION_AXIS_COLOR, 0.5))
-    middle = center + 1.35 * ARC_RADIUS * (rot.axis_angle_to_matrix(u, theta / 2) @ start)
+    middle = center + 1.35 * ARC_RADIUS * (turns[-1] @ start)
     items.append(sd.Label(f"{np.degrees(theta):.1f} deg", middle, ROTATION_AXIS_COLOR, size=label_size,
                           align="center", background=box, away_from=center))
     items += arrow(frame_along(u), theta, 0.012, ROTATION_VECTOR_COLOR, unlit=0.4)

@@ -20,6 +20,7 @@ the matrix is invertible that is the inverse transpose (up to a scale the
 shader normalises away).
 """
 
+import math
 from collections import OrderedDict
 
 import moderngl
@@ -43,27 +44,30 @@ _CACHE_SIZE = 256     # GL objects of each kind kept (texts, meshes, grids); the
 _CAPTION_MARGIN = 8   # pixels between a view's corner and its caption
 
 
-def normal_matrix(M):
-    """The matrix that takes model-space normals to world space, for any 4x4 model matrix M.
+def normal_matrices(models):
+    """The matrices that take model-space normals to world space, for model matrices (n, 4, 4): (n, 3, 3).
 
-    The cofactor matrix cof(A) = det(A) A^-T of A = M[:3, :3] exists even
-    where A is singular, which is what it is used for; where A is invertible
-    A^-T itself is used (the shader normalises, so its length does not
-    matter).  cof(A) points the opposite way where det A < 0, and a mirrored
-    face is seen from its back: the shader turns every normal towards the
-    eye, so neither sign matters for the picture.  Faces that a singular A
-    flattens edge-on get the zero normal, which the shader also handles.
+    Each is the cofactor matrix cof(A) = det(A) A^-T of A = M[:3, :3]
+    (rows: a1 x a2, a2 x a0, a0 x a1 for the rows a0, a1, a2 of A), which
+    exists even where A is singular; A is first divided by its largest entry
+    so that the result stays in single precision's range.  The shader
+    normalises, so the length does not matter; cof(A) points the opposite
+    way where det A < 0, and a mirrored face is seen from its back: the
+    shader turns every normal towards the eye, so neither sign matters for
+    the picture.  Faces that a singular A flattens edge-on get the zero
+    normal, which the shader also handles.  One batched computation for
+    every mesh of a view: a frame has dozens.
     """
-    A = np.asarray(M, dtype=np.float64)[:3, :3]
-    scale = float(np.abs(A).max())
-    if scale > 0.0 and abs(np.linalg.det(A)) > 1e-9 * scale ** 3:
-        return np.linalg.inv(A).T
-    cofactor = np.empty((3, 3))
-    for i in range(3):
-        for j in range(3):
-            minor = np.delete(np.delete(A, i, axis=0), j, axis=1)
-            cofactor[i, j] = (-1) ** (i + j) * (minor[0, 0] * minor[1, 1] - minor[0, 1] * minor[1, 0])
-    return cofactor
+    A = np.asarray(models, dtype=np.float64)[:, :3, :3]
+    scale = np.abs(A).max(axis=(1, 2))
+    A = A / np.where(scale > 0.0, scale, 1.0)[:, None, None]
+    a0, a1, a2 = A[:, 0], A[:, 1], A[:, 2]
+    return np.stack([np.cross(a1, a2), np.cross(a2, a0), np.cross(a0, a1)], axis=1)
+
+
+def normal_matrix(M):
+    """:func:`normal_matrices` of one 4x4 model matrix."""
+    return normal_matrices(np.asarray(M, dtype=np.float64)[None])[0]
 
 
 class _Mesh:
@@ -137,41 +141,51 @@ class SceneRenderer:
 
     # -- drawing ---------------------------------------------------------------------
 
-    def render(self, scene, framebuffer):
-        """Draw ``scene`` (a viewer.scene.Scene) into the whole of ``framebuffer``."""
+    def render(self, scene, framebuffer, viewport=None):
+        """Draw ``scene`` (a viewer.scene.Scene) into ``framebuffer``.
+
+        Into the whole of it, or into the rectangle ``viewport = (x, y, w, h)``
+        (pixels, rows counted from the bottom), leaving the rest untouched:
+        the window draws its scene straight beside the panels this way.
+        """
         ctx = self.ctx
         framebuffer.use()
-        width, height = framebuffer.size
-        ctx.viewport = (0, 0, width, height)
-        framebuffer.clear(*scene.background[:3], 1.0, depth=1.0)
+        x0, y0, width, height = viewport or (0, 0, *framebuffer.size)
+        ctx.viewport = (x0, y0, width, height)
+        ctx.scissor = (x0, y0, width, height)  # wide lines and labels stay inside the rectangle
+        framebuffer.clear(*scene.background[:3], 1.0, depth=1.0, viewport=(x0, y0, width, height))
         try:
             caption = scene.caption if scene.caption is not None and (scene.caption.text or scene.caption.title) else None
             rows = self._caption_layout(caption, width, height) if caption else []
             band = self._band_height(rows) if caption else 0
-            for view in scene.views:  # the views share the frame above the caption's band
-                self._render_view(view, framebuffer, width, height - band, bottom=band)
+            for n, view in enumerate(scene.views):  # the views share the frame above the caption's band
+                self._render_view(view, framebuffer, width, height - band, bottom=y0 + band, left=x0,
+                                  fresh=n == 0)
             if caption:
-                self._draw_caption(caption, rows, width, height)
+                self._draw_caption(caption, rows, (x0, y0, width, height))
         finally:  # also after an error: the next frame starts from a clean GL state
             framebuffer.depth_mask = True
             framebuffer.color_mask = (True, True, True, True)
             framebuffer.use()
+            ctx.scissor = None
             ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
 
-    def _render_view(self, view, framebuffer, width, height, bottom=0):
-        """Draw ``view`` into the ``width`` x ``height`` area whose lowest row is ``bottom``."""
+    def _render_view(self, view, framebuffer, width, height, bottom=0, left=0, fresh=False):
+        """Draw ``view`` into the ``width`` x ``height`` area whose lowest row is ``bottom``, first column ``left``."""
         ctx = self.ctx
         x, top, w, h = view.pixel_rect(width, height)
+        x += left
         y = bottom + height - top - h  # OpenGL counts rows from the bottom
         ctx.viewport = (x, y, w, h)
         # Each view starts with a clear depth buffer: an inset is not hidden by the view below it.
-        if view.background is None:
+        # The first one has it already (render() just cleared the frame): no second pass over it.
+        if view.background is not None:
+            framebuffer.clear(*view.background[:3], 1.0, depth=1.0, viewport=(x, y, w, h))
+        elif not fresh:
             framebuffer.color_mask = (False, False, False, False)
             framebuffer.clear(depth=1.0, viewport=(x, y, w, h))
             framebuffer.color_mask = (True, True, True, True)
             framebuffer.use()  # moderngl applies a framebuffer's masks when it is bound
-        else:
-            framebuffer.clear(*view.background[:3], 1.0, depth=1.0, viewport=(x, y, w, h))
 
         # world -> eye space (V), eye -> clip space (P): the matrices the tests project with.
         V = view.camera.view
@@ -190,9 +204,10 @@ class SceneRenderer:
         meshes_, grids, lines, labels = [], [], [], []
         for item in view.items:
             {sd.MeshItem: meshes_, sd.Grid: grids, sd.Polyline: lines, sd.Label: labels}[type(item)].append(item)
-        opaque = [m for m in meshes_ if m.color[3] >= 1.0]
-        for item in opaque:
-            self._draw_mesh(item)
+        uniforms = self._mesh_uniforms(meshes_)
+        for item in meshes_:
+            if item.color[3] >= 1.0:
+                self._draw_mesh(item, uniforms[id(item)])
         ctx.disable(moderngl.CULL_FACE)
 
         for line in lines:  # opaque lines write depth too: the grid does not cross over them
@@ -208,15 +223,14 @@ class SceneRenderer:
         see_through = [m for m in meshes_ if m.color[3] < 1.0] + [p for p in lines if p.color[3] < 1.0]
         for item in sorted(see_through, key=lambda item: -self._distance(item, eye)):
             if isinstance(item, sd.MeshItem):
-                self._draw_mesh(item)
+                self._draw_mesh(item, uniforms[id(item)])
                 ctx.disable(moderngl.CULL_FACE)
             else:
                 self._draw_polyline(item, V, P, (w, h))
         framebuffer.depth_mask = True
 
         ctx.disable(moderngl.DEPTH_TEST)
-        for label in labels:
-            self._draw_label(label, V, P, (x, y, w, h))
+        self._draw_labels(labels, V, P, (x, y, w, h))
         if view.label:
             caption = sd.Label(view.label, (0.0, 0.0, 0.0), view.label_color, view.label_size)
             self._draw_text(caption, _CAPTION_MARGIN, h - _CAPTION_MARGIN, (x, y, w, h), from_top=True)
@@ -229,16 +243,33 @@ class SceneRenderer:
             return float(np.linalg.norm(centre[:3] - eye))
         return float(np.linalg.norm(item.points.mean(axis=0) - eye))
 
-    def _draw_mesh(self, item):
+    @staticmethod
+    def _mesh_uniforms(items):
+        """{id(item): (u_model bytes, u_normal_matrix bytes, keeps the winding)} for a view's mesh items.
+
+        The matrices of all of them in one batch (numpy per item costs more than the draw itself).
+        """
+        if not items:
+            return {}
+        models = np.array([item.model for item in items], dtype=np.float64)
+        normals = normal_matrices(models)
+        # det A = a0 . (a1 x a2), the first row of the cofactor matrix: > 0 where the winding is kept.
+        winding = np.einsum("ij,ij->i", models[:, 0, :3], normals[:, 0]) > 0.0
+        model_bytes = np.ascontiguousarray(models.transpose(0, 2, 1), dtype="f4")  # GLSL reads columns
+        normal_bytes = np.ascontiguousarray(normals.transpose(0, 2, 1), dtype="f4")
+        return {id(item): (model_bytes[n].tobytes(), normal_bytes[n].tobytes(), bool(winding[n]))
+                for n, item in enumerate(items)}
+
+    def _draw_mesh(self, item, uniforms):
         program = self.mesh_program
-        M = item.model
+        model, normal, keeps_winding = uniforms
         # Culling back faces is right only where the matrix keeps the winding (det > 0).
-        if np.linalg.det(M[:3, :3]) > 0.0:
+        if keeps_winding:
             self.ctx.enable(moderngl.CULL_FACE)
         else:
             self.ctx.disable(moderngl.CULL_FACE)
-        set_matrix(program, "u_model", M)
-        set_matrix(program, "u_normal_matrix", normal_matrix(M))
+        program["u_model"].write(model)
+        program["u_normal_matrix"].write(normal)
         program["u_color"].value = item.color
         program["u_unlit"].value = item.unlit
         self._meshes.get((item.mesh, tuple(item.mesh_args))).vao.render(moderngl.TRIANGLES)
@@ -273,27 +304,36 @@ class SceneRenderer:
         program["u_color"].value = line.color
         self._line_vao.render(moderngl.LINES, vertices=len(segments))
 
-    def _draw_label(self, label, V, P, viewport):
+    def _draw_labels(self, labels, V, P, viewport):
+        """Each label's text at its point's pixel (points projected in one batch), unless behind the camera."""
+        if not labels:
+            return
         _, _, w, h = viewport
-        clip = P @ V @ np.append(label.position, 1.0)
-        if clip[3] <= 0.0:
-            return  # behind the camera
-        px, py = cam.project_to_pixels(label.position, V, P, w, h)  # from the top-left
-        dx, dy = label.offset
-        if label.away_from is not None:
-            px, py = self._beyond(label, (px, py), cam.project_to_pixels(label.away_from, V, P, w, h))
-        self._draw_text(label, px + dx, h - (py + dy), viewport)
+        # Every position, then every away_from point (a label without one repeats its position).
+        points = np.array([label.position for label in labels]
+                          + [label.position if label.away_from is None else label.away_from for label in labels],
+                          dtype=np.float64)
+        in_front = (points[:len(labels)] @ (P @ V)[3, :3] + (P @ V)[3, 3]) > 0.0  # clip w > 0
+        pixels = cam.project_to_pixels(points, V, P, w, h).tolist()  # from the top-left
+        for n, label in enumerate(labels):
+            if not in_front[n]:
+                continue  # behind the camera
+            px, py = pixels[n]
+            if label.away_from is not None:
+                px, py = self._beyond(label, (px, py), pixels[len(labels) + n])
+            dx, dy = label.offset
+            self._draw_text(label, px + dx, h - (py + dy), viewport)
 
     def _beyond(self, label, anchor, start):
         """Where ``label``'s anchor goes so that its box lies just beyond ``anchor``, seen from ``start``."""
-        direction = np.subtract(anchor, start)
-        length = np.hypot(*direction)
+        dx, dy = anchor[0] - start[0], anchor[1] - start[1]
+        length = math.hypot(dx, dy)
         if length < 1e-6:
             return anchor
-        ux, uy = direction / length
+        ux, uy = dx / length, dy / length
         tw, th = self._texts.get((label.text, max(int(round(label.size)), 6))).size
         half_w, half_h = tw / 2.0 + max(2, int(th * 0.15)), th / 2.0 + 2
-        reach = min(half_w / abs(ux) if ux else np.inf, half_h / abs(uy) if uy else np.inf) + 3.0
+        reach = min(half_w / abs(ux) if ux else math.inf, half_h / abs(uy) if uy else math.inf) + 3.0
         shift = {"left": -tw / 2.0, "center": 0.0, "right": tw / 2.0}[label.align]  # the box's centre, then
         return anchor[0] + reach * ux + shift, anchor[1] + reach * uy
 
@@ -349,17 +389,18 @@ class SceneRenderer:
     def _band_height(self, rows):
         return sum(self._texts.get((line, px)).size[1] for line, px, _ in rows) + 2 * _CAPTION_MARGIN
 
-    def _draw_caption(self, caption, rows, width, height):
-        """The caption's band across the bottom of the whole frame, its lines from the top down."""
+    def _draw_caption(self, caption, rows, frame):
+        """The caption's band across the bottom of the whole ``frame`` (x, y, w, h), its lines from the top down."""
         ctx = self.ctx
-        ctx.viewport = (0, 0, width, height)
+        x0, y0, width, height = frame
+        ctx.viewport = frame
         ctx.disable(moderngl.DEPTH_TEST)
         ctx.enable(moderngl.BLEND)
         ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
         band = self._band_height(rows)
         program = self.text_program
         program["u_viewport_size"].value = (float(width), float(height))
-        program["u_viewport_origin"].value = (0.0, 0.0)
+        program["u_viewport_origin"].value = (float(x0), float(y0))
         program["u_rect"].value = (0.0, 0.0, float(width), float(band))
         program["u_color"].value = caption.background
         program["u_use_mask"].value = 0
@@ -368,7 +409,7 @@ class SceneRenderer:
         for line, px, color in rows:
             if line:
                 label = sd.Label(line, (0.0, 0.0, 0.0), color, px)
-                self._draw_text(label, 2 * _CAPTION_MARGIN, top, (0, 0, width, height), from_top=True)
+                self._draw_text(label, 2 * _CAPTION_MARGIN, top, frame, from_top=True)
             top -= self._texts.get((line, px)).size[1]
         ctx.disable(moderngl.BLEND)
 

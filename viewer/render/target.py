@@ -1,19 +1,17 @@
-"""An offscreen render target, the one read-back helper, and presenting it on screen.
+"""An offscreen render target, the one read-back helper, and copying it to the window.
 
 Three known pitfalls live here, in one place: offscreen contexts have no
 default framebuffer (so we make one); a multisampled buffer must be resolved
 before it is read (reading it directly returns garbage with only a silent GL
 error); and ``fbo.read`` returns rows bottom-up (so we flip them).
 
-The window draws its scene through one of these too (see :meth:`present`),
-so the window and a headless snapshot resolve their anti-aliasing the same
-way and show the same pixels.
+The window draws its anti-aliased scene through one of these too (see
+:meth:`OffscreenTarget.copy_to`), so the window and a headless snapshot
+resolve their anti-aliasing the same way and show the same pixels.
 """
 
 import moderngl
 import numpy as np
-
-from .shaders import load_program
 
 
 def read_rgb(framebuffer):
@@ -49,7 +47,7 @@ class OffscreenTarget:
     """A colour + depth framebuffer of ``size = (width, height)``, MSAA if asked.
 
     Render into :attr:`framebuffer`; :meth:`read_rgb` returns the picture and
-    :meth:`present` copies it into a region of another framebuffer.
+    :meth:`copy_to` copies it into another framebuffer.
     ``samples`` is clamped to what the driver offers (``ctx.max_samples``).
     """
 
@@ -62,7 +60,6 @@ class OffscreenTarget:
         self.samples = max(0, min(int(samples), ctx.max_samples))
         if self.samples == 1:
             self.samples = 0
-        self._present = None
         made = []
 
         def make(obj):
@@ -70,14 +67,15 @@ class OffscreenTarget:
             return obj
         try:
             self.texture = make(ctx.texture(self.size, 4))  # the resolved picture
-            self._resolved = make(ctx.framebuffer(color_attachments=[self.texture],
-                                                  depth_attachment=make(ctx.depth_renderbuffer(self.size))))
+            # Colour only: copying a depth buffer along (into the window's, of another format) doubles a blit.
+            self._color = make(ctx.framebuffer(color_attachments=[self.texture]))
             if self.samples:
                 self.framebuffer = make(ctx.framebuffer(
                     color_attachments=[make(ctx.renderbuffer(self.size, components=4, samples=self.samples))],
                     depth_attachment=make(ctx.depth_renderbuffer(self.size, samples=self.samples))))
             else:
-                self.framebuffer = self._resolved
+                self.framebuffer = make(ctx.framebuffer(color_attachments=[self.texture],
+                                                        depth_attachment=make(ctx.depth_renderbuffer(self.size))))
         except (moderngl.Error, MemoryError) as exc:
             for obj in made[::-1]:
                 obj.release()
@@ -86,39 +84,47 @@ class OffscreenTarget:
             raise FrameTooLarge(f"the GL driver cannot allocate a {self.size[0]}x{self.size[1]} frame{sampled} "
                                 f"(about {megabytes:,.0f} MB): {exc or type(exc).__name__}") from None
 
-    def resolve(self):
-        """Average the samples into :attr:`texture` (nothing to do without MSAA)."""
-        if self.framebuffer is not self._resolved:
-            self.ctx.copy_framebuffer(self._resolved, self.framebuffer)
+    def resolve(self, region=None):
+        """Average the samples into :attr:`texture` (nothing to do without MSAA).
+
+        ``region = (x, y, w, h)``: only there (a scissored blit), e.g. the
+        window's scene beside the panels: resolving is the expensive part.
+        """
+        if self.samples:
+            self._blit(self._color, self.framebuffer, region)
 
     def read_rgb(self):
         """The rendered picture as an (H, W, 3) uint8 array, top row first."""
         self.resolve()
-        return read_rgb(self._resolved)
+        return read_rgb(self._color)
 
-    def present(self, framebuffer, origin=(0, 0)):
-        """Copy the picture, pixel for pixel, into ``framebuffer`` with its corner at ``origin``."""
-        self.resolve()
-        if self._present is None:
-            program = load_program(self.ctx, "present_texture")
-            self._present = (program, self.ctx.vertex_array(program, []))
-        program, vao = self._present
-        framebuffer.use()
-        self.ctx.viewport = (*origin, *self.size)
-        program["u_origin"].value = tuple(int(v) for v in origin)
-        self.texture.use(0)
-        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
-        vao.render(moderngl.TRIANGLES, vertices=3)
+    def copy_to(self, framebuffer, region=None):
+        """Copy the picture as last resolved (:meth:`resolve`), pixel for pixel, into ``framebuffer``.
+
+        A blit (glBlitFramebuffer) from the lower-left corners, only inside
+        ``region`` if given: on a software renderer a memory copy, where a
+        textured quad would sample every pixel.  It does not resolve again:
+        a picture that did not change is copied many times.
+        """
+        self._blit(framebuffer, self._color, region)
+
+    def _blit(self, destination, source, region):
+        # The scissor test is the one per-fragment test that applies to a blit: it limits it to the region.
+        destination.use()
+        self.ctx.scissor = region
+        try:
+            self.ctx.copy_framebuffer(destination, source)
+        finally:
+            self.ctx.scissor = None
 
     def release(self):
         # moderngl re-binds the framebuffer it believes is current; if that were
         # one of ours, the next bind would name a deleted object (GL_INVALID_OPERATION).
-        if self.ctx.fbo in (self.framebuffer, self._resolved):
+        if self.ctx.fbo in (self.framebuffer, self._color):
             (self.ctx.screen or self.ctx.detect_framebuffer(0)).use()
-        if self._present:
-            for obj in self._present[::-1]:
-                obj.release()
-        for fbo in {self.framebuffer, self._resolved}:
-            for attachment in (*fbo.color_attachments, fbo.depth_attachment):
-                attachment.release()
+        attachments = {self.texture}
+        for fbo in (self.framebuffer, self._color):
+            attachments |= {a for a in (*fbo.color_attachments, fbo.depth_attachment) if a is not None}
             fbo.release()
+        for attachment in attachments:
+            attachment.release()

@@ -6,13 +6,18 @@ ProgrammablePipelineRenderer headless); both call :func:`create_imgui`,
 panels is the window's picture, pixel for pixel.
 """
 
+import time
+
 from imgui_bundle import imgui, implot
 
+from ..antialiasing import effective_policy, is_software_renderer
 from ..render import OffscreenTarget
 from .panels import draw_panels
 from .style import apply_style
 
 BASE_FONT_SIZE = 17.0
+PANEL_GAP_COLOR = (0.5, 0.5, 0.5, 1.0)  # the window behind the panels, where no panel is
+SETTLE_SECONDS = 0.15  # "when still": how long the picture must rest before its anti-aliased frame
 
 
 def create_imgui(display):
@@ -69,41 +74,113 @@ def scene_viewport(ui, framebuffer_size, display_size, panels=True):
 class WindowFrame:
     """Composes one window frame: the scene right of the panel column, then the panels.
 
-    The scene is rendered offscreen (anti-aliased with MSAA), resolved and
-    copied into its viewport; the panels are drawn on top without MSAA (imgui
-    smooths its own shapes and text).  The window's own framebuffer needs no
-    multisampling, which on software rendering costs more than the whole
-    scene.
+    How the scene gets there follows the anti-aliasing policy
+    (viewer.antialiasing):
+
+    * drawn into an offscreen target of the window's size (with MSAA if it
+      has samples), resolved there and copied into the window (a blit).  The
+      target is kept: while the picture does not change, it is copied again
+      and not drawn again ("kept");
+    * drawn straight into the window without MSAA ("direct"), when the
+      picture moves under the "when still" policy, or has no samples at all.
+      Under "when still", once the picture has not changed for
+      :data:`SETTLE_SECONDS`, it is drawn once into the target with MSAA
+      and kept from then on.  (Waiting a moment, not one frame, keeps a
+      slow drag, whose frames do not all move, from paying for MSAA between
+      its steps; :meth:`settle_in` tells the window when to draw that frame.)
+
+    The picture has not changed when the session hands out the same scene
+    description (``Session.scene`` keeps it while the state is the same) for
+    the same viewport and samples.  The panels are drawn on top without MSAA
+    (imgui smooths its own shapes and text), so the window's framebuffer
+    needs no multisampling.  ``interactive=False`` (headless pictures): the
+    full MSAA on every frame.  ``clock``: seconds, for tests.
     """
 
-    def __init__(self, ctx, renderer):
+    def __init__(self, ctx, renderer, interactive=True, clock=time.perf_counter):
         self.ctx = ctx
         self.renderer = renderer  # a viewer.render.SceneRenderer
+        self.software = is_software_renderer(ctx.info.get("GL_RENDERER", ""))
+        self.interactive = interactive
+        self.clock = clock
         self._target = None
+        self._shown = None       # (scene, viewport, samples) the target holds, resolved
+        self._last = None        # (scene, viewport, samples) of the last frame, however it was drawn
+        self._changed_at = None  # clock time of the last frame whose picture changed
+        #: how the last frame's scene was drawn: "direct", "msaa" or "plain" (into the target, with or
+        #: without samples) or "kept" (the target copied again); tests and benchmarks read it
+        self.last_path = None
+
+    def policy(self, display):
+        """"every frame" or "when still" for the state's ``display`` on this renderer."""
+        if not self.interactive:
+            return "every frame"
+        return effective_policy(display.antialiasing, self.software)
+
+    def settle_in(self, display):
+        """Seconds until the still, anti-aliased frame is due (0: now), or None when none is waited for."""
+        if self.last_path != "direct" or not display.msaa_samples or self.policy(display) != "when still":
+            return None
+        return max(0.0, SETTLE_SECONDS - (self.clock() - self._changed_at))
+
+    def draw(self, ui, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer):
+        """Draw into ``framebuffer``; returns the scene viewport (x, y, w, h)."""
+        viewport = scene_viewport(ui, framebuffer_size, display_size)
+        display = ui.state.display
+        picture = (ui.session.scene(), viewport, display.msaa_samples)
+        now = self.clock()
+        moved = self._last is None or not self._same(self._last, picture)
+        if moved:
+            self._changed_at = now
+        self._last = picture
+        if not display.msaa_samples:
+            still = not moved  # drawn once more into the target, then kept
+        elif self.policy(display) == "when still":
+            still = now - self._changed_at >= SETTLE_SECONDS
+        else:
+            still = True
+        full = (0, 0, *framebuffer_size)
+        framebuffer.use()
+        self.ctx.viewport = full
+        if viewport[0] > 0:  # the strip left of the scene, under the panels
+            framebuffer.clear(*PANEL_GAP_COLOR, viewport=(0, 0, viewport[0], full[3]))
+        if still:
+            self._draw_through_target(picture, framebuffer, framebuffer_size)
+        else:
+            self.renderer.render(picture[0], framebuffer, viewport)  # it clears its viewport itself
+            self.last_path = "direct"
+        framebuffer.use()
+        self.ctx.viewport = full
+        imgui_renderer.render(draw_data)
+        return viewport
+
+    @staticmethod
+    def _same(a, b):
+        return a[0] is b[0] and a[1:] == b[1:]
+
+    def _draw_through_target(self, picture, framebuffer, framebuffer_size):
+        scene, viewport, samples = picture
+        target = self._scene_target(framebuffer_size, samples)  # the window's size: no offsets to copy with
+        if self._shown is None or not self._same(self._shown, picture):
+            self.renderer.render(scene, target.framebuffer, viewport)
+            target.resolve(viewport)
+            self._shown = picture
+            self.last_path = "msaa" if target.samples else "plain"
+        else:
+            self.last_path = "kept"
+        target.copy_to(framebuffer, viewport)
 
     def _scene_target(self, size, samples):
         target = self._target
         if target is None or target.size != tuple(size) or target.samples != min(samples, self.ctx.max_samples):
             if target is not None:
                 target.release()
+            self._shown = None
             target = self._target = OffscreenTarget(self.ctx, size, samples)
         return target
-
-    def draw(self, ui, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer):
-        """Draw into ``framebuffer``; returns the scene viewport (x, y, w, h)."""
-        x, y, w, h = scene_viewport(ui, framebuffer_size, display_size)
-        target = self._scene_target((w, h), ui.state.display.msaa_samples)
-        self.renderer.render(ui.session.scene(), target.framebuffer)
-        framebuffer.use()
-        self.ctx.viewport = (0, 0, *framebuffer_size)
-        framebuffer.clear(0.5, 0.5, 0.5, 1.0)
-        target.present(framebuffer, (x, y))
-        framebuffer.use()
-        self.ctx.viewport = (0, 0, *framebuffer_size)
-        imgui_renderer.render(draw_data)
-        return x, y, w, h
 
     def release(self):
         if self._target is not None:
             self._target.release()
             self._target = None
+        self._shown = self._last = None

@@ -19,7 +19,8 @@ from imgui_bundle import imgui
 
 from .. import gl_platform, keys, modes
 from ..session import Session
-from ..state import UI_SCALE_RANGE
+from ..antialiasing import ANTIALIASING_CHOICES
+from ..state import MSAA_CHOICES, UI_SCALE_RANGE
 from .style import GRAY, RED, same_line_if_fits, wrapped
 
 PANEL_WIDTH = 460.0        # at UI scale 1, in a window wide enough
@@ -61,6 +62,7 @@ class UIContext:
     drafts: dict = field(default_factory=dict)  # rows being typed, not yet committed (viewer.ui.rows)
     overlay_rects: list = field(default_factory=list)  # (x, y, w, h) of the windows over the scene, last frame
     frames_drawn: int = 0          # draw_panels calls: a row's draft is dropped when its row was not drawn
+    antialiasing_auto: str = "every frame"  # what display.antialiasing "auto" means here (the window sets it)
 
     @property
     def state(self):
@@ -155,6 +157,29 @@ def view_panel(ui):
     moved, scale = imgui.slider_float("text size", display.ui_scale, *UI_SCALE_RANGE, "%.2fx")
     if moved:
         display.ui_scale = float(scale)
+    antialiasing_row(ui)
+
+
+def antialiasing_row(ui):
+    """MSAA samples and when they are used (viewer.antialiasing); "auto" names what it chose here."""
+    display = ui.state.display
+    samples = list(MSAA_CHOICES)
+    labels = ["off" if n == 0 else f"{n}x" for n in samples]
+    index = samples.index(display.msaa_samples) if display.msaa_samples in samples else 0
+    changed, index = imgui.combo("anti-aliasing", index, labels)
+    if changed:
+        display.msaa_samples = samples[index]
+    if display.msaa_samples:
+        choices = list(ANTIALIASING_CHOICES)
+        chosen = ui.antialiasing_auto  # what "auto" means on this renderer (the host says; headless: every frame)
+        names = [f"auto ({chosen})" if c == "auto" else c for c in choices]
+        index = choices.index(display.antialiasing) if display.antialiasing in choices else 0
+        changed, index = imgui.combo("smooth edges", index, names)
+        if changed:
+            display.antialiasing = choices[index]
+        if imgui.is_item_hovered():
+            imgui.set_tooltip("when still: frames that move skip anti-aliasing (fast on software OpenGL); the "
+                              "still picture is always smooth. auto: when still on software OpenGL, else every frame")
 
 
 def classroom_panel(ui):
