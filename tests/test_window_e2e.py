@@ -27,7 +27,9 @@ import window_driver as wd
 from subprocess_env import viewer_env
 from viewer import orbit
 from viewer import rotations as rot
-from viewer.state import Camera, ViewerState, load_state, save_state
+from viewer.antialiasing import is_software_renderer
+from viewer.session import session_at
+from viewer.state import Camera, ViewerState, load_state, save_state, state_from_dict
 from viewer.modes.explore import ExploreSettings
 
 ANGLE_TOL = 1e-3      # degrees: the View panel's sliders hand the camera back as float32
@@ -474,7 +476,7 @@ SAMPLE_SECONDS = 5.0
 MAX_GROWTH_KB = 5 * 1024
 
 
-def test_soak_animation_for_25_seconds_without_memory_growth(xserver, tmp_path):
+def test_soak_animation_for_25_seconds_without_memory_growth(xserver, tmp_path, headless):
     with running_viewer(xserver, tmp_path) as viewer:
         s0 = move_pointer_to_view(viewer, viewer.status())
         viewer.key("space")
@@ -483,6 +485,7 @@ def test_soak_animation_for_25_seconds_without_memory_growth(xserver, tmp_path):
                           what="space to start the animation")
         started = time.monotonic()
         samples = []  # (seconds, frame, roll, rss kB, the session's clock)
+        drawn = []    # how each sampled frame's scene was drawn
         next_sample = 0.0
         while True:
             elapsed = time.monotonic() - started
@@ -490,6 +493,7 @@ def test_soak_animation_for_25_seconds_without_memory_growth(xserver, tmp_path):
                 s = viewer.status()
                 assert viewer.proc.poll() is None, f"the viewer died during the soak:\n{viewer.stderr()}"
                 samples.append((s["seconds_since_start"], s["frame"], s["euler_deg"][2], viewer.rss_kb(), s["time"]))
+                drawn.append(s["scene_drawn"])
                 assert s["frame_error"] == "", (
                     f"a frame failed at {elapsed:.0f} s: {' '.join(s['frame_error'].split())[:200]}")
                 next_sample += SAMPLE_SECONDS
@@ -497,7 +501,22 @@ def test_soak_animation_for_25_seconds_without_memory_growth(xserver, tmp_path):
                     break
             time.sleep(0.1)
         last = viewer.status()
+        # Software GL (llvmpipe here): "auto" anti-aliases the still picture only. While the animation
+        # plays, frames go straight to the window without MSAA; paused, one MSAA frame is kept.
+        assert is_software_renderer(last["gl_renderer"]) and last["antialiasing"] == "when still", last["gl_renderer"]
+        assert set(drawn) == {"direct"}, drawn
+        viewer.key("space")
+        settled = viewer.wait_until(lambda s: s["scene_drawn"] == "kept", after=last["frame"],
+                                    what="the paused picture to settle with anti-aliasing")
+        shown = wd.scene_crop(viewer.capture(), settled).astype(int)
         viewer.assert_clean_exit()
+    # The settled window is the headless picture of its state with MSAA, not the one without.
+    paused = state_from_dict(settled["state"])
+    size = (shown.shape[1], shown.shape[0])
+    smooth, plain = (headless.render_scene(session_at(paused, 0.0).scene(), size, samples).astype(int)
+                     for samples in (4, 0))
+    off_smooth, off_plain = (np.count_nonzero(np.abs(shown - image).max(axis=2) > 8) for image in (smooth, plain))
+    assert off_smooth < 0.2 * off_plain and off_smooth < 200, (off_smooth, off_plain)
 
     table = "\n".join(f"  {t - samples[0][0]:5.1f} s  clock {c - samples[0][4]:5.1f} s  frame {f:6d}  "
                       f"roll {r:8.2f}  RSS {kb / 1024:7.1f} MB" for t, f, r, kb, c in samples)

@@ -337,7 +337,7 @@ class ViewerWindow:
         self.session.scene()  # the scene description (kept while the state does not change): Python, no GL
         self._python_done = time.perf_counter()
         self.viewport = self.window_frame.draw(self.ui, self.ctx.screen, framebuffer_size, display_size,
-                                               draw_data, self.imgui_renderer)
+                                               draw_data, self.imgui_renderer, picture_taken=self._screenshot_pending)
 
     def _write_status(self):
         import json

@@ -64,15 +64,18 @@ def conventions(order, intrinsic):
     return lines
 
 
-def misreadings(R, order, intrinsic, angles_deg=None):
+def misreadings(R, order, intrinsic, angles_deg=None, quat=None):
     """What the same numbers would be if handed to another library as they are: lines with the angle by which
-    each misreading misses R (the usual conventions mix-ups)."""
+    each misreading misses R (the usual conventions mix-ups).  ``quat``: R's quaternion, if known already."""
     R = rot.check_rotation_matrix(R, "the orientation")
     if angles_deg is None:
         angles_deg = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
     angles = np.radians(np.asarray(angles_deg, dtype=float))
-    q = rot.matrix_to_quat(R)
-    missed = lambda M: float(np.degrees(rot.geodesic_angle(R, M)))
+    q = rot.matrix_to_quat(R) if quat is None else np.asarray(quat, dtype=float)
+    misread = np.stack([rot.euler_to_matrix(angles, order, intrinsic=not intrinsic),
+                        rot.quat_to_matrix(np.roll(q, 1)),  # their (x, y, z, w) = our four numbers
+                        np.asarray(R).T])
+    off = np.degrees(rot.geodesic_angle(R, misread))  # the three in one call: this runs every frame
     other = "extrinsic" if intrinsic else "intrinsic"
     seq = order.lower() if intrinsic else order  # the other letter case in scipy
     # Blender's Euler modes are extrinsic, three.js's intrinsic (both Tait-Bryan only, angles placed per
@@ -83,12 +86,11 @@ def misreadings(R, order, intrinsic, angles_deg=None):
         library = (f", Blender's Euler mode {order!r}" if intrinsic else f", three.js order {order!r}") + \
             " with the angles placed per axis"
     lines = [
-        f"The same angles read {other} (scipy '{seq}'{library}): "
-        f"{missed(rot.euler_to_matrix(angles, order, intrinsic=not intrinsic)):.1f} deg off.",
+        f"The same angles read {other} (scipy '{seq}'{library}): {off[0]:.1f} deg off.",
         f"Our quaternion (w, x, y, z) read as (x, y, z, w) (scipy's from_quat, three.js's Quaternion): "
-        f"{missed(rot.quat_to_matrix(np.roll(q, 1))):.1f} deg off.",  # their (x, y, z, w) = our four numbers
+        f"{off[1]:.1f} deg off.",
         f"The matrix read as row vectors (v' = v R, or a column-major array read row by row): "
-        f"{missed(np.asarray(R).T):.1f} deg off (the inverse rotation).",
+        f"{off[2]:.1f} deg off (the inverse rotation).",
     ]
     return lines
 
@@ -113,13 +115,14 @@ def code_for(state, euler_deg, target):
     return snippets(state.orientation, euler.order, euler.intrinsic, [float(a) for a in euler_deg])[target]
 
 
-def snippets(R, order="ZYX", intrinsic=True, angles_deg=None):
-    """{target: code that rebuilds R in that library}; Euler angles in ``order`` (given, or from R)."""
+def snippets(R, order="ZYX", intrinsic=True, angles_deg=None, quat=None):
+    """{target: code that rebuilds R in that library}; Euler angles in ``order`` (given, or from R);
+    ``quat``: R's quaternion (either sign), if known already."""
     R = rot.check_rotation_matrix(R, "the orientation")
     if angles_deg is None:
         angles_deg = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
     a = [float(v) for v in angles_deg]
-    w, x, y, z = (float(v) for v in rot.matrix_to_quat(R))
+    w, x, y, z = (float(v) for v in (rot.matrix_to_quat(R) if quat is None else quat))
     proper = order[0] == order[2]
     kind = "intrinsic" if intrinsic else "extrinsic"
     in_order, in_angles = as_intrinsic(order, a, intrinsic)

@@ -10,11 +10,12 @@ from .style import GRAY, ORANGE, wrapped
 
 
 @lru_cache(maxsize=8)
-def _texts(matrix_bytes, order, intrinsic, angles, target):
-    """(statements, misreadings, code): made once per orientation, not every frame."""
+def _texts(matrix_bytes, order, intrinsic, angles, quat, target):
+    """(statements, misreadings, code): made once per orientation, not every frame (the quaternion: the
+    panels' own, of either sign, so that the code shows the numbers the quaternion panel shows)."""
     R = np.frombuffer(matrix_bytes).reshape(3, 3)
-    return (conventions.conventions(order, intrinsic), conventions.misreadings(R, order, intrinsic, angles),
-            conventions.snippets(R, order, intrinsic, angles)[target])
+    return (conventions.conventions(order, intrinsic), conventions.misreadings(R, order, intrinsic, angles, quat),
+            conventions.snippets(R, order, intrinsic, angles, quat)[target])
 
 
 def conventions_panel(ui):
@@ -23,7 +24,7 @@ def conventions_panel(ui):
     index = targets.index(ui.code_target) if ui.code_target in targets else 0
     statements, misreadings, code = _texts(
         np.ascontiguousarray(ui.state.orientation, dtype=float).tobytes(), euler.order, euler.intrinsic,
-        tuple(float(a) for a in ui.sync.euler_deg), targets[index])
+        tuple(float(a) for a in ui.sync.euler_deg), tuple(float(v) for v in ui.sync.readout.quat), targets[index])
     for line in statements:
         wrapped(GRAY, line)
     for line in misreadings:

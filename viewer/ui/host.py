@@ -123,8 +123,11 @@ class WindowFrame:
             return None
         return max(0.0, SETTLE_SECONDS - (self.clock() - self._changed_at))
 
-    def draw(self, ui, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer):
-        """Draw into ``framebuffer``; returns the scene viewport (x, y, w, h)."""
+    def draw(self, ui, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer, picture_taken=False):
+        """Draw into ``framebuffer``; returns the scene viewport (x, y, w, h).
+
+        ``picture_taken``: this frame is saved (a screenshot): anti-aliased whatever the policy.
+        """
         viewport = scene_viewport(ui, framebuffer_size, display_size)
         display = ui.state.display
         picture = (ui.session.scene(), viewport, display.msaa_samples)
@@ -135,6 +138,8 @@ class WindowFrame:
         self._last = picture
         if not display.msaa_samples:
             still = not moved  # drawn once more into the target, then kept
+        elif picture_taken:
+            still = True
         elif self.policy(display) == "when still":
             still = now - self._changed_at >= SETTLE_SECONDS
         else:

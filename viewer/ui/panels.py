@@ -174,7 +174,7 @@ def antialiasing_row(ui):
         chosen = ui.antialiasing_auto  # what "auto" means on this renderer (the host says; headless: every frame)
         names = [f"auto ({chosen})" if c == "auto" else c for c in choices]
         index = choices.index(display.antialiasing) if display.antialiasing in choices else 0
-        changed, index = imgui.combo("smooth edges", index, names)
+        changed, index = imgui.combo("smooth when", index, names)
         if changed:
             display.antialiasing = choices[index]
         if imgui.is_item_hovered():
