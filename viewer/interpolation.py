@@ -24,60 +24,69 @@ from . import rotations as rot
 METHODS = ("slerp", "nlerp", "quat_lerp", "matrix_lerp", "euler_lerp", "rotvec_lerp")
 
 
-def _quaternions(R0, R1, shortest):
-    q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
-    if not shortest:
-        return q0, q1
-    return q0, np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
-
-
-def _slerp(R0, R1, t, shortest):
-    """R0 Rot(u, t theta), or the long way R0 Rot(u, t (theta - 2 pi)).
-
-    u and theta come from the relative quaternion r = q0* q1 (q1 flipped so
-    that q0 . q1 >= 0, as for the other quaternion methods, so that at an
-    exact half-turn slerp and nlerp turn the same way).  Equal ends have no
-    relative axis: the long way is then a full turn about x.
-    """
-    q0, q1 = _quaternions(R0, R1, shortest=True)
-    r = rot.quat_multiply(rot.quat_conjugate(q0), q1)
-    sin_half = np.linalg.norm(r[..., 1:], axis=-1)
-    theta = 2.0 * np.arctan2(sin_half, r[..., 0])
-    axis = np.where(sin_half[..., None] > 0, r[..., 1:] / np.where(sin_half > 0, sin_half, 1.0)[..., None],
-                    np.array([1.0, 0.0, 0.0]))
-    angle = t * (theta if shortest else theta - 2.0 * np.pi)
-    axis = np.broadcast_to(axis, np.shape(angle) + (3,))
-    return R0 @ rot.axis_angle_to_matrix(axis, angle)
-
-
 def interpolate(method, R0, R1, t, *, order="ZYX", intrinsic=True, shortest=True):
     """The (..., 3, 3) matrix of ``method`` between rotations R0 and R1 at ``t`` (broadcast over t).
 
     ``t`` = 0 gives R0 and ``t`` = 1 gives R1 for every method.  ``order`` and
     ``intrinsic`` are the Euler convention of ``euler_lerp``.
     """
-    if method not in METHODS:
-        raise ValueError(f"unknown interpolation method {method!r}; use one of {', '.join(METHODS)}")
-    R0, R1 = rot.check_rotation_matrix(R0, "R0"), rot.check_rotation_matrix(R1, "R1")
-    t = np.asarray(t, dtype=np.float64)
-    if not np.all(np.isfinite(t)):
-        raise ValueError("t must be finite numbers (no NaN or infinity)")
-    if method == "slerp":
-        return _slerp(R0, R1, t, shortest)
-    if method == "nlerp":
-        q0, q1 = _quaternions(R0, R1, shortest)
-        return rot.quat_to_matrix(rot.quat_normalize(rot.lerp_quat(q0, q1, t, shortest=False)))
-    if method == "quat_lerp":
-        q0, q1 = _quaternions(R0, R1, shortest)
-        return rot.quat_to_matrix(rot.lerp_quat(q0, q1, t, shortest=False), normalize=False)
-    if method == "matrix_lerp":
-        return rot.lerp_matrix(R0, R1, t)
-    if method == "euler_lerp":
-        a0 = rot.matrix_to_euler(R0, order, intrinsic=intrinsic)
-        a1 = rot.matrix_to_euler(R1, order, intrinsic=intrinsic)
-        return rot.euler_to_matrix(rot.lerp_euler(a0, a1, t), order, intrinsic=intrinsic)
-    v0, v1 = rot.matrix_to_rotvec(R0), rot.matrix_to_rotvec(R1)
-    return rot.rotvec_to_matrix(rot.lerp_rotvec(v0, v1, t))
+    return Interpolation(R0, R1, order=order, intrinsic=intrinsic, shortest=shortest).at(method, t)
+
+
+class Interpolation:
+    """Two ends made ready once, for every method at any t (:meth:`at`).
+
+    What each method needs of R0 and R1 alone (their quaternions, Euler
+    angles and rotation vectors, slerp's relative axis and angle) is
+    computed here, once; a frame of the interpolation lab then pays only for
+    the part that depends on t.
+    """
+
+    def __init__(self, R0, R1, *, order="ZYX", intrinsic=True, shortest=True):
+        self.R0, self.R1 = rot.check_rotation_matrix(R0, "R0"), rot.check_rotation_matrix(R1, "R1")
+        self.order, self.intrinsic, self.shortest = order, intrinsic, shortest
+        q0, q1 = rot.matrix_to_quat(self.R0), rot.matrix_to_quat(self.R1)
+        flipped = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
+        self.q0, self.q1 = q0, (flipped if shortest else q1)  # nlerp's and quat_lerp's ends
+        # slerp: R0 Rot(u, t theta), or the long way R0 Rot(u, t (theta - 2 pi)).  u and theta come from
+        # the relative quaternion r = q0* q1 (q1 flipped so that q0 . q1 >= 0, as for the other quaternion
+        # methods, so that at an exact half-turn slerp and nlerp turn the same way).  Equal ends have no
+        # relative axis: the long way is then a full turn about x.
+        r = rot.quat_multiply(rot.quat_conjugate(q0), flipped)
+        sin_half = np.linalg.norm(r[..., 1:], axis=-1)
+        theta = 2.0 * np.arctan2(sin_half, r[..., 0])
+        self.slerp_axis = np.where(sin_half[..., None] > 0,
+                                   r[..., 1:] / np.where(sin_half > 0, sin_half, 1.0)[..., None],
+                                   np.array([1.0, 0.0, 0.0]))
+        self.relative_angle = theta  # of R0^T R1, in [0, pi]
+        self.slerp_angle = theta if shortest else theta - 2.0 * np.pi
+        self._euler = self._rotvecs = None  # made when first asked for
+
+    def at(self, method, t):
+        """The (..., 3, 3) matrix of ``method`` at ``t`` (broadcast over t)."""
+        if method not in METHODS:
+            raise ValueError(f"unknown interpolation method {method!r}; use one of {', '.join(METHODS)}")
+        t = np.asarray(t, dtype=np.float64)
+        if not np.all(np.isfinite(t)):
+            raise ValueError("t must be finite numbers (no NaN or infinity)")
+        if method == "slerp":
+            angle = t * self.slerp_angle
+            axis = np.broadcast_to(self.slerp_axis, np.shape(angle) + (3,))
+            return self.R0 @ rot.axis_angle_to_matrix(axis, angle)
+        if method == "nlerp":
+            return rot.quat_to_matrix(rot.quat_normalize(rot.lerp_quat(self.q0, self.q1, t, shortest=False)))
+        if method == "quat_lerp":
+            return rot.quat_to_matrix(rot.lerp_quat(self.q0, self.q1, t, shortest=False), normalize=False)
+        if method == "matrix_lerp":
+            return rot.lerp_matrix(self.R0, self.R1, t)
+        if method == "euler_lerp":
+            if self._euler is None:
+                self._euler = tuple(rot.matrix_to_euler(R, self.order, intrinsic=self.intrinsic)
+                                    for R in (self.R0, self.R1))
+            return rot.euler_to_matrix(rot.lerp_euler(*self._euler, t), self.order, intrinsic=self.intrinsic)
+        if self._rotvecs is None:
+            self._rotvecs = rot.matrix_to_rotvec(self.R0), rot.matrix_to_rotvec(self.R1)
+        return rot.rotvec_to_matrix(rot.lerp_rotvec(*self._rotvecs, t))
 
 
 def angular_speed(matrices, t):

@@ -107,7 +107,7 @@ def curves(start_wxyz, end_wxyz, order, intrinsic, shortest):
     tracked = parts.CUBE_SCALE * np.array(parts.CUBE_CENTERS[trailed_cube(R0, R1)])
     out = {}
     for method in interp.METHODS:
-        M = interp.interpolate(method, R0, R1, t, order=order, intrinsic=intrinsic, shortest=shortest)
+        M = prepared(start_wxyz, end_wxyz, order, intrinsic, shortest).at(method, t)
         nearest = rot.orthonormalize(M)
         orthogonality, det = rot.rotation_defects(M)
         entry = {"t": t, "matrices": M, "trail": M @ tracked, "speed": interp.angular_speed(M, t),
@@ -132,13 +132,18 @@ def trailed_cube(R0, R1):
 
 
 @lru_cache(maxsize=8)
+def prepared(start_wxyz, end_wxyz, order, intrinsic, shortest):
+    """The two ends made ready for every method (viewer.interpolation.Interpolation): once per input."""
+    R0, R1 = rot.quat_to_matrix(start_wxyz), rot.quat_to_matrix(end_wxyz)
+    return interp.Interpolation(R0, R1, order=order, intrinsic=intrinsic, shortest=shortest)
+
+
+@lru_cache(maxsize=8)
 def at_t(start_wxyz, end_wxyz, order, intrinsic, shortest, t):
     """{method: its matrix at t} and quat_lerp's |q| at t: made once per t (a paused lab costs nothing)."""
-    R0, R1 = rot.quat_to_matrix(start_wxyz), rot.quat_to_matrix(end_wxyz)
-    matrices = {m: interp.interpolate(m, R0, R1, t, order=order, intrinsic=intrinsic, shortest=shortest)
-                for m in interp.METHODS}
-    q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
-    return matrices, float(np.linalg.norm(rot.lerp_quat(q0, q1, t, shortest=shortest)))
+    ends = prepared(start_wxyz, end_wxyz, order, intrinsic, shortest)
+    matrices = {m: ends.at(m, t) for m in interp.METHODS}
+    return matrices, float(np.linalg.norm(rot.lerp_quat(ends.q0, ends.q1, t, shortest=False)))
 
 
 def session_curves(state):
@@ -166,14 +171,17 @@ def build_scene(state, t):
     """One labelled view per method shown, each with its cubes at the settings' t and its trail."""
     settings = state.mode_settings["interpolate"]
     display = state.display
-    R0, R1 = settings.ends()
+    key = (tuple(settings.start_wxyz), tuple(settings.end_wxyz), state.euler.order, state.euler.intrinsic,
+           settings.shortest)
     data = session_curves(state)
-    axis, angle = rot.matrix_to_axis_angle(R0.T @ R1)
+    ends = prepared(*key)
     camera = sd.ViewCamera.orbit(state.camera)
-    matrices, q_norm = at_t(tuple(settings.start_wxyz), tuple(settings.end_wxyz), state.euler.order,
-                            state.euler.intrinsic, settings.shortest, settings.t)
+    matrices, q_norm = at_t(*key, settings.t)
     slerp_now = matrices["slerp"]
     methods = settings.methods() or ("slerp",)
+    # slerp's axis in the world, the same in every view
+    axis_arrow = (parts.arrow(parts.frame_along(ends.R0 @ ends.slerp_axis), 1.6, 0.016, AXIS_COLOR, unlit=0.3)
+                  if ends.relative_angle > 1e-9 else [])
     views = []
     for method, viewport in zip(methods, _layout(len(methods))):
         M = matrices[method]
@@ -186,8 +194,7 @@ def build_scene(state, t):
             items += parts.lecture_cubes(slerp_model, alpha=0.22)
             items.append(sd.Polyline(data["slerp"]["trail"], (0.55, 0.55, 0.58, 0.8), width=2.0))
         items.append(sd.Polyline(data[method]["trail"], COLORS[method], width=3.0 * display.ui_scale))
-        if angle > 1e-9:
-            items += parts.arrow(parts.frame_along(R0 @ axis), 1.6, 0.016, AXIS_COLOR, unlit=0.3)
+        items += axis_arrow
         if display.show_global_axes:
             items += parts.global_axes()
         if display.show_grid:

@@ -64,9 +64,12 @@ def world_cube_centers(R):
 
 def lecture_cubes(M, alpha=1.0):
     """The lecture's four cubes carried by the 4x4 matrix M (any matrix: a rotation, a shear, ...)."""
-    return [sd.MeshItem("cube", M @ model_matrix(scale=CUBE_SCALE) @ model_matrix(translation=center),
-                        (*CUBE_COLORS[name], alpha))
-            for name, center in CUBE_CENTERS.items()]
+    return [sd.MeshItem("cube", M @ local, (*CUBE_COLORS[name], alpha)) for name, local in _CUBE_MODELS.items()]
+
+
+#: Each cube's own model matrix, glScalef(.25) then glTranslatef(center): the same for every frame.
+_CUBE_MODELS = {name: model_matrix(scale=CUBE_SCALE) @ model_matrix(translation=center)
+                for name, center in CUBE_CENTERS.items()}
 
 
 def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0.0)):
