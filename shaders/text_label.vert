@@ -1,5 +1,5 @@
 #version 330 core
-// A screen-aligned rectangle in viewport pixels, for text and the box behind it.
+// A screen-aligned rectangle in viewport pixels: a label's box (or its text alone), a caption band.
 
 uniform vec4 u_rect;              // viewport pixels: left, bottom, right, top
 uniform vec2 u_viewport_size;     // pixels

@@ -352,13 +352,15 @@ class SceneRenderer:
         program = self.text_program
         program["u_viewport_size"].value = (float(w), float(h))
         program["u_viewport_origin"].value = (float(x), float(y))
-        if label.background is not None:
+        text_rect = (left, bottom, left + tw, bottom + th)
+        if label.background is not None:  # one quad: the box, the text composed over it in the shader
             pad = max(2, int(th * 0.15))
             program["u_rect"].value = (left - pad, bottom - pad // 2, left + tw + pad, bottom + th + pad // 2)
-            program["u_color"].value = label.background
-            program["u_use_mask"].value = 0
-            self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
-        program["u_rect"].value = (left, bottom, left + tw, bottom + th)
+            program["u_box_color"].value = label.background
+        else:
+            program["u_rect"].value = text_rect
+            program["u_box_color"].value = (0.0, 0.0, 0.0, 0.0)
+        program["u_text_rect"].value = text_rect
         program["u_color"].value = label.color
         program["u_use_mask"].value = 1
         program["u_mask"].value = 0
@@ -402,7 +404,7 @@ class SceneRenderer:
         program["u_viewport_size"].value = (float(width), float(height))
         program["u_viewport_origin"].value = (float(x0), float(y0))
         program["u_rect"].value = (0.0, 0.0, float(width), float(band))
-        program["u_color"].value = caption.background
+        program["u_box_color"].value = caption.background
         program["u_use_mask"].value = 0
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
         top = band - _CAPTION_MARGIN
