@@ -68,7 +68,11 @@ def euler_near(R, previous_deg, order, intrinsic):
     factor (the third when intrinsic, the first when extrinsic) keeps its
     previous value and the other outer angle takes up the rest.
     """
-    R = rot.check_rotation_matrix(R)
+    return _euler_near(rot.check_rotation_matrix(R), previous_deg, order, intrinsic)
+
+
+def _euler_near(R, previous_deg, order, intrinsic):
+    """:func:`euler_near` of a matrix already checked to be a rotation."""
     base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
     if previous_deg is None:
         return base
@@ -94,11 +98,12 @@ def euler_near(R, previous_deg, order, intrinsic):
 
 def readout(R, order="ZYX", intrinsic=True, previous=None):
     """All representations of R; continuous with ``previous`` (a Readout) when given."""
-    R = np.array(rot.check_rotation_matrix(R), dtype=float)
+    R = np.array(rot.check_rotation_matrix(R), dtype=float)  # checked once here, for all that follows
     same_convention = previous is not None and previous.order == order and previous.intrinsic == intrinsic
-    euler = euler_near(R, previous.euler_deg if same_convention else None, order, intrinsic)
+    euler = _euler_near(R, previous.euler_deg if same_convention else None, order, intrinsic)
 
-    axis, angle = rot.matrix_to_axis_angle(R)
+    quat = rot.matrix_to_quat(R)
+    axis, angle = rot.quat_to_axis_angle(quat)  # from the quaternion: the matrix is not checked again
     angle_deg = float(np.degrees(angle))
     rotvec = axis * angle_deg
     if previous is not None and angle_deg > 1e-9 and np.dot(axis, previous.axis) < 0:
@@ -106,7 +111,6 @@ def readout(R, order="ZYX", intrinsic=True, previous=None):
     if angle_deg <= 1e-9 and previous is not None:
         axis = previous.axis  # angle 0: every axis is right; keep the one shown
 
-    quat = rot.matrix_to_quat(R)
     if previous is not None and np.dot(quat, previous.quat) < 0:
         quat = -quat
     euler = euler + 0.0  # no "-0.0" on screen
