@@ -149,7 +149,7 @@ class ViewerWindow:
         from imgui_bundle.python_backends.glfw_backend import GlfwRenderer
 
         from .render import SceneRenderer
-        from .ui.host import WindowFrame, create_imgui
+        from .ui.host import NearestSampling, WindowFrame, create_imgui
         from .ui.panels import HostActions, UIContext
 
         self.imgui = imgui
@@ -159,7 +159,10 @@ class ViewerWindow:
         create_imgui(self.state.display)
         io = imgui.get_io()
         io.config_error_recovery_enable_assert = False  # a broken panel must not stop the class
-        self.imgui_renderer = GlfwRenderer(self.window, attach_callbacks=True)
+        class ImguiRenderer(NearestSampling, GlfwRenderer):
+            """imgui-bundle's GLFW renderer, its textures sampled NEAREST."""
+
+        self.imgui_renderer = ImguiRenderer(self.window, attach_callbacks=True)
         actions = HostActions(toggle_fullscreen=self.toggle_fullscreen, screenshot=self.request_screenshot,
                               is_fullscreen=lambda: bool(self.glfw.get_window_monitor(self.window)),
                               copy_text=lambda text: self.glfw.set_clipboard_string(self.window, text),

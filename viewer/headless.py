@@ -103,7 +103,7 @@ class HeadlessRenderer:
         gl_platform.use_for_headless(platform)
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
-        from .ui.host import WindowFrame, create_imgui, destroy_imgui, draw_frame_ui
+        from .ui.host import NearestSampling, WindowFrame, create_imgui, destroy_imgui, draw_frame_ui
         from .ui.panels import UIContext
 
         ui = UIContext(session=session)
@@ -112,7 +112,10 @@ class HeadlessRenderer:
         imgui_renderer = None
         create_imgui(session.state.display)
         try:
-            imgui_renderer = ProgrammablePipelineRenderer()
+            class ImguiRenderer(NearestSampling, ProgrammablePipelineRenderer):
+                """imgui-bundle's PyOpenGL renderer, its textures sampled NEAREST."""
+
+            imgui_renderer = ImguiRenderer()
             # Windows that size themselves appear on their second frame: draw two.
             for _ in range(2):
                 draw_data = draw_frame_ui(ui, size, 1.0 / 60.0)

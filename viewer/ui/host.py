@@ -26,9 +26,32 @@ def create_imgui(display):
     implot.create_context()
     io = imgui.get_io()
     io.set_ini_filename(None)
+    io.fonts.flags |= imgui.ImFontAtlasFlags_.no_baked_lines  # lines drawn as shapes: see NearestSampling
     io.fonts.add_font_default_vector()
     imgui.get_style().font_size_base = BASE_FONT_SIZE
     apply_style(display.ui_scale, display.background)
+
+
+class NearestSampling:
+    """Mixin for imgui-bundle's PyOpenGL renderers: imgui's textures are sampled NEAREST, not LINEAR.
+
+    imgui places its glyphs on whole pixels, one texel per pixel, so both
+    give the same picture once lines are not baked into the font texture
+    (``create_imgui`` turns that off, as imgui's backends advise for point
+    sampling); a software renderer then reads one texel a pixel instead of
+    four, about a fifth of the panels' drawing time on llvmpipe.
+    """
+
+    def _update_texture(self, tex):
+        super()._update_texture(tex)
+        if tex.status == imgui.ImTextureStatus.ok and tex.tex_id:
+            import OpenGL.GL as gl  # here, not at import: viewer.gl_platform chooses PyOpenGL's platform first
+
+            last = gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_2D)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, tex.tex_id)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+            gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+            gl.glBindTexture(gl.GL_TEXTURE_2D, last)
 
 
 def destroy_imgui():
