@@ -7,6 +7,7 @@ follows time (``xang = t``, one radian per second).
 """
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 
@@ -28,21 +29,30 @@ class ExploreSettings:
 
 def build_scene(state, t):
     """The picture of ``state``: one view through the orbit camera (t plays no part here)."""
-    R = np.asarray(state.orientation, dtype=np.float64)
     display = state.display
-    items = []
-    if display.show_global_axes:
-        items += parts.global_axes(True, display.background, display.ui_scale)
-    if display.show_cubes:
-        items += parts.lecture_cubes(parts.model_matrix(R))
-    if display.show_local_axes:
-        items += parts.local_axes(R, display.background, True, display.ui_scale)
-    if state.mode_settings["explore"].show_rotation_axis:
-        items += parts.rotation_axis(R, display.background, display.ui_scale)
-    if display.show_grid:
-        items.append(parts.ground_grid(display.background))
-    view = sd.View(sd.ViewCamera.orbit(state.camera), items)
+    items = _items(np.ascontiguousarray(state.orientation, dtype=np.float64).tobytes(), display.show_global_axes,
+                   display.show_cubes, display.show_local_axes, display.show_grid, display.background,
+                   display.ui_scale, state.mode_settings["explore"].show_rotation_axis)
+    view = sd.View(sd.ViewCamera.orbit(state.camera), list(items))
     return sd.Scene([view], background=parts.BACKGROUNDS[display.background])
+
+
+@lru_cache(maxsize=4)
+def _items(matrix_bytes, global_axes, cubes, local_axes, grid, background, ui_scale, rotation_axis):
+    """The scene's items, which do not depend on the camera: made once while only the camera moves (a drag)."""
+    R = np.frombuffer(matrix_bytes).reshape(3, 3)
+    items = []
+    if global_axes:
+        items += parts.global_axes(True, background, ui_scale)
+    if cubes:
+        items += parts.lecture_cubes(parts.model_matrix(R))
+    if local_axes:
+        items += parts.local_axes(R, background, True, ui_scale)
+    if rotation_axis:
+        items += parts.rotation_axis(R, background, ui_scale)
+    if grid:
+        items.append(parts.ground_grid(background))
+    return tuple(items)
 
 
 def advance(session, dt):
