@@ -85,7 +85,7 @@ _LOCK_TOL = 1e-13
 # The fast formulas run under this: any overflow, underflow, 0/0 or x/0 stops
 # them with a FloatingPointError, and those inputs are recomputed on a scaled
 # path (``_scaled``) under np.errstate(all="ignore").  Entering it costs a few
-# microseconds a call (a block of 4096 rotations takes ~100 us).
+# microseconds a call (a block of 6144 rotations takes ~0.5 ms).
 _STRICT = {"over": "raise", "under": "raise", "invalid": "raise", "divide": "raise"}
 
 # np.frexp exponent given to zero terms, so they never decide a scale.
@@ -183,20 +183,29 @@ def _real_array(x, name):
     return a
 
 
-def _as_array(x, name, trailing=()):
+def _as_array(x, name, trailing=(), *, check_finite=True):
     """``x`` as a finite float64 array whose shape ends with ``trailing``.
 
     The one input gate: TypeError for anything but real numbers, ValueError
-    for a wrong trailing shape or NaN/infinity.
+    for a wrong trailing shape or NaN/infinity.  ``check_finite=False`` leaves
+    NaN/infinity to the caller, which must then call ``_check_finite`` itself
+    (quat_to_matrix and rotvec_to_matrix do, on the sums of squares they
+    compute anyway: a quarter or a third of the work of looking at every number).
     """
     a = _real_array(x, name)
     n = len(trailing)
     if a.ndim < n or a.shape[a.ndim - n:] != tuple(trailing):
         want = "(..., " + ", ".join(map(str, trailing)) + ")" if n else "any shape"
         raise ValueError(f"{name} must have shape {want}, got shape {a.shape}")
+    if check_finite:
+        _check_finite(a, name)
+    return a
+
+
+def _check_finite(a, name):
+    """ValueError unless every number in ``a`` is finite."""
     if not np.isfinite(a).all():
         raise ValueError(f"{name} contains NaN or infinity; only finite numbers are accepted")
-    return a
 
 
 @_public
@@ -208,7 +217,7 @@ def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
     Magnitudes: any finite R (a huge or tiny one is reported as no rotation).
     """
     R = _as_array(R, name, (3, 3))
-    error, det = _defects(R)
+    error, det = _defects_of_one(R) if R.ndim == 2 else _defects(R)
     ok = (error <= atol) & (np.abs(det - 1.0) <= atol)
     if not np.all(ok):
         ortho, det = error[~ok][0], det[~ok][0]
@@ -223,8 +232,9 @@ def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
 # half-turn: the axis sign tie-break at angle pi applies (u and -u are one rotation).
 _HALF_TURN_TOL = 1e-15
 
-# Large batches are processed this many rotations at a time (see _in_blocks).
-_BLOCK = 4096
+# Large batches are processed this many rotations at a time (see _in_blocks and
+# _blockwise); of 4096, 6144, 8192 and 12288, 6144 measured fastest (benchmarks/).
+_BLOCK = 6144
 
 
 def _in_blocks(*trailing_shapes):
@@ -266,6 +276,19 @@ def _in_blocks(*trailing_shapes):
             return outputs if isinstance(result, tuple) else outputs[0]
         return blocked
     return decorate
+
+
+def _blockwise(kernel, x, core_shape):
+    """``kernel(rows, out)`` on blocks of ``_BLOCK`` rows of ``x`` (..., k); returns (..., *core_shape).
+
+    The same blocking as ``_in_blocks``, for a kernel that writes its result
+    into ``out``, a block of the one result array: no copying afterwards.
+    """
+    result = np.empty(x.shape[:-1] + core_shape)
+    rows, out = x.reshape(-1, x.shape[-1]), result.reshape((-1,) + core_shape)
+    for start in range(0, len(rows), _BLOCK):
+        kernel(rows[start:start + _BLOCK], out[start:start + _BLOCK])
+    return result
 
 
 def _check_order(order):
@@ -655,30 +678,50 @@ def axis_angle_to_matrix(axis, angle):
 
 
 @_public
-@_in_blocks((3,))
 def rotvec_to_matrix(v):
     """exp: the rotation by angle t = |v| about v / |v|; v (..., 3) -> (..., 3, 3).
 
-    Rodrigues' formula in terms of v itself, which needs no division by t:
-    R = I + A [v]x + B [v]x^2,  A = sin(t) / t,  B = (1 - cos t) / t^2,
-    with [v]x^2 = v v^T - t^2 I.  For tiny t the Taylor series of A and B are
-    used, so the zero vector gives the identity and tiny vectors are exact
-    (no 0/0).  Magnitudes: exact from 5e-324 up; |v| beyond ~1e154 is reduced
-    modulo 2 pi first; ValueError where |v| itself exceeds the largest double.
+    Rodrigues' formula R = I + A [v]x + B [v]x^2 with A = sin(t) / t and
+    B = (1 - cos t) / t^2 is the matrix of the unit quaternion
+    (cos(t/2), sin(t/2) v / t), and so of any multiple of it, such as
+        q = (t / tan(t/2), v),
+    which needs one tangent instead of a sine and a cosine, and no division of
+    v by t.  For tiny t, t / tan(t/2) = 2 - t^2/6 + ... (Taylor) is 2, so the
+    zero vector gives the identity and a tiny v gives I + [v]x to the last digit.
+    Magnitudes: exact from 5e-324 up; |v| beyond ~1e154 is reduced modulo 2 pi
+    first; ValueError where |v| itself exceeds the largest double.
     """
-    return _rotvec_matrix(_as_array(v, "rotvec", (3,)))
+    v = _as_array(v, "rotvec", (3,), check_finite=False)  # NaN and inf: refused by _rotvec_block
+    return _rotvec_matrix(v)
 
 
 def _rotvec_matrix(v):
+    """The matrices of rotation vectors v (..., 3), a block of rows at a time."""
+    return _blockwise(_rotvec_block, v, (3, 3))
+
+
+def _rotvec_block(v, R):
+    """The matrices of the rotation vectors v (n, 3), written into R (n, 3, 3).
+
+    ValueError for NaN or infinity in v: |v|^2 is NaN or inf exactly there
+    (where it overflows instead, a FloatingPointError leads to the careful path).
+    """
     try:
         with np.errstate(**_STRICT):
-            return _rodrigues(v, np.sqrt(_dot(v, v)))
-    except FloatingPointError:  # a tiny or huge |v|: scale it, reduce t modulo 2 pi
+            rows = v.T.copy()  # x, y, z: contiguous, so numpy runs faster than on columns
+            t2 = _sum_squares_rows(rows)
+            _check_finite(t2, "rotvec")
+            t = np.sqrt(t2)
+            w = t / np.tan(0.5 * t)  # 0/0 for v = 0: the careful path
+            return _put_quat_matrix(w, rows, w * w + t2, R)
+    except FloatingPointError:  # a zero, tiny or huge |v|: scale it, reduce t modulo 2 pi
         pass
+    _check_finite(v, "rotvec")
     with np.errstate(all="ignore"):
         s, e = _scaled(v)
-        ns = np.sqrt(_dot(s, s))
-        t = np.ldexp(ns, e)
+        ns2 = _dot(s, s)
+        ns = np.sqrt(ns2)
+        t, t2 = np.ldexp(ns, e), np.ldexp(ns2, 2 * e)  # t2 as on the fast path, where it is finite
         if not np.all(np.isfinite(t)):
             raise ValueError("rotvec is too long: its length |v| exceeds the largest double "
                              "(1.8e308), so its angle is not a number")
@@ -687,34 +730,56 @@ def _rotvec_matrix(v):
             angle = np.arctan2(np.sin(t), np.cos(t))
             v = np.where(turns[..., None], s / ns[..., None] * angle[..., None], v)
             t = np.where(turns, np.abs(angle), t)
-        return _rodrigues(v, t)
+            t2 = np.where(turns, angle * angle, t2)
+        # t / tan(t/2) = 2 - t^2/6 - ... is exactly 2 for t < 1e-150, also where t/2 is
+        # subnormal and loses digits, or t = 0 (0/0).
+        w = np.where(t < 1e-150, 2.0, t / np.tan(0.5 * t))
+        _put_quat_matrix(w, v.T.copy(), w * w + t2, R)
 
 
-def _rodrigues(v, t):
-    """R = I + A [v]x + B [v]x^2 for rotation vectors v (..., 3) of length t (...)."""
-    small = t < 1e-6
-    safe_t = np.where(small, 1.0, t)
-    A = np.asarray(np.sin(safe_t) / safe_t)
-    B = np.asarray((1.0 - np.cos(safe_t)) / (safe_t * safe_t))
-    if np.any(small):  # the Taylor series there: A = 1 - t^2/6, B = 1/2 - t^2/24
-        t2 = t[small] ** 2
-        A[small], B[small] = 1.0 - t2 / 6.0, 0.5 - t2 / 24.0
-    x, y, z = v[..., 0], v[..., 1], v[..., 2]
-    Ax, Ay, Az = A * x, A * y, A * z
-    Bx, By, Bz = B * x, B * y, B * z
-    Bxy, Bxz, Byz = Bx * y, Bx * z, By * z
-    Bxx, Byy, Bzz = Bx * x, By * y, Bz * z
-    R = np.empty(v.shape[:-1] + (3, 3))
-    R[..., 0, 0] = 1.0 - (Byy + Bzz)
-    R[..., 0, 1] = Bxy - Az
-    R[..., 0, 2] = Bxz + Ay
-    R[..., 1, 0] = Bxy + Az
-    R[..., 1, 1] = 1.0 - (Bxx + Bzz)
-    R[..., 1, 2] = Byz - Ax
-    R[..., 2, 0] = Bxz - Ay
-    R[..., 2, 1] = Byz + Ax
-    R[..., 2, 2] = 1.0 - (Bxx + Byy)
-    return R
+def _sum_squares_rows(v):
+    """x^2 + y^2 + ... of the rows of v (k, n): the squared norms of the n columns."""
+    total = v[0] * v[0]
+    for row in v[1:]:
+        total += row * row
+    return total
+
+
+def _put_quat_matrix(w, v, n2, R):
+    """R = I + s w [v]x + s [v]x^2, s = 2 / |q|^2, into R (n, 3, 3) for quaternions q = (w, v).
+
+    ``w`` (n,), ``v`` rows (x, y, z) (3, n), ``n2`` = |q|^2.  In the notation
+    of ``_put_rotation``: a = s w v and S = s v v^T.
+    """
+    s = 2.0 / n2
+    vs = v * s
+    (x, y, _), (_, ys, zs) = v, vs
+    o = (x * ys, x * zs, y * zs)
+    a = v * (w * s)
+    vs *= v  # (x xs, y ys, z zs): in place, so fewer temporaries compete for the CPU cache
+    _put_rotation(a, vs, o, R)
+
+
+def _put_rotation(a, d, o, R):
+    """R = I + [a]x + S - (tr S) I, written into R (n, 3, 3).
+
+    ``a`` = (a1, a2, a3) and the symmetric S (diagonal ``d``, off-diagonal
+    ``o`` = (S12, S13, S23)) are rows (3, n).  The quaternion matrix
+    (a = s w v, S = s v v^T) and Rodrigues' (a = A v, S = B v v^T) have this form:
+    [[1 - (S22 + S33), S12 - a3,        S13 + a2       ],
+     [S12 + a3,        1 - (S11 + S33), S23 - a1       ],
+     [S13 - a2,        S23 + a1,        1 - (S11 + S22)]].
+    """
+    (a1, a2, a3), (d1, d2, d3), (s12, s13, s23) = a, d, o
+    np.subtract(1.0, d2 + d3, out=R[:, 0, 0])
+    np.subtract(s12, a3, out=R[:, 0, 1])
+    np.add(s13, a2, out=R[:, 0, 2])
+    np.add(s12, a3, out=R[:, 1, 0])
+    np.subtract(1.0, d1 + d3, out=R[:, 1, 1])
+    np.subtract(s23, a1, out=R[:, 1, 2])
+    np.subtract(s13, a2, out=R[:, 2, 0])
+    np.add(s23, a1, out=R[:, 2, 1])
+    np.subtract(1.0, d1 + d2, out=R[:, 2, 2])
 
 
 @_public
@@ -920,7 +985,6 @@ def _rotate(q, v):
 
 
 @_public
-@_in_blocks((4,))
 def quat_to_matrix(q, *, normalize=True):
     """Rotation matrix of the quaternion q = (w, x, y, z), normalised first.
 
@@ -938,42 +1002,37 @@ def quat_to_matrix(q, *, normalize=True):
     Magnitudes: any finite q from 5e-324 to 1.8e308 gives its rotation; with
     ``normalize=False``, ValueError where |q|^2 overflows.
     """
-    q = _as_quat(q)
     if not normalize:
-        return _quat_sandwich_matrix(q)
+        return _quat_sandwich_matrix(_as_quat(q))
+    q = _as_array(q, "q", (4,), check_finite=False)  # NaN and inf: refused by _quat_matrix
+    return _blockwise(_quat_matrix, q, (3, 3))
+
+
+def _quat_matrix(q, R):
+    """The rotation matrices of the quaternions q (n, 4), written into R (n, 3, 3).
+
+    ValueError for NaN or infinity in q: |q|^2 is NaN or inf exactly there
+    (where it overflows instead, a FloatingPointError leads to the careful path).
+    """
     try:
         with np.errstate(**_STRICT):
-            return _quat_matrix(q, 2.0 / _sum_squares(q))
+            rows = q.T.copy()  # w, x, y, z: contiguous, so numpy runs faster than on columns
+            n2 = _sum_squares_rows(rows)
+            _check_finite(n2, "q")
+            return _put_quat_matrix(rows[0], rows[1:], n2, R)
     except FloatingPointError:  # zero, tiny or huge |q|^2, or a tiny product
         pass
+    _check_finite(q, "q")
     with np.errstate(all="ignore"):
         s, _ = _scaled(q)  # 2^k q gives the same matrix as q, bit for bit
-        n2 = _sum_squares(s)
+        rows = s.T.copy()
+        n2 = _sum_squares_rows(rows)
         if np.any(n2 == 0):
             raise ValueError(_ZERO_QUATERNION)
-        return _quat_matrix(s, 2.0 / n2)
+        _put_quat_matrix(rows[0], rows[1:], n2, R)
 
 
-def _quat_matrix(q, s):
-    """The rotation matrix of q, with ``s = 2 / |q|^2``."""
-    w, x, y, z = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
-    xs, ys, zs = x * s, y * s, z * s
-    xx, yy, zz = x * xs, y * ys, z * zs
-    xy, xz, yz = x * ys, x * zs, y * zs
-    wx, wy, wz = w * xs, w * ys, w * zs
-    R = np.empty(q.shape[:-1] + (3, 3))
-    R[..., 0, 0] = 1 - (yy + zz)
-    R[..., 0, 1] = xy - wz
-    R[..., 0, 2] = xz + wy
-    R[..., 1, 0] = xy + wz
-    R[..., 1, 1] = 1 - (xx + zz)
-    R[..., 1, 2] = yz - wx
-    R[..., 2, 0] = xz - wy
-    R[..., 2, 1] = yz + wx
-    R[..., 2, 2] = 1 - (xx + yy)
-    return R
-
-
+@_in_blocks((4,))
 def _quat_sandwich_matrix(q):
     """The matrix of p -> q p q* for any quaternion q (..., 4), not normalised.
 
@@ -1119,6 +1178,19 @@ def _defects(R):
         s, e = _scaled(R.reshape(R.shape[:-2] + (9,)))  # det(2^e S) = 2^(3e) det(S)
         _, det = _defects_formula(s.reshape(R.shape))
         return np.where(np.isnan(error), np.inf, error), np.ldexp(det, 3 * e)
+
+
+def _defects_of_one(R):
+    """:func:`_defects` of one (3, 3) matrix, in Python floats: the same products and sums in the same
+    order as ``_defects_formula``, so the same bits, without numpy's cost per call (the window checks a
+    dozen single matrices a frame).  Where a number overflows, the numpy path takes over."""
+    (a, b, c), (d, e, f), (g, h, i) = R.tolist()
+    error = max(abs(a * a + b * b + c * c - 1.0), abs(d * d + e * e + f * f - 1.0), abs(g * g + h * h + i * i - 1.0),
+                abs(a * d + b * e + c * f), abs(a * g + b * h + c * i), abs(d * g + e * h + f * i))
+    det = a * (e * i - f * h) + b * (f * g - d * i) + c * (d * h - e * g)  # r1 . (r2 x r3)
+    if math.isfinite(error) and math.isfinite(det):
+        return np.float64(error), np.float64(det)
+    return _defects(R)
 
 
 def _defects_formula(R):
