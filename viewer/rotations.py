@@ -217,7 +217,7 @@ def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
     Magnitudes: any finite R (a huge or tiny one is reported as no rotation).
     """
     R = _as_array(R, name, (3, 3))
-    error, det = _defects_of_one(R) if R.ndim == 2 else _defects(R)
+    error, det = _defects(R)
     ok = (error <= atol) & (np.abs(det - 1.0) <= atol)
     if not np.all(ok):
         ortho, det = error[~ok][0], det[~ok][0]
@@ -1168,6 +1168,10 @@ def rotation_defects(R):
 @_in_blocks((3, 3))
 def _defects(R):
     """(max |R R^T - I|, det R) for any finite R: inf where they overflow, never NaN."""
+    if R.ndim == 2:
+        one = _defects_of_one(R)
+        if one is not None:
+            return one
     try:
         with np.errstate(over="raise", invalid="raise", under="ignore"):
             return _defects_formula(R)
@@ -1183,14 +1187,14 @@ def _defects(R):
 def _defects_of_one(R):
     """:func:`_defects` of one (3, 3) matrix, in Python floats: the same products and sums in the same
     order as ``_defects_formula``, so the same bits, without numpy's cost per call (the window checks a
-    dozen single matrices a frame).  Where a number overflows, the numpy path takes over."""
+    dozen single matrices a frame).  None where a number overflows: the numpy path takes over."""
     (a, b, c), (d, e, f), (g, h, i) = R.tolist()
     error = max(abs(a * a + b * b + c * c - 1.0), abs(d * d + e * e + f * f - 1.0), abs(g * g + h * h + i * i - 1.0),
                 abs(a * d + b * e + c * f), abs(a * g + b * h + c * i), abs(d * g + e * h + f * i))
     det = a * (e * i - f * h) + b * (f * g - d * i) + c * (d * h - e * g)  # r1 . (r2 x r3)
     if math.isfinite(error) and math.isfinite(det):
         return np.float64(error), np.float64(det)
-    return _defects(R)
+    return None
 
 
 def _defects_formula(R):
