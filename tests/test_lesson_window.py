@@ -107,7 +107,7 @@ def test_presenter_keys_step_through_and_a_broken_save_is_shown_then_fixed_at_th
 def test_a_lesson_window_opens_at_the_step_asked_for(xserver, tmp_path):
     (tmp_path / "lesson.py").write_text(LESSON, encoding="utf-8")
     with lesson_window(xserver, tmp_path, "lesson", "lesson.py", "--step", "3", "--size", "640x400",
-                       "--exit-after-frames", "4") as viewer:
+                       "--exit-after-frames", "8") as viewer:
         status = viewer.wait_until(lambda s: True, after=0, min_frames=1, what="a frame")
         assert step_of(status) == 2 and status["euler_deg"][0] == pytest.approx(30)
         assert viewer.proc.wait(30) == 0
