@@ -1,8 +1,9 @@
 """Time viewer.rotations against scipy on 10^6 random rotations, in one run.
 
-    python benchmarks/bench_rotations.py [--n 1000000] [--repeat 5]
+    python benchmarks/bench_rotations.py [--n 1000000] [--repeat 9]
 
-Prints the best-of-``repeat`` time of each conversion for both libraries and
+Prints the best-of-``repeat`` time of each conversion for both libraries (their
+runs taking turns) and
 the ratio ours / scipy (goal: <= 1.0).  scipy's numbers include building its
 ``Rotation`` object, because that is what a user of scipy has to do too.
 Not a test: run by hand and copy the table into README.md.
@@ -19,19 +20,24 @@ from scipy.spatial.transform import Rotation
 import viewer.rotations as rot
 
 
-def best_time(fn, repeat):
-    best = float("inf")
+def best_times(functions, repeat):
+    """The best of ``repeat`` runs of each function, run in turn (ours, scipy, ours, ...).
+
+    Taking turns keeps a noisy shared machine from slowing one library's runs and not the other's.
+    """
+    best = [float("inf")] * len(functions)
     for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - start)
+        for k, fn in enumerate(functions):
+            start = time.perf_counter()
+            fn()
+            best[k] = min(best[k], time.perf_counter() - start)
     return best
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=10**6)
-    parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--repeat", type=int, default=9)
     args = parser.parse_args()
 
     r0 = Rotation.random(args.n, random_state=1)
@@ -66,7 +72,7 @@ def main():
     print(f"| {'operation':<22} | {'ours (ms)':>10} | {'scipy (ms)':>10} | {'ours / scipy':>12} |")
     print(f"|{'-' * 24}|{'-' * 12}|{'-' * 12}|{'-' * 14}|")
     for name, ours, theirs in cases:
-        a, b = best_time(ours, args.repeat), best_time(theirs, args.repeat)
+        a, b = best_times((ours, theirs), args.repeat)
         print(f"| {name:<22} | {a * 1e3:>10.1f} | {b * 1e3:>10.1f} | {a / b:>12.2f} |")
 
 
