@@ -501,10 +501,12 @@ def test_soak_animation_for_25_seconds_without_memory_growth(xserver, tmp_path, 
                     break
             time.sleep(0.1)
         last = viewer.status()
-        # Software GL (llvmpipe here): "auto" anti-aliases the still picture only. While the animation
-        # plays, frames go straight to the window without MSAA; paused, one MSAA frame is kept.
-        assert is_software_renderer(last["gl_renderer"]) and last["antialiasing"] == "when still", last["gl_renderer"]
-        assert set(drawn) == {"direct"}, drawn
+        # Software GL (llvmpipe in CI): "auto" anti-aliases the still picture only. While the animation
+        # plays, frames go straight to the window without MSAA; paused, one MSAA frame is kept.  On a
+        # GPU every frame has MSAA, and a paused picture is kept too.
+        software = is_software_renderer(last["gl_renderer"])
+        assert last["antialiasing"] == ("when still" if software else "every frame"), last["gl_renderer"]
+        assert set(drawn) == ({"direct"} if software else {"msaa"}), drawn
         viewer.key("space")
         settled = viewer.wait_until(lambda s: s["scene_drawn"] == "kept", after=last["frame"],
                                     what="the paused picture to settle with anti-aliasing")
