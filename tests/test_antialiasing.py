@@ -85,7 +85,7 @@ def composer(headless):
 
 def _draw(composer):
     frame, _, window, ui = composer
-    viewport = frame.draw(ui, window.framebuffer, SIZE, SIZE, None, _NoPanels())
+    viewport = frame.draw(ui, ui.session.scene(), window.framebuffer, SIZE, SIZE, None, _NoPanels())
     return frame.last_path, viewport, window.read_rgb()
 
 
@@ -180,7 +180,7 @@ def test_headless_pictures_always_have_their_full_msaa(headless, draw):
         state.display.antialiasing = "when still"
         ui = UIContext(session=Session(state))
         assert frame.policy(state.display) == "every frame"
-        viewport = frame.draw(ui, window.framebuffer, SIZE, SIZE, None, _NoPanels())
+        viewport = frame.draw(ui, ui.session.scene(), window.framebuffer, SIZE, SIZE, None, _NoPanels())
         assert frame.last_path == "msaa"
         np.testing.assert_array_equal(_scene_pixels(window.read_rgb(), viewport),
                                       draw(ui.session.scene(), viewport[2:], samples=4))
@@ -193,7 +193,8 @@ def test_a_screenshot_frame_is_anti_aliased_even_while_the_picture_moves(compose
     frame, _, window, ui = composer
     assert _draw(composer)[0] == "direct"
     _turn(ui, 3.0)
-    viewport = frame.draw(ui, window.framebuffer, SIZE, SIZE, None, _NoPanels(), picture_taken=True)
+    viewport = frame.draw(ui, ui.session.scene(), window.framebuffer, SIZE, SIZE, None, _NoPanels(),
+                          picture_taken=True)
     assert frame.last_path == "msaa"
     np.testing.assert_array_equal(_scene_pixels(window.read_rgb(), viewport),
                                   draw(ui.session.scene(), viewport[2:], samples=4))

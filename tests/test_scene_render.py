@@ -12,7 +12,7 @@ import pytest
 
 from viewer import camera as cam
 from viewer import scene as sd
-from viewer.render.renderer import normal_matrices, normal_matrix
+from viewer.render.renderer import normal_matrices
 
 SIZE = (256, 192)
 WHITE = (1.0, 1.0, 1.0)
@@ -66,6 +66,10 @@ def signed_distance_to_hull(hull, size=SIZE):
 def red_mask(image):
     r, g, b = (image[..., c].astype(int) for c in range(3))
     return (r - np.maximum(g, b)) > 60
+
+
+def normal_matrix(M):
+    return normal_matrices(np.asarray(M, dtype=np.float64)[None])[0]
 
 
 def test_normal_matrix_is_the_inverse_transpose_up_to_scale_or_the_cofactor_matrix():

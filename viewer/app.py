@@ -337,9 +337,9 @@ class ViewerWindow:
         if min(framebuffer_size) <= 0:
             return  # minimised
         draw_data = draw_frame_ui(self.ui, display_size, dt)
-        self.session.scene()  # the scene description (kept while the state does not change): Python, no GL
+        scene = self.session.scene()  # kept while the state does not change: Python, no GL
         self._python_done = time.perf_counter()
-        self.viewport = self.window_frame.draw(self.ui, self.ctx.screen, framebuffer_size, display_size,
+        self.viewport = self.window_frame.draw(self.ui, scene, self.ctx.screen, framebuffer_size, display_size,
                                                draw_data, self.imgui_renderer, picture_taken=self._screenshot_pending)
 
     def _write_status(self):

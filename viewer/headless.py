@@ -119,7 +119,7 @@ class HeadlessRenderer:
             # Windows that size themselves appear on their second frame: draw two.
             for _ in range(2):
                 draw_data = draw_frame_ui(ui, size, 1.0 / 60.0)
-                frame.draw(ui, window.framebuffer, size, size, draw_data, imgui_renderer)
+                frame.draw(ui, session.scene(), window.framebuffer, size, size, draw_data, imgui_renderer)
             return window.read_rgb()
         finally:
             if imgui_renderer is not None:

@@ -300,11 +300,12 @@ def _check_order(order):
     return order
 
 
-def _fast_or_careful(fast, careful, overflow):
+def _fast_or_careful(fast, careful, overflow=None):
     """``fast()`` with floating-point errors raising; on one, ``careful()`` (the scaled path) instead.
 
     ValueError(``overflow``) where even the careful result is not finite: the
-    true answer is no double.
+    true answer is no double.  ``overflow=None``: the careful path's result is
+    always finite (it raises itself where it is not), so it is not looked at again.
     """
     try:
         with np.errstate(**_STRICT):
@@ -313,7 +314,7 @@ def _fast_or_careful(fast, careful, overflow):
         pass
     with np.errstate(all="ignore"):
         result = careful()
-    if not np.all(np.isfinite(result)):
+    if overflow is not None and not np.all(np.isfinite(result)):
         raise ValueError(overflow)
     return result
 
@@ -706,18 +707,16 @@ def _rotvec_block(v, R):
     ValueError for NaN or infinity in v: |v|^2 is NaN or inf exactly there
     (where it overflows instead, a FloatingPointError leads to the careful path).
     """
-    try:
-        with np.errstate(**_STRICT):
-            rows = v.T.copy()  # x, y, z: contiguous, so numpy runs faster than on columns
-            t2 = _sum_squares_rows(rows)
-            _check_finite(t2, "rotvec")
-            t = np.sqrt(t2)
-            w = t / np.tan(0.5 * t)  # 0/0 for v = 0: the careful path
-            return _put_quat_matrix(w, rows, w * w + t2, R)
-    except FloatingPointError:  # a zero, tiny or huge |v|: scale it, reduce t modulo 2 pi
-        pass
-    _check_finite(v, "rotvec")
-    with np.errstate(all="ignore"):
+    def fast():
+        rows = v.T.copy()  # x, y, z: contiguous, so numpy runs faster than on columns
+        t2 = _sum_squares_rows(rows)
+        _check_finite(t2, "rotvec")
+        t = np.sqrt(t2)
+        w = t / np.tan(0.5 * t)  # 0/0 for v = 0: the careful path
+        _put_quat_matrix(w, rows, w * w + t2, R)
+
+    def careful():  # a zero, tiny or huge |v|: scale it, reduce t modulo 2 pi
+        _check_finite(v, "rotvec")
         s, e = _scaled(v)
         ns2 = _dot(s, s)
         ns = np.sqrt(ns2)
@@ -725,16 +724,19 @@ def _rotvec_block(v, R):
         if not np.all(np.isfinite(t)):
             raise ValueError("rotvec is too long: its length |v| exceeds the largest double "
                              "(1.8e308), so its angle is not a number")
+        reduced = v
         turns = t > np.pi
         if np.any(turns):
             angle = np.arctan2(np.sin(t), np.cos(t))
-            v = np.where(turns[..., None], s / ns[..., None] * angle[..., None], v)
+            reduced = np.where(turns[..., None], s / ns[..., None] * angle[..., None], v)
             t = np.where(turns, np.abs(angle), t)
             t2 = np.where(turns, angle * angle, t2)
         # t / tan(t/2) = 2 - t^2/6 - ... is exactly 2 for t < 1e-150, also where t/2 is
         # subnormal and loses digits, or t = 0 (0/0).
         w = np.where(t < 1e-150, 2.0, t / np.tan(0.5 * t))
-        _put_quat_matrix(w, v.T.copy(), w * w + t2, R)
+        _put_quat_matrix(w, reduced.T.copy(), w * w + t2, R)
+
+    _fast_or_careful(fast, careful)
 
 
 def _sum_squares_rows(v):
@@ -1014,22 +1016,21 @@ def _quat_matrix(q, R):
     ValueError for NaN or infinity in q: |q|^2 is NaN or inf exactly there
     (where it overflows instead, a FloatingPointError leads to the careful path).
     """
-    try:
-        with np.errstate(**_STRICT):
-            rows = q.T.copy()  # w, x, y, z: contiguous, so numpy runs faster than on columns
-            n2 = _sum_squares_rows(rows)
-            _check_finite(n2, "q")
-            return _put_quat_matrix(rows[0], rows[1:], n2, R)
-    except FloatingPointError:  # zero, tiny or huge |q|^2, or a tiny product
-        pass
-    _check_finite(q, "q")
-    with np.errstate(all="ignore"):
-        s, _ = _scaled(q)  # 2^k q gives the same matrix as q, bit for bit
-        rows = s.T.copy()
+    def fast():
+        rows = q.T.copy()  # w, x, y, z: contiguous, so numpy runs faster than on columns
+        n2 = _sum_squares_rows(rows)
+        _check_finite(n2, "q")
+        _put_quat_matrix(rows[0], rows[1:], n2, R)
+
+    def careful():  # zero, tiny or huge |q|^2, or a tiny product
+        _check_finite(q, "q")
+        rows = _scaled(q)[0].T.copy()  # 2^k q gives the same matrix as q, bit for bit
         n2 = _sum_squares_rows(rows)
         if np.any(n2 == 0):
             raise ValueError(_ZERO_QUATERNION)
         _put_quat_matrix(rows[0], rows[1:], n2, R)
+
+    _fast_or_careful(fast, careful)
 
 
 @_in_blocks((4,))

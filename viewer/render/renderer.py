@@ -65,11 +65,6 @@ def normal_matrices(models):
     return np.stack([np.cross(a1, a2), np.cross(a2, a0), np.cross(a0, a1)], axis=1)
 
 
-def normal_matrix(M):
-    """:func:`normal_matrices` of one 4x4 model matrix."""
-    return normal_matrices(np.asarray(M, dtype=np.float64)[None])[0]
-
-
 class _Mesh:
     def __init__(self, ctx, program, vertices, indices):
         self.vbo = ctx.buffer(vertices.tobytes())

@@ -146,14 +146,16 @@ class WindowFrame:
             return None
         return max(0.0, SETTLE_SECONDS - (self.clock() - self._changed_at))
 
-    def draw(self, ui, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer, picture_taken=False):
-        """Draw into ``framebuffer``; returns the scene viewport (x, y, w, h).
+    def draw(self, ui, scene, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer,
+             picture_taken=False):
+        """Draw ``scene`` (the session's, ``ui.session.scene()``) and the panels into ``framebuffer``.
 
-        ``picture_taken``: this frame is saved (a screenshot): anti-aliased whatever the policy.
+        Returns the scene viewport (x, y, w, h).  ``picture_taken``: this
+        frame is saved (a screenshot): anti-aliased whatever the policy.
         """
         viewport = scene_viewport(ui, framebuffer_size, display_size)
         display = ui.state.display
-        picture = (ui.session.scene(), viewport, display.msaa_samples)
+        picture = (scene, viewport, display.msaa_samples)
         now = self.clock()
         moved = self._last is None or not self._same(self._last, picture)
         if moved:
