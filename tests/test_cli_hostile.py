@@ -11,7 +11,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pytest
@@ -249,10 +248,17 @@ def test_ctrl_c_while_recording_exits_130_with_one_line_and_leaves_nothing(tmp_p
     command = [sys.executable, "-m", "viewer", "lesson", REPO_ROOT / "lessons" / "09_interpolation.py",
                "--record", out, "--step", "2", "--seconds", "60", "--fps", "10", "--size", "64x48"]
     child = subprocess.Popen(command, cwd=tmp_path, env=viewer_env(), stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE, text=True)
-    time.sleep(1.5)  # into the recording (or still loading: Ctrl+C then is the same one line)
+                             stderr=subprocess.PIPE)
+    # Into the recording: wait for its progress bar (a fast machine records 600 small frames in 3 s,
+    # so a fixed sleep may find it done), then Ctrl+C.
+    seen = b""
+    while b"recording step" not in seen:
+        chunk = os.read(child.stderr.fileno(), 4096)
+        assert chunk, f"the recording never started: {seen.decode(errors='replace')}"
+        seen += chunk
     child.send_signal(signal.SIGINT)
-    stdout, stderr = child.communicate(timeout=60)
+    stdout, rest = child.communicate(timeout=60)
+    stderr = (seen + rest).decode(errors="replace")
     assert child.returncode == 130, stderr
     last = stderr.strip().splitlines()[-1]
     assert last == "error: interrupted (Ctrl+C)" and "Traceback" not in stderr, stderr
