@@ -203,6 +203,28 @@ def test_a_polyline_behind_an_opaque_cube_is_hidden_by_it(draw):
     assert image[y_out, x_out].max() < 100
 
 
+def test_an_xray_item_shows_see_through_where_a_body_hides_it_and_as_itself_elsewhere(draw):
+    cube = _flat_square(0.0, 0.0, 0.0, 0.4, (1.0, 0.0, 0.0))
+    camera = front_camera()
+    (x, y), = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
+    (x_out, y_out), = np.round(project([(1.2, 0.0, -0.5)], camera)).astype(int)
+    for kind in ("line", "mesh"):
+        if kind == "line":
+            item = sd.Polyline([(-1.5, 0.0, -0.5), (1.5, 0.0, -0.5)], (0.0, 0.0, 0.0), width=5.0, xray=True)
+        else:
+            item = _flat_square(0.0, 0.0, -0.5, 1.5, (0.0, 0.0, 0.0))
+            item.model[1, 1] = 0.05  # a thin black bar behind the cube
+            item.xray = True
+        image = draw(one_view([item, cube], camera)).astype(int)
+        # Behind the cube: the black bar at XRAY_ALPHA over the red; beside it: black as drawn.
+        expected = (1.0 - sd.XRAY_ALPHA) * np.array([255, 0, 0])
+        np.testing.assert_allclose(image[y, x], expected, atol=2)
+        assert image[y_out, x_out].max() < 100
+        # Where nothing hides it, nothing is drawn twice: the cube's own pixels off the bar stay red.
+        (x_edge, y_edge), = np.round(project([(0.0, 0.3, 0.0)], camera)).astype(int)
+        np.testing.assert_array_equal(image[y_edge, x_edge], (255, 0, 0))
+
+
 def test_a_polyline_on_the_grid_is_drawn_over_it_and_the_grid_hides_no_transparent_item_in_front(draw):
     camera = front_camera(eye=(2.0, 3.0, 4.0))
     on_grid_line = sd.Polyline([(0.0, 0.0, -1.5), (0.0, 0.0, 1.5)], (0.0, 0.0, 0.0), width=3.0)

@@ -407,7 +407,11 @@ def test_screenshot_key_saves_what_the_window_shows(xserver, tmp_path):
     """P (like F12) saves the window's picture: the same pixels X shows, anti-aliased edges included."""
     path = state_file(tmp_path / "known.json", (30.0, 0.0, 60.0))
     with running_viewer(xserver, tmp_path, "--state", path) as viewer:  # default --screenshot-dir: the cwd
-        s0 = move_pointer_to_view(viewer, viewer.status())
+        moved = move_pointer_to_view(viewer, viewer.status())
+        # The still picture, once its smooth (MSAA) frame is made and kept: before that the window may show
+        # a moving frame drawn without MSAA (software GL), which a screenshot never saves.
+        s0 = viewer.wait_until(lambda s: s["scene_drawn"] == "kept", after=moved["frame"],
+                               what="the still picture kept")
         shown = viewer.capture()  # the scene does not move; this is before the key (and its message)
         viewer.key("p")
         s1 = viewer.wait_until(lambda s: s["message"].startswith("saved screenshot"), after=s0["frame"],

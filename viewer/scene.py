@@ -29,6 +29,9 @@ from . import camera as cam
 #: torus     ring radius 1 about the z axis, tube radius ``mesh_args[0]`` (default 0.05)
 MESH_KINDS = ("cube", "cylinder", "cone", "sphere", "torus")
 
+#: How strongly an ``xray`` item shows where something hides it (its alpha there).
+XRAY_ALPHA = 0.5
+
 
 def rgba(color):
     """A colour as an RGBA tuple of floats (alpha 1 when only RGB is given)."""
@@ -46,13 +49,16 @@ class MeshItem:
 
     ``unlit`` = 0 is Phong-lit, 1 is the flat colour (mixed in between).
     An item whose alpha is below 1 is drawn after the opaque ones, back to
-    front, and does not hide what lies behind it.
+    front, and does not hide what lies behind it.  An ``xray`` item (a key
+    vector) is also seen where other items hide it: drawn there again,
+    see-through (alpha :data:`XRAY_ALPHA`), after everything else.
     """
     mesh: str
     model: np.ndarray
     color: tuple = (0.5, 0.5, 0.5, 1.0)
     unlit: float = 0.0
     mesh_args: tuple = ()
+    xray: bool = False
 
     def __post_init__(self):
         if self.mesh not in MESH_KINDS:
@@ -70,10 +76,12 @@ class MeshItem:
 
 @dataclass
 class Polyline:
-    """Connected line segments through ``points`` (n, 3), ``width`` pixels wide, never lit."""
+    """Connected line segments through ``points`` (n, 3), ``width`` pixels wide, never lit;
+    ``xray`` as for a MeshItem: also seen, see-through, where other items hide it."""
     points: np.ndarray
     color: tuple = (0.0, 0.0, 0.0, 1.0)
     width: float = 2.0
+    xray: bool = False
 
     def __post_init__(self):
         self.points = np.asarray(self.points, dtype=np.float64)

@@ -72,11 +72,12 @@ _CUBE_MODELS = {name: model_matrix(scale=CUBE_SCALE) @ model_matrix(translation=
                 for name, center in CUBE_CENTERS.items()}
 
 
-def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0.0)):
+def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0.0), xray=False):
     """An arrow (a shaft and a cone) from ``origin`` along the third column of ``direction_frame``.
 
     ``direction_frame`` is a 3x3 matrix whose third column is the arrow's
     (unit) direction; its first two columns orient the round cross-section.
+    ``xray``: a key vector, also seen (see-through) where the bodies hide it.
     """
     frame = np.asarray(direction_frame, dtype=np.float64)
     origin = np.asarray(origin, dtype=np.float64)
@@ -84,7 +85,7 @@ def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0
     shaft = model_matrix(frame, translation=origin) @ np.diag([radius, radius, length - head_length, 1.0])
     head = (model_matrix(frame, translation=origin + frame @ np.array([0.0, 0.0, length - head_length]))
             @ np.diag([head_radius, head_radius, head_length, 1.0]))
-    return [sd.MeshItem("cylinder", shaft, color, unlit), sd.MeshItem("cone", head, color, unlit)]
+    return [sd.MeshItem("cylinder", shaft, color, unlit, xray=xray), sd.MeshItem("cone", head, color, unlit, xray=xray)]
 
 
 def cross3(a, b):

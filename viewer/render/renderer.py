@@ -9,7 +9,10 @@ states, modes, windows or panels.  Per view, in this order:
 3. transparent meshes and polylines sorted back to front (by the distance
    of their centres from the eye), without depth writes, so none of them
    hides another;
-4. labels and the view's caption, on top of everything.
+4. the hidden parts of ``xray`` items (key vectors inside the cubes): drawn
+   again where the depth test finds something in front of them (depth
+   func ">"), see-through at ``scene.XRAY_ALPHA``;
+5. labels and the view's caption, on top of everything.
 
 The scene's caption is a band of wrapped text across the bottom of the
 frame; the views share the frame above it, so it never hides the scene.
@@ -222,6 +225,16 @@ class SceneRenderer:
                 ctx.disable(moderngl.CULL_FACE)
             else:
                 self._draw_polyline(item, V, P, (w, h))
+        xray = [item for item in meshes_ + lines if item.xray]
+        if xray:  # only where something nearer hides them: the depth test passes for farther fragments
+            ctx.depth_func = ">"
+            for item in xray:
+                if isinstance(item, sd.MeshItem):
+                    self._draw_mesh(item, uniforms[id(item)], alpha=sd.XRAY_ALPHA * item.color[3])
+                    ctx.disable(moderngl.CULL_FACE)
+                else:
+                    self._draw_polyline(item, V, P, (w, h), alpha=sd.XRAY_ALPHA * item.color[3])
+            ctx.depth_func = "<"
         framebuffer.depth_mask = True
 
         ctx.disable(moderngl.DEPTH_TEST)
@@ -255,7 +268,7 @@ class SceneRenderer:
         return {id(item): (model_bytes[n].tobytes(), normal_bytes[n].tobytes(), bool(winding[n]))
                 for n, item in enumerate(items)}
 
-    def _draw_mesh(self, item, uniforms):
+    def _draw_mesh(self, item, uniforms, alpha=None):
         program = self.mesh_program
         model, normal, keeps_winding = uniforms
         # Culling back faces is right only where the matrix keeps the winding (det > 0).
@@ -265,7 +278,7 @@ class SceneRenderer:
             self.ctx.disable(moderngl.CULL_FACE)
         program["u_model"].write(model)
         program["u_normal_matrix"].write(normal)
-        program["u_color"].value = item.color
+        program["u_color"].value = item.color if alpha is None else (*item.color[:3], alpha)
         program["u_unlit"].value = item.unlit
         self._meshes.get((item.mesh, tuple(item.mesh_args))).vao.render(moderngl.TRIANGLES)
 
@@ -278,7 +291,7 @@ class SceneRenderer:
         program["u_fade_radius"].value = fade_radius
         vao.render(moderngl.LINES)
 
-    def _draw_polyline(self, line, V, P, viewport_size):
+    def _draw_polyline(self, line, V, P, viewport_size, alpha=None):
         if len(line.points) < 2:
             return
         # Segments as pairs of endpoints: (p0 p1) (p1 p2) ...
@@ -296,7 +309,7 @@ class SceneRenderer:
         set_matrix(program, "u_projection", P)
         program["u_viewport_size"].value = tuple(float(v) for v in viewport_size)
         program["u_width"].value = float(line.width)
-        program["u_color"].value = line.color
+        program["u_color"].value = line.color if alpha is None else (*line.color[:3], alpha)
         self._line_vao.render(moderngl.LINES, vertices=len(segments))
 
     def _draw_labels(self, labels, V, P, viewport):
