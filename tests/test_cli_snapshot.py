@@ -190,7 +190,7 @@ def test_save_state_then_state_gives_the_same_png(tmp_path):
     first = snapshot(tmp_path, "first.png", *drawn, "--save-state", tmp_path / "state.json")
     saved = json.loads((tmp_path / "state.json").read_text(encoding="utf-8"))
     assert saved["format"] == "rotation-viewer-state" and saved["version"] == 1
-    assert saved["euler"] == {"order": "XZX", "intrinsic": False, "angles_deg": [10.0, 20.0, 30.0]}
+    assert saved["euler"] == {"order": "XZX", "intrinsic": False, "angles_deg": [10.0, 20.0, 30.0], "unwrapped": False}
     assert saved["camera"]["azimuth_deg"] == 60 and saved["display"]["show_grid"] is False
     again = snapshot(tmp_path, "again.png", "--size", "200x150", "--state", tmp_path / "state.json")
     assert_same_picture(again, first, "--state of the saved state vs the original run")
@@ -419,4 +419,7 @@ def test_the_gimbal_lock_picture_of_the_readme(tmp_path):
     assert orange.sum() > 200, "no highlight on the locked rings"
     assert magenta.sum() > 30, "no lost direction"
     free = pixels(snapshot(tmp_path, "free.png", "--mode", "gimbal", "--euler", "ZYX", "0", "40", "0"))
-    assert ((free[..., 0] > 150) & (free[..., 1] < 80) & (free[..., 2] > 150)).sum() == 0
+    free_orange = (free[..., 0] > 200) & (free[..., 1] > 110) & (free[..., 1] < 190) & (free[..., 2] < 60)
+    assert free_orange.sum() == 0, "a highlight on rings far from the lock"
+    # the weakest direction shows far from the lock too (labelled so): the direction the lock will take
+    assert ((free[..., 0] > 150) & (free[..., 1] < 80) & (free[..., 2] > 150)).sum() > 30

@@ -15,9 +15,11 @@ from rotation_helpers import (CONVENTION_IDS, CONVENTIONS, elementary, gimbal_lo
                               reference_euler_matrix, scipy_sequence)
 from scene_states import gimbal_state
 from viewer import camera as cam
+from viewer import representations as rep
 from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.modes import gimbal
+from viewer.modes import parts
 from viewer.modes.parts import world_cube_centers
 from viewer.session import Session, session_at
 from viewer.state import StateError, state_from_dict, state_to_dict
@@ -177,17 +179,31 @@ def test_lock_sets_the_middle_angle_to_its_singular_value_and_keeps_the_others(o
     assert min(gaps) > 45, gaps
 
 
-def test_the_sweep_takes_the_middle_angle_through_the_lock():
-    session = _session()
+@pytest.mark.parametrize("order, intrinsic", [("ZYX", True), ("XYZ", False), ("ZXZ", True), ("YXY", False)])
+def test_the_sweep_passes_by_the_lock_and_the_outer_angles_race_while_the_middle_one_stays_in_range(order, intrinsic):
+    """What the class must see (W): the middle angle comes within pass_distance_deg of the lock and turns
+    back inside its canonical range, while the outer two swing through about 180 deg, fastest at the pass."""
+    session = _session(order, intrinsic, (30.0, 60.0 if order[0] != order[2] else 30.0, 20.0))
     gimbal.start(session, "sweep")
-    distances = []
-    for _ in range(360):
-        session.advance(1 / 60)   # one period: 6 s
-        distances.append(gimbal.meter(np.array(session.sync.euler_deg), "ZYX", True).distance_deg)
-    assert min(distances) < 0.5 and max(distances) == pytest.approx(25.0, abs=0.1)
-    angles = np.array(session.sync.euler_deg)
-    assert angles[0] == 30.0 and angles[2] == 20.0
-    assert len(session.history) == 360
+    settings = session.state.mode_settings["gimbal"]
+    dt = 1 / 60
+    readouts, distances = [], []
+    for _ in range(int(settings.sweep_period_s / dt)):   # one period: through the pass and back
+        session.advance(dt)
+        angles = np.array(session.sync.euler_deg)
+        assert rep.is_canonical(angles, order), angles
+        readouts.append(angles)
+        distances.append(gimbal.meter(angles, order, intrinsic).distance_deg)
+    assert min(distances) == pytest.approx(settings.pass_distance_deg, abs=0.05)
+    readouts = np.array(readouts)
+    for n in (0, 2):
+        path = np.unwrap(readouts[:, n], period=360.0)
+        rate = np.abs(np.diff(path)) / dt
+        assert np.ptp(path) > 120.0, f"angle {n} swung only {np.ptp(path):.0f} deg"
+        assert rate.max() > 100.0, f"angle {n} raced at most {rate.max():.0f} deg/s"
+        # ... fastest where the middle angle is nearest the lock
+        assert distances[int(np.argmax(rate))] < settings.pass_distance_deg + 1.0
+    assert len(session.history) == len(readouts)
 
 
 def test_turning_about_the_lost_direction_makes_the_euler_angles_jump():
@@ -301,14 +317,15 @@ def test_at_the_lock_the_middle_ring_lies_in_the_outer_rings_plane_on_screen(dra
     assert distance.max() > 15.0, "away from the lock the middle ring must leave the outer ring's plane"
 
 
-def test_the_lost_direction_and_the_highlight_appear_only_near_the_lock():
+def test_the_weakest_direction_always_shows_and_the_highlight_only_near_the_lock():
     def magenta_and_orange(state):
         items = gimbal.build_scene(state, 0.0).views[0].items
         colours = [i.color[:3] for i in items if isinstance(i, sd.MeshItem)]
         return (sum(c == gimbal.LOST_COLOR for c in colours), sum(c == gimbal.HIGHLIGHT for c in colours))
 
-    assert magenta_and_orange(_state("ZYX", (40.0, 30.0, 25.0))) == (0, 0)
-    assert magenta_and_orange(_state("ZYX", (40.0, 85.0, 25.0))) == (2, 4)   # arrow: shaft + head; 2 rails x 2 rings
+    # the weakest direction always (arrow: shaft + head); the rails near the lock only (2 rails x 2 rings)
+    assert magenta_and_orange(_state("ZYX", (40.0, 30.0, 25.0))) == (2, 0)
+    assert magenta_and_orange(_state("ZYX", (40.0, 85.0, 25.0))) == (2, 4)
     labels = [i.text for i in gimbal.build_scene(_state("ZYX", (40.0, 90.0, 25.0)), 0.0).views[0].items
               if isinstance(i, sd.Label)]
     assert "lost direction" in labels and "yaw 40.0\N{DEGREE SIGN}" in labels and "pitch 90.0\N{DEGREE SIGN}" in labels
@@ -321,3 +338,66 @@ def test_a_sweep_renders_differently_at_two_times_and_the_same_at_one(headless):
     assert a.tobytes() != b.tobytes()
     assert headless.render(state, (160, 120), time=1.5).tobytes() == b.tobytes()
     assert session_at(state, 1.5).state.mode_settings["gimbal"].motion_time == pytest.approx(1.5)
+
+
+# --------------------------------------------------------------------------
+# What the class sees: the key arrows' visible pixels, the axes and their switches
+# --------------------------------------------------------------------------
+
+def _visible_pixels(draw, scene, drop, size=(640, 480)):
+    """Pixels that change when the items ``drop(item)`` selects are left out: what of them the class sees."""
+    view = scene.views[0]
+    kept = sd.Scene([sd.View(view.camera, [i for i in view.items if not drop(i)])], background=scene.background)
+    with_items, without = draw(scene, size), draw(kept, size)
+    return int(np.count_nonzero(np.abs(with_items.astype(int) - without).max(axis=2) > 40))
+
+
+def _colour_is(colour):
+    return lambda item: isinstance(item, sd.MeshItem) and tuple(item.color[:3]) == tuple(colour)
+
+
+def test_the_lost_direction_of_the_shipped_lock_state_reads_from_the_back_of_the_room(draw):
+    """--state gimbal-lock: the magenta arrow reaches past the rig, seen broadside, with its label."""
+    from viewer.state import load_state, resolve_state_path
+
+    state = load_state(resolve_state_path("gimbal-lock"))
+    scene = gimbal.build_scene(state, 0.0)
+    arrow = _visible_pixels(draw, scene, _colour_is(gimbal.LOST_COLOR))
+    assert arrow > 800, f"the lost direction shows {arrow} pixels at 640x480"
+    # its tip and label are inside the frame, beyond the outer ring
+    V, P = cam.view_projection(state.camera, 4 / 3)
+    tip, centre = cam.project_to_pixels(np.array([gimbal.LOST_LENGTH * gimbal.meter(
+        state.euler.angles_deg, "ZYX", True).lost_direction, np.zeros(3)]), V, P, 640, 480)
+    assert 40 < tip[0] < 600 and 30 < tip[1] < 450, tip
+    assert np.linalg.norm(tip - centre) > 1.5 * 480 * gimbal.RING_RADII[0] / (2 * state.camera.distance * 0.414)
+    labels = [i for i in scene.views[0].items if isinstance(i, sd.Label) and i.text == "lost direction"]
+    assert len(labels) == 1 and np.allclose(labels[0].position, gimbal.LOST_LENGTH * gimbal.meter(
+        state.euler.angles_deg, "ZYX", True).lost_direction)
+
+
+@pytest.mark.parametrize("angles", [(40.0, 90.0, 25.0), (30.0, 40.0, 20.0)])
+def test_the_columns_of_j_show_past_the_cubes_when_asked_for(draw, angles):
+    session = _session(angles=angles)
+    gimbal.show_all_cubes(session)
+    session.state.mode_settings["gimbal"].show_rate_axes = True
+    scene = gimbal.build_scene(session.state, 0.0)
+    J = gimbal.meter(np.array(angles), "ZYX", True).J
+    for n, letter in enumerate("ZYX"):
+        colour = parts.AXIS_COLORS[gimbal.AXIS_NAMES[letter]]
+        column = lambda item, n=n: (_colour_is(colour)(item) and item.xray and item.mesh in ("cylinder", "cone")
+                                    and np.allclose(item.model[:3, 2] / np.linalg.norm(item.model[:3, 2]),
+                                                    J[:, n], atol=1e-9))
+        assert sum(map(column, scene.views[0].items)) == 2  # shaft and head
+        seen = _visible_pixels(draw, scene, column)
+        assert seen > 120, f"J's column {n + 1} shows {seen} pixels"
+
+
+def test_the_gimbal_mode_draws_the_world_and_body_axes_with_their_labels_and_switches():
+    state = _state("ZYX", (30.0, 40.0, 20.0))
+    def labels(state):
+        return {i.text for i in gimbal.build_scene(state, 0.0).views[0].items if isinstance(i, sd.Label)}
+    assert {"x", "y", "z", "x'", "y'", "z'"} <= labels(state)
+    state.display.show_global_axes = False
+    assert not {"x", "y", "z"} & labels(state) and {"x'", "y'", "z'"} <= labels(state)
+    state.display.show_local_axes = False
+    assert not {"x", "y", "z", "x'", "y'", "z'"} & labels(state)

@@ -39,6 +39,7 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from rotation_helpers import ALL_ORDERS, CONVENTION_IDS, CONVENTIONS, elementary
+from viewer import representations as rep
 from viewer import rotations as rot
 from viewer.state import ViewerState
 from viewer.sync import PANELS, OrientationSync
@@ -159,9 +160,9 @@ def assert_consistent(sync, atol=ATOL):
     assert not sync.readout.gimbal_locked or lock_distance(ro.euler_deg[1], order) < 1e-5
 
 
-def make_sync(order="ZYX", intrinsic=True, R=None):
+def make_sync(order="ZYX", intrinsic=True, R=None, unwrapped=False):
     state = ViewerState()
-    state.euler.order, state.euler.intrinsic = order, intrinsic
+    state.euler.order, state.euler.intrinsic, state.euler.unwrapped = order, intrinsic, unwrapped
     state.euler.angles_deg = None
     if R is not None:
         state.orientation = np.array(R, dtype=float)
@@ -213,22 +214,35 @@ def test_a_new_sync_shows_the_lecture_orientation_everywhere():
 
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
 def test_set_euler_in_every_convention_updates_everything(order, intrinsic):
-    sync = make_sync(order, intrinsic)
-    typed = [47.0, -123.0, 211.0]
-    assert sync.set_euler(typed) is True
-    assert close(sync.state.orientation, euler_matrix(typed, order, intrinsic), 1e-12)
-    assert np.array_equal(sync.euler_deg, typed), "the Euler panel must keep what was typed"
-    assert_consistent(sync)
+    for typed in ([47.0, -23.0 if order[0] != order[2] else 23.0, 131.0], [47.0, -123.0, 211.0]):
+        sync = make_sync(order, intrinsic)
+        assert sync.set_euler(typed) is True
+        assert close(sync.state.orientation, euler_matrix(typed, order, intrinsic), 1e-12)
+        if rep.is_canonical(typed, order):
+            assert np.array_equal(sync.euler_deg, typed), "the Euler panel must keep a canonical triple as typed"
+            assert sync.notes["euler"] == ""
+        else:  # shown in the canonical ranges, as a textbook prints it, and the note says so
+            assert close(sync.euler_deg, euler_of(sync.state.orientation, order, intrinsic), 1e-9)
+            assert "canonical" in sync.notes["euler"] and "211.0" in sync.notes["euler"], sync.notes["euler"]
+        assert np.array_equal(sync.euler_continuous_deg, typed), "motions compute with the angles as given"
+        assert_consistent(sync)
+    unwrapped = make_sync(order, intrinsic, unwrapped=True)
+    assert unwrapped.set_euler([47.0, -123.0, 211.0])
+    assert np.array_equal(unwrapped.euler_deg, [47.0, -123.0, 211.0]), "unwrapped: the panel keeps what was typed"
 
 
 @given(conventions, triples)
 def test_set_euler_updates_everything(convention, typed):
     order, intrinsic = convention
-    sync = make_sync(order, intrinsic)
-    assert sync.set_euler(list(typed))
-    assert close(sync.state.orientation, euler_matrix(typed, order, intrinsic), 1e-12)
-    assert np.array_equal(sync.euler_deg, np.array(typed))
-    assert_consistent(sync)
+    for unwrapped in (False, True):
+        sync = make_sync(order, intrinsic, unwrapped=unwrapped)
+        assert sync.set_euler(list(typed))
+        assert close(sync.state.orientation, euler_matrix(typed, order, intrinsic), 1e-12)
+        if unwrapped or rep.is_canonical(typed, order):
+            assert np.array_equal(sync.euler_deg, np.array(typed))
+        else:
+            assert rep.is_canonical(sync.euler_deg, order, atol=1e-9), sync.euler_deg
+        assert_consistent(sync)
 
 
 @given(vectors, angle)
@@ -311,13 +325,20 @@ def test_a_unit_axis_gets_no_normalisation_note():
     assert sync.notes["axis_angle"] == ""
 
 
-def test_euler_triple_outside_the_canonical_range_stays_as_typed():
-    sync = make_sync("ZYX", True)
+def test_euler_triple_outside_the_canonical_range_reads_canonical_unless_unwrapped():
     typed = [200.0, 100.0, -190.0]     # yaw > 180, pitch > 90, roll < -180
+    sync = make_sync("ZYX", True)
     assert sync.set_euler(typed)
-    assert np.array_equal(sync.euler_deg, typed)
     canonical = euler_of(sync.state.orientation, "ZYX", True)
     assert not close(canonical, typed, 1.0), "this test needs a non-canonical triple"
+    # (200, 100, -190) is (20, 80, -10) + (180, 180 - 2*80, 180) apart: the other triple of one matrix
+    assert close(sync.euler_deg, [20.0, 80.0, -10.0], 1e-9) and close(canonical, [20.0, 80.0, -10.0], 1e-9)
+    assert sync.notes["euler"] == ("(200.0, 100.0, -190.0) reads (20.0, 80.0, -10.0) in the canonical ranges: "
+                                   "the same orientation")
+    assert_consistent(sync)
+    sync = make_sync("ZYX", True, unwrapped=True)
+    assert sync.set_euler(typed)
+    assert np.array_equal(sync.euler_deg, typed)
     assert_consistent(sync)
 
 
@@ -404,11 +425,53 @@ def test_switching_to_a_convention_that_is_gimbal_locked_there():
 
 
 # ---------------------------------------------------------------------------
-# Euler continuity
+# Euler continuity: the unwrapped readout (state.euler.unwrapped), and the canonical one
 # ---------------------------------------------------------------------------
 
-def test_global_z_steps_across_yaw_180_are_unwrapped():
+def test_canonical_readout_through_the_lock_keeps_pitch_in_range_while_yaw_and_roll_race():
+    """R(t) = Rz(30) Rx(eps) Ry(t) Rx(20), t = 80..100: the path passes eps = 3 deg from the ZYX lock.
+
+    A textbook's (canonical) readout: pitch = asin(cos eps sin t) turns back at 90 - eps, never past it,
+    while yaw and roll swing by about 150 deg each (unwrapped), fastest at the closest pass.
+    """
+    eps, dt = 3.0, 0.25
+    ts = np.arange(80.0, 100.0 + dt / 2, dt)
     sync = make_sync("ZYX", True)
+    shown_euler = []
+    for t in ts:
+        assert sync.edit_matrix(rz(30) @ rx(eps) @ ry(t) @ rx(20))
+        shown_euler.append(np.array(sync.euler_deg))
+        assert rep.is_canonical(sync.euler_deg, "ZYX"), sync.euler_deg
+        assert close(sync.euler_deg, euler_of(sync.state.orientation, "ZYX", True), 1e-7)
+        assert_consistent(sync)
+    shown_euler = np.array(shown_euler)
+    assert shown_euler[:, 1].max() <= 90.0 - eps + 1e-9 and shown_euler[:, 1].max() > 90.0 - eps - 0.01
+    for n in (0, 2):  # yaw and roll: about 150 deg over the sweep (unwrapped to measure), fastest mid-way
+        path = np.unwrap(shown_euler[:, n], period=360.0)
+        assert 120.0 < abs(path[-1] - path[0]) < 210.0, path
+        rate = np.abs(np.diff(path)) / dt  # deg per deg of t
+        assert rate.max() > 10.0 and rate.argmax() in range(len(rate) // 2 - 2, len(rate) // 2 + 2), rate
+
+
+@pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
+def test_canonical_readout_at_the_lock_keeps_the_typed_split(order, intrinsic):
+    lock = 90.0 if order[0] != order[2] else 0.0
+    sync = make_sync(order, intrinsic)
+    assert sync.set_euler([40.0, lock, 25.0])
+    assert np.array_equal(sync.euler_deg, [40.0, lock, 25.0])
+    # a turn about the locked axis keeps the rightmost factor's angle and moves the other
+    R = sync.state.orientation
+    leftmost = order[0] if intrinsic else order[2]  # a turn of the leftmost factor: the other angle may change
+    assert sync.edit_matrix(rot.rot_about(leftmost, np.radians(1e-3)) @ R)
+    shown_now = np.array(sync.euler_deg)
+    assert rep.is_canonical(shown_now, order)
+    kept = 2 if intrinsic else 0
+    assert close(shown_now[kept], 25.0 if intrinsic else 40.0, 1e-6), shown_now
+    assert_consistent(sync, atol=1e-8)
+
+
+def test_global_z_steps_across_yaw_180_are_unwrapped():
+    sync = make_sync("ZYX", True, unwrapped=True)
     sync.set_euler([170.0, 20.0, 10.0])
     yaws = []
     for _ in range(8):
@@ -420,7 +483,7 @@ def test_global_z_steps_across_yaw_180_are_unwrapped():
 
 
 def test_negative_global_z_steps_across_yaw_minus_180_are_unwrapped():
-    sync = make_sync("ZYX", True)
+    sync = make_sync("ZYX", True, unwrapped=True)
     sync.set_euler([-170.0, -20.0, 10.0])
     yaws = []
     for _ in range(4):
@@ -431,7 +494,7 @@ def test_negative_global_z_steps_across_yaw_minus_180_are_unwrapped():
 
 def test_yaw_stays_unwrapped_when_other_panels_turn_the_object():
     """The same yaw path, entered through each of the other panels in turn."""
-    sync = make_sync("ZYX", True)
+    sync = make_sync("ZYX", True, unwrapped=True)
     sync.set_euler([170.0, 20.0, 10.0])
     R = sync.state.orientation.copy()
     for n in range(12):
@@ -452,7 +515,7 @@ def test_yaw_stays_unwrapped_when_other_panels_turn_the_object():
 
 def test_pitch_through_90_by_local_y_steps_continues_past_90():
     """With roll 0 the local y axis is the pitch axis: (30, 80, 0) -> (30, 100, 0), through the lock."""
-    sync = make_sync("ZYX", True)
+    sync = make_sync("ZYX", True, unwrapped=True)
     sync.set_euler([30.0, 80.0, 0.0])
     for n in range(1, 9):
         sync.step(1, 2.5, "local")
@@ -464,7 +527,7 @@ def test_pitch_through_90_by_local_y_steps_continues_past_90():
 def test_pitch_through_90_with_roll_continues_past_90():
     """R(t) = Rz(30) Ry(t) Rx(20), t = 80..100 by 2.5, typed into the matrix panel:
     the continuous triple is (30, t, 20); at t = 90 (exact lock) the roll 20 is kept."""
-    sync = make_sync("ZYX", True)
+    sync = make_sync("ZYX", True, unwrapped=True)
     sync.set_euler([30.0, 80.0, 20.0])
     for n in range(1, 9):
         t = 80.0 + 2.5 * n
@@ -489,7 +552,7 @@ def test_path_near_but_not_through_gimbal_lock_is_continuous():
     assert close(expected[:, 1], np.degrees(np.arcsin(math.cos(math.radians(eps)) * np.sin(np.radians(ts)))),
                  1e-9)
 
-    sync = make_sync("ZYX", True)
+    sync = make_sync("ZYX", True, unwrapped=True)
     sync.set_euler(expected[0])
     shown_euler = [np.array(sync.euler_deg)]
     for R in path[1:]:
@@ -593,7 +656,7 @@ def _move(sync, channel, axis, deg, frame, other_sign):
 @example(("ZXZ", False), (30.0, 2.0, 20.0), [("matrix", (1.0, 0.3, 0.0), -1.5, "global", True)] * 5)
 def test_random_small_step_paths_are_continuous(convention, start, moves):
     order, intrinsic = convention
-    sync = make_sync(order, intrinsic)
+    sync = make_sync(order, intrinsic, unwrapped=True)
     assert sync.set_euler(list(start))
     for channel, axis, deg, frame, other_sign in moves:
         before = shown(sync)

@@ -4,10 +4,19 @@ The panels edit one representation at a time; :func:`readout` turns the one
 orientation (a rotation matrix) back into all of them.  Pure numpy: no
 imgui, no OpenGL, so the sync rules are unit-tested on their own.
 
+Euler angles are read in their canonical ranges, as a textbook prints them
+(:func:`canonical_euler`): for the six Tait-Bryan orders the middle angle in
+[-90, 90] and the outer ones in (-180, 180]; for the six proper Euler orders
+the middle angle in [0, 180].  So crossing gimbal lock shows as what it is:
+the middle angle turns back and the outer two race or flip.  A readout also
+carries the continuous triple (:func:`euler_near`, unwrapped: an animation
+past 180 reads 181), which motions compute with and which the panels show
+when the user asks for "unwrapped" angles.
+
 Continuity (the lecture's "many-to-one correspondence" problem): a matrix has
-several Euler triples and two quaternions.  When the orientation changes a
-little, the readout picks the triple / sign closest to the one shown before,
-so the numbers on screen do not jump by 360 degrees or flip sign.
+two quaternions and an axis-angle for each sign of the axis.  When the
+orientation changes a little, the readout picks the sign closest to the one
+shown before, so the numbers on screen do not flip sign.
 All angles here are in degrees, as in the UI.
 """
 
@@ -22,7 +31,7 @@ from . import rotations as rot
 class Readout:
     """Every representation of one orientation (angles in degrees)."""
     matrix: np.ndarray       # (3, 3)
-    euler_deg: np.ndarray    # (3,) in the order and convention of the Euler panel
+    euler_deg: np.ndarray    # (3,) in the order and convention of the Euler panel, as the panel shows them
     order: str
     intrinsic: bool
     axis: np.ndarray         # (3,) unit
@@ -30,6 +39,26 @@ class Readout:
     rotvec_deg: np.ndarray   # (3,) angle * axis with the angle in [0, 180]
     quat: np.ndarray         # (4,) (w, x, y, z), sign chosen for continuity
     gimbal_locked: bool
+    euler_continuous_deg: np.ndarray = None  # (3,) unwrapped, continuous with the previous readout
+
+
+def euler_ranges(order):
+    """The canonical range (low, high) in degrees of each Euler angle of ``order``.
+
+    Tait-Bryan (three different axes): (-180, 180], [-90, 90], (-180, 180];
+    proper Euler (first axis = last axis): (-180, 180], [0, 180], (-180, 180].
+    """
+    middle = (0.0, 180.0) if order[0] == order[2] else (-90.0, 90.0)
+    return ((-180.0, 180.0), middle, (-180.0, 180.0))
+
+
+def is_canonical(angles_deg, order, atol=1e-9):
+    """True when the Euler angles (degrees) lie in :func:`euler_ranges`, give or take ``atol``
+    (an outer angle of -180 is taken too: it is the same as 180)."""
+    a, b, c = (float(x) for x in angles_deg)
+    (low, high) = euler_ranges(order)[1]
+    outer_ok = all(-180.0 - atol <= x <= 180.0 + atol for x in (a, c))
+    return outer_ok and low - atol <= b <= high + atol
 
 
 def wrap180(x):
@@ -96,11 +125,39 @@ def _euler_near(R, previous_deg, order, intrinsic):
     return min(candidates, key=lambda c: float(np.abs(c - previous).sum()))
 
 
-def readout(R, order="ZYX", intrinsic=True, previous=None):
-    """All representations of R; continuous with ``previous`` (a Readout) when given."""
+def canonical_euler(R, previous_deg, order, intrinsic):
+    """Euler angles (degrees) of R in their canonical ranges (:func:`euler_ranges`).
+
+    Away from gimbal lock the canonical triple is unique: ``matrix_to_euler``'s.
+    At the lock only the sum or difference of the outer angles is defined; the
+    angle of the rightmost factor then keeps its ``previous_deg`` value
+    (wrapped to (-180, 180]) and the other takes up the rest, so a lock typed
+    as (40, 90, 25) keeps reading (40, 90, 25), not (15, 90, 0).
+    """
+    return _canonical_euler(rot.check_rotation_matrix(R), previous_deg, order, intrinsic)
+
+
+def _canonical_euler(R, previous_deg, order, intrinsic):
+    base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
+    if previous_deg is None or not rot.is_gimbal_locked(np.radians(base), order, atol=1e-9):
+        return base
+    kept = np.array(previous_deg, dtype=float)
+    kept[[0, 2]] = wrap180(kept[[0, 2]])
+    locked = _euler_near(R, kept, order, intrinsic)  # the kept angle stays; the other solves R
+    return np.array([float(wrap180(locked[0])), base[1], float(wrap180(locked[2]))])
+
+
+def readout(R, order="ZYX", intrinsic=True, previous=None, unwrapped=False):
+    """All representations of R; continuous with ``previous`` (a Readout) when given.
+
+    ``euler_deg`` is canonical (:func:`canonical_euler`) unless ``unwrapped``,
+    which shows the continuous triple (:func:`euler_near`) instead.
+    """
     R = np.array(rot.check_rotation_matrix(R), dtype=float)  # checked once here, for all that follows
     same_convention = previous is not None and previous.order == order and previous.intrinsic == intrinsic
-    euler = _euler_near(R, previous.euler_deg if same_convention else None, order, intrinsic)
+    continuous = _euler_near(R, _previous_continuous(previous) if same_convention else None, order, intrinsic)
+    euler = (continuous if unwrapped else
+             _canonical_euler(R, previous.euler_deg if same_convention else None, order, intrinsic))
 
     quat = rot.matrix_to_quat(R)
     axis, angle = rot.quat_to_axis_angle(quat)  # from the quaternion: the matrix is not checked again
@@ -116,7 +173,12 @@ def readout(R, order="ZYX", intrinsic=True, previous=None):
     euler = euler + 0.0  # no "-0.0" on screen
     locked = bool(rot.is_gimbal_locked(np.radians(euler), order))
     return Readout(matrix=R, euler_deg=euler, order=order, intrinsic=intrinsic, axis=axis,
-                   angle_deg=angle_deg, rotvec_deg=rotvec, quat=quat, gimbal_locked=locked)
+                   angle_deg=angle_deg, rotvec_deg=rotvec, quat=quat, gimbal_locked=locked,
+                   euler_continuous_deg=continuous + 0.0)
+
+
+def _previous_continuous(previous):
+    return previous.euler_deg if previous.euler_continuous_deg is None else previous.euler_continuous_deg
 
 
 # --------------------------------------------------------------------------

@@ -93,6 +93,10 @@ class EulerSettings:
     order: str = setting("ZYX", Choice(*rot.EULER_ORDERS))
     intrinsic: bool = setting(True, Boolean())
     angles_deg: tuple = setting(None, Optional(Vector(3)))
+    #: False: the panels read the angles in their canonical ranges (middle angle in [-90, 90], or [0, 180]
+    #: for proper orders; the others in (-180, 180]), as a textbook prints them.  True: unwrapped,
+    #: continuous with the angles shown before (an animation past 180 reads 181).
+    unwrapped: bool = setting(False, Boolean())
 
 
 #: The sections of the file that are settings dataclasses: (name in the file, dataclass).

@@ -36,7 +36,13 @@ class OrientationSync:
 
     @property
     def euler_deg(self):
+        """The Euler angles the panels show: canonical ranges unless ``state.euler.unwrapped``."""
         return self._edited.get("euler", self.readout.euler_deg)
+
+    @property
+    def euler_continuous_deg(self):
+        """The Euler angles continued from the previous ones (unwrapped): what motions compute with."""
+        return self.readout.euler_continuous_deg
 
     @property
     def axis_angle(self):
@@ -72,7 +78,15 @@ class OrientationSync:
         ``keep_messages`` (the animation): leave the panels' notes, errors and
         an unapplied matrix draft alone, so they stay readable while it plays.
         """
-        readout = rep.readout(R, self.state.euler.order, self.state.euler.intrinsic, self._shown())
+        euler = self.state.euler
+        readout = rep.readout(R, euler.order, euler.intrinsic, self._shown(), unwrapped=euler.unwrapped)
+        if source == "euler":  # the angles as given are the continuous triple, and shown if they may be
+            readout = dataclasses.replace(readout, euler_continuous_deg=np.array(typed, dtype=float))
+            if not (euler.unwrapped or rep.is_canonical(typed, euler.order)):
+                note = (f"({', '.join(fixed(a, 1) for a in typed)}) reads "
+                        f"({', '.join(fixed(a, 1) for a in readout.euler_deg)}) in the canonical ranges: "
+                        f"the same orientation")
+                source = None  # shown as the readout
         self.state.orientation, self.readout = readout.matrix, readout
         self._edited = {source: typed} if source else {}
         self._remember_euler()
@@ -84,8 +98,8 @@ class OrientationSync:
             self.errors[panel] = ""
             if panel != source:
                 self.notes[panel] = ""
-        if source:
-            self.notes[source] = note
+        if source or note:
+            self.notes[source or "euler"] = note
         if source != "matrix":
             self.matrix_draft = readout.matrix.copy()
 
@@ -158,17 +172,20 @@ class OrientationSync:
         """Composition: turn about a global (R <- S R) or local (R <- R S) axis."""
         self._apply(rep.step_rotation(self.state.orientation, axis_index, step_deg, frame))
 
-    def set_convention(self, order=None, intrinsic=None):
-        """Switch the Euler order / intrinsic flag: the same orientation, re-expressed."""
+    def set_convention(self, order=None, intrinsic=None, unwrapped=None):
+        """Switch the Euler order / intrinsic flag / unwrapped readout: the same orientation, re-expressed."""
         if order is not None:
             if order not in rot.EULER_ORDERS:
                 raise ValueError(f"unknown Euler order {shown(order)}; use one of {', '.join(rot.EULER_ORDERS)}")
             self.state.euler.order = order
         if intrinsic is not None:
             self.state.euler.intrinsic = bool(intrinsic)
+        if unwrapped is not None:
+            self.state.euler.unwrapped = bool(unwrapped)
         edited = {k: v for k, v in self._edited.items() if k != "euler"}
-        self.readout = rep.readout(self.state.orientation, self.state.euler.order,
-                                   self.state.euler.intrinsic, self._shown())
+        euler = self.state.euler
+        self.readout = rep.readout(self.state.orientation, euler.order, euler.intrinsic, self._shown(),
+                                   unwrapped=euler.unwrapped)
         self._edited = edited
         self._remember_euler()
 
@@ -176,6 +193,7 @@ class OrientationSync:
         """The readout as the panels show it (typed values included): the reference for continuity."""
         axis, angle = self.axis_angle
         return dataclasses.replace(self.readout, euler_deg=np.asarray(self.euler_deg, dtype=float),
+                                   euler_continuous_deg=self.readout.euler_continuous_deg,
                                    axis=np.asarray(axis, dtype=float), angle_deg=float(angle),
                                    quat=np.asarray(self.quat, dtype=float))
 
@@ -190,12 +208,18 @@ class OrientationSync:
         (they tell apart the Euler triples of one gimbal-locked matrix).
         """
         euler = self.state.euler
-        self.readout = rep.readout(self.state.orientation, euler.order, euler.intrinsic)
+        self.readout = rep.readout(self.state.orientation, euler.order, euler.intrinsic, unwrapped=euler.unwrapped)
         self._edited = {}
         if euler.angles_deg is not None:
             given = rot.euler_to_matrix(np.radians(euler.angles_deg), euler.order, intrinsic=euler.intrinsic)
             if np.abs(given - self.readout.matrix).max() < 1e-6:
-                self._edited["euler"] = np.array(euler.angles_deg, dtype=float)
+                angles = np.array(euler.angles_deg, dtype=float)
+                self.readout = dataclasses.replace(self.readout, euler_continuous_deg=angles)
+                if euler.unwrapped or rep.is_canonical(angles, euler.order):
+                    self._edited["euler"] = angles
+                else:  # at the lock the kept angle still tells the triples apart
+                    self.readout = dataclasses.replace(self.readout, euler_deg=rep.canonical_euler(
+                        self.readout.matrix, angles, euler.order, euler.intrinsic))
         self.matrix_draft = self.readout.matrix.copy()
         for panel in PANELS:
             self.notes[panel] = self.errors[panel] = ""

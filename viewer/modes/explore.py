@@ -60,7 +60,9 @@ def advance(session, dt):
     settings = session.state.mode_settings["explore"]
     if not settings.playing or dt <= 0:
         return
-    angles = np.array(session.sync.euler_deg, dtype=float)
+    # From the continuous triple, not the canonical readout: an animated pitch runs on past 90 (the readout
+    # then shows the canonical triple, with yaw and roll flipped), instead of bouncing back at 90.
+    angles = np.array(session.sync.euler_continuous_deg, dtype=float)
     angles[settings.angle_index] = wrap180(angles[settings.angle_index] + settings.speed_deg_per_s * dt)
     session.sync.set_euler(angles, keep_messages=True)
 

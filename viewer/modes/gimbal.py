@@ -1,9 +1,16 @@
 """The gimbal mode: three nested rings that visibly lock, the lost direction, the Euler rates.
 
-The scene: the rig, the lecture's cubes on the inner ring, the columns of J
-as arrows (the three rotation axes in the world; they replace the world and
-local axes of the explore mode, which would read as more axes), and near
-the lock the lost direction.
+The scene: the rig, the lecture's cubes on the inner ring, the world and
+the body axes (as in the explore mode, with their switches), the columns of
+J as long arrows (the three rotation axes in the world), and the weakest
+direction of turning, which at the lock is the lost direction.  The key
+arrows reach past the rig and are seen through the cubes (``xray``).
+
+The motions pass by the lock (:func:`pass_by`): the body turns at a steady
+speed about one fixed world axis, on a path that comes within
+``pass_distance_deg`` of the lock.  The canonical readout then shows what
+gimbal lock is: the middle angle turns back short of the lock while the
+outer two race through about 180 degrees, the faster the closer the pass.
 
 The rig for Euler angles (a, b, c) in ``order`` (intrinsic, the lecture's
 reading ``R = R1(a) R2(b) R3(c)``):
@@ -34,7 +41,7 @@ from .. import rotations as rot
 from .. import scene as sd
 from ..keys import KeyBinding
 from ..messages import fixed
-from ..settings import Boolean, Choice, Number, Vector, setting
+from ..settings import Boolean, Choice, Number, Optional, Vector, setting
 from . import parts
 
 MOTIONS = ("none", "sweep", "lost", "build")
@@ -42,11 +49,16 @@ WARNING_DEG = 10.0      # the meter warns this close to the lock
 LOCK_DEG = 1e-6         # ... and says "locked" this close (degrees)
 
 RING_RADII = (1.18, 1.02, 0.86)     # outer, middle, inner (the cubes reach 0.77)
+RATE_AXIS_LENGTHS = (1.45, 1.52, 1.59)   # J's columns: past the outer ring (1.18)
+LOST_LENGTH = 1.7                   # the weakest / lost direction, the longest arrow
+VIEW_DISTANCE = 5.6                 # the camera that shows the rig, its arrows and their labels
+LEAD_DEG = 25.0                     # the turn about the lost direction starts this far before its closest pass
 TUBE_RADIUS = 0.026                 # world units
 PIN_RADIUS, PIN_LENGTH = 0.018, 0.12
 AXIS_NAMES = {"X": 0, "Y": 1, "Z": 2}
 HIGHLIGHT = (1.0, 0.60, 0.0)       # the rails beside the two rings whose axes coincide
 LOST_COLOR = (0.80, 0.10, 0.78)     # the lost direction: magenta, a colour no axis has
+TURN_AXIS_COLOR = (0.25, 0.25, 0.28)  # the fixed axis a motion turns the body about
 LABEL_BOX = {"light": (1.0, 1.0, 1.0, 0.78), "dark": (0.10, 0.10, 0.12, 0.78)}
 LABEL_TEXT = {"light": (0.08, 0.08, 0.10, 1.0), "dark": (0.93, 0.93, 0.95, 1.0)}
 
@@ -56,12 +68,15 @@ class GimbalSettings:
     """The gimbal mode's section of the state: which motion plays, and how."""
     motion: str = setting("none", Choice(*MOTIONS))                  # sweep, lost or build, or none
     motion_time: float = setting(0.0, Number(0.0, 1e6))              # seconds since the motion began
-    sweep_amplitude_deg: float = setting(25.0, Number(1.0, 89.0))    # the middle angle swings this far past the lock
+    sweep_amplitude_deg: float = setting(25.0, Number(1.0, 89.0))    # the sweep turns this far either side of the pass
     sweep_period_s: float = setting(6.0, Number(0.5, 120.0))
-    lost_speed_deg_per_s: float = setting(30.0, Number(-360.0, 360.0))
-    lost_axis: tuple = setting((1.0, 0.0, 0.0), Vector(3))           # world axis of the "lost" turn, set when it starts
+    lost_speed_deg_per_s: float = setting(20.0, Number(-360.0, 360.0))
+    lost_axis: tuple = setting((1.0, 0.0, 0.0), Vector(3))           # world axis of the turn, set when a motion starts
     build_step_s: float = setting(1.5, Number(0.2, 20.0))            # seconds per factor of the build-up
-    show_rate_axes: bool = setting(True, Boolean())                  # the columns of J as arrows
+    show_rate_axes: bool = setting(False, Boolean())                 # the columns of J as arrows (the pins show them too)
+    pass_distance_deg: float = setting(4.0, Number(0.0, 45.0))       # how close sweep and turn pass the lock (0: through)
+    #: where the motion passes the lock closest (w, x, y, z); found from the orientation when the motion starts
+    pass_wxyz: tuple = setting(None, Optional(Vector(4)))
 
 
 def singular_middle_angles(order):
@@ -171,10 +186,6 @@ def _rod(start, end, radius, color, unlit=0.0):
     return sd.MeshItem("cylinder", M, color, unlit)
 
 
-def _direction_arrow(direction, length, radius, color, unlit=0.15):
-    return parts.arrow(parts.frame_along(direction), length, radius, color, unlit)
-
-
 def label_anchors(rings, camera, avoid=None):
     """A point on each ring for its label, chosen so that the labels stand apart on screen.
 
@@ -212,17 +223,23 @@ def build_angles(angles_deg, settings):
 
 
 def build_scene(state, t):
-    """The rig around the lecture's cubes, the rate axes and the lost direction (t: see the motions)."""
+    """The rig around the lecture's cubes, the axes, the rate axes and the weakest direction (t: see the motions)."""
     settings = state.mode_settings["gimbal"]
     euler, display = state.euler, state.display
     angles = build_angles(shown_angles(state), settings)
     rings = rig(angles, euler.order, euler.intrinsic)
     gauge = meter(angles, euler.order, euler.intrinsic)
     names = angle_names(euler.order)
+    box = LABEL_BOX[display.background]
+    label_size = 16 * display.ui_scale
     items = []
     R = rings[2].frame
+    if display.show_global_axes:
+        items += parts.global_axes(True, display.background, display.ui_scale)
     if display.show_cubes:
         items += parts.lecture_cubes(parts.model_matrix(R))
+    if display.show_local_axes:
+        items += parts.local_axes(R, display.background, True, display.ui_scale)
     parent_radius = None
     for ring in rings:
         color = parts.AXIS_COLORS[AXIS_NAMES[ring.axis_letter]]
@@ -233,51 +250,65 @@ def build_scene(state, t):
             items.append(_rod(sign * ring.axis * (ring.radius - TUBE_RADIUS), sign * ring.axis * reach,
                               PIN_RADIUS, (0.35, 0.35, 0.38)))
         parent_radius = ring.radius
-    lost_tip = 1.5 * gauge.lost_direction if gauge.warning else None
+    lost_tip = LOST_LENGTH * gauge.lost_direction
     for ring, anchor in zip(rings, label_anchors(rings, state.camera, lost_tip)):
         value = angles[ring.angle_index]
         items.append(sd.Label(f"{names[ring.angle_index]} {fixed(value, 1)}\N{DEGREE SIGN}", anchor,
-                              LABEL_TEXT[display.background], size=16 * display.ui_scale, align="center",
-                              background=LABEL_BOX[display.background]))
+                              LABEL_TEXT[display.background], size=label_size, align="center", background=box))
     if gauge.warning:  # the two rings whose axes come together, the outer and the inner one: orange rails
         for ring in (rings[0], rings[2]):
             for offset in (-2.2 * TUBE_RADIUS, 2.2 * TUBE_RADIUS):
                 rail = _ring_model(ring) @ np.diag([1.0 + offset / ring.radius] * 3 + [1.0])
                 items.append(sd.MeshItem("torus", rail, HIGHLIGHT, unlit=0.6,
                                          mesh_args=(0.5 * TUBE_RADIUS / (ring.radius + offset),)))
-    if settings.show_rate_axes:
-        J = gauge.J
+    if settings.show_rate_axes:  # J's columns, out past the rig, seen through the cubes
         for n in range(3):
             color = parts.AXIS_COLORS[AXIS_NAMES[euler.order[n]]]
-            items += _direction_arrow(J[:, n], 0.98 + 0.06 * n, 0.014, color, unlit=0.4)
-    if gauge.warning:
-        items += _direction_arrow(gauge.lost_direction, 1.45, 0.02, LOST_COLOR)
-        text = "lost direction" if gauge.locked else "weakest direction"
-        items.append(sd.Label(text, 1.5 * gauge.lost_direction, LOST_COLOR + (1.0,), size=16 * display.ui_scale,
-                              align="center", offset=(0.0, -14.0 * display.ui_scale),
-                              background=LABEL_BOX[display.background]))
+            items += parts.arrow(parts.frame_along(gauge.J[:, n]), RATE_AXIS_LENGTHS[n], 0.016, color, unlit=0.4,
+                                 xray=True)
+    # The weakest direction, always: at the lock it is the lost one, away from it the hardest to turn about.
+    items += parts.arrow(parts.frame_along(gauge.lost_direction), LOST_LENGTH, 0.024, LOST_COLOR, unlit=0.25,
+                         xray=True)
+    items.append(sd.Label("lost direction" if gauge.locked else "weakest direction", lost_tip,
+                          LOST_COLOR + (1.0,), size=label_size, align="center", background=box,
+                          away_from=(0.0, 0.0, 0.0)))
+    if settings.motion in ("sweep", "lost") and settings.pass_wxyz is not None:  # the motion's fixed turn axis
+        n = np.asarray(settings.lost_axis, dtype=float)
+        items.append(sd.Polyline([-1.75 * n, 1.75 * n], TURN_AXIS_COLOR + (0.9,), width=2.5 * display.ui_scale,
+                                 xray=True))
+        end = -1.75 * n if n @ gauge.lost_direction >= 0 else 1.75 * n  # the end away from the magenta label
+        items.append(sd.Label("turn axis", end, TURN_AXIS_COLOR + (1.0,), size=label_size, align="center",
+                              background=box, away_from=(0.0, 0.0, 0.0)))
     if display.show_grid:
         items.append(parts.ground_grid(display.background))
     view = sd.View(sd.ViewCamera.orbit(state.camera), items)
     return sd.Scene([view], background=parts.BACKGROUNDS[display.background])
 
 
-def best_view(R, distance=5.2):
-    """An orbit camera (azimuth, elevation in degrees) from which the four cubes of R stand apart.
+def best_view(angles_deg, order, intrinsic, distance=VIEW_DISTANCE):
+    """An orbit camera (azimuth, elevation in degrees) that shows the rig's point.
 
-    Searched on a grid: the view whose closest pair of projected cube
-    centres is farthest apart (all four cubes and the rings then show).
+    Searched on a grid, scored in pixels of a 640x480 frame: the four cubes
+    stand apart (their closest pair of projected centres), the weakest
+    (lost) direction is seen broadside (its arrow's projected length), and
+    no ring is seen edge-on (each ring's projected width across its
+    narrow side); a little higher up reads better on ties.
     """
-    centres = np.array(list(parts.world_cube_centers(R).values()))
-    best, best_score = (35.0, 20.0), -1.0
+    rings = rig(angles_deg, order, intrinsic)
+    centres = np.array(list(parts.world_cube_centers(rings[2].frame).values()))
+    lost = LOST_LENGTH * meter(angles_deg, order, intrinsic).lost_direction
+    P = cam.perspective(45.0, 4.0 / 3.0, 0.1, 100.0)
+    best, best_score = (35.0, 20.0), -np.inf
     for elevation in (15.0, 25.0, 35.0, 50.0):
         for azimuth in np.arange(-180.0, 180.0, 10.0):
             eye = cam.orbit_eye(azimuth, elevation, distance)
             V = cam.look_at(eye, (0.0, 0.0, 0.0))
-            P = cam.perspective(45.0, 4.0 / 3.0, 0.1, 100.0)
-            pixels = cam.project_to_pixels(centres, V, P, 640, 480)
+            pixels = cam.project_to_pixels(np.vstack([centres, [np.zeros(3), lost]]), V, P, 640, 480)
             gaps = [np.linalg.norm(pixels[i] - pixels[j]) for i in range(4) for j in range(i + 1, 4)]
-            score = min(gaps) + 0.05 * elevation  # ties: a little higher up reads better
+            arrow = np.linalg.norm(pixels[5] - pixels[4])
+            view_dir = eye / np.linalg.norm(eye)
+            face_on = min(abs(float(ring.normal @ view_dir)) for ring in rings)  # 0: edge-on
+            score = 3.0 * min(min(gaps), 55.0) + 0.6 * min(arrow, 160.0) + 120.0 * min(face_on, 0.35) + 0.05 * elevation
             if score > best_score:
                 best, best_score = (float(azimuth), elevation), score
     return best
@@ -292,10 +323,10 @@ def _settings(session):
 
 
 def show_all_cubes(session):
-    """Turn the orbit camera to where the four cubes and the rings all show."""
-    camera = session.state.camera
-    camera.azimuth_deg, camera.elevation_deg = best_view(session.state.orientation)
-    camera.distance = max(camera.distance, 5.2)
+    """Turn the orbit camera to where the four cubes, the rings and the lost direction all show."""
+    camera, euler = session.state.camera, session.state.euler
+    camera.azimuth_deg, camera.elevation_deg = best_view(shown_angles(session.state), euler.order, euler.intrinsic)
+    camera.distance = max(camera.distance, VIEW_DISTANCE)
     camera.target = (0.0, 0.0, 0.0)
 
 
@@ -308,20 +339,72 @@ def lock(session):
     show_all_cubes(session)
 
 
+def pass_by(angles_deg, order, intrinsic, distance_deg):
+    """(P, n): where a steady turn passes the lock closest, and the world axis it turns about.
+
+    P is the rig with the outer and inner angles of ``angles_deg`` and the
+    middle angle ``distance_deg`` short of its nearest singular value (on the
+    side of the canonical range: pitch 90 - d for ZYX).  n is the inner ring's
+    axis crossed with the middle ring's, both in the world at P: turning
+    about n moves the inner axis straight across the meridian through the
+    lock, so the path R(phi) = Rot(n, phi) P comes closest to the lock at
+    phi = 0, ``distance_deg`` away.  At the lock itself (d = 0) n is
+    perpendicular to all three of the rings' axes: the lost direction.
+    """
+    angles = np.array(angles_deg, dtype=float)
+    lock_at = nearest_lock(angles[1], order)
+    low, high = (0.0, 180.0) if order[0] == order[2] else (-90.0, 90.0)
+    inward = 1.0 if wrap_to_range(lock_at, low, high) <= (low + high) / 2.0 else -1.0
+    angles[1] = wrap_to_range(lock_at, low, high) + inward * distance_deg
+    rings = rig(angles, order, intrinsic)
+    n = parts.cross3(rings[2].axis, rings[1].axis)
+    return rings[2].frame, n / np.linalg.norm(n)
+
+
+def wrap_to_range(angle_deg, low, high):
+    """The angle (degrees) plus a multiple of 360 that lies in [low, high] (the nearest end if none does)."""
+    angle = (angle_deg - low) % 360.0 + low
+    return angle if angle <= high + 1e-9 else (low if angle - high > low + 360.0 - angle else high)
+
+
+def motion_turn_deg(settings):
+    """How far (degrees) the motion has turned the body from its closest pass, at its time.
+
+    The turn ("lost"):  phi(t) = speed t - LEAD_DEG, steady, starting before the pass;
+    the sweep:          phi(t) = -A cos(2 pi t / T), back and forth through the pass.
+    """
+    t = settings.motion_time
+    if settings.motion == "lost":
+        return settings.lost_speed_deg_per_s * t - np.sign(settings.lost_speed_deg_per_s or 1.0) * LEAD_DEG
+    return -settings.sweep_amplitude_deg * np.cos(2.0 * np.pi * t / settings.sweep_period_s)
+
+
+def _place(session):
+    """Find the motion's pass (:func:`pass_by`) from the orientation shown now, and go to its start."""
+    settings, euler = _settings(session), session.state.euler
+    P, n = pass_by(session.sync.euler_deg, euler.order, euler.intrinsic, settings.pass_distance_deg)
+    settings.pass_wxyz = tuple(float(v) for v in rot.matrix_to_quat(P))
+    settings.lost_axis = tuple(float(v) for v in n)
+    _follow(session)
+
+
+def _follow(session):
+    """The body where the motion has it now: R = Rot(n, phi(t)) P (one formula, no drift over time)."""
+    settings = _settings(session)
+    P = rot.quat_to_matrix(settings.pass_wxyz)
+    R = rot.axis_angle_to_matrix(settings.lost_axis, np.radians(motion_turn_deg(settings))) @ P
+    session.sync.set_matrix(R, keep_messages=True)
+
+
 def start(session, motion):
     """Start ``motion`` ("sweep", "lost", "build" or "none") from the orientation shown now."""
     if motion not in MOTIONS:
         raise ValueError(f"motion must be one of {', '.join(MOTIONS)}, got {motion!r}")
     settings = _settings(session)
-    settings.motion, settings.motion_time = motion, 0.0
+    settings.motion, settings.motion_time, settings.pass_wxyz = motion, 0.0, None
     session.history.clear()
-    euler = session.state.euler
-    angles = np.array(session.sync.euler_deg, dtype=float)
-    if motion == "lost":  # the turn keeps the axis it starts with, even as the lock moves away
-        settings.lost_axis = tuple(float(v) for v in meter(angles, euler.order, euler.intrinsic).lost_direction)
-    if motion == "sweep":  # start where the sweep starts: the amplitude below the lock
-        angles[1] = nearest_lock(angles[1], euler.order) - settings.sweep_amplitude_deg
-        session.sync.set_euler(angles, keep_messages=True)
+    if motion in ("sweep", "lost"):
+        _place(session)
 
 
 def advance(session, dt):
@@ -329,20 +412,12 @@ def advance(session, dt):
     settings = _settings(session)
     if settings.motion == "none" or dt <= 0:
         return
+    if settings.motion in ("sweep", "lost") and settings.pass_wxyz is None:
+        _place(session)  # set by a lesson step or a state file: placed at its first frame
     settings.motion_time += dt
-    t = settings.motion_time
-    euler, sync = session.state.euler, session.sync
-    if settings.motion == "sweep":
-        # The middle angle swings through the lock: b(t) = lock - A cos(2 pi t / T).
-        angles = np.array(sync.euler_deg, dtype=float)
-        centre = nearest_lock(angles[1], euler.order)
-        angles[1] = centre - settings.sweep_amplitude_deg * np.cos(2.0 * np.pi * t / settings.sweep_period_s)
-        sync.set_euler(angles, keep_messages=True)
-    elif settings.motion == "lost":
-        # A constant angular velocity about a fixed world axis: R <- R_axis(speed dt) R.
-        step = rot.axis_angle_to_matrix(settings.lost_axis, np.radians(settings.lost_speed_deg_per_s * dt))
-        sync.set_matrix(step @ session.state.orientation, keep_messages=True)
-    elif settings.motion == "build" and t > 3.0 * settings.build_step_s + 1.0:
+    if settings.motion in ("sweep", "lost"):
+        _follow(session)
+    elif settings.motion == "build" and settings.motion_time > 3.0 * settings.build_step_s + 1.0:
         settings.motion = "none"  # built, and shown for a second: done
 
 
@@ -351,9 +426,9 @@ def is_animating(state):
 
 
 def play(state):
-    """--play in the gimbal mode: the sweep through the lock."""
+    """--play in the gimbal mode: the sweep by the lock (placed at its first frame)."""
     settings = state.mode_settings["gimbal"]
-    settings.motion, settings.motion_time = "sweep", 0.0
+    settings.motion, settings.motion_time, settings.pass_wxyz = "sweep", 0.0, None
 
 
 def status(state):

@@ -73,6 +73,13 @@ def exercise_panel(ui):
         playing = settings.motion == motion
         if imgui.button(("stop: " if playing else "") + label):
             gimbal.start(session, "none" if playing else motion)
+    if settings.motion in ("sweep", "lost"):
+        wrapped(GRAY, f"The body turns steadily about the gray turn axis, on a path that passes "
+                      f"{settings.pass_distance_deg:.0f} deg by the lock: watch the angles race there.")
+        moved, distance = imgui.slider_float("pass by the lock at", settings.pass_distance_deg, 0.0, 30.0, "%.1f deg")
+        if moved:
+            settings.pass_distance_deg = float(distance)
+            gimbal.start(session, settings.motion)  # the same motion on the new path
     if settings.motion == "lost":
         moved, speed = imgui.slider_float("turn speed", settings.lost_speed_deg_per_s, -90.0, 90.0, "%.0f deg/s")
         if moved:
@@ -87,24 +94,41 @@ def exercise_panel(ui):
         wrapped(GRAY, f"factor {step + 1} of 3: turning {names[step if ui.state.euler.intrinsic else 2 - step]}")
 
 
+def plot_series(times, angles):
+    """(times, angles) ready to plot: a NaN between two samples where an angle wraps (jumps by more than
+    180 deg, e.g. 179 -> -179), so the line breaks there instead of crossing the chart; and the y range:
+    the canonical +-180 when the angles fit it, else the data's own range (unwrapped angles)."""
+    times, angles = np.asarray(times, dtype=float), np.asarray(angles, dtype=float)
+    jumps = np.nonzero(np.any(np.abs(np.diff(angles, axis=0)) > 180.0, axis=1))[0] + 1
+    times = np.insert(times, jumps, np.nan)
+    angles = np.insert(angles, jumps, np.nan, axis=0)
+    low, high = float(np.nanmin(angles)), float(np.nanmax(angles))
+    if low >= -180.0 - 1e-9 and high <= 180.0 + 1e-9:
+        return times, angles, (-190.0, 190.0)
+    pad = max(10.0, 0.05 * (high - low))
+    return times, angles, (low - pad, high + pad)
+
+
 def plot_panel(ui):
     history = ui.session.history
     names = gimbal.angle_names(ui.state.euler.order)
     if not history:
         wrapped(GRAY, "Start a motion (W, T or B): the three Euler angles are plotted against time here. "
-                      "Turning about the lost direction makes them jump near the lock.")
+                      "Where the turn passes the lock the outer two angles race.")
     height = 220.0 * ui.state.display.ui_scale
     if implot.begin_plot("##euler angles", imgui.ImVec2(-1, height)):
         implot.setup_axes("t (s)", "deg")
-        implot.setup_axis_limits(implot.ImAxis_.y1, -200.0, 200.0, implot.Cond_.always)
         if history:
-            times = np.array([t for t, _ in history], dtype=float)
-            angles = np.array([a for _, a in history], dtype=float)
-            implot.setup_axis_limits(implot.ImAxis_.x1, float(times[0]), float(max(times[-1], times[0] + 1.0)),
-                                     implot.Cond_.always)
+            times, angles, (low, high) = plot_series([t for t, _ in history], [a for _, a in history])
+            implot.setup_axis_limits(implot.ImAxis_.y1, low, high, implot.Cond_.always)
+            implot.setup_axis_limits(implot.ImAxis_.x1, float(np.nanmin(times)),
+                                     float(max(np.nanmax(times), np.nanmin(times) + 1.0)), implot.Cond_.always)
             for n, colour in enumerate(plot_colours(ui.state.euler.order)):
-                spec = implot.Spec(line_color=imgui.ImVec4(*colour, 1.0), line_weight=2.0 * ui.state.display.ui_scale)
+                spec = implot.Spec(line_color=imgui.ImVec4(*colour, 1.0), line_weight=2.0 * ui.state.display.ui_scale,
+                                   flags=implot.LineFlags_.skip_nan)
                 implot.plot_line(names[n], times, np.ascontiguousarray(angles[:, n]), spec=spec)
+        else:
+            implot.setup_axis_limits(implot.ImAxis_.y1, -190.0, 190.0, implot.Cond_.always)
         implot.end_plot()
 
 
