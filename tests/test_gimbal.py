@@ -401,3 +401,99 @@ def test_the_gimbal_mode_draws_the_world_and_body_axes_with_their_labels_and_swi
     assert not {"x", "y", "z"} & labels(state) and {"x'", "y'", "z'"} <= labels(state)
     state.display.show_local_axes = False
     assert not {"x", "y", "z", "x'", "y'", "z'"} & labels(state)
+
+
+# --------------------------------------------------------------------------
+# Lesson 03 says what it shows
+# --------------------------------------------------------------------------
+
+LESSON_03 = "lessons/03_gimbal_lock.py"
+
+
+def _lesson_step(name, t=0.0):
+    from subprocess_env import REPO_ROOT
+    from viewer.lesson_player import LessonPlayer
+
+    player = LessonPlayer(REPO_ROOT / LESSON_03)
+    index = [step.name for step in player.steps].index(name)
+    session = Session()
+    session.lesson = player
+    player.begin(session, index, camera="step")
+    readouts = [np.array(session.sync.euler_deg)]
+    for _ in range(int(round(t * 60))):
+        session.advance(1 / 60)
+        readouts.append(np.array(session.sync.euler_deg))
+    assert player.error is None, player.error
+    return session, player, np.array(readouts)
+
+
+def test_lesson_03_pitch_ninety_the_roll_axis_lies_along_the_yaw_axis_and_two_rings_share_a_plane():
+    session, _, _ = _lesson_step("pitch_ninety")
+    rings = gimbal.rig(gimbal.shown_angles(session.state), "ZYX", True)
+    assert np.dot(rings[2].axis, rings[0].axis) == pytest.approx(-1.0, abs=1e-12)   # "pointing the other way"
+    assert abs(np.dot(rings[0].normal, rings[1].normal)) == pytest.approx(1.0, abs=1e-12)  # outer, middle: one plane
+    assert gimbal.meter(gimbal.shown_angles(session.state), "ZYX", True).locked
+
+
+def test_lesson_03_the_race_it_states_is_the_race_the_window_plays():
+    """The step's line states the outer angles' top speed at the pass; the window's readout, frame by frame,
+    shows the same race (and pitch stays short of 90)."""
+    session, player, readouts = _lesson_step("the_lost_direction", t=2.5)
+    settings = session.state.mode_settings["gimbal"]
+    line = player.notes[0]
+    stated = float(line.split("up to ")[1].split(" deg/s")[0])
+    outer = np.unwrap(readouts[1:, [0, 2]], period=360.0, axis=0)
+    played = np.abs(np.diff(outer, axis=0)).max() * 60
+    assert played == pytest.approx(stated, rel=0.02), (line, played)
+    assert stated > 10 * settings.lost_speed_deg_per_s, "tens of times the body's own speed: the rings race"
+    assert readouts[:, 1].max() <= 90.0 - settings.pass_distance_deg + 1e-6
+    assert f"{settings.lost_speed_deg_per_s:.0f} deg/s" in line and "4.0 deg from the lock" in line
+
+
+def test_lesson_03_the_sweep_swings_yaw_through_what_it_says_while_pitch_stays_below_90():
+    session, player, readouts = _lesson_step("sweep_through", t=3.0)
+    line = player.notes[0]
+    swing = float(line.split("yaw through ")[1].split(" deg")[0])
+    assert swing > 120.0
+    assert np.ptp(np.unwrap(readouts[1:, 0], period=360.0)) == pytest.approx(swing, abs=1.5)
+    assert readouts[:, 1].max() < 90.0 and f"to {readouts[1:, 1].max():.0f} deg" in line
+
+
+def test_motion_path_is_what_the_session_plays():
+    session = _session(angles=(40.0, 70.0, 25.0))
+    gimbal.start(session, "lost")
+    settings = session.state.mode_settings["gimbal"]
+    played = [np.array(session.sync.euler_deg)]
+    for _ in range(150):
+        session.advance(1 / 60)
+        played.append(np.array(session.sync.euler_deg))
+    expected = gimbal.motion_path((40.0, 70.0, 25.0), "ZYX", True, settings, np.arange(151) / 60)
+    np.testing.assert_allclose(played, expected, atol=1e-6)
+
+
+def test_the_readme_gimbal_recipe_state_then_t_shows_the_race_it_describes():
+    """README, "Showing gimbal lock in class", step 3, from --state gimbal-lock: T turns the body at a steady
+    20 deg/s past the lock at 4 deg; pitch rises to 86 and turns back, never past 90; yaw and roll race
+    through about 180 deg at hundreds of degrees a second."""
+    from types import SimpleNamespace
+
+    from viewer.state import load_state, resolve_state_path
+
+    session = Session(load_state(resolve_state_path("gimbal-lock")))
+    (binding,) = [k for k in gimbal.KEYS if "T" in k.keys]
+    binding.action(SimpleNamespace(session=session, state=session.state), "T", False)
+    settings = session.state.mode_settings["gimbal"]
+    assert settings.motion == "lost" and settings.lost_speed_deg_per_s == 20.0 and settings.pass_distance_deg == 4.0
+    readouts, matrices = [], []
+    for _ in range(int(2.5 * 60)):  # 25 deg before the pass to 25 deg after it
+        session.advance(1 / 60)
+        readouts.append(np.array(session.sync.euler_deg))
+        matrices.append(session.state.orientation.copy())
+    readouts = np.array(readouts)
+    steps = [np.degrees(rot.geodesic_angle(a, b)) * 60 for a, b in zip(matrices[:-1], matrices[1:])]
+    np.testing.assert_allclose(steps, 20.0, rtol=1e-6)  # steady
+    assert readouts[:, 1].max() == pytest.approx(86.0, abs=0.01) and np.all(np.abs(readouts[:, 1]) <= 90.0)
+    for n in (0, 2):
+        path = np.unwrap(readouts[:, n], period=360.0)
+        assert 150.0 < np.ptp(path) < 210.0, np.ptp(path)
+        assert np.abs(np.diff(path)).max() * 60 > 200.0

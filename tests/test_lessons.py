@@ -23,7 +23,9 @@ LESSONS = sorted((REPO_ROOT / "lessons").glob("[0-9][0-9]_*.py"))
 SMALL = (160, 120)
 GOLDEN_SIZE = (400, 300)  # big enough that the caption leaves most of the frame to the scene
 #: The modules a lesson may import: the lesson API, the public math, numpy.
-PUBLIC = {"numpy", "viewer.lesson", "viewer.rotations", "viewer.interpolation", "viewer"}
+# viewer.modes.gimbal: the gimbal's own numbers (best_view, motion_path, race), numpy only, so that
+# lesson 03 states the race the window plays, computed the same way.
+PUBLIC = {"numpy", "viewer.lesson", "viewer.rotations", "viewer.interpolation", "viewer", "viewer.modes.gimbal"}
 
 
 def on_step(path, index, t=0.0):

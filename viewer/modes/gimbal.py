@@ -37,6 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import camera as cam
+from .. import representations as rep
 from .. import rotations as rot
 from .. import scene as sd
 from ..keys import KeyBinding
@@ -377,6 +378,34 @@ def motion_turn_deg(settings):
     if settings.motion == "lost":
         return settings.lost_speed_deg_per_s * t - np.sign(settings.lost_speed_deg_per_s or 1.0) * LEAD_DEG
     return -settings.sweep_amplitude_deg * np.cos(2.0 * np.pi * t / settings.sweep_period_s)
+
+
+def motion_path(angles_deg, order, intrinsic, settings, times):
+    """What the Euler readout shows (canonical degrees, (n, 3)) at ``times`` (seconds) of the sweep or the
+    turn started from ``angles_deg`` with ``settings``: the same path as the window's, without a session.
+
+    Lessons and tests measure the race with it: ``np.diff`` of the (unwrapped) outer angles over the
+    times' steps is their speed.
+    """
+    P, n = pass_by(angles_deg, order, intrinsic, settings.pass_distance_deg)
+    timed = GimbalSettings(**{**vars(settings)})
+    shown, previous = [], None
+    for t in np.asarray(times, dtype=float):
+        timed.motion_time = float(t)
+        R = rot.axis_angle_to_matrix(n, np.radians(motion_turn_deg(timed))) @ P
+        previous = rep.canonical_euler(R, previous, order, intrinsic)
+        shown.append(previous)
+    return np.array(shown)
+
+
+def race(angles_deg, order, intrinsic, settings, seconds, dt=1.0 / 60.0):
+    """(outer angles' top speed in deg/s, the middle angle's closest distance to the lock in degrees) over
+    the first ``seconds`` of the motion: the numbers a caption about the race states."""
+    readouts = motion_path(angles_deg, order, intrinsic, settings, np.arange(0.0, seconds + dt / 2, dt))
+    outer = np.unwrap(readouts[:, [0, 2]], period=360.0, axis=0)
+    speed = float(np.abs(np.diff(outer, axis=0)).max() / dt)
+    closest = min(lock_distance_deg(b, order) for b in readouts[:, 1])
+    return speed, closest
 
 
 def _place(session):

@@ -10,6 +10,7 @@ changes height (viewer.ui.style.message_area), so nothing moves under the mouse.
 import numpy as np
 from imgui_bundle import imgui
 
+from .. import representations as rep
 from .. import rotations as rot
 from ..messages import fixed, no_minus_zero
 from .rows import edit_row
@@ -20,12 +21,15 @@ ORDER_MENU = ("ZYX", "ZXZ") + tuple(o for o in rot.EULER_ORDERS if o not in ("ZY
 ORDER_LABELS = {"ZYX": "ZYX (yaw-pitch-roll)", "ZXZ": "ZXZ (classic Euler)"}
 
 
-def slider_range(value_deg):
-    """The 360 degrees an Euler slider spans: the turn its value is in, so the range always holds it.
+def slider_range(value_deg, canonical=None):
+    """The range an Euler slider spans.
 
-    The readout keeps angles continuous (an animation past 180 reads 181, not
-    -179); the slider then shows [180, 540] instead of pinning its handle at 180.
+    ``canonical`` (low, high): the angle's canonical range (the default readout), widened only if the
+    value lies outside it.  Otherwise (unwrapped angles, which run on: an animation past 180 reads 181)
+    the 360 degrees of the turn its value is in, [180, 540] rather than a handle pinned at 180.
     """
+    if canonical is not None and canonical[0] - 1e-9 <= value_deg <= canonical[1] + 1e-9:
+        return canonical
     low = 360.0 * round(value_deg / 360.0) - 180.0
     return low, low + 360.0
 
@@ -49,8 +53,9 @@ def euler_panel(ui):
         euler.order, tuple(f"{'abc'[n]} ({axis.lower()})" for n, axis in enumerate(euler.order)))
     edited = [float(a) for a in sync.euler_deg]  # the unmoved sliders keep full precision
     changed = False
+    ranges = rep.euler_ranges(euler.order) if not euler.unwrapped else (None, None, None)
     for n in range(3):
-        moved, value = imgui.slider_float(names[n], angles[n], *slider_range(angles[n]), "%.1f deg")
+        moved, value = imgui.slider_float(names[n], angles[n], *slider_range(angles[n], ranges[n]), "%.1f deg")
         if moved:  # only the moved slider: the others keep full precision
             edited[n], changed = value, True
     imgui.text("type the angles (deg):")
@@ -59,9 +64,12 @@ def euler_panel(ui):
         edited, changed = typed, True
     if changed:
         sync.set_euler(edited)
+    clicked, unwrapped = imgui.checkbox("unwrapped (continuous, may leave the ranges)", euler.unwrapped)
+    if clicked:
+        sync.set_convention(unwrapped=unwrapped)
     lock = ("GIMBAL LOCK: the first and third axes line up; one degree of freedom is lost"
             if sync.readout.gimbal_locked else "")
-    message_area("euler", [(RED, sync.errors["euler"]), (ORANGE, lock)])
+    message_area("euler", [(RED, sync.errors["euler"]), (ORANGE, lock), (GRAY, sync.notes["euler"])])
 
     factors = sync.euler_factors()
     formula = "R = " + " ".join(name for name, _ in factors)
