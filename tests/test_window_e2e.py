@@ -571,6 +571,14 @@ def test_gimbal_mode_key_m_then_l_locks_the_rig_and_the_meter_says_so(xserver, t
         s3 = viewer.wait_until(lambda s: s["mode_status"]["motion"] == "lost" and not s["mode_status"]["locked"],
                                after=s2["frame"], min_frames=10, what="T to turn about the lost direction")
         assert s3["frame_error"] == ""
+        # What the class reads while the turn passes the lock: pitch turns back short of 90, yaw swings round.
+        readings, status = [s3["euler_deg"]], s3
+        while status["state"]["gimbal"]["motion_time"] < 2.6:  # 25 deg before the pass to 27 after, at 20 deg/s
+            status = viewer.wait_frames(1)
+            readings.append(status["euler_deg"])
+        readings = np.array(readings)
+        assert np.all(np.abs(readings[:, 1]) <= 90.0) and readings[:, 1].max() > 80.0, readings[:, 1]
+        assert np.ptp(np.unwrap(readings[:, 0], period=360.0)) > 120.0, readings[:, 0]
         viewer.assert_clean_exit()
 
 

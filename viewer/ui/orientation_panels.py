@@ -64,9 +64,11 @@ def euler_panel(ui):
         edited, changed = typed, True
     if changed:
         sync.set_euler(edited)
-    clicked, unwrapped = imgui.checkbox("unwrapped (continuous, may leave the ranges)", euler.unwrapped)
+    clicked, unwrapped = imgui.checkbox("unwrapped angles", euler.unwrapped)
     if clicked:
         sync.set_convention(unwrapped=unwrapped)
+    if imgui.is_item_hovered():
+        imgui.set_tooltip("continuous angles, which may leave the canonical ranges: an animation past 180 reads 181")
     lock = ("GIMBAL LOCK: the first and third axes line up; one degree of freedom is lost"
             if sync.readout.gimbal_locked else "")
     message_area("euler", [(RED, sync.errors["euler"]), (ORANGE, lock), (GRAY, sync.notes["euler"])])
