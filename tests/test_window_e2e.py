@@ -94,6 +94,9 @@ def euler_section(viewer, status):
     """The Euler panel's frames: [order combo, yaw, pitch, roll, typed row] as (top, bottom, left, right)."""
     move_pointer_to_view(viewer, status)  # no hover highlight on the panel
     sections = wd.panel_layout(viewer.capture(), status["panel_width"])
+    if sections:  # the "unwrapped angles" checkbox is a frame too: a small square, not one of the five
+        top, bottom, frames = sections[0]
+        sections[0] = (top, bottom, [f for f in frames if f[3] - f[2] > 40])
     assert len(sections) >= 4 and len(sections[0][2]) == 5, (
         f"cannot find the panel layout in the window picture: {sections}")
     return sections

@@ -59,16 +59,17 @@ def euler_panel(ui):
         if moved:  # only the moved slider: the others keep full precision
             edited[n], changed = value, True
     imgui.text("type the angles (deg):")
-    typed = edit_row(ui, "euler", [float(a) for a in sync.euler_deg], "%.2f")
-    if typed is not None:
-        edited, changed = typed, True
-    if changed:
-        sync.set_euler(edited)
+    same_line_if_fits("unwrapped angles")  # on the text's line: the panels below keep their place
     clicked, unwrapped = imgui.checkbox("unwrapped angles", euler.unwrapped)
     if clicked:
         sync.set_convention(unwrapped=unwrapped)
     if imgui.is_item_hovered():
         imgui.set_tooltip("continuous angles, which may leave the canonical ranges: an animation past 180 reads 181")
+    typed = edit_row(ui, "euler", [float(a) for a in sync.euler_deg], "%.2f")
+    if typed is not None:
+        edited, changed = typed, True
+    if changed:
+        sync.set_euler(edited)
     lock = ("GIMBAL LOCK: the first and third axes line up; one degree of freedom is lost"
             if sync.readout.gimbal_locked else "")
     message_area("euler", [(RED, sync.errors["euler"]), (ORANGE, lock), (GRAY, sync.notes["euler"])])
