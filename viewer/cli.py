@@ -228,10 +228,7 @@ def _window(args, lesson_path=None, lesson_step=0):
     if args.mode:
         state.mode = args.mode
     if args.ui_scale is not None:
-        low, high = UI_SCALE_RANGE
-        if not low <= args.ui_scale <= high:
-            raise CommandError(f"--ui-scale must be from {low} to {high}, got {args.ui_scale}")
-        state.display.ui_scale = args.ui_scale
+        state.display.ui_scale = _ui_scale(args)
     if args.samples is not None:
         state.display.msaa_samples = args.samples
     if args.antialiasing is not None:
@@ -254,6 +251,14 @@ def _window(args, lesson_path=None, lesson_step=0):
         hint = (f" A lesson renders without a window too: python -m viewer lesson {lesson_path} --snapshot DIR"
                 if lesson_path and isinstance(exc, WindowUnavailable) else "")
         raise CommandError(f"{exc}{hint}") from None
+
+
+def _ui_scale(args):
+    """``--ui-scale`` checked against its range (it is not None)."""
+    low, high = UI_SCALE_RANGE
+    if not low <= args.ui_scale <= high:  # also refuses nan
+        raise CommandError(f"--ui-scale must be from {low} to {high}, got {args.ui_scale}")
+    return float(args.ui_scale)
 
 
 def _seconds(text):
@@ -320,6 +325,7 @@ def _lesson(args):
                            f"got {args.fps}")
     if args.seconds is not None and not (0.0 < args.seconds <= 600.0):
         raise CommandError(f"--seconds must be from 0 to 600, got {args.seconds}")
+    ui_scale = 1.0 if args.ui_scale is None else _ui_scale(args)
     if args.record:
         _check_outputs([args.record])
     else:
@@ -331,7 +337,7 @@ def _lesson(args):
             raise CommandError(f"cannot make the folder {folder}: the folder {parent} does not exist")
     renderer = _headless_renderer()
     try:
-        return _rendered(lambda: _lesson_export(args, renderer), args.size or (640, 480))
+        return _rendered(lambda: _lesson_export(args, renderer, ui_scale), args.size or (640, 480))
     except LessonError as exc:
         return _lesson_failed(exc, args)
     except OSError as exc:
@@ -340,7 +346,7 @@ def _lesson(args):
         renderer.release()
 
 
-def _lesson_export(args, renderer):
+def _lesson_export(args, renderer, ui_scale=1.0):
     from . import lesson_export
 
     size = args.size or (640, 480)
@@ -355,14 +361,15 @@ def _lesson_export(args, renderer):
             bars[0].update(1)
         try:
             data, frames = lesson_export.record_gif(renderer, args.path, args.step, args.seconds,
-                                                    args.fps or 20.0, size, progress)
+                                                    args.fps or 20.0, size, progress, ui_scale)
         finally:
             for bar in bars:
                 bar.close()
         _write([(args.record, data)])
         report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
-    lesson, pictures = lesson_export.render_steps(renderer, args.path, size, captions=not args.handout)
+    lesson, pictures = lesson_export.render_steps(renderer, args.path, size, captions=not args.handout,
+                                                  ui_scale=ui_scale)
     if args.handout:
         paths = lesson_export.write_into_folder(args.handout,
                                                 lesson_export.handout_files(args.handout, lesson, pictures))
@@ -503,7 +510,9 @@ def build_parser():
     lesson.add_argument("--fps", type=float, metavar="F", help="with --record: frames a second (default 20)")
     lesson.add_argument("--traceback", action="store_true", help="print the Python traceback of a lesson's error")
     lesson.add_argument("--fullscreen", action="store_true")
-    lesson.add_argument("--ui-scale", type=float, help="panel text size, e.g. 2 for a lecture hall")
+    lesson.add_argument("--ui-scale", type=float, metavar="S",
+                        help=f"text size of the labels, captions and panels, {UI_SCALE_RANGE[0]:g} to "
+                             f"{UI_SCALE_RANGE[1]:g} (2 for a lecture hall); also headless")
     lesson.add_argument("--screenshot-dir", metavar="DIR", help="where F12 saves screenshots (default: .)")
     _add_window_display_options(lesson)
     testing = lesson.add_argument_group("for tests and benchmarks")

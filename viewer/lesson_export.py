@@ -21,8 +21,10 @@ from .session import Session
 GIF_FPS_RANGE = (1.0, 50.0)  # a GIF counts frame delays in hundredths of a second, 2 at least
 
 
-def _session_on(player, index):
+def _session_on(player, index, ui_scale=1.0):
+    """A new session showing step ``index`` at the text size ``ui_scale`` (labels, caption: as the window)."""
     session = Session()
+    session.state.display.ui_scale = float(ui_scale)  # the step keeps the room's text size
     session.lesson = player
     player.begin(session, index, camera="step")
     _raise_if_failed(player)
@@ -38,17 +40,18 @@ def step_file_name(index, step):
     return f"{index + 1:02d}-{step.name.replace('_', '-')}.png"
 
 
-def render_steps(renderer, path, size, captions=True):
+def render_steps(renderer, path, size, captions=True, ui_scale=1.0):
     """The lesson of the file ``path`` and [(step, its picture (H, W, 3) uint8, its notes)] for every step.
 
-    ``captions=False`` leaves the step's words off the pictures (a handout prints them beside).
+    ``captions=False`` leaves the step's words off the pictures (a handout prints them beside);
+    ``ui_scale`` is the text size of the labels and captions (2 for a lecture hall), as in the window.
     """
     player = LessonPlayer(path)
     player.show_caption = captions
     _raise_if_failed(player)
     pictures = []
     for index, step in enumerate(player.steps):
-        session = _session_on(player, index)
+        session = _session_on(player, index, ui_scale)
         if step.snapshot > 0:
             session.advance(step.snapshot)
             _raise_if_failed(player)
@@ -111,8 +114,8 @@ def gif_delays_ms(frames, fps):
     return [int(d) * 10 for d in np.diff(np.concatenate([[0.0], ends]))]
 
 
-def record_gif(renderer, path, step_number, seconds=None, fps=20.0, size=(640, 480), progress=None):
-    """Render step ``step_number`` (1-based) of the lesson file ``path`` for ``seconds`` at ``fps``.
+def record_gif(renderer, path, step_number, seconds=None, fps=20.0, size=(640, 480), progress=None, ui_scale=1.0):
+    """Render step ``step_number`` (1-based) of the lesson file ``path`` for ``seconds`` at ``fps``, text ``ui_scale``.
 
     Returns (GIF bytes, frame count).  ``seconds`` defaults to the step's own
     length (3 s for a step that runs on).  ``progress(done, total)`` is
@@ -128,7 +131,7 @@ def record_gif(renderer, path, step_number, seconds=None, fps=20.0, size=(640, 4
     if seconds is None:
         seconds = step.seconds or 3.0
     frames = max(int(round(seconds * fps)), 1)
-    session = _session_on(player, step_number - 1)
+    session = _session_on(player, step_number - 1, ui_scale)
     images = []
     for k in range(frames):
         if k:

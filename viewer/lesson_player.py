@@ -12,6 +12,7 @@ last good picture and reports the error; a failing reload keeps the last
 good lesson.
 """
 
+import dataclasses
 import os
 import runpy
 import time
@@ -237,15 +238,23 @@ class LessonPlayer:
     def decorate(self, scene, state):
         """The step's drawings over the first view, and its words as the scene's caption.
 
-        The caption grows with the text size the instructor set (``display.ui_scale``).
+        Both grow with the text size the instructor set (``s = display.ui_scale``),
+        as the modes' own labels do: a step's label of ``size`` pixels is drawn
+        ``s * size`` pixels high (its offset ``s`` times as far), and the
+        caption's height is ``s * CAPTION_SIZE`` of the frame's (at most 1/4),
+        shrunk to fit its band no further than ``s * min_size`` pixels.  The
+        window and the headless pictures both come through here.
         """
+        scale = state.display.ui_scale
         if scene.views:
             view = scene.views[0]
-            view.items = [*view.items, *self._stage.drawings]  # a new list: a mode may cache its own
+            # a new list: a mode may cache its own
+            view.items = [*view.items, *(scaled_label(item, scale) for item in self._stage.drawings)]
         if self.show_caption or self.error:
             scene.caption = self.caption()
             if scene.caption is not None:
-                scene.caption.size = min(CAPTION_SIZE * state.display.ui_scale, 0.25)
+                scene.caption.size = min(CAPTION_SIZE * scale, 0.25)
+                scene.caption.min_size *= scale
         return scene
 
     def caption(self):
@@ -285,6 +294,14 @@ class LessonPlayer:
         self.reloads += 1
         self.message = f"reloaded {os.path.basename(self.path)} at {time.strftime('%H:%M:%S')}"
         return True
+
+
+def scaled_label(item, scale):
+    """``item`` itself, or for a viewer.scene.Label a copy ``scale`` times as big (size and offset)."""
+    if not isinstance(item, sd.Label) or scale == 1.0:
+        return item
+    dx, dy = item.offset
+    return dataclasses.replace(item, size=item.size * scale, offset=(dx * scale, dy * scale))
 
 
 class _Same:
