@@ -95,6 +95,39 @@ class HeadlessRenderer:
         return target.read_rgb()
 
     def _render_with_panels(self, session, size):
+        with PanelFrames(self, session, size) as frames:
+            # Windows that size themselves appear on their second frame: draw two.
+            frames.draw()
+            return frames.draw()
+
+    def release(self):
+        for target in self._targets.values():
+            target.release()
+        self.renderer.release()
+        self.ctx.release()
+
+
+class PanelFrames:
+    """The window's frames (the scene beside the panels) drawn headless one by one, in one imgui context.
+
+    Between frames a test may feed imgui input (``imgui.get_io().add_mouse_wheel_event``
+    ...), as the window's glfw backend does; ``actions`` (viewer.ui.panels.HostActions)
+    stands in for a window's host actions, so that the panels show the window's buttons too.
+    """
+
+    def __init__(self, renderer, session, size, actions=None):
+        self.renderer, self.session, self.size = renderer, session, tuple(size)
+        self.actions = actions
+        self._made = []
+
+    def __enter__(self):
+        try:
+            return self._open()
+        except BaseException:
+            self.__exit__()  # what was made so far goes again
+            raise
+
+    def _open(self):
         # PyOpenGL (used by imgui's renderer) must talk to the context we made.
         platform = gl_platform.current()
         conflict = gl_platform.pyopengl_conflict(platform)
@@ -103,36 +136,37 @@ class HeadlessRenderer:
         gl_platform.use_for_headless(platform)
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
-        from .ui.host import NearestSampling, WindowFrame, create_imgui, destroy_imgui, draw_frame_ui
-        from .ui.panels import UIContext
+        from .ui.host import NearestSampling, WindowFrame, create_imgui, destroy_imgui
+        from .ui.panels import HostActions, UIContext
 
-        ui = UIContext(session=session)
-        window = OffscreenTarget(self.ctx, size, samples=0)  # like the window's own framebuffer
-        frame = WindowFrame(self.ctx, self.renderer, interactive=False)  # a picture: full anti-aliasing
-        imgui_renderer = None
-        create_imgui(session.state.display)
-        try:
-            class ImguiRenderer(NearestSampling, ProgrammablePipelineRenderer):
-                """imgui-bundle's PyOpenGL renderer, its textures sampled NEAREST."""
+        self.ui = UIContext(session=self.session, actions=self.actions or HostActions())
+        ctx = self.renderer.ctx
+        self.window = OffscreenTarget(ctx, self.size, samples=0)  # like the window's own framebuffer
+        self._made.append(self.window.release)
+        self.frame = WindowFrame(ctx, self.renderer.renderer, interactive=False)  # a picture: full anti-aliasing
+        self._made.append(self.frame.release)
+        create_imgui(self.session.state.display)
+        self._made.append(destroy_imgui)
 
-            imgui_renderer = ImguiRenderer()
-            # Windows that size themselves appear on their second frame: draw two.
-            for _ in range(2):
-                draw_data = draw_frame_ui(ui, size, 1.0 / 60.0)
-                frame.draw(ui, session.scene(), window.framebuffer, size, size, draw_data, imgui_renderer)
-            return window.read_rgb()
-        finally:
-            if imgui_renderer is not None:
-                imgui_renderer.shutdown()
-            destroy_imgui()
-            frame.release()
-            window.release()
+        class ImguiRenderer(NearestSampling, ProgrammablePipelineRenderer):
+            """imgui-bundle's PyOpenGL renderer, its textures sampled NEAREST."""
 
-    def release(self):
-        for target in self._targets.values():
-            target.release()
-        self.renderer.release()
-        self.ctx.release()
+        self.imgui_renderer = ImguiRenderer()
+        self._made.append(self.imgui_renderer.shutdown)
+        return self
+
+    def draw(self, dt=1.0 / 60.0, read=True):
+        """One frame, ``dt`` seconds after the last: the picture (H, W, 3) uint8, or None unless ``read``."""
+        from .ui.host import draw_frame_ui
+
+        draw_data = draw_frame_ui(self.ui, self.size, dt)
+        self.frame.draw(self.ui, self.session.scene(), self.window.framebuffer, self.size, self.size, draw_data,
+                        self.imgui_renderer)
+        return self.window.read_rgb() if read else None
+
+    def __exit__(self, *exc):
+        while self._made:
+            self._made.pop()()
 
 
 def png_bytes(image):

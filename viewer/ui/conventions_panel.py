@@ -6,6 +6,7 @@ import numpy as np
 from imgui_bundle import imgui
 
 from .. import conventions
+from . import style
 from .style import GRAY, ORANGE, wrapped
 
 
@@ -29,12 +30,12 @@ def conventions_panel(ui):
         wrapped(GRAY, line)
     for line in misreadings:
         wrapped(ORANGE, line)
-    changed, index = imgui.combo("code for", index, targets)
+    changed, index = style.combo("code for", index, targets)
     ui.code_target = targets[index]
     lines = code.count("\n") + 1
     imgui.input_text_multiline("##code", code, imgui.ImVec2(-1, imgui.get_text_line_height() * (lines + 0.5)),
                                imgui.InputTextFlags_.read_only)
-    if imgui.button("copy to the clipboard (C)"):
+    if style.button("copy to the clipboard (C)"):
         if ui.actions.copy_text:
             ui.actions.copy_text(code)
         else:

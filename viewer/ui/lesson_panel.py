@@ -2,7 +2,8 @@
 
 from imgui_bundle import imgui
 
-from .style import GRAY, GREEN, show_error, wrapped
+from . import style
+from .style import GRAY, GREEN, same_line_if_fits, show_error, wrapped
 
 
 def lesson_panel(ui):
@@ -11,16 +12,16 @@ def lesson_panel(ui):
     step = player.step
     if step is not None:
         wrapped(GRAY, f"step {player.index + 1} of {len(player.steps)}: {step.title}")
-    if imgui.button("< previous (left)"):
+    if style.button("< previous (left)"):
         player.previous(session)
-    imgui.same_line()
-    if imgui.button("next (space) >"):
+    same_line_if_fits("next (space) >", box=False)
+    if style.button("next (space) >"):
         player.next(session)
-    imgui.same_line()
-    if imgui.button("again (Home)"):
+    same_line_if_fits("again (Home)", box=False)
+    if style.button("again (Home)"):
         player.restart(session)
     if step is not None and step.animated:
-        _, player.paused = imgui.checkbox("pause the animation (A)", player.paused)
+        _, player.paused = style.checkbox("pause the animation (A)", player.paused)
         imgui.same_line()
         imgui.text(f"   t = {player.step_time:.1f} s" + (f" of {step.seconds:g}" if step.seconds else ""))
     if imgui.tree_node("all steps"):

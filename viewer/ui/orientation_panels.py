@@ -13,6 +13,7 @@ from imgui_bundle import imgui
 from .. import rotations as rot
 from ..messages import fixed, no_minus_zero
 from .rows import edit_row
+from . import style
 from .style import GRAY, GREEN, ORANGE, RED, message_area, same_line_if_fits
 
 # ZYX (yaw-pitch-roll) and ZXZ first, as the lecture introduces them.
@@ -32,16 +33,16 @@ def slider_range(value_deg):
 
 def euler_panel(ui):
     sync, euler = ui.sync, ui.state.euler
-    if imgui.begin_combo("order", ORDER_LABELS.get(euler.order, euler.order)):
+    if style.begin_combo("order", ORDER_LABELS.get(euler.order, euler.order)):
         for order in ORDER_MENU:
             clicked, _ = imgui.selectable(ORDER_LABELS.get(order, order), order == euler.order)
             if clicked:
                 sync.set_convention(order=order)
         imgui.end_combo()
-    if imgui.radio_button("intrinsic (new axes)", euler.intrinsic):
+    if style.radio_button("intrinsic (new axes)", euler.intrinsic):
         sync.set_convention(intrinsic=True)
     same_line_if_fits("extrinsic (fixed)")
-    if imgui.radio_button("extrinsic (fixed)", not euler.intrinsic):
+    if style.radio_button("extrinsic (fixed)", not euler.intrinsic):
         sync.set_convention(intrinsic=False)
 
     angles = [no_minus_zero(a, 1) for a in sync.euler_deg]  # what the sliders show
@@ -102,7 +103,7 @@ def quaternion_panel(ui):
     typed = edit_row(ui, "quaternion", [float(a) for a in sync.quat], "%.3f")
     if typed is not None:
         sync.set_quaternion(typed)
-    if imgui.button("show -q"):
+    if style.button("show -q"):
         sync.negate_quaternion()
     imgui.same_line()
     imgui.text_colored(GRAY, "q and -q: one orientation")
@@ -125,7 +126,7 @@ def matrix_panel(ui):
     colour = RED if sync.errors["matrix"] else GREEN
     imgui.text_colored(colour, f"max |R R^T - I| = {orthogonality:.2e}   det R = {fixed(det, 6)}")
     imgui.begin_disabled(not sync.matrix_problems)  # always there, so nothing below it moves
-    if imgui.button("project to the nearest rotation"):
+    if style.button("project to the nearest rotation"):
         sync.project_matrix()
     imgui.end_disabled()
     message_area("matrix", [(RED, sync.errors["matrix"]), (ORANGE, sync.notes["matrix"])], lines=2)

@@ -21,6 +21,7 @@ from .. import gl_platform, keys, modes
 from ..session import Session
 from ..antialiasing import ANTIALIASING_CHOICES
 from ..state import MSAA_CHOICES, UI_SCALE_RANGE
+from . import style
 from .style import GRAY, RED, same_line_if_fits, wrapped
 
 PANEL_WIDTH = 460.0        # at UI scale 1, in a window wide enough
@@ -124,7 +125,7 @@ def sections(session):
 
 def mode_menu(ui):
     current = ui.session.mode
-    if imgui.begin_combo("mode", current.title):
+    if style.begin_combo("mode", current.title):
         for mode in modes.REGISTRY.values():
             clicked, _ = imgui.selectable(mode.title, mode is current)
             if clicked:
@@ -141,17 +142,17 @@ def view_panel(ui):
         moved, value = imgui.slider_float(name, getattr(camera, attribute), low, high, fmt)
         if moved:  # written back only when moved (imgui works in single precision)
             setattr(camera, attribute, float(value))
-    if imgui.button("reset camera (R)"):
+    if style.button("reset camera (R)"):
         ui.session.reset_camera()
     same_line_if_fits("reset orientation (0)", box=False)
-    if imgui.button("reset orientation (0)"):
+    if style.button("reset orientation (0)"):
         ui.session.reset_orientation()
-    _, display.show_global_axes = imgui.checkbox("global axes", display.show_global_axes)
+    _, display.show_global_axes = style.checkbox("global axes", display.show_global_axes)
     same_line_if_fits("local axes")
-    _, display.show_local_axes = imgui.checkbox("local axes", display.show_local_axes)
+    _, display.show_local_axes = style.checkbox("local axes", display.show_local_axes)
     same_line_if_fits("grid")
-    _, display.show_grid = imgui.checkbox("grid", display.show_grid)
-    changed, dark = imgui.checkbox("dark background", display.background == "dark")
+    _, display.show_grid = style.checkbox("grid", display.show_grid)
+    changed, dark = style.checkbox("dark background", display.background == "dark")
     if changed:
         display.background = "dark" if dark else "light"
     moved, scale = imgui.slider_float("text size", display.ui_scale, *UI_SCALE_RANGE, "%.2fx")
@@ -166,7 +167,7 @@ def antialiasing_row(ui):
     samples = list(MSAA_CHOICES)
     labels = ["off" if n == 0 else f"{n}x" for n in samples]
     index = samples.index(display.msaa_samples) if display.msaa_samples in samples else 0
-    changed, index = imgui.combo("anti-aliasing", index, labels)
+    changed, index = style.combo("anti-aliasing", index, labels)
     if changed:
         display.msaa_samples = samples[index]
     if display.msaa_samples:
@@ -174,7 +175,7 @@ def antialiasing_row(ui):
         chosen = ui.antialiasing_auto  # what "auto" means on this renderer (the host says; headless: every frame)
         names = [f"auto ({chosen})" if c == "auto" else c for c in choices]
         index = choices.index(display.antialiasing) if display.antialiasing in choices else 0
-        changed, index = imgui.combo("smooth when", index, names)
+        changed, index = style.combo("smooth when", index, names)
         if changed:
             display.antialiasing = choices[index]
         if imgui.is_item_hovered():
@@ -185,22 +186,22 @@ def antialiasing_row(ui):
 def classroom_panel(ui):
     actions = ui.actions
     if actions.toggle_fullscreen:  # a headless host has no window to make fullscreen
-        if imgui.button("fullscreen (F11)"):
+        if style.button("fullscreen (F11)"):
             actions.toggle_fullscreen()
         same_line_if_fits("screenshot (F12)" if actions.screenshot else "help (H)", box=False)
     if actions.screenshot:
-        if imgui.button("screenshot (F12)"):
+        if style.button("screenshot (F12)"):
             ui.message = actions.screenshot()
         same_line_if_fits("help (H)", box=False)
-    if imgui.button("help (H)"):
+    if style.button("help (H)"):
         ui.show_help = not ui.show_help
     _, ui.state_path = imgui.input_text("state file", ui.state_path)
     if actions.save_state and actions.load_state:
         shortcut = gl_platform.current().shortcut
-        if imgui.button(f"save ({shortcut}+S)"):
+        if style.button(f"save ({shortcut}+S)"):
             actions.save_state(ui.state_path)
-        imgui.same_line()
-        if imgui.button(f"load ({shortcut}+O)"):
+        same_line_if_fits(f"load ({shortcut}+O)", box=False)
+        if style.button(f"load ({shortcut}+O)"):
             actions.load_state(ui.state_path)
     wrapped(GRAY, ui.message)
 
@@ -282,6 +283,7 @@ def _column(ui, height):
         if imgui.is_item_hovered():
             imgui.set_tooltip("fold the panels to a strip; Tab hides them all; drag the bottom-right corner to resize")
         imgui.push_item_width(-imgui.get_content_region_avail().x * 0.42)
+        imgui.push_text_wrap_pos(0.0)  # every line of text wraps at the column's edge, at any text size
         if len(modes.REGISTRY) > 1:  # a menu of one mode would only take room
             mode_menu(ui)
         for title, panel in sections(ui.session):
@@ -292,6 +294,7 @@ def _column(ui, height):
                     panel(ui)
                 finally:
                     imgui.pop_id()
+        imgui.pop_text_wrap_pos()
         imgui.pop_item_width()
     finally:
         imgui.end()

@@ -72,3 +72,72 @@ def same_line_if_fits(label, box=True):
     imgui.same_line()
     if imgui.get_content_region_avail().x < width:
         imgui.new_line()
+
+
+# -- widgets whose text fits the column at any text size ---------------------------------
+# imgui clips what runs past the column's edge without a word.  Plain text wraps there (the column
+# pushes a wrap position, viewer.ui.panels); these helpers do the same for the widgets' own text.
+
+def fitted(label, room):
+    """``label`` broken into lines no wider than ``room`` pixels (at word ends), or ``label`` itself if it fits.
+
+    The widget's ID stays the label's (``"lines###label"``), so wrapping it keeps its state.
+    """
+    visible = label.split("##")[0]
+    if imgui.calc_text_size(visible).x <= room:
+        return label
+    lines = []
+    for word in visible.split():
+        if lines and imgui.calc_text_size(f"{lines[-1]} {word}").x <= room:
+            lines[-1] += f" {word}"
+        else:
+            lines.append(word)
+    return "\n".join(lines) + "###" + label
+
+
+def button(label):
+    """imgui.button, its label on two or more lines when one would run past the column's edge."""
+    room = imgui.get_content_region_avail().x - 2 * imgui.get_style().frame_padding.x
+    return imgui.button(fitted(label, room))
+
+
+def _box_room():
+    """The room for a checkbox's or radio button's text: the line, less the box before it."""
+    return imgui.get_content_region_avail().x - imgui.get_frame_height() - imgui.get_style().item_inner_spacing.x
+
+
+def checkbox(label, value):
+    """imgui.checkbox, its label wrapped to the column (see :func:`fitted`)."""
+    return imgui.checkbox(fitted(label, _box_room()), value)
+
+
+def radio_button(label, active):
+    """imgui.radio_button, its label wrapped to the column (see :func:`fitted`)."""
+    return imgui.radio_button(fitted(label, _box_room()), active)
+
+
+def _menu_label(label, preview):
+    """The label to give a combo showing ``preview``: itself when the menu and its label fit side by side
+    at the column's item width; else the label is written on a line of its own and the menu takes the
+    column's width (its ID kept)."""
+    style = imgui.get_style()
+    width = imgui.calc_item_width()
+    visible = label.split("##")[0]
+    preview_fits = style.frame_padding.x + imgui.calc_text_size(preview).x + imgui.get_frame_height() <= width
+    label_fits = width + style.item_inner_spacing.x + imgui.calc_text_size(visible).x <= imgui.get_content_region_avail().x
+    if preview_fits and label_fits:
+        return label
+    if visible:
+        imgui.text(visible)
+    imgui.set_next_item_width(-1.0)
+    return "###" + label
+
+
+def begin_combo(label, preview):
+    """imgui.begin_combo, laid out so that the chosen entry and the label can be read (see :func:`_menu_label`)."""
+    return imgui.begin_combo(_menu_label(label, preview), preview)
+
+
+def combo(label, index, items):
+    """imgui.combo, laid out as :func:`begin_combo`: (changed, index)."""
+    return imgui.combo(_menu_label(label, items[index] if 0 <= index < len(items) else ""), index, items)
