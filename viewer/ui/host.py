@@ -13,7 +13,7 @@ from imgui_bundle import imgui, implot
 from ..antialiasing import effective_policy, is_software_renderer
 from ..render import OffscreenTarget
 from .panels import draw_panels
-from .style import apply_style
+from .style import apply_style, route_chart_wheel
 
 BASE_FONT_SIZE = 17.0
 PANEL_GAP_COLOR = (0.5, 0.5, 0.5, 1.0)  # the window behind the panels, where no panel is
@@ -30,6 +30,7 @@ def create_imgui(display):
     io.fonts.add_font_default_vector()
     imgui.get_style().font_size_base = BASE_FONT_SIZE
     apply_style(display.ui_scale, display.background)
+    route_chart_wheel()  # the wheel over a chart scrolls the column; Ctrl + wheel zooms the chart
 
 
 class NearestSampling:

@@ -1,6 +1,6 @@
 """The panels' look: colours, the theme and text size, and small text helpers (imgui)."""
 
-from imgui_bundle import imgui
+from imgui_bundle import imgui, implot
 
 RED = imgui.ImVec4(0.80, 0.10, 0.10, 1.0)
 ORANGE = imgui.ImVec4(0.75, 0.42, 0.0, 1.0)
@@ -141,3 +141,52 @@ def begin_combo(label, preview):
 def combo(label, index, items):
     """imgui.combo, laid out as :func:`begin_combo`: (changed, index)."""
     return imgui.combo(_menu_label(label, items[index] if 0 <= index < len(items) else ""), index, items)
+
+
+# -- charts in the column --------------------------------------------------------------------
+# The wheel over a chart scrolls the column, as over any other panel; Ctrl + wheel zooms the chart.
+# That is implot's input map (``zoom_mod``), set once per context by viewer.ui.host.create_imgui,
+# so it holds for every chart; begin_chart sizes a chart and its legend for the text size.
+
+CHART_ZOOM_MODIFIER = imgui.Key.mod_ctrl
+
+
+def route_chart_wheel():
+    """Make the current implot context zoom a chart only on Ctrl + wheel: the plain wheel scrolls the column.
+
+    implot's default "override" modifier is Ctrl too (held, a chart ignores every input, to be dragged
+    and dropped, which no panel does): it moves to Ctrl+Shift+Alt, out of the way.
+    """
+    inputs = implot.get_input_map()
+    inputs.zoom_mod = CHART_ZOOM_MODIFIER
+    inputs.override_mod = imgui.Key.mod_ctrl | imgui.Key.mod_shift | imgui.Key.mod_alt
+
+
+def legend_fits_in_a_row(names):
+    """True when ``names`` fit side by side (implot's horizontal legend) across the column's free width.
+
+    An entry is its colour swatch (about a line high), its name and the spacing implot puts around it.
+    """
+    style = implot.get_style()
+    swatch = imgui.get_text_line_height()
+    entries = sum(swatch + style.legend_inner_padding.x + imgui.calc_text_size(name.split("##")[0]).x
+                  + style.legend_spacing.x for name in names)
+    return entries + 2 * style.legend_padding.x <= imgui.get_content_region_avail().x
+
+
+def begin_chart(title, height, ui_scale, legend=()):
+    """implot.begin_plot for a chart the column's width and ``height * ui_scale`` pixels tall.
+
+    ``legend``: the names of its series.  Their legend goes under the plot, in
+    one row when they fit across the column, else one name a line (the chart
+    growing by those lines), so that no entry is cut at a big text size.
+    Call ``implot.end_plot()`` when it returns True, as after begin_plot.
+    """
+    row = legend_fits_in_a_row(legend)
+    extra = 0.0 if row or not legend else len(legend) * imgui.get_text_line_height_with_spacing()
+    if not implot.begin_plot(title, imgui.ImVec2(-1, height * ui_scale + extra)):
+        return False
+    if legend:
+        flags = implot.LegendFlags_.outside | (implot.LegendFlags_.horizontal if row else 0)
+        implot.setup_legend(implot.Location_.south, flags)
+    return True
