@@ -79,13 +79,14 @@ def same_line_if_fits(label, box=True):
 # pushes a wrap position, viewer.ui.panels); these helpers do the same for the widgets' own text.
 
 def fitted(label, room):
-    """``label`` broken into lines no wider than ``room`` pixels (at word ends), or ``label`` itself if it fits.
+    """``label`` broken into lines no wider than ``room`` pixels (at word ends), as ``"lines###label"``.
 
-    The widget's ID stays the label's (``"lines###label"``), so wrapping it keeps its state.
+    The widget's ID comes from the part after ``###``, the whole label, so it
+    is the same wherever the lines break (a text size change keeps its state).
     """
     visible = label.split("##")[0]
     if imgui.calc_text_size(visible).x <= room:
-        return label
+        return f"{visible}###{label}"
     lines = []
     for word in visible.split():
         if lines and imgui.calc_text_size(f"{lines[-1]} {word}").x <= room:
@@ -126,7 +127,7 @@ def _menu_label(label, preview):
     preview_fits = style.frame_padding.x + imgui.calc_text_size(preview).x + imgui.get_frame_height() <= width
     label_fits = width + style.item_inner_spacing.x + imgui.calc_text_size(visible).x <= imgui.get_content_region_avail().x
     if preview_fits and label_fits:
-        return label
+        return f"{visible}###{label}"  # the ID after ###: the same on one line or two
     if visible:
         imgui.text(visible)
     imgui.set_next_item_width(-1.0)
