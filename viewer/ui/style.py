@@ -1,4 +1,5 @@
-"""The panels' look: colours, the theme and text size, and small text helpers (imgui)."""
+"""The panels' look: colours, the theme and text size, text helpers, widgets whose text fits the
+column at any text size, and charts whose wheel scrolls the column (imgui, implot)."""
 
 from imgui_bundle import imgui, implot
 
@@ -118,14 +119,15 @@ def radio_button(label, active):
 
 
 def _menu_label(label, preview):
-    """The label to give a combo showing ``preview``: itself when the menu and its label fit side by side
-    at the column's item width; else the label is written on a line of its own and the menu takes the
-    column's width (its ID kept)."""
+    """The label to give a combo showing ``preview``: the label beside the menu when both fit at the
+    column's item width; else the label is written on a line of its own, and the menu below it takes the
+    column's width.  Either way its ID is the same (from ``###label``)."""
     style = imgui.get_style()
     width = imgui.calc_item_width()
     visible = label.split("##")[0]
     preview_fits = style.frame_padding.x + imgui.calc_text_size(preview).x + imgui.get_frame_height() <= width
-    label_fits = width + style.item_inner_spacing.x + imgui.calc_text_size(visible).x <= imgui.get_content_region_avail().x
+    label_room = imgui.get_content_region_avail().x - width - style.item_inner_spacing.x
+    label_fits = imgui.calc_text_size(visible).x <= label_room
     if preview_fits and label_fits:
         return f"{visible}###{label}"  # the ID after ###: the same on one line or two
     if visible:
