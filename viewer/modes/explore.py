@@ -28,12 +28,20 @@ class ExploreSettings:
 
 
 def build_scene(state, t):
-    """The picture of ``state``: one view through the orbit camera (t plays no part here)."""
+    """The picture of ``state``: one view through the orbit camera (t plays no part here).
+
+    The angle's arc turns with the camera (parts.angle_arc faces it), so it is made every frame;
+    everything else is cached while only the camera moves."""
     display = state.display
+    show_rotation_axis = state.mode_settings["explore"].show_rotation_axis
     items = _items(np.ascontiguousarray(state.orientation, dtype=np.float64).tobytes(), display.show_global_axes,
                    display.show_cubes, display.show_local_axes, display.show_grid, display.background,
-                   display.ui_scale, state.mode_settings["explore"].show_rotation_axis)
-    view = sd.View(sd.ViewCamera.orbit(state.camera), list(items))
+                   display.ui_scale, show_rotation_axis)
+    camera = sd.ViewCamera.orbit(state.camera)
+    items = list(items)
+    if show_rotation_axis:
+        items += parts.angle_arc(state.orientation, camera.eye, display.background, display.ui_scale)
+    view = sd.View(camera, items)
     return sd.Scene([view], background=parts.BACKGROUNDS[display.background])
 
 
@@ -49,7 +57,7 @@ def _items(matrix_bytes, global_axes, cubes, local_axes, grid, background, ui_sc
     if local_axes:
         items += parts.local_axes(R, background, True, ui_scale)
     if rotation_axis:
-        items += parts.rotation_axis(R, background, ui_scale)
+        items += parts.rotation_axis_and_vector(R, background, ui_scale)
     if grid:
         items.append(parts.ground_grid(background))
     return tuple(items)

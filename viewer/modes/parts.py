@@ -154,41 +154,117 @@ def ground_grid(background):
 # The rotation's own axis (explore mode): orange for the axis and its angle, purple for v = angle * axis.
 ROTATION_AXIS_COLOR = (0.95, 0.50, 0.0)
 ROTATION_VECTOR_COLOR = (0.55, 0.15, 0.75)
-ROTATION_AXIS_HALF_LENGTH = 1.8
-ARC_RADIUS, ARC_CENTER = 0.3, 1.45   # the angle's arc: around the axis, this far out along it
+ROTATION_AXIS_HALF_LENGTH = 2.1
+ROTATION_VECTOR_RADIUS = 0.014  # world units at UI scale 1; it grows with the UI scale, as the labels do
+ARC_CENTER = 1.45               # the angle's arc: around the axis, this far out along it (either way)
+ARC_CHORD = 0.35                # ... its radius chosen so that the arc spans at least this much (world units)
+ARC_RADIUS_RANGE = (0.35, 0.5)
+ARC_FACING = 0.35               # the arc moves to the axis's other end when seen more edge-on than this
 
 
-def rotation_axis(R, background="light", ui_scale=1.0):
-    """The axis-angle form of R drawn: the axis u through the origin, an arc of the angle theta around
-    it (right-hand rule: the arrow head shows the sense), and the rotation vector v = theta u as an arrow
-    theta world units long (theta in radians).  Nothing for the identity, whose axis is undefined."""
+def rotation_axis(R, background="light", ui_scale=1.0, eye=None):
+    """The axis-angle form of R drawn: the axis u through the origin, the rotation vector v = theta u
+    as an arrow theta world units long (theta in radians), and the arc of the angle (:func:`angle_arc`,
+    turned towards the camera at ``eye``).  Nothing for the identity, whose axis is undefined.
+
+    u, v and the arc are key vectors: ``xray``, so they show through the cubes that hide them
+    (v is shorter than the cubes reach, 0.875, for every theta below 50 deg)."""
+    return rotation_axis_and_vector(R, background, ui_scale) + angle_arc(R, eye, background, ui_scale)
+
+
+def rotation_axis_and_vector(R, background="light", ui_scale=1.0):
+    """The axis line u (past the tip of v) and the arrow v = theta u, with their labels."""
     u, theta = rot.matrix_to_axis_angle(R)
     if theta < 1e-6:
         return []
     label_size = AXIS_LABEL_SIZE * ui_scale
     box = LABEL_BACKGROUNDS[background]
-    half = max(ROTATION_AXIS_HALF_LENGTH, theta + 0.35)  # past the tip of v, which is theta long
-    items = [sd.Polyline([-half * u, half * u], (*ROTATION_AXIS_COLOR, 0.9), width=2.5 * ui_scale),
+    half = max(ROTATION_AXIS_HALF_LENGTH, theta + 0.5)  # past the tip of v, which is theta long
+    # The line stops where v runs along it: seen through the cubes it would cover v's shaft.
+    line = (*ROTATION_AXIS_COLOR, 0.9)
+    items = [sd.Polyline([-half * u, np.zeros(3)], line, width=2.5 * ui_scale, xray=True),
+             sd.Polyline([theta * u, half * u], line, width=2.5 * ui_scale, xray=True),
              sd.Label("u", half * u, ROTATION_AXIS_COLOR, size=label_size, align="center",
                       background=box, away_from=(0.0, 0.0, 0.0))]
-    # The arc starts on the world axis least aligned with u, made perpendicular to it.
-    helper = np.eye(3)[int(np.argmin(np.abs(u)))]
-    start = helper - u * (helper @ u)
-    start /= np.linalg.norm(start)
-    center = ARC_CENTER * u
-    steps = np.linspace(0.0, theta, max(8, int(np.degrees(theta) / 4)))
-    # One batched call a frame: the arc's turns (the last one by theta itself), then the one by theta / 2.
-    turns = rot.axis_angle_to_matrix(u, np.append(steps, theta / 2))
-    ring = center + ARC_RADIUS * (turns[:-1] @ start)
-    items.append(sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.0 * ui_scale))
-    tangent = turns[-2] @ cross3(u, start)  # the arc's direction at its end
-    head_length, head_radius = 0.08, 0.03
-    items.append(sd.MeshItem("cone", model_matrix(frame_along(tangent), ring[-1] - 0.5 * head_length * tangent)
-                             @ np.diag([head_radius, head_radius, head_length, 1.0]), ROTATION_AXIS_COLOR, 0.5))
-    middle = center + 1.35 * ARC_RADIUS * (turns[-1] @ start)
-    items.append(sd.Label(f"{np.degrees(theta):.1f} deg", middle, ROTATION_AXIS_COLOR, size=label_size,
-                          align="center", background=box, away_from=center))
-    items += arrow(frame_along(u), theta, 0.012, ROTATION_VECTOR_COLOR, unlit=0.4)
+    # The head is 9 radii long: a short v gets a thinner arrow, so that its shaft still shows.
+    radius = min(ROTATION_VECTOR_RADIUS * ui_scale, theta / 16.0)
+    v = arrow(frame_along(u), theta, radius, ROTATION_VECTOR_COLOR, unlit=0.4, xray=True)
+    # Twice over: where the cubes hide v, the two see-through coats show it at 1 - (1 - XRAY_ALPHA)^2
+    # (75 %); where nothing hides it the second coat fails the depth test and adds nothing.
+    items += v + [sd.MeshItem(m.mesh, m.model, m.color, m.unlit, xray=True) for m in v]
     items.append(sd.Label("v", theta * u, ROTATION_VECTOR_COLOR, size=label_size, align="center",
                           background=box, away_from=(0.0, 0.0, 0.0)))
+    return items
+
+
+def arc_radius(theta):
+    """The arc's radius: its chord 2 r sin(theta / 2) at least ARC_CHORD, within ARC_RADIUS_RANGE."""
+    low, high = ARC_RADIUS_RANGE
+    return float(np.clip(ARC_CHORD / (2.0 * np.sin(theta / 2.0)), low, high))
+
+
+def arc_facing(center, u, eye):
+    """How face-on the eye sees a circle around u centred at ``center``: |cos| of the angle between
+    u and the line of sight, |(center - eye) . u| / |center - eye| (1 face-on, 0 edge-on); the
+    circle's picture is an ellipse whose minor axis is about this fraction of its major axis."""
+    sight = np.asarray(center, dtype=np.float64) - np.asarray(eye, dtype=np.float64)
+    return abs(sight @ u) / np.linalg.norm(sight)
+
+
+def arc_center(u, eye=None):
+    """The arc's centre: ARC_CENTER along +u, by the tip of v, unless the eye sees it there less
+    face-on than ARC_FACING and better at -u (a turn about u has the same sense drawn at either end)."""
+    plus, minus = ARC_CENTER * u, -ARC_CENTER * u
+    if eye is None or arc_facing(plus, u, eye) >= ARC_FACING:
+        return plus
+    return minus if arc_facing(minus, u, eye) > arc_facing(plus, u, eye) else plus
+
+
+def arc_near_point(u, center, eye):
+    """The unit vector, perpendicular to u, from the arc's centre towards the eye.
+
+    A circle around u lies in the plane perpendicular to u; its point nearest the camera is
+    where it crosses in front of the axis on screen, and the direction u x (that vector) is
+    the one the camera sees at full length, across the axis.  Looking along u, or with no
+    eye, the world axis least aligned with u is used."""
+    if eye is not None:
+        toward = np.asarray(eye, dtype=np.float64) - center
+        toward = toward - u * (toward @ u)
+        if np.linalg.norm(toward) > 1e-6:
+            return toward / np.linalg.norm(toward)
+    helper = np.eye(3)[int(np.argmin(np.abs(u)))]
+    helper = helper - u * (helper @ u)
+    return helper / np.linalg.norm(helper)
+
+
+def angle_arc(R, eye=None, background="light", ui_scale=1.0):
+    """The arc of the angle theta around u at :func:`arc_center`, seen from ``eye``; the head shows
+    the sense (right-hand rule), the label its degrees; a faint full circle shows its plane.
+
+    Where it sits on its circle: its middle 45 deg on from the point nearest the eye
+    (:func:`arc_near_point`).  Seen edge-on (u across the screen) it then runs across the screen
+    beside the axis, at 71 % of its full chord 2 r sin(theta / 2), and seen at a slant it stays
+    off the axis line, which has its colour."""
+    u, theta = rot.matrix_to_axis_angle(R)
+    if theta < 1e-6:
+        return []
+    center = arc_center(u, eye)
+    radius = arc_radius(theta)
+    near = arc_near_point(u, center, eye)
+    first = np.pi / 4.0 - theta / 2.0
+    steps = np.linspace(first, first + theta, max(8, int(np.degrees(theta) / 4)))
+    turns = rot.axis_angle_to_matrix(u, steps)  # one batched call a frame
+    ring = center + radius * (turns @ near)
+    circle = center + radius * (rot.axis_angle_to_matrix(u, np.linspace(0.0, 2.0 * np.pi, 49)) @ near)
+    items = [sd.Polyline(circle, (*ROTATION_AXIS_COLOR, 0.45), width=1.5 * ui_scale),
+             sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.5 * ui_scale, xray=True)]
+    tangent = turns[-1] @ cross3(u, near)  # the arc's direction at its end
+    head_length, head_radius = 0.09 * ui_scale, 0.035 * ui_scale
+    items.append(sd.MeshItem("cone", model_matrix(frame_along(tangent), ring[-1] - 0.5 * head_length * tangent)
+                             @ np.diag([head_radius, head_radius, head_length, 1.0]), ROTATION_AXIS_COLOR, 0.5,
+                             xray=True))
+    # The label just past the head, on the ray from the centre: outside the circle, off the arc.
+    items.append(sd.Label(f"{np.degrees(theta):.1f} deg", ring[-1], ROTATION_AXIS_COLOR,
+                          size=AXIS_LABEL_SIZE * ui_scale, align="center", background=LABEL_BACKGROUNDS[background],
+                          away_from=center))
     return items
