@@ -126,9 +126,18 @@ class OrientationSync:
         return True
 
     def negate_quaternion(self):
-        """Show -q instead of q: the same orientation, so nothing else changes."""
-        self._edited["quaternion"] = -np.asarray(self.quat)
-        self.notes["quaternion"] = "showing -q: the same orientation as q"
+        """Show -q instead of q: the same orientation, so nothing else changes.
+
+        Pressed again it shows q again; the note says which of the two is shown (q is the
+        readout's quaternion, the one the other panels follow) and the sign of its w.
+        """
+        shown = -np.asarray(self.quat, dtype=float)
+        self._edited["quaternion"] = shown
+        w = f"w {'<' if shown[0] < 0 else '>='} 0"
+        if np.dot(shown, self.readout.quat) < 0:
+            self.notes["quaternion"] = f"showing -q ({w}): the same orientation as q"
+        else:
+            self.notes["quaternion"] = f"showing q again ({w}): -q was the same orientation"
 
     def edit_matrix(self, M):
         """Change the matrix draft; it is applied only when it is a rotation."""
