@@ -273,13 +273,16 @@ class Stage:
         if label:
             self.label(label, at + np.array([0.0, size * 1.1, 0.0]), align="center")
 
-    def arrow(self, vector, origin=(0.0, 0.0, 0.0), color=BLACK, label=None, radius=0.02):
-        """An arrow from ``origin`` along ``vector`` (its length in world units)."""
+    def arrow(self, vector, origin=(0.0, 0.0, 0.0), color=BLACK, label=None, radius=0.02, xray=False):
+        """An arrow from ``origin`` along ``vector`` (its length in world units).
+
+        ``xray``: a key vector, also seen (see-through) where the cubes or a body hide it."""
         vector, origin = self._point(vector, "the arrow's vector"), self._point(origin, "the arrow's origin")
         length = float(np.linalg.norm(vector))
         if length < 1e-9:
             return  # a zero vector: nothing to point
-        self.drawings += parts.arrow(parts.frame_along(vector), length, radius, color, unlit=0.3, origin=origin)
+        self.drawings += parts.arrow(parts.frame_along(vector), length, radius, color, unlit=0.3, origin=origin,
+                                     xray=xray)
         if label:
             self.label(label, origin + vector * 1.08)
 
