@@ -41,6 +41,7 @@ file does headless (PNGs, a handout, a GIF).
 
 import inspect
 import sys
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Callable, Optional
 
@@ -160,8 +161,9 @@ class Stage:
     def __init__(self, state, t=0.0):
         self.state = state
         self.t = float(t)
-        self.drawings = []  # viewer.scene items drawn over the mode's first view
+        self.drawings = []  # viewer.scene items drawn over the mode's first view (over every pane)
         self.notes = []     # lines under the caption
+        self.panes = []     # side_by_side(n): each pane's own drawings
 
     # -- the orientation ---------------------------------------------------------
 
@@ -243,6 +245,30 @@ class Stage:
             if background not in parts.BACKGROUNDS:
                 raise ValueError(f"background must be light or dark, got {background!r}")
             display.background = background
+
+    # -- side by side ---------------------------------------------------------------
+
+    def side_by_side(self, n=2):
+        """Split the picture into ``n`` views side by side, left to right: each the same camera
+        on the same scene, in a viewport of the same size, so equal orientations give equal
+        pictures (bodies placed apart in one view are seen from different angles, and one may
+        stand behind the other).  Draw into a view inside ``with s.view(i):``; what is drawn
+        outside any ``with`` shows in every view."""
+        if not 2 <= int(n) <= 4:
+            raise ValueError(f"side_by_side takes 2 to 4 views, got {n!r}")
+        self.panes = [[] for _ in range(int(n))]
+
+    @contextmanager
+    def view(self, index):
+        """``with s.view(i):`` the drawings made inside go to view i of :meth:`side_by_side` only."""
+        if not 0 <= index < len(self.panes):
+            raise ValueError(f"view {index!r}: side_by_side({len(self.panes) or 'n'}) makes views "
+                             f"0 to {len(self.panes) - 1}" if self.panes else "call s.side_by_side(n) first")
+        shared, self.drawings = self.drawings, self.panes[index]
+        try:
+            yield
+        finally:
+            self.drawings = shared
 
     # -- drawings over the scene ---------------------------------------------------
 

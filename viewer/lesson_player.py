@@ -12,6 +12,7 @@ last good picture and reports the error; a failing reload keeps the last
 good lesson.
 """
 
+import dataclasses
 import os
 import runpy
 import time
@@ -89,6 +90,17 @@ def _stamp(path):
     except OSError:
         return None
     return info.st_mtime_ns, info.st_size
+
+
+def side_by_side(view, panes):
+    """The view split into len(panes) equal viewports, left to right, each with its pane's drawings.
+
+    Every copy keeps the view's camera and items, so the same orientation drawn in two panes
+    gives the same picture, shifted by the pane's width."""
+    x, y, w, h = view.viewport
+    n = len(panes)
+    return [dataclasses.replace(view, items=[*view.items, *drawings], viewport=(x + i * w / n, y, w / n, h))
+            for i, drawings in enumerate(panes)]
 
 
 class LessonPlayer:
@@ -242,6 +254,8 @@ class LessonPlayer:
         if scene.views:
             view = scene.views[0]
             view.items = [*view.items, *self._stage.drawings]  # a new list: a mode may cache its own
+            if self._stage.panes:
+                scene.views[:1] = side_by_side(view, self._stage.panes)
         if self.show_caption or self.error:
             scene.caption = self.caption()
             if scene.caption is not None:
