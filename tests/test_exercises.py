@@ -212,8 +212,10 @@ def test_the_exercise_step_draws_the_students_answer_beside_the_reference(tmp_pa
     session.lesson = player
     player.begin(session, 0, camera="step")
     assert player.error is None
-    bodies = [item for item in session.scene().views[0].items if getattr(item, "mesh", "") == "cube"]
-    assert len(bodies) == 2  # yours and the reference
+    views = session.scene().views  # side by side: yours (left), the reference (right)
+    bodies = [[item for item in view.items if getattr(item, "mesh", "") == "cube"] for view in views]
+    assert [len(cubes) for cubes in bodies] == [1, 1]
+    assert views[0].viewport[0] < views[1].viewport[0]
     assert "yours: " in session.scene().caption.text and "Hint:" in session.scene().caption.text
     image = headless.render_session(session, (160, 120))
     assert image.std() > 5

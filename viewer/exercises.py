@@ -364,11 +364,15 @@ class Attempt:
             return Result(case, False, f"your {self.function.__name__}() raised {type(exc).__name__}: {exc}")
         return judge(self.exercise, case, answer)
 
-    def show(self, s, *args, left=(-1.1, 0.0, 0.0), right=(1.1, 0.0, 0.0)):
-        """Draw the student's answer for ``args`` (left) next to the reference (right), and say how it went."""
+    def show(self, s, *args):
+        """Draw the student's answer for ``args`` (the left view) next to the reference (the right
+        view), and say how it went: two views side by side (``s.side_by_side``), so a right
+        answer gives the very same picture as the reference.  The step's other drawings show in both."""
         exercise = self.exercise
         expected = exercise.reference(*args)
-        s.body(as_matrix(exercise.kind, expected), at=right, size=0.7, label="reference")
+        s.side_by_side(2)
+        with s.view(1):
+            s.body(as_matrix(exercise.kind, expected), size=0.7, label="reference")
         result = self.run(Case("this step's input", args))
         try:
             answer = self.call(args)
@@ -377,10 +381,11 @@ class Attempt:
                 raise ValueError("not finite")
         except Exception:
             drawn = None
-        if drawn is not None:
-            s.body(drawn, at=left, size=0.7, label="yours", color=(0.85, 0.55, 0.2))
-        else:
-            s.label("yours: nothing to draw", left, align="center")
+        with s.view(0):
+            if drawn is not None:
+                s.body(drawn, size=0.7, label="yours", color=(0.85, 0.55, 0.2))
+            else:
+                s.label("yours: nothing to draw", (0.0, 0.0, 0.0), align="center")
         s.say(f"yours: {'right' if result.passed else result.message}")
 
 
