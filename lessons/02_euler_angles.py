@@ -66,10 +66,12 @@ def intrinsic_or_extrinsic(s):
     that is Rx Ry Rz, the factors in the other order."""
     s.show(cubes=False, local_axes=False)
     angles = np.radians([30, 30, 40])
-    s.body(rot.euler_to_matrix(angles, "ZYX", intrinsic=True), at=(-0.9, 0.2, 0.0), size=0.6,
-           color=TEAL, label="intrinsic: Rz Ry Rx")
-    s.body(rot.euler_to_matrix(angles, "ZYX", intrinsic=False), at=(0.9, 0.2, 0.0), size=0.6,
-           color=ORANGE, label="extrinsic: Rx Ry Rz")
+    s.side_by_side(2)  # two views of one camera: each body seen the same way
+    with s.view(0):
+        s.body(rot.euler_to_matrix(angles, "ZYX", intrinsic=True), size=0.8, color=TEAL, label="intrinsic: Rz Ry Rx")
+    with s.view(1):
+        s.body(rot.euler_to_matrix(angles, "ZYX", intrinsic=False), size=0.8, color=ORANGE,
+               label="extrinsic: Rx Ry Rz")
     s.say("Extrinsic ZYX with angles (a, b, c) = intrinsic XYZ with (c, b, a).")
 
 

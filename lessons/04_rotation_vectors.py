@@ -13,7 +13,7 @@ lesson = Lesson("Rotation vectors",
                       "numbers. Like Euler angles, three numbers cannot describe every orientation "
                       "once and smoothly.")
 
-SHOW = 0.5  # world units of arrow per radian of rotation vector
+V_RADIUS = 0.035  # the rotation vector's arrow: thick, and seen through the cubes (xray)
 
 
 @lesson.step
@@ -21,12 +21,13 @@ def axis_times_angle(s):
     """A rotation vector is axis times angle
 
     Turn 100 deg about the axis u = (1, 1, 0)/sqrt(2). The rotation vector points
-    along u and is theta = 1.75 rad long (the arrow is drawn half as long)."""
+    along u and is theta = 1.75 rad long (the arrow: 1.75 world units)."""
     u = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
     theta = np.radians(100.0)
     s.orientation = rot.axis_angle_to_matrix(u, theta)
     s.show(cubes=True)
-    s.arrow(SHOW * theta * u, color=PURPLE, label="v = theta u")
+    s.camera(azimuth=-40, elevation=20)  # u across the screen, not at the camera
+    s.arrow(theta * u, color=PURPLE, label="v = theta u", radius=V_RADIUS, xray=True)
     s.say(f"v = ({theta * u[0]:.3f}, {theta * u[1]:.3f}, {theta * u[2]:.3f}),  |v| = theta = {theta:.3f} rad")
 
 
@@ -60,8 +61,9 @@ def the_flip_at_pi(s, t):
     angle = np.radians(150.0 + 15.0 * t)
     R = rot.rot_x(angle)
     s.orientation = R
+    s.camera(azimuth=25, elevation=20, distance=6.5)  # x across the screen: v (pi long) flips sides
     v = rot.matrix_to_rotvec(R)
-    s.arrow(SHOW * v, color=PURPLE, label="v")
+    s.arrow(v, color=PURPLE, label="v", radius=V_RADIUS, xray=True)
     s.axis((1, 0, 0), color=BLACK, length=2.0)
     s.say(f"turned {np.degrees(angle):.0f} deg about x;  v = ({v[0]:+.3f}, 0, 0),  |v| = {np.linalg.norm(v):.3f}")
 
@@ -78,10 +80,12 @@ def many_vectors_one_rotation(s):
     theta = np.radians(120.0)
     v1, v2 = theta * u, (theta - 2 * np.pi) * u
     R1, R2 = rot.rotvec_to_matrix(v1), rot.rotvec_to_matrix(v2)
-    s.body(R1, at=(-1.0, 0.3, 0.0), size=0.6, color=TEAL, label="v = (0, 0, 2.09)")
-    s.body(R2, at=(1.0, 0.3, 0.0), size=0.6, color=ORANGE, label="v = (0, 0, -4.19)")
-    s.arrow(SHOW * v1, origin=(-1.0, 0.3, 0.0), color=PURPLE)
-    s.arrow(SHOW * v2, origin=(1.0, 0.3, 0.0), color=PURPLE)
+    s.camera(azimuth=30, elevation=25, distance=6.5)  # the 4.19 long v - 2 pi u in the frame too
+    s.side_by_side(2)  # two views of one camera: the two bodies seen the same way
+    for view, v, R, color in ((0, v1, R1, TEAL), (1, v2, R2, ORANGE)):
+        with s.view(view):
+            s.body(R, size=0.8, color=color, label=f"v = (0, 0, {v[2]:.2f})")
+            s.arrow(v, color=PURPLE, radius=V_RADIUS, xray=True)
     s.say(f"angle between the two rotations: {np.degrees(rot.geodesic_angle(R1, R2)):.1e} deg")
 
 

@@ -66,8 +66,11 @@ def determinant_one(s):
     s.show(cubes=False, local_axes=False)
     R = rot.euler_to_matrix(np.radians([30, 30, 0]), "ZYX")
     M = R @ np.diag([1.0, 1.0, -1.0])
-    s.body(R, at=(-0.9, 0.3, 0.0), size=0.6, color=TEAL, label=f"det R = {np.linalg.det(R):+.0f}")
-    s.body(M, at=(0.9, 0.3, 0.0), size=0.6, color=ORANGE, label=f"det M = {np.linalg.det(M):+.0f}")
+    s.side_by_side(2)  # two views of one camera: each body seen the same way
+    with s.view(0):
+        s.body(R, size=0.8, color=TEAL, label=f"det R = {np.linalg.det(R):+.0f}")
+    with s.view(1):
+        s.body(M, size=0.8, color=ORANGE, label=f"det M = {np.linalg.det(M):+.0f}")
 
 
 @lesson.step
@@ -79,8 +82,11 @@ def order_matters(s):
     R_b in the body frame of R_a."""
     s.show(cubes=False, local_axes=False)
     Rz, Ry = rot.rot_z(np.pi / 2), rot.rot_y(np.pi / 2)
-    s.body(Rz @ Ry, at=(-0.9, 0.3, 0.0), size=0.6, color=TEAL, label="Rz(90) Ry(90)")
-    s.body(Ry @ Rz, at=(0.9, 0.3, 0.0), size=0.6, color=ORANGE, label="Ry(90) Rz(90)")
+    s.side_by_side(2)
+    with s.view(0):
+        s.body(Rz @ Ry, size=0.8, color=TEAL, label="Rz(90) Ry(90)")
+    with s.view(1):
+        s.body(Ry @ Rz, size=0.8, color=ORANGE, label="Ry(90) Rz(90)")
 
 
 @lesson.step(seconds=4)

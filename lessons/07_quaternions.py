@@ -74,8 +74,10 @@ def composition(s):
     q1 = rot.axis_angle_to_quat([0, 0, 1], np.pi / 2)
     q2 = rot.axis_angle_to_quat([1, 0, 0], np.pi / 2)
     q12 = rot.quat_multiply(q1, q2)
-    for q, x, label, color in ((q1, -1.3, "q1", TEAL), (q2, 0.0, "q2", TEAL), (q12, 1.3, "q1 q2", ORANGE)):
-        s.body(rot.quat_to_matrix(q), at=(x, 0.35, 0.0), size=0.5, color=color, label=label)
+    s.side_by_side(3)  # three views of one camera: each body seen the same way
+    for view, (q, label, color) in enumerate(((q1, "q1", TEAL), (q2, "q2", TEAL), (q12, "q1 q2", ORANGE))):
+        with s.view(view):
+            s.body(rot.quat_to_matrix(q), size=0.8, color=color, label=label)
     difference = np.abs(rot.quat_to_matrix(q12) - rot.quat_to_matrix(q1) @ rot.quat_to_matrix(q2)).max()
     s.say(f"q1 q2 = {fmt(q12)};  largest |R(q1 q2) - R(q1) R(q2)| = {difference:.1e}")
 
@@ -89,8 +91,11 @@ def order_still_matters(s):
     s.show(cubes=False, local_axes=False)
     q1 = rot.axis_angle_to_quat([0, 0, 1], np.pi / 2)
     q2 = rot.axis_angle_to_quat([1, 0, 0], np.pi / 2)
-    s.body(rot.quat_to_matrix(rot.quat_multiply(q1, q2)), at=(-0.9, 0.35, 0.0), size=0.6, color=ORANGE, label="q1 q2")
-    s.body(rot.quat_to_matrix(rot.quat_multiply(q2, q1)), at=(0.9, 0.35, 0.0), size=0.6, color=PURPLE, label="q2 q1")
+    s.side_by_side(2)
+    with s.view(0):
+        s.body(rot.quat_to_matrix(rot.quat_multiply(q1, q2)), size=0.8, color=ORANGE, label="q1 q2")
+    with s.view(1):
+        s.body(rot.quat_to_matrix(rot.quat_multiply(q2, q1)), size=0.8, color=PURPLE, label="q2 q1")
     s.say(f"q1 q2 = {fmt(rot.quat_multiply(q1, q2))},  q2 q1 = {fmt(rot.quat_multiply(q2, q1))}")
 
 

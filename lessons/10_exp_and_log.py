@@ -12,7 +12,7 @@ lesson = Lesson("Exp and log",
                 intro="exp turns a rotation vector into a matrix (Rodrigues' formula); log turns a "
                       "matrix back into a rotation vector. The log has three cases.")
 
-SHOW = 0.5  # world units of arrow per radian
+V_RADIUS = 0.035  # the rotation vectors' arrows: thick, and seen through the cubes (xray)
 
 
 def fmt(values):
@@ -24,10 +24,11 @@ def exp(s):
     """exp: rotation vector -> matrix
 
     R = exp([v]) = I + sin(theta) [u] + (1 - cos(theta)) [u]^2, with theta = |v| and
-    u = v / theta. Here v = (0.6, 0.8, 0.4) (the arrow, half length)."""
+    u = v / theta. Here v = (0.6, 0.8, 0.4) (the arrow, drawn to scale)."""
     v = np.array([0.6, 0.8, 0.4])
     s.orientation = rot.rotvec_to_matrix(v)
-    s.arrow(SHOW * v, color=PURPLE, label="v")
+    s.camera(azimuth=-50, elevation=15)  # v across the screen, not at the camera
+    s.arrow(v, color=PURPLE, label="v", radius=V_RADIUS, xray=True)
     s.say(f"theta = |v| = {np.linalg.norm(v):.4f} rad = {np.degrees(np.linalg.norm(v)):.2f} deg")
 
 
@@ -51,9 +52,10 @@ def log_case_half_turn(s):
     u = np.array([0.0, 0.6, 0.8])
     R = rot.axis_angle_to_matrix(u, np.pi)
     s.orientation = R
+    s.camera(azimuth=-60, elevation=10, distance=8.0)  # omega pi and -omega pi are pi long each
     v = rot.matrix_to_rotvec(R)
-    s.arrow(SHOW * v, color=PURPLE, label="omega pi")
-    s.arrow(-SHOW * v, color=ORANGE, label="-omega pi")
+    s.arrow(v, color=PURPLE, label="omega pi", radius=V_RADIUS, xray=True)
+    s.arrow(-v, color=ORANGE, label="-omega pi", radius=V_RADIUS, xray=True)
     s.say(f"tr R = {np.trace(R):+.3f};  log R = {fmt(v)}")
 
 
@@ -65,9 +67,10 @@ def log_general_case(s):
     omega = (R32 - R23, R13 - R31, R21 - R12) / (2 sin theta)."""
     R = rot.euler_to_matrix(np.radians([30, 30, 40]), "ZYX")
     s.orientation = R
+    s.camera(azimuth=-50, elevation=15)  # theta omega across the screen, not at the camera
     theta = np.arccos((np.trace(R) - 1) / 2)
     omega = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2 * np.sin(theta))
-    s.arrow(SHOW * theta * omega, color=PURPLE, label="theta omega")
+    s.arrow(theta * omega, color=PURPLE, label="theta omega", radius=V_RADIUS, xray=True)
     s.say(f"theta = {np.degrees(theta):.2f} deg,  omega = {fmt(omega)}")
     s.say(f"by hand - rotations.matrix_to_rotvec: {np.abs(theta * omega - rot.matrix_to_rotvec(R)).max():.1e}")
 

@@ -31,13 +31,16 @@ attempt = lesson.exercise("matrix_log", matrix_log)
 
 
 def arrows(s, R):
-    """Your rotation vector (orange, left) and the reference (purple, right), both drawn half length."""
-    s.arrow(0.5 * rot.matrix_to_rotvec(R), origin=(1.1, 0.0, 0.0), color=PURPLE, radius=0.03)
+    """Your rotation vector (orange, the left view) and the reference (purple, the right view), drawn
+    to scale from the cube's centre and seen through the cube (xray)."""
+    with s.view(1):
+        s.arrow(rot.matrix_to_rotvec(R), color=PURPLE, radius=0.03, xray=True)
     try:
         yours = np.asarray(matrix_log(R), dtype=float).reshape(3)
-        s.arrow(0.5 * yours, origin=(-1.1, 0.0, 0.0), color=ORANGE, radius=0.03)
     except Exception:
-        pass  # attempt.show says what went wrong
+        return  # attempt.show says what went wrong
+    with s.view(0):
+        s.arrow(yours, color=ORANGE, radius=0.03, xray=True)
 
 
 @lesson.step
@@ -48,6 +51,7 @@ def general_case(s):
     The arrows are the rotation vectors, yours orange."""
     R = rot.euler_to_matrix(np.radians([30, 30, 40]), "ZYX")
     s.show(cubes=False, local_axes=False)
+    s.camera(azimuth=-50, elevation=15)  # the rotation vector across the screen, not at the camera
     attempt.show(s, R)
     arrows(s, R)
 
@@ -68,6 +72,7 @@ def half_turn(s):
     tr R = -1 and sin(theta) = 0: the general formula divides 0 by 0."""
     R = rot.axis_angle_to_matrix([0.0, 0.6, 0.8], np.pi)
     s.show(cubes=False, local_axes=False)
+    s.camera(azimuth=45, elevation=10, distance=7.5)  # the rotation vector is pi long
     attempt.show(s, R)
     arrows(s, R)
 
