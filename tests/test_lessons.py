@@ -192,3 +192,47 @@ def test_the_readme_lesson_runs_as_shown(tmp_path, headless):
     np.testing.assert_allclose(session.sync.euler_deg, [30, 30, 0], atol=1e-9)
     assert player.notes == ["pitch = 30.0 deg"]
     assert headless.render_session(session, SMALL).std() > 5
+
+
+# --------------------------------------------------------------------------
+# What the class sees: the key vectors of lessons 04, 10 and 12 (they were inside the bodies)
+# --------------------------------------------------------------------------
+
+HALL = (1280, 800)
+
+
+def arrow_shown_along(headless, session, color):
+    """For each arrow drawn in ``color``: the fraction of its shaft that shows (the picture with the
+    arrows minus the picture without them, at 1280x800 and UI scale 2, the caption left out)."""
+    from key_vectors import coloured, pixels, shown_along, visible_mask
+
+    shown = session.scene()
+    scene = sd.Scene(shown.views, shown.background, None)  # the views then fill the frame
+    is_key = coloured(color)
+    mask = visible_mask(headless, scene, is_key, HALL)
+    fractions = []
+    for view in scene.views:
+        x0, y0, w, h = view.pixel_rect(*HALL)
+        for item in view.items:
+            if isinstance(item, sd.MeshItem) and item.mesh == "cylinder" and is_key(item):
+                start = item.model[:3, 3]
+                ends = pixels([start, start + item.model[:3, 2]], view.camera, (w, h)) + (x0, y0)
+                fractions.append(shown_along(mask, *ends))
+    return fractions
+
+
+KEY_ARROWS = [("04", 0, "PURPLE"), ("04", 2, "PURPLE"), ("04", 3, "PURPLE"), ("10", 0, "PURPLE"),
+              ("10", 2, "PURPLE"), ("10", 2, "ORANGE"), ("10", 3, "PURPLE"), ("12", 0, "PURPLE"),
+              ("12", 2, "PURPLE")]
+
+
+@pytest.mark.parametrize("prefix, index, color", KEY_ARROWS, ids=lambda v: str(v))
+def test_a_lessons_rotation_vector_shows_along_its_whole_shaft(prefix, index, color, headless):
+    from viewer import lesson as api
+
+    path = lesson_path(prefix)
+    session, _ = on_step(path, index, load_lesson(path).steps[index].snapshot)
+    session.state.display.ui_scale = 2.0
+    fractions = arrow_shown_along(headless, session, getattr(api, color))
+    assert fractions, "the step draws no such arrow"
+    assert min(fractions) >= 0.9, f"lesson {prefix} step {index + 1}: a vector shows along {min(fractions):.0%}"
