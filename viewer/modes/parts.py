@@ -192,7 +192,8 @@ def rotation_axis_and_vector(R, background="light", ui_scale=1.0):
     # Twice over: where the cubes hide v, the two see-through coats show it at 1 - (1 - XRAY_ALPHA)^2
     # (75 %); where nothing hides it the second coat fails the depth test and adds nothing.
     items += v + [sd.MeshItem(m.mesh, m.model, m.color, m.unlit, xray=True) for m in v]
-    items.append(sd.Label("v", theta * u, ROTATION_VECTOR_COLOR, size=label_size, align="center",
+    v_label = ROTATION_VECTOR_COLOR if background != "dark" else tuple(0.55 * np.asarray(ROTATION_VECTOR_COLOR) + 0.45)
+    items.append(sd.Label("v", theta * u, v_label, size=label_size, align="center",
                           background=box, away_from=(0.0, 0.0, 0.0)))
     return items
 
