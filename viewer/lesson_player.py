@@ -92,6 +92,17 @@ def _stamp(path):
     return info.st_mtime_ns, info.st_size
 
 
+def side_by_side(view, panes):
+    """The view split into len(panes) equal viewports, left to right, each with its pane's drawings.
+
+    Every copy keeps the view's camera and items, so the same orientation drawn in two panes
+    gives the same picture, shifted by the pane's width."""
+    x, y, w, h = view.viewport
+    n = len(panes)
+    return [dataclasses.replace(view, items=[*view.items, *drawings], viewport=(x + i * w / n, y, w / n, h))
+            for i, drawings in enumerate(panes)]
+
+
 class LessonPlayer:
     """One lesson file on a session: the current step, its clock, its drawings and its errors."""
 
@@ -250,6 +261,9 @@ class LessonPlayer:
             view = scene.views[0]
             # a new list: a mode may cache its own
             view.items = [*view.items, *(scaled_label(item, scale) for item in self._stage.drawings)]
+            if self._stage.panes:
+                scene.views[:1] = side_by_side(view, [[scaled_label(item, scale) for item in pane]
+                                                      for pane in self._stage.panes])
         if self.show_caption or self.error:
             scene.caption = self.caption()
             if scene.caption is not None:
