@@ -5,6 +5,7 @@
 
 import numpy as np
 
+from viewer import interpolation
 from viewer import rotations as rot
 from viewer.lesson import BLACK, BLUE, GRAY, ORANGE, RED, Lesson
 
@@ -91,9 +92,13 @@ def spline(s):
 
 
 def lab(s, R0, R1, **settings):
-    """The interpolation lab between R0 and R1, every method shown, t playing from 0."""
+    """The interpolation lab between R0 and R1, every method shown, t playing from 0 (0.25 per second)."""
     s.mode("interpolate", start_wxyz=rot.matrix_to_quat(R0), end_wxyz=rot.matrix_to_quat(R1),
            t=0.0, playing=True, **settings)
+
+
+def degrees(radians):
+    return float(np.degrees(radians))
 
 
 @lesson.step(snapshot=2.0)
@@ -103,17 +108,29 @@ def lerp_every_representation(s):
     From the identity to 90 deg about x. Element-wise matrix lerp squashes the cube
     (at t = 0.5 it is no rotation); lerp of q leaves the unit sphere; Euler and
     rotation-vector lerps happen to be right here. Slerp turns evenly."""
-    lab(s, np.eye(3), rot.rot_x(np.pi / 2))
+    R0, R1 = np.eye(3), rot.rot_x(np.pi / 2)
+    lab(s, R0, R1)
+    euler, rotvec = (interpolation.measure(m, R0, R1) for m in ("euler_lerp", "rotvec_lerp"))
+    s.say(f"Measured: Euler lerp's path is {euler.ratio:.2f}x the turn, rotation-vector lerp's "
+          f"{rotvec.ratio:.2f}x; both turn evenly (speed varies {euler.speed_ratio:.2f}x and "
+          f"{rotvec.speed_ratio:.2f}x).")
 
 
 @lesson.step(snapshot=2.0)
 def near_gimbal_lock(s):
-    """Near gimbal lock, Euler lerp takes a detour
+    """Past gimbal lock, Euler lerp takes a detour
 
-    ZYX (10, 85, 0) to (170, 85, 160) is a turn of only 10 deg, yet yaw and roll
-    each change by 160 deg: lerping the angles swings the cubes far round and
-    back, while slerp makes the short turn."""
-    lab(s, rot.euler_to_matrix(np.radians([10, 85, 0]), "ZYX"), rot.euler_to_matrix(np.radians([170, 85, 160]), "ZYX"))
+    From the identity to a 100 deg turn about y: pitch 0 to 100, past the ZYX lock at
+    pitch 90. The textbook ZYX angles of the end keep pitch within 90 deg, so yaw and
+    roll jump (below): lerping the angles swings the cubes away from slerp's arc, and
+    slows them down as pitch nears the lock."""
+    R0, R1 = np.eye(3), rot.rot_y(np.radians(100))
+    lab(s, R0, R1)
+    yaw, pitch, roll = np.degrees(rot.matrix_to_euler(R1, "ZYX"))
+    euler = interpolation.measure("euler_lerp", R0, R1)
+    s.say(f"The end's ZYX angles: yaw {yaw:.0f}, pitch {pitch:.0f}, roll {roll:.0f} deg.")
+    s.say(f"Measured: Euler lerp turns {degrees(euler.path):.0f} deg for the {degrees(euler.turn):.0f} deg "
+          f"turn ({euler.ratio:.2f}x), and its speed varies {euler.speed_ratio:.1f}x.")
 
 
 @lesson.step(snapshot=2.0)
@@ -126,14 +143,26 @@ def the_long_way(s):
     lab(s, rot.quat_to_matrix(q0), rot.quat_to_matrix(q1), shortest=False)
 
 
-@lesson.step(snapshot=2.0)
+#: The moment of the constant-speed step's picture: the lab's t = 0.25, where nlerp is farthest from slerp
+#: (at t = 0.5 the two meet).
+NLERP_MOMENT = 0.25
+
+
+@lesson.step(snapshot=NLERP_MOMENT / 0.25)  # the lab plays 0.25 of t per second
 def constant_speed(s):
     """Slerp turns at a constant speed
 
-    slerp and nlerp follow the same arc; nlerp runs fast in the middle and slow at
-    the ends (see the speed chart in the panel). Slerp: q(t) = q0 (q0^-1 q1)^t."""
-    lab(s, np.eye(3), rot.axis_angle_to_matrix([1, 1, 0], np.radians(170)),
-        quat_lerp=False, matrix_lerp=False, euler_lerp=False, rotvec_lerp=False)
+    slerp and nlerp follow the same arc; nlerp runs slow at the ends and fast in
+    the middle (see the speed chart in the panel), so it lags behind slerp's faint
+    cube, catches up at t = 0.5 and runs ahead. Slerp: q(t) = q0 (q0^-1 q1)^t."""
+    R0, R1 = np.eye(3), rot.axis_angle_to_matrix([1, 1, 0], np.radians(170))
+    lab(s, R0, R1, quat_lerp=False, matrix_lerp=False, euler_lerp=False, rotvec_lerp=False)
+    t = NLERP_MOMENT
+    slerp, nlerp = (interpolation.interpolate(m, R0, R1, t) for m in ("slerp", "nlerp"))
+    gone = degrees(rot.geodesic_angle(R0, nlerp)), degrees(rot.geodesic_angle(R0, slerp))
+    s.say(f"Measured at t = {t}: slerp has turned {gone[1]:.1f} deg, nlerp {gone[0]:.1f} deg; nlerp's speed "
+          f"varies {interpolation.measure('nlerp', R0, R1).speed_ratio:.2f}x, slerp's "
+          f"{interpolation.measure('slerp', R0, R1).speed_ratio:.2f}x.")
 
 
 if __name__ == "__main__":

@@ -18,11 +18,82 @@ from viewer.state import StateError, state_from_dict
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
 def test_presets_set_the_two_ends(preset):
     state = interpolate_state(preset)
-    R0, R1 = state.mode_settings["interpolate"].ends()
-    P0, P1, note = interpolate.PRESETS[preset]
+    settings = state.mode_settings["interpolate"]
+    R0, R1 = settings.ends()
+    P0, P1, note, focus = interpolate.PRESETS[preset]
     np.testing.assert_allclose(R0, P0, atol=1e-12)
     np.testing.assert_allclose(R1, P1, atol=1e-12)
-    assert note
+    assert note and settings.focus == focus in interp.METHODS
+    assert interpolate.current_preset(settings) == preset
+    settings.end_wxyz = (1.0, 0.0, 0.0, 0.0)
+    assert interpolate.current_preset(settings) is None
+
+
+def _measured(method, R0, R1, samples=2001):
+    """The path's length and its speed, measured here from samples of the path (finer than the lab's)."""
+    t = np.linspace(0.0, 1.0, samples)
+    path = interp.interpolate(method, R0, R1, t)
+    steps = rot.geodesic_angle(path[:-1], path[1:])
+    speed = steps / np.diff(t)
+    return steps.sum() / rot.geodesic_angle(R0, R1), speed.max() / speed.min(), t[1:][np.argmin(speed)]
+
+
+def test_the_euler_lerp_preset_detours_and_jerks_as_its_text_says():
+    """near-gimbal-lock: Euler lerp's path is at least 1.5x the direct turn and its speed varies at least 1.5x,
+    slowest near the lock; its cube leaves slerp's by tens of degrees; the text says the measured numbers."""
+    R0, R1, note, focus = interpolate.PRESETS["near-gimbal-lock"]
+    ratio, speeds, slowest_at = _measured("euler_lerp", R0, R1)
+    assert ratio >= 1.5 and speeds >= 1.5, (ratio, speeds)
+    t = np.linspace(0, 1, 101)
+    pitch = np.degrees(rot.matrix_to_euler(interp.interpolate("euler_lerp", R0, R1, slowest_at), "ZYX")[1])
+    assert abs(pitch) > 75                                  # slowest near the lock (pitch 90)
+    apart = rot.geodesic_angle(interp.interpolate("euler_lerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t))
+    assert np.degrees(apart.max()) > 45                     # its cube swings visibly away from slerp's
+    assert f"path {ratio:.2f}x the {np.degrees(rot.geodesic_angle(R0, R1)):.0f} deg turn" in note
+    assert f"speed varies {speeds:.1f}x" in note
+    assert "(180, 80, 180)" in note and np.allclose(np.degrees(rot.matrix_to_euler(R1, "ZYX")), [180, 80, 180])
+    assert focus == "euler_lerp"
+
+
+def test_the_rotation_vector_preset_takes_a_visibly_longer_path_than_the_turn():
+    R0, R1, note, focus = interpolate.PRESETS["equal-rotvecs"]
+    v0, v1 = rot.matrix_to_rotvec(R0), rot.matrix_to_rotvec(R1)
+    assert np.linalg.norm(v0) == pytest.approx(np.linalg.norm(v1))          # of equal length, as the lecture's
+    ratio, _, _ = _measured("rotvec_lerp", R0, R1)
+    assert ratio >= 1.5, ratio
+    t = np.linspace(0, 1, 101)
+    apart = rot.geodesic_angle(interp.interpolate("rotvec_lerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t))
+    assert np.degrees(apart.max()) > 45
+    assert f"path {ratio:.2f}x the {np.degrees(rot.geodesic_angle(R0, R1)):.0f} deg turn" in note
+    assert "unevenly" not in note                                           # its speed is even to 1 %: no claim
+
+
+@pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
+def test_the_numbers_in_the_captions_are_the_paths_measured(preset):
+    state = interpolate_state(preset)
+    R0, R1 = state.mode_settings["interpolate"].ends()
+    labels = {v.label.split()[0]: v.label for v in interpolate.build_scene(state, 0.0).views}
+    for method in ("euler_lerp", "rotvec_lerp"):
+        ratio, _, _ = _measured(method, R0, R1)
+        assert labels[method] == f"{method}   path {ratio:.2f}x"
+
+
+def test_each_view_is_at_least_400_px_wide_beside_the_panels_at_1600x1000():
+    """The scene right of the panel column (viewer.ui.host.scene_viewport), cut into the lab's views."""
+    from viewer.ui.host import scene_viewport
+    from viewer.ui.panels import UIContext
+
+    for preset in ("identity-to-x90", None):  # a big view and its column; the grid of equal views
+        state = interpolate_state(preset or "identity-to-x90")
+        if preset is None:
+            state.mode_settings["interpolate"].focus = ""
+        ui = UIContext(session=Session(state))
+        _, _, width, height = scene_viewport(ui, (1600, 1000), (1600, 1000))
+        assert width < 1600 - 300                           # the panels take their part of the window
+        views = interpolate.build_scene(state, 0.0).views
+        assert len(views) == 6
+        widths = [v.pixel_rect(width, height)[2] for v in views]
+        assert min(widths) >= 400, widths
 
 
 def test_the_lectures_matrix_example_is_what_the_lab_draws_at_t_half():
@@ -75,6 +146,8 @@ def test_each_shown_method_has_a_labelled_view_and_its_trail():
     scene = interpolate.build_scene(state, 0.0)
     assert [v.label.split()[0] for v in scene.views] == ["slerp", "matrix_lerp", "euler_lerp"]
     assert len({v.viewport for v in scene.views}) == 3
+    big = max(scene.views, key=lambda v: v.viewport[2] * v.viewport[3])
+    assert big.label.startswith("euler_lerp")          # the preset's view is drawn big
     for view in scene.views:
         trails = [i for i in view.items if type(i).__name__ == "Polyline" and i.color[:3] == interpolate.COLORS[view.label.split()[0]]]
         assert len(trails) == 1 and len(trails[0].points) == interpolate.SAMPLES

@@ -190,3 +190,37 @@ def test_quat_lerp_without_the_switch_takes_the_other_sign():
     q = 0.5 * q0 + 0.5 * q1                                     # no flip: the long way
     expected = (q @ q) * Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix()
     np.testing.assert_allclose(it.interpolate("quat_lerp", R0, R1, 0.5, shortest=False), expected, atol=1e-12)
+
+
+@given(pairs)
+def test_path_length_is_the_turn_for_slerp_and_never_less_for_the_others(pair):
+    R0, R1 = pair
+    turn = rot.geodesic_angle(R0, R1)
+    assert it.path_length(it.interpolate("slerp", R0, R1, T)) == pytest.approx(turn, abs=1e-9)
+    for method in it.METHODS:
+        assert it.path_length(it.interpolate(method, R0, R1, T)) >= turn - 1e-9   # the triangle inequality
+    m = it.measure("slerp", R0, R1)
+    assert m.ratio == pytest.approx(1.0, abs=1e-9) and m.speed_ratio == pytest.approx(1.0, abs=1e-6)
+
+
+def test_path_length_and_speed_ratio_against_scipys_angles():
+    """ZYX (0, 0, 0) to (180, 80, 180): Euler lerp's path, summed step by step with scipy's magnitudes."""
+    R0, R1 = np.eye(3), Rotation.from_euler("ZYX", [180, 80, 180], degrees=True).as_matrix()
+    t = np.linspace(0, 1, 201)
+    angles = Rotation.from_euler("ZYX", np.outer(t, np.radians([180, 80, 180])))
+    steps = (angles[:-1].inv() * angles[1:]).magnitude()
+    m = it.measure("euler_lerp", R0, R1, samples=201)
+    assert m.turn == pytest.approx(np.radians(100), abs=1e-12)      # it is Ry(100 deg)
+    assert m.path == pytest.approx(steps.sum(), abs=1e-12)
+    assert m.ratio == pytest.approx(steps.sum() / np.radians(100), abs=1e-12)
+    assert m.speed_ratio == pytest.approx(steps.max() / steps.min(), rel=1e-9)
+    # the speed formula of a ZYX lerp at constant rates: |w|^2 = a'^2 + b'^2 + c'^2 - 2 a' c' sin b
+    a, b, c = np.radians([180, 80, 180])
+    fastest, slowest = np.sqrt(a * a + b * b + c * c), np.sqrt(a * a + b * b + c * c - 2 * a * c * np.sin(b))
+    assert m.speed_ratio == pytest.approx(fastest / slowest, rel=0.01)
+    assert m.ratio > 1.5 and m.speed_ratio > 1.5
+
+
+def test_a_path_that_stops_has_an_infinite_speed_ratio():
+    path = np.broadcast_to(np.eye(3), (5, 3, 3))
+    assert it.speed_ratio(path, np.linspace(0, 1, 5)) == np.inf and it.path_length(path) == 0.0

@@ -17,6 +17,8 @@ For the three quaternion methods ``shortest=True`` flips q1 when q0 . q1 < 0
 (q0, q1 from ``matrix_to_quat``).  Quaternions are (w, x, y, z).
 """
 
+from typing import NamedTuple
+
 import numpy as np
 
 from . import rotations as rot
@@ -101,3 +103,41 @@ def angular_speed(matrices, t):
     t = np.asarray(t, dtype=np.float64)
     steps = rot.geodesic_angle(R[:-1], R[1:])
     return (t[:-1] + t[1:]) / 2.0, steps / np.diff(t)
+
+
+def path_length(matrices):
+    """The angle (radians) a sampled path of rotations turns through in all.
+
+    The sum of the geodesic angles between neighbouring samples (of the
+    nearest rotations, as in :func:`angular_speed`): the integral of the
+    angular speed over t.  Never less than the direct turn, the geodesic
+    angle between the path's two ends; slerp's path is exactly that turn.
+    """
+    R = rot.orthonormalize(np.asarray(matrices, dtype=np.float64))
+    return float(np.sum(rot.geodesic_angle(R[:-1], R[1:])))
+
+
+def speed_ratio(matrices, t):
+    """How unevenly a path turns: its fastest angular speed over its slowest (1 for slerp; inf if it stops)."""
+    _, speed = angular_speed(matrices, t)
+    slowest = speed.min()
+    return float(speed.max() / slowest) if slowest > 0 else np.inf
+
+
+class Measured(NamedTuple):
+    """What a class sees of one method between two ends (see :func:`measure`); angles in radians."""
+    turn: float         # the direct turn: the geodesic angle between R0 and R1
+    path: float         # the angle the method's path turns through (path_length)
+    ratio: float        # path / turn: 1 is no detour, 2 is twice as far as it needs to go
+    speed_ratio: float  # fastest over slowest angular speed: 1 is even
+
+
+def measure(method, R0, R1, *, samples=201, **convention):
+    """``method``'s path from R0 to R1 measured at ``samples`` values of t in [0, 1] (a :class:`Measured`).
+
+    ``convention``: ``order``, ``intrinsic`` and ``shortest``, as for :func:`interpolate`.
+    """
+    t = np.linspace(0.0, 1.0, samples)
+    path = interpolate(method, R0, R1, t, **convention)
+    turn, length = float(rot.geodesic_angle(R0, R1)), path_length(path)
+    return Measured(turn, length, length / turn if turn > 0 else np.inf, speed_ratio(path, t))

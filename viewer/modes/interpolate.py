@@ -18,6 +18,7 @@ cube's true shape.
 
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import NamedTuple
 
 import numpy as np
 
@@ -26,7 +27,7 @@ from .. import rotations as rot
 from .. import scene as sd
 from ..keys import KeyBinding
 from ..messages import fixed, shown
-from ..settings import Boolean, Number, SettingsError, Vector, setting
+from ..settings import Boolean, Choice, Number, SettingsError, Vector, setting
 from . import parts
 
 SAMPLES = 101            # t samples of the trails and charts
@@ -39,22 +40,66 @@ def _quat(R):
     return tuple(float(v) for v in rot.matrix_to_quat(R))
 
 
-#: The lecture's cases: name -> (R0, R1, what it shows).
-PRESETS = {
-    "identity-to-x90": (np.eye(3), rot.rot_x(np.pi / 2),
-                        "the lecture's matrix example: at t = 0.5 element-wise lerp gives "
-                        "[[1,0,0],[0,.5,-.5],[0,.5,.5]], no rotation"),
-    "equal-rotvecs": (rot.rotvec_to_matrix(np.radians([170.0, 0.0, 0.0])),
-                      rot.rotvec_to_matrix(np.radians([0.0, 170.0, 0.0])),
-                      "two rotation vectors of equal length: evenly spaced vectors, unevenly spaced turns"),
-    "near-gimbal-lock": (rot.euler_to_matrix(np.radians([10.0, 85.0, 0.0]), "ZYX"),
-                         rot.euler_to_matrix(np.radians([170.0, 85.0, 30.0]), "ZYX"),
-                         "near gimbal lock: Euler lerp makes a long detour"),
-    "dot-below-zero": (rot.quat_to_matrix([0.8, 0.0, 0.0, 0.6]), rot.quat_to_matrix([0.3, 0.0, 0.3, -0.9]),
-                       "q0 . q1 < 0: without the shortest-path switch the quaternion methods go the long way"),
-    "near-half-turn": (np.eye(3), rot.axis_angle_to_matrix([1.0, 1.0, 0.0], np.radians(179.0)),
-                       "a near half-turn: element-wise lerp nearly collapses the cube"),
-}
+def measured_path(method, R0, R1):
+    """'path 1.73x the 100 deg turn': ``method``'s detour, measured (viewer.interpolation.measure, ZYX intrinsic)."""
+    m = interp.measure(method, R0, R1, samples=SAMPLES)
+    return f"path {m.ratio:.2f}x the {np.degrees(m.turn):.0f} deg turn"
+
+
+def measured_speed(method, R0, R1):
+    """'speed varies 3.1x': ``method``'s fastest over its slowest angular speed, measured."""
+    return f"speed varies {interp.measure(method, R0, R1, samples=SAMPLES).speed_ratio:.1f}x"
+
+
+def zyx(R):
+    """'(180, 80, 180)': R's ZYX angles in degrees as the panels print them (their canonical ranges)."""
+    return "(" + ", ".join(f"{a:.0f}" for a in np.degrees(rot.matrix_to_euler(R, "ZYX"))) + ")"
+
+
+class Preset(NamedTuple):
+    """One of the lecture's cases: the two ends, what it shows (its numbers measured), the view drawn big."""
+    R0: np.ndarray
+    R1: np.ndarray
+    note: str
+    focus: str
+
+
+def _lecture_cases():
+    """name -> Preset; each number in a note is measured from the two ends."""
+    cases = {}
+    R0, R1 = np.eye(3), rot.rot_x(np.pi / 2)
+    cases["identity-to-x90"] = Preset(R0, R1, "the lecture's matrix example: at t = 0.5 element-wise lerp gives "
+                                              "[[1,0,0],[0,.5,-.5],[0,.5,.5]], no rotation", "matrix_lerp")
+    # Two 170-degree rotation vectors whose axes are 135 degrees apart: their lerp shrinks towards zero
+    # (the identity) on the way, while the direct turn between the two ends goes the other way round.
+    axis = np.array([-1.0, 1.0, 0.0]) / np.sqrt(2.0)
+    R0, R1 = rot.rotvec_to_matrix(np.radians(170.0) * np.array([1.0, 0.0, 0.0])), rot.rotvec_to_matrix(
+        np.radians(170.0) * axis)
+    cases["equal-rotvecs"] = Preset(R0, R1, "two 170-degree rotation vectors, 135 deg apart: evenly spaced "
+                                            "vectors, but not a direct turn: rotvec_lerp's "
+                                            f"{measured_path('rotvec_lerp', R0, R1)}", "rotvec_lerp")
+    # Pitch from 0 to 100 degrees about y: the turn passes the ZYX lock at pitch 90, and the end's
+    # canonical angles are (180, 80, 180).  Euler lerp swings yaw and roll half a turn each, and
+    # slows down as its pitch nears the lock (the lecture: jerky near gimbal lock).
+    R0, R1 = np.eye(3), rot.rot_y(np.radians(100.0))
+    cases["near-gimbal-lock"] = Preset(R0, R1, f"pitch 0 to 100 deg, past the lock at 90: the end's ZYX angles are "
+                                               f"{zyx(R1)}, so Euler lerp swings yaw and roll half a turn: its "
+                                               f"{measured_path('euler_lerp', R0, R1)}, its "
+                                               f"{measured_speed('euler_lerp', R0, R1)} (slowest near the lock)",
+                                       "euler_lerp")
+    q0, q1 = np.array([0.8, 0.0, 0.0, 0.6]), np.array([0.3, 0.0, 0.3, -0.9])
+    cases["dot-below-zero"] = Preset(rot.quat_to_matrix(q0), rot.quat_to_matrix(q1),
+                                     f"q0 . q1 = {q0 @ q1:.2f} < 0: without the shortest-path switch the "
+                                     "quaternion methods go the long way", "nlerp")
+    R0, R1 = np.eye(3), rot.axis_angle_to_matrix([1.0, 1.0, 0.0], np.radians(179.0))
+    det = np.linalg.det(interp.interpolate("matrix_lerp", R0, R1, 0.5))
+    cases["near-half-turn"] = Preset(R0, R1, f"a near half-turn: element-wise lerp nearly collapses the cube "
+                                             f"(det M = {det:.4f} at t = 0.5)", "matrix_lerp")
+    return cases
+
+
+#: The lecture's cases: name -> Preset(R0, R1, what it shows, the view drawn big).
+PRESETS = _lecture_cases()
 
 
 @dataclass
@@ -73,6 +118,7 @@ class InterpolateSettings:
     matrix_lerp: bool = setting(True, Boolean())
     euler_lerp: bool = setting(True, Boolean())
     rotvec_lerp: bool = setting(True, Boolean())
+    focus: str = setting("", Choice("", *interp.METHODS))   # the method drawn big ("": all the same size)
 
     def check_together(self, name):
         for field in ("start_wxyz", "end_wxyz"):
@@ -87,11 +133,21 @@ class InterpolateSettings:
         return rot.quat_to_matrix(self.start_wxyz), rot.quat_to_matrix(self.end_wxyz)
 
 
+def current_preset(settings):
+    """The name of the preset whose two ends the settings hold (to 1e-9), or None."""
+    R0, R1 = settings.ends()
+    for name, preset in PRESETS.items():
+        if np.allclose(R0, preset.R0, atol=1e-9) and np.allclose(R1, preset.R1, atol=1e-9):
+            return name
+    return None
+
+
 def apply_preset(settings, name):
     if name not in PRESETS:
         raise ValueError(f"unknown preset {name!r}; the presets are {', '.join(PRESETS)}")
-    R0, R1, _ = PRESETS[name]
-    settings.start_wxyz, settings.end_wxyz = _quat(R0), _quat(R1)
+    preset = PRESETS[name]
+    settings.start_wxyz, settings.end_wxyz = _quat(preset.R0), _quat(preset.R1)
+    settings.focus = preset.focus
 
 
 @lru_cache(maxsize=32)
@@ -99,7 +155,8 @@ def curves(start_wxyz, end_wxyz, order, intrinsic, shortest):
     """Everything the trails and charts need, for SAMPLES values of t; computed once per input.
 
     {method: {"t", "matrices", "trail" (the centre of the cube trailed_cube names), "speed" (t_mid, rad per unit t),
-    "to_end" (geodesic angle to R1 of the nearest rotation), "q_norm" (quat_lerp's |q|),
+    "to_end" (geodesic angle to R1 of the nearest rotation), "path_ratio" (the path's length over the direct
+    turn, viewer.interpolation.path_length), "speed_ratio" (fastest over slowest), "q_norm" (quat_lerp's |q|),
     "orthogonality" and "det" (matrix_lerp's)}}.
     """
     R0, R1 = rot.quat_to_matrix(start_wxyz), rot.quat_to_matrix(end_wxyz)
@@ -110,9 +167,11 @@ def curves(start_wxyz, end_wxyz, order, intrinsic, shortest):
         M = prepared(start_wxyz, end_wxyz, order, intrinsic, shortest).at(method, t)
         nearest = rot.orthonormalize(M)
         orthogonality, det = rot.rotation_defects(M)
+        turn = rot.geodesic_angle(R0, R1)
         entry = {"t": t, "matrices": M, "trail": M @ tracked, "speed": interp.angular_speed(M, t),
                  "to_end": rot.geodesic_angle(nearest, np.broadcast_to(R1, nearest.shape)),
-                 "orthogonality": orthogonality, "det": det}
+                 "path_ratio": interp.path_length(M) / turn if turn > 0 else np.inf,
+                 "speed_ratio": interp.speed_ratio(M, t), "orthogonality": orthogonality, "det": det}
         if method == "quat_lerp":
             q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
             entry["q_norm"] = np.linalg.norm(rot.lerp_quat(q0, q1, t, shortest=shortest), axis=-1)
@@ -151,19 +210,40 @@ def session_curves(state):
     return curves(tuple(s.start_wxyz), tuple(s.end_wxyz), state.euler.order, state.euler.intrinsic, s.shortest)
 
 
-def _layout(n):
-    """Viewports for n views: up to three a row, filled row by row from the top."""
-    columns = min(n, 3)
+COLUMNS = 2        # views a row without a big view: at 1600x1000 beside the panels each is 570 px wide
+FOCUS_WIDTH = 0.6  # of the frame, the big view's; the others share the column right of it (456 px wide there)
+
+
+def layout(methods, focus=""):
+    """Viewports (x, y, w, h as fractions of the frame, from the top-left) for the views of ``methods``.
+
+    With ``focus`` one of them: that view is big on the left (the whole height,
+    FOCUS_WIDTH of the width) and the others are stacked in the column right of
+    it.  Otherwise a grid of up to COLUMNS a row, filled row by row from the top.
+    """
+    n = len(methods)
+    if focus in methods and n > 1:
+        others = [m for m in methods if m != focus]
+        rows = len(others)
+        return [(0.0, 0.0, FOCUS_WIDTH, 1.0) if m == focus else
+                (FOCUS_WIDTH, others.index(m) / rows, 1.0 - FOCUS_WIDTH, 1.0 / rows) for m in methods]
+    columns = min(n, COLUMNS)
     rows = -(-n // columns)
     return [((k % columns) / columns, (k // columns) / rows, 1.0 / columns, 1.0 / rows) for k in range(n)]
 
 
-def caption(method, M, q_norm):
-    """A view's caption: the method and the number that shows what goes wrong."""
+def caption(method, M, q_norm, path_ratio):
+    """A view's caption: the method and the number that shows what goes wrong.
+
+    matrix_lerp: det M at t; quat_lerp: |q| at t; euler_lerp and rotvec_lerp: the whole path's
+    length over the direct turn (1.00 when the method takes the direct turn, as slerp does).
+    """
     if method == "matrix_lerp":
         return f"matrix_lerp   det {fixed(np.linalg.det(M), 2)}"
     if method == "quat_lerp":
         return f"quat_lerp   |q| {q_norm:.2f}"
+    if method in ("euler_lerp", "rotvec_lerp") and np.isfinite(path_ratio):
+        return f"{method}   path {path_ratio:.2f}x"
     return method
 
 
@@ -183,7 +263,7 @@ def build_scene(state, t):
     axis_arrow = (parts.arrow(parts.frame_along(ends.R0 @ ends.slerp_axis), 1.6, 0.016, AXIS_COLOR, unlit=0.3)
                   if ends.relative_angle > 1e-9 else [])
     views = []
-    for method, viewport in zip(methods, _layout(len(methods))):
+    for method, viewport in zip(methods, layout(methods, settings.focus)):
         M = matrices[method]
         model = np.eye(4)
         model[:3, :3] = M
@@ -200,7 +280,7 @@ def build_scene(state, t):
         if display.show_grid:
             items.append(parts.ground_grid(display.background))
         text = "dark" if display.background == "light" else "light"
-        views.append(sd.View(camera, items, viewport=viewport, label=caption(method, M, q_norm),
+        views.append(sd.View(camera, items, viewport=viewport, label=caption(method, M, q_norm, data[method]["path_ratio"]),
                              label_size=15.0 * display.ui_scale,
                              label_color=parts.BACKGROUNDS[text] + (1.0,)))
     return sd.Scene(views, background=parts.BACKGROUNDS[display.background])

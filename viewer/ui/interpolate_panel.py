@@ -75,24 +75,29 @@ def follow_convention(ui, ends, edited=None):
 def ends_panel(ui):
     settings = ui.state.mode_settings["interpolate"]
     ends = _ends(ui)
-    if imgui.begin_combo("preset", "choose a lecture case"):
-        for name, (_, _, note) in interpolate.PRESETS.items():
-            if imgui.selectable(name, False)[0]:
+    current = interpolate.current_preset(settings)
+    imgui.text("preset: a lecture case")
+    imgui.set_next_item_width(-1.0)  # the whole column: the chosen name is never clipped
+    if imgui.begin_combo("##preset", current or "(your own ends)"):
+        for name, preset in interpolate.PRESETS.items():
+            if imgui.selectable(name, name == current)[0]:
                 interpolate.apply_preset(settings, name)
                 _reload(ends)
             if imgui.is_item_hovered():
-                imgui.set_tooltip(note)
+                imgui.set_tooltip(preset.note)
         imgui.end_combo()
+    if current:
+        wrapped(GRAY, interpolate.PRESETS[current].note)  # its measured numbers
+    imgui.text("edit the")
     for name in ("start", "end"):
-        if imgui.radio_button(f"edit the {name}", ends["editing"] == name):
+        imgui.same_line()
+        if imgui.radio_button(name, ends["editing"] == name):
             ends["editing"] = name
-        if name == "start":
-            imgui.same_line()
     end, sync = ends[ends["editing"]]
-    if imgui.button(f"set the {ends['editing']} from the current orientation"):
+    if imgui.button("set from current"):
         sync.set_matrix(ui.state.orientation)
     if imgui.is_item_hovered():
-        imgui.set_tooltip("the orientation of the other modes becomes this end")
+        imgui.set_tooltip(f"the orientation of the other modes becomes the {ends['editing']}")
     follow_convention(ui, ends)
     proxy = _EndUI(ui, end, sync)
     for title, panel in (("Euler angles", euler_panel), ("axis-angle", axis_angle_panel),
@@ -120,7 +125,8 @@ def t_panel(ui):
     moved, speed = imgui.slider_float("speed", settings.speed_per_s, 0.05, 2.0, "%.2f t/s")
     if moved:
         settings.speed_per_s = float(speed)
-    _, settings.shortest = imgui.checkbox("shortest path (flip q1 when q0 . q1 < 0)", settings.shortest)
+    _, settings.shortest = imgui.checkbox("shortest path", settings.shortest)
+    wrapped(GRAY, "the quaternion methods flip q1 when q0 . q1 < 0")
     for k, method in enumerate(interp.METHODS):
         if k % 2:
             imgui.same_line(ui.panel_width() * 0.5)
@@ -129,13 +135,47 @@ def t_panel(ui):
         _, shown = imgui.checkbox(method, getattr(settings, method))
         imgui.pop_style_color()
         setattr(settings, method, shown)
+    choices = ("",) + interp.METHODS
+    imgui.set_next_item_width(-1.0)
+    if imgui.begin_combo("##focus", f"big view: {settings.focus}" if settings.focus else "big view: none"):
+        for choice in choices:
+            if imgui.selectable(choice or "none (all views the same size)", choice == settings.focus)[0]:
+                settings.focus = choice
+        imgui.end_combo()
+
+
+def legend(entries):
+    """A legend of (label, colour) entries: a colour square and the label each, wrapped to the column.
+
+    Drawn with imgui rather than implot's own legend, which keeps to one row
+    and cuts the last entries off when the text is large (UI scale 2).
+    """
+    size = imgui.get_text_line_height()
+    inner, spacing = imgui.get_style().item_inner_spacing.x, imgui.get_style().item_spacing.x
+    available = imgui.get_content_region_avail().x
+    used = 0.0
+    for k, (label, colour) in enumerate(entries):
+        width = size + inner + imgui.calc_text_size(label).x
+        if k and used + spacing + width <= available:
+            imgui.same_line()
+            used += spacing + width
+        else:
+            used = width
+        corner = imgui.get_cursor_screen_pos()
+        imgui.get_window_draw_list().add_rect_filled(
+            corner, imgui.ImVec2(corner.x + size, corner.y + size), imgui.get_color_u32(imgui.ImVec4(*colour, 1.0)))
+        imgui.dummy(imgui.ImVec2(size, size))
+        imgui.same_line(0.0, inner)
+        imgui.text(label)
 
 
 def _plot(title, ylabel, series, ui, y_limits=None):
-    """One implot chart against t of ``series``: [(label, colour, xs, ys)]; a marker at the current t."""
+    """One implot chart against t of ``series``: [(label, colour, xs, ys)]; a marker at the current t.
+
+    The chart has no legend of its own: :func:`legend` draws it, wrapped, above the chart.
+    """
     height = 210.0 * ui.state.display.ui_scale
-    if implot.begin_plot(title, imgui.ImVec2(-1, height)):
-        implot.setup_legend(implot.Location_.south, implot.LegendFlags_.horizontal | implot.LegendFlags_.outside)
+    if implot.begin_plot(title, imgui.ImVec2(-1, height), implot.Flags_.no_legend):
         implot.setup_axes("t", ylabel)
         implot.setup_axis_limits(implot.ImAxis_.x1, 0.0, 1.0, implot.Cond_.always)
         if y_limits:
@@ -154,6 +194,7 @@ def charts_panel(ui):
     data = interpolate.session_curves(ui.state)
     shown = settings.methods()
     wrapped(GRAY, "Angular speed: slerp's line is flat. Geodesic angle to the end (of the nearest rotation).")
+    legend([(m, interpolate.COLORS[m]) for m in shown])
     _plot("angular speed##speed", "deg per unit t",
           [(m, interpolate.COLORS[m], data[m]["speed"][0], np.degrees(data[m]["speed"][1])) for m in shown], ui)
     _plot("to the end##to_end", "deg",
@@ -167,7 +208,13 @@ def charts_panel(ui):
         series += [("det M (matrix_lerp)", interpolate.COLORS["matrix_lerp"], m["t"], m["det"]),
                    ("max|MM^T - I|", (0.5, 0.5, 0.5), m["t"], m["orthogonality"])]
     if series:
+        legend([(label, colour) for label, colour, _, _ in series])
         _plot("leaving the rotations##defects", "", series, ui, y_limits=(-0.05, 1.25))
+    wrapped(GRAY, "Measured over t from 0 to 1: the path's length over the direct turn (1.00: no detour), "
+                  "and the fastest speed over the slowest (1.00: even).")
+    for m in shown:
+        imgui.text_colored(imgui.ImVec4(*interpolate.COLORS[m], 1.0),
+                           f"{m}: path {data[m]['path_ratio']:.2f}x, speed {data[m]['speed_ratio']:.2f}x")
 
 
 SECTIONS = (
