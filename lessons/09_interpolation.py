@@ -92,9 +92,11 @@ def spline(s):
 
 
 def lab(s, R0, R1, **settings):
-    """The interpolation lab between R0 and R1, every method shown, t playing from 0 (0.25 per second)."""
+    """The interpolation lab between R0 and R1, every method shown, t playing from 0 (0.25 per second).
+
+    ``focus=`` names the method drawn big; the others are drawn small beside it."""
     s.mode("interpolate", start_wxyz=rot.matrix_to_quat(R0), end_wxyz=rot.matrix_to_quat(R1),
-           t=0.0, playing=True, **settings)
+           t=0.0, playing=True, speed_per_s=0.25, **settings)
 
 
 def degrees(radians):
@@ -109,7 +111,7 @@ def lerp_every_representation(s):
     (at t = 0.5 it is no rotation); lerp of q leaves the unit sphere; Euler and
     rotation-vector lerps happen to be right here. Slerp turns evenly."""
     R0, R1 = np.eye(3), rot.rot_x(np.pi / 2)
-    lab(s, R0, R1)
+    lab(s, R0, R1, focus="matrix_lerp")
     euler, rotvec = (interpolation.measure(m, R0, R1) for m in ("euler_lerp", "rotvec_lerp"))
     s.say(f"Measured: Euler lerp's path is {euler.ratio:.2f}x the turn, rotation-vector lerp's "
           f"{rotvec.ratio:.2f}x; both turn evenly (speed varies {euler.speed_ratio:.2f}x and "
@@ -125,7 +127,7 @@ def near_gimbal_lock(s):
     roll jump (below): lerping the angles swings the cubes away from slerp's arc, and
     slows them down as pitch nears the lock."""
     R0, R1 = np.eye(3), rot.rot_y(np.radians(100))
-    lab(s, R0, R1)
+    lab(s, R0, R1, focus="euler_lerp")
     yaw, pitch, roll = np.degrees(rot.matrix_to_euler(R1, "ZYX"))
     euler = interpolation.measure("euler_lerp", R0, R1)
     s.say(f"The end's ZYX angles: yaw {yaw:.0f}, pitch {pitch:.0f}, roll {roll:.0f} deg.")
@@ -140,7 +142,7 @@ def the_long_way(s):
     q and -q are one orientation, so there are two arcs between two orientations.
     With the shortest-path switch off, the quaternion methods take the long one."""
     q0, q1 = [0.8, 0.0, 0.0, 0.6], [0.3, 0.0, 0.3, -0.9]
-    lab(s, rot.quat_to_matrix(q0), rot.quat_to_matrix(q1), shortest=False)
+    lab(s, rot.quat_to_matrix(q0), rot.quat_to_matrix(q1), shortest=False, focus="nlerp")
 
 
 #: The moment of the constant-speed step's picture: the lab's t = 0.25, where nlerp is farthest from slerp

@@ -304,3 +304,52 @@ def test_play_starts_again_from_zero_when_it_stopped_at_the_end():
     settings.loop = False
     interpolate.play(state)
     assert settings.playing and settings.t == 0.0
+
+
+# --------------------------------------------------------------------------
+# Lesson 09: its detour and its slerp-against-nlerp moment
+# --------------------------------------------------------------------------
+
+def _lesson_09_step(name):
+    """A session on lesson 09's step ``name`` at its snapshot moment, and the lab's settings there."""
+    from subprocess_env import REPO_ROOT
+    from viewer.lesson_player import LessonPlayer
+
+    player = LessonPlayer(REPO_ROOT / "lessons" / "09_interpolation.py")
+    assert player.error is None, player.error
+    index = [step.name for step in player.steps].index(name)
+    session = Session()
+    session.lesson = player
+    player.begin(session, index, camera="step")
+    session.advance(player.steps[index].snapshot)
+    assert player.error is None, player.error
+    return session, session.state.mode_settings["interpolate"]
+
+
+def test_lesson_09s_detour_step_detours_and_says_by_how_much():
+    session, settings = _lesson_09_step("near_gimbal_lock")
+    R0, R1 = settings.ends()
+    ratio, speeds, _ = _measured("euler_lerp", R0, R1)
+    turn = np.degrees(rot.geodesic_angle(R0, R1))
+    assert ratio >= 1.5 and speeds >= 1.5, (ratio, speeds)
+    text = session.scene().caption.text
+    assert f"turns {turn * ratio:.0f} deg for the {turn:.0f} deg turn ({ratio:.2f}x)" in text
+    assert f"speed varies {speeds:.1f}x" in text
+    yaw, pitch, roll = np.degrees(rot.matrix_to_euler(R1, "ZYX"))
+    assert f"yaw {yaw:.0f}, pitch {pitch:.0f}, roll {roll:.0f} deg" in text
+    # at the picture's moment the Euler-lerp cube is far from slerp's
+    apart = rot.geodesic_angle(interp.interpolate("euler_lerp", R0, R1, settings.t),
+                               interp.interpolate("slerp", R0, R1, settings.t))
+    assert np.degrees(apart) > 45, (settings.t, np.degrees(apart))
+
+
+def test_lesson_09s_constant_speed_picture_is_taken_where_nlerp_and_slerp_differ():
+    session, settings = _lesson_09_step("constant_speed")
+    R0, R1 = settings.ends()
+    t = np.linspace(0, 1, 401)
+    gap = np.degrees(rot.geodesic_angle(interp.interpolate("nlerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t)))
+    now = np.degrees(rot.geodesic_angle(interp.interpolate("nlerp", R0, R1, settings.t),
+                                        interp.interpolate("slerp", R0, R1, settings.t)))
+    assert now > 0.9 * gap.max() and now > 5.0, (settings.t, now, gap.max())   # not t = 0.5, where they meet
+    slerp_turned = np.degrees(rot.geodesic_angle(R0, interp.interpolate("slerp", R0, R1, settings.t)))
+    assert f"slerp has turned {slerp_turned:.1f} deg" in session.scene().caption.text
