@@ -353,3 +353,23 @@ def test_lesson_09s_constant_speed_picture_is_taken_where_nlerp_and_slerp_differ
     assert now > 0.9 * gap.max() and now > 5.0, (settings.t, now, gap.max())   # not t = 0.5, where they meet
     slerp_turned = np.degrees(rot.geodesic_angle(R0, interp.interpolate("slerp", R0, R1, settings.t)))
     assert f"slerp has turned {slerp_turned:.1f} deg" in session.scene().caption.text
+
+
+def test_the_charts_legend_shows_every_method_at_ui_scale_2(headless):
+    """Each shown method's colour square in the legend, inside the panel column, at UI scale 2 in a 1280-wide window.
+
+    A square is found as a block of 9x9 pixels of the method's colour: the chart lines (4 px wide at
+    scale 2), the check marks and the coloured text are thinner, so only a legend square counts.
+    """
+    from scipy.ndimage import binary_erosion
+
+    from viewer.ui.panels import UIContext
+
+    state = interpolate_state("near-gimbal-lock")
+    state.display.ui_scale = 2.0
+    image = headless.render(state, (1280, 3600), panels=True)  # tall: the whole column, charts included
+    panel_width = int(UIContext(session=Session(state)).panel_width(1280))
+    panel = image[:, :panel_width].astype(int)
+    for method, colour in interpolate.COLORS.items():
+        near = np.abs(panel - np.array(colour) * 255).max(axis=-1) < 30
+        assert binary_erosion(near, np.ones((9, 9), bool)).any(), f"{method} is missing from the legend"

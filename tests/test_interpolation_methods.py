@@ -22,8 +22,9 @@ HARD_PAIRS = {
     "half-turn": (np.eye(3), Rotation.from_rotvec([0, np.pi, 0]).as_matrix()),
     "near-half-turn": (np.eye(3), Rotation.from_rotvec([0, 0, np.pi - 1e-9]).as_matrix()),
     "dot-below-zero": (Rotation.from_quat([0, 0, 0.6, 0.8]).as_matrix(), Rotation.from_quat([0, 0.3, -0.9, 0.3]).as_matrix()),
-    "near-gimbal-lock": (Rotation.from_euler("ZYX", [10, 85, 0], degrees=True).as_matrix(),
-                         Rotation.from_euler("ZYX", [170, 85, 30], degrees=True).as_matrix()),
+    "both-near-the-lock": (Rotation.from_euler("ZYX", [10, 85, 0], degrees=True).as_matrix(),
+                           Rotation.from_euler("ZYX", [170, 85, 30], degrees=True).as_matrix()),
+    "past-the-lock": (np.eye(3), Rotation.from_euler("y", 100, degrees=True).as_matrix()),
     "equal": (Rotation.from_euler("ZYX", [10, 20, 30], degrees=True).as_matrix(),) * 2,
 }
 
@@ -114,7 +115,7 @@ def test_nlerp_follows_slerps_path_at_another_pace():
 
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
 def test_euler_lerp_lerps_the_angles_as_they_come(order, intrinsic):
-    R0, R1 = HARD_PAIRS["near-gimbal-lock"]
+    R0, R1 = HARD_PAIRS["both-near-the-lock"]
     a0 = Rotation.from_matrix(R0).as_euler(scipy_sequence(order, intrinsic))
     a1 = Rotation.from_matrix(R1).as_euler(scipy_sequence(order, intrinsic))
     expected = Rotation.from_euler(scipy_sequence(order, intrinsic), 0.3 * a0 + 0.7 * a1).as_matrix()
