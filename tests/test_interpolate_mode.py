@@ -373,3 +373,19 @@ def test_the_charts_legend_shows_every_method_at_ui_scale_2(headless):
     for method, colour in interpolate.COLORS.items():
         near = np.abs(panel - np.array(colour) * 255).max(axis=-1) < 30
         assert binary_erosion(near, np.ones((9, 9), bool)).any(), f"{method} is missing from the legend"
+
+
+def test_the_readmes_numbers_for_the_presets_and_lesson_09_are_the_measured_ones():
+    from subprocess_env import REPO_ROOT
+
+    readme = " ".join((REPO_ROOT / "README.md").read_text(encoding="utf-8").split())
+    R0, R1, _, _ = interpolate.PRESETS["near-gimbal-lock"]
+    euler = interp.measure("euler_lerp", R0, R1, samples=interpolate.SAMPLES)
+    assert (f"the end's ZYX angles are {interpolate.zyx(R1)}, so `euler_lerp`'s path is {euler.ratio:.2f}x the "
+            f"{np.degrees(euler.turn):.0f} deg turn and its speed varies {euler.speed_ratio:.1f}x") in readme
+    assert f"Euler lerp past the lock: {euler.ratio:.2f}x the turn" in readme      # lesson 09's, the same ends
+    R0, R1, _, _ = interpolate.PRESETS["equal-rotvecs"]
+    rotvec = interp.measure("rotvec_lerp", R0, R1, samples=interpolate.SAMPLES)
+    assert f"`rotvec_lerp`'s path is {rotvec.ratio:.2f}x the {np.degrees(rotvec.turn):.0f} deg turn" in readme
+    session, settings = _lesson_09_step("near_gimbal_lock")
+    np.testing.assert_allclose(settings.ends()[1], interpolate.PRESETS["near-gimbal-lock"].R1, atol=1e-12)
