@@ -15,6 +15,11 @@ speed.  The lecture's last section, method by method:
 
 For the three quaternion methods ``shortest=True`` flips q1 when q0 . q1 < 0
 (q0, q1 from ``matrix_to_quat``).  Quaternions are (w, x, y, z).
+
+What a class sees of a path is measured by :func:`angular_speed`,
+:func:`path_length` (the angle turned through in all; the direct turn for
+slerp, more for a detour), :func:`speed_ratio` (fastest over slowest) and
+:func:`measure` (all of them for one method between two ends).
 """
 
 from typing import NamedTuple

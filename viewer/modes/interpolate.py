@@ -1,8 +1,9 @@
 """The interpolation lab: slerp against every naive lerp, side by side, with trails.
 
 Between a start R0 and an end R1 (the mode's settings, as quaternions
-(w, x, y, z)), each method of ``viewer.interpolation`` gets a small labelled
-view of its own, all seen by the one orbit camera: the lecture's cubes
+(w, x, y, z)), each method of ``viewer.interpolation`` gets a labelled
+view of its own, all seen by the one orbit camera (the ``focus`` method big
+on the left and the others in a column beside it, or two views a row): the lecture's cubes
 carried by the method's matrix at t (a shear or a shrink is drawn as it
 is), the trail of the red cube for t in [0, 1], and, faint, slerp's cubes
 and trail to compare with.  The trail follows the red cube, or the cube
@@ -13,7 +14,9 @@ turns about.
 Separate views rather than ghosts in one scene: six half-transparent cube
 sets on top of each other cannot be told apart from the back of a lecture
 hall, while a labelled view per method can, and each view keeps its
-cube's true shape.
+cube's true shape.  The presets' texts and the euler_lerp and rotvec_lerp
+captions give the path's length over the direct turn, measured
+(``viewer.interpolation.measure`` and ``path_length``).
 """
 
 from dataclasses import dataclass
