@@ -389,3 +389,20 @@ def test_the_readmes_numbers_for_the_presets_and_lesson_09_are_the_measured_ones
     assert f"`rotvec_lerp`'s path is {rotvec.ratio:.2f}x the {np.degrees(rotvec.turn):.0f} deg turn" in readme
     session, settings = _lesson_09_step("near_gimbal_lock")
     np.testing.assert_allclose(settings.ends()[1], interpolate.PRESETS["near-gimbal-lock"].R1, atol=1e-12)
+
+
+@pytest.mark.parametrize("window, ui_scale", [((1600, 1000), 1.0), ((1280, 800), 2.0)])
+@pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
+def test_every_views_caption_fits_in_its_view_beside_the_panels(preset, window, ui_scale):
+    """The caption's width in the font the renderer draws it with (viewer.render.text), plus its margin."""
+    from viewer.render.text import word_width
+    from viewer.ui.host import scene_viewport
+    from viewer.ui.panels import UIContext
+
+    state = interpolate_state(preset)
+    state.display.ui_scale = ui_scale
+    _, _, width, height = scene_viewport(UIContext(session=Session(state)), window, window)
+    for view in interpolate.build_scene(state, 0.0).views:
+        text_width = word_width(view.label, max(int(round(view.label_size)), 6))
+        assert view.label_size >= 12.0 * ui_scale                     # readable: it grows with the UI scale
+        assert text_width + 2 * 8 <= view.pixel_rect(width, height)[2], (view.label, view.label_size)

@@ -250,6 +250,15 @@ def caption(method, M, q_norm, path_ratio):
     return method
 
 
+def caption_size(viewport, ui_scale):
+    """A view's caption height in pixels: 15 at UI scale 1, less in a view narrower than half the frame.
+
+    The column beside a big view is 0.4 of the frame: its captions are 12 px, so that
+    'rotvec_lerp   path 3.25x' still fits in it at UI scale 2 beside the panels.
+    """
+    return 15.0 * ui_scale * min(1.0, viewport[2] / 0.5)
+
+
 def build_scene(state, t):
     """One labelled view per method shown, each with its cubes at the settings' t and its trail."""
     settings = state.mode_settings["interpolate"]
@@ -284,7 +293,7 @@ def build_scene(state, t):
             items.append(parts.ground_grid(display.background))
         text = "dark" if display.background == "light" else "light"
         views.append(sd.View(camera, items, viewport=viewport, label=caption(method, M, q_norm, data[method]["path_ratio"]),
-                             label_size=15.0 * display.ui_scale,
+                             label_size=caption_size(viewport, display.ui_scale),
                              label_color=parts.BACKGROUNDS[text] + (1.0,)))
     return sd.Scene(views, background=parts.BACKGROUNDS[display.background])
 
