@@ -18,11 +18,82 @@ from viewer.state import StateError, state_from_dict
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
 def test_presets_set_the_two_ends(preset):
     state = interpolate_state(preset)
-    R0, R1 = state.mode_settings["interpolate"].ends()
-    P0, P1, note = interpolate.PRESETS[preset]
+    settings = state.mode_settings["interpolate"]
+    R0, R1 = settings.ends()
+    P0, P1, note, focus = interpolate.PRESETS[preset]
     np.testing.assert_allclose(R0, P0, atol=1e-12)
     np.testing.assert_allclose(R1, P1, atol=1e-12)
-    assert note
+    assert note and settings.focus == focus in interp.METHODS
+    assert interpolate.current_preset(settings) == preset
+    settings.end_wxyz = (1.0, 0.0, 0.0, 0.0)
+    assert interpolate.current_preset(settings) is None
+
+
+def _measured(method, R0, R1, samples=2001):
+    """The path's length and its speed, measured here from samples of the path (finer than the lab's)."""
+    t = np.linspace(0.0, 1.0, samples)
+    path = interp.interpolate(method, R0, R1, t)
+    steps = rot.geodesic_angle(path[:-1], path[1:])
+    speed = steps / np.diff(t)
+    return steps.sum() / rot.geodesic_angle(R0, R1), speed.max() / speed.min(), t[1:][np.argmin(speed)]
+
+
+def test_the_euler_lerp_preset_detours_and_jerks_as_its_text_says():
+    """near-gimbal-lock: Euler lerp's path is at least 1.5x the direct turn and its speed varies at least 1.5x,
+    slowest near the lock; its cube leaves slerp's by tens of degrees; the text says the measured numbers."""
+    R0, R1, note, focus = interpolate.PRESETS["near-gimbal-lock"]
+    ratio, speeds, slowest_at = _measured("euler_lerp", R0, R1)
+    assert ratio >= 1.5 and speeds >= 1.5, (ratio, speeds)
+    t = np.linspace(0, 1, 101)
+    pitch = np.degrees(rot.matrix_to_euler(interp.interpolate("euler_lerp", R0, R1, slowest_at), "ZYX")[1])
+    assert abs(pitch) > 75                                  # slowest near the lock (pitch 90)
+    apart = rot.geodesic_angle(interp.interpolate("euler_lerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t))
+    assert np.degrees(apart.max()) > 45                     # its cube swings visibly away from slerp's
+    assert f"path {ratio:.2f}x the {np.degrees(rot.geodesic_angle(R0, R1)):.0f} deg turn" in note
+    assert f"speed varies {speeds:.1f}x" in note
+    assert "(180, 80, 180)" in note and np.allclose(np.degrees(rot.matrix_to_euler(R1, "ZYX")), [180, 80, 180])
+    assert focus == "euler_lerp"
+
+
+def test_the_rotation_vector_preset_takes_a_visibly_longer_path_than_the_turn():
+    R0, R1, note, focus = interpolate.PRESETS["equal-rotvecs"]
+    v0, v1 = rot.matrix_to_rotvec(R0), rot.matrix_to_rotvec(R1)
+    assert np.linalg.norm(v0) == pytest.approx(np.linalg.norm(v1))          # of equal length, as the lecture's
+    ratio, _, _ = _measured("rotvec_lerp", R0, R1)
+    assert ratio >= 1.5, ratio
+    t = np.linspace(0, 1, 101)
+    apart = rot.geodesic_angle(interp.interpolate("rotvec_lerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t))
+    assert np.degrees(apart.max()) > 45
+    assert f"path {ratio:.2f}x the {np.degrees(rot.geodesic_angle(R0, R1)):.0f} deg turn" in note
+    assert "unevenly" not in note                                           # its speed is even to 1 %: no claim
+
+
+@pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
+def test_the_numbers_in_the_captions_are_the_paths_measured(preset):
+    state = interpolate_state(preset)
+    R0, R1 = state.mode_settings["interpolate"].ends()
+    labels = {v.label.split()[0]: v.label for v in interpolate.build_scene(state, 0.0).views}
+    for method in ("euler_lerp", "rotvec_lerp"):
+        ratio, _, _ = _measured(method, R0, R1)
+        assert labels[method] == f"{method}   path {ratio:.2f}x"
+
+
+def test_each_view_is_at_least_400_px_wide_beside_the_panels_at_1600x1000():
+    """The scene right of the panel column (viewer.ui.host.scene_viewport), cut into the lab's views."""
+    from viewer.ui.host import scene_viewport
+    from viewer.ui.panels import UIContext
+
+    for preset in ("identity-to-x90", None):  # a big view and its column; the grid of equal views
+        state = interpolate_state(preset or "identity-to-x90")
+        if preset is None:
+            state.mode_settings["interpolate"].focus = ""
+        ui = UIContext(session=Session(state))
+        _, _, width, height = scene_viewport(ui, (1600, 1000), (1600, 1000))
+        assert width < 1600 - 300                           # the panels take their part of the window
+        views = interpolate.build_scene(state, 0.0).views
+        assert len(views) == 6
+        widths = [v.pixel_rect(width, height)[2] for v in views]
+        assert min(widths) >= 400, widths
 
 
 def test_the_lectures_matrix_example_is_what_the_lab_draws_at_t_half():
@@ -75,6 +146,8 @@ def test_each_shown_method_has_a_labelled_view_and_its_trail():
     scene = interpolate.build_scene(state, 0.0)
     assert [v.label.split()[0] for v in scene.views] == ["slerp", "matrix_lerp", "euler_lerp"]
     assert len({v.viewport for v in scene.views}) == 3
+    big = max(scene.views, key=lambda v: v.viewport[2] * v.viewport[3])
+    assert big.label.startswith("euler_lerp")          # the preset's view is drawn big
     for view in scene.views:
         trails = [i for i in view.items if type(i).__name__ == "Polyline" and i.color[:3] == interpolate.COLORS[view.label.split()[0]]]
         assert len(trails) == 1 and len(trails[0].points) == interpolate.SAMPLES
@@ -231,3 +304,105 @@ def test_play_starts_again_from_zero_when_it_stopped_at_the_end():
     settings.loop = False
     interpolate.play(state)
     assert settings.playing and settings.t == 0.0
+
+
+# --------------------------------------------------------------------------
+# Lesson 09: its detour and its slerp-against-nlerp moment
+# --------------------------------------------------------------------------
+
+def _lesson_09_step(name):
+    """A session on lesson 09's step ``name`` at its snapshot moment, and the lab's settings there."""
+    from subprocess_env import REPO_ROOT
+    from viewer.lesson_player import LessonPlayer
+
+    player = LessonPlayer(REPO_ROOT / "lessons" / "09_interpolation.py")
+    assert player.error is None, player.error
+    index = [step.name for step in player.steps].index(name)
+    session = Session()
+    session.lesson = player
+    player.begin(session, index, camera="step")
+    session.advance(player.steps[index].snapshot)
+    assert player.error is None, player.error
+    return session, session.state.mode_settings["interpolate"]
+
+
+def test_lesson_09s_detour_step_detours_and_says_by_how_much():
+    session, settings = _lesson_09_step("near_gimbal_lock")
+    R0, R1 = settings.ends()
+    ratio, speeds, _ = _measured("euler_lerp", R0, R1)
+    turn = np.degrees(rot.geodesic_angle(R0, R1))
+    assert ratio >= 1.5 and speeds >= 1.5, (ratio, speeds)
+    text = session.scene().caption.text
+    assert f"turns {turn * ratio:.0f} deg for the {turn:.0f} deg turn ({ratio:.2f}x)" in text
+    assert f"speed varies {speeds:.1f}x" in text
+    yaw, pitch, roll = np.degrees(rot.matrix_to_euler(R1, "ZYX"))
+    assert f"yaw {yaw:.0f}, pitch {pitch:.0f}, roll {roll:.0f} deg" in text
+    # at the picture's moment the Euler-lerp cube is far from slerp's
+    apart = rot.geodesic_angle(interp.interpolate("euler_lerp", R0, R1, settings.t),
+                               interp.interpolate("slerp", R0, R1, settings.t))
+    assert np.degrees(apart) > 45, (settings.t, np.degrees(apart))
+
+
+def test_lesson_09s_constant_speed_picture_is_taken_where_nlerp_and_slerp_differ():
+    session, settings = _lesson_09_step("constant_speed")
+    R0, R1 = settings.ends()
+    t = np.linspace(0, 1, 401)
+    gap = np.degrees(rot.geodesic_angle(interp.interpolate("nlerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t)))
+    now = np.degrees(rot.geodesic_angle(interp.interpolate("nlerp", R0, R1, settings.t),
+                                        interp.interpolate("slerp", R0, R1, settings.t)))
+    assert now > 0.9 * gap.max() and now > 5.0, (settings.t, now, gap.max())   # not t = 0.5, where they meet
+    slerp_turned = np.degrees(rot.geodesic_angle(R0, interp.interpolate("slerp", R0, R1, settings.t)))
+    assert f"slerp has turned {slerp_turned:.1f} deg" in session.scene().caption.text
+
+
+def test_the_charts_legend_shows_every_method_at_ui_scale_2(headless):
+    """Each shown method's colour square in the legend, inside the panel column, at UI scale 2 in a 1280-wide window.
+
+    A square is found as a block of 9x9 pixels of the method's colour: the chart lines (4 px wide at
+    scale 2), the check marks and the coloured text are thinner, so only a legend square counts.
+    """
+    from scipy.ndimage import binary_erosion
+
+    from viewer.ui.panels import UIContext
+
+    state = interpolate_state("near-gimbal-lock")
+    state.display.ui_scale = 2.0
+    image = headless.render(state, (1280, 3600), panels=True)  # tall: the whole column, charts included
+    panel_width = int(UIContext(session=Session(state)).panel_width(1280))
+    panel = image[:, :panel_width].astype(int)
+    for method, colour in interpolate.COLORS.items():
+        near = np.abs(panel - np.array(colour) * 255).max(axis=-1) < 30
+        assert binary_erosion(near, np.ones((9, 9), bool)).any(), f"{method} is missing from the legend"
+
+
+def test_the_readmes_numbers_for_the_presets_and_lesson_09_are_the_measured_ones():
+    from subprocess_env import REPO_ROOT
+
+    readme = " ".join((REPO_ROOT / "README.md").read_text(encoding="utf-8").split())
+    R0, R1, _, _ = interpolate.PRESETS["near-gimbal-lock"]
+    euler = interp.measure("euler_lerp", R0, R1, samples=interpolate.SAMPLES)
+    assert (f"the end's ZYX angles are {interpolate.zyx(R1)}, so `euler_lerp`'s path is {euler.ratio:.2f}x the "
+            f"{np.degrees(euler.turn):.0f} deg turn and its speed varies {euler.speed_ratio:.1f}x") in readme
+    assert f"Euler lerp past the lock: {euler.ratio:.2f}x the turn" in readme      # lesson 09's, the same ends
+    R0, R1, _, _ = interpolate.PRESETS["equal-rotvecs"]
+    rotvec = interp.measure("rotvec_lerp", R0, R1, samples=interpolate.SAMPLES)
+    assert f"`rotvec_lerp`'s path is {rotvec.ratio:.2f}x the {np.degrees(rotvec.turn):.0f} deg turn" in readme
+    session, settings = _lesson_09_step("near_gimbal_lock")
+    np.testing.assert_allclose(settings.ends()[1], interpolate.PRESETS["near-gimbal-lock"].R1, atol=1e-12)
+
+
+@pytest.mark.parametrize("window, ui_scale", [((1600, 1000), 1.0), ((1280, 800), 2.0)])
+@pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
+def test_every_views_caption_fits_in_its_view_beside_the_panels(preset, window, ui_scale):
+    """The caption's width in the font the renderer draws it with (viewer.render.text), plus its margin."""
+    from viewer.render.text import word_width
+    from viewer.ui.host import scene_viewport
+    from viewer.ui.panels import UIContext
+
+    state = interpolate_state(preset)
+    state.display.ui_scale = ui_scale
+    _, _, width, height = scene_viewport(UIContext(session=Session(state)), window, window)
+    for view in interpolate.build_scene(state, 0.0).views:
+        text_width = word_width(view.label, max(int(round(view.label_size)), 6))
+        assert view.label_size >= 12.0 * ui_scale                     # readable: it grows with the UI scale
+        assert text_width + 2 * 8 <= view.pixel_rect(width, height)[2], (view.label, view.label_size)
