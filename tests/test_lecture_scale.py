@@ -205,9 +205,6 @@ def test_no_text_of_the_explore_and_lesson_panels_is_cut_at_other_scales(headles
             assert _misfits(headless, session, ui_scale).found == [], (name, ui_scale)
 
 
-@pytest.mark.xfail(strict=True, reason="gimbal_panel.py and interpolate_panel.py draw their own long button, "
-                                       "checkbox and menu texts with imgui directly: they should use "
-                                       "viewer.ui.style.button / checkbox / radio_button / begin_combo")
 def test_no_text_of_the_gimbal_and_interpolation_panels_is_cut_at_ui_scale_2(misfits_at_scale_2):
     assert misfits_at_scale_2["gimbal"].found + misfits_at_scale_2["interpolate"].found == []
 

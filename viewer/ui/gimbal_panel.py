@@ -6,6 +6,7 @@ from imgui_bundle import imgui, implot
 from ..messages import fixed
 from ..modes import gimbal, parts
 from .orientation_panels import euler_panel
+from . import style
 from .style import GRAY, GREEN, ORANGE, RED, wrapped
 
 
@@ -57,21 +58,21 @@ def meter_panel(ui):
             imgui.text("   " + "  ".join(fixed(v, 3, 7) for v in row))
         imgui.tree_pop()
     settings = ui.state.mode_settings["gimbal"]
-    _, settings.show_rate_axes = imgui.checkbox("show the columns of J as arrows", settings.show_rate_axes)
+    _, settings.show_rate_axes = style.checkbox("show the columns of J as arrows", settings.show_rate_axes)
 
 
 def exercise_panel(ui):
     settings = ui.state.mode_settings["gimbal"]
     session = ui.session
-    if imgui.button("lock it (L)"):
+    if style.button("lock it (L)"):
         gimbal.lock(session)
     imgui.same_line()
-    if imgui.button("show all four cubes (V)"):
+    if style.button("show all four cubes (V)"):
         gimbal.show_all_cubes(session)
-    for motion, label in (("sweep", "sweep through the lock (W)"), ("lost", "turn about the lost direction (T)"),
+    for motion, label in (("sweep", "sweep past the lock (W)"), ("lost", "turn about the lost direction (T)"),
                           ("build", "build up the three factors (B)")):
         playing = settings.motion == motion
-        if imgui.button(("stop: " if playing else "") + label):
+        if style.button(("stop: " if playing else "") + label):
             gimbal.start(session, "none" if playing else motion)
     if settings.motion in ("sweep", "lost"):
         wrapped(GRAY, f"The body turns steadily about the gray turn axis, on a path that passes "
@@ -115,8 +116,7 @@ def plot_panel(ui):
     if not history:
         wrapped(GRAY, "Start a motion (W, T or B): the three Euler angles are plotted against time here. "
                       "Where the turn passes the lock the outer two angles race.")
-    height = 220.0 * ui.state.display.ui_scale
-    if implot.begin_plot("##euler angles", imgui.ImVec2(-1, height)):
+    if style.begin_chart("##euler angles", 220.0, ui.state.display.ui_scale, legend=names):
         implot.setup_axes("t (s)", "deg")
         if history:
             times, angles, (low, high) = plot_series([t for t, _ in history], [a for _, a in history])
