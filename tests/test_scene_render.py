@@ -223,6 +223,11 @@ def test_an_xray_item_shows_see_through_where_a_body_hides_it_and_as_itself_else
         # Where nothing hides it, nothing is drawn twice: the cube's own pixels off the bar stay red.
         (x_edge, y_edge), = np.round(project([(0.0, 0.3, 0.0)], camera)).astype(int)
         np.testing.assert_array_equal(image[y_edge, x_edge], (255, 0, 0))
+        item.xray = 0.8  # a number: the alpha it shows with where hidden
+        image = draw(one_view([item, cube], camera)).astype(int)
+        np.testing.assert_allclose(image[y, x], 0.2 * np.array([255, 0, 0]), atol=2)
+    with pytest.raises(ValueError, match="xray"):
+        sd.Polyline([(0.0, 0.0, 0.0), (1.0, 0.0, 0.0)], xray=1.5)
 
 
 def test_a_polyline_on_the_grid_is_drawn_over_it_and_the_grid_hides_no_transparent_item_in_front(draw):

@@ -51,7 +51,8 @@ class MeshItem:
     An item whose alpha is below 1 is drawn after the opaque ones, back to
     front, and does not hide what lies behind it.  An ``xray`` item (a key
     vector) is also seen where other items hide it: drawn there again,
-    see-through (alpha :data:`XRAY_ALPHA`), after everything else.
+    see-through, after everything else: at alpha :data:`XRAY_ALPHA` for
+    ``xray=True``, at the alpha it gives for a number in (0, 1].
     """
     mesh: str
     model: np.ndarray
@@ -72,6 +73,22 @@ class MeshItem:
         if self.model.shape != (4, 4):
             raise ValueError(f"a model matrix is (4, 4), got shape {self.model.shape}")
         self.color = rgba(self.color)
+        self.xray = _xray(self.xray)
+
+
+def _xray(value):
+    """An item's ``xray``: False, True or an alpha in (0, 1]."""
+    if isinstance(value, bool):
+        return value
+    alpha = float(value)
+    if not 0.0 < alpha <= 1.0:
+        raise ValueError(f"xray is True, False or an alpha in (0, 1], got {value!r}")
+    return alpha
+
+
+def xray_alpha(item):
+    """The alpha an ``xray`` item is drawn with where something hides it."""
+    return (XRAY_ALPHA if item.xray is True else float(item.xray)) * item.color[3]
 
 
 @dataclass
@@ -88,6 +105,7 @@ class Polyline:
         if self.points.ndim != 2 or self.points.shape[1] != 3:
             raise ValueError(f"polyline points are (n, 3), got shape {self.points.shape}")
         self.color = rgba(self.color)
+        self.xray = _xray(self.xray)
 
 
 @dataclass

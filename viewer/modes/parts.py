@@ -77,7 +77,7 @@ def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0
 
     ``direction_frame`` is a 3x3 matrix whose third column is the arrow's
     (unit) direction; its first two columns orient the round cross-section.
-    ``xray``: a key vector, also seen (see-through) where the bodies hide it.
+    ``xray``: a key vector, also seen (see-through) where the bodies hide it (True, or its alpha there).
     """
     frame = np.asarray(direction_frame, dtype=np.float64)
     origin = np.asarray(origin, dtype=np.float64)
@@ -188,10 +188,8 @@ def rotation_axis_and_vector(R, background="light", ui_scale=1.0):
                       background=box, away_from=(0.0, 0.0, 0.0))]
     # The head is 9 radii long: a short v gets a thinner arrow, so that its shaft still shows.
     radius = min(ROTATION_VECTOR_RADIUS * ui_scale, theta / 16.0)
-    v = arrow(frame_along(u), theta, radius, ROTATION_VECTOR_COLOR, unlit=0.4, xray=True)
-    # Twice over: where the cubes hide v, the two see-through coats show it at 1 - (1 - XRAY_ALPHA)^2
-    # (75 %); where nothing hides it the second coat fails the depth test and adds nothing.
-    items += v + [sd.MeshItem(m.mesh, m.model, m.color, m.unlit, xray=True) for m in v]
+    # Where the cubes hide v it shows at 75 %: the vector the step is about reads through them.
+    items += arrow(frame_along(u), theta, radius, ROTATION_VECTOR_COLOR, unlit=0.4, xray=0.75)
     v_label = ROTATION_VECTOR_COLOR if background != "dark" else tuple(0.55 * np.asarray(ROTATION_VECTOR_COLOR) + 0.45)
     items.append(sd.Label("v", theta * u, v_label, size=label_size, align="center",
                           background=box, away_from=(0.0, 0.0, 0.0)))

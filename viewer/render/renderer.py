@@ -11,7 +11,7 @@ states, modes, windows or panels.  Per view, in this order:
    hides another;
 4. the hidden parts of ``xray`` items (key vectors inside the cubes): drawn
    again where the depth test finds something in front of them (depth
-   func ">"), see-through at ``scene.XRAY_ALPHA``;
+   func ">"), see-through (``scene.xray_alpha``);
 5. labels and the view's caption, on top of everything.
 
 The scene's caption is a band of wrapped text across the bottom of the
@@ -230,10 +230,10 @@ class SceneRenderer:
             ctx.depth_func = ">"
             for item in xray:
                 if isinstance(item, sd.MeshItem):
-                    self._draw_mesh(item, uniforms[id(item)], alpha=sd.XRAY_ALPHA * item.color[3])
+                    self._draw_mesh(item, uniforms[id(item)], alpha=sd.xray_alpha(item))
                     ctx.disable(moderngl.CULL_FACE)
                 else:
-                    self._draw_polyline(item, V, P, (w, h), alpha=sd.XRAY_ALPHA * item.color[3])
+                    self._draw_polyline(item, V, P, (w, h), alpha=sd.xray_alpha(item))
             ctx.depth_func = "<"
         framebuffer.depth_mask = True
 
