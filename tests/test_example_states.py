@@ -79,16 +79,18 @@ def test_zxz_lock_shows_its_rings_as_rings_not_a_line():
     assert min(ratios) >= 0.4, f"a ring seen nearly edge-on: minor / major = {np.round(ratios, 2)}"
 
 
-def test_double_cover_show_minus_q_gives_w_below_zero_and_back():
+def test_double_cover_opens_with_w_below_zero_and_show_minus_q_flips_it_and_back():
     session = opened("double-cover")
     sync = session.sync
     q, R = np.array(sync.quat), session.state.orientation.copy()
     file_q = rot.quat_normalize([-0.9961946980917455, 0.0, 0.0, 0.08715574274765817])
     np.testing.assert_allclose(rot.quat_to_matrix(file_q), R, atol=1e-12)  # the file's q < 0 is this rotation
+    np.testing.assert_allclose(q, file_q, atol=1e-15)  # ... and it opens showing it, w < 0, as the README says
+    assert q[0] < 0
     sync.negate_quaternion()
-    assert sync.quat[0] < 0 and np.array_equal(sync.quat, -q)
-    assert sync.notes["quaternion"].startswith("showing -q (w < 0)")
+    assert sync.quat[0] > 0 and np.array_equal(sync.quat, -q)
+    assert sync.notes["quaternion"].startswith("showing -q (w >= 0)"), sync.notes["quaternion"]
     np.testing.assert_array_equal(session.state.orientation, R)  # nothing moves
     sync.negate_quaternion()
-    assert np.array_equal(sync.quat, q) and sync.quat[0] >= 0
-    assert sync.notes["quaternion"].startswith("showing q again (w >= 0)"), sync.notes["quaternion"]
+    assert np.array_equal(sync.quat, q) and sync.quat[0] < 0
+    assert sync.notes["quaternion"].startswith("showing q again (w < 0)"), sync.notes["quaternion"]

@@ -189,15 +189,20 @@ def test_quaternions_are_normalised_and_sign_free(q):
     np.testing.assert_allclose(state.orientation, quat_matrix(*q), rtol=0, atol=1e-14)
 
 
-def test_quaternion_state_file_loads_and_saves_as_a_matrix(tmp_path):
+def test_a_quaternion_state_file_keeps_its_sign_and_saves_as_a_matrix_once_the_orientation_moves(tmp_path):
     path = tmp_path / "q.json"
     path.write_text(json.dumps({"format": STATE_FORMAT, "version": 1,
-                                "orientation": {"quaternion_wxyz": [1, 0, 0, 0]}}), encoding="utf-8")
+                                "orientation": {"quaternion_wxyz": [-2, 0, 0, 0]}}), encoding="utf-8")
     state = load_state(path)
     np.testing.assert_array_equal(state.orientation, np.eye(3))
+    assert state.quaternion_wxyz == (-1.0, 0.0, 0.0, 0.0)  # unit, and its sign (the other of q and -q) kept
+    save_state(state, tmp_path / "q2.json")
+    saved = json.loads((tmp_path / "q2.json").read_text(encoding="utf-8"))
+    assert saved["orientation"] == {"quaternion_wxyz": [-1.0, 0.0, 0.0, 0.0]}
+    state.orientation = rz(30)  # the file's quaternion no longer gives it: the matrix is saved
     save_state(state, tmp_path / "m.json")
     saved = json.loads((tmp_path / "m.json").read_text(encoding="utf-8"))
-    assert saved["orientation"] == {"matrix": np.eye(3).tolist()}
+    assert saved["orientation"] == {"matrix": rz(30).tolist()}
 
 
 def test_a_slightly_noisy_rotation_matrix_is_accepted():

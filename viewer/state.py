@@ -128,6 +128,17 @@ class ViewerState:
     euler: EulerSettings = field(default_factory=EulerSettings)
     mode: str = modes.DEFAULT
     mode_settings: dict = field(default_factory=default_mode_settings)  # {mode name: its settings}
+    #: The unit quaternion (w, x, y, z) a state file gave for the orientation, or None.  q and -q are
+    #: one matrix: this keeps the file's sign, which the panels show (and a save writes) while it gives
+    #: the orientation.
+    quaternion_wxyz: tuple = None
+
+    def given_quaternion(self):
+        """:attr:`quaternion_wxyz` as an array when it still gives the orientation, else None."""
+        if self.quaternion_wxyz is None:
+            return None
+        q = np.asarray(self.quaternion_wxyz, dtype=np.float64)
+        return q if np.abs(rot.quat_to_matrix(q) - self.orientation).max() < 1e-12 else None
 
     def copy(self):
         return state_from_dict(state_to_dict(self))
@@ -144,8 +155,10 @@ class ViewerState:
 
 def state_to_dict(state):
     """A JSON-ready dict of ``state`` (matrix rows as lists of floats)."""
-    data = {"format": STATE_FORMAT, "version": STATE_VERSION,
-            "orientation": {"matrix": np.asarray(state.orientation, dtype=float).tolist()}}
+    q = state.given_quaternion()
+    orientation = ({"quaternion_wxyz": q.tolist()} if q is not None else
+                   {"matrix": np.asarray(state.orientation, dtype=float).tolist()})
+    data = {"format": STATE_FORMAT, "version": STATE_VERSION, "orientation": orientation}
     for name, _ in CORE_SECTIONS:
         data[name] = section_to_dict(getattr(state, name))
     data["mode"] = state.mode
@@ -198,7 +211,8 @@ _MATRIX = Vector(3, Vector(3))
 
 
 def _orientation(data):
-    """The rotation matrix of the section 'orientation': exactly one quaternion or one 3x3 matrix."""
+    """(R, q) of the section 'orientation': exactly one quaternion or one 3x3 matrix; q is the unit
+    quaternion given (w, x, y, z, its sign kept), or None for a matrix."""
     section = data.get("orientation", {})
     if not isinstance(section, dict):
         raise StateError(f"field 'orientation' must be an object, got {type(section).__name__}")
@@ -208,14 +222,15 @@ def _orientation(data):
     if len(section) > 1:
         raise StateError("field 'orientation' must give either 'matrix' or 'quaternion_wxyz', not both")
     if not section:
-        return lecture_orientation()
+        return lecture_orientation(), None
     key = next(iter(section))
     check = _QUATERNION if key == "quaternion_wxyz" else _MATRIX
     try:
         values = np.array(check(section[key], f"orientation.{key}"), dtype=np.float64)
         if key == "quaternion_wxyz":
-            return rot.quat_to_matrix(values)
-        return rot.check_rotation_matrix(values, "the matrix")
+            q = rot.quat_normalize(values)
+            return rot.quat_to_matrix(q), tuple(float(v) for v in q)
+        return rot.check_rotation_matrix(values, "the matrix"), None
     except SettingsError as exc:
         raise StateError(str(exc)) from None
     except ValueError as exc:
@@ -245,7 +260,8 @@ def state_from_dict(data):
         mode = Choice(*modes.names())(data.get("mode", modes.DEFAULT), "mode")
     except SettingsError as exc:
         raise StateError(str(exc)) from None
-    return ViewerState(orientation=_orientation(data), mode=mode,
+    orientation, quaternion = _orientation(data)
+    return ViewerState(orientation=orientation, quaternion_wxyz=quaternion, mode=mode,
                        **{name: loaded[name] for name, _ in CORE_SECTIONS},
                        mode_settings={name: loaded[name] for name, _ in mode_settings_sections()})
 

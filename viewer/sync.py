@@ -229,6 +229,9 @@ class OrientationSync:
                 else:  # at the lock the kept angle still tells the triples apart
                     self.readout = dataclasses.replace(self.readout, euler_deg=rep.canonical_euler(
                         self.readout.matrix, angles, euler.order, euler.intrinsic))
+        q = self.state.given_quaternion()
+        if q is not None:  # a file's quaternion: its sign (w < 0 too) is the one shown, and kept after
+            self.readout = dataclasses.replace(self.readout, quat=q)
         self.matrix_draft = self.readout.matrix.copy()
         for panel in PANELS:
             self.notes[panel] = self.errors[panel] = ""
