@@ -26,6 +26,10 @@ PANELS = ("euler", "axis_angle", "rotvec", "quaternion", "matrix")
 
 
 class OrientationSync:
+    """The panels' model of one orientation: ``state`` has ``orientation`` (3x3), ``euler`` (EulerSettings)
+    and ``given_quaternion()`` (the quaternion whose sign to show, or None): a ViewerState, or one end of
+    the interpolation lab."""
+
     def __init__(self, state):
         self.state = state
         self.notes = {panel: "" for panel in PANELS}    # e.g. "axis normalised"

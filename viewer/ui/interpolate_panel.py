@@ -27,6 +27,10 @@ class _End:
     def orientation(self, R):
         setattr(self.settings, self.field, tuple(float(v) for v in rot.matrix_to_quat(R)))
 
+    def given_quaternion(self):
+        """The end as it is kept, a quaternion: its sign is the one the panel shows (q0 . q1 < 0 shows)."""
+        return rot.quat_normalize(np.asarray(getattr(self.settings, self.field), dtype=float))
+
 
 class _EndUI:
     """The panels' context with ``state`` and ``sync`` swapped for one end's."""
