@@ -381,7 +381,13 @@ def status_camera(status):
 
 
 def orientation(status):
-    return np.array(status["state"]["orientation"]["matrix"], dtype=float)
+    """The state's rotation matrix: the file format's matrix, or its quaternion (a file's kept sign)."""
+    section = status["state"]["orientation"]
+    if "quaternion_wxyz" in section:
+        from viewer import rotations as rot
+
+        return rot.quat_to_matrix(np.array(section["quaternion_wxyz"], dtype=float))
+    return np.array(section["matrix"], dtype=float)
 
 
 def colour_mask(image, name):
