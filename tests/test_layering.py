@@ -85,6 +85,19 @@ def test_the_renderer_knows_no_state_mode_window_or_panel(module):
     assert not top_levels(names) & {"glfw", "imgui_bundle", "OpenGL"}, module
 
 
+def test_only_viewer_typeset_imports_the_typesetter_and_nothing_else_of_imgui_bundle():
+    """MicroTeX ships inside imgui-bundle but is a typesetter (LaTeX -> pixels, no GL, no window): the
+    renderer's text may use it through viewer.typeset, which imports no other part of imgui-bundle."""
+    table = by_module()
+    users = [m for m, names in table.items() if any(n.startswith("imgui_bundle.imgui_microtex") or
+                                                      n == "imgui_bundle" and m == "viewer.typeset" for n in names)]
+    assert users == ["viewer.typeset"], users
+    others = {n for n in table["viewer.typeset"] if n.startswith("imgui_bundle")} - {
+        "imgui_bundle", "imgui_bundle.imgui_microtex"}
+    assert not others, others
+    assert not top_levels(table["viewer.typeset"]) & {"moderngl", "glfw", "OpenGL"}
+
+
 def test_only_the_app_imports_glfw_and_only_headless_makes_an_egl_context():
     table = by_module()
     assert [m for m, names in table.items() if "glfw" in top_levels(names)] == ["viewer.app"]

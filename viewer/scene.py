@@ -204,7 +204,7 @@ class View:
 
 @dataclass
 class Caption:
-    """Words on a band across the bottom of the frame, below every view: a lesson step's text.
+    r"""Words on a band across the bottom of the frame, below every view: a lesson step's text.
 
     ``title`` is one line, a quarter bigger than the text; ``text`` is wrapped
     to the frame's width (a blank line starts a new paragraph, a newline a
@@ -212,8 +212,10 @@ class Caption:
     height, so the caption reads the same from the back of a room at any
     window size (1/30: 27 pixels in an 800-pixel frame); the renderer
     shrinks it, down to ``min_size`` pixels, when the band would cover more
-    than 40 % of the frame, and cuts what still does not fit.  The default font draws Latin-1 text: write
-    formulas in plain text (``R^T R = I``, ``theta``, ``pi``).
+    than 40 % of the frame, and cuts what still does not fit.  Mathematics is written in LaTeX between
+    dollars and typeset (``viewer.typeset``): ``$R^\mathsf{T} R = I$`` inline, a paragraph that
+    is only ``$$...$$`` as display math, centred (a matrix); ``\$`` is a dollar sign.  The words' font
+    draws Latin-1 text.
     """
     text: str = ""
     title: str = ""

@@ -35,6 +35,7 @@ from . import meshes
 from .gl_matrix import set_matrix
 from .shaders import load_program
 from .text import text_mask, wrap_lines
+from ..typeset import is_display
 
 # One point light, placed relative to the camera (up, right and behind it) so
 # that the faces the class sees are lit from every orbit angle.
@@ -417,7 +418,10 @@ class SceneRenderer:
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
         top = band - _CAPTION_MARGIN
         for line, px, color in rows:
-            if line:
+            if line and is_display(line):  # display math: centred on its line
+                self._draw_text(sd.Label(line, (0.0, 0.0, 0.0), color, px, align="center"), width / 2.0, top,
+                                frame, from_top=True)
+            elif line:
                 label = sd.Label(line, (0.0, 0.0, 0.0), color, px)
                 self._draw_text(label, 2 * _CAPTION_MARGIN, top, frame, from_top=True)
             top -= self._texts.get((line, px)).size[1]
