@@ -21,6 +21,7 @@ def three_rings(s):
     ring pitch (y), the inner ring roll (x). The cubes ride on the inner ring."""
     s.mode("gimbal")
     s.euler("ZYX", 30, 40, 20)
+    s.camera(*gimbal.best_view((30, 40, 20), "ZYX", True), distance=gimbal.VIEW_DISTANCE)
 
 
 @lesson.step(snapshot=2.5)
@@ -31,6 +32,7 @@ def built_ring_by_ring(s):
     inside it. Watch the three factors come in, one at a time."""
     s.mode("gimbal", motion="build")
     s.euler("ZYX", 30, 40, 20)
+    s.camera(*gimbal.best_view((30, 40, 20), "ZYX", True), distance=gimbal.VIEW_DISTANCE)
 
 
 @lesson.step

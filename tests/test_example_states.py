@@ -83,7 +83,7 @@ def test_double_cover_opens_with_w_below_zero_and_show_minus_q_flips_it_and_back
     session = opened("double-cover")
     sync = session.sync
     q, R = np.array(sync.quat), session.state.orientation.copy()
-    file_q = rot.quat_normalize([-0.9961946980917455, 0.0, 0.0, 0.08715574274765817])
+    file_q = rot.quat_normalize([-0.8660254037844387, 0.0, 0.0, 0.5])
     np.testing.assert_allclose(rot.quat_to_matrix(file_q), R, atol=1e-12)  # the file's q < 0 is this rotation
     np.testing.assert_allclose(q, file_q, atol=1e-15)  # ... and it opens showing it, w < 0, as the README says
     assert q[0] < 0

@@ -268,6 +268,18 @@ def test_labels_are_drawn_over_the_scene_and_behind_the_camera_not_at_all(draw):
     assert (image.max(axis=-1) < 100).sum() == 0, "a label behind the camera was drawn"
 
 
+def test_a_label_by_the_edge_is_moved_inside_and_one_whose_point_is_outside_is_not_drawn(draw):
+    camera = front_camera()
+    (x_edge, _), = project([(2.6, 0.0, 0.0)], camera)
+    assert SIZE[0] - 12 < x_edge < SIZE[0], "this test needs a point just inside the right edge"
+    near_edge = sd.Label("a long label", (2.6, 0.0, 0.0), (0.0, 0.0, 0.0), size=20, align="left")
+    image = draw(one_view([near_edge], camera))
+    dark = np.nonzero((image.max(axis=-1) < 100).any(axis=0))[0]
+    assert len(dark) > 60 and dark[-1] < SIZE[0] - 1, "the label is cut at the frame's edge"
+    outside = sd.Label("a long label", (3.2, 0.0, 0.0), (0.0, 0.0, 0.0), size=20)
+    assert (draw(one_view([outside], camera)).max(axis=-1) < 100).sum() == 0
+
+
 def test_a_label_background_box_is_behind_its_text(draw):
     label = sd.Label("box", (0.0, 0.0, 0.0), (1.0, 1.0, 1.0), size=20, align="center",
                      background=(0.0, 0.0, 0.0, 1.0))

@@ -52,6 +52,7 @@ LOCK_DEG = 1e-6         # ... and says "locked" this close (degrees)
 RING_RADII = (1.18, 1.02, 0.86)     # outer, middle, inner (the cubes reach 0.77)
 RATE_AXIS_LENGTHS = (1.45, 1.52, 1.59)   # J's columns: past the outer ring (1.18)
 LOST_LENGTH = 1.7                   # the weakest / lost direction, the longest arrow
+LOST_CIRCLE_RADIUS = 0.22           # the circle of the turn about it, around its shaft
 VIEW_DISTANCE = 5.6                 # the camera that shows the rig, its arrows and their labels
 LEAD_DEG = 25.0                     # the turn about the lost direction starts this far before its closest pass
 TUBE_RADIUS = 0.026                 # world units
@@ -187,19 +188,19 @@ def _rod(start, end, radius, color, unlit=0.0):
     return sd.MeshItem("cylinder", M, color, unlit)
 
 
-def label_anchors(rings, camera, avoid=None):
+def label_anchors(rings, camera, avoid=()):
     """A point on each ring for its label, chosen so that the labels stand apart on screen.
 
     Greedy, outer ring first: of twelve points around the ring (none at its
     hinges), the one whose projection is farthest from the labels already
-    placed, from the centre of the rig and from ``avoid`` (a world point),
-    with a small preference for points nearer the eye.
+    placed, from the centre of the rig and from the world points ``avoid``
+    (the other labels: the axes' tips, the lost direction's), with a small
+    preference for points nearer the eye.
     """
     V, P = cam.view_projection(camera, 4.0 / 3.0)
     eye = np.linalg.inv(V)[:3, 3]
     taken = [cam.project_to_pixels(np.zeros(3), V, P, 640, 480)]
-    if avoid is not None:
-        taken.append(cam.project_to_pixels(np.asarray(avoid, float), V, P, 640, 480))
+    taken += list(cam.project_to_pixels(np.asarray(avoid, float).reshape(-1, 3), V, P, 640, 480))
     angles = np.radians(np.arange(15.0, 360.0, 30.0))
     anchors = []
     for ring in rings:
@@ -252,7 +253,12 @@ def build_scene(state, t):
                               PIN_RADIUS, (0.35, 0.35, 0.38)))
         parent_radius = ring.radius
     lost_tip = LOST_LENGTH * gauge.lost_direction
-    for ring, anchor in zip(rings, label_anchors(rings, state.camera, lost_tip)):
+    others = [lost_tip]  # where other labels stand: the ring labels keep away from them
+    if display.show_global_axes:
+        others += list(parts.GLOBAL_AXIS_LENGTH * np.eye(3))
+    if display.show_local_axes:
+        others += list(parts.LOCAL_AXIS_LENGTH * R.T)
+    for ring, anchor in zip(rings, label_anchors(rings, state.camera, others)):
         value = angles[ring.angle_index]
         items.append(sd.Label(f"{names[ring.angle_index]} {fixed(value, 1)}\N{DEGREE SIGN}", anchor,
                               LABEL_TEXT[display.background], size=label_size, align="center", background=box))
@@ -270,6 +276,11 @@ def build_scene(state, t):
     # The weakest direction, always: at the lock it is the lost one, away from it the hardest to turn about.
     items += parts.arrow(parts.frame_along(gauge.lost_direction), LOST_LENGTH, 0.024, LOST_COLOR, unlit=0.25,
                          xray=True)
+    # ... and the turn about it that the rings cannot make: a circle around it, which reads round
+    # exactly when the arrow points at the class and shrinks to a dot.
+    circle = rot.axis_angle_to_matrix(gauge.lost_direction, np.linspace(0.0, 2.0 * np.pi, 41)) @ (
+        LOST_CIRCLE_RADIUS * parts.frame_along(gauge.lost_direction)[:, 0])
+    items.append(sd.Polyline(circle + 0.7 * lost_tip, LOST_COLOR + (1.0,), width=3.0 * display.ui_scale, xray=True))
     items.append(sd.Label("lost direction" if gauge.locked else "weakest direction", lost_tip,
                           LOST_COLOR + (1.0,), size=label_size, align="center", background=box,
                           away_from=(0.0, 0.0, 0.0)))

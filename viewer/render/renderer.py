@@ -331,7 +331,8 @@ class SceneRenderer:
             if label.away_from is not None:
                 px, py = self._beyond(label, (px, py), pixels[len(labels) + n])
             dx, dy = label.offset
-            self._draw_text(label, px + dx, h - (py + dy), viewport)
+            inside = 0.0 <= px <= w and 0.0 <= py <= h  # its point is in the view: the whole box is too
+            self._draw_text(label, px + dx, h - (py + dy), viewport, keep_inside=inside)
 
     def _beyond(self, label, anchor, start):
         """Where ``label``'s anchor goes so that its box lies just beyond ``anchor``, seen from ``start``."""
@@ -346,11 +347,13 @@ class SceneRenderer:
         shift = {"left": -tw / 2.0, "center": 0.0, "right": tw / 2.0}[label.align]  # the box's centre, then
         return anchor[0] + reach * ux + shift, anchor[1] + reach * uy
 
-    def _draw_text(self, label, anchor_x, anchor_y, viewport, from_top=False):
+    def _draw_text(self, label, anchor_x, anchor_y, viewport, from_top=False, keep_inside=False):
         """Draw ``label``'s text with its anchor at viewport pixel (anchor_x, anchor_y), y up.
 
         The anchor is the text's left, centre or right end (``label.align``),
-        half-way up its line (or at its top, ``from_top``).
+        half-way up its line (or at its top, ``from_top``).  ``keep_inside``
+        moves the box just enough to stay whole inside the viewport (a label
+        by the frame's edge is read, not cut).
         """
         x, y, w, h = viewport
         texture = self._texts.get((label.text, max(int(round(label.size)), 6)))
@@ -358,6 +361,10 @@ class SceneRenderer:
         shift = {"left": 0.0, "center": tw / 2.0, "right": float(tw)}[label.align]
         rise = th if from_top else th / 2.0
         left, bottom = round(anchor_x - shift), round(anchor_y - rise)  # whole pixels: texel = pixel
+        if keep_inside:
+            pad = max(2, int(th * 0.15))
+            left = min(max(left, pad), max(pad, w - tw - pad))
+            bottom = min(max(bottom, pad), max(pad, h - th - pad))
         program = self.text_program
         program["u_viewport_size"].value = (float(w), float(h))
         program["u_viewport_origin"].value = (float(x), float(y))

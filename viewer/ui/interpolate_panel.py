@@ -199,7 +199,7 @@ def charts_panel(ui):
     shown = settings.methods()
     wrapped(GRAY, "Angular speed: slerp's line is flat. Geodesic angle to the end (of the nearest rotation).")
     legend([(m, interpolate.COLORS[m]) for m in shown])
-    _plot("angular speed##speed", "deg per unit t",
+    _plot("angular speed##speed", "deg / t",
           [(m, interpolate.COLORS[m], data[m]["speed"][0], np.degrees(data[m]["speed"][1])) for m in shown], ui)
     _plot("to the end##to_end", "deg",
           [(m, interpolate.COLORS[m], data[m]["t"], np.degrees(data[m]["to_end"])) for m in shown], ui)

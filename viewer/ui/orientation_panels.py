@@ -118,7 +118,7 @@ def quaternion_panel(ui):
         sync.negate_quaternion()
     imgui.same_line()
     imgui.text_colored(GRAY, "q and -q: one orientation")
-    message_area("quaternion", [(RED, sync.errors["quaternion"]), (ORANGE, sync.notes["quaternion"])], lines=1)
+    message_area("quaternion", [(RED, sync.errors["quaternion"]), (ORANGE, sync.notes["quaternion"])], lines=2)
 
 
 def matrix_panel(ui):
