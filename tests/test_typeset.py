@@ -1,6 +1,7 @@
 """Typeset mathematics: where the formulas are, their pixels, the plain-text fallback, the missing locale."""
 
 import json
+import re
 import subprocess
 import sys
 
@@ -71,8 +72,19 @@ def test_every_formula_in_the_lessons_is_typeset_with_no_glyph_missing(kind, lat
     formula = typeset.formula(latex, 24, kind == "display")
     assert formula is not None, f"MicroTeX cannot typeset {latex!r}"
     ink = formula.mask.astype(float).sum() / 255
-    plain_ink = text.text_mask(typeset.plain(latex), 24).astype(float).sum() / 255
-    assert ink > 0.3 * plain_ink, f"{latex!r}: {ink:.0f} px of ink against {plain_ink:.0f} for its plain text"
+    glyphs = _glyph_proxy(latex)
+    proxy_ink = text.text_mask(glyphs, 24).astype(float).sum() / 255
+    assert ink > 0.3 * proxy_ink, f"{latex!r}: {ink:.0f} px of ink against {proxy_ink:.0f} for {glyphs!r}"
+
+
+def _glyph_proxy(latex):
+    """Letters standing for the glyphs ``latex`` should draw: each symbol command one letter (\\theta -> o),
+    layout commands nothing, so a formula's ink can be weighed against the same number of letters."""
+    s = re.sub(r"\\(begin|end)\{[a-z]*\}", " ", latex)
+    s = re.sub(r"\\(frac|mathsf|mathrm|mathbf|operatorname|text|left|right|hat|bar|vec|sqrt|quad|qquad)\b", "", s)
+    s = re.sub(r"\\[,;:! ]|&|\\\\", " ", s)
+    s = re.sub(r"\\[A-Za-z]+", "o", s)
+    return re.sub(r"[{}^_]", "", s)
 
 
 def test_a_caption_sets_display_math_centred_on_a_line_of_its_own(draw):

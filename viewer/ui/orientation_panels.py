@@ -13,6 +13,7 @@ from imgui_bundle import imgui
 from .. import representations as rep
 from .. import rotations as rot
 from ..messages import fixed, no_minus_zero
+from .formulas import formula
 from .rows import edit_row
 from . import style
 from .style import GRAY, GREEN, ORANGE, RED, message_area, same_line_if_fits
@@ -33,6 +34,11 @@ def slider_range(value_deg, canonical=None):
         return canonical
     low = 360.0 * round(value_deg / 360.0) - 180.0
     return low, low + 360.0
+
+
+def euler_formula(factors):
+    """The product the Euler panel shows, in LaTeX: R = R_z(30.0^\\circ)\\,R_y(...)..., left to right."""
+    return "R = " + r"\,".join(rf"R_{{{name[1]}}}({name[3:-1]}^\circ)" for name, _ in factors)
 
 
 def euler_panel(ui):
@@ -76,8 +82,7 @@ def euler_panel(ui):
     message_area("euler", [(RED, sync.errors["euler"]), (ORANGE, lock), (GRAY, sync.notes["euler"])])
 
     factors = sync.euler_factors()
-    formula = "R = " + " ".join(name for name, _ in factors)
-    imgui.text(formula)
+    formula(euler_formula(factors))
     if imgui.tree_node("factors and their product"):
         for name, M in factors + [("R", ui.state.orientation)]:
             imgui.text(name + " =")
