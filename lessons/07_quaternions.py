@@ -1,6 +1,8 @@
-"""Lesson 7: unit quaternions: q p q*, q and -q, composition as a product.
+r"""Lesson 7: unit quaternions: the algebra, q p q^-1, q and -q, composition as a product.
 
-Quaternions are written (w, x, y, z), scalar first, as in the lecture.
+Quaternions are written (w, x, y, z) = w + ix + jy + kz, scalar first, as in the lecture.
+The lecture turns a point p by p' = q p q^-1; for a unit q the inverse is the conjugate
+q* = (w, -x, -y, -z), so q p q* is the same.
 
     python lessons/07_quaternions.py
 """
@@ -11,92 +13,150 @@ from viewer import rotations as rot
 from viewer.lesson import ORANGE, PURPLE, TEAL, Lesson, ease
 
 lesson = Lesson("Unit quaternions",
-                intro="A unit quaternion q = (cos(theta/2), sin(theta/2) u) is a turn of theta about u. "
-                      "Four numbers, no gimbal lock, and composing turns is multiplying.")
+                intro=r"A unit quaternion $q = (\cos\frac{\theta}{2}, \sin\frac{\theta}{2}\,\hat{v})$ is a turn of "
+                      r"$\theta$ about $\hat{v}$. Four numbers, no gimbal lock, and composing turns is multiplying.")
+
+ONE, I, J, K = np.eye(4)  # the quaternions 1, i, j, k as (w, x, y, z)
 
 
 def fmt(q):
     return "(" + ", ".join(f"{v:+.3f}" for v in q) + ")"
 
 
+def times(*qs):
+    """The product of the quaternions, left to right."""
+    result = ONE
+    for q in qs:
+        result = rot.quat_multiply(result, q)
+    return result
+
+
+@lesson.step
+def complex_numbers(s):
+    r"""Complex numbers turn the plane
+
+    A complex number $z = x + iy$ is a point of the plane. Multiplying by $i$ turns it by
+    $90^\circ$, and $i^2 = -1$: two quarter-turns are a half-turn, $i^2 z = -z$. Multiplying
+    by $\cos\theta + i\sin\theta$ turns by $\theta$. Quaternions extend this to 3D:
+    $q = w + ix + jy + kz$, with three imaginary units."""
+    s.show(cubes=False, local_axes=False, grid=False)
+    s.camera(azimuth=0, elevation=0, distance=5.0)  # the x-y plane: real part right, imaginary part up
+    z = 1.2 * np.exp(1j * np.radians(20.0))
+    for value, color, label in ((z, PURPLE, "$z$"), (1j * z, ORANGE, "$iz$"), (1j * 1j * z, TEAL, "$i^2 z = -z$")):
+        s.arrow([value.real, value.imag, 0.0], color=color, label=label, radius=0.025)
+    s.arc((0, 0, 1), 90.0, start=[z.real, z.imag, 0.0], radius=0.6, color=ORANGE)
+    s.arc((0, 0, 1), 90.0, start=[(1j * z).real, (1j * z).imag, 0.0], radius=0.6, color=TEAL)
+    s.say(",  ".join(f"{name} = {value.real:.3f} {value.imag:+.3f}$i$"
+                     for name, value in (("$z$", z), ("$iz$", 1j * z), ("$i^2 z$", 1j * 1j * z)))
+          + f";  $i^2$ = {(1j * 1j).real:.0f}")
+
+
+@lesson.step
+def i_j_k(s):
+    r"""The rules of $i$, $j$, $k$
+
+    $$i^2 = j^2 = k^2 = ijk = -1, \qquad ij = k,\; jk = i,\; ki = j, \qquad ji = -k,\; kj = -i,\; ik = -j$$
+
+    The product does not commute: $ij = k$ but $ji = -k$. As turns, $i$, $j$, $k$ are the
+    half-turns about $x$, $y$, $z$ (left to right): $q = (\cos 90^\circ, \sin 90^\circ\,\hat{v})$."""
+    s.show(cubes=False, local_axes=False)
+    s.side_by_side(3)
+    for view, (q, name) in enumerate(((I, "i"), (J, "j"), (K, "k"))):
+        with s.view(view):
+            s.body(rot.quat_to_matrix(q), size=0.7, color=TEAL, label=f"${name}$ = {fmt(q)}")
+    s.say("computed:  " + ",  ".join(f"${name}$ = {fmt(value)}" for name, value in (
+        ("i^2", times(I, I)), ("j^2", times(J, J)), ("k^2", times(K, K)), ("ijk", times(I, J, K)))))
+    s.say(f"$ij$ = {fmt(times(I, J))},  $ji$ = {fmt(times(J, I))}")
+
+
 @lesson.step
 def half_angles(s):
-    """q = (cos(theta/2), sin(theta/2) u)
+    r"""$q = (\cos\frac{\theta}{2}, \sin\frac{\theta}{2}\,\hat{v})$
 
-    A turn of 90 deg about z is q = (cos 45, 0, 0, sin 45). The half angle is no
-    typo: it is what makes q p q* turn by the whole theta."""
+    A turn of $90^\circ$ about $z$ is $q = (\cos 45^\circ, 0, 0, \sin 45^\circ)$, and
+    $w^2 + x^2 + y^2 + z^2 = 1$. The half angle is no typo: it is what makes
+    $q\,p\,q^{-1}$ turn by the whole $\theta$."""
     q = rot.axis_angle_to_quat([0, 0, 1], np.radians(90))
     s.quaternion(*q)
-    s.say(f"q = {fmt(q)},  |q| = {np.linalg.norm(q):.6f}")
+    s.say(f"$q$ = {fmt(q)},  $\\lVert q \\rVert$ = {np.linalg.norm(q):.6f}")
 
 
 @lesson.step(seconds=3)
 def turning_a_vector(s, t):
-    """Turning a vector: p' = q p q*
+    r"""Turning a vector: $p' = q\,p\,q^{-1}$
 
-    Write the point p = (1, 0.3, 0) as the quaternion (0, p). Then q p q*, with q*
-    the conjugate (w, -x, -y, -z), is (0, p'): p turned by theta about u."""
+    Write the point $p = (1, 0.3, 0)$ as the quaternion $(0, p)$. Then $q\,p\,q^{-1}$ is
+    $(0, p')$: $p$ turned by $\theta$ ($120^\circ$ here) about $\hat{v}$. For a unit $q$ the
+    inverse is the conjugate, $q^{-1} = q^* = (w, -x, -y, -z)$: $q\,p\,q^*$ is the same."""
     s.show(cubes=False)
     s.camera(elevation=40)
     u, theta = np.array([0.0, 1.0, 0.0]), np.radians(120.0) * ease(t, 0, 3)
     q = rot.axis_angle_to_quat(u, theta)
     p = np.array([1.0, 0.3, 0.0])
     p_quat = np.concatenate([[0.0], p])
-    turned = rot.quat_multiply(rot.quat_multiply(q, p_quat), rot.quat_conjugate(q))
+    turned = times(q, p_quat, rot.quat_inverse(q))
     s.quaternion(*q)
     s.arrow(p, color=PURPLE, label="p")
-    s.arrow(turned[1:], color=ORANGE, label="q p q*")
-    s.axis(u, label="u")
+    s.arrow(turned[1:], color=ORANGE, label="$q\\,p\\,q^{-1}$")
+    s.axis(u, label="$\\hat{v}$")
     s.arc(u, np.degrees(theta), start=p, center=(0.0, 0.3, 0.0), color=ORANGE)
-    s.say(f"q = {fmt(q)};  q p q* = {fmt(turned)}")
+    conjugate_gap = np.abs(rot.quat_inverse(q) - rot.quat_conjugate(q)).max()
+    s.say(f"$q$ = {fmt(q)};  $q\\,p\\,q^{{-1}}$ = {fmt(turned)};  largest $|q^{{-1}} - q^*|$ = {conjugate_gap:.1e}")
 
 
 @lesson.step(seconds=8, snapshot=4.0)
 def q_and_minus_q(s, t):
-    """q and -q: one orientation
+    r"""$q$ and $-q$: one orientation
 
-    Turn about z through 720 deg. At 360 deg the cubes are back where they
-    began, but q = (-1, 0, 0, 0): q and -q give the same q p q*. Only after
-    720 deg is q itself back at (1, 0, 0, 0)."""
+    Turn about $z$ through $720^\circ$. At $360^\circ$ the cubes are back where they began,
+    but $q = (-1, 0, 0, 0)$: $q$ and $-q$ give the same $q\,p\,q^{-1}$ (the signs cancel).
+    Only after $720^\circ$ is $q$ itself back at $(1, 0, 0, 0)$."""
     theta = np.radians(90.0 * t)
     q = np.concatenate([[np.cos(theta / 2)], np.sin(theta / 2) * np.array([0.0, 0.0, 1.0])])
     s.quaternion(*q)
-    s.say(f"theta = {np.degrees(theta):.0f} deg,  q = {fmt(q)}")
+    s.say(f"$\\theta$ = {np.degrees(theta):.0f}$^\\circ$,  $q$ = {fmt(q)}")
 
 
 @lesson.step
 def composition(s):
-    """Composition is a product
+    r"""Composition is a product
 
-    q1 (left) is 90 deg about z, q2 (middle) 90 deg about x. The product q1 q2
-    (right) is the turn q2 first, then q1 in the world: the same as R1 R2."""
+    $q_1$ (left) is $90^\circ$ about $z$, $q_2$ (middle) $90^\circ$ about $x$. The product
+    $q_1 q_2$ (right) is the turn $q_2$ first, then $q_1$ in the world: the same as $R_1 R_2$."""
     s.show(cubes=False, local_axes=False)
     q1 = rot.axis_angle_to_quat([0, 0, 1], np.pi / 2)
     q2 = rot.axis_angle_to_quat([1, 0, 0], np.pi / 2)
     q12 = rot.quat_multiply(q1, q2)
     s.side_by_side(3)  # three views of one camera: each body seen the same way
-    for view, (q, label, color) in enumerate(((q1, "q1", TEAL), (q2, "q2", TEAL), (q12, "q1 q2", ORANGE))):
+    for view, (q, label, color) in enumerate(((q1, "$q_1$", TEAL), (q2, "$q_2$", TEAL), (q12, "$q_1 q_2$", ORANGE))):
         with s.view(view):
             s.body(rot.quat_to_matrix(q), size=0.8, color=color, label=label)
     difference = np.abs(rot.quat_to_matrix(q12) - rot.quat_to_matrix(q1) @ rot.quat_to_matrix(q2)).max()
-    s.say(f"q1 q2 = {fmt(q12)};  largest |R(q1 q2) - R(q1) R(q2)| = {difference:.1e}")
+    s.say(f"$q_1 q_2$ = {fmt(q12)};  largest $|R(q_1 q_2) - R(q_1) R(q_2)|$ = {difference:.1e}")
+
+
+QX = rot.axis_angle_to_quat([1, 0, 0], np.pi / 2)  # cos 45 + i sin 45: a quarter-turn about x
+QY = rot.axis_angle_to_quat([0, 1, 0], np.pi / 2)  # cos 45 + j sin 45: a quarter-turn about y
 
 
 @lesson.step
-def order_still_matters(s):
-    """The order still matters: q1 q2 is not q2 q1
+def ij_against_ji(s):
+    r"""$ij = k$ but $ji = -k$: two quarter-turns in both orders
 
-    Quaternion products do not commute, just like matrix products. Left: q1 q2.
-    Right: q2 q1."""
+    With $c = \cos 45^\circ$, $s = \sin 45^\circ$: $q_x = c + i\,s$ and $q_y = c + j\,s$, a quarter-turn
+    about $x$ and one about $y$. Multiplied out, $q_x q_y = c^2 + cs\,(i + j) + s^2\,ij$ and
+    $q_y q_x = c^2 + cs\,(i + j) + s^2\,ji$: they differ only in $ij = k$ against $ji = -k$.
+    Left: $q_x q_y$. Right: $q_y q_x$. Two orientations."""
     s.show(cubes=False, local_axes=False)
-    q1 = rot.axis_angle_to_quat([0, 0, 1], np.pi / 2)
-    q2 = rot.axis_angle_to_quat([1, 0, 0], np.pi / 2)
+    xy, yx = times(QX, QY), times(QY, QX)
     s.side_by_side(2)
     with s.view(0):
-        s.body(rot.quat_to_matrix(rot.quat_multiply(q1, q2)), size=0.8, color=ORANGE, label="q1 q2")
+        s.body(rot.quat_to_matrix(xy), size=0.8, color=ORANGE, label="$q_x q_y$")
     with s.view(1):
-        s.body(rot.quat_to_matrix(rot.quat_multiply(q2, q1)), size=0.8, color=PURPLE, label="q2 q1")
-    s.say(f"q1 q2 = {fmt(rot.quat_multiply(q1, q2))},  q2 q1 = {fmt(rot.quat_multiply(q2, q1))}")
+        s.body(rot.quat_to_matrix(yx), size=0.8, color=PURPLE, label="$q_y q_x$")
+    s.say(f"$q_x q_y$ = {fmt(xy)},  $q_y q_x$ = {fmt(yx)}:  the $k$ parts {xy[3]:+.3f} and {yx[3]:+.3f}")
+    s.say(f"the two orientations are {np.degrees(rot.geodesic_angle(rot.quat_to_matrix(xy), rot.quat_to_matrix(yx))):.1f}"
+          f"$^\\circ$ apart")
 
 
 if __name__ == "__main__":
