@@ -188,7 +188,7 @@ def show_examples(s, examples, t):
                 s.axis(R[:, 0], color=PURPLE, length=1.0)  # the body's x axis: the second turn's
             s.line(tips, GRAY, 2.0)
             s.body(R, at=at, size=0.4, color=TEAL if pose in (slide, on_the_floor, in_space) else ORANGE)
-            s.label(f"{n} DOF: {what}", [0.0, -1.0, 0.0], align="center")
+            s.label(f"{n} DOF", [0.0, -1.0, 0.0], align="center")
 
 
 @lesson.step(snapshot=8.0)
@@ -199,7 +199,7 @@ def degrees_of_freedom_moving(s, t):
     body along a line takes 1 number, on a plane 2, in 3D space 3 (the numbers:
     distances, in world units). Gray: each body's path."""
     show_examples(s, TRANSLATIONS, t)
-    s.say("parameters: " + ";  ".join(f"{what}: {n}" for _, n, what in TRANSLATIONS))
+    s.say("left to right: " + ";  ".join(f"{what}: {n} DOF" for _, n, what in TRANSLATIONS))
 
 
 @lesson.step(snapshot=8.0)
@@ -210,7 +210,7 @@ def degrees_of_freedom_turning(s, t):
     orientation needs three numbers. A rigid body in 3D also moves: 3 + 3 = 6.
     (In 2D one angle says everything.)"""
     show_examples(s, ROTATIONS, t)
-    s.say("parameters: " + ";  ".join(f"{what}: {n}" for _, n, what in ROTATIONS))
+    s.say("left to right: " + ";  ".join(f"{what}: {n} DOF" for _, n, what in ROTATIONS))
 
 
 @lesson.step

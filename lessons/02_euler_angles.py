@@ -7,8 +7,6 @@ and the lecture's practice scene with its glRotate reading.  Angles in degrees.
     python lessons/02_euler_angles.py
 """
 
-from itertools import product
-
 import numpy as np
 
 from viewer import rotations as rot
@@ -100,7 +98,7 @@ def zxz(s, t):
 
 def allowed_orders():
     """Every sequence of three axes with no axis twice in a row: 3 choices, then 2, then 2."""
-    return ["".join(axes) for axes in product("XYZ", repeat=3) if axes[0] != axes[1] and axes[1] != axes[2]]
+    return [a + b + c for a in "XYZ" for b in "XYZ" for c in "XYZ" if a != b and b != c]
 
 
 @lesson.step

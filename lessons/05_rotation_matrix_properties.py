@@ -92,7 +92,7 @@ def closed_under_products(s):
     for view, (M, name, color) in enumerate(((R1, "R_1", TEAL), (R2, "R_2", TEAL), (R1 @ R2, "R_1R_2", ORANGE))):
         orthogonality, det = np.abs(M.T @ M - np.eye(3)).max(), np.linalg.det(M)
         with s.view(view):
-            s.body(M, size=0.7, color=color, label=f"${name}$: det {det:+.6f}")
+            s.body(M, size=0.7, color=color, label=f"${name}$")
         s.say(rf"${name}$: largest $|M^\mathsf{{T}}M - I|$ = {orthogonality:.1e}, det = {det:.15f}")
 
 

@@ -63,7 +63,7 @@ def i_j_k(s):
     s.side_by_side(3)
     for view, (q, name) in enumerate(((I, "i"), (J, "j"), (K, "k"))):
         with s.view(view):
-            s.body(rot.quat_to_matrix(q), size=0.7, color=TEAL, label=f"${name}$ = {fmt(q)}")
+            s.body(rot.quat_to_matrix(q), size=0.7, color=TEAL, label=f"${name}$")
     s.say("computed:  " + ",  ".join(f"${name}$ = {fmt(value)}" for name, value in (
         ("i^2", times(I, I)), ("j^2", times(J, J)), ("k^2", times(K, K)), ("ijk", times(I, J, K)))))
     s.say(f"$ij$ = {fmt(times(I, J))},  $ji$ = {fmt(times(J, I))}")

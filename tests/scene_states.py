@@ -130,12 +130,12 @@ PANEL_STATES = {
 #: Golden images of one step per lesson: name -> (lesson file from the repository root, step index).
 LESSON_GOLDENS = {
     "lesson_01_the_rotation_between": ("lessons/01_orientation_vs_rotation.py", 2),
-    "lesson_02_intrinsic_or_extrinsic": ("lessons/02_euler_angles.py", 4),
+    "lesson_02_intrinsic_or_extrinsic": ("lessons/02_euler_angles.py", 6),
     "lesson_03_pitch_ninety": ("lessons/03_gimbal_lock.py", 2),
-    "lesson_04_the_flip_at_pi": ("lessons/04_rotation_vectors.py", 2),
+    "lesson_04_the_flip_at_pi": ("lessons/04_rotation_vectors.py", 3),
     "lesson_05_determinant_one": ("lessons/05_rotation_matrix_properties.py", 3),
     "lesson_06_naive_against_rodrigues": ("lessons/06_arbitrary_axis.py", 1),
-    "lesson_07_composition": ("lessons/07_quaternions.py", 3),
+    "lesson_07_composition": ("lessons/07_quaternions.py", 5),
     "lesson_08_round_trip_at_the_lock": ("lessons/08_conversions.py", 2),
     "lesson_09_nearest_neighbour": ("lessons/09_interpolation.py", 1),
     "lesson_10_log_case_half_turn": ("lessons/10_exp_and_log.py", 2),
@@ -144,3 +144,18 @@ LESSON_GOLDENS = {
     "lesson_13_exercise_slerp": ("lessons/13_exercise_slerp.py", 0),
     "lesson_14_exercise_euler_angles": ("lessons/14_exercise_euler_angles.py", 1),
 }
+
+# The steps that lessons 01-07 gained for the lecture items they lacked (issue 22): a golden each.
+LESSON_GOLDENS.update({
+    "lesson_01_the_same_turn_in_the_world": ("lessons/01_orientation_vs_rotation.py", 3),
+    "lesson_01_degrees_of_freedom_moving": ("lessons/01_orientation_vs_rotation.py", 5),
+    "lesson_01_degrees_of_freedom_turning": ("lessons/01_orientation_vs_rotation.py", 6),
+    "lesson_01_notation": ("lessons/01_orientation_vs_rotation.py", 7),
+    "lesson_02_basic_rotations": ("lessons/02_euler_angles.py", 0),
+    "lesson_02_twelve_orders": ("lessons/02_euler_angles.py", 5),
+    "lesson_04_the_jump_at_180": ("lessons/04_rotation_vectors.py", 2),
+    "lesson_05_closed_under_products": ("lessons/05_rotation_matrix_properties.py", 4),
+    "lesson_07_complex_numbers": ("lessons/07_quaternions.py", 0),
+    "lesson_07_i_j_k": ("lessons/07_quaternions.py", 1),
+    "lesson_07_ij_against_ji": ("lessons/07_quaternions.py", 6),
+})

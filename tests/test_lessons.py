@@ -94,7 +94,7 @@ def test_one_step_of_each_lesson_matches_its_golden_image(name, headless, reques
 
 
 def test_every_lesson_has_a_golden_step():
-    assert sorted(Path(path).name for path, _ in LESSON_GOLDENS.values()) == [p.name for p in LESSONS]
+    assert sorted({Path(path).name for path, _ in LESSON_GOLDENS.values()}) == [p.name for p in LESSONS]
 
 
 # --------------------------------------------------------------------------
@@ -110,20 +110,20 @@ def test_orientation_minus_orientation_ends_at_the_second_orientation():
     session, player = on_step(path, 2, 3.0)  # the rotation between, at its end
     B = rot.euler_to_matrix(np.radians([60.0, 25.0, 0.0]), "ZYX")
     np.testing.assert_allclose(session.state.orientation, B, atol=1e-12)
-    assert "R = R_B R_A^T" in player.notes[0]
+    assert r"$R_A^\mathsf{T} R_B$" in player.notes[0]
 
 
 def test_the_euler_build_up_ends_at_rz_ry_rx_and_the_panels_show_its_angles():
     from scipy.spatial.transform import Rotation
 
-    session, player = on_step(lesson_path("02"), 2, 2.0)  # roll, at its end
+    session, player = on_step(lesson_path("02"), 3, 2.0)  # roll, at its end
     expected = Rotation.from_euler("ZYX", [30, 30, 40], degrees=True).as_matrix()  # scipy: upper = intrinsic
     np.testing.assert_allclose(session.state.orientation, expected, atol=1e-12)
     np.testing.assert_allclose(session.sync.euler_deg, [30, 30, 40], atol=1e-9)
 
 
 def test_the_practice_scene_turns_xang_one_radian_a_second():
-    session, _ = on_step(lesson_path("02"), 5, 1.0)
+    session, _ = on_step(lesson_path("02"), 7, 1.0)
     expected = rot.rot_z(np.radians(30)) @ rot.rot_y(np.radians(30)) @ rot.rot_x(1.0)
     np.testing.assert_allclose(session.state.orientation, expected, atol=1e-9)
 
@@ -137,8 +137,8 @@ def test_the_gimbal_lesson_locks_the_rig():
 
 
 def test_the_flip_at_pi_jumps_to_the_opposite_side():
-    before, _ = on_step(lesson_path("04"), 2, 1.9)   # 178.5 deg about x
-    after, _ = on_step(lesson_path("04"), 2, 2.1)    # 181.5 deg about x: 178.5 about -x
+    before, _ = on_step(lesson_path("04"), 3, 1.9)   # 178.5 deg about x
+    after, _ = on_step(lesson_path("04"), 3, 2.1)    # 181.5 deg about x: 178.5 about -x
     v0, v1 = (rot.matrix_to_rotvec(s.state.orientation) for s in (before, after))
     assert v0[0] > 3.1 and v1[0] < -3.1
 
@@ -156,7 +156,7 @@ def test_the_three_step_method_ends_where_rodrigues_does():
 
 
 def test_q_and_minus_q_after_a_full_turn():
-    session, _ = on_step(lesson_path("07"), 2, 4.0)  # 360 deg about z
+    session, _ = on_step(lesson_path("07"), 4, 4.0)  # 360 deg about z
     np.testing.assert_allclose(session.state.orientation, np.eye(3), atol=1e-12)
 
 
@@ -223,7 +223,7 @@ def arrow_shown_along(headless, session, color):
     return fractions
 
 
-KEY_ARROWS = [("04", 0, "PURPLE"), ("04", 2, "PURPLE"), ("04", 3, "PURPLE"), ("10", 0, "PURPLE"),
+KEY_ARROWS = [("04", 0, "PURPLE"), ("04", 3, "PURPLE"), ("04", 4, "PURPLE"), ("10", 0, "PURPLE"),
               ("10", 2, "PURPLE"), ("10", 2, "ORANGE"), ("10", 3, "PURPLE"), ("12", 0, "PURPLE"),
               ("12", 2, "PURPLE")]
 
