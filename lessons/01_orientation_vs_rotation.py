@@ -220,13 +220,18 @@ def notation(s):
     $v' = R\,v$ turns a column vector $v$; $R_{ij}$ is the entry in row $i$,
     column $j$, counted from 1 as in the lecture ($R_{32}$: row 3, column 2).
     $[u]_\times$ is the cross-product matrix, $[u]_\times v = u \times v$ (the
-    lecture's $[\omega]$). Angles on screen are in degrees ($^\circ$), $\theta$ in
-    formulas in radians where said; quaternions are $(w, x, y, z)$.
+    lecture's $[\omega]$). Angles on screen are in degrees ($30^\circ$); a rotation
+    vector's length and the angles viewer.rotations takes are in radians; quaternions are
+    $(w, x, y, z)$. The arrows: $u$, $v$ (the body's $x$ axis) and $u \times v$.
 
     $$[u]_\times = \begin{bmatrix} 0 & -u_z & u_y \\ u_z & 0 & -u_x \\ -u_y & u_x & 0 \end{bmatrix}$$"""
     s.euler("ZYX", 30, 30, 0)
     u = np.array([1.0, 2.0, 2.0]) / 3.0
     v = s.orientation[:, 0]
+    s.show(cubes=False, local_axes=False)
+    s.arrow(u, color=PURPLE, label="$u$", xray=True)
+    s.arrow(v, color=TEAL, label="$v$", xray=True)
+    s.arrow(rot.skew(u) @ v, color=ORANGE, label=r"$[u]_\times v$", xray=True)
     s.say(rf"check, $u = {vec(u)}$, $v = {vec(v)}$:  $[u]_\times v = {vec(rot.skew(u) @ v)}$,  "
           rf"$u \times v = {vec(np.cross(u, v))}$")
 

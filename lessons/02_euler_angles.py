@@ -35,7 +35,7 @@ def basic_rotations(s, t):
     $y$ to $z$, $R_z$ takes $x$ to $y$, and $R_y$ takes $z$ to $x$, so its $+\sin\theta$ sits in
     row 1, column 3, above the diagonal (the arcs: $30^\circ$ each)."""
     s.show(cubes=False, local_axes=False)
-    s.camera(azimuth=35, elevation=25, distance=4.2)
+    s.camera(azimuth=35, elevation=25, distance=4.6)
     angle = np.radians(30.0) * ease(t, 0, 2)
     s.side_by_side(3)
     notes = []
@@ -45,7 +45,7 @@ def basic_rotations(s, t):
         with s.view(view):
             s.axis(np.eye(3)[view], color=color, length=1.1)
             s.body(R, size=0.6, color=TEAL, label=f"$R_{name}({np.degrees(angle):.0f}^\\circ)$")
-            s.arc(np.eye(3)[view], np.degrees(angle), start=np.eye(3)[moved], radius=1.35, color=ORANGE, width=5.0,
+            s.arc(np.eye(3)[view], np.degrees(angle), start=np.eye(3)[moved], radius=1.1, color=ORANGE, width=5.0,
                   label=f"${'xyz'[moved]} \\to {'xyz'[towards]}$")
         # the entry that carries the moved axis towards the next: row `towards`, column `moved` (1-based below)
         notes.append(f"$(R_{name})_{{{towards + 1}{moved + 1}}} = {R[towards, moved]:+.3f}$")
