@@ -76,7 +76,7 @@ def pitch(s, t):
 def roll(s, t):
     r"""Third factor: roll about the newest x
 
-    Last, $40^\circ$ about the body's $x''$ axis. Three numbers $(30^\circ, 30^\circ, 40^\circ)$
+    Last, $40^\circ$ about the body's own $x$ axis ($x'$ on screen). Three numbers $(30^\circ, 30^\circ, 40^\circ)$
     have given one orientation $R = R_z(30^\circ)\,R_y(30^\circ)\,R_x(40^\circ)$."""
     s.euler("ZYX", 30, 30, 40 * ease(t, 0, 2))
     s.ghost(rot.rot_z(np.radians(30)) @ rot.rot_y(np.radians(30)))
