@@ -420,3 +420,20 @@ def test_lesson_07_half_angles_a_quarter_turn_about_z():
     stated = numbers(player.notes[0])
     np.testing.assert_allclose(stated[:4], [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)], atol=5e-4)
     assert stated[4] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_lesson_05_the_flipped_axis_of_the_mirror_shows_through_its_cube(headless):
+    """det R = 1 step: the one difference between the two bodies, the mirrored z column, can be pointed at
+    (it points away from the camera, behind the orange cube: drawn see-through there)."""
+    from key_vectors import visible_mask
+
+    from viewer.modes import parts
+
+    session, _ = on("05", "determinant_one")
+    scene = session.scene()
+    size = (800, 500)
+    shared = {id(item) for item in scene.views[0].items}  # the right view's own drawings: the mirror's
+    blue = lambda item: (isinstance(item, sd.MeshItem) and id(item) not in shared
+                         and np.allclose(item.color[:3], parts.AXIS_COLORS[2]))
+    right = visible_mask(headless, scene, blue, size)[:, size[0] // 2:]
+    assert right.sum() > 250, f"the mirror's flipped z arrow shows {right.sum()} pixels"

@@ -293,9 +293,9 @@ class Stage:
         if not np.all(np.isfinite(R)):
             raise ValueError("the body's matrix must be finite")
         self.drawings.append(sd.MeshItem("cube", parts.model_matrix(R, at, size / 2.0), (*color[:3], alpha)))
-        for axis in range(3):
+        for axis in range(3):  # its own axes are what a comparison is about: seen through the cube too
             self.drawings += parts.arrow(np.asarray(R) @ parts.AXIS_FRAMES[axis], size * 1.3, size * 0.035,
-                                         parts.AXIS_COLORS[axis], unlit=0.3, origin=at)
+                                         parts.AXIS_COLORS[axis], unlit=0.3, origin=at, xray=True)
         if label:
             self.label(label, at + np.array([0.0, size * 1.1, 0.0]), align="center")
 
