@@ -2,6 +2,7 @@
 
 from imgui_bundle import imgui
 
+from .. import typeset
 from . import style
 from .style import GRAY, GREEN, same_line_if_fits, show_error, wrapped
 
@@ -11,7 +12,7 @@ def lesson_panel(ui):
     imgui.text(player.title)
     step = player.step
     if step is not None:
-        wrapped(GRAY, f"step {player.index + 1} of {len(player.steps)}: {step.title}")
+        wrapped(GRAY, f"step {player.index + 1} of {len(player.steps)}: {typeset.plain_text(step.title)}")
     if style.button("< previous (left)"):
         player.previous(session)
     same_line_if_fits("next (space) >", box=False)
@@ -26,7 +27,7 @@ def lesson_panel(ui):
         imgui.text(f"   t = {player.step_time:.1f} s" + (f" of {step.seconds:g}" if step.seconds else ""))
     if imgui.tree_node("all steps"):
         for index, each in enumerate(player.steps):
-            clicked, _ = imgui.selectable(f"{index + 1}. {each.title}", index == player.index)
+            clicked, _ = imgui.selectable(f"{index + 1}. {typeset.plain_text(each.title)}", index == player.index)
             if clicked:
                 player.begin(session, index)
         imgui.tree_pop()
