@@ -7,7 +7,7 @@ import numpy as np
 
 from viewer import interpolation
 from viewer import rotations as rot
-from viewer.lesson import BLACK, BLUE, GRAY, ORANGE, RED, Lesson
+from viewer.lesson import BLACK, BLUE, GRAY, ORANGE, PURPLE, RED, Lesson
 
 lesson = Lesson("Interpolation",
                 intro="Interpolation guesses f(x) between known points. For numbers a straight line "
@@ -71,24 +71,41 @@ def nearest_neighbour(s):
 
 @lesson.step
 def linear(s):
-    """Linear: a straight line between neighbours
+    r"""Linear: a straight line between neighbours
 
-    f(x) = (1 - t) f(i) + t f(i + 1) with t = x - i. Continuous, but with corners
-    at the known points. This is lerp, and for positions it is fine."""
+    $f(x) = (1 - t)\,f(i) + t\,f(i + 1)$ with $t = x - i$. Continuous, but with
+    corners at the known points. This is lerp, and for positions it is fine."""
     draw_table(s)
     s.line(to_world(X, F), ORANGE, 3.0)
 
 
-@lesson.step
-def spline(s):
-    """Spline: smooth curves through every point
+def polynomial_through(x, f, at):
+    """The polynomial of degree len(x) - 1 through every (x, f), evaluated at ``at`` (here degree 6)."""
+    return np.polyval(np.polyfit(x, f, len(x) - 1), at)
 
-    A natural cubic spline (blue) bends smoothly through all seven points and
-    lies close to the true sin(x) (gray)."""
+
+def guesses(at):
+    """name -> each interpolation's guess of f(at) from the table (nearest, linear, polynomial, spline)."""
+    return {"nearest": F[int(np.clip(np.round(at), 0, 6))], "linear": float(np.interp(at, X, F)),
+            "polynomial": float(polynomial_through(X, F, at)), "spline": float(natural_cubic_spline(X, F, at))}
+
+
+@lesson.step
+def polynomial_and_spline(s):
+    r"""Polynomial and spline: smooth curves through every point
+
+    Purple: the one polynomial of degree 6 through all seven points; it bends
+    away from $\sin x$ (gray) outside the table. Blue: a natural cubic spline, a
+    cubic piece between each pair of neighbours, joined smoothly. Below: every
+    method's guess of $f(2.5)$."""
     draw_table(s)
-    x = np.linspace(0.0, 6.0, 300)
+    x = np.linspace(-0.6, 6.6, 300)
     s.line(to_world(x, np.sin(x)), GRAY, 2.0)
-    s.line(to_world(x, natural_cubic_spline(X, F, x)), BLUE, 3.0)
+    inside = x[(x >= 0.0) & (x <= 6.0)]
+    s.line(to_world(inside, natural_cubic_spline(X, F, inside)), BLUE, 6.0)
+    s.line(to_world(x, polynomial_through(X, F, x)), PURPLE, 2.5)
+    s.say("f(2.5): " + ",  ".join(f"{name} {value:.4f}" for name, value in guesses(2.5).items())
+          + f";  sin(2.5) = {np.sin(2.5):.4f}")
 
 
 def lab(s, R0, R1, **settings):
@@ -105,14 +122,18 @@ def degrees(radians):
 
 @lesson.step(snapshot=2.0)
 def lerp_every_representation(s):
-    """Orientations: lerp each representation, or slerp
+    r"""Orientations: lerp each representation, or slerp
 
-    From the identity to 90 deg about x. Element-wise matrix lerp squashes the cube
-    (at t = 0.5 it is no rotation); lerp of q leaves the unit sphere; Euler and
-    rotation-vector lerps happen to be right here. Slerp turns evenly."""
+    From the identity to $90^\circ$ about x. Element-wise matrix lerp squashes the
+    cube (at $t = 0.5$ it is no rotation: $\det M \ne 1$); lerp of $q$ leaves the
+    unit sphere ($\lVert q \rVert < 1$); Euler and rotation-vector lerps happen to be
+    right here. Slerp turns evenly."""
     R0, R1 = np.eye(3), rot.rot_x(np.pi / 2)
     lab(s, R0, R1, focus="matrix_lerp")
+    M = interpolation.interpolate("matrix_lerp", R0, R1, 0.5)
+    q = rot.lerp_quat(rot.matrix_to_quat(R0), rot.matrix_to_quat(R1), 0.5)
     euler, rotvec = (interpolation.measure(m, R0, R1) for m in ("euler_lerp", "rotvec_lerp"))
+    s.say(f"At t = 0.5: det M = {np.linalg.det(M):.2f}, |q| = {np.linalg.norm(q):.3f}.")
     s.say(f"Measured: Euler lerp's path is {euler.ratio:.2f}x the turn, rotation-vector lerp's "
           f"{rotvec.ratio:.2f}x; both turn evenly (speed varies {euler.speed_ratio:.2f}x and "
           f"{rotvec.speed_ratio:.2f}x).")
@@ -135,14 +156,72 @@ def near_gimbal_lock(s):
           f"turn ({euler.ratio:.2f}x), and its speed varies {euler.speed_ratio:.1f}x.")
 
 
+#: The rotation-vector step's ends: two 170-degree rotation vectors whose axes are 135 degrees apart
+#: (the interpolation lab's preset equal-rotvecs).
+ROTVEC_ANGLE = np.radians(170.0)
+ROTVEC_ENDS = (ROTVEC_ANGLE * np.array([1.0, 0.0, 0.0]), ROTVEC_ANGLE * np.array([-1.0, 1.0, 0.0]) / np.sqrt(2.0))
+ROTVEC_SCALE = 0.5  # the vectors drawn at half their length (170 deg is 2.97 long)
+
+
+def rotvec_lerp(t):
+    """The lerped rotation vector (1 - t) v0 + t v1 between ROTVEC_ENDS."""
+    v0, v1 = ROTVEC_ENDS
+    return (1.0 - t) * v0 + t * v1
+
+
+@lesson.step(seconds=4, snapshot=2.0)  # t = 0.5: the lerped vector is shortest and farthest from slerp
+def rotation_vector_lerp(s, t):
+    r"""Rotation vectors: even spacing of vectors, not of orientations
+
+    $v(t) = (1 - t)\,v_0 + t\,v_1$ between two $170^\circ$ rotation vectors. Left:
+    the vectors' tips are evenly spaced on a straight line (purple dots, every 0.1
+    of t, drawn at half length), but $v(t)$ shortens on the way and its
+    orientations leave the direct turn. Right: slerp's $\log R(t)$ for the same t
+    (orange): near length $\pi$ they jump to the opposite side, as at a half-turn
+    $v$ and $-v$ are one orientation."""
+    f = min(t / 4.0, 1.0)
+    v0, v1 = ROTVEC_ENDS
+    R0, R1 = rot.rotvec_to_matrix(v0), rot.rotvec_to_matrix(v1)
+    s.show(cubes=False, local_axes=False)
+    s.camera(azimuth=20, elevation=35, distance=6.0)
+    s.side_by_side(2)
+    steps = np.linspace(0.0, 1.0, 11)
+    with s.view(0):
+        s.body(rot.rotvec_to_matrix(rotvec_lerp(f)), size=0.45, color=PURPLE, label="rotation-vector lerp")
+        s.line([ROTVEC_SCALE * rotvec_lerp(u) for u in steps], PURPLE, 2.0)
+        for u in steps:
+            s.point(ROTVEC_SCALE * rotvec_lerp(u), PURPLE, 0.035)
+        s.arrow(ROTVEC_SCALE * rotvec_lerp(f), color=PURPLE, radius=0.025, xray=True)
+    with s.view(1):
+        path = rot.slerp(R0, R1, steps)
+        s.body(rot.slerp(R0, R1, f), size=0.45, color=ORANGE, label="slerp")
+        for R in path:
+            s.point(ROTVEC_SCALE * rot.matrix_to_rotvec(R), ORANGE, 0.035)
+        s.arrow(ROTVEC_SCALE * rot.matrix_to_rotvec(rot.slerp(R0, R1, f)), color=ORANGE, radius=0.025, xray=True)
+    rotvec = interpolation.measure("rotvec_lerp", R0, R1)
+    lerped = interpolation.interpolate("rotvec_lerp", R0, R1, f)
+    s.say(f"t = {f:.2f}: |v(t)| = {degrees(np.linalg.norm(rotvec_lerp(f))):.0f} deg; the lerp's cube is "
+          f"{degrees(rot.geodesic_angle(lerped, rot.slerp(R0, R1, f))):.0f} deg from slerp's. Each 0.1 of t moves v "
+          f"by {0.1 * np.linalg.norm(v1 - v0):.3f} rad.")
+    s.say(f"Measured: the lerp's path turns {degrees(rotvec.path):.0f} deg for the {degrees(rotvec.turn):.0f} deg "
+          f"turn ({rotvec.ratio:.2f}x).")
+
+
+LONG_WAY_ENDS = (np.array([0.8, 0.0, 0.0, 0.6]), np.array([0.3, 0.0, 0.3, -0.9]))
+
+
 @lesson.step(snapshot=2.0)
 def the_long_way(s):
-    """q0 . q1 < 0: the long way round
+    r"""q0 . q1 < 0: the long way round
 
-    q and -q are one orientation, so there are two arcs between two orientations.
+    $q$ and $-q$ are one orientation, so there are two arcs between two orientations.
     With the shortest-path switch off, the quaternion methods take the long one."""
-    q0, q1 = [0.8, 0.0, 0.0, 0.6], [0.3, 0.0, 0.3, -0.9]
-    lab(s, rot.quat_to_matrix(q0), rot.quat_to_matrix(q1), shortest=False, focus="nlerp")
+    q0, q1 = LONG_WAY_ENDS
+    R0, R1 = rot.quat_to_matrix(q0), rot.quat_to_matrix(q1)
+    lab(s, R0, R1, shortest=False, focus="nlerp")
+    long_way = interpolation.measure("nlerp", R0, R1, shortest=False)
+    s.say(f"q0 . q1 = {q0 @ (q1 / np.linalg.norm(q1)):+.2f}. Measured: nlerp without the switch turns "
+          f"{degrees(long_way.path):.0f} deg for the {degrees(long_way.turn):.0f} deg turn.")
 
 
 #: The moment of the constant-speed step's picture: the lab's t = 0.25, where nlerp is farthest from slerp
@@ -152,11 +231,13 @@ NLERP_MOMENT = 0.25
 
 @lesson.step(snapshot=NLERP_MOMENT / 0.25)  # the lab plays 0.25 of t per second
 def constant_speed(s):
-    """Slerp turns at a constant speed
+    r"""Slerp turns at a constant speed
+
+    $$q(t) = q_0\,(q_0^{-1} q_1)^t = \frac{\sin((1 - t)\,\Omega)}{\sin\Omega}\,q_0 + \frac{\sin(t\,\Omega)}{\sin\Omega}\,q_1, \qquad \cos\Omega = q_0 \cdot q_1$$
 
     slerp and nlerp follow the same arc; nlerp runs slow at the ends and fast in
     the middle (see the speed chart in the panel), so it lags behind slerp's faint
-    cube, catches up at t = 0.5 and runs ahead. Slerp: q(t) = q0 (q0^-1 q1)^t."""
+    cube, catches up at $t = 0.5$ and runs ahead."""
     R0, R1 = np.eye(3), rot.axis_angle_to_matrix([1, 1, 0], np.radians(170))
     lab(s, R0, R1, quat_lerp=False, matrix_lerp=False, euler_lerp=False, rotvec_lerp=False)
     t = NLERP_MOMENT
