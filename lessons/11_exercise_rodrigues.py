@@ -16,8 +16,8 @@ from viewer.lesson import Lesson
 def rodrigues(axis, angle):
     """The 3x3 matrix of a turn of ``angle`` radians about the unit vector ``axis``.
 
-    R = cos(theta) I + sin(theta) [u]x + (1 - cos(theta)) u u^T, where [u]x is the
-    cross-product matrix [[0, -uz, uy], [uz, 0, -ux], [-uy, ux, 0]].
+    R = cos(theta) I + sin(theta) [u]_x + (1 - cos(theta)) u u^T, where [u]_x is the
+    cross-product matrix [[0, -u_z, u_y], [u_z, 0, -u_x], [-u_y, u_x, 0]] ([u]_x v = u x v).
     """
     u = np.asarray(axis, dtype=float)
     raise NotImplementedError("write Rodrigues' formula here (then save the file)")
@@ -32,21 +32,24 @@ AXIS = np.array([1.0, 2.0, 2.0]) / 3.0
 
 @lesson.step
 def thirty_degrees(s):
-    """Your matrix next to the reference
+    r"""Your matrix next to the reference
 
-    30 deg about u = (1, 2, 2)/3. Left: the cube turned by your rodrigues(), right:
-    by the reference. Edit the function and save the file: the viewer reloads."""
+    $$R = \cos\theta\,I + \sin\theta\,[u]_\times + (1 - \cos\theta)\,u\,u^\mathsf{T}, \qquad [u]_\times = \begin{bmatrix} 0 & -u_z & u_y \\ u_z & 0 & -u_x \\ -u_y & u_x & 0 \end{bmatrix}$$
+
+    $\theta = 30^\circ$ about $u = (1, 2, 2)/3$. Left: the cube turned by your
+    rodrigues(), right: by the reference. Edit the function and save the file:
+    the viewer reloads."""
     s.show(cubes=False, local_axes=False)
     s.axis(AXIS, label="u")
     attempt.show(s, AXIS, np.radians(30.0))
 
 
-@lesson.step(seconds=6)
+@lesson.step(seconds=6, snapshot=3.0)  # the picture at the half-turn, 180 deg
 def all_the_way_round(s, t):
-    """All the way round
+    r"""All the way round
 
-    The angle runs from 0 to 360 deg: a right answer turns in step with the
-    reference the whole way, including the half-turn. Then run
+    The angle runs from 0 to $360^\circ$: a right answer turns in step with the
+    reference the whole way, including the half-turn (the picture). Then run
     python -m viewer check on this file."""
     s.show(cubes=False, local_axes=False)
     s.axis(AXIS, label="u")

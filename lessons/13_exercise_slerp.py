@@ -34,21 +34,27 @@ Q1 = rot.axis_angle_to_quat([1.0, 1.0, 0.0], np.radians(160.0))
 
 @lesson.step(seconds=4, snapshot=1.0)
 def along_the_arc(s, t):
-    """Your slerp as t runs from 0 to 1
+    r"""Your slerp as t runs from 0 to 1
 
-    From the identity to 160 deg about (1, 1, 0). A right answer keeps in step
-    with the reference at every t (nlerp would fall behind and then catch up)."""
+    $$\mathrm{slerp}(q_0, q_1, t) = \frac{\sin((1 - t)\,\Omega)}{\sin\Omega}\,q_0 + \frac{\sin(t\,\Omega)}{\sin\Omega}\,q_1, \qquad \cos\Omega = q_0 \cdot q_1$$
+
+    From the identity to $160^\circ$ about (1, 1, 0). A right answer keeps in step
+    with the reference at every t (nlerp would lag behind, catch up at t = 0.5
+    and run ahead)."""
     s.show(cubes=False, local_axes=False)
-    attempt.show(s, Q0, Q1, t / 4.0)
-    s.say(f"t = {t / 4.0:.2f}")
+    f = t / 4.0
+    attempt.show(s, Q0, Q1, f)
+    angle = (np.degrees(rot.geodesic_angle(np.eye(3), rot.quat_to_matrix(q))) for q in
+             (rot.quat_slerp(Q0, Q1, f), rot.nlerp(Q0, Q1, f)))
+    s.say("t = {:.2f}: slerp has turned {:.1f} deg, nlerp would have turned {:.1f} deg".format(f, *angle))
 
 
 @lesson.step(seconds=4, snapshot=1.0)
 def the_short_way(s, t):
-    """q0 . q1 < 0: the short way
+    r"""q0 . q1 < 0: the short way
 
-    The same two orientations, with q1 written as -q1. slerp must still take the
-    short way round."""
+    The same two orientations, with $q_1$ written as $-q_1$ ($q_0 \cdot q_1 < 0$).
+    slerp must still take the short way round: use $-q_1$, the same orientation."""
     s.show(cubes=False, local_axes=False)
     attempt.show(s, Q0, -Q1, t / 4.0)
     s.say(f"t = {t / 4.0:.2f},  q0 . q1 = {Q0 @ -Q1:+.3f}")

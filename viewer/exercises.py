@@ -176,6 +176,28 @@ def _half_turn(axis):
     return 2.0 * np.outer(u, u) - np.eye(3)
 
 
+def _log_testing_the_trace_exactly(R):
+    """The log of a student who writes ``if np.trace(R) == -1`` for case ii (and no clip before acos).
+
+    A half-turn's trace is -1 only up to rounding: the test misses it, and the general formula then
+    gives (R - R^T) / (2 sin theta) = 0 for a symmetric R: the zero vector (or NaN below -1)."""
+    R = np.asarray(R, dtype=float)
+    trace = np.trace(R)
+    if np.allclose(R, np.eye(3)):
+        return np.zeros(3)
+    if trace == -1:
+        return rot.matrix_to_rotvec(R)  # case ii, done right
+    with np.errstate(invalid="ignore", divide="ignore"):
+        theta = np.arccos((trace - 1) / 2)
+        return theta * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2 * np.sin(theta))
+
+
+#: The traces of the half-turns of the matrix-log cases, as a student's float64 arithmetic gives them.
+_TRACE_110, _TRACE_068 = (float(np.trace(_half_turn(axis))) for axis in ([1, 1, 0], [0.0, 0.6, 0.8]))
+_TRACE_TOLERANCE = ("test abs(tr R + 1) < 1e-12, not tr R == -1, and clip (tr R - 1) / 2 to [-1, 1] "
+                    "before acos")
+
+
 def _rodrigues_without_one_minus_cos(axis, angle):
     u = _unit(axis)
     return np.cos(angle) * np.eye(3) + np.sin(angle) * rot.skew(u) + np.outer(u, u)
@@ -237,7 +259,7 @@ EXERCISES = {exercise.name: exercise for exercise in (
         ),
         mistakes=(
             ("your matrix is the transpose of the expected one: it turns by -theta. Check the sign of the "
-             "sin(theta) [u]x term ([u]x has -u_z in row 1, column 2)",
+             "sin(theta) [u]_x term ([u]_x has -u_z in row 1, column 2)",
              lambda axis, angle: rot.axis_angle_to_matrix(axis, -angle)),
             ("your angle is treated as degrees: the angle comes in radians (no np.radians here)",
              lambda axis, angle: rot.axis_angle_to_matrix(axis, np.radians(angle))),
@@ -245,7 +267,7 @@ EXERCISES = {exercise.name: exercise for exercise in (
              lambda axis, angle: rot.axis_angle_to_matrix(axis, np.degrees(angle))),
             ("your angle is halved: theta/2 belongs to the quaternion; the matrix turns by theta",
              lambda axis, angle: rot.axis_angle_to_matrix(axis, angle / 2)),
-            ("the u u^T term needs its factor (1 - cos theta): R = cos(theta) I + sin(theta) [u]x + "
+            ("the u u^T term needs its factor (1 - cos theta): R = cos(theta) I + sin(theta) [u]_x + "
              "(1 - cos(theta)) u u^T", _rodrigues_without_one_minus_cos),
             ("the (1 - cos theta) u u^T term is missing: without it the axis itself shrinks by cos(theta)",
              _rodrigues_without_outer),
@@ -263,11 +285,16 @@ EXERCISES = {exercise.name: exercise for exercise in (
                  "for a small theta, sin(theta) is small but not 0: only R = I exactly is case i"),
             Case("a half-turn about x (case ii)", (_half_turn([1, 0, 0]),),
                  "at theta = pi, sin(theta) = 0 and (R - R^T) / (2 sin theta) is 0 / 0: use the lecture's "
-                 "case ii, omega from the column of (R + I) / 2 whose 1 + r_ii is largest (1 + r_33 is 0 here)"),
+                 "case ii, omega = column j of R + I normalised, for the j whose 1 + r_jj is largest "
+                 "(1 + r_33 is 0 here)"),
             Case("a half-turn about (1, 1, 0)/sqrt(2) (case ii)", (_half_turn([1, 1, 0]),),
-                 "at theta = pi use case ii; pick the column whose 1 + r_ii is largest (it is 0 for r_33 here)"),
+                 f"tr R is {_TRACE_110!r} here, a hair below -1: tr R == -1 is False and acos((tr R - 1) / 2) "
+                 f"is NaN; {_TRACE_TOLERANCE}, then use case ii with the column whose 1 + r_jj is largest "
+                 "(1 + r_33 is 0 here)"),
             Case("a half-turn about (0, 0.6, 0.8) (case ii)", (_half_turn([0.0, 0.6, 0.8]),),
-                 "at theta = pi use case ii; pick the column whose 1 + r_ii is largest (it is 0 for r_11 here)"),
+                 f"tr R is {_TRACE_068!r} here, -1 only up to rounding: tr R == -1 is False; "
+                 f"{_TRACE_TOLERANCE}, then use case ii with the column whose 1 + r_jj is largest "
+                 "(1 + r_11 is 0 here)"),
             Case("179.99 deg about (2, -1, 2)/3", (rot.axis_angle_to_matrix(_unit([2, -1, 2]), np.radians(179.99)),)),
         ),
         mistakes=(
@@ -275,8 +302,11 @@ EXERCISES = {exercise.name: exercise for exercise in (
              lambda R: np.degrees(rot.matrix_to_rotvec(R))),
             ("you return the unit axis omega; the rotation vector is theta * omega",
              lambda R: _unit(rot.matrix_to_rotvec(R)) if np.linalg.norm(rot.matrix_to_rotvec(R)) > 0 else np.zeros(3)),
-            ("your vector points the wrong way: [omega] = (R - R^T) / (2 sin theta), not (R^T - R)",
+            ("your vector points the wrong way: [omega]_x = (R - R^T) / (2 sin theta), not (R^T - R)",
              lambda R: -rot.matrix_to_rotvec(R)),
+            ("you return the zero vector for a half-turn: there R - R^T = 0, so the general formula gives 0. "
+             "This is case ii, and tr R is -1 only up to rounding (here not exactly -1), so a test tr R == -1 "
+             f"misses it: {_TRACE_TOLERANCE}", _log_testing_the_trace_exactly),
         )),
     Exercise(
         "slerp", "Slerp of unit quaternions", "slerp(q0, q1, t) -> unit quaternion (w, x, y, z)",
