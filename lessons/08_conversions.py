@@ -70,7 +70,7 @@ def round_trip_at_the_lock(s):
     r"""At gimbal lock the angles do not come back
 
     ZYX (40, 90, 25) deg gives a matrix; converting it back gives other angles
-    with the same matrix. At the lock ($\theta_{pitch} = 90^\circ$) only yaw $-$ roll
+    with the same matrix. At the lock (pitch $= 90^\circ$) only yaw $-$ roll
     is fixed: the rest is a choice (here roll = 0)."""
     angles = np.radians([40.0, 90.0, 25.0])
     R = rot.euler_to_matrix(angles, "ZYX")

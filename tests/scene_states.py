@@ -144,3 +144,17 @@ LESSON_GOLDENS = {
     "lesson_13_exercise_slerp": ("lessons/13_exercise_slerp.py", 0),
     "lesson_14_exercise_euler_angles": ("lessons/14_exercise_euler_angles.py", 1),
 }
+
+
+#: Golden images of the steps issue 22 added to lessons 08-10 (and lesson 09's polynomial beside the
+#: spline): name -> (lesson file, step index), rendered as LESSON_GOLDENS are (tests/test_lesson_claims_08_14.py).
+LESSON_STEP_GOLDENS_08_14 = {
+    "lesson_08_how_many_numbers": ("lessons/08_conversions.py", 5),
+    "lesson_08_drift_after_many_products": ("lessons/08_conversions.py", 6),
+    "lesson_08_one_to_one_or_two_to_one": ("lessons/08_conversions.py", 7),
+    "lesson_08_four_by_four": ("lessons/08_conversions.py", 8),
+    "lesson_08_which_to_use": ("lessons/08_conversions.py", 9),
+    "lesson_09_polynomial_and_spline": ("lessons/09_interpolation.py", 3),
+    "lesson_09_rotation_vector_lerp": ("lessons/09_interpolation.py", 6),
+    "lesson_10_beyond_zero_and_one": ("lessons/10_exp_and_log.py", 5),
+}
