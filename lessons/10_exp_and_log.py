@@ -57,7 +57,7 @@ def log_case_identity(s):
     $\operatorname{tr} R = 3$, so $\theta = 0$: no turn, and every axis is as good
     as any other. The log is the zero vector."""
     s.orientation = np.eye(3)
-    s.say(f"log(I) = {fmt(rot.matrix_to_rotvec(np.eye(3)))}")
+    s.say(f"log(I) = {fmt(rot.matrix_to_rotvec(np.eye(3)))} rad")
 
 
 HALF_TURN_AXIS = np.array([0.0, 0.6, 0.8])
@@ -81,7 +81,7 @@ def log_case_half_turn(s):
     longest = int(np.argmax(lengths))
     omega = (R + np.eye(3))[:, longest] / lengths[longest]
     s.say(f"tr R = {np.trace(R):+.4f};  the columns of R + I are {', '.join(f'{n:.3f}' for n in lengths)} long")
-    s.say(f"column {longest + 1} normalised: omega = {fmt(omega)};  log R = {fmt(v)}")
+    s.say(f"column {longest + 1} normalised: omega = {fmt(omega)};  log R = {fmt(v)} rad")
 
 
 @lesson.step
