@@ -209,14 +209,15 @@ def drift_after_many_products(s):
         s.label(f"1e{power}", chart_point(0, 10.0 ** power)[0] - [0.3, 0.0, 0.0], size=14, color=GRAY)
     s.label(f"{PRODUCTS:,} products", chart_point(PRODUCTS, 10.0 ** LOG_LOW)[0] + [-0.5, -0.15, 0.0], size=14,
             color=GRAY)
-    for key, color, name in (("orthogonality", ORANGE, "matrix: max |R R^T - I|"), ("q_norm", BLUE, "quaternion: ||q| - 1|"),
+    for key, color, name in (("orthogonality", ORANGE, r"matrix: $\max|R R^\mathsf{T} - I|$"),
+                             ("q_norm", BLUE, r"quaternion: $|\lVert q \rVert - 1|$"),
                              ("q_fixed_norm", BLACK, "renormalised q")):
         s.line(chart_point(d["n"], d[key]), color, 3.0)
         s.label(name, chart_point(d["n"][-1], d[key][-1])[0] + [0.08, 0.0, 0.0], color=color, size=15)
     fixed = rot.orthonormalize(d["R"])
-    s.say(f"after {PRODUCTS:,} products: max |R R^T - I| = {d['orthogonality'][-1]:.1e}, det R = "
-          f"{np.linalg.det(d['R']):.5f};  ||q| - 1| = {d['q_norm'][-1]:.1e} (renormalised: "
-          f"{d['q_fixed_norm'][-1]:.0e});  R orthonormalised: {rot.rotation_defects(fixed)[0]:.0e}")
+    s.say(rf"after {PRODUCTS:,} products: $\max|R R^\mathsf{{T}} - I|$ = {d['orthogonality'][-1]:.1e}, "
+          rf"$\det R$ = {np.linalg.det(d['R']):.5f};  $|\lVert q \rVert - 1|$ = {d['q_norm'][-1]:.1e} "
+          f"(renormalised: {d['q_fixed_norm'][-1]:.0e});  R orthonormalised: {rot.rotation_defects(fixed)[0]:.0e}")
 
 
 @lesson.step
@@ -233,7 +234,7 @@ def one_to_one_or_two_to_one(s):
         with s.view(view):
             s.body(rot.quat_to_matrix(sign * q), size=0.7, label=name)
     s.say(f"q = {fmt(q)},  -q = {fmt(-q)}")
-    s.say(f"largest entry of R(q) - R(-q): {np.abs(rot.quat_to_matrix(q) - rot.quat_to_matrix(-q)).max():.1e}")
+    s.say(f"largest entry of $R(q) - R(-q)$: {np.abs(rot.quat_to_matrix(q) - rot.quat_to_matrix(-q)).max():.1e}")
 
 
 def homogeneous(R, translation):
@@ -263,8 +264,9 @@ def four_by_four(s):
     s.body(R, at=TRANSLATION, size=0.5, color=RED, label="M")
     s.arrow(TRANSLATION, color=BLACK, label="t")
     p = np.array([0.25, 0.25, 0.25])  # a corner of the start cube
-    s.say(f"M (p, 1) - (R p + t, 1): {np.abs(M @ np.append(p, 1.0) - np.append(R @ p + TRANSLATION, 1.0)).max():.1e};"
-          f"  M M has rotation R R: {np.abs((M @ M)[:3, :3] - R @ R).max():.1e}")
+    s.say(rf"$M\,(p, 1) - (R\,p + t, 1)$ for a corner p: "
+          f"{np.abs(M @ np.append(p, 1.0) - np.append(R @ p + TRANSLATION, 1.0)).max():.1e};  "
+          rf"the rotation of $M\,M$ minus $R\,R$: {np.abs((M @ M)[:3, :3] - R @ R).max():.1e}")
 
 
 @lesson.step

@@ -133,7 +133,7 @@ def lerp_every_representation(s):
     M = interpolation.interpolate("matrix_lerp", R0, R1, 0.5)
     q = rot.lerp_quat(rot.matrix_to_quat(R0), rot.matrix_to_quat(R1), 0.5)
     euler, rotvec = (interpolation.measure(m, R0, R1) for m in ("euler_lerp", "rotvec_lerp"))
-    s.say(f"At t = 0.5: det M = {np.linalg.det(M):.2f}, |q| = {np.linalg.norm(q):.3f}.")
+    s.say(rf"At t = 0.5: $\det M$ = {np.linalg.det(M):.2f}, $\lVert q \rVert$ = {np.linalg.norm(q):.3f}.")
     s.say(f"Measured: Euler lerp's path is {euler.ratio:.2f}x the turn, rotation-vector lerp's "
           f"{rotvec.ratio:.2f}x; both turn evenly (speed varies {euler.speed_ratio:.2f}x and "
           f"{rotvec.speed_ratio:.2f}x).")
@@ -200,7 +200,7 @@ def rotation_vector_lerp(s, t):
         s.arrow(ROTVEC_SCALE * rot.matrix_to_rotvec(rot.slerp(R0, R1, f)), color=ORANGE, radius=0.025, xray=True)
     rotvec = interpolation.measure("rotvec_lerp", R0, R1)
     lerped = interpolation.interpolate("rotvec_lerp", R0, R1, f)
-    s.say(f"t = {f:.2f}: |v(t)| = {degrees(np.linalg.norm(rotvec_lerp(f))):.0f} deg; the lerp's cube is "
+    s.say(rf"t = {f:.2f}: $\lVert v(t) \rVert$ = {degrees(np.linalg.norm(rotvec_lerp(f))):.0f} deg; the lerp's cube is "
           f"{degrees(rot.geodesic_angle(lerped, rot.slerp(R0, R1, f))):.0f} deg from slerp's. Each 0.1 of t moves v "
           f"by {0.1 * np.linalg.norm(v1 - v0):.3f} rad.")
     s.say(f"Measured: the lerp's path turns {degrees(rotvec.path):.0f} deg for the {degrees(rotvec.turn):.0f} deg "

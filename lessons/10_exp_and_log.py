@@ -46,7 +46,7 @@ def exp(s):
     s.orientation = R
     s.camera(azimuth=-50, elevation=15)  # v across the screen, not at the camera
     s.arrow(v, color=PURPLE, label="$v$", radius=V_RADIUS, xray=True)
-    s.say(f"v = {fmt(v)} rad:  theta = |v| = {theta:.4f} rad = {np.degrees(theta):.2f} deg;  the matrix above "
+    s.say(rf"$v$ = {fmt(v)} rad:  $\theta = \lVert v \rVert$ = {theta:.4f} rad = {np.degrees(theta):.2f} deg;  the matrix above "
           f"- rotations.rotvec_to_matrix: {np.abs(rodrigues_matrix(v / theta, theta) - R).max():.1e}")
 
 
@@ -65,7 +65,7 @@ HALF_TURN_AXIS = np.array([0.0, 0.6, 0.8])
 
 @lesson.step
 def log_case_half_turn(s):
-    r"""log, case (ii): tr R = -1, a half-turn
+    r"""log, case (ii): tr R = -1 (up to rounding), a half-turn
 
     $\theta = \pi$ and $\sin\theta = 0$, so $(R - R^\mathsf{T}) / (2 \sin\theta)$ is 0/0.
     Instead use $R + I = 2\,\omega\,\omega^\mathsf{T}$: its column $j$ is $2\,\omega_j\,\omega$.
@@ -80,8 +80,8 @@ def log_case_half_turn(s):
     lengths = np.linalg.norm(R + np.eye(3), axis=0)
     longest = int(np.argmax(lengths))
     omega = (R + np.eye(3))[:, longest] / lengths[longest]
-    s.say(f"tr R = {np.trace(R):+.4f};  the columns of R + I are {', '.join(f'{n:.3f}' for n in lengths)} long")
-    s.say(f"column {longest + 1} normalised: omega = {fmt(omega)};  log R = {fmt(v)} rad")
+    s.say(rf"$\operatorname{{tr}} R$ = {np.trace(R):+.4f};  the columns of $R + I$ are {', '.join(f'{n:.3f}' for n in lengths)} long")
+    s.say(rf"column {longest + 1} normalised: $\omega$ = {fmt(omega)};  $\log R$ = {fmt(v)} rad")
 
 
 @lesson.step
@@ -98,7 +98,7 @@ def log_general_case(s):
     theta = np.arccos((np.trace(R) - 1) / 2)
     omega = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2 * np.sin(theta))
     s.arrow(theta * omega, color=PURPLE, label=r"$\theta\,\omega$", radius=V_RADIUS, xray=True)
-    s.say(f"theta = {np.degrees(theta):.2f} deg,  omega = {fmt(omega)}")
+    s.say(rf"$\theta$ = {np.degrees(theta):.2f} deg,  $\omega$ = {fmt(omega)}")
     s.say(f"by hand - rotations.matrix_to_rotvec: {np.abs(theta * omega - rot.matrix_to_rotvec(R)).max():.1e}")
 
 
@@ -145,9 +145,9 @@ def beyond_zero_and_one(s, t):
     for name, M in (("$R_0$", R0_OUT), ("$R_1$", R1_OUT), ("$R(t)$", R)):
         s.label(name, 1.6 * M @ RED_CUBE, align="center")
     turn = np.degrees(rot.geodesic_angle(R0_OUT, R1_OUT))
-    s.say(f"t = {f:.2f}: turned {np.degrees(rot.geodesic_angle(R0_OUT, R)):.1f} deg from R0 "
-          f"(R0 to R1: {turn:.1f} deg, times t: {f * turn:.1f} deg)")
-    s.say(f"R(2) - R1 (R0^T R1), the turn applied twice: "
+    s.say(f"t = {f:.2f}: turned {np.degrees(rot.geodesic_angle(R0_OUT, R)):.1f} deg from $R_0$ "
+          f"($R_0$ to $R_1$: {turn:.1f} deg, times t: {f * turn:.1f} deg)")
+    s.say(r"$R(2) - R_1\,(R_0^\mathsf{T} R_1)$, the turn applied twice: "
           f"{np.abs(rot.slerp(R0_OUT, R1_OUT, 2.0) - R1_OUT @ R0_OUT.T @ R1_OUT).max():.1e}")
 
 

@@ -257,7 +257,7 @@ def test_the_half_turns_first_column_is_zero_and_the_longest_gives_omega():
     assert lengths[0] < 1e-12  # "here column 1 is zero"
     np.testing.assert_allclose(lengths, 2 * np.abs(u), atol=1e-12)  # column j is 2 omega_j omega
     _, player, _ = shown("10", "log_case_half_turn")
-    assert player.notes[1].startswith("column 3 normalised: omega = (+0.000, +0.600, +0.800)")
+    assert player.notes[1].startswith(r"column 3 normalised: $\omega$ = (+0.000, +0.600, +0.800)")
 
 
 def test_t_equal_2_turns_twice():
