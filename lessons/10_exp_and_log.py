@@ -67,10 +67,13 @@ HALF_TURN_AXIS = np.array([0.0, 0.6, 0.8])
 def log_case_half_turn(s):
     r"""log, case (ii): tr R = -1 (up to rounding), a half-turn
 
-    $\theta = \pi$ and $\sin\theta = 0$, so $(R - R^\mathsf{T}) / (2 \sin\theta)$ is 0/0.
-    Instead use $R + I = 2\,\omega\,\omega^\mathsf{T}$: its column $j$ is $2\,\omega_j\,\omega$.
-    Normalise a column that is not zero, best the longest (the lecture's eqs.
-    3.63 to 3.65); here column 1 is zero. Both $\pi\omega$ and $-\pi\omega$ are right."""
+    $\theta = \pi,\ \sin\theta = 0$: the general $(R - R^\mathsf{T}) / (2 \sin\theta)$ is 0/0. Instead:
+
+    $$R + I = 2\,\omega\,\omega^\mathsf{T}, \qquad \omega = \frac{1}{\sqrt{2(1 + r_{33})}} \begin{bmatrix} r_{13} \\ r_{23} \\ 1 + r_{33} \end{bmatrix}$$
+
+    Each column of $R + I$ lies along the axis: normalise one that is not zero
+    (3.63 above uses column 3; 3.64 and 3.65 columns 2 and 1), best the longest.
+    Here column 1 is zero. $\log R = \pm\pi\,\omega$: both are right."""
     R = rot.axis_angle_to_matrix(HALF_TURN_AXIS, np.pi)
     s.orientation = R
     s.camera(azimuth=-60, elevation=10, distance=8.0)  # omega pi and -omega pi are pi long each
