@@ -216,6 +216,15 @@ def test_rotation_vector_lerp_spaces_the_vectors_evenly_but_not_the_turn():
     assert np.linalg.norm(lesson.rotvec_lerp(0.5)) < 0.5 * np.linalg.norm(v0)     # "v(t) shortens"
 
 
+def test_the_rotation_vector_steps_ends_are_the_labs_equal_rotvecs_preset():
+    from viewer.modes import interpolate
+
+    preset = interpolate.PRESETS["equal-rotvecs"]
+    ends = [rot.rotvec_to_matrix(v) for v in module("09").ROTVEC_ENDS]
+    np.testing.assert_allclose(ends[0], preset.R0, atol=1e-12)
+    np.testing.assert_allclose(ends[1], preset.R1, atol=1e-12)
+
+
 def test_the_long_way_is_longer_than_a_half_turn():
     lesson = module("09")
     q0, q1 = lesson.LONG_WAY_ENDS
