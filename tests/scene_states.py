@@ -159,3 +159,15 @@ LESSON_GOLDENS.update({
     "lesson_07_i_j_k": ("lessons/07_quaternions.py", 1),
     "lesson_07_ij_against_ji": ("lessons/07_quaternions.py", 6),
 })
+
+# ... and lessons 08-10 (and lesson 09's polynomial beside the spline).
+LESSON_GOLDENS.update({
+    "lesson_08_how_many_numbers": ("lessons/08_conversions.py", 5),
+    "lesson_08_drift_after_many_products": ("lessons/08_conversions.py", 6),
+    "lesson_08_one_to_one_or_two_to_one": ("lessons/08_conversions.py", 7),
+    "lesson_08_four_by_four": ("lessons/08_conversions.py", 8),
+    "lesson_08_which_to_use": ("lessons/08_conversions.py", 9),
+    "lesson_09_polynomial_and_spline": ("lessons/09_interpolation.py", 3),
+    "lesson_09_rotation_vector_lerp": ("lessons/09_interpolation.py", 6),
+    "lesson_10_beyond_zero_and_one": ("lessons/10_exp_and_log.py", 5),
+})
