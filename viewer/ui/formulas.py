@@ -70,3 +70,11 @@ def formula(latex):
         return
     texture, w, h = entry
     imgui.image(imgui.ImTextureRef(texture), imgui.ImVec2(float(w), float(h)))
+
+
+def matrix_latex(M, digits=3):
+    """A matrix's entries as a LaTeX bmatrix, ``digits`` after the point (no -0)."""
+    from ..messages import fixed
+
+    rows = [" & ".join(fixed(float(v), digits) for v in row) for row in M]
+    return r"\begin{bmatrix} " + r" \\ ".join(rows) + r" \end{bmatrix}"

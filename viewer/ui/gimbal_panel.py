@@ -3,10 +3,10 @@
 import numpy as np
 from imgui_bundle import imgui, implot
 
-from ..messages import fixed
 from ..modes import gimbal, parts
 from .orientation_panels import euler_panel
 from . import style
+from .formulas import formula, matrix_latex
 from .style import GRAY, GREEN, ORANGE, RED, wrapped
 
 
@@ -53,9 +53,9 @@ def meter_panel(ui):
                         f"turning about the magenta direction needs ever faster angle changes.")
     _rig_reading(ui)
     if imgui.tree_node("J, the Euler rate matrix"):
-        wrapped(GRAY, "omega = J d(angles)/dt; its columns are the rings' axes in the world.")
-        for row in gauge.J:
-            imgui.text("   " + "  ".join(fixed(v, 3, 7) for v in row))
+        formula(r"\omega = J\,\dot{\boldsymbol{\theta}}")
+        wrapped(GRAY, "Its columns are the rings' axes in the world.")
+        formula("J = " + matrix_latex(gauge.J))
         imgui.tree_pop()
     settings = ui.state.mode_settings["gimbal"]
     _, settings.show_rate_axes = style.checkbox("show the columns of J as arrows", settings.show_rate_axes)

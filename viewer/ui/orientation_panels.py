@@ -13,7 +13,7 @@ from imgui_bundle import imgui
 from .. import representations as rep
 from .. import rotations as rot
 from ..messages import fixed, no_minus_zero
-from .formulas import formula
+from .formulas import formula, matrix_latex
 from .rows import edit_row
 from . import style
 from .style import GRAY, GREEN, ORANGE, RED, message_area, same_line_if_fits
@@ -85,9 +85,8 @@ def euler_panel(ui):
     formula(euler_formula(factors))
     if imgui.tree_node("factors and their product"):
         for name, M in factors + [("R", ui.state.orientation)]:
-            imgui.text(name + " =")
-            for row in M:
-                imgui.text("   " + "  ".join(fixed(v, 3, 7) for v in row))
+            label = rf"R_{{{name[1]}}}({name[3:-1]}^\circ)" if name != "R" else "R"
+            formula(f"{label} = {matrix_latex(M)}")
         imgui.tree_pop()
 
 
@@ -105,7 +104,7 @@ def axis_angle_panel(ui):
 def rotvec_panel(ui):
     sync = ui.sync
     v = [float(a) for a in sync.rotvec_deg]
-    imgui.text("v = angle * axis (deg):")
+    formula(r"v = \theta\,\hat{u}\quad (\text{deg})")
     typed = edit_row(ui, "rotvec", v, "%.2f")
     if typed is not None:
         sync.set_rotvec(typed)
