@@ -170,3 +170,18 @@ def test_plain_math_can_be_asked_for_and_a_lesson_still_renders(tmp_path):
                             env=viewer_env(ROTATION_VIEWER_PLAIN_MATH="1", LOCPATH=""), timeout=120)
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "out" / "01-a.png").exists()
+
+
+def test_the_panels_show_the_euler_product_typeset_as_the_captions_set_it(headless):
+    """The Euler panel's R = R_z(30°) R_y(30°) R_x(0°): a texture of the very MicroTeX pixels, at the panel's
+    text size, made while the panels are drawn."""
+    from viewer.state import ViewerState
+    from viewer.ui import formulas
+
+    formulas._textures.clear()
+    headless.render(ViewerState(), (1024, 640), panels=True)
+    keys = [key for key in formulas._textures if key[1].startswith("R = R_{z}(30.0^\\circ)")]
+    assert len(keys) == 1, list(formulas._textures)
+    _, latex, size_px, _ = keys[0]
+    _, w, h = formulas._textures[keys[0]]
+    assert (h, w) == typeset.formula(latex, size_px).mask.shape

@@ -307,8 +307,9 @@ class Stage:
         length = float(np.linalg.norm(vector))
         if length < 1e-9:
             return  # a zero vector: nothing to point
+        # A key vector hidden by a cube shows at 75 % there, as the explore mode's v: it must read as its colour.
         self.drawings += parts.arrow(parts.frame_along(vector), length, radius, color, unlit=0.3, origin=origin,
-                                     xray=xray)
+                                     xray=0.75 if xray is True else xray)
         if label:
             self.label(label, origin + vector * 1.08)
 
