@@ -7,12 +7,12 @@ out in LaTeX (``\begin{bmatrix} ... \end{bmatrix}``) are read back and compared
 with ``viewer.rotations``, so a sign typed wrong in a caption fails a test.
 """
 
-import importlib.util
 import re
 
 import numpy as np
 import pytest
 
+from lesson_files import lesson_file, lesson_module as module
 from subprocess_env import REPO_ROOT
 from viewer import rotations as rot
 from viewer import scene as sd
@@ -20,18 +20,6 @@ from viewer.lesson_player import LessonPlayer, load_lesson
 from viewer.session import Session
 
 LESSONS = REPO_ROOT / "lessons"
-
-
-def lesson_file(prefix):
-    return next(LESSONS.glob(f"{prefix}_*.py"))
-
-
-def module(prefix):
-    """The lesson file as a module: its constants and helper functions."""
-    spec = importlib.util.spec_from_file_location(f"lesson_{prefix}", lesson_file(prefix))
-    loaded = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(loaded)
-    return loaded
 
 
 def step(prefix, name):

@@ -6,13 +6,13 @@ state, so that neither can drift from the picture.  The goldens of the steps add
 tests/scene_states.py LESSON_GOLDENS, rendered by tests/test_lessons.py.
 """
 
-import importlib.util
 import re
 import textwrap
 
 import numpy as np
 import pytest
 
+from lesson_files import lesson_file as path_of, lesson_module as module
 from subprocess_env import REPO_ROOT
 from viewer import exercises
 from viewer import interpolation
@@ -21,18 +21,6 @@ from viewer import scene as sd
 from viewer.lesson_player import LessonPlayer, load_lesson
 from viewer.session import Session
 
-
-
-def path_of(prefix):
-    return next((REPO_ROOT / "lessons").glob(f"{prefix}_*.py"))
-
-
-def module(prefix):
-    """The lesson file as a module: its functions and constants, as a student reads them."""
-    spec = importlib.util.spec_from_file_location(f"lesson_{prefix}", path_of(prefix))
-    loaded = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(loaded)
-    return loaded
 
 
 def step_index(prefix, name):

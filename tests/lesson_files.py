@@ -1,0 +1,20 @@
+"""The lesson files by number, and a lesson file as a module (its constants and helpers, as a student reads them)."""
+
+import importlib.util
+
+from subprocess_env import REPO_ROOT
+
+LESSONS = REPO_ROOT / "lessons"
+
+
+def lesson_file(prefix):
+    """lessons/NN_*.py for ``prefix`` "NN"."""
+    return next(LESSONS.glob(f"{prefix}_*.py"))
+
+
+def lesson_module(prefix):
+    """The lesson file run as a module (its ``if __name__`` block does not run)."""
+    spec = importlib.util.spec_from_file_location(f"lesson_{prefix}", lesson_file(prefix))
+    loaded = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(loaded)
+    return loaded
