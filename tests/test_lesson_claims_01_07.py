@@ -13,13 +13,11 @@ import numpy as np
 import pytest
 
 from lesson_files import lesson_file, lesson_module as module
-from subprocess_env import REPO_ROOT
 from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.lesson_player import LessonPlayer, load_lesson
 from viewer.session import Session
 
-LESSONS = REPO_ROOT / "lessons"
 
 
 def step(prefix, name):
