@@ -28,7 +28,7 @@ def columns_are_axes(s):
     R = s.orientation
     for i, name in enumerate("xyz"):
         s.label(f"column {i + 1}: ${name}'$", R[:, i] * 1.05)
-    s.say("R = " + rows(R))
+    s.say("   ".join(f"column {i + 1} (${name}'$) = " + rows(R[:, i:i + 1].T) for i, name in enumerate("xyz")))
 
 
 @lesson.step

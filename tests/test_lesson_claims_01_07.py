@@ -306,6 +306,11 @@ def test_lesson_05_column_labels_are_one_based_at_the_columns():
     assert sorted(labels) == ["column 1: $x'$", "column 2: $y'$", "column 3: $z'$"]
     for j, name in enumerate(sorted(labels)):
         np.testing.assert_allclose(labels[name], 1.05 * R[:, j], atol=1e-12)
+    # the note prints the columns, each named for the axis it is (x' first), not the rows
+    _, player = on("05", "columns_are_axes")
+    for j, axis in enumerate("xyz"):
+        printed = player.notes[0].split(f"column {j + 1} (${axis}'$) = ")[1].split(")")[0].strip("(")
+        np.testing.assert_allclose([float(v) for v in printed.split(",")], R[:, j], atol=6e-4)
 
 
 def test_lesson_05_rr_t_is_the_identity_to_about_1e_16():
