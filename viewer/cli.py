@@ -362,6 +362,10 @@ def _lesson_export(args, renderer, ui_scale=1.0):
         try:
             data, frames = lesson_export.record_gif(renderer, args.path, args.step, args.seconds,
                                                     args.fps or 20.0, size, progress, ui_scale)
+        except BaseException:  # Ctrl+C or an error: the bar is cleared, so the one error line stands alone
+            for bar in bars:
+                bar.leave = False
+            raise
         finally:
             for bar in bars:
                 bar.close()
