@@ -185,3 +185,11 @@ def test_the_panels_show_the_euler_product_typeset_as_the_captions_set_it(headle
     _, latex, size_px, _ = keys[0]
     _, w, h = formulas._textures[keys[0]]
     assert (h, w) == typeset.formula(latex, size_px).mask.shape
+
+
+def test_display_math_wider_than_the_frame_is_set_smaller_to_fit(draw):
+    matrix = r"\begin{bmatrix} \cos\theta & -\sin\theta & 0 \\ \sin\theta & \cos\theta & 0 \\ 0 & 0 & 1 \end{bmatrix}"
+    caption = sd.Caption(text=f"Three: $$R_x = {matrix} \\quad R_y = {matrix} \\quad R_z = {matrix}$$")
+    image = draw(sd.Scene([], background=(1.0, 1.0, 1.0), caption=caption), size=(320, 240))
+    ink = np.nonzero((image.min(axis=2) < 128).any(axis=0))[0]
+    assert ink[0] > 4 and ink[-1] < 315, (ink[0], ink[-1])  # whole, inside the band's margins

@@ -392,8 +392,8 @@ class SceneRenderer:
             title_px = max(int(round(px * 1.25)), 6)
             rows = [(line, title_px, caption.title_color) for line in
                     wrap_lines(caption.title, title_px, width - 2 * margin) if caption.title]
-            rows += [(line, px, caption.color) for line in wrap_lines(caption.text, px, width - 2 * margin)
-                     if caption.text]
+            rows += [(line, self._display_size(line, px, width - 2 * margin), caption.color)
+                     for line in wrap_lines(caption.text, px, width - 2 * margin) if caption.text]
             if self._band_height(rows) <= height * 0.4:
                 return rows
             if size <= caption.min_size:  # still too long at the smallest size: cut it, and say so
@@ -403,6 +403,14 @@ class SceneRenderer:
                 rows[-1] = (line + " ...", px, color)
                 return rows
             size = max(size * 0.85, caption.min_size)
+
+    def _display_size(self, line, px, room):
+        """The size for a caption line: ``px``, or for display math wider than the ``room`` the size at
+        which it fits (a line of three matrices in a small frame is set smaller, not cut at both sides)."""
+        if not is_display(line):
+            return px
+        width = self._texts.get((line, px)).size[0]
+        return px if width <= room else max(int(px * room / width), 6)
 
     def _band_height(self, rows):
         return sum(self._texts.get((line, px)).size[1] for line, px, _ in rows) + 2 * _CAPTION_MARGIN
