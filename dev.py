@@ -3,6 +3,7 @@
 
     python3 dev.py run  [viewer arguments...]   run the viewer (python -m viewer ...)
     python3 dev.py test [pytest arguments...]   run the whole test suite
+    python3 dev.py test --fast                  the fast lane: math, state, scene, lesson API (under a minute)
 
 (On Windows: ``py dev.py run`` / ``py dev.py test``.)  Both create (or reuse)
 the virtual environment ``.venv`` beside this file and install the project

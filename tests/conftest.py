@@ -31,9 +31,24 @@ def pytest_report_header(config):
         return f"left out on {sys.platform}: {', '.join(collect_ignore)} (they need an X server: Linux only)"
 
 
+#: The fast lane (``python3 dev.py test --fast``, under a minute here): the math, the state and its sync,
+#: the scene description and renderer basics, the layers, the modes' contract, the lesson API, the map.
+FAST_LANE = ("test_rotations_*.py", "test_state.py", "test_sync.py", "test_scene_render.py", "test_layering.py",
+             "test_modes.py", "test_lesson_player.py", "test_lecture_map.py", "test_interpolation_methods.py",
+             "test_orbit.py")
+
+
 def pytest_addoption(parser):
     parser.addoption("--update-snapshots", action="store_true",
                      help="rewrite the golden images in tests/snapshots/ from the current renderer")
+    parser.addoption("--fast", action="store_true",
+                     help="the fast lane only: " + ", ".join(FAST_LANE))
+
+
+def pytest_ignore_collect(collection_path, config):
+    if config.getoption("--fast") and collection_path.suffix == ".py" and collection_path.name.startswith("test_"):
+        return not any(collection_path.match(pattern) for pattern in FAST_LANE)
+    return None
 
 
 @pytest.fixture(scope="session")
