@@ -346,6 +346,10 @@ def _lesson(args):
         renderer.release()
 
 
+#: Whether stderr's current line may hold an unfinished progress bar (Ctrl+C in the middle of one).
+_STDERR = {"mid_line": False}
+
+
 def _lesson_export(args, renderer, ui_scale=1.0):
     from . import lesson_export
 
@@ -357,18 +361,16 @@ def _lesson_export(args, renderer, ui_scale=1.0):
 
         def progress(done, total):  # a bar on the terminal (stderr), made once the frame count is known
             if not bars:
+                _STDERR["mid_line"] = True  # from here until it is closed a bar may stand on stderr's line
                 bars.append(tqdm(total=total, desc=f"recording step {args.step}", unit="frame", file=sys.stderr))
             bars[0].update(1)
         try:
             data, frames = lesson_export.record_gif(renderer, args.path, args.step, args.seconds,
                                                     args.fps or 20.0, size, progress, ui_scale)
-        except BaseException:  # Ctrl+C or an error: the bar is cleared, so the one error line stands alone
-            for bar in bars:
-                bar.leave = False
-            raise
         finally:
             for bar in bars:
                 bar.close()
+        _STDERR["mid_line"] = False
         _write([(args.record, data)])
         report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
@@ -625,5 +627,7 @@ def main(argv=None):
             print("error: out of memory; try a smaller --size", file=sys.stderr)
             return 2
     except KeyboardInterrupt:
+        if _STDERR["mid_line"]:  # a progress bar was cut short: the error line starts a line of its own
+            print(file=sys.stderr)
         print("error: interrupted (Ctrl+C)", file=sys.stderr)
         return 130
