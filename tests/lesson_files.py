@@ -18,3 +18,23 @@ def lesson_module(prefix):
     loaded = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(loaded)
     return loaded
+
+
+def on_step(prefix, name, t=None):
+    """(session, player, step): a session showing the step called ``name`` of lesson ``prefix``, ``t``
+    seconds in (default: the step's snapshot moment), the player's errors checked."""
+    from viewer.lesson_player import LessonPlayer
+    from viewer.session import Session
+
+    player = LessonPlayer(lesson_file(prefix))
+    assert player.error is None, player.error
+    index = [step.name for step in player.steps].index(name)
+    step = player.steps[index]
+    session = Session()
+    session.lesson = player
+    player.begin(session, index, camera="step")
+    t = step.snapshot if t is None else t
+    if t:
+        session.advance(t)
+    assert player.error is None, player.error
+    return session, player, step

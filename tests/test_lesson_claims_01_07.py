@@ -12,11 +12,10 @@ import re
 import numpy as np
 import pytest
 
-from lesson_files import lesson_file, lesson_module as module
+from lesson_files import lesson_file, lesson_module as module, on_step
 from viewer import rotations as rot
 from viewer import scene as sd
-from viewer.lesson_player import LessonPlayer, load_lesson
-from viewer.session import Session
+from viewer.lesson_player import load_lesson
 
 
 
@@ -29,16 +28,7 @@ def step(prefix, name):
 
 def on(prefix, name, t=None):
     """(session, player) at step ``name``, ``t`` seconds in (default: the step's snapshot moment)."""
-    index, the_step = step(prefix, name)
-    player = LessonPlayer(lesson_file(prefix))
-    assert player.error is None, player.error
-    session = Session()
-    session.lesson = player
-    player.begin(session, index, camera="step")
-    t = the_step.snapshot if t is None else t
-    if t:
-        session.advance(t)
-    assert player.error is None, player.error
+    session, player, _ = on_step(prefix, name, t)
     return session, player
 
 
@@ -276,7 +266,7 @@ def test_lesson_04_the_2d_angle_jumps_from_179_to_minus_179_in_the_picture():
     ends = []
     for view in (0, 1):
         arc = next(p for p in items(session, sd.Polyline, view) if p.width == 5.0)
-        start, end = arc.points[0], arc.points[-1]
+        start = arc.points[0]
         assert np.degrees(np.arctan2(start[1], start[0])) == pytest.approx(0.0, abs=1e-9)  # measured from x
         swept = np.unwrap(np.arctan2(arc.points[:, 1], arc.points[:, 0]))
         ends.append(np.degrees(swept[-1]))

@@ -12,36 +12,15 @@ import textwrap
 import numpy as np
 import pytest
 
-from lesson_files import lesson_file as path_of, lesson_module as module
-from subprocess_env import REPO_ROOT
+from lesson_files import lesson_file as path_of, lesson_module as module, on_step
 from viewer import exercises
 from viewer import interpolation
 from viewer import rotations as rot
 from viewer import scene as sd
-from viewer.lesson_player import LessonPlayer, load_lesson
-from viewer.session import Session
 
 
 
-def step_index(prefix, name):
-    return [step.name for step in load_lesson(path_of(prefix)).steps].index(name)
-
-
-def shown(prefix, name, t=None):
-    """(session, player, step) on the step called ``name`` at ``t`` seconds (default: its snapshot moment)."""
-    path = path_of(prefix)
-    index = step_index(prefix, name)
-    step = load_lesson(path).steps[index]
-    player = LessonPlayer(path)
-    assert player.error is None, player.error
-    session = Session()
-    session.lesson = player
-    player.begin(session, index, camera="step")
-    t = step.snapshot if t is None else t
-    if t:
-        session.advance(t)
-    assert player.error is None, player.error
-    return session, player, step
+shown = on_step  # (session, player, step) on the step called ``name`` at ``t`` seconds
 
 
 def numbers(text):

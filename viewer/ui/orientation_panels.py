@@ -149,8 +149,8 @@ def matrix_panel(ui):
 
 def compose_panel(ui):
     _, ui.step_deg = imgui.slider_float("step", ui.step_deg, 1.0, 90.0, "%.0f deg")
-    for frame, formula in (("global", "R <- R_step R"), ("local", "R <- R R_step")):
-        imgui.text(f"about the {frame} axes:  {formula}")
+    for frame, rule in (("global", "R <- R_step R"), ("local", "R <- R R_step")):
+        imgui.text(f"about the {frame} axes:  {rule}")
         for axis, name in enumerate("xyz"):
             if axis:
                 imgui.same_line()
