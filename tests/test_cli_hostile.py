@@ -265,22 +265,27 @@ def test_ctrl_c_while_recording_exits_130_with_one_line_and_leaves_nothing(tmp_p
     assert list(tmp_path.iterdir()) == []
 
 
-def test_ctrl_c_as_the_progress_bar_appears_still_leaves_the_error_on_a_line_of_its_own(tmp_path, monkeypatch,
-                                                                                          capsys):
+_INTERRUPTED_FIRST_DRAW = """
+import sys, tqdm
+class Interrupted:
+    def __init__(self, *args, file=None, **kwargs):
+        file.write("recording step 2:   0%|          | 0/600")  # drawn, and then Ctrl+C
+        raise KeyboardInterrupt
+tqdm.tqdm = Interrupted
+from viewer import cli
+sys.exit(cli.main(sys.argv[1:]))
+"""
+
+
+def test_ctrl_c_as_the_progress_bar_appears_still_leaves_the_error_on_a_line_of_its_own(tmp_path):
     """The race the test above can meet on a loaded machine: the interrupt lands while tqdm draws its first
-    bar, before the recording holds it to close, and the bar's line has no newline."""
-    import tqdm
-
-    class Interrupted:
-        def __init__(self, *args, file=None, **kwargs):
-            file.write("recording step 2:   0%|          | 0/600")  # drawn, and then Ctrl+C
-            raise KeyboardInterrupt
-
-    monkeypatch.setattr(tqdm, "tqdm", Interrupted)
-    code = cli.main(["lesson", str(REPO_ROOT / "lessons" / "09_interpolation.py"), "--record",
-                     str(tmp_path / "step.gif"), "--step", "2", "--seconds", "2", "--fps", "10", "--size", "64x48"])
-    err = capsys.readouterr().err
-    assert code == 130 and err.splitlines()[-1] == "error: interrupted (Ctrl+C)", err
+    bar, before the recording holds it to close, and the bar's line has no newline.  (In a process of its
+    own: the recording makes an EGL context, which must not replace the test session's.)"""
+    result = subprocess.run([sys.executable, "-c", _INTERRUPTED_FIRST_DRAW, "lesson",
+                             REPO_ROOT / "lessons" / "09_interpolation.py", "--record", tmp_path / "step.gif",
+                             "--step", "2", "--seconds", "2", "--fps", "10", "--size", "64x48"],
+                            cwd=tmp_path, env=viewer_env(), capture_output=True, text=True, timeout=120)
+    assert result.returncode == 130 and result.stderr.splitlines()[-1] == "error: interrupted (Ctrl+C)", result.stderr
     assert list(tmp_path.iterdir()) == []
 
 
