@@ -383,7 +383,7 @@ def test_the_columns_of_j_show_past_the_cubes_when_asked_for(draw, angles):
     scene = gimbal.build_scene(session.state, 0.0)
     J = gimbal.meter(np.array(angles), "ZYX", True).J
     for n, letter in enumerate("ZYX"):
-        colour = parts.AXIS_COLORS[gimbal.AXIS_NAMES[letter]]
+        colour = parts.AXIS_COLORS[gimbal.AXIS_INDEX[letter]]
         column = lambda item, n=n: (_colour_is(colour)(item) and item.xray and item.mesh in ("cylinder", "cone")
                                     and np.allclose(item.model[:3, 2] / np.linalg.norm(item.model[:3, 2]),
                                                     J[:, n], atol=1e-9))

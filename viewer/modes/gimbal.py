@@ -57,7 +57,7 @@ VIEW_DISTANCE = 5.6                 # the camera that shows the rig, its arrows 
 LEAD_DEG = 25.0                     # the turn about the lost direction starts this far before its closest pass
 TUBE_RADIUS = 0.026                 # world units
 PIN_RADIUS, PIN_LENGTH = 0.018, 0.12
-AXIS_NAMES = {"X": 0, "Y": 1, "Z": 2}
+AXIS_INDEX = {"X": 0, "Y": 1, "Z": 2}  # an Euler order's letter -> the axis's index (parts.AXIS_NAMES are the labels)
 HIGHLIGHT = (1.0, 0.60, 0.0)       # the rails beside the two rings whose axes coincide
 LOST_COLOR = (0.80, 0.10, 0.78)     # the lost direction: magenta, a colour no axis has
 TURN_AXIS_COLOR = (0.25, 0.25, 0.28)  # the fixed axis a motion turns the body about
@@ -164,11 +164,11 @@ def rig(angles_deg, order, intrinsic):
     rings = []
     for k, n in enumerate(sequence):
         frame = frame @ rot.rot_about(letters[k], angles[n])
-        own = np.eye(3)[AXIS_NAMES[letters[k]]]
+        own = np.eye(3)[AXIS_INDEX[letters[k]]]
         if k < 2:
-            partner = np.eye(3)[AXIS_NAMES[letters[k + 1]]]
+            partner = np.eye(3)[AXIS_INDEX[letters[k + 1]]]
         else:  # the inner ring: the axis that is neither its own nor its parent's
-            partner = np.eye(3)[3 - AXIS_NAMES[letters[2]] - AXIS_NAMES[letters[1]]]
+            partner = np.eye(3)[3 - AXIS_INDEX[letters[2]] - AXIS_INDEX[letters[1]]]
         rings.append(Ring(n, letters[k], frame.copy(), frame @ own, frame @ parts.cross3(own, partner),
                           RING_RADII[k]))
     return rings
@@ -244,7 +244,7 @@ def build_scene(state, t):
         items += parts.local_axes(R, display.background, True, display.ui_scale)
     parent_radius = None
     for ring in rings:
-        color = parts.AXIS_COLORS[AXIS_NAMES[ring.axis_letter]]
+        color = parts.AXIS_COLORS[AXIS_INDEX[ring.axis_letter]]
         items.append(sd.MeshItem("torus", _ring_model(ring), color, mesh_args=(TUBE_RADIUS / ring.radius,)))
         # Hinge pins: along the ring's axis, out to its parent (the outer ring: to a fixed stand).
         reach = parent_radius if parent_radius else ring.radius + PIN_LENGTH
@@ -270,7 +270,7 @@ def build_scene(state, t):
                                          mesh_args=(0.5 * TUBE_RADIUS / (ring.radius + offset),)))
     if settings.show_rate_axes:  # J's columns, out past the rig, seen through the cubes
         for n in range(3):
-            color = parts.AXIS_COLORS[AXIS_NAMES[euler.order[n]]]
+            color = parts.AXIS_COLORS[AXIS_INDEX[euler.order[n]]]
             items += parts.arrow(parts.frame_along(gauge.J[:, n]), RATE_AXIS_LENGTHS[n], 0.016, color, unlit=0.4,
                                  xray=True)
     # The weakest direction, always: at the lock it is the lost one, away from it the hardest to turn about.

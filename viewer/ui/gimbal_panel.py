@@ -14,7 +14,7 @@ from .style import GRAY, GREEN, ORANGE, RED, wrapped
 def plot_colours(order):
     """Each angle's line in the colour of the axis it turns about (as its ring); a proper Euler
     order's third angle, about the first angle's axis again, in a lighter shade of it."""
-    colours = [parts.AXIS_COLORS[gimbal.AXIS_NAMES[letter]] for letter in order]
+    colours = [parts.AXIS_COLORS[gimbal.AXIS_INDEX[letter]] for letter in order]
     if order[0] == order[2]:
         colours[2] = tuple(0.55 * c + 0.45 for c in colours[2])
     return colours
