@@ -145,7 +145,7 @@ LESSON_GOLDENS = {
     "lesson_14_exercise_euler_angles": ("lessons/14_exercise_euler_angles.py", 1),
 }
 
-# The steps that lessons 01-07 gained for the lecture items they lacked (issue 22): a golden each.
+# The steps that lessons 01-10 gained for the lecture items they lacked (issue 22): a golden each.
 LESSON_GOLDENS.update({
     "lesson_01_the_same_turn_in_the_world": ("lessons/01_orientation_vs_rotation.py", 3),
     "lesson_01_degrees_of_freedom_moving": ("lessons/01_orientation_vs_rotation.py", 5),
@@ -158,10 +158,7 @@ LESSON_GOLDENS.update({
     "lesson_07_complex_numbers": ("lessons/07_quaternions.py", 0),
     "lesson_07_i_j_k": ("lessons/07_quaternions.py", 1),
     "lesson_07_ij_against_ji": ("lessons/07_quaternions.py", 6),
-})
-
-# ... and lessons 08-10 (and lesson 09's polynomial beside the spline).
-LESSON_GOLDENS.update({
+    # ... and lessons 08-10 (and lesson 09's polynomial beside the spline)
     "lesson_08_how_many_numbers": ("lessons/08_conversions.py", 5),
     "lesson_08_drift_after_many_products": ("lessons/08_conversions.py", 6),
     "lesson_08_one_to_one_or_two_to_one": ("lessons/08_conversions.py", 7),

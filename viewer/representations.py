@@ -100,9 +100,11 @@ def euler_near(R, previous_deg, order, intrinsic):
     return _euler_near(rot.check_rotation_matrix(R), previous_deg, order, intrinsic)
 
 
-def _euler_near(R, previous_deg, order, intrinsic):
-    """:func:`euler_near` of a matrix already checked to be a rotation."""
-    base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
+def _euler_near(R, previous_deg, order, intrinsic, base=None):
+    """:func:`euler_near` of a matrix already checked to be a rotation (``base``: its matrix_to_euler
+    angles in degrees, when the caller has them)."""
+    if base is None:
+        base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
     if previous_deg is None:
         return base
     previous = np.asarray(previous_deg, dtype=float)
@@ -137,8 +139,9 @@ def canonical_euler(R, previous_deg, order, intrinsic):
     return _canonical_euler(rot.check_rotation_matrix(R), previous_deg, order, intrinsic)
 
 
-def _canonical_euler(R, previous_deg, order, intrinsic):
-    base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
+def _canonical_euler(R, previous_deg, order, intrinsic, base=None):
+    if base is None:
+        base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
     if previous_deg is None or not rot.is_gimbal_locked(np.radians(base), order, atol=1e-9):
         return base
     kept = np.array(previous_deg, dtype=float)
@@ -155,9 +158,10 @@ def readout(R, order="ZYX", intrinsic=True, previous=None, unwrapped=False):
     """
     R = np.array(rot.check_rotation_matrix(R), dtype=float)  # checked once here, for all that follows
     same_convention = previous is not None and previous.order == order and previous.intrinsic == intrinsic
-    continuous = _euler_near(R, _previous_continuous(previous) if same_convention else None, order, intrinsic)
+    base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))  # once, for both triples
+    continuous = _euler_near(R, _previous_continuous(previous) if same_convention else None, order, intrinsic, base)
     euler = (continuous if unwrapped else
-             _canonical_euler(R, previous.euler_deg if same_convention else None, order, intrinsic))
+             _canonical_euler(R, previous.euler_deg if same_convention else None, order, intrinsic, base))
 
     quat = rot.matrix_to_quat(R)
     axis, angle = rot.quat_to_axis_angle(quat)  # from the quaternion: the matrix is not checked again
