@@ -50,7 +50,7 @@ def frame_times(frames, readback, mode):
     for i in range(frames + 20):
         state = _moving_state(mode, i)
         start = time.perf_counter()
-        scene.render(mode.build_scene(state, 0.0), target.framebuffer)
+        scene.render(mode.build_scene(state, mode.settings_of(state), 0.0), target.framebuffer)
         if readback:
             target.read_rgb()
         else:
@@ -70,7 +70,7 @@ def description_times(frames, mode):
     for i in range(frames):
         state = _moving_state(mode, i)
         start = time.perf_counter()
-        mode.build_scene(state, 0.0)
+        mode.build_scene(state, mode.settings_of(state), 0.0)
         times.append(time.perf_counter() - start)
     return times
 

@@ -4,6 +4,8 @@ import numpy as np
 
 from viewer import rotations as rot
 from viewer.state import ViewerState
+from viewer.modes.explore import ExploreSettings
+from viewer.modes.interpolate import InterpolateSettings
 
 
 def _state(R, **display):
@@ -58,7 +60,7 @@ def interpolate_state(preset, t=0.5, methods=None):
 
     state = ViewerState()
     state.mode = "interpolate"
-    settings = state.mode_settings["interpolate"]
+    settings = state.settings(InterpolateSettings)
     interpolate.apply_preset(settings, preset)
     settings.t = t
     for method in METHODS:
@@ -72,7 +74,7 @@ NAMED_STATES.update({f"interpolate_{name.replace('-', '_')}": (lambda name=name:
 
 
 def _without_rotation_axis(state):
-    state.mode_settings["explore"].show_rotation_axis = False  # its orange and purple would count as colours
+    state.settings(ExploreSettings).show_rotation_axis = False  # its orange and purple would count as colours
     return state
 
 

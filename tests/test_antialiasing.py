@@ -15,9 +15,11 @@ from viewer.antialiasing import ANTIALIASING_CHOICES, effective_policy, is_softw
 from viewer.render import OffscreenTarget
 from viewer.session import Session
 from viewer.settings import SettingsError
-from viewer.state import ViewerState, state_from_dict, state_to_dict
+from viewer.state import ViewerState
+from viewer.state_file import state_from_dict, state_to_dict
 from viewer.ui.host import PANEL_GAP_COLOR, SETTLE_SECONDS, WindowFrame
 from viewer.ui.panels import UIContext
+from viewer.modes.explore import ExploreSettings
 
 SIZE = (320, 200)
 
@@ -141,7 +143,7 @@ def test_the_same_state_gives_the_same_scene_description_and_any_change_a_new_on
     for change in (lambda s: setattr(s.camera, "azimuth_deg", s.camera.azimuth_deg + 1e-9),
                    lambda s: setattr(s.display, "background", "dark"),
                    lambda s: setattr(s.display, "ui_scale", 1.5),
-                   lambda s: s.mode_settings["explore"].__setattr__("show_rotation_axis", False),
+                   lambda s: s.settings(ExploreSettings).__setattr__("show_rotation_axis", False),
                    lambda s: setattr(s, "orientation", rot.euler_to_matrix([0.1, 0.2, 0.3], "ZYX"))):
         before = session.scene()
         change(session.state)

@@ -19,7 +19,8 @@ from hypothesis import strategies as st
 
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import cli, files
-from viewer.state import StateError, load_state
+from viewer.state import StateError
+from viewer.state_file import load_state
 
 POSIX = os.name == "posix"
 pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")  # no numpy warning may leak on any input

@@ -13,7 +13,7 @@ from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.modes import gimbal, parts
 from viewer.session import Session
-from viewer.state import load_state, resolve_state_path
+from viewer.state_file import load_state, resolve_state_path
 
 HALL = (1280, 800)
 MARGIN = 40  # pixels: a label anchored this close to the edge is (partly) cut off

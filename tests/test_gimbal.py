@@ -22,7 +22,9 @@ from viewer.modes import gimbal
 from viewer.modes import parts
 from viewer.modes.parts import world_cube_centers
 from viewer.session import Session, session_at
-from viewer.state import StateError, state_from_dict, state_to_dict
+from viewer.state import StateError
+from viewer.state_file import state_from_dict, state_to_dict
+from viewer.modes.gimbal import GimbalSettings
 
 angles_strategy = st.tuples(*[st.floats(-3.0, 3.0)] * 3).map(np.array)
 
@@ -185,7 +187,7 @@ def test_the_sweep_passes_by_the_lock_and_the_outer_angles_race_while_the_middle
     back inside its canonical range, while the outer two swing through about 180 deg, fastest at the pass."""
     session = _session(order, intrinsic, (30.0, 60.0 if order[0] != order[2] else 30.0, 20.0))
     gimbal.start(session, "sweep")
-    settings = session.state.mode_settings["gimbal"]
+    settings = session.state.settings(GimbalSettings)
     dt = 1 / 60
     readouts, distances = [], []
     for _ in range(int(settings.sweep_period_s / dt)):   # one period: through the pass and back
@@ -210,7 +212,7 @@ def test_turning_about_the_lost_direction_makes_the_euler_angles_jump():
     """Constant angular speed about the lost direction: the outer angles race near the lock."""
     session = _session(angles=(30.0, 88.0, 20.0))
     gimbal.start(session, "lost")
-    settings = session.state.mode_settings["gimbal"]
+    settings = session.state.settings(GimbalSettings)
     axis = np.array(settings.lost_axis)
     R0 = session.state.orientation.copy()
     steps = []
@@ -230,7 +232,7 @@ def test_turning_about_the_lost_direction_makes_the_euler_angles_jump():
 def test_build_up_turns_the_three_factors_one_after_another():
     session = _session(angles=(60.0, 30.0, -45.0))
     gimbal.start(session, "build")
-    settings = session.state.mode_settings["gimbal"]
+    settings = session.state.settings(GimbalSettings)
     step = settings.build_step_s
     for t, expected in ((0.5 * step, (30.0, 0.0, 0.0)), (1.5 * step, (60.0, 15.0, 0.0)),
                         (2.5 * step, (60.0, 30.0, -22.5)), (3.2 * step, (60.0, 30.0, -45.0))):
@@ -243,9 +245,9 @@ def test_build_up_turns_the_three_factors_one_after_another():
 
 def test_motions_are_saved_in_the_state_and_checked():
     state = _session().state
-    gimbal.play(state)
+    gimbal.play(state.settings(gimbal.GimbalSettings))
     again = state_from_dict(state_to_dict(state))
-    assert again.mode == "gimbal" and again.mode_settings["gimbal"].motion == "sweep"
+    assert again.mode == "gimbal" and again.settings(GimbalSettings).motion == "sweep"
     with pytest.raises(StateError, match="'gimbal.motion'"):
         state_from_dict({"version": 1, "gimbal": {"motion": "spin"}})
     with pytest.raises(ValueError, match="motion must be"):
@@ -265,7 +267,7 @@ def _state(order, angles, intrinsic=True):
 
 def _ring_only(state, k):
     """The scene with only ring k's torus (outer = 0), flat black on white."""
-    scene = gimbal.build_scene(state, 0.0)
+    scene = gimbal.build_scene(state, state.settings(gimbal.GimbalSettings), 0.0)
     radius = gimbal.RING_RADII[k]
     tori = [i for i in scene.views[0].items if isinstance(i, sd.MeshItem) and i.mesh == "torus"
             and abs(np.linalg.norm(i.model[:3, 0]) - radius) < 1e-9]
@@ -319,25 +321,26 @@ def test_at_the_lock_the_middle_ring_lies_in_the_outer_rings_plane_on_screen(dra
 
 def test_the_weakest_direction_always_shows_and_the_highlight_only_near_the_lock():
     def magenta_and_orange(state):
-        items = gimbal.build_scene(state, 0.0).views[0].items
+        items = gimbal.build_scene(state, state.settings(gimbal.GimbalSettings), 0.0).views[0].items
         colours = [i.color[:3] for i in items if isinstance(i, sd.MeshItem)]
         return (sum(c == gimbal.LOST_COLOR for c in colours), sum(c == gimbal.HIGHLIGHT for c in colours))
 
     # the weakest direction always (arrow: shaft + head); the rails near the lock only (2 rails x 2 rings)
     assert magenta_and_orange(_state("ZYX", (40.0, 30.0, 25.0))) == (2, 0)
     assert magenta_and_orange(_state("ZYX", (40.0, 85.0, 25.0))) == (2, 4)
-    labels = [i.text for i in gimbal.build_scene(_state("ZYX", (40.0, 90.0, 25.0)), 0.0).views[0].items
+    locked = _state("ZYX", (40.0, 90.0, 25.0))
+    labels = [i.text for i in gimbal.build_scene(locked, locked.settings(gimbal.GimbalSettings), 0.0).views[0].items
               if isinstance(i, sd.Label)]
     assert "lost direction" in labels and "yaw 40.0\N{DEGREE SIGN}" in labels and "pitch 90.0\N{DEGREE SIGN}" in labels
 
 
 def test_a_sweep_renders_differently_at_two_times_and_the_same_at_one(headless):
     state = _session().state
-    gimbal.play(state)
+    gimbal.play(state.settings(gimbal.GimbalSettings))
     a, b = (headless.render(state, (160, 120), time=t) for t in (0.5, 1.5))
     assert a.tobytes() != b.tobytes()
     assert headless.render(state, (160, 120), time=1.5).tobytes() == b.tobytes()
-    assert session_at(state, 1.5).state.mode_settings["gimbal"].motion_time == pytest.approx(1.5)
+    assert session_at(state, 1.5).state.settings(GimbalSettings).motion_time == pytest.approx(1.5)
 
 
 # --------------------------------------------------------------------------
@@ -358,10 +361,10 @@ def _colour_is(colour):
 
 def test_the_lost_direction_of_the_shipped_lock_state_reads_from_the_back_of_the_room(draw):
     """--state gimbal-lock: the magenta arrow reaches past the rig, seen broadside, with its label."""
-    from viewer.state import load_state, resolve_state_path
+    from viewer.state_file import load_state, resolve_state_path
 
     state = load_state(resolve_state_path("gimbal-lock"))
-    scene = gimbal.build_scene(state, 0.0)
+    scene = gimbal.build_scene(state, state.settings(gimbal.GimbalSettings), 0.0)
     arrow = _visible_pixels(draw, scene, _colour_is(gimbal.LOST_COLOR))
     assert arrow > 800, f"the lost direction shows {arrow} pixels at 640x480"
     # its tip and label are inside the frame, beyond the outer ring
@@ -379,8 +382,8 @@ def test_the_lost_direction_of_the_shipped_lock_state_reads_from_the_back_of_the
 def test_the_columns_of_j_show_past_the_cubes_when_asked_for(draw, angles):
     session = _session(angles=angles)
     gimbal.show_all_cubes(session)
-    session.state.mode_settings["gimbal"].show_rate_axes = True
-    scene = gimbal.build_scene(session.state, 0.0)
+    session.state.settings(GimbalSettings).show_rate_axes = True
+    scene = gimbal.build_scene(session.state, session.state.settings(gimbal.GimbalSettings), 0.0)
     J = gimbal.meter(np.array(angles), "ZYX", True).J
     for n, letter in enumerate("ZYX"):
         colour = parts.AXIS_COLORS[gimbal.AXIS_INDEX[letter]]
@@ -395,7 +398,7 @@ def test_the_columns_of_j_show_past_the_cubes_when_asked_for(draw, angles):
 def test_the_gimbal_mode_draws_the_world_and_body_axes_with_their_labels_and_switches():
     state = _state("ZYX", (30.0, 40.0, 20.0))
     def labels(state):
-        return {i.text for i in gimbal.build_scene(state, 0.0).views[0].items if isinstance(i, sd.Label)}
+        return {i.text for i in gimbal.build_scene(state, state.settings(gimbal.GimbalSettings), 0.0).views[0].items if isinstance(i, sd.Label)}
     assert {"x", "y", "z", "x'", "y'", "z'"} <= labels(state)
     state.display.show_global_axes = False
     assert not {"x", "y", "z"} & labels(state) and {"x'", "y'", "z'"} <= labels(state)
@@ -439,7 +442,7 @@ def test_lesson_03_the_race_it_states_is_the_race_the_window_plays():
     """The step's line states the outer angles' top speed at the pass; the window's readout, frame by frame,
     shows the same race (and pitch stays short of 90)."""
     session, player, readouts = _lesson_step("the_lost_direction", t=2.5)
-    settings = session.state.mode_settings["gimbal"]
+    settings = session.state.settings(GimbalSettings)
     line = player.notes[0]
     stated = float(line.split("up to ")[1].split(" deg/s")[0])
     outer = np.unwrap(readouts[1:, [0, 2]], period=360.0, axis=0)
@@ -462,7 +465,7 @@ def test_lesson_03_the_sweep_swings_yaw_through_what_it_says_while_pitch_stays_b
 def test_motion_path_is_what_the_session_plays():
     session = _session(angles=(40.0, 70.0, 25.0))
     gimbal.start(session, "lost")
-    settings = session.state.mode_settings["gimbal"]
+    settings = session.state.settings(GimbalSettings)
     played = [np.array(session.sync.euler_deg)]
     for _ in range(150):
         session.advance(1 / 60)
@@ -477,12 +480,12 @@ def test_the_readme_gimbal_recipe_state_then_t_shows_the_race_it_describes():
     through about 180 deg at hundreds of degrees a second."""
     from types import SimpleNamespace
 
-    from viewer.state import load_state, resolve_state_path
+    from viewer.state_file import load_state, resolve_state_path
 
     session = Session(load_state(resolve_state_path("gimbal-lock")))
     (binding,) = [k for k in gimbal.KEYS if "T" in k.keys]
     binding.action(SimpleNamespace(session=session, state=session.state), "T", False)
-    settings = session.state.mode_settings["gimbal"]
+    settings = session.state.settings(GimbalSettings)
     assert settings.motion == "lost" and settings.lost_speed_deg_per_s == 20.0 and settings.pass_distance_deg == 4.0
     readouts, matrices = [], []
     for _ in range(int(2.5 * 60)):  # 25 deg before the pass to 25 deg after it

@@ -12,13 +12,15 @@ from viewer import interpolation as interp
 from viewer import rotations as rot
 from viewer.modes import interpolate
 from viewer.session import Session
-from viewer.state import StateError, state_from_dict
+from viewer.state import StateError
+from viewer.state_file import state_from_dict
+from viewer.modes.interpolate import InterpolateSettings
 
 
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
 def test_presets_set_the_two_ends(preset):
     state = interpolate_state(preset)
-    settings = state.mode_settings["interpolate"]
+    settings = state.settings(InterpolateSettings)
     R0, R1 = settings.ends()
     P0, P1, note, focus = interpolate.PRESETS[preset]
     np.testing.assert_allclose(R0, P0, atol=1e-12)
@@ -71,8 +73,8 @@ def test_the_rotation_vector_preset_takes_a_visibly_longer_path_than_the_turn():
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
 def test_the_numbers_in_the_captions_are_the_paths_measured(preset):
     state = interpolate_state(preset)
-    R0, R1 = state.mode_settings["interpolate"].ends()
-    labels = {v.label.split()[0]: v.label for v in interpolate.build_scene(state, 0.0).views}
+    R0, R1 = state.settings(InterpolateSettings).ends()
+    labels = {v.label.split()[0]: v.label for v in interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views}
     for method in ("euler_lerp", "rotvec_lerp"):
         ratio, _, _ = _measured(method, R0, R1)
         assert labels[method] == f"{method}   path {ratio:.2f}x"
@@ -86,11 +88,11 @@ def test_each_view_is_at_least_400_px_wide_beside_the_panels_at_1600x1000():
     for preset in ("identity-to-x90", None):  # a big view and its column; the grid of equal views
         state = interpolate_state(preset or "identity-to-x90")
         if preset is None:
-            state.mode_settings["interpolate"].focus = ""
+            state.settings(InterpolateSettings).focus = ""
         ui = UIContext(session=Session(state))
         _, _, width, height = scene_viewport(ui, (1600, 1000), (1600, 1000))
         assert width < 1600 - 300                           # the panels take their part of the window
-        views = interpolate.build_scene(state, 0.0).views
+        views = interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views
         assert len(views) == 6
         widths = [v.pixel_rect(width, height)[2] for v in views]
         assert min(widths) >= 400, widths
@@ -98,17 +100,17 @@ def test_each_view_is_at_least_400_px_wide_beside_the_panels_at_1600x1000():
 
 def test_the_lectures_matrix_example_is_what_the_lab_draws_at_t_half():
     state = interpolate_state("identity-to-x90")
-    R0, R1 = state.mode_settings["interpolate"].ends()
+    R0, R1 = state.settings(InterpolateSettings).ends()
     np.testing.assert_allclose(interp.interpolate("matrix_lerp", R0, R1, 0.5),
                                [[1, 0, 0], [0, 0.5, -0.5], [0, 0.5, 0.5]], atol=1e-15)
-    caption = [v.label for v in interpolate.build_scene(state, 0.0).views if v.label.startswith("matrix_lerp")]
+    caption = [v.label for v in interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views if v.label.startswith("matrix_lerp")]
     assert caption == ["matrix_lerp   det 0.50"]
 
 
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
 def test_the_charted_values_are_what_viewer_interpolation_computes(preset):
     state = interpolate_state(preset)
-    R0, R1 = state.mode_settings["interpolate"].ends()
+    R0, R1 = state.settings(InterpolateSettings).ends()
     data = interpolate.session_curves(state)
     t = np.linspace(0, 1, interpolate.SAMPLES)
     for method in interp.METHODS:
@@ -129,7 +131,7 @@ def test_the_charted_values_are_what_viewer_interpolation_computes(preset):
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
 def test_slerps_trail_lies_on_a_circle_about_its_axis(preset):
     state = interpolate_state(preset)
-    R0, R1 = state.mode_settings["interpolate"].ends()
+    R0, R1 = state.settings(InterpolateSettings).ends()
     trail = interpolate.session_curves(state)["slerp"]["trail"]
     axis, _ = rot.matrix_to_axis_angle(R0.T @ R1)
     world_axis = R0 @ axis
@@ -143,7 +145,7 @@ def test_slerps_trail_lies_on_a_circle_about_its_axis(preset):
 
 def test_each_shown_method_has_a_labelled_view_and_its_trail():
     state = interpolate_state("near-gimbal-lock", methods=("slerp", "euler_lerp", "matrix_lerp"))
-    scene = interpolate.build_scene(state, 0.0)
+    scene = interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0)
     assert [v.label.split()[0] for v in scene.views] == ["slerp", "matrix_lerp", "euler_lerp"]
     assert len({v.viewport for v in scene.views}) == 3
     big = max(scene.views, key=lambda v: v.viewport[2] * v.viewport[3])
@@ -155,7 +157,7 @@ def test_each_shown_method_has_a_labelled_view_and_its_trail():
 
 def test_t_moves_at_the_set_speed_and_loops_or_stops():
     session = Session(interpolate_state("identity-to-x90"))
-    settings = session.state.mode_settings["interpolate"]
+    settings = session.state.settings(InterpolateSettings)
     settings.t, settings.playing, settings.speed_per_s = 0.9, True, 0.5
     session.advance(0.1)
     assert settings.t == pytest.approx(0.95)
@@ -172,7 +174,7 @@ def test_the_ends_are_edited_through_the_same_sync_model():
     from viewer.sync import OrientationSync
 
     state = interpolate_state("identity-to-x90")
-    settings = state.mode_settings["interpolate"]
+    settings = state.settings(InterpolateSettings)
     end = _End(settings, "end_wxyz", state.euler)
     sync = OrientationSync(end)
     np.testing.assert_allclose(sync.euler_deg, [0, 0, 90], atol=1e-12)
@@ -225,11 +227,11 @@ def test_matrix_lerp_shrinks_the_cubes_by_what_its_determinant_says(headless):
 
 def test_a_matrix_lerp_through_a_singular_matrix_renders(draw):
     state = interpolate_state("identity-to-x90", methods=("matrix_lerp",))
-    settings = state.mode_settings["interpolate"]
+    settings = state.settings(InterpolateSettings)
     settings.end_wxyz = tuple(rot.matrix_to_quat(rot.axis_angle_to_matrix([1, 1, 0], np.pi)))
     R0, R1 = settings.ends()
     assert abs(np.linalg.det(interp.interpolate("matrix_lerp", R0, R1, 0.5))) < 1e-12
-    image = draw(interpolate.build_scene(state, 0.0), (160, 120))
+    image = draw(interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0), (160, 120))
     assert image.std() > 1.0  # something is drawn, and no GL error (checked by the fixture)
 
 
@@ -281,7 +283,7 @@ def test_a_convention_changed_anywhere_re_expresses_both_ends():
 
     ui = UIContext(session=Session(interpolate_state("near-gimbal-lock")))
     ends = _ends(ui)
-    R0, R1 = ui.state.mode_settings["interpolate"].ends()
+    R0, R1 = ui.state.settings(InterpolateSettings).ends()
     ui.sync.set_convention(order="XYZ")             # changed in another panel
     follow_convention(ui, ends)
     for name, R in (("start", R0), ("end", R1)):
@@ -300,9 +302,9 @@ def test_a_convention_changed_anywhere_re_expresses_both_ends():
 
 def test_play_starts_again_from_zero_when_it_stopped_at_the_end():
     state = interpolate_state("identity-to-x90", t=1.0)
-    settings = state.mode_settings["interpolate"]
+    settings = state.settings(InterpolateSettings)
     settings.loop = False
-    interpolate.play(state)
+    interpolate.play(state.settings(interpolate.InterpolateSettings))
     assert settings.playing and settings.t == 0.0
 
 
@@ -323,7 +325,7 @@ def _lesson_09_step(name):
     player.begin(session, index, camera="step")
     session.advance(player.steps[index].snapshot)
     assert player.error is None, player.error
-    return session, session.state.mode_settings["interpolate"]
+    return session, session.state.settings(InterpolateSettings)
 
 
 def test_lesson_09s_detour_step_detours_and_says_by_how_much():
@@ -402,7 +404,7 @@ def test_every_views_caption_fits_in_its_view_beside_the_panels(preset, window, 
     state = interpolate_state(preset)
     state.display.ui_scale = ui_scale
     _, _, width, height = scene_viewport(UIContext(session=Session(state)), window, window)
-    for view in interpolate.build_scene(state, 0.0).views:
+    for view in interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views:
         text_width = word_width(view.label, max(int(round(view.label_size)), 6))
         assert view.label_size >= 12.0 * ui_scale                     # readable: it grows with the UI scale
         assert text_width + 2 * 8 <= view.pixel_rect(width, height)[2], (view.label, view.label_size)

@@ -53,7 +53,8 @@ def test_v_shows_along_its_whole_length_through_the_cubes(name, headless):
     R = ORIENTATIONS[name]
     u, theta = rot.matrix_to_axis_angle(R)
     assert theta < CUBES_REACH  # the case in point: v ends inside the cubes
-    scene = explore.build_scene(hall_state(R), 0.0)
+    hall = hall_state(R)
+    scene = explore.build_scene(hall, hall.settings(explore.ExploreSettings), 0.0)
     mask = visible_mask(headless, scene, coloured(parts.ROTATION_VECTOR_COLOR), HALL)
     tail, tip = pixels([np.zeros(3), theta * u], scene.views[0].camera, HALL)
     length = float(np.linalg.norm(tip - tail))
@@ -65,7 +66,8 @@ def test_v_shows_along_its_whole_length_through_the_cubes(name, headless):
 @pytest.mark.parametrize("name", sorted(ORIENTATIONS))
 def test_the_arc_spans_its_chord_in_the_default_picture(name, headless):
     R = ORIENTATIONS[name]
-    scene = explore.build_scene(hall_state(R), 0.0)
+    hall = hall_state(R)
+    scene = explore.build_scene(hall, hall.settings(explore.ExploreSettings), 0.0)
     mask = visible_mask(headless, scene, is_arc, HALL)
     ys, xs = np.nonzero(mask)
     extent = float(np.hypot(np.ptp(xs), np.ptp(ys)))

@@ -1,5 +1,6 @@
 """The layers, checked by reading every module's imports (design: data flows one way).
 
+* the import graph of viewer/ has no circle, and no import runs up a floor (:data:`FLOORS`);
 * viewer.rotations imports numpy only (tests/test_rotations_imports.py checks it at run time too);
 * the scene description and viewer/modes/ import neither moderngl, imgui nor glfw (nor OpenGL);
 * viewer/render/ imports neither the state, the session, the modes, the UI nor glfw;
@@ -46,6 +47,35 @@ def imports(path):
     return found
 
 
+def edges(path, known):
+    """The viewer modules ``path`` imports (anywhere in it), as an import graph counts them.
+
+    ``from pkg import sub`` imports the module ``pkg.sub`` when there is one (else ``pkg``, for a
+    name defined there); that Python runs ``pkg/__init__`` first is not an edge of its own, as in
+    import-linter's graphs.
+    """
+    package = module_name(path) if path.name == "__init__.py" else module_name(path).rsplit(".", 1)[0]
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            found |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[:len(base) - node.level + 1]
+                prefix = ".".join(base + ([node.module] if node.module else []))
+            else:
+                prefix = node.module
+            for alias in node.names:
+                found.add(f"{prefix}.{alias.name}" if f"{prefix}.{alias.name}" in known else prefix)
+    return {name for name in found if name in known} - {module_name(path)}
+
+
+def import_graph():
+    known = {module_name(p) for p in MODULES}
+    return {module_name(p): edges(p, known) for p in MODULES}
+
+
 def top_levels(names):
     return {name.split(".")[0] for name in names}
 
@@ -62,6 +92,97 @@ def test_the_import_reader_sees_relative_and_nested_imports():
     assert "viewer.modes.explore" in table["viewer.modes"]
 
 
+def circles(graph):
+    """The strongly connected components of more than one module (Tarjan), each sorted."""
+    index, low, stack, on_stack, found = {}, {}, [], set(), []
+
+    def visit(v):
+        index[v] = low[v] = len(index)
+        stack.append(v)
+        on_stack.add(v)
+        for w in sorted(graph[v]):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on_stack:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            component = []
+            while True:
+                w = stack.pop()
+                on_stack.discard(w)
+                component.append(w)
+                if w == v:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return found
+
+
+#: The floors, bottom first: a module imports only from its own floor or the floors below.
+#: (Prefixes: "viewer.render." is every module of that package.)
+FLOORS = (
+    ("base", ("viewer", "viewer.rotations", "viewer.rotations.", "viewer.messages", "viewer.files", "viewer.gl_platform",
+              "viewer.settings")),
+    ("model", ("viewer.camera", "viewer.scene", "viewer.representations", "viewer.interpolation",
+               "viewer.conventions", "viewer.antialiasing", "viewer.state", "viewer.sync", "viewer.orbit",
+               "viewer.keys", "viewer.typeset", "viewer.selfcheck")),
+    ("drawing: the renderer, the modes' scenes", ("viewer.render", "viewer.render.", "viewer.modes.")),
+    ("panel sections", ("viewer.ui", "viewer.ui.")),
+    ("registry and state file", ("viewer.modes", "viewer.state_file")),
+    ("session", ("viewer.session",)),
+    ("the panel column and its host", ("viewer.ui.panels", "viewer.ui.host")),
+    ("lessons", ("viewer.lesson", "viewer.lesson_player", "viewer.exercises")),
+    ("headless", ("viewer.headless",)),
+    ("hosts", ("viewer.app", "viewer.cli", "viewer.commands", "viewer.commands.", "viewer.__main__",
+               "viewer.lesson_export")),
+)
+
+
+def floor_of(module):
+    """The floor of ``module``: its most specific entry in :data:`FLOORS` (exact name, else longest prefix)."""
+    best = None
+    for number, (_, names) in enumerate(FLOORS):
+        for name in names:
+            if module == name or (name.endswith(".") and module.startswith(name)):
+                length = len(name) + (1000 if module == name else 0)
+                if best is None or length > best[0]:
+                    best = (length, number)
+    assert best is not None, f"{module} has no floor in FLOORS: add it"
+    return best[1]
+
+
+def test_the_import_graph_has_no_circle():
+    assert circles(import_graph()) == []
+    assert circles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]  # the search sees one
+
+
+def test_no_import_runs_up_a_floor():
+    upward = [f"{module} ({FLOORS[floor_of(module)][0]}) imports {name} ({FLOORS[floor_of(name)][0]})"
+              for module, names in sorted(import_graph().items()) for name in sorted(names)
+              if floor_of(name) > floor_of(module)]
+    assert upward == []
+
+
+def test_the_graph_reader_counts_submodules_not_their_package():
+    graph = import_graph()
+    assert "viewer.modes.parts" in graph["viewer.modes.explore"]      # from . import parts
+    assert "viewer.modes" not in graph["viewer.modes.explore"]
+    assert "viewer.render.renderer" in graph["viewer.render"]         # from .renderer import SceneRenderer
+    assert "viewer.render" not in graph["viewer.render.renderer"]     # from . import meshes
+    assert floor_of("viewer.ui.panels") > floor_of("viewer.session") > floor_of("viewer.modes") > floor_of("viewer.ui.gimbal_panel")
+
+
+def test_the_state_knows_no_mode():
+    """The data (viewer.state) is below the registry; the state file (viewer.state_file) reads the modes' sections."""
+    assert not {n for n in by_module()["viewer.state"] if n.startswith("viewer.modes")}
+    assert "viewer.modes" in import_graph()["viewer.state_file"]
+
+
 def test_rotations_imports_numpy_and_the_standard_library_only():
     names = top_levels(by_module()["viewer.rotations"])
     assert names - set(sys.stdlib_module_names) == {"numpy"}
@@ -69,7 +190,8 @@ def test_rotations_imports_numpy_and_the_standard_library_only():
 
 @pytest.mark.parametrize("module", ["viewer.scene", "viewer.settings", "viewer.keys", "viewer.session", "viewer.interpolation",
                                     "viewer.state", "viewer.sync", "viewer.representations", "viewer.camera",
-                                    "viewer.orbit"] + [module_name(p) for p in (PACKAGE / "modes").glob("*.py")])
+                                    "viewer.orbit"] + [module_name(p) for p in (PACKAGE / "modes").glob("*.py")
+                                                       if p.name != "__init__.py"])
 def test_the_description_modes_and_model_import_no_gl_and_no_gui(module):
     names = by_module()[module]
     assert not top_levels(names) & GL_GUI, f"{module} imports {sorted(top_levels(names) & GL_GUI)}"
@@ -108,7 +230,9 @@ def test_only_the_app_imports_glfw_and_only_headless_makes_an_egl_context():
 
 def test_importing_the_model_loads_no_gl_and_no_gui_module():
     """The transitive check: what these modules import, and what those import, at run time."""
-    code = ("import json, sys; import viewer.session, viewer.modes, viewer.scene, viewer.keys; "
+    code = ("import json, sys; import viewer.session, viewer.modes, viewer.scene, viewer.keys, viewer.state_file; "
+            "[viewer.session.Session(viewer.state_file.state_from_dict({'version': 1, 'mode': m})).scene() "
+            " for m in viewer.modes.names()]; "  # every mode's scene: the registry's panels stay unloaded
             "print(json.dumps(sorted(sys.modules)))")
     proc = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, env=viewer_env(),
                           capture_output=True, text=True, timeout=120)
@@ -130,3 +254,24 @@ def test_no_mode_branches_outside_the_registry():
                    "match state.mode:"):
         assert pattern.search(branch), branch  # the pattern sees each kind of branch
     assert not pattern.search("for mode in modes.REGISTRY.values():")
+
+
+def test_no_mode_is_named_by_a_string_outside_the_registry():
+    """Code outside viewer/modes/ reaches a mode's settings through its dataclass, never by its name.
+
+    (Docstrings may name modes: they are the documentation.)"""
+    from viewer import modes
+
+    names = set(modes.names())
+    offenders = []
+    for path in MODULES:
+        if path.parent.name == "modes":
+            continue
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        docstrings = {id(node.body[0].value) for node in ast.walk(tree)
+                      if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
+                      and node.body and isinstance(node.body[0], ast.Expr)
+                      and isinstance(node.body[0].value, ast.Constant)}
+        offenders += [f"{path.relative_to(REPO_ROOT)}:{node.lineno}: {node.value!r}" for node in ast.walk(tree)
+                      if isinstance(node, ast.Constant) and node.value in names and id(node) not in docstrings]
+    assert offenders == []

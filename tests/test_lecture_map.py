@@ -8,7 +8,7 @@ import pytest
 from subprocess_env import REPO_ROOT
 from viewer.lesson_player import load_lesson
 from viewer.modes.interpolate import PRESETS
-from viewer.state import example_names
+from viewer.state_file import example_names
 
 MAP = REPO_ROOT / "docs" / "lecture-map.md"
 LECTURE = REPO_ROOT.parent / "shared" / "lecture" / "09-orientation-rotation.txt"

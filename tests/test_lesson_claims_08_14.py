@@ -17,6 +17,7 @@ from viewer import exercises
 from viewer import interpolation
 from viewer import rotations as rot
 from viewer import scene as sd
+from viewer.modes.interpolate import InterpolateSettings
 
 
 
@@ -158,7 +159,7 @@ def test_the_polynomial_goes_through_the_table_and_bends_away_outside_it():
 
 def test_matrix_lerp_and_quaternion_lerp_leave_the_rotations_at_the_snapshot():
     session, player, step = shown("09", "lerp_every_representation")
-    assert session.state.mode_settings["interpolate"].t == pytest.approx(0.5)
+    assert session.state.settings(InterpolateSettings).t == pytest.approx(0.5)
     det, norm = numbers(player.notes[0])[:2]
     assert det == pytest.approx(0.5) and norm < 1.0
 

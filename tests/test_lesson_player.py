@@ -17,6 +17,7 @@ from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.lesson import Lesson, Stage
 from viewer.lesson_player import LessonError, LessonPlayer, load_lesson
+from viewer.modes.interpolate import InterpolateSettings
 from viewer.session import Session
 from viewer.state import ViewerState
 from viewer.ui.panels import UIContext
@@ -113,7 +114,7 @@ def test_the_stage_sets_the_state_in_the_panels_units():
     np.testing.assert_allclose(state.orientation @ [1, 0, 0], [0, 1, 0], atol=1e-12)
     assert state.euler.angles_deg is None  # the panels re-derive them
     s.mode("interpolate", t=0.25, euler_lerp=False)
-    assert state.mode == "interpolate" and state.mode_settings["interpolate"].t == 0.25
+    assert state.mode == "interpolate" and state.settings(InterpolateSettings).t == 0.25
     with pytest.raises(ValueError, match="interpolate.t"):
         s.mode("interpolate", t=2.0)  # the state file's own check and message
     with pytest.raises(ValueError, match="unknown field 'gimbal.colour'"):
@@ -165,7 +166,7 @@ def test_the_class_keeps_its_camera_unless_the_step_sets_one(lesson_file):
 def test_the_drawings_and_caption_join_the_modes_scene(lesson_file):
     session, _ = session_on(lesson_file, 0)
     scene = session.scene()
-    plain = session.mode.build_scene(session.state, 0.0)
+    plain = session.mode.build_scene(session.state, session.settings, 0.0)
     assert len(scene.views[0].items) == len(plain.views[0].items) + 4  # the four ghost cubes
     assert scene.caption.title == "1/3  First: a yaw"
     assert "flows onto one line" in scene.caption.text

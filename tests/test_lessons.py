@@ -18,6 +18,7 @@ from viewer import scene as sd
 from viewer.lesson_player import LessonPlayer, load_lesson
 from viewer.session import Session
 from viewer.state import ViewerState
+from viewer.modes.interpolate import InterpolateSettings
 
 LESSONS = sorted((REPO_ROOT / "lessons").glob("[0-9][0-9]_*.py"))
 SMALL = (160, 120)
@@ -133,7 +134,7 @@ def test_the_gimbal_lesson_locks_the_rig():
 
     session, _ = on_step(lesson_path("03"), 2)
     assert session.state.mode == "gimbal"
-    assert gimbal.status(session.state)["locked"]
+    assert gimbal.status(session.state, session.settings)["locked"]
 
 
 def test_the_flip_at_pi_jumps_to_the_opposite_side():
@@ -176,7 +177,7 @@ def test_the_spline_lesson_interpolates_the_lectures_table():
 
 def test_the_interpolation_steps_open_the_lab_between_the_right_ends():
     session, _ = on_step(lesson_path("09"), 4)
-    settings = session.state.mode_settings["interpolate"]
+    settings = session.state.settings(InterpolateSettings)
     assert session.state.mode == "interpolate" and settings.playing
     np.testing.assert_allclose(rot.quat_to_matrix(settings.end_wxyz), rot.rot_x(np.pi / 2), atol=1e-12)
 

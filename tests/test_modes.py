@@ -18,8 +18,9 @@ from viewer import scene as sd
 from viewer.modes import explore, parts
 from viewer.session import Session, session_at
 from viewer.settings import Boolean, Number, setting
-from viewer.state import (Camera, StateError, ViewerState, lecture_orientation, load_state, save_state,
-                          state_from_dict, state_to_dict)
+from viewer.state import Camera, StateError, ViewerState, lecture_orientation
+from viewer.state_file import load_state, save_state, state_from_dict, state_to_dict
+from viewer.modes.explore import ExploreSettings
 
 
 # --------------------------------------------------------------------------
@@ -32,23 +33,27 @@ class SpinSettings:
     turns_per_s: float = setting(0.25, Number(-10.0, 10.0))
 
 
-def spin_scene(state, t):
-    settings = state.mode_settings["spin"]
+def spin_scene(state, settings, t):
     angle = 2 * np.pi * settings.turns_per_s * t if settings.spinning else 0.0
     cube = sd.MeshItem("cube", parts.model_matrix(rot.rot_y(angle), scale=0.4), (0.5, 0.5, 0.5))
     return sd.Scene([sd.View(sd.ViewCamera.orbit(state.camera), [cube])])
 
 
 def _faster(ui, key, shift):
-    ui.state.mode_settings["spin"].turns_per_s *= 2
+    ui.state.settings(SpinSettings).turns_per_s *= 2
 
 
-def _start_spinning(state):
-    state.mode_settings["spin"].spinning = True
+def _start_spinning(settings):
+    settings.spinning = True
 
 
-SPIN = modes.Mode("spin", "Spin", "a test mode", spin_scene, panel="explore_panel", settings=SpinSettings,
-                  is_animating=lambda state: state.mode_settings["spin"].spinning, play=_start_spinning,
+def _explore_panel():
+    from viewer.ui.explore_panel import SECTIONS
+    return SECTIONS
+
+
+SPIN = modes.Mode("spin", "Spin", "a test mode", spin_scene, panel=_explore_panel, settings=SpinSettings,
+                  uses_time=True, is_animating=lambda settings: settings.spinning, play=_start_spinning,
                   keys=(keys.KeyBinding(("T",), "T", "spin faster", _faster),))
 
 
@@ -63,13 +68,12 @@ def with_spin(monkeypatch):
 # --------------------------------------------------------------------------
 
 def test_every_registered_mode_is_complete():
-    import importlib
-
     for name, mode in modes.REGISTRY.items():
         assert mode.name == name and mode.title and mode.summary
-        panel = importlib.import_module(f"viewer.ui.{mode.panel}")
-        assert panel.SECTIONS and all(callable(fn) for _, fn in panel.SECTIONS)
-        scene = mode.build_scene(ViewerState(), 0.0)
+        sections = mode.panel()
+        assert sections and all(callable(fn) for _, fn in sections)
+        state = ViewerState()
+        scene = mode.build_scene(state, mode.settings_of(state), 0.0)
         assert isinstance(scene, sd.Scene) and scene.views
         if mode.settings:
             for f in dataclasses.fields(mode.settings):
@@ -89,14 +93,14 @@ def test_unknown_modes_are_refused_with_the_list_of_modes():
 
 def test_a_registered_mode_gets_its_section_in_the_state_file(with_spin, tmp_path):
     state = ViewerState()
-    assert isinstance(state.mode_settings["spin"], SpinSettings)
+    assert isinstance(state.settings(SpinSettings), SpinSettings)
     state.mode = "spin"
-    state.mode_settings["spin"].turns_per_s = 1.5
+    state.settings(SpinSettings).turns_per_s = 1.5
     save_state(state, tmp_path / "s.json")
     data = json.loads((tmp_path / "s.json").read_text())
     assert data["mode"] == "spin" and data["spin"] == {"spinning": True, "turns_per_s": 1.5}
     again = load_state(tmp_path / "s.json")
-    assert again.mode == "spin" and again.mode_settings["spin"] == state.mode_settings["spin"]
+    assert again.mode == "spin" and again.settings(SpinSettings) == state.settings(SpinSettings)
     with pytest.raises(StateError, match="'spin.turns_per_s'"):
         state_from_dict({"version": 1, "spin": {"turns_per_s": 99}})
     with pytest.raises(StateError, match="'spin.colour'"):
@@ -105,16 +109,16 @@ def test_a_registered_mode_gets_its_section_in_the_state_file(with_spin, tmp_pat
 
 def test_the_explore_section_is_saved_and_checked(tmp_path):
     state = ViewerState()
-    state.mode_settings["explore"] = explore.ExploreSettings(playing=True, speed_deg_per_s=-30.0, angle_index=0)
+    state.mode_settings[ExploreSettings] = explore.ExploreSettings(playing=True, speed_deg_per_s=-30.0, angle_index=0)
     save_state(state, tmp_path / "e.json")
     loaded = load_state(tmp_path / "e.json")
-    assert loaded.mode_settings["explore"] == state.mode_settings["explore"]
+    assert loaded.settings(ExploreSettings) == state.settings(ExploreSettings)
     for bad, field in (({"playing": 1}, "playing"), ({"speed_deg_per_s": float("nan")}, "speed_deg_per_s"),
                        ({"angle_index": 3}, "angle_index"), ({"angle_index": 1.0}, "angle_index"),
                        ({"loop": True}, "loop")):
         with pytest.raises(StateError, match=f"'explore.{field}'"):
             state_from_dict({"version": 1, "explore": bad})
-    assert state_from_dict({"version": 1}).mode_settings["explore"] == explore.ExploreSettings()
+    assert state_from_dict({"version": 1}).settings(ExploreSettings) == explore.ExploreSettings()
 
 
 # --------------------------------------------------------------------------
@@ -123,7 +127,7 @@ def test_the_explore_section_is_saved_and_checked(tmp_path):
 
 def _playing_state(speed=40.0, index=2):
     state = ViewerState()
-    state.mode_settings["explore"] = explore.ExploreSettings(playing=True, speed_deg_per_s=speed, angle_index=index)
+    state.mode_settings[ExploreSettings] = explore.ExploreSettings(playing=True, speed_deg_per_s=speed, angle_index=index)
     return state
 
 
@@ -135,7 +139,7 @@ def test_explore_advance_moves_the_chosen_angle_by_speed_times_dt():
     np.testing.assert_allclose(session.state.orientation,
                                rot.euler_to_matrix(np.radians(before + [20.0, 0.0, 0.0]), "ZYX"), atol=1e-12)
     assert session.time == 0.5 and session.animating
-    session.state.mode_settings["explore"].playing = False
+    session.state.settings(ExploreSettings).playing = False
     session.advance(1.0)
     assert not session.animating and session.time == 1.5
     np.testing.assert_allclose(session.sync.euler_deg, before + [20.0, 0.0, 0.0], atol=1e-9)
@@ -193,9 +197,63 @@ def test_a_registered_mode_is_drawn_headless_with_its_own_clock(with_spin, headl
     assert pictures[0].tobytes() == pictures[3].tobytes()  # four seconds: one whole turn
     session = Session(state)
     assert session.mode is SPIN and session.animating
-    session.state.mode_settings["spin"].spinning = False
+    session.state.settings(SpinSettings).spinning = False
     session.play()
     assert session.animating
+
+
+def test_one_session_never_serves_a_timed_mode_stale(with_spin):
+    """The window's path: one session, advanced frame by frame, asked for its scene each frame."""
+    session = Session(ViewerState())
+    session.set_mode("spin")
+    first = session.scene()
+    assert session.scene() is first                 # no time passed: the same picture
+    session.advance(0.25)
+    moved = session.scene()
+    assert moved is not first                       # a quarter second later: a new one ...
+    turned = [item.model for item in moved.views[0].items]
+    assert not np.allclose(turned, [item.model for item in first.views[0].items])  # ... turned by 22.5 deg
+    session.state.settings(SpinSettings).spinning = False
+    assert not session.animating                     # its switch still stops the frames
+
+
+def test_a_mode_that_does_not_use_time_keeps_its_picture_while_the_clock_runs(with_spin, monkeypatch):
+    """The control: the same mode, declared timeless, is cached across advances (so the key does the work)."""
+    monkeypatch.setitem(modes.REGISTRY, "spin", dataclasses.replace(SPIN, uses_time=False))
+    session = Session(ViewerState())
+    session.set_mode("spin")
+    first = session.scene()
+    session.advance(0.25)
+    assert session.scene() is first
+
+
+def test_a_mode_is_handed_its_own_settings_object_and_the_clock(with_spin):
+    seen = []
+
+    def scene(state, settings, t):
+        seen.append((settings, t))
+        return spin_scene(state, settings, t)
+
+    session = Session(ViewerState())
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setitem(modes.REGISTRY, "spin", dataclasses.replace(SPIN, build_scene=scene))
+        session.set_mode("spin")
+        session.advance(0.5)
+        session.scene()
+    assert seen == [(session.state.settings(SpinSettings), 0.5)]
+    assert seen[0][0] is session.state.mode_settings[SpinSettings]
+
+
+def test_the_history_is_what_the_mode_declares():
+    """The gimbal mode keeps its Euler angles while a motion plays; a mode that declares none keeps nothing."""
+    session = Session(ViewerState())
+    session.state.settings(explore.ExploreSettings).playing = True
+    session.advance(0.1)
+    assert not session.history                       # explore declares no history
+    session.set_mode("gimbal")
+    session.play()
+    session.advance(0.1)
+    assert len(session.history) == 1 and session.history[0][1] == tuple(session.sync.euler_deg)
 
 
 # --------------------------------------------------------------------------
@@ -241,7 +299,7 @@ def test_keys_do_what_the_help_says():
     ui = _ui()
     state = ui.state
     keys.press(ui, "space")
-    assert state.mode_settings["explore"].playing
+    assert state.settings(ExploreSettings).playing
     R = state.orientation.copy()
     keys.press(ui, "1")                       # +15 about global x: R <- Rx R
     np.testing.assert_allclose(state.orientation, rot.rot_x(np.radians(15)) @ R, atol=1e-12)
@@ -311,7 +369,7 @@ def test_a_mode_key_works_only_in_its_mode(with_spin):
     assert keys.press(ui, "T") is False
     ui.session.set_mode("spin")
     assert keys.press(ui, "T") is True
-    assert ui.state.mode_settings["spin"].turns_per_s == 0.5
+    assert ui.state.settings(SpinSettings).turns_per_s == 0.5
 
 
 def test_state_dict_round_trip_keeps_every_section():

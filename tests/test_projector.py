@@ -17,6 +17,7 @@ from viewer.modes import parts
 from viewer.session import Session
 from viewer.state import Camera, ViewerState
 from viewer.ui.panels import UIContext
+from viewer.modes.explore import ExploreSettings
 
 CORNERS = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
 
@@ -32,7 +33,7 @@ def test_every_cube_shows_in_the_default_view(render, euler):
     """From the default camera all four cubes have pixels of their own colour, axes and labels drawn too."""
     state = ViewerState()
     state.orientation = rot.euler_to_matrix(np.radians(euler), "ZYX")
-    state.mode_settings["explore"].show_rotation_axis = False  # its orange would count as red
+    state.settings(ExploreSettings).show_rotation_axis = False  # its orange would count as red
     image = render(state, (480, 360))
     V, P = cam.view_projection(state.camera, 480 / 360)
     for name, corners in cube_corners(state.orientation).items():
@@ -101,7 +102,7 @@ def test_the_cubes_and_axis_tips_lie_inside_the_scene_viewport_beside_the_panel(
 def test_at_ui_scale_2_in_1280x800_the_cubes_show_right_of_the_panel(headless):
     state = ViewerState()
     state.display.ui_scale = 2.0
-    state.mode_settings["explore"].show_rotation_axis = False
+    state.settings(ExploreSettings).show_rotation_axis = False
     image = headless.render(state, (1280, 800), panels=True)
     panel = UIContext(session=Session(state)).panel_width(1280)
     V, P = cam.view_projection(state.camera, (1280 - panel) / 800)

@@ -24,7 +24,7 @@ R = rot.euler_to_matrix(np.radians([30.0, 30.0, 40.0]), "ZYX")
 
 def lesson_scene(state, stage):
     """The explore mode's picture of ``state`` with the stage's drawings, as the lesson player adds them."""
-    scene = explore.build_scene(state, 0.0)
+    scene = explore.build_scene(state, state.settings(explore.ExploreSettings), 0.0)
     view = scene.views[0]
     view.items = [*view.items, *stage.drawings]
     if stage.panes:
@@ -90,7 +90,7 @@ def test_a_right_answer_to_exercise_11_gives_the_references_picture(tmp_path, he
     assert player.error is None and player.notes[-1] == "yours: right"
     scene = session.scene()
     assert len(scene.views) == 2
-    mode_items = {id(item) for item in explore.build_scene(session.state, 0.0).views[0].items}
+    mode_items = {id(item) for item in explore.build_scene(session.state, session.state.settings(explore.ExploreSettings), 0.0).views[0].items}
     drawings = {id(item) for view in scene.views for item in view.items if id(item) not in mode_items}
     # The masks, not the colours: yours is orange, the reference gray (so a few anti-aliased edge
     # pixels, blended with the background, may pass the threshold in one and not the other).

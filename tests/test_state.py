@@ -15,8 +15,10 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from rotation_helpers import elementary
-from viewer.state import (STATE_FORMAT, STATE_VERSION, Camera, Display, EulerSettings, StateError,
-                          ViewerState, load_state, save_state, state_from_dict, state_to_dict)
+from viewer import modes
+from viewer.state import Camera, Display, EulerSettings, StateError, ViewerState
+from viewer.state_file import STATE_FORMAT, STATE_VERSION, load_state, save_state, state_from_dict, state_to_dict
+from viewer.modes.explore import ExploreSettings
 
 
 def rz(deg):
@@ -45,7 +47,7 @@ def assert_states_equal(a, b):
     assert a.camera == b.camera
     assert a.display == b.display
     assert a.euler == b.euler
-    assert a.mode == b.mode
+    assert modes.of(a) is modes.of(b)  # a state that names no mode is in the default one
 
 
 def odd_state():
@@ -80,7 +82,7 @@ def test_default_camera_display_and_euler():
             s.display.show_cubes) == (True, True, True, True)
     assert s.display.background == "light"
     assert s.euler == EulerSettings(order="ZYX", intrinsic=True)
-    assert s.mode == "explore"
+    assert s.mode is None and modes.of(s).name == "explore"  # no mode named: the registry's default
 
 
 def test_every_section_is_optional_on_load():
@@ -396,7 +398,7 @@ def test_failed_save_keeps_the_old_file(tmp_path):
 # --------------------------------------------------------------------------
 
 def test_every_shipped_example_loads_and_shows_its_lecture_situation():
-    from viewer.state import EXAMPLES_DIR, example_names, resolve_state_path
+    from viewer.state_file import EXAMPLES_DIR, example_names, resolve_state_path
     from viewer import rotations as rot
 
     names = example_names()
@@ -412,7 +414,7 @@ def test_every_shipped_example_loads_and_shows_its_lecture_situation():
                                atol=1e-12)
     _, angle = rot.matrix_to_axis_angle(states["half-turn"].orientation)
     assert angle == pytest.approx(np.pi, abs=1e-12)
-    assert states["practice"].mode_settings["explore"].playing
+    assert states["practice"].settings(ExploreSettings).playing
     assert states["slerp-vs-lerp"].mode == "interpolate"
     assert resolve_state_path(str(EXAMPLES_DIR / "practice.json")) == str(EXAMPLES_DIR / "practice.json")
     assert resolve_state_path("mine.json") == "mine.json"  # a new file the window will save to

@@ -153,7 +153,7 @@ def test_tab_hides_the_panels_and_the_wheel_over_them_never_zooms(xserver, tmp_p
 
 def test_esc_leaves_fullscreen_first_and_quits_only_when_pressed_twice(xserver, tmp_path):
     """Also: a shipped example opens by name, and ctrl+S saves a copy beside the class, not over it."""
-    from viewer.state import EXAMPLES_DIR
+    from viewer.state_file import EXAMPLES_DIR
 
     shipped = (EXAMPLES_DIR / "arbitrary-axis.json").read_bytes()
     with running_viewer(xserver, tmp_path, "--fullscreen", "--state", "arbitrary-axis") as viewer:

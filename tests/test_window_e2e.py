@@ -24,12 +24,13 @@ import pytest
 from PIL import Image
 
 import window_driver as wd
-from subprocess_env import viewer_env
+from subprocess_env import REPO_ROOT, viewer_env
 from viewer import orbit
 from viewer import rotations as rot
 from viewer.antialiasing import is_software_renderer
 from viewer.session import session_at
-from viewer.state import Camera, ViewerState, load_state, save_state, state_from_dict
+from viewer.state import Camera, ViewerState
+from viewer.state_file import load_state, save_state, state_from_dict
 from viewer.modes.explore import ExploreSettings
 
 ANGLE_TOL = 1e-3      # degrees: the View panel's sliders hand the camera back as float32
@@ -53,7 +54,7 @@ def state_file(path, euler_deg=None, cubes_only=True, camera=TEST_CAMERA):
         state.orientation = rot.euler_to_matrix(np.radians(euler_deg), "ZYX")
     if cubes_only:
         state.display.show_global_axes = state.display.show_local_axes = state.display.show_grid = False
-        state.mode_settings["explore"].show_rotation_axis = False
+        state.settings(ExploreSettings).show_rotation_axis = False
     if camera:
         for name, value in camera.items():
             setattr(state.camera, name, value)
@@ -622,4 +623,46 @@ def test_c_copies_the_orientation_as_scipy_code_that_rebuilds_it(xserver, tmp_pa
         assert ran.returncode == 0, ran.stderr
         printed = np.array([float(v) for v in ran.stdout.replace("[", " ").replace("]", " ").split()]).reshape(3, 3)
         np.testing.assert_allclose(printed, wd.orientation(status), atol=1e-6)
+        viewer.assert_clean_exit()
+
+
+# --------------------------------------------------------------------------
+# A mode that draws the clock is never shown stale (the registry's uses_time, through the real window)
+# --------------------------------------------------------------------------
+
+CLOCK_MODE = '''
+"""Registers a test mode at start-up: a red cube that turns a quarter turn a second (it draws the clock)."""
+import numpy as np
+
+from viewer import modes, rotations as rot, scene as sd
+from viewer.modes import parts
+
+
+def clock_scene(state, settings, t):
+    cube = sd.MeshItem("cube", parts.model_matrix(rot.rot_y(0.5 * np.pi * t), scale=0.9), (0.9, 0.15, 0.15))
+    return sd.Scene([sd.View(sd.ViewCamera.orbit(state.camera), [cube])])
+
+
+modes.REGISTRY["clock"] = modes.Mode("clock", "Clock", "a test mode that draws the clock", clock_scene,
+                                     panel=modes.REGISTRY["explore"].panel, uses_time=True)
+'''
+
+
+def test_a_mode_that_draws_the_clock_moves_in_the_window(xserver, tmp_path):
+    plugin = tmp_path / "plugin"
+    plugin.mkdir()
+    (plugin / "sitecustomize.py").write_text(CLOCK_MODE, encoding="utf-8")
+    env = {"PYTHONPATH": os.pathsep.join([str(plugin), str(REPO_ROOT)])}
+    with running_viewer(xserver, tmp_path, "--mode", "clock", "--size", "640x400", env=env) as viewer:
+        first = viewer.wait_frames(3)
+        assert first["state"]["mode"] == "clock", wd.Viewer.brief(first)
+        before = wd.scene_crop(viewer.capture(), first)
+        later = viewer.wait_until(lambda s: s["time"] > first["time"] + 0.5,
+                                  after=first["frame"], what="half a second of frames")
+        after = wd.scene_crop(viewer.capture(), later)
+        red = [wd.colour_mask(image, "red") for image in (before, after)]
+        assert min(m.sum() for m in red) > 500, "the red cube is not in the picture"
+        # Half a second is 45 degrees: about a fifth of the cube's pixels change (10,000 of 47,000 at 640x400;
+        # a stale scene changes only its anti-aliased edge, 160, when the "when still" path settles).
+        assert (red[0] ^ red[1]).sum() > 0.1 * red[0].sum(), "the cube did not turn: the scene was served stale"
         viewer.assert_clean_exit()

@@ -139,9 +139,9 @@ def xserver():
 
 
 @contextlib.contextmanager
-def running_viewer(x, cwd, *args):
+def running_viewer(x, cwd, *args, env=None):
     """A started, focused viewer; killed in the finally block whatever happens."""
-    viewer = Viewer(x, cwd, *args)
+    viewer = Viewer(x, cwd, *args, env=env)
     try:
         viewer.start()
         yield viewer
@@ -156,7 +156,7 @@ def running_viewer(x, cwd, *args):
 class Viewer:
     """``python -m viewer --status-file ...`` in ``cwd``, on the X server ``x``."""
 
-    def __init__(self, x, cwd, *args):
+    def __init__(self, x, cwd, *args, env=None):
         if x.reason:  # no X server: fail here, in the test (not as a fixture error, never a skip)
             pytest.fail(x.reason, pytrace=False)
         self.x = x
@@ -164,7 +164,7 @@ class Viewer:
         self.status_path = self.cwd / "status.json"
         self.stderr_path = self.cwd / "viewer-stderr.txt"
         self.stdout_path = self.cwd / "viewer-stdout.txt"
-        env = viewer_env(**x.env)
+        env = viewer_env(**x.env, **(env or {}))
         env.pop("WAYLAND_DISPLAY", None)
         command = [sys.executable, "-m", "viewer", *map(str, args), "--status-file", str(self.status_path)]
         with open(self.stdout_path, "wb") as out, open(self.stderr_path, "wb") as err:

@@ -18,7 +18,8 @@ from . import gl_platform, keys, orbit
 from .antialiasing import effective_policy
 from .files import write_atomically
 from .session import Session
-from .state import StateError, ViewerState, load_state, save_state, state_to_dict
+from .state import StateError, ViewerState
+from .state_file import load_state, save_state, state_to_dict
 
 log = logging.getLogger("viewer.app")
 
@@ -365,7 +366,7 @@ class ViewerWindow:
             "message": self.ui.message,
             "frame_error": self.ui.frame_error,
             "want_capture_mouse": bool(self.imgui.get_io().want_capture_mouse),
-            "mode_status": self.session.mode.status(self.state) if self.session.mode.status else {},
+            "mode_status": self.session.mode.status(self.state, self.session.settings) if self.session.mode.status else {},
         }
         player = self.session.lesson
         if player is not None:

@@ -89,3 +89,18 @@ def project_to_pixels(points, V, P, width, height):
     x = (ndc[..., 0] + 1.0) * 0.5 * width
     y = (1.0 - ndc[..., 1]) * 0.5 * height
     return np.stack([x, y], axis=-1)
+
+
+def project_to_frame_heights(points, V, fovy_deg):
+    """Where world points (..., 3) appear on screen, in units of the frame's height, (x right, y down).
+
+    A perspective camera with a vertical field of view ``fovy_deg`` scales both
+    screen axes alike, so distances measured this way are the same in a frame
+    of any size and any (landscape) aspect: pixels = this * the frame's height,
+    plus the frame's centre.  The modes place labels with it, knowing no frame.
+    """
+    points = np.asarray(points, dtype=np.float64)
+    homogeneous = np.concatenate([points, np.ones(points.shape[:-1] + (1,))], axis=-1)
+    eye_space = homogeneous @ np.asarray(V, dtype=np.float64).T
+    scale = 0.5 / np.tan(np.radians(fovy_deg) / 2.0) / -eye_space[..., 2:3]
+    return eye_space[..., :2] * scale * np.array([1.0, -1.0])

@@ -89,7 +89,8 @@ def _floats(values, option):
 
 
 def _state_from_args(args):
-    from .state import StateError, ViewerState, load_state, resolve_state_path, state_from_dict, state_to_dict
+    from .state import StateError, ViewerState
+    from .state_file import load_state, resolve_state_path, state_from_dict, state_to_dict
 
     state = load_state(resolve_state_path(args.state)) if args.state else ViewerState()
     for mode in modes.REGISTRY.values():  # a mode's own options (they choose that mode)
@@ -156,7 +157,7 @@ def _snapshot(args):
     import json
 
     from .headless import png_bytes
-    from .state import state_to_dict
+    from .state_file import state_to_dict
 
     renderer = _headless_renderer()
     try:
@@ -213,7 +214,8 @@ def _window(args, lesson_path=None, lesson_step=0):
     import logging
 
     from .app import WindowOptions, WindowUnavailable, run_window
-    from .state import EXAMPLES_DIR, StateError, ViewerState, load_state, resolve_state_path
+    from .state import StateError, ViewerState
+    from .state_file import EXAMPLES_DIR, load_state, resolve_state_path
 
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     logging.getLogger("viewer").setLevel(logging.INFO)
@@ -272,7 +274,7 @@ def _seconds(text):
 
 
 def _example_names():
-    from .state import example_names
+    from .state_file import example_names
 
     return example_names()
 

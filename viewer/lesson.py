@@ -51,6 +51,7 @@ from . import rotations as rot
 from . import scene as sd
 from .modes import get as get_mode
 from .modes import parts
+from .modes.explore import ExploreSettings
 from .settings import SettingsError, section_from_dict, section_to_dict
 from .state import Camera
 
@@ -200,16 +201,16 @@ class Stage:
         E.g. ``s.mode("gimbal", motion="sweep")`` or ``s.mode("interpolate", t=0.25, euler_lerp=False)``.
         """
         mode = get_mode(name)
-        self.state.mode = name
+        self.state.mode = mode.name
         if not settings:
             return
         if mode.settings is None:
             raise ValueError(f"the {name} mode has no settings, got {', '.join(settings)}")
-        data = section_to_dict(self.state.mode_settings[name])
+        data = section_to_dict(mode.settings_of(self.state))
         data.update({key: list(value) if isinstance(value, (tuple, np.ndarray)) else value
                      for key, value in settings.items()})
         try:
-            self.state.mode_settings[name] = section_from_dict(mode.settings, data, name)
+            self.state.mode_settings[mode.settings] = section_from_dict(mode.settings, data, mode.name)
         except SettingsError as exc:
             raise ValueError(str(exc)) from None
 
@@ -235,7 +236,7 @@ class Stage:
         vector (off in a lesson unless a step asks for it).
         """
         if rotation_axis is not None:
-            self.state.mode_settings["explore"].show_rotation_axis = bool(rotation_axis)
+            self.state.settings(ExploreSettings).show_rotation_axis = bool(rotation_axis)
         display = self.state.display
         for value, attribute in ((global_axes, "show_global_axes"), (local_axes, "show_local_axes"),
                                  (grid, "show_grid"), (cubes, "show_cubes")):

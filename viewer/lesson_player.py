@@ -20,6 +20,7 @@ import traceback
 
 from . import scene as sd
 from .lesson import Lesson, Stage
+from .modes.explore import ExploreSettings
 from .state import ViewerState
 
 CAPTION_SIZE = 1.0 / 30.0  # the caption's text height as a fraction of the frame's, at text size 1x
@@ -56,7 +57,7 @@ def step_state():
     """The state every step starts from: the default one, without the explore mode's drawing of the
     rotation axis (a step draws what it explains; ``s.show(rotation_axis=True)`` brings it back)."""
     state = ViewerState()
-    state.mode_settings["explore"].show_rotation_axis = False
+    state.settings(ExploreSettings).show_rotation_axis = False
     return state
 
 

@@ -22,9 +22,11 @@ HISTORY_LENGTH = 1200  # samples: 20 s at 60 frames a second
 class Session:
     def __init__(self, state=None):
         self.state = state if state is not None else ViewerState()
+        self.state.mode = modes.of(self.state).name  # a state that names no mode is in the default one
         self.sync = OrientationSync(self.state)
         self.time = 0.0  # seconds of animation since the session began
-        #: (time, Euler angles in degrees) after each advance while a motion plays, for plots
+        #: (time, the current mode's history sample) after each advance while it plays, for its plots:
+        #: the mode's ``history`` function says what it keeps (the gimbal mode: the Euler angles)
         self.history = deque(maxlen=HISTORY_LENGTH)
         #: objects a mode's panel keeps between frames and never saves (e.g. edit models); loading clears it
         self.mode_data = {}
@@ -35,7 +37,12 @@ class Session:
     @property
     def mode(self):
         """The current mode (a viewer.modes.Mode)."""
-        return modes.get(self.state.mode)
+        return modes.of(self.state)
+
+    @property
+    def settings(self):
+        """The current mode's settings object (None for a mode without settings)."""
+        return self.mode.settings_of(self.state)
 
     def set_mode(self, name):
         modes.get(name)  # ValueError for an unknown name, before anything changes
@@ -44,7 +51,7 @@ class Session:
     def next_mode(self):
         """Switch to the mode after the current one in the registry (the last wraps to the first)."""
         names = modes.names()
-        self.set_mode(names[(names.index(self.state.mode) + 1) % len(names)])
+        self.set_mode(names[(names.index(self.mode.name) + 1) % len(names)])
 
     @property
     def animating(self):
@@ -52,33 +59,39 @@ class Session:
         mode = self.mode
         if self.lesson is not None and self.lesson.animating:
             return True
-        return bool(mode.is_animating and mode.is_animating(self.state))
+        if mode.is_animating:
+            return bool(mode.is_animating(mode.settings_of(self.state)))
+        return mode.uses_time  # a picture of the clock, with no switch to stop it: every moment is new
 
     def advance(self, dt):
         """Let ``dt`` seconds pass: the clock and the current mode's animation move on."""
         if dt < 0:
             raise ValueError(f"time runs forwards only: dt = {dt}")
         self.time += dt
-        if self.mode.advance:
-            self.mode.advance(self, dt)
+        mode = self.mode
+        if mode.advance:
+            mode.advance(self, mode.settings_of(self.state), dt)
         if self.lesson is not None:
             self.lesson.advance(self, dt)
-        if self.animating:
-            self.history.append((self.time, tuple(float(a) for a in self.sync.euler_deg)))
+        mode = self.mode  # a lesson step may have changed it
+        if mode.history and self.animating:
+            self.history.append((self.time, mode.history(self)))
 
     def scene(self):
         """The scene description of this moment (a viewer.scene.Scene), with the lesson's drawings if any.
 
-        A mode's picture is a function of the state alone (``build_scene``'s t
-        is the session's clock, for modes that would want it; none of ours
-        does), so it is built again only when the state (or the lesson's
-        stage) changed since the last call.  Otherwise the very same object
-        comes back: the window takes that to mean the picture is still.
+        A mode's picture is a function of the state (``build_scene``'s t is
+        the session's clock), so it is built again only when the state (or the
+        lesson's stage) changed since the last call, or, for a mode that draws
+        the clock (``uses_time`` in its registry row), when the clock moved.
+        Otherwise the very same object comes back: the window takes that to
+        mean the picture is still.
         """
+        mode = self.mode
         lesson = self.lesson.decoration_key() if self.lesson is not None else None
-        key = (state_fingerprint(self.state), lesson)
+        key = (state_fingerprint(self.state), lesson, self.time if mode.uses_time else None)
         if self._scene is None or self._scene[0] != key:
-            scene = self.mode.build_scene(self.state, self.time)
+            scene = mode.build_scene(self.state, mode.settings_of(self.state), self.time)
             if self.lesson is not None:
                 scene = self.lesson.decorate(scene, self.state)
             self._scene = (key, scene)
@@ -87,13 +100,15 @@ class Session:
     def load(self, state):
         """Show ``state`` instead (a loaded file): the same session, the clock keeps running."""
         self.state.replace_with(state)
+        self.state.mode = modes.of(self.state).name
         self.sync.reload()
         self.mode_data.clear()
 
     def play(self):
         """Start the current mode's animation (the window's --play); a mode without one stays still."""
-        if self.mode.play:
-            self.mode.play(self.state)
+        mode = self.mode
+        if mode.play:
+            mode.play(mode.settings_of(self.state))
 
     def reset_camera(self):
         self.state.camera = Camera()

@@ -27,13 +27,13 @@ class ExploreSettings:
     show_rotation_axis: bool = setting(True, Boolean())           # the axis u, the angle's arc, v = angle u
 
 
-def build_scene(state, t):
+def build_scene(state, settings, t):
     """The picture of ``state``: one view through the orbit camera (t plays no part here).
 
     The angle's arc turns with the camera (parts.angle_arc faces it), so it is made every frame;
     everything else is cached while only the camera moves."""
     display = state.display
-    show_rotation_axis = state.mode_settings["explore"].show_rotation_axis
+    show_rotation_axis = settings.show_rotation_axis
     items = _items(np.ascontiguousarray(state.orientation, dtype=np.float64).tobytes(), display.show_global_axes,
                    display.show_cubes, display.show_local_axes, display.show_grid, display.background,
                    display.ui_scale, show_rotation_axis)
@@ -63,9 +63,8 @@ def _items(matrix_bytes, global_axes, cubes, local_axes, grid, background, ui_sc
     return tuple(items)
 
 
-def advance(session, dt):
+def advance(session, settings, dt):
     """Move the animated Euler angle by speed * dt, through the panels' sync model."""
-    settings = session.state.mode_settings["explore"]
     if not settings.playing or dt <= 0:
         return
     # From the continuous triple, not the canonical readout: an animated pitch runs on past 90 (the readout
@@ -75,16 +74,16 @@ def advance(session, dt):
     session.sync.set_euler(angles, keep_messages=True)
 
 
-def is_animating(state):
-    return state.mode_settings["explore"].playing
+def is_animating(settings):
+    return settings.playing
 
 
-def play(state):
-    state.mode_settings["explore"].playing = True
+def play(settings):
+    settings.playing = True
 
 
 def _toggle_play(ui, key, shift):
-    settings = ui.state.mode_settings["explore"]
+    settings = ui.state.settings(ExploreSettings)
     settings.playing = not settings.playing
 
 

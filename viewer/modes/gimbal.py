@@ -195,23 +195,30 @@ def label_anchors(rings, camera, avoid=()):
     hinges), the one whose projection is farthest from the labels already
     placed, from the centre of the rig and from the world points ``avoid``
     (the other labels: the axes' tips, the lost direction's), with a small
-    preference for points nearer the eye.
+    preference for points nearer the eye.  Measured in frame heights
+    (viewer.camera.project_to_frame_heights), so the choice is the same in a
+    frame of any size: room counts up to half the height, and a point a world
+    unit nearer the eye is worth 1/48 of the height.
     """
-    V, P = cam.view_projection(camera, 4.0 / 3.0)
+    V = cam.orbit_view_matrix(camera)
     eye = np.linalg.inv(V)[:3, 3]
-    taken = [cam.project_to_pixels(np.zeros(3), V, P, 640, 480)]
-    taken += list(cam.project_to_pixels(np.asarray(avoid, float).reshape(-1, 3), V, P, 640, 480))
+
+    def screen(points):
+        return cam.project_to_frame_heights(points, V, camera.fovy_deg)
+
+    taken = [screen(np.zeros(3))]
+    taken += list(screen(np.asarray(avoid, float).reshape(-1, 3)))
     angles = np.radians(np.arange(15.0, 360.0, 30.0))
     anchors = []
     for ring in rings:
         in_plane = parts.cross3(ring.normal, ring.axis)
         points = ring.radius * (np.cos(angles)[:, None] * ring.axis + np.sin(angles)[:, None] * in_plane)
-        pixels = cam.project_to_pixels(points, V, P, 640, 480)
-        room = np.min([np.linalg.norm(pixels - t, axis=1) for t in taken], axis=0)
-        nearness = -0.1 * np.linalg.norm(points - eye, axis=1) * 100.0
-        best = int(np.argmax(np.minimum(room, 240.0) + nearness))
+        on_screen = screen(points)
+        room = np.min([np.linalg.norm(on_screen - t, axis=1) for t in taken], axis=0)
+        nearness = -np.linalg.norm(points - eye, axis=1) / 48.0
+        best = int(np.argmax(np.minimum(room, 0.5) + nearness))
         anchors.append(points[best])
-        taken.append(pixels[best])
+        taken.append(on_screen[best])
     return anchors
 
 
@@ -224,9 +231,8 @@ def build_angles(angles_deg, settings):
     return np.asarray(angles_deg, dtype=float) * weights
 
 
-def build_scene(state, t):
+def build_scene(state, settings, t):
     """The rig around the lecture's cubes, the axes, the rate axes and the weakest direction (t: see the motions)."""
-    settings = state.mode_settings["gimbal"]
     euler, display = state.euler, state.display
     angles = build_angles(shown_angles(state), settings)
     rings = rig(angles, euler.order, euler.intrinsic)
@@ -297,30 +303,33 @@ def build_scene(state, t):
     return sd.Scene([view], background=parts.BACKGROUNDS[display.background])
 
 
-def best_view(angles_deg, order, intrinsic, distance=VIEW_DISTANCE):
+def best_view(angles_deg, order, intrinsic, distance=VIEW_DISTANCE, fovy_deg=45.0):
     """An orbit camera (azimuth, elevation in degrees) that shows the rig's point.
 
-    Searched on a grid, scored in pixels of a 640x480 frame: the four cubes
-    stand apart (their closest pair of projected centres), the weakest
-    (lost) direction is seen broadside (its arrow's projected length), and
-    no ring is seen edge-on (each ring's projected width across its
-    narrow side); a little higher up reads better on ties.
+    Searched on a grid, scored in frame heights (the same in a frame of any
+    size, see viewer.camera.project_to_frame_heights): the four cubes stand
+    apart (their closest pair of projected centres, counted up to 0.115 of
+    the height), the weakest (lost) direction is seen broadside (its arrow's
+    projected length, up to a third of the height), and no ring is seen
+    edge-on (each ring's normal against the view direction); a little higher
+    up reads better on ties.
     """
     rings = rig(angles_deg, order, intrinsic)
     centres = np.array(list(parts.world_cube_centers(rings[2].frame).values()))
     lost = LOST_LENGTH * meter(angles_deg, order, intrinsic).lost_direction
-    P = cam.perspective(45.0, 4.0 / 3.0, 0.1, 100.0)
     best, best_score = (35.0, 20.0), -np.inf
     for elevation in (15.0, 25.0, 35.0, 50.0):
         for azimuth in np.arange(-180.0, 180.0, 10.0):
             eye = cam.orbit_eye(azimuth, elevation, distance)
             V = cam.look_at(eye, (0.0, 0.0, 0.0))
-            pixels = cam.project_to_pixels(np.vstack([centres, [np.zeros(3), lost]]), V, P, 640, 480)
-            gaps = [np.linalg.norm(pixels[i] - pixels[j]) for i in range(4) for j in range(i + 1, 4)]
-            arrow = np.linalg.norm(pixels[5] - pixels[4])
+            on_screen = cam.project_to_frame_heights(np.vstack([centres, [np.zeros(3), lost]]), V, fovy_deg)
+            gaps = [np.linalg.norm(on_screen[i] - on_screen[j]) for i in range(4) for j in range(i + 1, 4)]
+            arrow = np.linalg.norm(on_screen[5] - on_screen[4])
             view_dir = eye / np.linalg.norm(eye)
             face_on = min(abs(float(ring.normal @ view_dir)) for ring in rings)  # 0: edge-on
-            score = 3.0 * min(min(gaps), 55.0) + 0.6 * min(arrow, 160.0) + 120.0 * min(face_on, 0.35) + 0.05 * elevation
+            # (weights of a score in pixels of a 480-high frame: 3 per px of gap, 0.6 per px of arrow)
+            score = (1440.0 * min(min(gaps), 55.0 / 480.0) + 288.0 * min(arrow, 1.0 / 3.0)
+                     + 120.0 * min(face_on, 0.35) + 0.05 * elevation)
             if score > best_score:
                 best, best_score = (float(azimuth), elevation), score
     return best
@@ -331,7 +340,7 @@ def best_view(angles_deg, order, intrinsic, distance=VIEW_DISTANCE):
 # --------------------------------------------------------------------------
 
 def _settings(session):
-    return session.state.mode_settings["gimbal"]
+    return session.state.settings(GimbalSettings)
 
 
 def show_all_cubes(session):
@@ -447,9 +456,8 @@ def start(session, motion):
         _place(session)
 
 
-def advance(session, dt):
+def advance(session, settings, dt):
     """Move the current motion on by ``dt`` seconds."""
-    settings = _settings(session)
     if settings.motion == "none" or dt <= 0:
         return
     if settings.motion in ("sweep", "lost") and settings.pass_wxyz is None:
@@ -461,27 +469,31 @@ def advance(session, dt):
         settings.motion = "none"  # built, and shown for a second: done
 
 
-def is_animating(state):
-    return state.mode_settings["gimbal"].motion != "none"
+def history(session):
+    """What the Euler-rates plot draws: the panels' Euler angles (degrees), one sample per advance."""
+    return tuple(float(a) for a in session.sync.euler_deg)
 
 
-def play(state):
+def is_animating(settings):
+    return settings.motion != "none"
+
+
+def play(settings):
     """--play in the gimbal mode: the sweep by the lock (placed at its first frame)."""
-    settings = state.mode_settings["gimbal"]
     settings.motion, settings.motion_time, settings.pass_wxyz = "sweep", 0.0, None
 
 
-def status(state):
+def status(state, settings):
     """What the window's status file reports of this mode (tests read the meter there)."""
     gauge = meter(shown_angles(state), state.euler.order, state.euler.intrinsic)
     return {"sigma_min": gauge.sigma_min, "distance_deg": gauge.distance_deg, "locked": gauge.locked,
             "warning": gauge.warning, "lost_direction": [float(v) for v in gauge.lost_direction],
-            "motion": state.mode_settings["gimbal"].motion}
+            "motion": settings.motion}
 
 
 def _toggle(motion):
     def action(ui, key, shift):
-        start(ui.session, "none" if ui.state.mode_settings["gimbal"].motion == motion else motion)
+        start(ui.session, "none" if ui.state.settings(GimbalSettings).motion == motion else motion)
     return action
 
 

@@ -209,7 +209,7 @@ def at_t(start_wxyz, end_wxyz, order, intrinsic, shortest, t):
 
 
 def session_curves(state):
-    s = state.mode_settings["interpolate"]
+    s = state.settings(InterpolateSettings)
     return curves(tuple(s.start_wxyz), tuple(s.end_wxyz), state.euler.order, state.euler.intrinsic, s.shortest)
 
 
@@ -259,9 +259,8 @@ def caption_size(viewport, ui_scale):
     return 15.0 * ui_scale * min(1.0, viewport[2] / 0.5)
 
 
-def build_scene(state, t):
+def build_scene(state, settings, t):
     """One labelled view per method shown, each with its cubes at the settings' t and its trail."""
-    settings = state.mode_settings["interpolate"]
     display = state.display
     key = (tuple(settings.start_wxyz), tuple(settings.end_wxyz), state.euler.order, state.euler.intrinsic,
            settings.shortest)
@@ -298,9 +297,8 @@ def build_scene(state, t):
     return sd.Scene(views, background=parts.BACKGROUNDS[display.background])
 
 
-def advance(session, dt):
+def advance(session, settings, dt):
     """Move t on at the set speed; at the end start again (loop) or stop."""
-    settings = session.state.mode_settings["interpolate"]
     if not settings.playing or dt <= 0:
         return
     t = settings.t + settings.speed_per_s * dt
@@ -312,29 +310,27 @@ def advance(session, dt):
     settings.t = float(t)
 
 
-def is_animating(state):
-    return state.mode_settings["interpolate"].playing
+def is_animating(settings):
+    return settings.playing
 
 
-def play(state):
+def play(settings):
     """Play t; from the end again when it stopped there (loop off)."""
-    settings = state.mode_settings["interpolate"]
     if settings.t >= 1.0 and not settings.loop:
         settings.t = 0.0
     settings.playing = True
 
 
-def status(state):
-    settings = state.mode_settings["interpolate"]
+def status(state, settings):
     return {"t": settings.t, "methods": list(settings.methods()), "playing": settings.playing}
 
 
 def _toggle_play(ui, key, shift):
-    settings = ui.state.mode_settings["interpolate"]
+    settings = ui.state.settings(InterpolateSettings)
     if settings.playing:
         settings.playing = False
     else:
-        play(ui.state)
+        play(settings)
 
 
 KEYS = (KeyBinding(("space",), "space", "play / pause t", _toggle_play),)
@@ -380,7 +376,7 @@ def apply_arguments(state, args):
     if not given:
         return
     state.mode = "interpolate"
-    settings = state.mode_settings["interpolate"]
+    settings = state.settings(InterpolateSettings)
     if args.preset:
         apply_preset(settings, args.preset)
     if args.t is not None:

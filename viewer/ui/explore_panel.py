@@ -2,6 +2,7 @@
 
 from imgui_bundle import imgui
 
+from ..modes.explore import ExploreSettings
 from . import style
 from .conventions_panel import conventions_panel
 from .orientation_panels import (axis_angle_panel, compose_panel, euler_panel, matrix_panel, quaternion_panel,
@@ -10,7 +11,7 @@ from .orientation_panels import (axis_angle_panel, compose_panel, euler_panel, m
 
 def rotation_axis_switch(ui):
     """The drawing of the axis, the angle's arc and v = angle * axis in the scene (on by default)."""
-    settings = ui.state.mode_settings["explore"]
+    settings = ui.state.settings(ExploreSettings)
     _, settings.show_rotation_axis = style.checkbox("draw the axis, the angle and v", settings.show_rotation_axis)
 
 
@@ -25,7 +26,7 @@ def rotvec_section(ui):
 
 
 def animation_panel(ui):
-    anim = ui.state.mode_settings["explore"]
+    anim = ui.state.settings(ExploreSettings)
     _, anim.playing = style.checkbox("play (space)", anim.playing)
     moved, speed = imgui.slider_float("speed", anim.speed_deg_per_s, -180.0, 180.0, "%.1f deg/s")
     if moved:  # written back only when moved (imgui works in single precision)

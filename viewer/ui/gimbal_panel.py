@@ -57,12 +57,12 @@ def meter_panel(ui):
         wrapped(GRAY, "Its columns are the rings' axes in the world.")
         formula("J = " + matrix_latex(gauge.J))
         imgui.tree_pop()
-    settings = ui.state.mode_settings["gimbal"]
+    settings = ui.state.settings(gimbal.GimbalSettings)
     _, settings.show_rate_axes = style.checkbox("show the columns of J as arrows", settings.show_rate_axes)
 
 
 def exercise_panel(ui):
-    settings = ui.state.mode_settings["gimbal"]
+    settings = ui.state.settings(gimbal.GimbalSettings)
     session = ui.session
     if style.button("lock it (L)"):
         gimbal.lock(session)

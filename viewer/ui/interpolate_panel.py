@@ -44,14 +44,14 @@ class _EndUI:
 
 def _ends(ui):
     """The two ends' sync models, kept in the session while the settings object lives."""
-    settings = ui.state.mode_settings["interpolate"]
-    ends = ui.session.mode_data.get("interpolate")
+    settings = ui.state.settings(interpolate.InterpolateSettings)
+    ends = ui.session.mode_data.get(__name__)
     if ends is None or ends["settings"] is not settings:
         ends = {"settings": settings, "editing": "start"}
         for field, name in (("start_wxyz", "start"), ("end_wxyz", "end")):
             end = _End(settings, field, ui.state.euler)
             ends[name] = (end, OrientationSync(end))
-        ui.session.mode_data["interpolate"] = ends
+        ui.session.mode_data[__name__] = ends
     return ends
 
 
@@ -77,7 +77,7 @@ def follow_convention(ui, ends, edited=None):
 
 
 def ends_panel(ui):
-    settings = ui.state.mode_settings["interpolate"]
+    settings = ui.state.settings(interpolate.InterpolateSettings)
     ends = _ends(ui)
     current = interpolate.current_preset(settings)
     imgui.text("preset: a lecture case")
@@ -114,14 +114,14 @@ def ends_panel(ui):
 
 
 def t_panel(ui):
-    settings = ui.state.mode_settings["interpolate"]
+    settings = ui.state.settings(interpolate.InterpolateSettings)
     moved, t = imgui.slider_float("t", settings.t, 0.0, 1.0, "%.3f")
     if moved:  # the window clamps: the slider cannot leave [0, 1]
         settings.t = float(min(max(t, 0.0), 1.0))
     clicked, playing = imgui.checkbox("play (space)", settings.playing)
     if clicked:
         if playing:
-            interpolate.play(ui.state)
+            interpolate.play(settings)
         else:
             settings.playing = False
     imgui.same_line()
@@ -188,13 +188,13 @@ def _plot(title, ylabel, series, ui, y_limits=None):
             spec = implot.Spec(line_color=imgui.ImVec4(*colour, 1.0), line_weight=2.0 * ui.state.display.ui_scale)
             implot.plot_line(label, np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(ys, dtype=float),
                              spec=spec)
-        t = ui.state.mode_settings["interpolate"].t
+        t = ui.state.settings(interpolate.InterpolateSettings).t
         implot.plot_inf_lines("##t", np.array([t], dtype=float))
         implot.end_plot()
 
 
 def charts_panel(ui):
-    settings = ui.state.mode_settings["interpolate"]
+    settings = ui.state.settings(interpolate.InterpolateSettings)
     data = interpolate.session_curves(ui.state)
     shown = settings.methods()
     wrapped(GRAY, "Angular speed: slerp's line is flat. Geodesic angle to the end (of the nearest rotation).")

@@ -11,7 +11,6 @@ OpenGL here: the same function draws the panels in the window and in a
 headless snapshot.
 """
 
-import importlib
 from dataclasses import dataclass, field
 from typing import Callable, Optional
 
@@ -108,8 +107,8 @@ class UIContext:
 
 
 def mode_panel_sections(mode):
-    """The (title, function) sections of ``mode``'s panel module."""
-    return importlib.import_module(f"{__package__}.{mode.panel}").SECTIONS
+    """The (title, function) sections of ``mode``'s panel (named by its registry row)."""
+    return mode.panel()
 
 
 def sections(session):
