@@ -9,6 +9,7 @@
 """
 
 import ast
+import functools
 import json
 import re
 import subprocess
@@ -71,6 +72,7 @@ def edges(path, known):
     return {name for name in found if name in known} - {module_name(path)}
 
 
+@functools.cache
 def import_graph():
     known = {module_name(p) for p in MODULES}
     return {module_name(p): edges(p, known) for p in MODULES}
@@ -80,6 +82,7 @@ def top_levels(names):
     return {name.split(".")[0] for name in names}
 
 
+@functools.cache
 def by_module():
     return {module_name(p): imports(p) for p in MODULES}
 
