@@ -10,7 +10,7 @@
 * frame + read-back: the same plus reading the pixels into numpy;
 * snapshot CLI: the wall time of the whole process
   ``python -m viewer snapshot --out x.png --size 640x480``.
-Not a test: run by hand and copy the numbers into README.md.
+Not a test: run by hand and copy the numbers into docs/benchmarks.md (replacing the old table).
 """
 
 import argparse

@@ -6,7 +6,7 @@ Prints the best-of-``repeat`` time of each conversion for both libraries (their
 runs taking turns) and
 the ratio ours / scipy (goal: <= 1.0).  scipy's numbers include building its
 ``Rotation`` object, because that is what a user of scipy has to do too.
-Not a test: run by hand and copy the table into README.md.
+Not a test: run by hand and copy the table into docs/benchmarks.md (replacing the old one).
 """
 
 import argparse

@@ -24,7 +24,7 @@ viewer's --frame-times file splits it into Python (the mode's advance, the
 panels' imgui frame, the scene description) and GL (drawing the scene and
 the panels, the swap), and says how the scene was drawn (without MSAA while
 it moves, with MSAA once it settled, or copied again).  Not a test: run by
-hand and copy the table into README.md.
+hand and copy the table into docs/benchmarks.md (replacing the old one).
 """
 
 import argparse

@@ -22,7 +22,7 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 # macOS and Windows they are left out, and the run's header says so; on Linux they never are
 # (without Xvfb they fail, saying what to install).
 X_SERVER_TESTS = ["test_window_e2e.py", "test_lesson_window.py", "test_window_frame_errors.py",
-                  "test_window_classroom.py"]
+                  "test_window_classroom.py", "test_docs.py"]
 collect_ignore = [] if gl_platform.current().system == "linux" else X_SERVER_TESTS
 
 
@@ -36,6 +36,10 @@ def pytest_report_header(config):
 FAST_LANE = ("test_rotations_*.py", "test_state.py", "test_sync.py", "test_scene_render.py", "test_layering.py",
              "test_modes.py", "test_lesson_player.py", "test_lecture_map.py", "test_interpolation_methods.py",
              "test_orbit.py")
+
+
+def pytest_configure(config):
+    config.addinivalue_line("markers", "slow: a file the fast lane leaves out (it is not in FAST_LANE either)")
 
 
 def pytest_addoption(parser):

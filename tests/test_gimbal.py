@@ -472,7 +472,7 @@ def test_motion_path_is_what_the_session_plays():
 
 
 def test_the_readme_gimbal_recipe_state_then_t_shows_the_race_it_describes():
-    """README, "Showing gimbal lock in class", step 3, from --state gimbal-lock: T turns the body at a steady
+    """docs/teaching.md, "Gimbal lock in class", step 3, from --state gimbal-lock: T turns the body at a steady
     20 deg/s past the lock at 4 deg; pitch rises to 86 and turns back, never past 90; yaw and roll race
     through about 180 deg at hundreds of degrees a second."""
     from types import SimpleNamespace

@@ -375,10 +375,11 @@ def test_the_charts_legend_shows_every_method_at_ui_scale_2(headless):
         assert binary_erosion(near, np.ones((9, 9), bool)).any(), f"{method} is missing from the legend"
 
 
-def test_the_readmes_numbers_for_the_presets_and_lesson_09_are_the_measured_ones():
+def test_the_docs_numbers_for_the_presets_and_lesson_09_are_the_measured_ones():
     from subprocess_env import REPO_ROOT
 
-    readme = " ".join((REPO_ROOT / "README.md").read_text(encoding="utf-8").split())
+    readme = " ".join(" ".join((REPO_ROOT / "docs" / name).read_text(encoding="utf-8").split())
+                      for name in ("teaching.md", "lessons.md"))
     R0, R1, _, _ = interpolate.PRESETS["near-gimbal-lock"]
     euler = interp.measure("euler_lerp", R0, R1, samples=interpolate.SAMPLES)
     assert (f"the end's ZYX angles are {interpolate.zyx(R1)}, so `euler_lerp`'s path is {euler.ratio:.2f}x the "

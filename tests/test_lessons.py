@@ -181,11 +181,12 @@ def test_the_interpolation_steps_open_the_lab_between_the_right_ends():
     np.testing.assert_allclose(rot.quat_to_matrix(settings.end_wxyz), rot.rot_x(np.pi / 2), atol=1e-12)
 
 
-def test_the_readme_lesson_runs_as_shown(tmp_path, headless):
-    readme = (REPO_ROOT / "README.md").read_text(encoding="utf-8")
-    start = readme.index("```python\nimport numpy as np\nfrom viewer.lesson import Lesson")
-    code = readme[start + len("```python\n"):readme.index("```", start + 10)]
-    assert len(code.strip().splitlines()) <= 25, "the README's lesson stays short"
+def test_the_lesson_of_the_lessons_page_runs_as_shown(tmp_path, headless):
+    page = (REPO_ROOT / "docs" / "lessons.md").read_text(encoding="utf-8")
+    fence = '```python title="yaw_pitch.py"\n'
+    start = page.index(fence) + len(fence)
+    code = page[start:page.index("```", start)]
+    assert len(code.strip().splitlines()) <= 25, "the page's lesson stays short"
     path = tmp_path / "readme_lesson.py"
     path.write_text(code, encoding="utf-8")
     lesson = load_lesson(path)
