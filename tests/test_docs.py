@@ -127,8 +127,8 @@ def commands(block):
     found = []
     for raw in block.text.splitlines():
         if block.lang == "console" and not raw.startswith("$ "):
-            if raw.strip() and raw.strip() != "..." and found:
-                found[-1].output.append(raw.rstrip())
+            if raw.strip() and found:
+                found[-1].output.append("..." if raw.strip() == "..." else raw.rstrip())
             continue
         line = raw[2:] if block.lang == "console" else raw
         if not line.strip() or line.lstrip().startswith("#"):
@@ -286,12 +286,20 @@ def run_command(command, folder, env, x, monkeypatch):
         output, code = done.stdout.decode(errors="replace"), done.returncode
     assert code == command.expect_code, f"{command.line!r} exited with {code}, not {command.expect_code}:\n{output}"
     assert "Traceback" not in output, output
-    lines, at = [line.rstrip() for line in output.splitlines()], 0
-    for wanted in command.output:  # console: the lines shown, in their order
-        while at < len(lines) and lines[at] != wanted:
-            at += 1
-        assert at < len(lines), f"{command.line!r} did not print {wanted!r} (in order); it printed:\n{output}"
-        at += 1
+    if command.output:
+        assert prints(output, command.output), (f"{command.line!r} printed:\n{output}\n"
+                                                f"not the lines the page shows:\n" + "\n".join(command.output))
+
+
+def prints(output, shown):
+    """True if ``output``'s lines are the lines ``shown``, where a "..." line stands for any lines.
+
+    As in a doctest: the lines between two "..." follow each other in the output; without a "..." at
+    the start (end) the output's first (last) lines are the ones shown.
+    """
+    pattern = "".join(r"(?:.*\n)*?" if line == "..." else re.escape(line) + r"\n" for line in shown)
+    text = "".join(line.rstrip() + "\n" for line in output.splitlines() if line.strip())
+    return re.fullmatch(pattern, text) is not None
 
 
 def files_before(block):
