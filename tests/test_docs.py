@@ -444,6 +444,18 @@ def test_every_state_preset_and_mode_the_text_names_exists(page):
         assert name in modes.REGISTRY, f"{page.name}: --mode {name} is no mode"
 
 
+PATH_SPAN = re.compile(r"(?:viewer|tests|lessons|benchmarks|docs|shaders)/[\w./-]*")
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_every_file_and_folder_the_text_names_exists(page):
+    """`viewer/modes/NAME.py` is a pattern (a capital word), not a name; the rest must be there."""
+    spans = re.findall(r"`([^`\n]+)`", prose(page))
+    missing = [span for span in spans if PATH_SPAN.fullmatch(span) and not re.search(r"[A-Z]{2,}", span)
+               and not (REPO_ROOT / span).exists()]
+    assert not missing, f"{page.name} names what is not in the checkout: {missing}"
+
+
 def key_cells(page, heading):
     """The key cells (first, and third of four columns) of the first table after ``heading``."""
     lines = prose(page).splitlines()
