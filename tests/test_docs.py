@@ -456,6 +456,14 @@ def test_every_file_and_folder_the_text_names_exists(page):
     assert not missing, f"{page.name} names what is not in the checkout: {missing}"
 
 
+@pytest.mark.parametrize("name", ["teaching.md", "command-line.md"])
+def test_the_pages_list_every_shipped_example_state(name):
+    from viewer.state import example_names
+
+    spans = set(re.findall(r"`([^`\n]+)`", prose(REPO_ROOT / "docs" / name)))
+    assert set(example_names()) <= spans, f"{name} does not list {set(example_names()) - spans}"
+
+
 def key_cells(page, heading):
     """The key cells (first, and third of four columns) of the first table after ``heading``."""
     lines = prose(page).splitlines()
