@@ -433,7 +433,7 @@ def test_every_command_written_inline_is_one_a_block_runs(page):
 def test_every_state_preset_and_mode_the_text_names_exists(page):
     from viewer import modes
     from viewer.modes.interpolate import PRESETS
-    from viewer.state import example_names
+    from viewer.state_file import example_names
 
     text = "\n".join(re.findall(r"`([^`\n]+)`", prose(page)))  # one span a line: names end with their span
     for name in re.findall(r"--state ([a-z][a-z0-9-]*)(?![\w.-])", text):
@@ -458,7 +458,7 @@ def test_every_file_and_folder_the_text_names_exists(page):
 
 @pytest.mark.parametrize("name", ["teaching.md", "command-line.md"])
 def test_the_pages_list_every_shipped_example_state(name):
-    from viewer.state import example_names
+    from viewer.state_file import example_names
 
     spans = set(re.findall(r"`([^`\n]+)`", prose(REPO_ROOT / "docs" / name)))
     assert set(example_names()) <= spans, f"{name} does not list {set(example_names()) - spans}"
