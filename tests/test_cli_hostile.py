@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import cli, files
+from viewer.commands import common, convert
 from viewer.state import StateError, load_state
 
 POSIX = os.name == "posix"
@@ -61,7 +62,7 @@ class SharedRenderer:
 @pytest.fixture
 def main(headless, monkeypatch, capsys):
     """main(*argv) -> (exit code, stdout, stderr), in this process."""
-    monkeypatch.setattr(cli, "_headless_renderer", lambda: SharedRenderer(headless))
+    monkeypatch.setattr(common, "headless_renderer", lambda: SharedRenderer(headless))
 
     def run(*argv):
         code = cli.main([str(a) for a in argv])
@@ -130,7 +131,7 @@ def test_ctrl_c_in_a_command_is_one_line_and_exit_code_130(main, monkeypatch):
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(cli, "_convert", interrupted)  # build_parser() looks it up when main() runs
+    monkeypatch.setattr(convert, "run", interrupted)  # build_parser() looks it up when main() runs
     code, _, stderr = main("convert")
     assert code == 130 and "interrupted" in one_error_line(stderr)
 

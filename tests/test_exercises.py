@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from subprocess_env import REPO_ROOT, viewer_env
-from viewer import exercises
 from viewer import rotations as rot
+from viewer.commands.check import check_file
 from viewer.exercises import EXERCISES, Case, judge
 from viewer.lesson_player import LessonPlayer
 from viewer.session import Session
@@ -128,7 +128,7 @@ def student_copy(tmp_path, name, body):
 
 def check(path):
     lines = []
-    code = exercises.check_file(path, out=lines.append)
+    code = check_file(path, out=lines.append)
     return code, lines
 
 

@@ -14,6 +14,7 @@ import pytest
 
 from lesson_files import lesson_file as path_of, lesson_module as module, on_step
 from viewer import exercises
+from viewer.commands.check import check_file
 from viewer import interpolation
 from viewer import rotations as rot
 from viewer import scene as sd
@@ -277,7 +278,7 @@ def test_a_student_who_tests_the_trace_exactly_is_told_so(tmp_path):
     path.write_text(solved, encoding="utf-8")
     lines = []
     with np.errstate(invalid="ignore"):
-        exercises.check_file(path, out=lines.append)
+        check_file(path, out=lines.append)
     failed = {line.split(":")[0].strip()[6:]: line for line in lines if line.startswith("  FAIL")}
     assert set(failed) == {"a half-turn about (1, 1, 0)/sqrt(2) (case ii)", "a half-turn about (0, 0.6, 0.8) (case ii)"}
     nan, zero = failed.values()

@@ -20,9 +20,10 @@ SCRIPT = textwrap.dedent("""
     from viewer import app
     from viewer.state import ViewerState
     from viewer.ui import explore_panel
+    from viewer.window_probe import WindowProbe
 
     where = sys.argv[1]
-    window = app.ViewerWindow(ViewerState(), app.WindowOptions(size=(800, 600), exit_after_frames=20))
+    window = app.ViewerWindow(ViewerState(), app.WindowOptions(size=(800, 600)), WindowProbe(exit_after_frames=20))
     window.session.play()  # keep frames coming without input
     calls = {"n": 0}
 

@@ -1,4 +1,4 @@
-"""``python -m viewer``: see viewer.cli."""
+"""``python -m viewer``: see viewer.commands."""
 
 import sys
 

@@ -11,24 +11,16 @@ and the window keeps running.
 import logging
 import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Optional
 
 from . import gl_platform, keys, orbit
 from .antialiasing import effective_policy
 from .files import write_atomically
 from .session import Session
-from .state import StateError, ViewerState, load_state, save_state, state_to_dict
+from .state import StateError, ViewerState, load_state, save_state
 
 log = logging.getLogger("viewer.app")
-
-
-#: The --frame-times file: a line a frame, from the end of event polling to the end of the buffer swap.
-FRAME_TIMES_HEADER = ("# frame_ms python_ms gl_ms scene: python = the mode's advance, the panels (imgui) and the "
-                      "scene description; gl = drawing the scene and the panels and the swap; scene: 0 drawn "
-                      "without MSAA (moving), 1 drawn into the target (MSAA when still or every frame), "
-                      "2 the target copied again (nothing changed)\n")
-_SCENE_PATHS = {"direct": 0, "msaa": 1, "plain": 1, "kept": 2}
 
 
 class WindowUnavailable(RuntimeError):
@@ -41,14 +33,10 @@ class WindowOptions:
     fullscreen: bool = False
     state_path: Optional[str] = None  # load at start, default target of ctrl+S / ctrl+O
     screenshot_dir: str = "."
-    status_file: Optional[str] = None  # tests and benchmarks: a JSON status after every frame
-    exit_after_frames: Optional[int] = None  # tests and benchmarks: close after this many frames
-    frame_times_file: Optional[str] = None  # benchmarks: per-frame times (ms), one line a frame, at exit
     panels_shown: bool = True       # False: start with the panel column hidden (Tab shows it)
     play: bool = False              # start with the mode's animation playing
     lesson_path: Optional[str] = None  # run this lesson file (reloaded when it is saved)
     lesson_step: int = 0            # ... starting at this step (0-based)
-    start_time: float = field(default_factory=time.perf_counter)
 
 
 def _import_glfw():
@@ -123,12 +111,16 @@ def shortcut_mods(glfw, platform):
 
 
 class ViewerWindow:
-    """One window: owns the GL context, the scene renderer, imgui and the input state."""
+    """One window: owns the GL context, the scene renderer, imgui and the input state.
 
-    def __init__(self, state, options):
+    ``probe``: what tests and benchmarks read (a viewer.window_probe.WindowProbe), or None.
+    """
+
+    def __init__(self, state, options, probe=None):
         self.glfw = glfw = _import_glfw()  # first: it decides PyOpenGL's platform for imgui
         self.gl_platform = gl_platform.current()
         self.options = options
+        self.probe = probe
         self.session = Session(state)
         self.window = create_window(glfw, options)
         try:
@@ -185,7 +177,6 @@ class ViewerWindow:
         self._cursor = None         # the pointer's last position, from the cursor callback
         self._screenshot_pending = False
         self._windowed_geometry = None
-        self.frame_times = []
         self._input_seen = True  # any input keeps frames coming; idle windows wait for events
         self._idle_frames = 0
         self._chain_callbacks()
@@ -342,39 +333,6 @@ class ViewerWindow:
         self.viewport = self.window_frame.draw(self.ui, scene, self.ctx.screen, framebuffer_size, display_size,
                                                draw_data, self.imgui_renderer, picture_taken=self._screenshot_pending)
 
-    def _write_status(self):
-        import json
-
-        status = {
-            "frame": self.frame,
-            "time": self.session.time,
-            "seconds_since_start": time.perf_counter() - self.options.start_time,
-            "window_size": list(self.glfw.get_window_size(self.window)),
-            "framebuffer_size": list(self.glfw.get_framebuffer_size(self.window)),
-            "scene_viewport": list(getattr(self, "viewport", (0, 0, 0, 0))),
-            "panel_width": self.ui.panel_width(),
-            "panels_shown": self.ui.panels_shown, "panels_collapsed": self.ui.panels_collapsed,
-            "quit_pending": keys.quit_pending(self.ui), "drafts": sorted(name for name, _ in self.ui.drafts),
-            "fullscreen": bool(self.glfw.get_window_monitor(self.window)),
-            "antialiasing": self.window_frame.policy(self.state.display),  # what "auto" came to here
-            "scene_drawn": self.window_frame.last_path,  # direct / msaa / plain / kept: see ui.host.WindowFrame
-            "gl_renderer": self.ctx.info.get("GL_RENDERER", ""),
-            "state": state_to_dict(self.state),
-            "euler_deg": [float(a) for a in self.ui.sync.euler_deg],
-            "errors": {k: v for k, v in self.ui.sync.errors.items() if v},
-            "message": self.ui.message,
-            "frame_error": self.ui.frame_error,
-            "want_capture_mouse": bool(self.imgui.get_io().want_capture_mouse),
-            "mode_status": self.session.mode.status(self.state) if self.session.mode.status else {},
-        }
-        player = self.session.lesson
-        if player is not None:
-            status["lesson"] = {"title": player.title, "step": player.index, "steps": len(player.steps),
-                                "step_time": player.step_time, "paused": player.paused,
-                                "error": str(player.error) if player.error else "", "message": player.message,
-                                "reloads": player.reloads}
-        write_atomically(self.options.status_file, json.dumps(status).encode())
-
     def run(self):
         glfw = self.glfw
         last = time.perf_counter()
@@ -404,16 +362,9 @@ class ViewerWindow:
                 self._report_error(exc)
                 self._recover_imgui_frame()
             glfw.swap_buffers(self.window)
-            if self.options.frame_times_file:  # incl. the swap: llvmpipe rasterises there
-                end = time.perf_counter()
-                python = (self._python_done or end) - now
-                self.frame_times.append((end - now, python, end - now - python,
-                                         _SCENE_PATHS.get(self.window_frame.last_path, -1)))
             self.frame += 1
-            if self.options.status_file:
-                self._write_status()
-            if self.options.exit_after_frames and self.frame >= self.options.exit_after_frames:
-                glfw.set_window_should_close(self.window, True)
+            if self.probe is not None:
+                self.probe.after_frame(self, started=now, python_done=self._python_done)
         return 0
 
     def _recover_imgui_frame(self):
@@ -424,10 +375,8 @@ class ViewerWindow:
             log.exception("imgui could not end the failed frame")
 
     def close(self):
-        if self.options.frame_times_file:
-            lines = [FRAME_TIMES_HEADER] + [f"{total * 1e3:.3f} {python * 1e3:.3f} {gl * 1e3:.3f} {path}\n"
-                                            for total, python, gl, path in self.frame_times]
-            write_atomically(self.options.frame_times_file, "".join(lines).encode())
+        if self.probe is not None:
+            self.probe.close()
         self.imgui_renderer.shutdown()
         from .ui.host import destroy_imgui
 
@@ -438,9 +387,9 @@ class ViewerWindow:
         self.glfw.terminate()
 
 
-def run_window(state=None, options=None):
+def run_window(state=None, options=None, probe=None):
     """Open the window and run until it is closed; returns the exit code."""
-    viewer = ViewerWindow(state or ViewerState(), options or WindowOptions())
+    viewer = ViewerWindow(state or ViewerState(), options or WindowOptions(), probe)
     try:
         return viewer.run()
     finally:

@@ -417,24 +417,3 @@ class Attempt:
             else:
                 s.label("yours: nothing to draw", (0.0, 0.0, 0.0), align="center")
         s.say(f"yours: {'right' if result.passed else result.message}")
-
-
-def check_file(path, out=print):
-    """``python -m viewer check PATH``: run every exercise of a lesson file; 0 if all pass, else 1."""
-    from .lesson_player import LessonError, load_lesson
-
-    lesson = load_lesson(path)
-    if not lesson.exercises:
-        raise LessonError(path, None, "this lesson has no exercises (lesson.exercise(name, function))")
-    failed = total = 0
-    for attempt in lesson.exercises:
-        exercise = attempt.exercise
-        out(f"{exercise.title}: {exercise.signature}")
-        for case in exercise.cases:
-            result = attempt.run(case)
-            total += 1
-            failed += not result.passed
-            out(f"  {'PASS' if result.passed else 'FAIL'}  {case.name}" + ("" if result.passed else f": {result.message}"))
-    out(f"{total - failed} of {total} cases pass (rotations compared by geodesic angle, tolerance "
-        f"{TOLERANCE_RAD:g} rad; q and -q count as one)")
-    return 1 if failed else 0
