@@ -40,6 +40,7 @@ file does headless (PNGs, a handout, a GIF).
 """
 
 import inspect
+import runpy
 import sys
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -138,17 +139,20 @@ class Lesson:
         return attempt
 
     def main(self, argv=None):
-        """``python lessons/NN_name.py [options]``: run this file as ``python -m viewer lesson FILE``.
+        """``python lessons/NN_name.py [options]``: run this file as ``python -m viewer lesson FILE [options]``.
 
         Does nothing when the file is not the script being run (the viewer
         itself loading it, or an import): write it under ``if __name__ == "__main__":``.
+        The file goes to the command line as the shell would hand it over:
+        runpy runs ``python -m viewer`` (viewer/__main__.py) in this process, which
+        exits with the command's exit code.  So the lessons' API imports no part
+        of the command line or the window: those sit above it and load lessons.
         """
         if sys._getframe(1).f_globals.get("__name__") != "__main__":
             return
-        from .cli import main
-
         path = inspect.getfile(sys.modules["__main__"])
-        sys.exit(main(["lesson", path, *(sys.argv[1:] if argv is None else argv)]))
+        sys.argv = ["python -m viewer", "lesson", path, *(sys.argv[1:] if argv is None else argv)]
+        runpy.run_module("viewer", run_name="__main__", alter_sys=True)
 
 
 class Stage:
