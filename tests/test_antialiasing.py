@@ -1,4 +1,4 @@
-"""The window's anti-aliasing policy (viewer.antialiasing, viewer.ui.host.WindowFrame), headless.
+"""The window's anti-aliasing policy (viewer.antialiasing, viewer.window_frame.WindowFrame), headless.
 
 The window's frame composer runs here on the session's EGL context with a
 clock of our own, so that "moving", "settled" and "kept" frames come when
@@ -13,11 +13,12 @@ import pytest
 from viewer import rotations as rot
 from viewer.antialiasing import ANTIALIASING_CHOICES, effective_policy, is_software_renderer
 from viewer.render import OffscreenTarget
+from viewer.render.compositor import SETTLE_SECONDS
 from viewer.session import Session
 from viewer.settings import SettingsError
 from viewer.state import ViewerState, state_from_dict, state_to_dict
-from viewer.ui.host import PANEL_GAP_COLOR, SETTLE_SECONDS, WindowFrame
 from viewer.ui.panels import UIContext
+from viewer.window_frame import PANEL_GAP_COLOR, WindowFrame
 
 SIZE = (320, 200)
 

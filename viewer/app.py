@@ -53,7 +53,7 @@ def _import_glfw():
 def create_window(glfw, options):
     """A GLFW window with an OpenGL 3.3 core context, current, vsync on.
 
-    No multisampling here: the scene is anti-aliased offscreen (viewer.ui.host.WindowFrame).
+    No multisampling here: the scene is anti-aliased offscreen (viewer.window_frame.WindowFrame).
     """
     glfw.ERROR_REPORTING = "ignore"
     if not glfw.init():
@@ -141,7 +141,8 @@ class ViewerWindow:
         from imgui_bundle.python_backends.glfw_backend import GlfwRenderer
 
         from .render import SceneRenderer
-        from .ui.host import NearestSampling, WindowFrame, create_imgui
+        from .ui.host import create_imgui
+        from .window_frame import NearestSampling, WindowFrame
         from .ui.panels import HostActions, UIContext
 
         self.imgui = imgui

@@ -59,8 +59,8 @@ def create_headless_context(platform=None):
 class HeadlessRenderer:
     """Renders ViewerStates to (H, W, 3) uint8 arrays in a headless context of its own (EGL, CGL, WGL)."""
 
-    def __init__(self, ctx=None):
-        self.ctx = ctx or create_headless_context()
+    def __init__(self):
+        self.ctx = create_headless_context()
         try:
             self.renderer = SceneRenderer(self.ctx)
         except Exception:
@@ -136,7 +136,8 @@ class PanelFrames:
         gl_platform.use_for_headless(platform)
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
-        from .ui.host import NearestSampling, WindowFrame, create_imgui, destroy_imgui
+        from .ui.host import create_imgui, destroy_imgui
+        from .window_frame import NearestSampling, WindowFrame
         from .ui.panels import HostActions, UIContext
 
         self.ui = UIContext(session=self.session, actions=self.actions or HostActions())
