@@ -64,7 +64,7 @@ def test_the_panels_grow_with_the_display_scaling():
 
     ui = UIContext(session=Session())
     ui.state.display.ui_scale = 1.5
-    ui.content_scale = 2.0  # Windows at 200 %
+    ui.host.content_scale = 2.0  # Windows at 200 %
     assert ui.text_scale == 3.0 and ui.panel_width(4000) == PANEL_WIDTH * 3.0
     assert ui.panel_width(1280) == 0.45 * 1280  # ... but never wider than 45 % of the window
     assert ui.state.display.ui_scale == 1.5  # the state file keeps the instructor's own choice

@@ -275,11 +275,11 @@ def test_keys_do_what_the_help_says():
     keys.press(ui, "0")                       # 0: back to the lecture's orientation
     np.testing.assert_allclose(state.orientation, lecture_orientation(), atol=1e-15)
     assert not np.allclose(R, state.orientation)
-    assert ui.panels_shown
+    assert ui.layout.panels_shown
     keys.press(ui, "tab")                     # Tab hides the panels, and shows them again
-    assert not ui.panels_shown and ui.panel_width() == 0
+    assert not ui.layout.panels_shown and ui.panel_width() == 0
     keys.press(ui, "tab")
-    assert ui.panels_shown
+    assert ui.layout.panels_shown
     assert keys.press(ui, "Q") is False and keys.press(ui, "1", ctrl=True) is False
     keys.press(ui, "R", ctrl=True)            # keys that do not need ctrl ignore it
     assert state.camera == type(state.camera)()

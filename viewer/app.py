@@ -163,8 +163,8 @@ class ViewerWindow:
         self.ui = UIContext(session=self.session, actions=actions)
         if options.state_path:
             self.ui.state_path = options.state_path
-        self.ui.panels_shown = options.panels_shown
-        self.ui.antialiasing_auto = effective_policy("auto", self.window_frame.software)
+        self.ui.layout.panels_shown = options.panels_shown
+        self.ui.host.antialiasing_auto = effective_policy("auto", self.window_frame.software)
         if options.play:
             self.session.play()
         if options.lesson_path:
@@ -322,7 +322,7 @@ class ViewerWindow:
 
         glfw = self.glfw
         if self.gl_platform.scale_panels:  # Windows display scaling, a HiDPI X11 desktop: the text grows
-            self.ui.content_scale = float(glfw.get_window_content_scale(self.window)[0]) or 1.0
+            self.ui.host.content_scale = float(glfw.get_window_content_scale(self.window)[0]) or 1.0
         self.session.advance(dt)
         display_size = glfw.get_window_size(self.window)
         framebuffer_size = glfw.get_framebuffer_size(self.window)

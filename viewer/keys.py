@@ -77,7 +77,7 @@ def quit_pending(ui):
 
 
 def _toggle_panels(ui, key, shift):
-    ui.panels_shown = not ui.panels_shown
+    ui.layout.panels_shown = not ui.layout.panels_shown
 
 
 def _copy_code(ui, key, shift):

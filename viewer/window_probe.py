@@ -58,7 +58,7 @@ class WindowProbe:
             "framebuffer_size": list(glfw.get_framebuffer_size(window.window)),
             "scene_viewport": list(getattr(window, "viewport", (0, 0, 0, 0))),
             "panel_width": ui.panel_width(),
-            "panels_shown": ui.panels_shown, "panels_collapsed": ui.panels_collapsed,
+            "panels_shown": ui.layout.panels_shown, "panels_collapsed": ui.layout.panels_collapsed,
             "quit_pending": keys.quit_pending(ui), "drafts": sorted(name for name, _ in ui.drafts),
             "fullscreen": bool(glfw.get_window_monitor(window.window)),
             "antialiasing": window.window_frame.policy(state.display),  # what "auto" came to here

@@ -47,7 +47,7 @@ def draw_frame_ui(ui, display_size, dt):
     io = imgui.get_io()
     io.display_size = imgui.ImVec2(*display_size)
     io.delta_time = max(dt, 1e-4)
-    ui.display_width = float(display_size[0])
+    ui.host.display_width = float(display_size[0])
     imgui.new_frame()
     draw_panels(ui, display_size[1])
     imgui.render()

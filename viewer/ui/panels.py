@@ -43,27 +43,42 @@ class HostActions:
 
 
 @dataclass
-class UIContext:
-    """What the panels work on: the session (state, sync, clock) and the UI's own settings."""
-    session: Session
-    actions: HostActions = field(default_factory=HostActions)
-    step_deg: float = 15.0
-    state_path: str = "viewer-state.json"
-    message: str = ""              # last host message ("saved ...", errors)
-    frame_error: str = ""          # the last exception of a frame, shown until dismissed
-    show_help: bool = False
-    applied_style: tuple = ()      # (text scale, background) last given to apply_style
-    code_target: str = "scipy"     # the library the conventions section writes code for
+class HostFrame:
+    """What the host tells the panels about where they are drawn (the window sets it; headless keeps these)."""
+    display_width: float = 1280.0  # the window's width in logical pixels, set every frame
     content_scale: float = 1.0     # the display's scaling (Windows 150 %, a HiDPI X11 desktop); 1 headless
-    display_width: float = 1280.0  # the window's width in logical pixels, set every frame by the host
+    antialiasing_auto: str = "every frame"  # what display.antialiasing "auto" means on this renderer
+
+
+@dataclass
+class Layout:
+    """Where the panels are: the column (shown, a strip, the width dragged to) and the windows over the scene."""
     panels_shown: bool = True      # Tab hides the panel column (a full-window scene) and shows it again
     panels_collapsed: bool = False # the column as a strip one button wide
     panel_user_width: Optional[float] = None  # the width the user dragged the edge to, at UI scale 1
+    overlay_rects: list = field(default_factory=list)  # (x, y, w, h) of the windows over the scene, last frame
+
+
+@dataclass
+class UIContext:
+    """What the panels work on: the session (state, sync, clock), the host, the layout and the UI's own state."""
+    session: Session
+    actions: HostActions = field(default_factory=HostActions)  # what the panels and keys may ask of the host
+    host: HostFrame = field(default_factory=HostFrame)         # what the host tells them
+    layout: Layout = field(default_factory=Layout)             # where the column and the overlays are
+    # the user's choices on the panels
+    step_deg: float = 15.0         # degrees a step of the angle keys and buttons turns
+    state_path: str = "viewer-state.json"
+    code_target: str = "scipy"     # the library the conventions section writes code for
+    # what the panels show besides the state
+    message: str = ""              # last host message ("saved ...", errors)
+    frame_error: str = ""          # the last exception of a frame, shown until dismissed
+    show_help: bool = False
+    # kept from one frame to the next
+    applied_style: tuple = ()      # (text scale, background) last given to apply_style
     quit_asked_at: Optional[float] = None     # when Esc last asked "quit?" (viewer clock), or None
     drafts: dict = field(default_factory=dict)  # rows being typed, not yet committed (viewer.ui.rows)
-    overlay_rects: list = field(default_factory=list)  # (x, y, w, h) of the windows over the scene, last frame
     frames_drawn: int = 0          # draw_panels calls: a row's draft is dropped when its row was not drawn
-    antialiasing_auto: str = "every frame"  # what display.antialiasing "auto" means here (the window sets it)
 
     @property
     def state(self):
@@ -76,7 +91,7 @@ class UIContext:
     @property
     def text_scale(self):
         """The panels' text size: the state's UI scale times the display's scaling."""
-        return self.state.display.ui_scale * self.content_scale
+        return self.state.display.ui_scale * self.host.content_scale
 
     def takes_pointer(self, x, y, display_width=None):
         """True when the pointer at (x, y) (window pixels) is over the panels or a window over the scene.
@@ -87,17 +102,17 @@ class UIContext:
         """
         if x < self.panel_width(display_width):
             return True
-        return any(left <= x < left + w and top <= y < top + h for left, top, w, h in self.overlay_rects)
+        return any(left <= x < left + w and top <= y < top + h for left, top, w, h in self.layout.overlay_rects)
 
     def panel_width(self, display_width=None):
         """The panel column's width in logical pixels: it grows with the text size, but never takes
         more than MAX_PANEL_FRACTION of the window; 0 when hidden, a strip when collapsed."""
-        width = self.display_width if display_width is None else display_width
-        if not self.panels_shown:
+        width = self.host.display_width if display_width is None else display_width
+        if not self.layout.panels_shown:
             return 0.0
-        if self.panels_collapsed:
+        if self.layout.panels_collapsed:
             return min(STRIP_WIDTH * self.text_scale, 0.5 * width)
-        wanted = (self.panel_user_width or PANEL_WIDTH) * self.text_scale
+        wanted = (self.layout.panel_user_width or PANEL_WIDTH) * self.text_scale
         low, high = self.panel_width_limits(width)
         return float(round(min(max(wanted, low), high)))
 
@@ -172,7 +187,7 @@ def antialiasing_row(ui):
         display.msaa_samples = samples[index]
     if display.msaa_samples:
         choices = list(ANTIALIASING_CHOICES)
-        chosen = ui.antialiasing_auto  # what "auto" means on this renderer (the host says; headless: every frame)
+        chosen = ui.host.antialiasing_auto  # what "auto" means on this renderer (the host says; headless: every frame)
         names = [f"auto ({chosen})" if c == "auto" else c for c in choices]
         index = choices.index(display.antialiasing) if display.antialiasing in choices else 0
         changed, index = style.combo("smooth when", index, names)
@@ -220,11 +235,11 @@ def _remember_overlay():
 
 def draw_panels(ui, height):
     """All panels in one column at the left edge, ``height`` pixels tall (none when hidden with Tab)."""
-    ui.overlay_rects = []
+    ui.layout.overlay_rects = []
     ui.frames_drawn += 1
-    if ui.panels_shown and ui.panels_collapsed:
+    if ui.layout.panels_shown and ui.layout.panels_collapsed:
         _strip(ui, height)
-    elif ui.panels_shown:
+    elif ui.layout.panels_shown:
         _column(ui, height)
     if ui.show_help:
         help_overlay(ui)
@@ -260,7 +275,7 @@ def _strip(ui, height):
              | imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_scrollbar)
     imgui.begin("Panels (collapsed)", None, flags)
     if imgui.button(">"):
-        ui.panels_collapsed = False
+        ui.layout.panels_collapsed = False
     if imgui.is_item_hovered():
         imgui.set_tooltip("show the panels (Tab hides them, for a full-window scene)")
     imgui.end()
@@ -270,16 +285,16 @@ def _column(ui, height):
     width = ui.panel_width()
     imgui.set_next_window_pos(imgui.ImVec2(0, 0), imgui.Cond_.always)
     imgui.set_next_window_size(imgui.ImVec2(width, height), imgui.Cond_.always)
-    low, high = ui.panel_width_limits(ui.display_width)
+    low, high = ui.panel_width_limits(ui.host.display_width)
     imgui.set_next_window_size_constraints(imgui.ImVec2(low, height), imgui.ImVec2(high, height))
     flags = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_collapse
     imgui.begin("Orientation", None, flags)
     try:
         dragged = imgui.get_window_width()
         if abs(dragged - width) > 0.5:  # the user dragged the right edge: keep that width (per text size)
-            ui.panel_user_width = dragged / ui.text_scale
+            ui.layout.panel_user_width = dragged / ui.text_scale
         if imgui.small_button("<< collapse"):
-            ui.panels_collapsed = True
+            ui.layout.panels_collapsed = True
         if imgui.is_item_hovered():
             imgui.set_tooltip("fold the panels to a strip; Tab hides them all; drag the bottom-right corner to resize")
         imgui.push_item_width(-imgui.get_content_region_avail().x * 0.42)
@@ -330,7 +345,7 @@ def help_overlay(ui):
                 imgui.text_wrapped(meaning)
             imgui.end_table()
         imgui.pop_style_var()
-    ui.overlay_rects.append(_remember_overlay())
+    ui.layout.overlay_rects.append(_remember_overlay())
     imgui.end()
     if keep is False:
         ui.show_help = False
@@ -345,5 +360,5 @@ def error_overlay(ui):
     imgui.text("The viewer keeps running; details are in the log.")
     if imgui.button("dismiss"):
         ui.frame_error = ""
-    ui.overlay_rects.append(_remember_overlay())
+    ui.layout.overlay_rects.append(_remember_overlay())
     imgui.end()
