@@ -6,7 +6,7 @@ import os
 import re
 import sys
 
-from ..messages import VALUE_CHARS, one_line, shown
+from ..messages import VALUE_CHARS, shown
 
 
 class CommandError(Exception):
