@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import cli, files
-from viewer.commands import common, convert
+from viewer.commands import convert, snapshot
 from viewer.state import StateError, load_state
 
 POSIX = os.name == "posix"
@@ -62,7 +62,7 @@ class SharedRenderer:
 @pytest.fixture
 def main(headless, monkeypatch, capsys):
     """main(*argv) -> (exit code, stdout, stderr), in this process."""
-    monkeypatch.setattr(common, "headless_renderer", lambda: SharedRenderer(headless))
+    monkeypatch.setattr(snapshot, "headless_renderer", lambda: SharedRenderer(headless))  # main() runs snapshot here
 
     def run(*argv):
         code = cli.main([str(a) for a in argv])

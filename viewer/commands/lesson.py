@@ -4,8 +4,8 @@ import os
 import sys
 
 from ..state import UI_SCALE_RANGE
-from . import common
-from .common import CommandError, cannot_write, check_outputs, lesson_failed, rendered, report, write
+from .common import (STDERR, CommandError, cannot_write, check_outputs, headless_renderer, lesson_failed, rendered,
+                     report, write)
 from .options import add_probe_options, add_window_display_options, checked_ui_scale, size, state_from_args
 from .window import open_window
 
@@ -79,7 +79,7 @@ def _export(args):
         parent = os.path.dirname(os.path.abspath(folder))
         if not os.path.isdir(parent):
             raise CommandError(f"cannot make the folder {folder}: the folder {parent} does not exist")
-    renderer = common.headless_renderer()
+    renderer = headless_renderer()
     try:
         return rendered(lambda: _render(args, renderer, ui_scale), args.size or (640, 480))
     except LessonError as exc:
@@ -101,7 +101,7 @@ def _render(args, renderer, ui_scale=1.0):
 
         def progress(done, total):  # a bar on the terminal (stderr), made once the frame count is known
             if not bars:
-                common.STDERR["mid_line"] = True  # from here until it is closed a bar may stand on stderr's line
+                STDERR["mid_line"] = True  # from here until it is closed a bar may stand on stderr's line
                 bars.append(tqdm(total=total, desc=f"recording step {args.step}", unit="frame", file=sys.stderr))
             bars[0].update(1)
         try:
@@ -110,7 +110,7 @@ def _render(args, renderer, ui_scale=1.0):
         finally:
             for bar in bars:
                 bar.close()
-        common.STDERR["mid_line"] = False
+        STDERR["mid_line"] = False
         write([(args.record, data)])
         report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0

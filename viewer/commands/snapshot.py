@@ -1,8 +1,7 @@
 """``python -m viewer snapshot``: the scene rendered headless to a PNG, as the window shows it."""
 
 from ..state import MSAA_CHOICES, UI_SCALE_RANGE
-from . import common
-from .common import check_outputs, rendered, report, write
+from .common import check_outputs, headless_renderer, rendered, report, write
 from .options import (add_mode_option, add_mode_options, add_orientation_options, add_state_option, seconds, size,
                       state_from_args)
 
@@ -52,7 +51,7 @@ def run(args):
     from ..headless import png_bytes
     from ..state import state_to_dict
 
-    renderer = common.headless_renderer()
+    renderer = headless_renderer()
     try:
         png = rendered(lambda: png_bytes(renderer.render(state, args.size, panels=args.panels, time=args.time)),
                        args.size, state.display.msaa_samples)
