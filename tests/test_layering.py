@@ -138,11 +138,11 @@ FLOORS = (
     ("panel sections", ("viewer.ui", "viewer.ui.")),
     ("registry and state file", ("viewer.modes", "viewer.state_file")),
     ("session", ("viewer.session",)),
-    ("the panel column and its host", ("viewer.ui.panels", "viewer.ui.host")),
+    ("the panel column and the window frame", ("viewer.ui.panels", "viewer.ui.host", "viewer.window_frame")),
     ("lessons", ("viewer.lesson", "viewer.lesson_player", "viewer.exercises")),
     ("headless", ("viewer.headless",)),
     ("hosts", ("viewer.app", "viewer.cli", "viewer.commands", "viewer.commands.", "viewer.__main__",
-               "viewer.lesson_export")),
+               "viewer.lesson_export", "viewer.window_probe")),
 )
 
 
