@@ -131,7 +131,7 @@ def installed(tmp_path_factory):
 
 def test_wheel_contains_the_package_and_the_shaders(installed):
     names = set(zipfile.ZipFile(installed.wheel).namelist())
-    for module in ("__init__.py", "__main__.py", "cli.py", "state.py", "headless.py", "rotations.py",
+    for module in ("__init__.py", "__main__.py", "cli.py", "state.py", "headless.py", "rotations/__init__.py",
                    "render/__init__.py", "render/shaders.py"):
         assert f"viewer/{module}" in names
     assert SHADERS, "no shaders in the source tree?"

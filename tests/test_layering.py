@@ -1,6 +1,8 @@
 """The layers, checked by reading every module's imports (design: data flows one way).
 
-* viewer.rotations imports numpy only (tests/test_rotations_imports.py checks it at run time too);
+* every module of the package viewer.rotations imports numpy, the standard library and modules of
+  viewer.rotations only, and those without a circle (tests/test_rotations_imports.py checks it at run time
+  too, and that inside the package imports run from the numeric core up);
 * the scene description and viewer/modes/ import neither moderngl, imgui nor glfw (nor OpenGL);
 * viewer/render/ imports neither the state, the session, the modes, the UI nor glfw;
 * only viewer.app imports glfw; only viewer.headless creates an EGL context;
@@ -62,9 +64,32 @@ def test_the_import_reader_sees_relative_and_nested_imports():
     assert "viewer.modes.explore" in table["viewer.modes"]
 
 
-def test_rotations_imports_numpy_and_the_standard_library_only():
-    names = top_levels(by_module()["viewer.rotations"])
-    assert names - set(sys.stdlib_module_names) == {"numpy"}
+ROTATIONS = [module_name(p) for p in sorted((PACKAGE / "rotations").glob("*.py"))]
+
+
+def test_the_rotations_package_is_read_module_by_module():
+    assert "viewer.rotations" in ROTATIONS and "viewer.rotations.core" in ROTATIONS  # the package and its modules
+    assert "viewer.rotations.core" in by_module()["viewer.rotations.quaternions"]     # "from .core import ..."
+
+
+@pytest.mark.parametrize("module", ROTATIONS)
+def test_rotations_imports_numpy_and_the_standard_library_only(module):
+    names = by_module()[module]
+    inside = {n for n in names if n == "viewer.rotations" or n.startswith("viewer.rotations.")}
+    assert top_levels(names - inside) - set(sys.stdlib_module_names) <= {"numpy"}, module
+    assert "numpy" in top_levels(by_module()["viewer.rotations.core"])
+
+
+def test_the_rotations_package_has_no_import_circle():
+    """Follow every import between modules of viewer.rotations; none leads back to where it started."""
+    table = by_module()
+    edges = {m: {n for n in table[m] if n in ROTATIONS and n != m and n != "viewer.rotations"} for m in ROTATIONS}
+
+    def reaches(start, goal, seen=()):
+        return any(n == goal or (n not in seen and reaches(n, goal, seen + (n,))) for n in edges[start])
+    circles = [m for m in ROTATIONS if reaches(m, m)]
+    assert circles == [], f"import circle through {circles}"
+    assert not any("viewer.rotations" in table[m] for m in ROTATIONS if m != "viewer.rotations")  # nor via __init__
 
 
 @pytest.mark.parametrize("module", ["viewer.scene", "viewer.settings", "viewer.keys", "viewer.session", "viewer.interpolation",

@@ -14,10 +14,11 @@ from scipy.spatial.transform import Rotation
 
 from rotation_helpers import scipy_from_wxyz
 from viewer import rotations as rot
+from viewer.rotations.core import _BLOCK
 
 pytestmark = pytest.mark.filterwarnings("error")
 
-BLOCK = rot._BLOCK  # rows per block; the batches below span four blocks
+BLOCK = _BLOCK  # rows per block; the batches below span four blocks
 N = 3 * BLOCK + 7
 
 AWKWARD_QUATS = [[0.0, 0.0, 0.0, 1e-320], [1e300, 1.0, 0.0, 0.0], [1.0, 1e-200, 0.0, 0.0], [5e-324, 5e-324, 0.0, 0.0]]

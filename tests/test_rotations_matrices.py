@@ -16,6 +16,7 @@ from rotation_helpers import (
     relative_angle,
 )
 from viewer import rotations as rot
+from viewer.rotations.matrices import _defects
 
 
 # ---------------------------------------------------------------------------
@@ -188,7 +189,7 @@ def test_one_matrix_is_checked_with_the_very_bits_of_a_batch():
     at_the_edge = near + rng.choice([-1.0, 1.0], size=(300, 3, 3)) * rot.ROTATION_ATOL * rng.uniform(0.3, 0.7, (300, 1, 1))
     wild = rng.normal(size=(300, 3, 3)) * 10.0 ** rng.uniform(-320, 308, size=(300, 1, 1))
     for M in np.concatenate([near, at_the_edge, wild, [np.full((3, 3), 1e200), np.diag([1e-320] * 3)]]):
-        one, batch = rot._defects(M), rot._defects(M[None])
+        one, batch = _defects(M), _defects(M[None])
         np.testing.assert_array_equal(np.array(one), np.array([batch[0][0], batch[1][0]]))
         assert rot.is_rotation_matrix(M[None])[0] == _accepted(M)
 

@@ -42,7 +42,7 @@ CALLS = {
 
 def test_every_public_function_is_listed():
     public = {name for name, f in inspect.getmembers(rot, inspect.isfunction)
-              if not name.startswith("_") and f.__module__ == rot.__name__}
+              if not name.startswith("_") and f.__module__.startswith(rot.__name__ + ".")}
     assert public == set(CALLS)
 
 
