@@ -94,8 +94,8 @@ def test_quat_to_matrix_without_normalising_is_q_p_q_conjugate():
         return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
                          w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
     expected = mul(mul(q, np.concatenate([[0], p])), q * [1, -1, -1, -1])[1:]
-    np.testing.assert_allclose(rot.quat_to_matrix(q, normalize=False) @ p, expected, atol=1e-15)
-    np.testing.assert_array_equal(rot.quat_to_matrix(np.zeros(4), normalize=False), np.zeros((3, 3)))
+    np.testing.assert_allclose(rot.quat_sandwich_matrix(q) @ p, expected, atol=1e-15)
+    np.testing.assert_array_equal(rot.quat_sandwich_matrix(np.zeros(4)), np.zeros((3, 3)))
     with pytest.raises(ValueError):
         rot.quat_to_matrix(np.zeros(4))
 

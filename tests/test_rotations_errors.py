@@ -30,6 +30,7 @@ VALID_CALLS = {
     "rotvec_to_matrix": (rot.rotvec_to_matrix, [(V_A, "vec")]),
     "matrix_to_rotvec": (rot.matrix_to_rotvec, [(R_B, "matrix")]),
     "quat_to_matrix": (rot.quat_to_matrix, [(Q_B, "quat")]),
+    "quat_sandwich_matrix": (rot.quat_sandwich_matrix, [(Q_B, "quat")]),
     "matrix_to_quat": (rot.matrix_to_quat, [(R_B, "matrix")]),
     "quat_multiply": (rot.quat_multiply, [(Q_A, "quat"), (Q_B, "quat")]),
     "quat_conjugate": (rot.quat_conjugate, [(Q_B, "quat")]),

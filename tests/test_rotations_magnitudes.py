@@ -224,8 +224,8 @@ def test_quaternion_product_inverse_and_rotation_at_the_edges():
     with pytest.raises(ValueError, match=r"(?i)overflow"):
         rot.quat_rotate(z45, [DBL_MAX, DBL_MAX, 0])  # R v = (0, 1.41 DBL_MAX, 0)
     with pytest.raises(ValueError, match=r"(?i)overflow"):
-        rot.quat_to_matrix([H] * 4, normalize=False)
-    np.testing.assert_array_equal(rot.quat_to_matrix([S, 0, 0, 0], normalize=False), np.zeros((3, 3)))
+        rot.quat_sandwich_matrix([H] * 4)
+    np.testing.assert_array_equal(rot.quat_sandwich_matrix([S, 0, 0, 0]), np.zeros((3, 3)))
 
 
 def test_lerps_at_huge_t():
@@ -329,13 +329,13 @@ def test_inverse_is_exact_or_refused(q):
 
 @fewer_examples
 @given(quats)
-def test_unnormalised_matrix_is_exact_or_refused(q):
+def test_sandwich_matrix_is_exact_or_refused(q):
     w, x, y, z = exact(q)
     M = [w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
          2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
          2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]
     scale = [2 * (w * w + x * x + y * y + z * z)] * 9
-    ours = answer_or_refusal(rot.quat_to_matrix, (frozen(q),), M, scale, {"normalize": False})
+    ours = answer_or_refusal(rot.quat_sandwich_matrix, (frozen(q),), M, scale)
     if ours is not None:
         plain(ours)
         assert_exactly_close(ours, M, scale)

@@ -33,7 +33,7 @@ CALLS = {
     "quat_conjugate": ((Q,), [{}]), "quat_from_xyzw": ((Q,), [{}]), "quat_inverse": ((Q,), [{}]),
     "quat_multiply": ((Q, Q2), [{}]), "quat_normalize": ((Q,), [{}]), "quat_rotate": ((Q, V), [{}]),
     "quat_slerp": ((Q, Q2, T), [{}, {"shortest": False}]), "quat_to_axis_angle": ((Q,), [{}]),
-    "quat_to_matrix": ((Q,), [{}, {"normalize": False}]), "quat_to_xyzw": ((Q,), [{}]),
+    "quat_to_matrix": ((Q,), [{}]), "quat_sandwich_matrix": ((Q,), [{}]), "quat_to_xyzw": ((Q,), [{}]),
     "rot_about": (("Y", ANGLES), [{}]), "rot_x": ((ANGLES,), [{}]), "rot_y": ((ANGLES,), [{}]),
     "rot_z": ((ANGLES,), [{}]), "rotation_defects": ((R,), [{}]), "rotvec_to_matrix": ((V,), [{}]),
     "skew": ((V,), [{}]), "slerp": ((R, R2, T), [{}]),

@@ -283,3 +283,18 @@ def test_matrix_and_quaternion_outputs_are_valid():
     assert_rotation_matrices(rot.quat_to_matrix(q), atol=1e-12)
     assert_unit_quaternions(rot.matrix_to_quat(rot.quat_to_matrix(q)))
     assert_unit_quaternions(rot.quat_normalize(q))
+
+
+def test_the_sandwich_matrix_of_a_non_unit_quaternion_scales_by_its_squared_norm():
+    """quat_sandwich_matrix(q) = |q|^2 quat_to_matrix(q): the rotation of q / |q| and a scale; a rotation only for unit q."""
+    rng = np.random.default_rng(7)
+    q = rng.normal(size=(50, 4)) * rng.uniform(0.1, 3.0, size=(50, 1))
+    n2 = np.sum(q * q, axis=-1)
+    M = rot.quat_sandwich_matrix(q)
+    np.testing.assert_allclose(M, n2[:, None, None] * rot.quat_to_matrix(q), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(np.linalg.det(M), n2 ** 3, rtol=1e-12)       # volume scales by |q|^6
+    assert not rot.is_rotation_matrix(M).any()
+    unit = q / np.sqrt(n2)[:, None]
+    np.testing.assert_allclose(rot.quat_sandwich_matrix(unit), rot.quat_to_matrix(unit), rtol=0, atol=1e-15)
+    with pytest.raises(TypeError):
+        rot.quat_to_matrix(q, normalize=False)  # the old flag is gone: one function, one meaning

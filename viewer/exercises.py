@@ -71,7 +71,7 @@ def as_matrix(kind, answer):
         return rot.rotvec_to_matrix(answer)
     if kind == "euler_zyx":
         return rot.euler_to_matrix(answer, "ZYX")  # intrinsic: Rz(yaw) Ry(pitch) Rx(roll)
-    return rot.quat_to_matrix(answer, normalize=False)  # a non-unit q scales: q v q* = |q|^2 R v
+    return rot.quat_sandwich_matrix(answer)  # a non-unit q scales: q v q* = |q|^2 R v
 
 
 def _structure(kind, answer):

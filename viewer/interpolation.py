@@ -83,7 +83,7 @@ class Interpolation:
         if method == "nlerp":
             return rot.quat_to_matrix(rot.quat_normalize(rot.lerp_quat(self.q0, self.q1, t, shortest=False)))
         if method == "quat_lerp":
-            return rot.quat_to_matrix(rot.lerp_quat(self.q0, self.q1, t, shortest=False), normalize=False)
+            return rot.quat_sandwich_matrix(rot.lerp_quat(self.q0, self.q1, t, shortest=False))
         if method == "matrix_lerp":
             return rot.lerp_matrix(self.R0, self.R1, t)
         if method == "euler_lerp":

@@ -61,7 +61,7 @@ from .matrices import (
 )
 from .quaternions import (
     axis_angle_to_quat, matrix_to_quat, quat_conjugate, quat_from_xyzw, quat_inverse, quat_multiply,
-    quat_normalize, quat_rotate, quat_to_axis_angle, quat_to_matrix, quat_to_xyzw,
+    quat_normalize, quat_rotate, quat_sandwich_matrix, quat_to_axis_angle, quat_to_matrix, quat_to_xyzw,
 )
 
 __all__ = [
@@ -72,7 +72,7 @@ __all__ = [
     "rotvec_to_matrix", "matrix_to_rotvec",
     "quat_to_matrix", "matrix_to_quat", "quat_multiply", "quat_conjugate",
     "quat_inverse", "quat_normalize", "quat_rotate", "axis_angle_to_quat",
-    "quat_to_axis_angle", "quat_to_xyzw", "quat_from_xyzw",
+    "quat_to_axis_angle", "quat_to_xyzw", "quat_from_xyzw", "quat_sandwich_matrix",
     "is_rotation_matrix", "rotation_defects", "orthonormalize", "geodesic_angle",
     "slerp", "quat_slerp", "nlerp", "lerp_quat", "lerp_matrix", "lerp_euler", "lerp_rotvec",
 ]

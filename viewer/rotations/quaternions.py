@@ -164,7 +164,7 @@ def _rotate(q, v):
 
 
 @_public
-def quat_to_matrix(q, *, normalize=True):
+def quat_to_matrix(q):
     """Rotation matrix of the quaternion q = (w, x, y, z), normalised first.
 
     R = I + 2 w [v]x + 2 [v]x^2 with v = (x, y, z), written out:
@@ -172,17 +172,10 @@ def quat_to_matrix(q, *, normalize=True):
      [2(xy + wz),       1 - 2(x^2 + z^2), 2(yz - wx)],
      [2(xz - wy),       2(yz + wx),       1 - 2(x^2 + y^2)]].
     For a non-unit q every 2 becomes 2 / |q|^2.  q and -q give the same matrix.
-
-    ``normalize=False``: the matrix of the map p -> q p q* itself, which for
-    a non-unit q is |q|^2 times the rotation of q / |q| (a rotation and a
-    uniform scale; the zero matrix for q = 0):
-    [[w^2 + x^2 - y^2 - z^2, 2(xy - wz), 2(xz + wy)], [2(xy + wz), w^2 - x^2 + y^2 - z^2, ...], ...].
+    (The map p -> q p q* of a non-unit q itself is :func:`quat_sandwich_matrix`.)
     ``q``: (..., 4); returns (..., 3, 3).
-    Magnitudes: any finite q from 5e-324 to 1.8e308 gives its rotation; with
-    ``normalize=False``, ValueError where |q|^2 overflows.
+    Magnitudes: any finite q from 5e-324 to 1.8e308 gives its rotation.
     """
-    if not normalize:
-        return _quat_sandwich_matrix(_as_quat(q))
     q = _as_array(q, "q", (4,), check_finite=False)  # NaN and inf: refused by _quat_matrix
     return _blockwise(_quat_matrix, q, (3, 3))
 
@@ -210,17 +203,30 @@ def _quat_matrix(q, R):
     _fast_or_careful(fast, careful)
 
 
+@_public
 @_in_blocks((4,))
-def _quat_sandwich_matrix(q):
-    """The matrix of p -> q p q* for any quaternion q (..., 4), not normalised.
+def quat_sandwich_matrix(q):
+    """The matrix M of the sandwich p -> q p q* for any quaternion q = (w, x, y, z), NOT normalised.
 
-    Tiny or huge q: M(2^e s) = 4^e M(s); ValueError where an entry overflows.
+    M = (w^2 - |v|^2) I + 2 v v^T + 2 w [v]x with v = (x, y, z), written out:
+    [[w^2 + x^2 - y^2 - z^2, 2(xy - wz),            2(xz + wy)],
+     [2(xy + wz),            w^2 - x^2 + y^2 - z^2, 2(yz - wx)],
+     [2(xz - wy),            2(yz + wx),            w^2 - x^2 - y^2 + z^2]].
+    M = |q|^2 R(q / |q|): a rotation only for a unit q; otherwise the rotation
+    and a uniform scale by |q|^2 (the zero matrix for q = 0).  This is what
+    q p q* does to a vector when q is not unit, e.g. the naive quaternion lerp
+    between two unit quaternions, which shrinks the cube it turns.
+    ``q``: (..., 4); returns (..., 3, 3).
+    Magnitudes: tiny or huge q are scaled, M(2^e s) = 4^e M(s); ValueError where
+    an entry overflows (|q|^2 above 1.8e308).
     """
+    q = _as_quat(q)
+
     def careful():
         s, e = _scaled(q)
         return np.ldexp(_sandwich(s), 2 * e[..., None, None])
     return _fast_or_careful(lambda: _sandwich(q), careful,
-                            "q is too large for normalize=False: the matrix of p -> q p q* "
+                            "q is too large: the matrix of p -> q p q* "
                             "has entries of size |q|^2, which overflow double precision")
 
 
