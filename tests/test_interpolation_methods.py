@@ -225,3 +225,16 @@ def test_path_length_and_speed_ratio_against_scipys_angles():
 def test_a_path_that_stops_has_an_infinite_speed_ratio():
     path = np.broadcast_to(np.eye(3), (5, 3, 3))
     assert it.speed_ratio(path, np.linspace(0, 1, 5)) == np.inf and it.path_length(path) == 0.0
+
+
+@pytest.mark.parametrize("shortest", [True, False])
+@pytest.mark.parametrize("pair", sorted(HARD_PAIRS))
+def test_the_labs_slerp_is_the_one_slerp_of_viewer_rotations(pair, shortest):
+    """One slerp for the math, the lab and the lessons: the lab's numbers are rot.slerp's, bit for bit,
+    and its axis arrow is the axis that slerp turns about."""
+    R0, R1 = HARD_PAIRS[pair]
+    np.testing.assert_array_equal(it.interpolate("slerp", R0, R1, T, shortest=shortest),
+                                  rot.slerp(R0, R1, T, shortest=shortest))
+    ends = it.Interpolation(R0, R1, shortest=shortest)
+    np.testing.assert_allclose(ends.at("slerp", 0.5), R0 @ rot.axis_angle_to_matrix(ends.slerp_axis, 0.5 * (
+        ends.relative_angle if shortest else ends.relative_angle - 2 * np.pi)), atol=1e-12)

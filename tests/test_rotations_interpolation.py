@@ -363,3 +363,49 @@ def test_interpolated_rotations_are_rotations():
         assert_unit_quaternions(rot.quat_slerp(q0, q1, t, shortest=False))
     for t in (0.0, 0.3, 0.5, 1.0):
         assert_unit_quaternions(rot.nlerp(normalize(q0), normalize(q1), t))
+
+
+# ---------------------------------------------------------------------------
+# One slerp: the matrix slerp is the quaternion arc, the long way round, its axis
+# ---------------------------------------------------------------------------
+
+def test_matrix_slerp_is_the_quaternion_slerp_of_the_ends():
+    """slerp(R0, R1, t) and quat_slerp(q0, q1, t) are one arc: the same matrices, also far outside [0, 1]."""
+    r0, r1 = random_rotations(200, seed=120), random_rotations(200, seed=121)
+    q0, q1 = scipy_quat_wxyz(r0), scipy_quat_wxyz(r1)
+    for t in (-3.0, 0.25, 0.5, 0.9, 40.0):
+        np.testing.assert_allclose(rot.slerp(r0.as_matrix(), r1.as_matrix(), t),
+                                   rot.quat_to_matrix(rot.quat_slerp(q0, q1, t)), rtol=0, atol=1e-12)
+
+
+def test_matrix_slerp_the_long_way_round_turns_by_two_pi_minus_the_angle():
+    r0 = random_rotations(50, seed=122)
+    r1 = r0 * Rotation.from_rotvec(0.8 * random_unit_vectors(50, np.random.default_rng(123)))
+    R0, R1 = r0.as_matrix(), r1.as_matrix()
+    path = rot.slerp(R0[:, None], R1[:, None], STEPS, shortest=False)  # (50, 11, 3, 3)
+    np.testing.assert_allclose(path[:, 0], R0, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(path[:, -1], R1, rtol=0, atol=1e-12)
+    steps = relative_angle(path[:, :-1], path[:, 1:])
+    np.testing.assert_allclose(steps, (2 * PI - 0.8) / 10, rtol=0, atol=1e-9)  # evenly, 2 pi - 0.8 in all
+    axis, _ = rot.slerp_axis_angle(R0, R1)
+    long_way = R0 @ rot.axis_angle_to_matrix(axis, -(2 * PI - 0.8) * 0.3)  # about the same axis, the other way
+    np.testing.assert_allclose(rot.slerp(R0, R1, 0.3, shortest=False), long_way, rtol=0, atol=1e-12)
+    # equal ends: the long way is a full turn, about x
+    R = R0[0]
+    np.testing.assert_allclose(rot.slerp(R, R, 0.25, shortest=False), R @ rot.rot_x(PI / 2), rtol=0, atol=1e-12)
+
+
+def test_slerp_axis_angle_is_the_turn_slerp_makes_also_at_a_half_turn():
+    r0 = random_rotations(50, seed=124)
+    half = np.diag([1.0, -1.0, -1.0])  # exactly pi about x: the direction comes from the quaternions' signs
+    for R0, R1 in ((r0.as_matrix(), random_rotations(50, seed=125).as_matrix()), (r0.as_matrix(), r0.as_matrix() @ half)):
+        axis, angle = rot.slerp_axis_angle(R0, R1)
+        np.testing.assert_allclose(np.linalg.norm(axis, axis=-1), 1.0, rtol=0, atol=1e-15)
+        np.testing.assert_allclose(R0 @ rot.axis_angle_to_matrix(axis, angle), R1, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(angle, rot.geodesic_angle(R0, R1), rtol=0, atol=1e-12)
+        for t in (0.1, 0.5):  # right-handed about +axis, the way slerp turns
+            np.testing.assert_allclose(rot.slerp(R0, R1, t), R0 @ rot.axis_angle_to_matrix(axis, t * angle),
+                                       rtol=0, atol=1e-12)
+    axis, angle = rot.slerp_axis_angle(np.eye(3), np.eye(3))
+    np.testing.assert_array_equal(axis, [1.0, 0.0, 0.0])
+    assert angle == 0.0

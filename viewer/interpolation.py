@@ -4,8 +4,9 @@
 for one of :data:`METHODS`; only slerp is a rotation turning at constant
 speed.  The lecture's last section, method by method:
 
-* ``slerp``       R0 (R0^T R1)^t, the geodesic; ``shortest=False`` goes the
-                  long way round (2 pi minus the angle, the other way about the same axis);
+* ``slerp``       R0 (R0^T R1)^t, the geodesic (:func:`viewer.rotations.slerp`, the one slerp of the
+                  math, the lab and the lessons); ``shortest=False`` goes the long way round
+                  (2 pi minus the angle, the other way about the same axis);
 * ``nlerp``       normalize((1 - t) q0 + t q1): the same path as slerp, uneven speed;
 * ``quat_lerp``   (1 - t) q0 + t q1 unnormalised, drawn honestly as the map
                   p -> q p q*: |q|^2 times a rotation, so the cube shrinks where |q| < 1;
@@ -44,9 +45,10 @@ class Interpolation:
     """Two ends made ready once, for every method at any t (:meth:`at`).
 
     What each method needs of R0 and R1 alone (their quaternions, Euler
-    angles and rotation vectors, slerp's relative axis and angle) is
-    computed here, once; a frame of the interpolation lab then pays only for
-    the part that depends on t.
+    angles and rotation vectors) is computed here, once; a frame of the
+    interpolation lab then pays only for the part that depends on t.
+    ``slerp_axis`` and ``relative_angle`` are the axis (in R0's frame: the
+    arrow the lab draws is R0 times it) and angle of the turn slerp makes.
     """
 
     def __init__(self, R0, R1, *, order="ZYX", intrinsic=True, shortest=True):
@@ -55,18 +57,7 @@ class Interpolation:
         q0, q1 = rot.matrix_to_quat(self.R0), rot.matrix_to_quat(self.R1)
         flipped = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
         self.q0, self.q1 = q0, (flipped if shortest else q1)  # nlerp's and quat_lerp's ends
-        # slerp: R0 Rot(u, t theta), or the long way R0 Rot(u, t (theta - 2 pi)).  u and theta come from
-        # the relative quaternion r = q0* q1 (q1 flipped so that q0 . q1 >= 0, as for the other quaternion
-        # methods, so that at an exact half-turn slerp and nlerp turn the same way).  Equal ends have no
-        # relative axis: the long way is then a full turn about x.
-        r = rot.quat_multiply(rot.quat_conjugate(q0), flipped)
-        sin_half = np.linalg.norm(r[..., 1:], axis=-1)
-        theta = 2.0 * np.arctan2(sin_half, r[..., 0])
-        self.slerp_axis = np.where(sin_half[..., None] > 0,
-                                   r[..., 1:] / np.where(sin_half > 0, sin_half, 1.0)[..., None],
-                                   np.array([1.0, 0.0, 0.0]))
-        self.relative_angle = theta  # of R0^T R1, in [0, pi]
-        self.slerp_angle = theta if shortest else theta - 2.0 * np.pi
+        self.slerp_axis, self.relative_angle = rot.slerp_axis_angle(self.R0, self.R1)  # the way slerp turns
         self._euler = self._rotvecs = None  # made when first asked for
 
     def at(self, method, t):
@@ -77,9 +68,7 @@ class Interpolation:
         if not np.all(np.isfinite(t)):
             raise ValueError("t must be finite numbers (no NaN or infinity)")
         if method == "slerp":
-            angle = t * self.slerp_angle
-            axis = np.broadcast_to(self.slerp_axis, np.shape(angle) + (3,))
-            return self.R0 @ rot.axis_angle_to_matrix(axis, angle)
+            return rot.slerp(self.R0, self.R1, t, shortest=self.shortest)
         if method == "nlerp":
             return rot.quat_to_matrix(rot.quat_normalize(rot.lerp_quat(self.q0, self.q1, t, shortest=False)))
         if method == "quat_lerp":

@@ -1,10 +1,15 @@
 """Interpolating orientations: slerp, and the naive lerps the lecture warns about.
 
-There is one slerp: :func:`quat_slerp`, the great-circle arc between unit
-quaternions, careful at any t.  The matrix :func:`slerp` is that arc from the
-identity to the relative quaternion r = q0* q1, multiplied onto R0:
-R0 (R0^T R1)^t; the interpolation lab (viewer/interpolation.py) and the
-lessons call it.
+There is one slerp, on unit quaternions: the great circle from q0 through q1,
+    q(t) = cos(t W) q0 + sin(t W) p,
+with W the angle between q0 and q1 and p the unit quaternion at right angles
+to q0 in their plane (``_arc_to``, ``_along_arc``).  It is the lecture's
+sin((1 - t) W) / sin W q0 + sin(t W) / sin W q1 written so that it keeps its
+digits at any t, also far outside [0, 1], and at W = 0.
+:func:`quat_slerp` is that arc; the matrix :func:`slerp` is R0 times the arc
+from the identity to the relative quaternion r of R0^T R1, which is the
+lecture's R0 (R0^T R1)^t.  The interpolation lab (viewer/interpolation.py)
+and the lessons call :func:`slerp`.
 
 The naive ones: :func:`nlerp` (the same path, uneven speed), :func:`lerp_quat`
 (leaves the unit sphere), :func:`lerp_matrix` (leaves the rotations),
@@ -12,46 +17,67 @@ The naive ones: :func:`nlerp` (the same path, uneven speed), :func:`lerp_quat`
 shortest path nor an even speed).
 """
 
-
 import numpy as np
 
-from .axis_angle import _axis_angle_matrix, matrix_to_axis_angle
 from .core import _as_array, _in_blocks, _norm, _public, _unit
-from .matrices import _transpose, check_rotation_matrix
-from .quaternions import _as_quat, _normalize_quat
+from .matrices import check_rotation_matrix
+from .quaternions import _as_quat, _normalize_quat, matrix_to_quat, quat_to_matrix
 
 
 def _times(t):
     return _as_array(t, "t")
 
 
-# Beyond this |t|, quat_slerp turns by the angle t W directly: its everyday
-# formula loses digits there (1 - t absorbs the 1 from |t| = 2^53 on).
-_FAR_T = 1e3
+_IDENTITY_QUAT = np.array([1.0, 0.0, 0.0, 0.0])
 
 
-@_public
-@_in_blocks((3, 3), (3, 3), ())
-def slerp(R0, R1, t):
-    """Spherical linear interpolation of rotation matrices: R0 (R0^T R1)^t.
+def _arc_to(q0, q1, fallback):
+    """``(W, p)``: the angle W in [0, pi] from unit q0 to unit q1 (..., 4), and the direction p to go.
 
-    ``(R0^T R1)^t = exp(t log(R0^T R1))`` scales the rotation angle of the
-    difference by t (the lecture's slide).  t = 0 gives R0, t = 1 gives R1, and
-    the angular speed is constant.  ``t`` may be a scalar or an array that
-    broadcasts against the leading dimensions of R0 and R1.  At a difference of
-    exactly pi the direction follows the sign rule of :func:`matrix_to_rotvec`.
-    Magnitudes: any finite t (the angle t theta is reduced modulo 2 pi);
-    ValueError where t theta overflows.
+    With d = q1 - q0, its part at right angles to q0 is d - (q0 . d) q0 =
+    q1 - cos(W) q0 = sin(W) p, so W = atan2(|that|, q0 . q1) and p is it
+    normalised: accurate for W near 0 (d carries the digits of a small
+    difference).  Where q1 = +-q0 there is no such part: p is ``fallback``
+    (zeros: q1 = q0 stays put; a unit quaternion at right angles to q0: the
+    way a full turn goes when q1 = -q0).
     """
-    R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
-    t = _times(t)
-    u, theta = matrix_to_axis_angle(_transpose(R0) @ R1)
+    d = q1 - q0
+    across = d - np.sum(q0 * d, axis=-1, keepdims=True) * q0
+    W = np.arctan2(_norm(across), np.sum(q0 * q1, axis=-1))[..., None]
+    return W, _unit(across, fallback)
+
+
+def _along_arc(q0, p, W, t):
+    """q(t) = cos(t W) q0 + sin(t W) p: the one slerp (t (..., 1) broadcasts against q0, p (..., 4)).
+
+    sin and cos reduce any finite angle t W exactly; ValueError where t W overflows.
+    """
     with np.errstate(over="ignore"):
-        angle = t * theta
+        angle = t * W
     if not np.all(np.isfinite(angle)):
-        raise ValueError("t is too large: t times the angle between R0 and R1 overflows "
-                         "double precision (above 1.8e308 radians), so slerp has no finite answer")
-    return R0 @ _axis_angle_matrix(u, angle)
+        raise ValueError("t is too large: t times the angle between q0 and q1 overflows "
+                         "double precision, so slerp has no finite answer")
+    return _normalize_quat(np.cos(angle) * q0 + np.sin(angle) * p)
+
+
+_X_TURN = np.array([0.0, 1.0, 0.0, 0.0])  # (0, x): the direction from 1 to turn about x
+
+
+def _relative_arc(R0, R1, shortest):
+    """``(W, p)`` of the arc from 1 to the relative quaternion r = q0* q1 of R0^T R1 (see :func:`_arc_to`).
+
+    q1 -> -q1 where q0 . q1 < 0, so r has w >= 0: the turn of at most pi
+    (``shortest=False``: -r, the same rotation reached the other way round).
+    r = (w0 w1 + v0 . v1, (w0 v1 - w1 v0) - v0 x v1), the Hamilton product
+    written so that equal ends give exactly r = (1, 0, 0, 0): their long way
+    is then a full turn about x, not about an axis made of rounding noise.
+    """
+    q0, q1 = matrix_to_quat(R0), matrix_to_quat(R1)
+    dot = np.sum(q0 * q1, axis=-1, keepdims=True)
+    q1 = np.where(dot < 0, -q1, q1)
+    (w0, v0), (w1, v1) = (q0[..., :1], q0[..., 1:]), (q1[..., :1], q1[..., 1:])
+    r = np.concatenate([np.abs(dot), (w0 * v1 - w1 * v0) - np.cross(v0, v1)], axis=-1)
+    return _arc_to(_IDENTITY_QUAT, r if shortest else -r, _X_TURN)
 
 
 @_public
@@ -59,44 +85,69 @@ def slerp(R0, R1, t):
 def quat_slerp(q0, q1, t, *, shortest=True):
     """Slerp of quaternions (w, x, y, z): the great-circle arc from q0 to q1.
 
-    q(t) = sin((1 - t) W) / sin W q0 + sin(t W) / sin W q1, with W the angle
-    between the unit quaternions.  With ``shortest`` (default) q1 is replaced
+    q(t) = sin((1 - t) W) / sin W q0 + sin(t W) / sin W q1 = cos(t W) q0 + sin(t W) p,
+    with W the angle between the unit quaternions and p the unit quaternion at
+    right angles to q0 towards q1 (the second form is the one computed; it
+    needs no division by sin W).  With ``shortest`` (default) q1 is replaced
     by -q1 when q0 . q1 < 0, so the path is the shorter rotation (q and -q are
-    one orientation).  Nearly equal inputs fall back to (1 - t) q0 + t q1.
-    With ``shortest=False`` the path may be the long way round; exactly
-    antipodal q0, q1 then have no unique arc and raise ValueError.
+    one orientation).  With ``shortest=False`` the path may be the long way
+    round; exactly antipodal q0, q1 then have no unique arc and raise ValueError.
     Returns unit quaternions, shape broadcast of (..., 4) and t.
-    Magnitudes: any finite q0, q1 and t (beyond |t| = 1e3 as
-    cos(t W) q0 + sin(t W) q_perp); ValueError where t W overflows.
+    Magnitudes: any finite q0, q1 and t; ValueError where t W overflows.
     """
     q0, q1 = _normalize_quat(_as_quat(q0, "q0")), _normalize_quat(_as_quat(q1, "q1"))
     t = _times(t)[..., None]
-    dot = np.sum(q0 * q1, axis=-1, keepdims=True)
     if shortest:
-        q1 = np.where(dot < 0, -q1, q1)
+        q1 = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
     elif np.any(_norm(q0 + q1) == 0):
         raise ValueError("q0 and q1 are antipodal (q1 = -q0): the long arc between them "
                          "is a full turn about no particular axis; use shortest=True")
-    # W = 2 atan2(|q1 - q0|, |q1 + q0|): accurate for W near 0 and near pi.
-    W = 2.0 * np.arctan2(_norm(q1 - q0), _norm(q1 + q0))[..., None]
-    far = np.abs(t) > _FAR_T
-    with np.errstate(all="ignore"):  # the far rows are redone below
-        tiny = W < 1e-9
-        safe = np.where(tiny, 1.0, np.sin(W))
-        w0, w1 = np.sin((1.0 - t) * W) / safe, np.sin(t * W) / safe
-        # nearly equal ends: (1 - t) q0 + t q1, as q0 + t (q1 - q0), which is q0 where q1 = q0
-        q = np.where(tiny, q0 + t * (q1 - q0), w0 * q0 + w1 * q1)
-    if np.any(far):
-        with np.errstate(over="ignore"):
-            angle = t * W
-        if not np.all(np.isfinite(angle)):
-            raise ValueError("t is too large: t times the angle between q0 and q1 overflows "
-                             "double precision, so slerp has no finite answer")
-        # q_perp: the unit quaternion at right angles to q0 towards q1 (0 where q1 = q0).
-        d = q1 - q0
-        perp = _unit(d - np.sum(q0 * d, axis=-1, keepdims=True) * q0, np.zeros(4))
-        q = np.where(far, np.cos(angle) * q0 + np.sin(angle) * perp, q)
-    return _normalize_quat(q)
+    W, p = _arc_to(q0, q1, np.zeros(4))
+    return _along_arc(q0, p, W, t)
+
+
+@_public
+@_in_blocks((3, 3), (3, 3), ())
+def slerp(R0, R1, t, *, shortest=True):
+    """Spherical linear interpolation of rotation matrices: R0 (R0^T R1)^t.
+
+    ``(R0^T R1)^t = exp(t log(R0^T R1))`` scales the rotation angle theta of
+    the difference by t (the lecture's slide).  t = 0 gives R0, t = 1 gives R1,
+    and the angular speed is constant.  Computed as :func:`quat_slerp` from the
+    identity to the relative quaternion r = q0* q1 of R0^T R1 (q1 = -q1 where
+    q0 . q1 < 0, as in nlerp, so at a difference of exactly pi slerp and nlerp
+    turn the same way): R0 R(slerp(1, r, t)).
+    ``shortest=False`` goes the long way round: by t (theta - 2 pi) about the
+    same axis (the arc from 1 to -r); for R0 = R1 that is a full turn about x.
+    ``t`` may be a scalar or an array that broadcasts against the leading
+    dimensions of R0 and R1.
+    Magnitudes: any finite t (the angle t theta is reduced modulo 2 pi);
+    ValueError where t theta overflows.
+    """
+    R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
+    t = _times(t)[..., None]
+    W, p = _relative_arc(R0, R1, shortest)  # theta = 2 W
+    with np.errstate(over="ignore"):
+        if not np.all(np.isfinite(t * (2.0 * W))):
+            raise ValueError("t is too large: t times the angle between R0 and R1 overflows "
+                             "double precision (above 1.8e308 radians), so slerp has no finite answer")
+    return R0 @ quat_to_matrix(_along_arc(_IDENTITY_QUAT, p, W, t))
+
+
+@_public
+@_in_blocks((3, 3), (3, 3))
+def slerp_axis_angle(R0, R1):
+    """``(unit_axis, angle)`` of the turn :func:`slerp` makes from R0 to R1: R1 = R0 Rot(axis, angle).
+
+    The axis is in R0's frame (R0 @ axis in the world), right-handed in the
+    direction slerp turns, also at a half-turn (no sign tie-break, unlike
+    :func:`matrix_to_axis_angle`); the angle is in [0, pi]; equal ends give
+    the x axis and angle 0.
+    Magnitudes: R0 and R1 must be rotations; a tiny angle keeps its digits.
+    """
+    R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
+    W, p = _relative_arc(R0, R1, True)
+    return np.ascontiguousarray(p[..., 1:]), 2.0 * W[..., 0]
 
 
 @_public
