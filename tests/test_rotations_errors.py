@@ -45,7 +45,6 @@ VALID_CALLS = {
     "orthonormalize": (rot.orthonormalize, [(R_B, "matrix")]),
     "geodesic_angle": (rot.geodesic_angle, [(R_A, "matrix"), (R_B, "matrix")]),
     "slerp": (rot.slerp, [(R_A, "matrix"), (R_B, "matrix"), (0.5, "scalar")]),
-    "slerp_axis_angle": (rot.slerp_axis_angle, [(R_A, "matrix"), (R_B, "matrix")]),
     "quat_slerp": (rot.quat_slerp, [(Q_A, "quat"), (Q_B, "quat"), (0.5, "scalar")]),
     "nlerp": (rot.nlerp, [(Q_A, "quat"), (Q_B, "quat"), (0.5, "scalar")]),
     "lerp_matrix": (rot.lerp_matrix, [(R_A, "matrix"), (R_B, "matrix"), (0.5, "scalar")]),

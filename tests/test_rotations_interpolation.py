@@ -387,7 +387,7 @@ def test_matrix_slerp_the_long_way_round_turns_by_two_pi_minus_the_angle():
     np.testing.assert_allclose(path[:, -1], R1, rtol=0, atol=1e-12)
     steps = relative_angle(path[:, :-1], path[:, 1:])
     np.testing.assert_allclose(steps, (2 * PI - 0.8) / 10, rtol=0, atol=1e-9)  # evenly, 2 pi - 0.8 in all
-    axis, _ = rot.slerp_axis_angle(R0, R1)
+    axis = rot.SlerpPath(R0, R1).axis
     long_way = R0 @ rot.axis_angle_to_matrix(axis, -(2 * PI - 0.8) * 0.3)  # about the same axis, the other way
     np.testing.assert_allclose(rot.slerp(R0, R1, 0.3, shortest=False), long_way, rtol=0, atol=1e-12)
     # equal ends: the long way is a full turn, about x
@@ -395,17 +395,37 @@ def test_matrix_slerp_the_long_way_round_turns_by_two_pi_minus_the_angle():
     np.testing.assert_allclose(rot.slerp(R, R, 0.25, shortest=False), R @ rot.rot_x(PI / 2), rtol=0, atol=1e-12)
 
 
-def test_slerp_axis_angle_is_the_turn_slerp_makes_also_at_a_half_turn():
+def test_a_slerp_path_is_slerp_and_its_axis_is_the_turn_slerp_makes_also_at_a_half_turn():
     r0 = random_rotations(50, seed=124)
     half = np.diag([1.0, -1.0, -1.0])  # exactly pi about x: the direction comes from the quaternions' signs
     for R0, R1 in ((r0.as_matrix(), random_rotations(50, seed=125).as_matrix()), (r0.as_matrix(), r0.as_matrix() @ half)):
-        axis, angle = rot.slerp_axis_angle(R0, R1)
+        path = rot.SlerpPath(R0, R1)
+        axis, angle = path.axis, path.angle
+        np.testing.assert_array_equal(path(STEPS[:, None]), rot.slerp(R0, R1, STEPS[:, None]))
         np.testing.assert_allclose(np.linalg.norm(axis, axis=-1), 1.0, rtol=0, atol=1e-15)
         np.testing.assert_allclose(R0 @ rot.axis_angle_to_matrix(axis, angle), R1, rtol=0, atol=1e-12)
         np.testing.assert_allclose(angle, rot.geodesic_angle(R0, R1), rtol=0, atol=1e-12)
         for t in (0.1, 0.5):  # right-handed about +axis, the way slerp turns
             np.testing.assert_allclose(rot.slerp(R0, R1, t), R0 @ rot.axis_angle_to_matrix(axis, t * angle),
                                        rtol=0, atol=1e-12)
-    axis, angle = rot.slerp_axis_angle(np.eye(3), np.eye(3))
+    path = rot.SlerpPath(np.eye(3), np.eye(3), shortest=False)
+    axis, angle = path.axis, path.angle
     np.testing.assert_array_equal(axis, [1.0, 0.0, 0.0])
     assert angle == 0.0
+    np.testing.assert_allclose(path(0.25), rot.rot_x(PI / 2), rtol=0, atol=1e-15)  # the long way: a full turn about x
+
+
+def test_a_slerp_path_refuses_bad_input_as_slerp_does():
+    with pytest.raises(ValueError, match="R0 is not a rotation matrix"):
+        rot.SlerpPath(2 * np.eye(3), np.eye(3))
+    with pytest.raises(ValueError, match="R1 must have shape"):
+        rot.SlerpPath(np.eye(3), np.eye(4))
+    path = rot.SlerpPath(np.eye(3), rot.rot_x(2.0))
+    with pytest.raises(ValueError, match="NaN or infinity"):
+        path([0.5, np.nan])
+    with pytest.raises(ValueError, match="overflow"):
+        path(1.7e308)  # t theta = 3.4e308: no double
+    with pytest.raises(TypeError):
+        path("half")
+    quarter = rot.SlerpPath(np.eye(3), [[1, 0, 0], [0, 0, -1], [0, 1, 0]])  # exact: its angle is float pi/2
+    np.testing.assert_allclose(quarter(1e300), rot.rot_x(1e300 * (PI / 2)), rtol=0, atol=1e-15)

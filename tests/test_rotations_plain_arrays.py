@@ -36,7 +36,7 @@ CALLS = {
     "quat_to_matrix": ((Q,), [{}]), "quat_sandwich_matrix": ((Q,), [{}]), "quat_to_xyzw": ((Q,), [{}]),
     "rot_about": (("Y", ANGLES), [{}]), "rot_x": ((ANGLES,), [{}]), "rot_y": ((ANGLES,), [{}]),
     "rot_z": ((ANGLES,), [{}]), "rotation_defects": ((R,), [{}]), "rotvec_to_matrix": ((V,), [{}]),
-    "skew": ((V,), [{}]), "slerp": ((R, R2, T), [{}, {"shortest": False}]), "slerp_axis_angle": ((R, R2), [{}]),
+    "skew": ((V,), [{}]), "slerp": ((R, R2, T), [{}, {"shortest": False}]),
 }
 
 

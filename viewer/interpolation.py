@@ -47,8 +47,9 @@ class Interpolation:
     What each method needs of R0 and R1 alone (their quaternions, Euler
     angles and rotation vectors) is computed here, once; a frame of the
     interpolation lab then pays only for the part that depends on t.
-    ``slerp_axis`` and ``relative_angle`` are the axis (in R0's frame: the
-    arrow the lab draws is R0 times it) and angle of the turn slerp makes.
+    ``slerp`` is :class:`viewer.rotations.SlerpPath`; ``slerp_axis`` and
+    ``relative_angle`` are the axis (in R0's frame: the arrow the lab draws
+    is R0 times it) and angle of the turn it makes.
     """
 
     def __init__(self, R0, R1, *, order="ZYX", intrinsic=True, shortest=True):
@@ -57,7 +58,8 @@ class Interpolation:
         q0, q1 = rot.matrix_to_quat(self.R0), rot.matrix_to_quat(self.R1)
         flipped = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
         self.q0, self.q1 = q0, (flipped if shortest else q1)  # nlerp's and quat_lerp's ends
-        self.slerp_axis, self.relative_angle = rot.slerp_axis_angle(self.R0, self.R1)  # the way slerp turns
+        self.slerp = rot.SlerpPath(self.R0, self.R1, shortest=shortest)  # the one slerp, its ends made ready
+        self.slerp_axis, self.relative_angle = self.slerp.axis, self.slerp.angle  # the way it turns
         self._euler = self._rotvecs = None  # made when first asked for
 
     def at(self, method, t):
@@ -68,7 +70,7 @@ class Interpolation:
         if not np.all(np.isfinite(t)):
             raise ValueError("t must be finite numbers (no NaN or infinity)")
         if method == "slerp":
-            return rot.slerp(self.R0, self.R1, t, shortest=self.shortest)
+            return self.slerp(t)
         if method == "nlerp":
             return rot.quat_to_matrix(rot.quat_normalize(rot.lerp_quat(self.q0, self.q1, t, shortest=False)))
         if method == "quat_lerp":

@@ -54,7 +54,7 @@ OpenGL, windows or panels.
 from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle, matrix_to_rotvec, rotvec_to_matrix
 from .core import ROTATION_ATOL
 from .euler import EULER_ORDERS, euler_rate_matrix, euler_to_matrix, is_gimbal_locked, matrix_to_euler
-from .interpolation import lerp_euler, lerp_matrix, lerp_quat, lerp_rotvec, nlerp, quat_slerp, slerp, slerp_axis_angle
+from .interpolation import lerp_euler, lerp_matrix, lerp_quat, lerp_rotvec, nlerp, quat_slerp, slerp, SlerpPath
 from .matrices import (
     check_rotation_matrix, geodesic_angle, is_rotation_matrix, orthonormalize, rot_about, rot_x, rot_y, rot_z,
     rotation_defects, skew,
@@ -74,5 +74,5 @@ __all__ = [
     "quat_inverse", "quat_normalize", "quat_rotate", "axis_angle_to_quat",
     "quat_to_axis_angle", "quat_to_xyzw", "quat_from_xyzw", "quat_sandwich_matrix",
     "is_rotation_matrix", "rotation_defects", "orthonormalize", "geodesic_angle",
-    "slerp", "slerp_axis_angle", "quat_slerp", "nlerp", "lerp_quat", "lerp_matrix", "lerp_euler", "lerp_rotvec",
+    "slerp", "SlerpPath", "quat_slerp", "nlerp", "lerp_quat", "lerp_matrix", "lerp_euler", "lerp_rotvec",
 ]

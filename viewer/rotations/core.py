@@ -303,8 +303,11 @@ def _unit(v, fallback):
 
 
 def _dot(a, b):
-    """a . b over the last axis of (..., 3) arrays (faster than np.sum for 3 terms)."""
-    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+    """a . b over a short last axis, (..., 3) or (..., 4): faster than np.sum, which loops slowly there."""
+    total = a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+    for i in range(3, a.shape[-1]):
+        total = total + a[..., i] * b[..., i]
+    return total
 
 
 def _argmax(values):
@@ -320,8 +323,8 @@ def _argmax(values):
 
 
 def _pick(index, options):
-    """options[index] element-wise: the option chosen by ``index`` at each position."""
-    return np.select([index == n for n in range(len(options))], options)
+    """options[index] element-wise: the option chosen by ``index`` at each position (one np.choose)."""
+    return np.choose(index, options)
 
 
 def _half_turn_sign(v):

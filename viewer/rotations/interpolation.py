@@ -19,9 +19,9 @@ shortest path nor an even speed).
 
 import numpy as np
 
-from .core import _as_array, _in_blocks, _norm, _public, _unit
+from .core import _as_array, _dot, _in_blocks, _norm, _public
 from .matrices import check_rotation_matrix
-from .quaternions import _as_quat, _normalize_quat, matrix_to_quat, quat_to_matrix
+from .quaternions import _as_quat, _normalize_quat, _rotation_quat, quat_to_matrix
 
 
 def _times(t):
@@ -42,9 +42,10 @@ def _arc_to(q0, q1, fallback):
     way a full turn goes when q1 = -q0).
     """
     d = q1 - q0
-    across = d - np.sum(q0 * d, axis=-1, keepdims=True) * q0
-    W = np.arctan2(_norm(across), np.sum(q0 * q1, axis=-1))[..., None]
-    return W, _unit(across, fallback)
+    across = d - _dot(q0, d)[..., None] * q0
+    n = _norm(across)[..., None]
+    W = np.arctan2(n, _dot(q0, q1)[..., None])
+    return W, np.where(n > 0, across / np.where(n > 0, n, 1.0), fallback)
 
 
 def _along_arc(q0, p, W, t):
@@ -63,21 +64,22 @@ def _along_arc(q0, p, W, t):
 _X_TURN = np.array([0.0, 1.0, 0.0, 0.0])  # (0, x): the direction from 1 to turn about x
 
 
-def _relative_arc(R0, R1, shortest):
-    """``(W, p)`` of the arc from 1 to the relative quaternion r = q0* q1 of R0^T R1 (see :func:`_arc_to`).
+def _relative_quat(R0, R1):
+    """The relative quaternion r = q0* q1 of R0^T R1, for rotations R0, R1 already checked.
 
-    q1 -> -q1 where q0 . q1 < 0, so r has w >= 0: the turn of at most pi
-    (``shortest=False``: -r, the same rotation reached the other way round).
+    q1 -> -q1 where q0 . q1 < 0, so r has w >= 0: the turn of at most pi.
     r = (w0 w1 + v0 . v1, (w0 v1 - w1 v0) - v0 x v1), the Hamilton product
-    written so that equal ends give exactly r = (1, 0, 0, 0): their long way
-    is then a full turn about x, not about an axis made of rounding noise.
+    written so that equal ends give exactly r = (1, 0, 0, 0): the long way
+    between them is then a full turn about x, not about an axis of rounding noise.
     """
-    q0, q1 = matrix_to_quat(R0), matrix_to_quat(R1)
+    if R0.shape == R1.shape:  # both in one call: half the cost for a single pair
+        q0, q1 = _rotation_quat(np.stack([R0, R1]))
+    else:
+        q0, q1 = _rotation_quat(R0), _rotation_quat(R1)
     dot = np.sum(q0 * q1, axis=-1, keepdims=True)
     q1 = np.where(dot < 0, -q1, q1)
     (w0, v0), (w1, v1) = (q0[..., :1], q0[..., 1:]), (q1[..., :1], q1[..., 1:])
-    r = np.concatenate([np.abs(dot), (w0 * v1 - w1 * v0) - np.cross(v0, v1)], axis=-1)
-    return _arc_to(_IDENTITY_QUAT, r if shortest else -r, _X_TURN)
+    return np.concatenate([np.abs(dot), (w0 * v1 - w1 * v0) - np.cross(v0, v1)], axis=-1)
 
 
 @_public
@@ -120,34 +122,47 @@ def slerp(R0, R1, t, *, shortest=True):
     ``shortest=False`` goes the long way round: by t (theta - 2 pi) about the
     same axis (the arc from 1 to -r); for R0 = R1 that is a full turn about x.
     ``t`` may be a scalar or an array that broadcasts against the leading
-    dimensions of R0 and R1.
+    dimensions of R0 and R1.  (:class:`SlerpPath` makes the ends ready once,
+    for many calls with the same R0 and R1.)
     Magnitudes: any finite t (the angle t theta is reduced modulo 2 pi);
     ValueError where t theta overflows.
     """
-    R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
-    t = _times(t)[..., None]
-    W, p = _relative_arc(R0, R1, shortest)  # theta = 2 W
-    with np.errstate(over="ignore"):
-        if not np.all(np.isfinite(t * (2.0 * W))):
-            raise ValueError("t is too large: t times the angle between R0 and R1 overflows "
-                             "double precision (above 1.8e308 radians), so slerp has no finite answer")
-    return R0 @ quat_to_matrix(_along_arc(_IDENTITY_QUAT, p, W, t))
+    return SlerpPath(R0, R1, shortest=shortest)(t)
 
 
-@_public
-@_in_blocks((3, 3), (3, 3))
-def slerp_axis_angle(R0, R1):
-    """``(unit_axis, angle)`` of the turn :func:`slerp` makes from R0 to R1: R1 = R0 Rot(axis, angle).
+class SlerpPath:
+    """:func:`slerp` from R0 to R1 with the ends made ready once: ``SlerpPath(R0, R1)(t) == slerp(R0, R1, t)``.
 
-    The axis is in R0's frame (R0 @ axis in the world), right-handed in the
-    direction slerp turns, also at a half-turn (no sign tie-break, unlike
-    :func:`matrix_to_axis_angle`); the angle is in [0, pi]; equal ends give
-    the x axis and angle 0.
-    Magnitudes: R0 and R1 must be rotations; a tiny angle keeps its digits.
+    Only the part that depends on t is left for each call (a window drawing
+    a frame at a time).  ``axis`` and ``angle`` are the turn slerp makes,
+    R1 = R0 Rot(axis, angle): the axis in R0's frame (R0 @ axis in the world),
+    right-handed the way slerp turns, also at a half-turn (no sign tie-break,
+    unlike :func:`matrix_to_axis_angle`); the angle in [0, pi]; the x axis
+    and 0 for equal ends.  With ``shortest=False`` the path turns by
+    angle - 2 pi about the same axis.
+    Magnitudes: R0 and R1 must be rotations; any finite t, as for :func:`slerp`.
     """
-    R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
-    W, p = _relative_arc(R0, R1, True)
-    return np.ascontiguousarray(p[..., 1:]), 2.0 * W[..., 0]
+
+    @_public
+    def __init__(self, R0, R1, *, shortest=True):
+        self.R0 = check_rotation_matrix(R0, "R0")
+        R1 = check_rotation_matrix(R1, "R1")
+        self.shortest = shortest
+        r = _relative_quat(self.R0, R1)
+        W, p = _arc_to(_IDENTITY_QUAT, r, _X_TURN)
+        self.axis, self.angle = np.ascontiguousarray(p[..., 1:]), 2.0 * W[..., 0]
+        # the long way: the arc from 1 to -r, the same rotation (a full turn about x where r = 1)
+        self._W, self._p = (W, p) if shortest else _arc_to(_IDENTITY_QUAT, -r, _X_TURN)
+
+    @_public
+    def __call__(self, t):
+        """The (..., 3, 3) rotation at ``t`` (scalar or array, broadcast against the ends)."""
+        t = _times(t)[..., None]
+        with np.errstate(over="ignore"):
+            if not np.all(np.isfinite(t * (2.0 * self._W))):
+                raise ValueError("t is too large: t times the angle between R0 and R1 overflows "
+                                 "double precision (above 1.8e308 radians), so slerp has no finite answer")
+        return self.R0 @ quat_to_matrix(_along_arc(_IDENTITY_QUAT, self._p, self._W, t))
 
 
 @_public

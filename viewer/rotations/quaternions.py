@@ -273,7 +273,11 @@ def matrix_to_quat(R):
     ``R``: (..., 3, 3), must be a rotation; returns (..., 4).
     Magnitudes: a rotation's entries are at most 1; a tiny rotation keeps its digits.
     """
-    R = check_rotation_matrix(R)
+    return _rotation_quat(check_rotation_matrix(R))
+
+
+def _rotation_quat(R):
+    """:func:`matrix_to_quat` of rotation matrices R that are already checked."""
     d0, d1, d2 = R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]
     t = d0 + d1 + d2
     A, B, C = R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]
