@@ -8,8 +8,10 @@ sin((1 - t) W) / sin W q0 + sin(t W) / sin W q1 written so that it keeps its
 digits at any t, also far outside [0, 1], and at W = 0.
 :func:`quat_slerp` is that arc; the matrix :func:`slerp` is R0 times the arc
 from the identity to the relative quaternion r of R0^T R1, which is the
-lecture's R0 (R0^T R1)^t.  The interpolation lab (viewer/interpolation.py)
-and the lessons call :func:`slerp`.
+lecture's R0 (R0^T R1)^t.  :class:`SlerpPath` is the same with its ends made
+ready once, for a window that asks for a new t every frame.  The lessons
+call :func:`slerp`, the interpolation lab (viewer/interpolation.py) a
+:class:`SlerpPath`.
 
 The naive ones: :func:`nlerp` (the same path, uneven speed), :func:`lerp_quat`
 (leaves the unit sphere), :func:`lerp_matrix` (leaves the rotations),
