@@ -30,7 +30,7 @@ from . import explore, gimbal, interpolate
 class Mode:
     name: str                    # the state's "mode" field and --mode NAME
     title: str                   # the mode menu's entry
-    summary: str                 # one line for --help and the README
+    summary: str                 # one line for --help and under the mode menu
     build_scene: Callable        # (state, settings, t) -> viewer.scene.Scene
     panel: Callable              # () -> the (title, function) sections of its panel in viewer/ui/
     settings: Optional[type] = None        # dataclass: the mode's section of the state file
