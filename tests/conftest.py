@@ -32,10 +32,11 @@ def pytest_report_header(config):
 
 
 #: The fast lane (``python3 dev.py test --fast``, under a minute here): the math, the state and its sync,
-#: the scene description and renderer basics, the layers, the modes' contract, the lesson API, the map.
+#: the scene description and renderer basics, the layers, the modes' contract, the lesson API, the map, ruff's
+#: lint and format checks (a second; the type check, test_type_check.py, runs in the whole suite only).
 FAST_LANE = ("test_rotations_*.py", "test_state.py", "test_sync.py", "test_scene_render.py", "test_layering.py",
              "test_modes.py", "test_lesson_player.py", "test_lecture_map.py", "test_interpolation_methods.py",
-             "test_orbit.py")
+             "test_orbit.py", "test_code_style.py")
 
 
 def pytest_configure(config):

@@ -38,7 +38,8 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 
 # Not part of a build: version control, local venvs, build leftovers, caches.
 # (A stale build/lib/ would otherwise be copied into the wheel by setuptools.)
-SKIP_TOP = {".git", ".venv", "venv", "build", "dist", ".hypothesis", ".pytest_cache", "test-output"}
+SKIP_TOP = {".git", ".venv", "venv", "build", "dist", ".hypothesis", ".pytest_cache", "test-output", ".ruff_cache",
+            ".mypy_cache"}
 SKIP_ANYWHERE = ("__pycache__", "*.egg-info", "*.pyc")
 
 SHADERS = sorted(p.name for p in (REPO_ROOT / "shaders").iterdir() if p.suffix in (".vert", ".frag"))
