@@ -33,7 +33,7 @@ SIZE = (640, 480)
 def step_sessions():
     player = LessonPlayer(LESSON)
     sessions = []
-    for index, step in enumerate(player.steps):
+    for index, _step in enumerate(player.steps):
         session = Session()
         session.lesson = player
         player.begin(session, index, camera="step")

@@ -24,9 +24,9 @@ import time
 
 import numpy as np
 
+from viewer import modes
 from viewer import rotations as rot
 from viewer.headless import create_headless_context
-from viewer import modes
 from viewer.render import OffscreenTarget, SceneRenderer
 from viewer.state import ViewerState
 
@@ -78,7 +78,7 @@ def description_times(frames, mode):
 def cli_times(runs):
     times = []
     with tempfile.TemporaryDirectory() as tmp:
-        for i in range(runs):
+        for _ in range(runs):
             start = time.perf_counter()
             subprocess.run([sys.executable, "-m", "viewer", "snapshot", "--out", os.path.join(tmp, "x.png"),
                             "--size", "640x480"], check=True, capture_output=True)

@@ -48,9 +48,9 @@ import sys
 import time
 
 import glfw
+import numpy as np
 from OpenGL.GL import *
 from OpenGL.GLU import *
-import numpy as np
 
 gCamAng = 0.
 gCamHeight = 1.
@@ -266,7 +266,7 @@ def parse_size(text):
     try:
         width, height = (int(v) for v in text.lower().split("x"))
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected WxH, e.g. 1280x720, not {text!r}")
+        raise argparse.ArgumentTypeError(f"expected WxH, e.g. 1280x720, not {text!r}") from None
     if width <= 0 or height <= 0:
         raise argparse.ArgumentTypeError(f"the size must be positive, not {text!r}")
     return width, height
@@ -276,7 +276,7 @@ def positive_int(text):
     try:
         value = int(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, not {text!r}")
+        raise argparse.ArgumentTypeError(f"expected a whole number, not {text!r}") from None
     if value <= 0:
         raise argparse.ArgumentTypeError(f"expected a number > 0, not {text!r}")
     return value

@@ -176,7 +176,7 @@ def show_examples(s, examples, t):
     s.show(cubes=False, local_axes=False)
     s.camera(azimuth=30, elevation=25, distance=3.2 + 0.4 * (4 - len(examples)))
     s.side_by_side(len(examples))
-    for view, (pose, n, what) in enumerate(examples):
+    for view, (pose, n, _what) in enumerate(examples):
         at, R = pose_at(pose, n, t)
         trail = [pose_at(pose, n, tau) for tau in np.linspace(max(0.0, t - 8.0), t, 160)]
         tips = [c if pose in (slide, on_the_floor, in_space) else c + 0.7 * Rt[:, 0] for c, Rt in trail]

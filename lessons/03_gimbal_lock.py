@@ -5,8 +5,8 @@
 
 import numpy as np
 
-from viewer.lesson import Lesson
 import viewer.modes.gimbal as gimbal
+from viewer.lesson import Lesson
 
 lesson = Lesson("Gimbal lock",
                 intro="Euler angles are three nested rings. When two rings line up, one direction "

@@ -3,9 +3,9 @@
 import numpy as np
 
 from viewer import rotations as rot
-from viewer.state import ViewerState
 from viewer.modes.explore import ExploreSettings
 from viewer.modes.interpolate import InterpolateSettings
+from viewer.state import ViewerState
 
 
 def _state(R, **display):

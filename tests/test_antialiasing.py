@@ -12,6 +12,7 @@ import pytest
 
 from viewer import rotations as rot
 from viewer.antialiasing import ANTIALIASING_CHOICES, effective_policy, is_software_renderer
+from viewer.modes.explore import ExploreSettings
 from viewer.render import OffscreenTarget
 from viewer.render.compositor import SETTLE_SECONDS
 from viewer.session import Session
@@ -20,7 +21,6 @@ from viewer.state import ViewerState
 from viewer.state_file import state_from_dict, state_to_dict
 from viewer.ui.panels import UIContext
 from viewer.window_frame import PANEL_GAP_COLOR, WindowFrame
-from viewer.modes.explore import ExploreSettings
 
 SIZE = (320, 200)
 

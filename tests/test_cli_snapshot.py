@@ -23,10 +23,8 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from viewer import gl_platform
-
 from subprocess_env import viewer_env
-
+from viewer import gl_platform
 
 # The 12 valid Euler orders, written out here (not imported from viewer.rotations).
 EULER_ORDERS = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ")

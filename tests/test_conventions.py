@@ -11,7 +11,6 @@ must agree to 1e-9, PyGLM and mathutils (single precision inside) to 1e-6.
 import contextlib
 import io
 import json
-import os
 import shutil
 import subprocess
 import sys

@@ -11,20 +11,25 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from rotation_helpers import (CONVENTION_IDS, CONVENTIONS, elementary, gimbal_lock_middle_angles,
-                              reference_euler_matrix, scipy_sequence)
+from rotation_helpers import (
+    CONVENTION_IDS,
+    CONVENTIONS,
+    elementary,
+    gimbal_lock_middle_angles,
+    reference_euler_matrix,
+    scipy_sequence,
+)
 from scene_states import gimbal_state
 from viewer import camera as cam
 from viewer import representations as rep
 from viewer import rotations as rot
 from viewer import scene as sd
-from viewer.modes import gimbal
-from viewer.modes import parts
+from viewer.modes import gimbal, parts
+from viewer.modes.gimbal import GimbalSettings
 from viewer.modes.parts import world_cube_centers
 from viewer.session import Session, session_at
 from viewer.state import StateError
 from viewer.state_file import state_from_dict, state_to_dict
-from viewer.modes.gimbal import GimbalSettings
 
 angles_strategy = st.tuples(*[st.floats(-3.0, 3.0)] * 3).map(np.array)
 
@@ -387,9 +392,9 @@ def test_the_columns_of_j_show_past_the_cubes_when_asked_for(draw, angles):
     J = gimbal.meter(np.array(angles), "ZYX", True).J
     for n, letter in enumerate("ZYX"):
         colour = parts.AXIS_COLORS[gimbal.AXIS_INDEX[letter]]
-        column = lambda item, n=n: (_colour_is(colour)(item) and item.xray and item.mesh in ("cylinder", "cone")
-                                    and np.allclose(item.model[:3, 2] / np.linalg.norm(item.model[:3, 2]),
-                                                    J[:, n], atol=1e-9))
+        column = lambda item, n=n, colour=colour: (
+            _colour_is(colour)(item) and item.xray and item.mesh in ("cylinder", "cone")
+            and np.allclose(item.model[:3, 2] / np.linalg.norm(item.model[:3, 2]), J[:, n], atol=1e-9))
         assert sum(map(column, scene.views[0].items)) == 2  # shaft and head
         seen = _visible_pixels(draw, scene, column)
         assert seen > 120, f"J's column {n + 1} shows {seen} pixels"

@@ -5,12 +5,10 @@ system's name and the environment, and dev.py's commands are recorded, not run.
 """
 
 import importlib.util
-import os
 import re
 import subprocess
 import sys
 import types
-from pathlib import Path
 
 import pytest
 

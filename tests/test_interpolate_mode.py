@@ -11,10 +11,10 @@ from subprocess_env import viewer_env
 from viewer import interpolation as interp
 from viewer import rotations as rot
 from viewer.modes import interpolate
+from viewer.modes.interpolate import InterpolateSettings
 from viewer.session import Session
 from viewer.state import StateError
 from viewer.state_file import state_from_dict
-from viewer.modes.interpolate import InterpolateSettings
 
 
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
@@ -103,7 +103,8 @@ def test_the_lectures_matrix_example_is_what_the_lab_draws_at_t_half():
     R0, R1 = state.settings(InterpolateSettings).ends()
     np.testing.assert_allclose(interp.interpolate("matrix_lerp", R0, R1, 0.5),
                                [[1, 0, 0], [0, 0.5, -0.5], [0, 0.5, 0.5]], atol=1e-15)
-    caption = [v.label for v in interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views if v.label.startswith("matrix_lerp")]
+    scene = interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0)
+    caption = [v.label for v in scene.views if v.label.startswith("matrix_lerp")]
     assert caption == ["matrix_lerp   det 0.50"]
 
 
@@ -170,8 +171,8 @@ def test_t_moves_at_the_set_speed_and_loops_or_stops():
 
 
 def test_the_ends_are_edited_through_the_same_sync_model():
-    from viewer.ui.interpolate_panel import _End
     from viewer.sync import OrientationSync
+    from viewer.ui.interpolate_panel import _End
 
     state = interpolate_state("identity-to-x90")
     settings = state.settings(InterpolateSettings)

@@ -9,7 +9,6 @@ and the column's scroll and a chart's limits after wheel turns fed to imgui.
 import subprocess
 import sys
 import textwrap
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -12,11 +12,11 @@ import re
 import numpy as np
 import pytest
 
-from lesson_files import lesson_file, lesson_module as module, on_step
+from lesson_files import lesson_file, on_step
+from lesson_files import lesson_module as module
 from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.lesson_player import load_lesson
-
 
 
 def step(prefix, name):
@@ -407,7 +407,6 @@ def test_lesson_05_the_flipped_axis_of_the_mirror_shows_through_its_cube(headles
     """det R = 1 step: the one difference between the two bodies, the mirrored z column, can be pointed at
     (it points away from the camera, behind the orange cube: drawn see-through there)."""
     from key_vectors import visible_mask
-
     from viewer.modes import parts
 
     session, _ = on("05", "determinant_one")

@@ -12,15 +12,14 @@ import textwrap
 import numpy as np
 import pytest
 
-from lesson_files import lesson_file as path_of, lesson_module as module, on_step
-from viewer import exercises
-from viewer.commands.check import check_file
-from viewer import interpolation
+from lesson_files import lesson_file as path_of
+from lesson_files import lesson_module as module
+from lesson_files import on_step
+from viewer import exercises, interpolation
 from viewer import rotations as rot
 from viewer import scene as sd
+from viewer.commands.check import check_file
 from viewer.modes.interpolate import InterpolateSettings
-
-
 
 shown = on_step  # (session, player, step) on the step called ``name`` at ``t`` seconds
 

@@ -5,7 +5,6 @@ import re
 import subprocess
 import sys
 import textwrap
-import time
 
 import numpy as np
 import pytest
@@ -14,7 +13,6 @@ from PIL import Image
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import keys
 from viewer import rotations as rot
-from viewer import scene as sd
 from viewer.lesson import Lesson, Stage
 from viewer.lesson_player import LessonError, LessonPlayer, load_lesson
 from viewer.modes.interpolate import InterpolateSettings
@@ -232,6 +230,7 @@ def test_an_exception_in_a_step_keeps_the_last_good_picture(lesson_file):
     assert error.line == GOOD.splitlines().index('    s.say(f"pitch = {10 * t:.1f}")') + 1
     assert session.scene().caption.title.startswith("Error in")
     assert not session.animating  # a failing animation does not spin the CPU
+    np.testing.assert_array_equal(session.sync.euler_deg, drawn)  # the state of t = 0.5, the last good one
 
 
 def test_a_step_that_fails_as_it_begins_stays_failed_and_leaves_the_state_alone(lesson_file):

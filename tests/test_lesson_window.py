@@ -65,7 +65,7 @@ def test_presenter_keys_step_through_and_a_broken_save_is_shown_then_fixed_at_th
         for key, step in (("space", 1), ("Next", 2), ("Prior", 1), ("Left", 0), ("Right", 1)):
             frame = viewer.frame()
             viewer.key(key)
-            status = viewer.wait_until(lambda s: step_of(s) == step, after=frame, what=f"step {step} after {key}")
+            status = viewer.wait_until(lambda s, step=step: step_of(s) == step, after=frame, what=f"step {step} after {key}")
         assert status["euler_deg"][0] == pytest.approx(20)
         frame = viewer.frame()
         viewer.key("Up")  # the class moves the camera

@@ -16,9 +16,8 @@ from subprocess_env import REPO_ROOT
 from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.lesson_player import LessonPlayer, load_lesson
-from viewer.session import Session
-from viewer.state import ViewerState
 from viewer.modes.interpolate import InterpolateSettings
+from viewer.session import Session
 
 LESSONS = sorted((REPO_ROOT / "lessons").glob("[0-9][0-9]_*.py"))
 SMALL = (160, 120)

@@ -16,12 +16,11 @@ from viewer import keys, modes
 from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.modes import explore, parts
+from viewer.modes.explore import ExploreSettings
 from viewer.session import Session, session_at
 from viewer.settings import Boolean, Number, setting
 from viewer.state import Camera, StateError, ViewerState, lecture_orientation
 from viewer.state_file import load_state, save_state, state_from_dict, state_to_dict
-from viewer.modes.explore import ExploreSettings
-
 
 # --------------------------------------------------------------------------
 # A mode made here: a gray cube that spins about y at a set speed

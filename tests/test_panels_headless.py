@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from image_compare import check_against_baseline
+from pixel_checks import centroid, colour_mask
 from scene_states import PANEL_SIZE as SIZE
 from scene_states import PANEL_STATES, panel_state
-from pixel_checks import centroid, colour_mask
 from viewer import camera as cam
 from viewer.modes.parts import world_cube_centers
 from viewer.ui.panels import PANEL_WIDTH
@@ -73,7 +73,6 @@ def test_the_gimbal_panel_plots_the_euler_angles_of_a_running_motion(headless):
     """A sweep 2 s on: the plot has samples, and its lines are drawn in the angles' colours."""
     from scene_states import gimbal_state
     from viewer.modes import gimbal
-
     from viewer.session import Session
 
     session = Session(gimbal_state("ZYX", (30, 60, 20)))

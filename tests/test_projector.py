@@ -8,16 +8,15 @@ sizes of a lecture hall, and the pictures are searched for them.
 import numpy as np
 import pytest
 
-from pixel_checks import centroid, colour_mask
-from scene_states import axes_only
+from pixel_checks import colour_mask
 from viewer import camera as cam
 from viewer import rotations as rot
 from viewer import scene as sd
 from viewer.modes import parts
+from viewer.modes.explore import ExploreSettings
 from viewer.session import Session
 from viewer.state import Camera, ViewerState
 from viewer.ui.panels import UIContext
-from viewer.modes.explore import ExploreSettings
 
 CORNERS = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
 

@@ -25,8 +25,15 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from rotation_helpers import (PI, assert_rotation_matrices, floats, normalize, reference_euler_matrix,
-                              rotation_matrices, scipy_from_wxyz)
+from rotation_helpers import (
+    PI,
+    assert_rotation_matrices,
+    floats,
+    normalize,
+    reference_euler_matrix,
+    rotation_matrices,
+    scipy_from_wxyz,
+)
 from test_rotations_plain_arrays import CALLS
 from viewer import rotations as rot
 
@@ -667,7 +674,7 @@ NOT_REAL = {
 
 
 def array_positions():
-    for name, (args, variants) in sorted(CALLS.items()):
+    for name, (args, _variants) in sorted(CALLS.items()):
         for position, a in enumerate(args):
             if isinstance(a, np.ndarray):
                 yield pytest.param(name, position, id=f"{name}-arg{position}")

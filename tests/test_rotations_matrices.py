@@ -18,7 +18,6 @@ from rotation_helpers import (
 from viewer import rotations as rot
 from viewer.rotations.matrices import _defects
 
-
 # ---------------------------------------------------------------------------
 # is_rotation_matrix
 # ---------------------------------------------------------------------------

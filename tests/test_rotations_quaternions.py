@@ -25,7 +25,7 @@ from rotation_helpers import (
 from viewer import rotations as rot
 
 ONE = np.array([1.0, 0.0, 0.0, 0.0])
-I = np.array([0.0, 1.0, 0.0, 0.0])
+I = np.array([0.0, 1.0, 0.0, 0.0])  # noqa: E741 (the quaternion i, the lecture's name)
 J = np.array([0.0, 0.0, 1.0, 0.0])
 K = np.array([0.0, 0.0, 0.0, 1.0])
 

@@ -6,8 +6,8 @@ viewer.rotations), so a convention mistake there cannot hide in the oracle.
 
 import copy
 import json
-import re
 import math
+import re
 
 import numpy as np
 import pytest
@@ -16,9 +16,9 @@ from hypothesis import strategies as st
 
 from rotation_helpers import elementary
 from viewer import modes
+from viewer.modes.explore import ExploreSettings
 from viewer.state import Camera, Display, EulerSettings, StateError, ViewerState
 from viewer.state_file import STATE_FORMAT, STATE_VERSION, load_state, save_state, state_from_dict, state_to_dict
-from viewer.modes.explore import ExploreSettings
 
 
 def rz(deg):
@@ -398,8 +398,8 @@ def test_failed_save_keeps_the_old_file(tmp_path):
 # --------------------------------------------------------------------------
 
 def test_every_shipped_example_loads_and_shows_its_lecture_situation():
-    from viewer.state_file import EXAMPLES_DIR, example_names, resolve_state_path
     from viewer import rotations as rot
+    from viewer.state_file import EXAMPLES_DIR, example_names, resolve_state_path
 
     names = example_names()
     assert {"practice", "gimbal-lock", "zxz-lock", "arbitrary-axis", "half-turn", "double-cover",

@@ -869,13 +869,13 @@ def test_wrong_shaped_matrix_is_refused():
 
 @given(rotations(), st.integers(0, 2), st.floats(-360.0, 360.0, allow_nan=False))
 def test_step_global_and_local_compose_on_the_correct_side(R, axis_index, deg):
-    g, l = make_sync(R=R), make_sync(R=R)
-    g.step(axis_index, deg, "global")
-    l.step(axis_index, deg, "local")
+    glo, loc = make_sync(R=R), make_sync(R=R)
+    glo.step(axis_index, deg, "global")
+    loc.step(axis_index, deg, "local")
     S = AXIS_ROT[axis_index](deg)
-    assert close(g.state.orientation, S @ R, 1e-12), "global: R <- S R"
-    assert close(l.state.orientation, R @ S, 1e-12), "local: R <- R S"
-    assert np.array_equal(g.state.orientation, (rot.rot_x, rot.rot_y, rot.rot_z)[axis_index](math.radians(deg)) @ R)
+    assert close(glo.state.orientation, S @ R, 1e-12), "global: R <- S R"
+    assert close(loc.state.orientation, R @ S, 1e-12), "local: R <- R S"
+    assert np.array_equal(glo.state.orientation, (rot.rot_x, rot.rot_y, rot.rot_z)[axis_index](math.radians(deg)) @ R)
 
 
 @given(rotations(), st.integers(0, 2), st.floats(-360.0, 360.0, allow_nan=False),
@@ -889,18 +889,18 @@ def test_a_step_and_its_inverse_cancel(R, axis_index, deg, frame):
 
 def test_global_and_local_steps_differ_unless_they_commute():
     R = rz(30) @ ry(30)                      # the lecture orientation
-    g, l = make_sync(R=R), make_sync(R=R)
-    g.step(0, 90.0, "global")
-    l.step(0, 90.0, "local")
-    assert geodesic_deg(g.state.orientation, l.state.orientation) > 30.0
+    glo, loc = make_sync(R=R), make_sync(R=R)
+    glo.step(0, 90.0, "global")
+    loc.step(0, 90.0, "local")
+    assert geodesic_deg(glo.state.orientation, loc.state.orientation) > 30.0
     # about the local x axis = about the global axis R e_x
-    assert close(l.state.orientation, rodrigues(R[:, 0], 90.0) @ R, 1e-12)
+    assert close(loc.state.orientation, rodrigues(R[:, 0], 90.0) @ R, 1e-12)
     # R = Rx(40) commutes with Rx: global == local
-    g, l = make_sync(R=rx(40)), make_sync(R=rx(40))
-    g.step(0, 25.0, "global")
-    l.step(0, 25.0, "local")
-    assert close(g.state.orientation, l.state.orientation, 1e-12)
-    assert close(g.state.orientation, rx(65.0), 1e-12)
+    glo, loc = make_sync(R=rx(40)), make_sync(R=rx(40))
+    glo.step(0, 25.0, "global")
+    loc.step(0, 25.0, "local")
+    assert close(glo.state.orientation, loc.state.orientation, 1e-12)
+    assert close(glo.state.orientation, rx(65.0), 1e-12)
 
 
 def test_a_step_in_an_unknown_frame_is_an_error_and_changes_nothing():

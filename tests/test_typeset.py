@@ -10,8 +10,8 @@ import pytest
 
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import scene as sd
-from viewer.lesson_player import load_lesson
 from viewer import typeset
+from viewer.lesson_player import load_lesson
 from viewer.render import text
 
 LESSONS = sorted((REPO_ROOT / "lessons").glob("[0-9][0-9]_*.py"))

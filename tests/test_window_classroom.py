@@ -5,7 +5,6 @@ applied as a row), Esc never quits by surprise, the orientation resets with
 a key, Tab hides the panels, and the wheel goes to what the pointer is over.
 """
 
-import subprocess
 
 import numpy as np
 import pytest
@@ -112,7 +111,7 @@ def test_tab_hides_the_panels_and_the_wheel_over_them_never_zooms(xserver, tmp_p
 
         # Every cube of the default view shows, right of the panel, where the camera math puts it.
         image = wd.scene_crop(viewer.capture(), s2)
-        for name, (centre, _, lo, hi, _) in wd.expected_cubes(s2).items():
+        for name, (_centre, _, lo, hi, _) in wd.expected_cubes(s2).items():
             if name == "gray":
                 continue
             box = image[max(int(lo[1]), 0):int(hi[1]) + 1, max(int(lo[0]), 0):int(hi[0]) + 1]

@@ -28,10 +28,10 @@ from subprocess_env import REPO_ROOT, viewer_env
 from viewer import orbit
 from viewer import rotations as rot
 from viewer.antialiasing import is_software_renderer
+from viewer.modes.explore import ExploreSettings
 from viewer.session import session_at
 from viewer.state import Camera, ViewerState
 from viewer.state_file import load_state, save_state, state_from_dict
-from viewer.modes.explore import ExploreSettings
 
 ANGLE_TOL = 1e-3      # degrees: the View panel's sliders hand the camera back as float32
 MATRIX_TOL = 1e-6     # the Euler sliders hand the angles back as float32
@@ -454,7 +454,7 @@ def test_bad_numbers_in_the_panels_are_refused_and_the_window_keeps_running(xser
             sections = euler_section(viewer, s0)
             top, bottom, left, _ = sections[section][2][field]
             before = viewer.type_into_field(left + 15, (top + bottom) / 2, text)
-            s1 = viewer.wait_until(lambda s: panel in s["errors"], after=before,
+            s1 = viewer.wait_until(lambda s, panel=panel: panel in s["errors"], after=before,
                                    what=f"the {panel} panel to refuse {text!r}")
             assert "finite" in s1["errors"][panel], s1["errors"]
             assert set(s1["errors"]) == {panel}, s1["errors"]

@@ -12,7 +12,6 @@ import logging
 import os
 import time
 from dataclasses import dataclass
-from typing import Optional
 
 from . import gl_platform, keys, orbit
 from .antialiasing import effective_policy
@@ -32,11 +31,11 @@ class WindowUnavailable(RuntimeError):
 class WindowOptions:
     size: tuple = (1280, 800)
     fullscreen: bool = False
-    state_path: Optional[str] = None  # load at start, default target of ctrl+S / ctrl+O
+    state_path: str | None = None  # load at start, default target of ctrl+S / ctrl+O
     screenshot_dir: str = "."
     panels_shown: bool = True       # False: start with the panel column hidden (Tab shows it)
     play: bool = False              # start with the mode's animation playing
-    lesson_path: Optional[str] = None  # run this lesson file (reloaded when it is saved)
+    lesson_path: str | None = None  # run this lesson file (reloaded when it is saved)
     lesson_step: int = 0            # ... starting at this step (0-based)
 
 
@@ -122,6 +121,7 @@ class ViewerWindow:
         self.gl_platform = gl_platform.current()
         self.options = options
         self.probe = probe
+        self._python_done: float | None = None  # when this frame's Python work ended, for the probe's frame times
         self.session = Session(state)
         self.window = create_window(glfw, options)
         try:
@@ -143,8 +143,8 @@ class ViewerWindow:
 
         from .render import SceneRenderer
         from .ui.host import create_imgui
-        from .window_frame import NearestSampling, WindowFrame
         from .ui.panels import HostActions, UIContext
+        from .window_frame import NearestSampling, WindowFrame
 
         self.imgui = imgui
         self.ctx = moderngl.create_context(require=330)

@@ -16,8 +16,8 @@ rotations, never digit by digit:
 A case passes when that angle is below :data:`TOLERANCE_RAD`.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
@@ -316,7 +316,8 @@ EXERCISES = {exercise.name: exercise for exercise in (
             Case("t = 0 gives q0", ((0.8, 0.0, 0.6, 0.0), (0.6, 0.0, 0.0, 0.8), 0.0)),
             Case("t = 1 gives q1", ((0.8, 0.0, 0.6, 0.0), (0.6, 0.0, 0.0, 0.8), 1.0)),
             Case("a big turn, 160 deg about z, t = 0.3", ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 0, 1), np.radians(160.0)), 0.3)),
-            Case("q0 . q1 < 0: the short way, t = 0.3", ((0.8, 0.0, 0.0, 0.6), (0.3, 0.0, 0.3, -0.9) / np.linalg.norm([0.3, 0.3, 0.9]), 0.3)),
+            Case("q0 . q1 < 0: the short way, t = 0.3",
+                 ((0.8, 0.0, 0.0, 0.6), np.array([0.3, 0.0, 0.3, -0.9]) / np.linalg.norm([0.3, 0.3, 0.9]), 0.3)),
             Case("almost equal ends (1e-9 rad apart), t = 0.5",
                  ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 1, 0), 1e-9), 0.5),
                  "q0 and q1 are almost equal, so sin(Omega) is almost 0: fall back to (normalised) lerp there"),

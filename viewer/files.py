@@ -90,7 +90,8 @@ def check_outputs(paths):
 
     Call it before slow work, so that a bad output fails before a frame is rendered.
     """
-    targets, seen = [], {}
+    targets = []
+    seen: dict[str, str] = {}  # normcase(real path) -> the path as given
     for path in paths:
         path = os.fspath(path)
         target = os.path.realpath(path)

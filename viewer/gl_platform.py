@@ -28,7 +28,6 @@ or sets those variables.
 import os
 import sys
 from dataclasses import dataclass
-from typing import Optional
 
 GLFW_VARIANTS = ("x11", "wayland")
 
@@ -36,10 +35,10 @@ GLFW_VARIANTS = ("x11", "wayland")
 @dataclass(frozen=True)
 class GLPlatform:
     system: str                      # "linux", "darwin" or "win32" (other Unixes count as linux)
-    glfw_variant: Optional[str]      # PYGLFW_LIBRARY_VARIANT: "x11" / "wayland" on Linux, else None (not set)
-    window_pyopengl: Optional[str]   # PYOPENGL_PLATFORM for the window: "glx" / "egl" on Linux, else None
-    headless_backend: Optional[str]  # moderngl's standalone backend: "egl" on Linux, else None (native)
-    headless_pyopengl: Optional[str]  # PYOPENGL_PLATFORM for headless panels: "egl" on Linux, else None
+    glfw_variant: str | None      # PYGLFW_LIBRARY_VARIANT: "x11" / "wayland" on Linux, else None (not set)
+    window_pyopengl: str | None   # PYOPENGL_PLATFORM for the window: "glx" / "egl" on Linux, else None
+    headless_backend: str | None  # moderngl's standalone backend: "egl" on Linux, else None (native)
+    headless_pyopengl: str | None  # PYOPENGL_PLATFORM for headless panels: "egl" on Linux, else None
     shortcut: str                    # the modifier of ctrl+S and ctrl+O: "cmd" on macOS, else "ctrl"
     has_display: bool                # a desktop to open a window on (always True on macOS and Windows)
     glfw_from_imgui_bundle: bool     # import imgui_bundle before glfw: one GLFW library (macOS, Windows)
@@ -49,7 +48,9 @@ class GLPlatform:
     @property
     def headless_name(self):
         """What the headless context is called, for messages."""
-        return {"egl": "EGL"}.get(self.headless_backend, {"darwin": "CGL", "win32": "WGL"}.get(self.system, "native"))
+        if self.headless_backend == "egl":
+            return "EGL"
+        return {"darwin": "CGL", "win32": "WGL"}.get(self.system, "native")
 
 
 def _system(platform):

@@ -15,9 +15,9 @@ import os
 import numpy as np
 
 from . import gl_platform
+from .files import write_atomically
 from .render import OffscreenTarget, SceneRenderer
 from .session import session_at
-from .files import write_atomically
 
 # Debian/Ubuntu packages that provide headless EGL rendering with Mesa.
 EGL_PACKAGES = "libegl1 libegl-mesa0 libgl1-mesa-dri libgles2"
@@ -137,8 +137,8 @@ class PanelFrames:
         from imgui_bundle.python_backends.opengl_backend_programmable import ProgrammablePipelineRenderer
 
         from .ui.host import create_imgui, destroy_imgui
-        from .window_frame import NearestSampling, WindowFrame
         from .ui.panels import HostActions, UIContext
+        from .window_frame import NearestSampling, WindowFrame
 
         self.ui = UIContext(session=self.session, actions=self.actions or HostActions())
         ctx = self.renderer.ctx

@@ -12,8 +12,8 @@ flag).  A mode adds rows through its registry entry (``Mode.keys``).
 """
 
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Optional
 
 from . import orbit
 
@@ -24,7 +24,7 @@ class KeyBinding:
     label: str           # how the help overlay writes the keys
     does: str            # what it does, for the help overlay
     action: Callable     # (ui, key, shift) -> None
-    ctrl: Optional[bool] = None   # True: only with ctrl (cmd on macOS) held; False: only without; None: either
+    ctrl: bool | None = None   # True: only with ctrl (cmd on macOS) held; False: only without; None: either
 
 
 # Mouse input is handled by the window itself; listed here so the help shows it.
@@ -163,7 +163,8 @@ def help_rows(mode, lesson=False, shortcut="ctrl"):
 
     ``shortcut`` is how the user's system names the modifier ("cmd" on macOS).
     """
-    rows, taken = [], set()
+    rows = []
+    taken: set[tuple] = set()  # (key, ctrl) already listed
     for b in bindings(mode, lesson):  # a key the lesson took is not listed again for the mode
         free = [k for k in b.keys if (k, b.ctrl) not in taken]
         taken.update((k, b.ctrl) for k in b.keys)

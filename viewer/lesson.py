@@ -42,9 +42,9 @@ file does headless (PNGs, a handout, a GIF).
 import inspect
 import runpy
 import sys
+from collections.abc import Callable
 from contextlib import contextmanager
 from dataclasses import dataclass
-from typing import Callable, Optional
 
 import numpy as np
 
@@ -78,7 +78,7 @@ class Step:
     title: str
     text: str
     animated: bool            # the function takes (s, t) and runs every frame
-    seconds: Optional[float]  # the animation stops at t = seconds (None: it runs on)
+    seconds: float | None  # the animation stops at t = seconds (None: it runs on)
     snapshot: float           # the t of the step's picture in --snapshot, --handout
 
     @property
@@ -284,7 +284,7 @@ class Stage:
             raise ValueError(f"{what} must be finite, got {p}")
         return p
 
-    def ghost(self, R=np.eye(3), alpha=0.3):
+    def ghost(self, R=np.eye(3), alpha=0.3):  # noqa: B008 (R is read, never written)
         """The lecture's four cubes at orientation R, see-through: a reference to compare with."""
         self.drawings += parts.lecture_cubes(parts.model_matrix(R), alpha=alpha)
 

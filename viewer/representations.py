@@ -39,7 +39,7 @@ class Readout:
     rotvec_deg: np.ndarray   # (3,) angle * axis with the angle in [0, 180]
     quat: np.ndarray         # (4,) (w, x, y, z), sign chosen for continuity
     gimbal_locked: bool
-    euler_continuous_deg: np.ndarray = None  # (3,) unwrapped, continuous with the previous readout
+    euler_continuous_deg: np.ndarray | None = None  # (3,) unwrapped, continuous with the previous readout
 
 
 def euler_ranges(order):

@@ -15,9 +15,9 @@ Colours are RGB or RGBA floats in [0, 1].
 """
 
 from dataclasses import dataclass, field
-from typing import Optional
 
 import numpy as np
+import numpy.typing as npt
 
 from . import camera as cam
 
@@ -95,7 +95,7 @@ def xray_alpha(item):
 class Polyline:
     """Connected line segments through ``points`` (n, 3), ``width`` pixels wide, never lit;
     ``xray`` as for a MeshItem: also seen, see-through, where other items hide it."""
-    points: np.ndarray
+    points: npt.ArrayLike  # kept as a float64 array
     color: tuple = (0.0, 0.0, 0.0, 1.0)
     width: float = 2.0
     xray: bool = False
@@ -121,13 +121,13 @@ class Label:
     tip, away from the arrow's start, never covers the arrow head.
     """
     text: str
-    position: tuple
+    position: npt.ArrayLike  # kept as a float64 array, as away_from
     color: tuple = (0.0, 0.0, 0.0, 1.0)
     size: float = 16.0
     offset: tuple = (0.0, 0.0)
     align: str = "left"
-    background: Optional[tuple] = None
-    away_from: Optional[tuple] = None
+    background: tuple | None = None
+    away_from: npt.ArrayLike | None = None
 
     def __post_init__(self):
         self.position = np.asarray(self.position, dtype=np.float64).reshape(3)
@@ -190,7 +190,7 @@ class View:
     items: list = field(default_factory=list)
     viewport: tuple = (0.0, 0.0, 1.0, 1.0)
     label: str = ""
-    background: Optional[tuple] = None
+    background: tuple | None = None
     label_size: float = 16.0
     label_color: tuple = (0.1, 0.1, 0.12, 1.0)
 
@@ -237,4 +237,4 @@ class Scene:
     """Everything one frame shows: a background colour, one or more views and an optional caption."""
     views: list
     background: tuple = (0.93, 0.94, 0.955)
-    caption: Optional[Caption] = None
+    caption: Caption | None = None

@@ -26,7 +26,7 @@ def _checks():
     yield ("log(exp(v)) = v at angle pi", np.allclose(rot.matrix_to_rotvec(rot.rotvec_to_matrix(v)), v))
     half = rot.lerp_matrix(np.eye(3), rot.rot_x(deg(90)), 0.5)
     yield ("element-wise lerp of I and Rx(90) at t = 0.5 is not a rotation",
-           np.allclose(half, [[1, 0, 0], [0, .5, -.5], [0, .5, .5]]) and not rot.is_rotation_matrix(half))
+           np.allclose(half, [[1.0, 0.0, 0.0], [0.0, 0.5, -0.5], [0.0, 0.5, 0.5]]) and not rot.is_rotation_matrix(half))
     middle = rot.slerp(np.eye(3), rot.rot_x(deg(90)), 0.5)
     yield ("slerp of I and Rx(90) at t = 0.5 is Rx(45)", np.allclose(middle, rot.rot_x(deg(45))))
 

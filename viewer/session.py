@@ -15,7 +15,6 @@ from .state import UI_SCALE_RANGE, Camera, ViewerState, lecture_orientation
 from .state import fingerprint as state_fingerprint
 from .sync import OrientationSync
 
-
 HISTORY_LENGTH = 1200  # samples: 20 s at 60 frames a second
 
 
@@ -27,7 +26,7 @@ class Session:
         self.time = 0.0  # seconds of animation since the session began
         #: (time, the current mode's history sample) after each advance while it plays, for its plots:
         #: the mode's ``history`` function says what it keeps (the gimbal mode: the Euler angles)
-        self.history = deque(maxlen=HISTORY_LENGTH)
+        self.history: deque[tuple[float, tuple]] = deque(maxlen=HISTORY_LENGTH)
         #: objects a mode's panel keeps between frames and never saves (e.g. edit models); loading clears it
         self.mode_data = {}
         #: the lesson being shown (a viewer.lesson_player.LessonPlayer), or None

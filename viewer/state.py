@@ -99,13 +99,13 @@ class ViewerState:
     euler: EulerSettings = field(default_factory=EulerSettings)
     #: The name of the current mode (the registry's, viewer.modes); None until a session or the state
     #: file names one, which stands for the registry's default mode.
-    mode: str = None
+    mode: str | None = None
     #: {a mode's settings dataclass: its one object}; read it through :meth:`settings`.
     mode_settings: dict = field(default_factory=dict)
     #: The unit quaternion (w, x, y, z) a state file gave for the orientation, or None.  q and -q are
     #: one matrix: this keeps the file's sign, which the panels show (and a save writes) while it gives
     #: the orientation.
-    quaternion_wxyz: tuple = None
+    quaternion_wxyz: tuple | None = None
 
     def settings(self, cls):
         """The state's object of the settings dataclass ``cls`` (a mode's section), made with its
@@ -151,7 +151,7 @@ def fingerprint(state):
     return tuple(parts)
 
 
-_DEFAULTS = {}
+_DEFAULTS: dict[type, tuple] = {}
 
 
 def _defaults(cls):
@@ -164,7 +164,7 @@ def _section_values(section):
     return tuple(_frozen(getattr(section, name)) for name in _field_names(type(section)))
 
 
-_FIELD_NAMES = {}
+_FIELD_NAMES: dict[type, tuple[str, ...]] = {}
 
 
 def _field_names(cls):

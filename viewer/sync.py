@@ -19,8 +19,8 @@ import dataclasses
 import numpy as np
 
 from . import representations as rep
-from .messages import fixed, shown
 from . import rotations as rot
+from .messages import fixed, shown
 
 PANELS = ("euler", "axis_angle", "rotvec", "quaternion", "matrix")
 

@@ -84,7 +84,7 @@ class NearestSampling:
     """
 
     def _update_texture(self, tex):
-        super()._update_texture(tex)
+        super()._update_texture(tex)  # type: ignore[misc]  # a mixin: the renderer it is mixed into has it
         if tex.status == imgui.ImTextureStatus.ok and tex.tex_id:
             import OpenGL.GL as gl  # here, not at import: viewer.gl_platform chooses PyOpenGL's platform first
 

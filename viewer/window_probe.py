@@ -10,7 +10,6 @@ Without those options the window gets no probe and does none of this.
 import json
 import time
 from dataclasses import dataclass, field
-from typing import Optional
 
 from . import keys
 from .files import write_atomically
@@ -21,16 +20,16 @@ FRAME_TIMES_HEADER = ("# frame_ms python_ms gl_ms scene: python = the mode's adv
                       "scene description; gl = drawing the scene and the panels and the swap; scene: 0 drawn "
                       "without MSAA (moving), 1 drawn into the target (MSAA when still or every frame), "
                       "2 the target copied again (nothing changed)\n")
-_SCENE_PATHS = {"direct": 0, "msaa": 1, "plain": 1, "kept": 2}
+_SCENE_PATHS: dict[str | None, int] = {"direct": 0, "msaa": 1, "plain": 1, "kept": 2}
 
 
 @dataclass
 class WindowProbe:
     """The window's instrumentation: a status file, an exit after N frames, the frame times."""
 
-    status_file: Optional[str] = None        # a JSON status after every frame (tests, benchmarks)
-    exit_after_frames: Optional[int] = None  # close the window after this many frames
-    frame_times_file: Optional[str] = None   # per-frame times (ms), one line a frame, written at close
+    status_file: str | None = None        # a JSON status after every frame (tests, benchmarks)
+    exit_after_frames: int | None = None  # close the window after this many frames
+    frame_times_file: str | None = None   # per-frame times (ms), one line a frame, written at close
     start_time: float = field(default_factory=time.perf_counter)
     frame_times: list = field(default_factory=list)  # (total, python, gl, scene path) of each frame, seconds
 

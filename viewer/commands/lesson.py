@@ -4,8 +4,17 @@ import os
 import sys
 
 from ..state import UI_SCALE_RANGE
-from .common import (STDERR, CommandError, cannot_write, check_outputs, headless_renderer, lesson_failed, rendered,
-                     report, write)
+from .common import (
+    STDERR,
+    CommandError,
+    cannot_write,
+    check_outputs,
+    headless_renderer,
+    lesson_failed,
+    rendered,
+    report,
+    write,
+)
 from .options import add_probe_options, add_window_display_options, checked_ui_scale, size, state_from_args
 from .window import open_window
 
@@ -97,7 +106,7 @@ def _render(args, renderer, ui_scale=1.0):
     if args.record:
         from tqdm import tqdm
 
-        bars = []
+        bars: list = []  # the one tqdm bar, once made
 
         def progress(done, total):  # a bar on the terminal (stderr), made once the frame count is known
             if not bars:

@@ -113,7 +113,7 @@ def _floats(values, option):
 def orientation_from_args(args):
     """(the rotation matrix asked for by --euler / --quat / --axis-angle / --rotvec, (order, intrinsic)
     for --euler else None), or None when none of them is given (or the command has none)."""
-    option = next((name for name in ("euler", "quat", "axis_angle", "rotvec") if getattr(args, name, None)), None)
+    option = next((name for name in ("euler", "quat", "axis_angle", "rotvec") if getattr(args, name, None)), "")
     try:
         if option == "euler":
             order, *angles = args.euler

@@ -2,8 +2,15 @@
 
 from ..state import MSAA_CHOICES, UI_SCALE_RANGE
 from .common import check_outputs, headless_renderer, rendered, report, write
-from .options import (add_mode_option, add_mode_options, add_orientation_options, add_state_option, seconds, size,
-                      state_from_args)
+from .options import (
+    add_mode_option,
+    add_mode_options,
+    add_orientation_options,
+    add_state_option,
+    seconds,
+    size,
+    state_from_args,
+)
 
 
 def add_parser(commands):

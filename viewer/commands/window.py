@@ -3,8 +3,15 @@
 import os
 
 from .common import CommandError, check_outputs
-from .options import (add_mode_option, add_probe_options, add_state_option, add_window_display_options,
-                      checked_ui_scale, size, state_from_args)
+from .options import (
+    add_mode_option,
+    add_probe_options,
+    add_state_option,
+    add_window_display_options,
+    checked_ui_scale,
+    size,
+    state_from_args,
+)
 
 
 def add_parser(commands):

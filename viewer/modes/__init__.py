@@ -19,8 +19,8 @@ The window, headless mode, the command line and the renderer never ask
 which mode is on: they ask the registry for the current mode's functions.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable, Optional
 
 from ..messages import shown
 from . import explore, gimbal, interpolate
@@ -33,15 +33,15 @@ class Mode:
     summary: str                 # one line for --help and under the mode menu
     build_scene: Callable        # (state, settings, t) -> viewer.scene.Scene
     panel: Callable              # () -> the (title, function) sections of its panel in viewer/ui/
-    settings: Optional[type] = None        # dataclass: the mode's section of the state file
-    advance: Optional[Callable] = None     # (session, settings, dt): move the mode's animation on
-    is_animating: Optional[Callable] = None  # (settings) -> bool: frames must keep coming
-    play: Optional[Callable] = None        # (settings): start the animation (--play)
-    status: Optional[Callable] = None      # (state, settings) -> dict for the window's status file
-    history: Optional[Callable] = None     # (session) -> tuple: a sample the session keeps while it plays
+    settings: type | None = None        # dataclass: the mode's section of the state file
+    advance: Callable | None = None     # (session, settings, dt): move the mode's animation on
+    is_animating: Callable | None = None  # (settings) -> bool: frames must keep coming
+    play: Callable | None = None        # (settings): start the animation (--play)
+    status: Callable | None = None      # (state, settings) -> dict for the window's status file
+    history: Callable | None = None     # (session) -> tuple: a sample the session keeps while it plays
     uses_time: bool = False                # build_scene draws the clock t: a new picture each moment it plays
-    add_arguments: Optional[Callable] = None    # (argparse group): the mode's options of `snapshot`
-    apply_arguments: Optional[Callable] = None  # (state, args): take those options into the state
+    add_arguments: Callable | None = None    # (argparse group): the mode's options of `snapshot`
+    apply_arguments: Callable | None = None  # (state, args): take those options into the state
     keys: tuple = ()             # viewer.keys.KeyBinding rows the mode adds
 
     def settings_of(self, state):

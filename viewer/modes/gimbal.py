@@ -291,10 +291,10 @@ def build_scene(state, settings, t):
                           LOST_COLOR + (1.0,), size=label_size, align="center", background=box,
                           away_from=(0.0, 0.0, 0.0)))
     if settings.motion in ("sweep", "lost") and settings.pass_wxyz is not None:  # the motion's fixed turn axis
-        n = np.asarray(settings.lost_axis, dtype=float)
-        items.append(sd.Polyline([-1.75 * n, 1.75 * n], TURN_AXIS_COLOR + (0.9,), width=2.5 * display.ui_scale,
+        axis = np.asarray(settings.lost_axis, dtype=float)
+        items.append(sd.Polyline([-1.75 * axis, 1.75 * axis], TURN_AXIS_COLOR + (0.9,), width=2.5 * display.ui_scale,
                                  xray=True))
-        end = -1.75 * n if n @ gauge.lost_direction >= 0 else 1.75 * n  # the end away from the magenta label
+        end = -1.75 * axis if axis @ gauge.lost_direction >= 0 else 1.75 * axis  # the end away from the magenta label
         items.append(sd.Label("turn axis", end, TURN_AXIS_COLOR + (1.0,), size=label_size, align="center",
                               background=box, away_from=(0.0, 0.0, 0.0)))
     if display.show_grid:
@@ -323,8 +323,8 @@ def best_view(angles_deg, order, intrinsic, distance=VIEW_DISTANCE, fovy_deg=45.
             eye = cam.orbit_eye(azimuth, elevation, distance)
             V = cam.look_at(eye, (0.0, 0.0, 0.0))
             on_screen = cam.project_to_frame_heights(np.vstack([centres, [np.zeros(3), lost]]), V, fovy_deg)
-            gaps = [np.linalg.norm(on_screen[i] - on_screen[j]) for i in range(4) for j in range(i + 1, 4)]
-            arrow = np.linalg.norm(on_screen[5] - on_screen[4])
+            gaps = [float(np.linalg.norm(on_screen[i] - on_screen[j])) for i in range(4) for j in range(i + 1, 4)]
+            arrow = float(np.linalg.norm(on_screen[5] - on_screen[4]))
             view_dir = eye / np.linalg.norm(eye)
             face_on = min(abs(float(ring.normal @ view_dir)) for ring in rings)  # 0: edge-on
             # (weights of a score in pixels of a 480-high frame: 3 per px of gap, 0.6 per px of arrow)

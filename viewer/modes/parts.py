@@ -48,7 +48,7 @@ AXIS_FRAMES = (
 )
 
 
-def model_matrix(R=np.eye(3), translation=(0.0, 0.0, 0.0), scale=1.0):
+def model_matrix(R=np.eye(3), translation=(0.0, 0.0, 0.0), scale=1.0):  # noqa: B008 (R is read, never written)
     """4x4 model matrix  T(translation) [R * scale]: model space -> world space."""
     M = np.eye(4)
     M[:3, :3] = np.asarray(R, dtype=np.float64) * scale
@@ -255,8 +255,8 @@ def angle_arc(R, eye=None, background="light", ui_scale=1.0):
     turns = rot.axis_angle_to_matrix(u, steps)  # one batched call a frame
     ring = center + radius * (turns @ near)
     circle = center + radius * (rot.axis_angle_to_matrix(u, np.linspace(0.0, 2.0 * np.pi, 49)) @ near)
-    items = [sd.Polyline(circle, (*ROTATION_AXIS_COLOR, 0.45), width=1.5 * ui_scale),
-             sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.5 * ui_scale, xray=True)]
+    items: list = [sd.Polyline(circle, (*ROTATION_AXIS_COLOR, 0.45), width=1.5 * ui_scale),
+                   sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.5 * ui_scale, xray=True)]
     tangent = turns[-1] @ cross3(u, near)  # the arc's direction at its end
     head_length, head_radius = 0.09 * ui_scale, 0.035 * ui_scale
     items.append(sd.MeshItem("cone", model_matrix(frame_along(tangent), ring[-1] - 0.5 * head_length * tangent)

@@ -13,7 +13,8 @@ def cube():
 
     Each face has its own four vertices so that its normal is flat.
     """
-    vertices, indices = [], []
+    vertices: list[np.ndarray] = []  # rows (position, normal)
+    indices: list[tuple[int, int, int]] = []
     for axis in range(3):
         for sign in (1.0, -1.0):
             normal = np.zeros(3)
@@ -49,7 +50,8 @@ def cone(segments=24):
     ring = np.stack([np.cos(angles), np.sin(angles), np.zeros(segments)], axis=-1)
     side_normals = ring + np.array([0.0, 0.0, 1.0])  # slope 1: normal at 45 degrees
     side_normals /= np.linalg.norm(side_normals, axis=-1, keepdims=True)
-    vertices, indices = [], []
+    vertices: list[np.ndarray] = []  # rows (position, normal)
+    indices: list[tuple[int, int, int]] = []
     for i in range(segments):  # one tip vertex per segment keeps the normals smooth
         j = (i + 1) % segments
         base = len(vertices)

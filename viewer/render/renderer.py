@@ -31,11 +31,11 @@ import numpy as np
 
 from .. import camera as cam
 from .. import scene as sd
+from ..typeset import is_display
 from . import meshes
 from .gl_matrix import set_matrix
 from .shaders import load_program
 from .text import text_mask, wrap_lines
-from ..typeset import is_display
 
 # One point light, placed relative to the camera (up, right and behind it) so
 # that the faces the class sees are lit from every orbit angle.
@@ -119,6 +119,7 @@ class SceneRenderer:
         self._texts = _Cache(self._make_text, lambda texture: texture.release())
         self._quad = ctx.vertex_array(self.text_program, [])
         self._line_vbo = None
+        self._line_vao: moderngl.VertexArray  # made with _line_vbo, in _draw_polyline
 
     # -- resources, made on first use ------------------------------------------------
 
@@ -200,9 +201,10 @@ class SceneRenderer:
         light = np.linalg.inv(V) @ np.append(LIGHT_IN_EYE_SPACE, 1.0)
         program["u_light_position"].value = tuple(light[:3])
 
-        meshes_, grids, lines, labels = [], [], [], []
+        kinds: dict[type, list] = {sd.MeshItem: [], sd.Grid: [], sd.Polyline: [], sd.Label: []}
         for item in view.items:
-            {sd.MeshItem: meshes_, sd.Grid: grids, sd.Polyline: lines, sd.Label: labels}[type(item)].append(item)
+            kinds[type(item)].append(item)
+        meshes_, grids, lines, labels = kinds.values()
         uniforms = self._mesh_uniforms(meshes_)
         for item in meshes_:
             if item.color[3] >= 1.0:

@@ -54,14 +54,32 @@ OpenGL, windows or panels.
 from .axis_angle import axis_angle_to_matrix, matrix_to_axis_angle, matrix_to_rotvec, rotvec_to_matrix
 from .core import ROTATION_ATOL
 from .euler import EULER_ORDERS, euler_rate_matrix, euler_to_matrix, is_gimbal_locked, matrix_to_euler
-from .interpolation import lerp_euler, lerp_matrix, lerp_quat, lerp_rotvec, nlerp, quat_slerp, slerp, SlerpPath
+from .interpolation import SlerpPath, lerp_euler, lerp_matrix, lerp_quat, lerp_rotvec, nlerp, quat_slerp, slerp
 from .matrices import (
-    check_rotation_matrix, geodesic_angle, is_rotation_matrix, orthonormalize, rot_about, rot_x, rot_y, rot_z,
-    rotation_defects, skew,
+    check_rotation_matrix,
+    geodesic_angle,
+    is_rotation_matrix,
+    orthonormalize,
+    rot_about,
+    rot_x,
+    rot_y,
+    rot_z,
+    rotation_defects,
+    skew,
 )
 from .quaternions import (
-    axis_angle_to_quat, matrix_to_quat, quat_conjugate, quat_from_xyzw, quat_inverse, quat_multiply,
-    quat_normalize, quat_rotate, quat_sandwich_matrix, quat_to_axis_angle, quat_to_matrix, quat_to_xyzw,
+    axis_angle_to_quat,
+    matrix_to_quat,
+    quat_conjugate,
+    quat_from_xyzw,
+    quat_inverse,
+    quat_multiply,
+    quat_normalize,
+    quat_rotate,
+    quat_sandwich_matrix,
+    quat_to_axis_angle,
+    quat_to_matrix,
+    quat_to_xyzw,
 )
 
 __all__ = [

@@ -12,8 +12,21 @@ u and theta apart).
 import numpy as np
 
 from .core import (
-    _HALF_TURN_TOL, _argmax, _as_array, _blockwise, _check_finite, _dot, _fast_or_careful, _in_blocks,
-    _norm, _pick, _public, _put_quat_matrix, _scaled, _sum_squares_rows, _unit,
+    _HALF_TURN_TOL,
+    _argmax,
+    _as_array,
+    _blockwise,
+    _check_finite,
+    _dot,
+    _fast_or_careful,
+    _in_blocks,
+    _norm,
+    _pick,
+    _public,
+    _put_quat_matrix,
+    _scaled,
+    _sum_squares_rows,
+    _unit,
 )
 from .matrices import _vee, check_rotation_matrix
 

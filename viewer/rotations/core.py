@@ -26,9 +26,9 @@ This module imports numpy and the standard library only.
 import functools
 import math
 import numbers
+from typing import Any
 
 import numpy as np
-
 
 #: Default tolerance for "is this a rotation matrix?" (R R^T = I, det R = 1).
 ROTATION_ATOL = 1e-6
@@ -38,7 +38,7 @@ ROTATION_ATOL = 1e-6
 # them with a FloatingPointError, and those inputs are recomputed on a scaled
 # path (``_scaled``) under np.errstate(all="ignore").  Entering it costs a few
 # microseconds a call (a block of 6144 rotations takes ~0.5 ms).
-_STRICT = {"over": "raise", "under": "raise", "invalid": "raise", "divide": "raise"}
+_STRICT: dict[str, Any] = {"over": "raise", "under": "raise", "invalid": "raise", "divide": "raise"}
 
 
 # np.frexp exponent given to zero terms, so they never decide a scale.
@@ -198,15 +198,15 @@ def _in_blocks(*trailing_shapes):
             if size <= 2 * _BLOCK:
                 return function(*arrays, *args[n:], **kwargs)
             flat = [np.broadcast_to(a, lead + t).reshape((size,) + t) for a, t in zip(arrays, trailing_shapes)]
-            outputs = None
+            blocks: list[np.ndarray] = []  # one array per output of the function, made with the first block
             for start in range(0, size, _BLOCK):
                 result = function(*(f[start:start + _BLOCK] for f in flat), *args[n:], **kwargs)
                 parts = result if isinstance(result, tuple) else (result,)
-                if outputs is None:
-                    outputs = [np.empty((size,) + p.shape[1:], p.dtype) for p in parts]
-                for out, part in zip(outputs, parts):
+                if not blocks:
+                    blocks = [np.empty((size,) + p.shape[1:], p.dtype) for p in parts]
+                for out, part in zip(blocks, parts):
                     out[start:start + len(part)] = part
-            outputs = tuple(out.reshape(lead + out.shape[1:]) for out in outputs)
+            outputs = tuple(out.reshape(lead + out.shape[1:]) for out in blocks)
             return outputs if isinstance(result, tuple) else outputs[0]
         return blocked
     return decorate

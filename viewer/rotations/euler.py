@@ -12,7 +12,6 @@ import numpy as np
 from .core import _as_array, _in_blocks, _public
 from .matrices import _AXIS_INDEX, _ELEMENTARY, check_rotation_matrix
 
-
 #: The 12 valid Euler orders: the same axis never appears twice in a row.
 #: The first six are Tait-Bryan angles (three different axes), the last six
 #: proper Euler angles (first axis = last axis).

@@ -20,7 +20,6 @@ import numpy as np
 
 from .core import ROTATION_ATOL, _as_array, _dot, _in_blocks, _norm, _public, _scaled
 
-
 _AXIS_INDEX = {"X": 0, "Y": 1, "Z": 2}
 
 

@@ -14,9 +14,24 @@ import numpy as np
 
 from .axis_angle import _unit_axis
 from .core import (
-    _HALF_TURN_TOL, _NO_EXPONENT, _STRICT, _argmax, _as_array, _blockwise, _check_finite, _fast_or_careful,
-    _half_turn_sign, _in_blocks, _norm, _pick, _public, _put_quat_matrix, _scaled, _sum_squares,
-    _sum_squares_rows, _unit,
+    _HALF_TURN_TOL,
+    _NO_EXPONENT,
+    _STRICT,
+    _argmax,
+    _as_array,
+    _blockwise,
+    _check_finite,
+    _fast_or_careful,
+    _half_turn_sign,
+    _in_blocks,
+    _norm,
+    _pick,
+    _public,
+    _put_quat_matrix,
+    _scaled,
+    _sum_squares,
+    _sum_squares_rows,
+    _unit,
 )
 from .matrices import check_rotation_matrix
 

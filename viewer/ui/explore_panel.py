@@ -5,8 +5,14 @@ from imgui_bundle import imgui
 from ..modes.explore import ExploreSettings
 from . import style
 from .conventions_panel import conventions_panel
-from .orientation_panels import (axis_angle_panel, compose_panel, euler_panel, matrix_panel, quaternion_panel,
-                                 rotvec_panel)
+from .orientation_panels import (
+    axis_angle_panel,
+    compose_panel,
+    euler_panel,
+    matrix_panel,
+    quaternion_panel,
+    rotvec_panel,
+)
 
 
 def rotation_axis_switch(ui):

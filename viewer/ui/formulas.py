@@ -15,7 +15,7 @@ from imgui_bundle import imgui
 from .. import typeset
 
 CACHE_SIZE = 128
-_textures = OrderedDict()  # (GL context, latex, size px, colour) -> (texture id, width, height)
+_textures: OrderedDict = OrderedDict()  # (GL context, latex, size px, colour) -> (texture id, width, height)
 
 
 def _gl():

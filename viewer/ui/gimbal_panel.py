@@ -4,17 +4,16 @@ import numpy as np
 from imgui_bundle import imgui, implot
 
 from ..modes import gimbal, parts
-from .orientation_panels import euler_panel
 from . import style
 from .formulas import formula, matrix_latex
-from .style import GRAY, GREEN, ORANGE, RED, wrapped
-
+from .orientation_panels import euler_panel
+from .style import GRAY, GREEN, ORANGE, RED, opaque, wrapped
 
 
 def plot_colours(order):
     """Each angle's line in the colour of the axis it turns about (as its ring); a proper Euler
     order's third angle, about the first angle's axis again, in a lighter shade of it."""
-    colours = [parts.AXIS_COLORS[gimbal.AXIS_INDEX[letter]] for letter in order]
+    colours: list[tuple[float, ...]] = [parts.AXIS_COLORS[gimbal.AXIS_INDEX[letter]] for letter in order]
     if order[0] == order[2]:
         colours[2] = tuple(0.55 * c + 0.45 for c in colours[2])
     return colours
@@ -124,7 +123,7 @@ def plot_panel(ui):
             implot.setup_axis_limits(implot.ImAxis_.x1, float(np.nanmin(times)),
                                      float(max(np.nanmax(times), np.nanmin(times) + 1.0)), implot.Cond_.always)
             for n, colour in enumerate(plot_colours(ui.state.euler.order)):
-                spec = implot.Spec(line_color=imgui.ImVec4(*colour, 1.0), line_weight=2.0 * ui.state.display.ui_scale,
+                spec = implot.Spec(line_color=opaque(colour), line_weight=2.0 * ui.state.display.ui_scale,
                                    flags=implot.LineFlags_.skip_nan)
                 implot.plot_line(names[n], times, np.ascontiguousarray(angles[:, n]), spec=spec)
         else:

@@ -9,7 +9,7 @@ from ..modes import interpolate
 from ..state import EulerSettings
 from ..sync import OrientationSync
 from .orientation_panels import axis_angle_panel, euler_panel, quaternion_panel
-from .style import GRAY, wrapped
+from .style import GRAY, opaque, wrapped
 
 
 class _End:
@@ -167,7 +167,7 @@ def legend(entries):
             used = width
         corner = imgui.get_cursor_screen_pos()
         imgui.get_window_draw_list().add_rect_filled(
-            corner, imgui.ImVec2(corner.x + size, corner.y + size), imgui.get_color_u32(imgui.ImVec4(*colour, 1.0)))
+            corner, imgui.ImVec2(corner.x + size, corner.y + size), imgui.get_color_u32(opaque(colour)))
         imgui.dummy(imgui.ImVec2(size, size))
         imgui.same_line(0.0, inner)
         imgui.text(label)
@@ -183,9 +183,10 @@ def _plot(title, ylabel, series, ui, y_limits=None):
         implot.setup_axes("t", ylabel)
         implot.setup_axis_limits(implot.ImAxis_.x1, 0.0, 1.0, implot.Cond_.always)
         if y_limits:
-            implot.setup_axis_limits(implot.ImAxis_.y1, *y_limits, implot.Cond_.always)
+            low, high = y_limits
+            implot.setup_axis_limits(implot.ImAxis_.y1, low, high, implot.Cond_.always)
         for label, colour, xs, ys in series:
-            spec = implot.Spec(line_color=imgui.ImVec4(*colour, 1.0), line_weight=2.0 * ui.state.display.ui_scale)
+            spec = implot.Spec(line_color=opaque(colour), line_weight=2.0 * ui.state.display.ui_scale)
             implot.plot_line(label, np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(ys, dtype=float),
                              spec=spec)
         t = ui.state.settings(interpolate.InterpolateSettings).t

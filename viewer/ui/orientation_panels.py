@@ -13,9 +13,9 @@ from imgui_bundle import imgui
 from .. import representations as rep
 from .. import rotations as rot
 from ..messages import fixed, no_minus_zero
+from . import style
 from .formulas import formula, matrix_latex
 from .rows import edit_row
-from . import style
 from .style import GRAY, GREEN, ORANGE, RED, message_area, same_line_if_fits
 
 # ZYX (yaw-pitch-roll) and ZXZ first, as the lecture introduces them.
@@ -62,7 +62,8 @@ def euler_panel(ui):
     changed = False
     ranges = rep.euler_ranges(euler.order) if not euler.unwrapped else (None, None, None)
     for n in range(3):
-        moved, value = imgui.slider_float(names[n], angles[n], *slider_range(angles[n], ranges[n]), "%.1f deg")
+        low, high = slider_range(angles[n], ranges[n])
+        moved, value = imgui.slider_float(names[n], angles[n], low, high, "%.1f deg")
         if moved:  # only the moved slider: the others keep full precision
             edited[n], changed = value, True
     imgui.text("type the angles (deg):")

@@ -11,14 +11,14 @@ OpenGL here: the same function draws the panels in the window and in a
 headless snapshot.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable, Optional
 
 from imgui_bundle import imgui
 
 from .. import gl_platform, keys, modes
-from ..session import Session
 from ..antialiasing import ANTIALIASING_CHOICES
+from ..session import Session
 from ..state import MSAA_CHOICES, UI_SCALE_RANGE
 from . import style
 from .style import GRAY, RED, same_line_if_fits, wrapped
@@ -32,13 +32,13 @@ STRIP_WIDTH = 34.0         # at UI scale 1: the collapsed panel, one button wide
 @dataclass
 class HostActions:
     """What the panels and keys may ask of the host; a host that cannot do one leaves it None."""
-    toggle_fullscreen: Optional[Callable[[], None]] = None
-    is_fullscreen: Optional[Callable[[], bool]] = None
-    screenshot: Optional[Callable[[], str]] = None       # () -> a message for the panel
-    save_state: Optional[Callable[[str], None]] = None   # (path) -> None
-    load_state: Optional[Callable[[str], None]] = None   # (path) -> None
-    quit: Optional[Callable[[], None]] = None
-    copy_text: Optional[Callable[[str], None]] = None    # (text) -> None: onto the system clipboard
+    toggle_fullscreen: Callable[[], None] | None = None
+    is_fullscreen: Callable[[], bool] | None = None
+    screenshot: Callable[[], str] | None = None       # () -> a message for the panel
+    save_state: Callable[[str], None] | None = None   # (path) -> None
+    load_state: Callable[[str], None] | None = None   # (path) -> None
+    quit: Callable[[], None] | None = None
+    copy_text: Callable[[str], None] | None = None    # (text) -> None: onto the system clipboard
 
 
 @dataclass
@@ -54,7 +54,7 @@ class Layout:
     """Where the panels are: the column (shown, a strip, the width dragged to) and the windows over the scene."""
     panels_shown: bool = True      # Tab hides the panel column (a full-window scene) and shows it again
     panels_collapsed: bool = False # the column as a strip one button wide
-    panel_user_width: Optional[float] = None  # the width the user dragged the edge to, at UI scale 1
+    panel_user_width: float | None = None  # the width the user dragged the edge to, at UI scale 1
     overlay_rects: list = field(default_factory=list)  # (x, y, w, h) of the windows over the scene, last frame
 
 
@@ -75,7 +75,7 @@ class UIContext:
     show_help: bool = False
     # kept from one frame to the next
     applied_style: tuple = ()      # (text scale, background) last given to apply_style
-    quit_asked_at: Optional[float] = None     # when Esc last asked "quit?" (viewer clock), or None
+    quit_asked_at: float | None = None     # when Esc last asked "quit?" (viewer clock), or None
     drafts: dict = field(default_factory=dict)  # rows being typed, not yet committed (viewer.ui.rows)
     frames_drawn: int = 0          # draw_panels calls: a row's draft is dropped when its row was not drawn
 

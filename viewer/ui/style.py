@@ -26,6 +26,12 @@ def apply_style(ui_scale, background):
         style.set_color_(getattr(imgui.Col_, name), imgui.ImVec4(colour.x, colour.y, colour.z, 0.45))
 
 
+def opaque(rgb):
+    """imgui's colour for an (r, g, b) triple in 0..1, fully opaque."""
+    r, g, b = rgb
+    return imgui.ImVec4(r, g, b, 1.0)
+
+
 def wrapped(colour, text):
     """``text`` in ``colour``, wrapped at the panel's edge; nothing when it is empty."""
     if text:
@@ -88,7 +94,7 @@ def fitted(label, room):
     visible = label.split("##")[0]
     if imgui.calc_text_size(visible).x <= room:
         return f"{visible}###{label}"
-    lines = []
+    lines: list[str] = []
     for word in visible.split():
         if lines and imgui.calc_text_size(f"{lines[-1]} {word}").x <= room:
             lines[-1] += f" {word}"
