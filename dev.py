@@ -28,12 +28,31 @@ VENV = ROOT / ".venv"
 
 # Debian packages the viewer itself loads: headless EGL rendering (Mesa llvmpipe where there is
 # no GPU) and the X11 libraries GLFW opens the window with.
-RUN_PACKAGES = ["libegl1", "libegl-mesa0", "libgl1-mesa-dri", "libgles2", "libgl1", "libglx-mesa0",
-                "libx11-6", "libxrandr2", "libxcursor1", "libxi6", "libxinerama1", "libxext6"]
+RUN_PACKAGES = [
+    "libegl1",
+    "libegl-mesa0",
+    "libgl1-mesa-dri",
+    "libgles2",
+    "libgl1",
+    "libglx-mesa0",
+    "libx11-6",
+    "libxrandr2",
+    "libxcursor1",
+    "libxi6",
+    "libxinerama1",
+    "libxext6",
+]
 # ... and for the tests: the virtual X server for the real window, and the tools the tests drive it with.
-SYSTEM_PACKAGES = RUN_PACKAGES + ["xvfb", "xdotool", "imagemagick", "x11-utils",
-                   "xclip",                           # reads the clipboard in the copy-as-code window test
-                   "gcc", "libc6-dev", "python3-dev"]  # Blender's mathutils (a test target) builds from C source
+SYSTEM_PACKAGES = RUN_PACKAGES + [
+    "xvfb",
+    "xdotool",
+    "imagemagick",
+    "x11-utils",
+    "xclip",  # reads the clipboard in the copy-as-code window test
+    "gcc",
+    "libc6-dev",
+    "python3-dev",
+]  # Blender's mathutils (a test target) builds from C source
 # Node.js runs the three.js snippets of the conventions tests; three.js comes from the npm registry.
 NODE_PACKAGES = ["nodejs", "npm"]
 THREE_JS = "three@0.187.0"
@@ -60,8 +79,7 @@ def apt_install(packages):
     env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
     if run(["apt-get", "update", "-qq"], env=env).returncode != 0:
         return False
-    return run(["apt-get", "install", "-y", "-qq", "--no-install-recommends", *packages],
-               env=env).returncode == 0
+    return run(["apt-get", "install", "-y", "-qq", "--no-install-recommends", *packages], env=env).returncode == 0
 
 
 def missing_debian_packages(packages):
@@ -69,8 +87,7 @@ def missing_debian_packages(packages):
         return []
     missing = []
     for name in packages:
-        probe = subprocess.run(["dpkg-query", "-W", "-f=${Status}", name],
-                               capture_output=True, text=True)
+        probe = subprocess.run(["dpkg-query", "-W", "-f=${Status}", name], capture_output=True, text=True)
         if "install ok installed" not in probe.stdout:
             missing.append(name)
     return missing
@@ -92,12 +109,12 @@ def system_name():
 #: What the tests need from the system where dev.py cannot install it, per system.
 SYSTEM_NOTES = {
     "darwin": "macOS has what the tests need (OpenGL through CGL); the window tests drive an X server "
-              "(Xvfb, xdotool) and are left out on macOS",
+    "(Xvfb, xdotool) and are left out on macOS",
     "win32": "Windows needs a graphics driver with OpenGL 3.3 (or Mesa's opengl32.dll from mesa-dist-win); "
-             "the window tests drive an X server (Xvfb, xdotool) and are left out on Windows",
+    "the window tests drive an X server (Xvfb, xdotool) and are left out on Windows",
     "linux": "install Mesa's EGL and OpenGL drivers, the X11 libraries GLFW loads, Xvfb, xdotool and "
-             "ImageMagick with your system's package manager (on Debian/Ubuntu: "
-             "apt-get install " + " ".join(SYSTEM_PACKAGES) + ")",
+    "ImageMagick with your system's package manager (on Debian/Ubuntu: "
+    "apt-get install " + " ".join(SYSTEM_PACKAGES) + ")",
 }
 
 
@@ -114,8 +131,11 @@ def ensure_venv():
         shutil.rmtree(VENV, ignore_errors=True)
         if run([sys.executable, "-m", "venv", VENV]).returncode == 0:
             return
-    hint = ("On Debian/Ubuntu install it with 'sudo apt-get install python3-venv' and try again."
-            if system_name() == "linux" else "Install Python from python.org (it includes venv) and try again.")
+    hint = (
+        "On Debian/Ubuntu install it with 'sudo apt-get install python3-venv' and try again."
+        if system_name() == "linux"
+        else "Install Python from python.org (it includes venv) and try again."
+    )
     sys.exit(f"dev.py: could not create a virtual environment. {hint}")
 
 
@@ -145,8 +165,10 @@ def ensure_system_packages(packages=SYSTEM_PACKAGES, quiet_elsewhere=False):
         return
     say("installing system packages: " + " ".join(missing))
     if not apt_install(missing):
-        say("could not install them (need root and apt-get). Install them with:\n"
-            "    sudo apt-get install " + " ".join(missing))
+        say(
+            "could not install them (need root and apt-get). Install them with:\n"
+            "    sudo apt-get install " + " ".join(missing)
+        )
 
 
 def ensure_node_and_three():
@@ -161,7 +183,10 @@ def ensure_node_and_three():
         return
     NPM_DIR.mkdir(exist_ok=True)
     npm = shutil.which("npm")
-    if run([npm, "install", "--no-audit", "--no-fund", "--loglevel=error", "--prefix", NPM_DIR, THREE_JS]).returncode == 0:
+    if (
+        run([npm, "install", "--no-audit", "--no-fund", "--loglevel=error", "--prefix", NPM_DIR, THREE_JS]).returncode
+        == 0
+    ):
         stamp.write_text(THREE_JS)
     else:
         say(f"could not install {THREE_JS} from the npm registry; the three.js tests will say so")

@@ -59,20 +59,41 @@ def main():
             renderer.render(session.state, SIZE)
             state_ms.append((time.perf_counter() - start) * 1e3)
     renderer.release()
-    for name, values in (("lesson step", lesson_ms), ("the same scene, snapshot", scene_ms),
-                         ("the state alone, snapshot", state_ms)):
+    for name, values in (
+        ("lesson step", lesson_ms),
+        ("the same scene, snapshot", scene_ms),
+        ("the state alone, snapshot", state_ms),
+    ):
         values.sort()
-        print(f"{name:26s} 640x480: median {statistics.median(values):.1f} ms, "
-              f"p95 {values[int(len(values) * 0.95)]:.1f} ms ({len(values)} frames)")
+        print(
+            f"{name:26s} 640x480: median {statistics.median(values):.1f} ms, "
+            f"p95 {values[int(len(values) * 0.95)]:.1f} ms ({len(values)} frames)"
+        )
     runs = []
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(3):
             start = time.perf_counter()
-            subprocess.run([sys.executable, str(LESSON), "--record", f"{folder}/zxz.gif", "--step", "4",
-                            "--seconds", "3", "--fps", "20"], check=True, capture_output=True)
+            subprocess.run(
+                [
+                    sys.executable,
+                    str(LESSON),
+                    "--record",
+                    f"{folder}/zxz.gif",
+                    "--step",
+                    "4",
+                    "--seconds",
+                    "3",
+                    "--fps",
+                    "20",
+                ],
+                check=True,
+                capture_output=True,
+            )
             runs.append(time.perf_counter() - start)
-    print(f"3 s GIF, 640x480, 20 fps (60 frames), whole process: "
-          f"{', '.join(f'{r:.1f}' for r in runs)} s (median {statistics.median(runs):.1f} s)")
+    print(
+        f"3 s GIF, 640x480, 20 fps (60 frames), whole process: "
+        f"{', '.join(f'{r:.1f}' for r in runs)} s (median {statistics.median(runs):.1f} s)"
+    )
 
 
 if __name__ == "__main__":

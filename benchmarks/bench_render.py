@@ -80,8 +80,11 @@ def cli_times(runs):
     with tempfile.TemporaryDirectory() as tmp:
         for _ in range(runs):
             start = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "viewer", "snapshot", "--out", os.path.join(tmp, "x.png"),
-                            "--size", "640x480"], check=True, capture_output=True)
+            subprocess.run(
+                [sys.executable, "-m", "viewer", "snapshot", "--out", os.path.join(tmp, "x.png"), "--size", "640x480"],
+                check=True,
+                capture_output=True,
+            )
             times.append(time.perf_counter() - start)
     return times
 
@@ -96,14 +99,20 @@ def main():
         for readback in (False, True):
             times, (renderer, samples) = frame_times(args.frames, readback, mode)
             label = "frame + read-back" if readback else "frame"
-            print(f"{mode.name:<8} {label:<18} 1280x720 {samples}x MSAA, {len(times)} frames on {renderer}: "
-                  f"median {statistics.median(times) * 1e3:.2f} ms, p95 {percentile(times, 95) * 1e3:.2f} ms")
+            print(
+                f"{mode.name:<8} {label:<18} 1280x720 {samples}x MSAA, {len(times)} frames on {renderer}: "
+                f"median {statistics.median(times) * 1e3:.2f} ms, p95 {percentile(times, 95) * 1e3:.2f} ms"
+            )
         times = description_times(args.frames, mode)
-        print(f"{mode.name:<8} {'description':<18} {len(times)} frames: median "
-              f"{statistics.median(times) * 1e3:.3f} ms, p95 {percentile(times, 95) * 1e3:.3f} ms")
+        print(
+            f"{mode.name:<8} {'description':<18} {len(times)} frames: median "
+            f"{statistics.median(times) * 1e3:.3f} ms, p95 {percentile(times, 95) * 1e3:.3f} ms"
+        )
     times = cli_times(args.runs)
-    print(f"snapshot CLI 640x480, {len(times)} runs: median {statistics.median(times):.3f} s, "
-          f"p95 {percentile(times, 95):.3f} s, best {min(times):.3f} s")
+    print(
+        f"snapshot CLI 640x480, {len(times)} runs: median {statistics.median(times):.3f} s, "
+        f"p95 {percentile(times, 95):.3f} s, best {min(times):.3f} s"
+    )
 
 
 if __name__ == "__main__":

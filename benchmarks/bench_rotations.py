@@ -57,18 +57,21 @@ def main():
     cases = [
         ("quat -> matrix", lambda: rot.quat_to_matrix(q), lambda: Rotation.from_quat(q_xyzw).as_matrix()),
         ("matrix -> quat", lambda: rot.matrix_to_quat(M), lambda: Rotation.from_matrix(M).as_quat()),
-        ("euler ZYX -> matrix", lambda: rot.euler_to_matrix(euler, "ZYX"),
-         lambda: Rotation.from_euler("ZYX", euler).as_matrix()),
-        ("matrix -> euler ZYX", lambda: rot.matrix_to_euler(M, "ZYX"),
-         lambda: Rotation.from_matrix(M).as_euler("ZYX")),
-        ("rotvec -> matrix", lambda: rot.rotvec_to_matrix(rotvec),
-         lambda: Rotation.from_rotvec(rotvec).as_matrix()),
+        (
+            "euler ZYX -> matrix",
+            lambda: rot.euler_to_matrix(euler, "ZYX"),
+            lambda: Rotation.from_euler("ZYX", euler).as_matrix(),
+        ),
+        ("matrix -> euler ZYX", lambda: rot.matrix_to_euler(M, "ZYX"), lambda: Rotation.from_matrix(M).as_euler("ZYX")),
+        ("rotvec -> matrix", lambda: rot.rotvec_to_matrix(rotvec), lambda: Rotation.from_rotvec(rotvec).as_matrix()),
         ("matrix -> rotvec", lambda: rot.matrix_to_rotvec(M), lambda: Rotation.from_matrix(M).as_rotvec()),
         ("quat slerp", lambda: rot.quat_slerp(q, q1, t), scipy_slerp),
     ]
 
-    print(f"n = {args.n:,}, best of {args.repeat}; numpy {np.__version__}, scipy {scipy.__version__}, "
-          f"Python {platform.python_version()}, {platform.machine()}")
+    print(
+        f"n = {args.n:,}, best of {args.repeat}; numpy {np.__version__}, scipy {scipy.__version__}, "
+        f"Python {platform.python_version()}, {platform.machine()}"
+    )
     print(f"| {'operation':<22} | {'ours (ms)':>10} | {'scipy (ms)':>10} | {'ours / scipy':>12} |")
     print(f"|{'-' * 24}|{'-' * 12}|{'-' * 12}|{'-' * 14}|")
     for name, ours, theirs in cases:

@@ -42,8 +42,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SIZE = "1280x720"
-WARMUP = 30           # frames dropped from the start of each run: shader compilation, first allocations
-MOVING, SETTLED, KEPT = 0, 1, 2   # the --frame-times file's last column
+WARMUP = 30  # frames dropped from the start of each run: shader compilation, first allocations
+MOVING, SETTLED, KEPT = 0, 1, 2  # the --frame-times file's last column
 
 
 def start_xvfb():
@@ -55,8 +55,11 @@ def start_xvfb():
     for number in range(90 + os.getpid() % 100, 400):
         if os.path.exists(f"/tmp/.X{number}-lock") or os.path.exists(f"/tmp/.X11-unix/X{number}"):
             continue
-        process = subprocess.Popen(["Xvfb", f":{number}", "-screen", "0", "1600x1000x24", "-nolisten", "tcp"],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        process = subprocess.Popen(
+            ["Xvfb", f":{number}", "-screen", "0", "1600x1000x24", "-nolisten", "tcp"],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
         for _ in range(500):
             if process.poll() is not None:
                 break  # lost a race for this number: try the next
@@ -92,10 +95,23 @@ class Bench:
         times, status = os.path.join(self.tmp, "times.txt"), os.path.join(self.tmp, "status.json")
         for path in (times, status):
             os.path.exists(path) and os.remove(path)
-        command = [sys.executable, "-m", "viewer", "--size", SIZE, "--frame-times", times, "--status-file", status,
-                   "--exit-after-frames", str((frames or self.frames) + WARMUP), *args]
-        process = subprocess.Popen(command, env=self.env, cwd=self.tmp, stdout=subprocess.DEVNULL,
-                                   stderr=subprocess.PIPE, text=True)
+        command = [
+            sys.executable,
+            "-m",
+            "viewer",
+            "--size",
+            SIZE,
+            "--frame-times",
+            times,
+            "--status-file",
+            status,
+            "--exit-after-frames",
+            str((frames or self.frames) + WARMUP),
+            *args,
+        ]
+        process = subprocess.Popen(
+            command, env=self.env, cwd=self.tmp, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True
+        )
         return process, times, status
 
     @staticmethod
@@ -106,32 +122,53 @@ class Bench:
 
     def _row(self, what, times, python=None, note=""):
         times = np.asarray(times)
-        row = {"what": what, "frames": len(times), "median": float(np.median(times)),
-               "p95": float(np.percentile(times, 95)), "note": note,
-               "python": None if python is None else float(np.median(python))}
+        row = {
+            "what": what,
+            "frames": len(times),
+            "median": float(np.median(times)),
+            "p95": float(np.percentile(times, 95)),
+            "note": note,
+            "python": None if python is None else float(np.median(python)),
+        }
         self.rows.append(row)
-        print(f"  {what}: median {row['median']:.2f} ms, p95 {row['p95']:.2f} ms"
-              + (f", Python {row['python']:.2f} ms" if python is not None else "") + f" ({len(times)} frames)",
-              flush=True)
+        print(
+            f"  {what}: median {row['median']:.2f} ms, p95 {row['p95']:.2f} ms"
+            + (f", Python {row['python']:.2f} ms" if python is not None else "")
+            + f" ({len(times)} frames)",
+            flush=True,
+        )
         return row
 
     def anchor_run(self):
         times = os.path.join(self.tmp, "practice.txt")
-        run = subprocess.run([sys.executable, os.path.join(HERE, "lecture_practice.py"), "--size", SIZE,
-                              "--frames", str(self.frames + WARMUP), "--frame-times", times],
-                             env=self.env, cwd=self.tmp, capture_output=True, text=True)
+        run = subprocess.run(
+            [
+                sys.executable,
+                os.path.join(HERE, "lecture_practice.py"),
+                "--size",
+                SIZE,
+                "--frames",
+                str(self.frames + WARMUP),
+                "--frame-times",
+                times,
+            ],
+            env=self.env,
+            cwd=self.tmp,
+            capture_output=True,
+            text=True,
+        )
         if run.returncode:
             sys.exit(f"the lecture's practice code failed (exit {run.returncode}):\n{run.stderr}")
-        self.anchor = self._row("lecture practice code (legacy GL, no AA, no panels)",
-                                np.loadtxt(times)[WARMUP:])
+        self.anchor = self._row("lecture practice code (legacy GL, no AA, no panels)", np.loadtxt(times)[WARMUP:])
 
     def playing(self, mode, *args, what=None):
         process, times, _ = self._viewer("--mode", mode, "--play", *args)
         self._finish(process, mode)
         data = np.loadtxt(times)[WARMUP:]
         moving = data[data[:, 3] == MOVING]
-        return self._row(what or f"{mode}, all panels, animation playing", moving[:, 0], moving[:, 1],
-                         note=_paths(data))
+        return self._row(
+            what or f"{mode}, all panels, animation playing", moving[:, 0], moving[:, 1], note=_paths(data)
+        )
 
     def with_pointer(self, what, gesture, *args):
         """The explore mode, not playing, while xdotool moves the pointer (``gesture``: "drag" or "hover")."""
@@ -145,10 +182,17 @@ class Bench:
             chain = ["mousedown", "1"] if gesture == "drag" else []
             step = 4 if gesture == "drag" else 3
             for n in range(4000):  # back and forth, about 80 pointer events a second
-                chain += ["mousemove_relative", "--", str(step if (n // 60) % 2 == 0 else -step),
-                          "0" if gesture == "drag" else str(1 if (n // 60) % 2 == 0 else -1), "sleep", "0.012"]
-            mover = subprocess.Popen(["xdotool", *chain], env=self.env, stdout=subprocess.DEVNULL,
-                                     stderr=subprocess.DEVNULL)
+                chain += [
+                    "mousemove_relative",
+                    "--",
+                    str(step if (n // 60) % 2 == 0 else -step),
+                    "0" if gesture == "drag" else str(1 if (n // 60) % 2 == 0 else -1),
+                    "sleep",
+                    "0.012",
+                ]
+            mover = subprocess.Popen(
+                ["xdotool", *chain], env=self.env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL
+            )
             try:
                 self._finish(process, what)
             finally:
@@ -181,8 +225,13 @@ class Bench:
         times = []
         for _ in range(runs):
             begin = time.perf_counter()
-            subprocess.run([sys.executable, "-m", "viewer", "snapshot", "--out", out, "--size", "640x480"],
-                           env=self.env, cwd=self.tmp, check=True, capture_output=True)
+            subprocess.run(
+                [sys.executable, "-m", "viewer", "snapshot", "--out", out, "--size", "640x480"],
+                env=self.env,
+                cwd=self.tmp,
+                check=True,
+                capture_output=True,
+            )
             times.append(time.perf_counter() - begin)
         return times
 
@@ -206,8 +255,11 @@ def main():
     xvfb, display = start_xvfb()
     env = dict(os.environ, DISPLAY=display)
     env["PYTHONPATH"] = os.path.dirname(HERE) + os.pathsep + env.get("PYTHONPATH", "")
-    print(f"{platform.node()}: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
-          f"Python {platform.python_version()}, {time.strftime('%Y-%m-%d %H:%M')}", flush=True)
+    print(
+        f"{platform.node()}: {platform.processor() or platform.machine()}, {os.cpu_count()} cores, "
+        f"Python {platform.python_version()}, {time.strftime('%Y-%m-%d %H:%M')}",
+        flush=True,
+    )
     try:
         with tempfile.TemporaryDirectory() as tmp:
             bench = Bench(env, tmp, args.frames)
@@ -215,8 +267,9 @@ def main():
             explore = bench.playing("explore")
             drag = bench.with_pointer("explore, all panels, dragging the camera", "drag")
             still = bench.with_pointer("explore, all panels, still (pointer over the panels)", "hover")
-            scene = bench.playing("explore", "--hide-panels", "--samples", "0",
-                                  what="explore, scene only (panels hidden, no AA), playing")
+            scene = bench.playing(
+                "explore", "--hide-panels", "--samples", "0", what="explore, scene only (panels hidden, no AA), playing"
+            )
             for mode in ("gimbal", "interpolate"):
                 bench.playing(mode)
             starts = bench.cold_starts(args.starts)
@@ -234,15 +287,23 @@ def main():
     print("|---|---|---|---|---|---|")
     for row in bench.rows:
         python = "" if row["python"] is None else f"{row['python']:.1f}"
-        print(f"| {row['what']} | {row['median']:.1f} | {row['p95']:.1f} | {python} | "
-              f"{row['median'] / anchor:.2f} | {row['note']} |")
-    print(f"\ngoals: window p95 <= 16.7 ms playing ({explore['p95']:.1f}) and dragging ({drag['p95']:.1f}); "
-          f"scene only <= 1.0x the practice code ({scene['median'] / anchor:.2f}x); Python <= 4 ms "
-          f"({explore['python']:.1f} playing, {still['python']:.1f} still)")
-    print(f"cold start to the first frame, {len(starts)} runs: median {statistics.median(starts):.3f} s, "
-          f"worst {max(starts):.3f} s (goal <= 1.0 s)")
-    print(f"snapshot 640x480, whole process, {len(snaps)} runs: median {statistics.median(snaps):.3f} s, "
-          f"worst {max(snaps):.3f} s (goal <= 0.5 s)")
+        print(
+            f"| {row['what']} | {row['median']:.1f} | {row['p95']:.1f} | {python} | "
+            f"{row['median'] / anchor:.2f} | {row['note']} |"
+        )
+    print(
+        f"\ngoals: window p95 <= 16.7 ms playing ({explore['p95']:.1f}) and dragging ({drag['p95']:.1f}); "
+        f"scene only <= 1.0x the practice code ({scene['median'] / anchor:.2f}x); Python <= 4 ms "
+        f"({explore['python']:.1f} playing, {still['python']:.1f} still)"
+    )
+    print(
+        f"cold start to the first frame, {len(starts)} runs: median {statistics.median(starts):.3f} s, "
+        f"worst {max(starts):.3f} s (goal <= 1.0 s)"
+    )
+    print(
+        f"snapshot 640x480, whole process, {len(snaps)} runs: median {statistics.median(snaps):.3f} s, "
+        f"worst {max(snaps):.3f} s (goal <= 0.5 s)"
+    )
 
 
 if __name__ == "__main__":

@@ -52,13 +52,13 @@ import numpy as np
 from OpenGL.GL import *
 from OpenGL.GLU import *
 
-gCamAng = 0.
-gCamHeight = 1.
+gCamAng = 0.0
+gCamHeight = 1.0
 
 
 def render():
     global gCamAng, gCamHeight
-    glClear(GL_COLOR_BUFFER_BIT|GL_DEPTH_BUFFER_BIT)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT)
 
     glEnable(GL_DEPTH_TEST)
 
@@ -69,7 +69,7 @@ def render():
     glMatrixMode(GL_MODELVIEW)
     glLoadIdentity()
 
-    gluLookAt(5*np.sin(gCamAng),gCamHeight,5*np.cos(gCamAng), 0,0,0, 0,1,0)
+    gluLookAt(5 * np.sin(gCamAng), gCamHeight, 5 * np.cos(gCamAng), 0, 0, 0, 0, 1, 0)
 
     # draw global frame
     drawFrame()
@@ -79,12 +79,12 @@ def render():
     glEnable(GL_RESCALE_NORMAL)
 
     # set light properties
-    lightPos = (4.,5.,6.,1.)
+    lightPos = (4.0, 5.0, 6.0, 1.0)
     glLightfv(GL_LIGHT0, GL_POSITION, lightPos)
 
-    ambientLightColor = (.1,.1,.1,1.)
-    diffuseLightColor = (1.,1.,1.,1.)
-    specularLightColor = (1.,1.,1.,1.)
+    ambientLightColor = (0.1, 0.1, 0.1, 1.0)
+    diffuseLightColor = (1.0, 1.0, 1.0, 1.0)
+    specularLightColor = (1.0, 1.0, 1.0, 1.0)
     glLightfv(GL_LIGHT0, GL_AMBIENT, ambientLightColor)
     glLightfv(GL_LIGHT0, GL_DIFFUSE, diffuseLightColor)
     glLightfv(GL_LIGHT0, GL_SPECULAR, specularLightColor)
@@ -95,16 +95,10 @@ def render():
     yang = np.radians(30)
     zang = np.radians(30)
     M = np.identity(4)
-    Rx = np.array([[1,0,0],
-                   [0, np.cos(xang), -np.sin(xang)],
-                   [0, np.sin(xang), np.cos(xang)]])
-    Ry = np.array([[np.cos(yang), 0, np.sin(yang)],
-                   [0,1,0],
-                   [-np.sin(yang), 0, np.cos(yang)]])
-    Rz = np.array([[np.cos(zang), -np.sin(zang), 0],
-                   [np.sin(zang), np.cos(zang), 0],
-                   [0,0,1]])
-    M[:3,:3] = Rz @ Ry @ Rx
+    Rx = np.array([[1, 0, 0], [0, np.cos(xang), -np.sin(xang)], [0, np.sin(xang), np.cos(xang)]])
+    Ry = np.array([[np.cos(yang), 0, np.sin(yang)], [0, 1, 0], [-np.sin(yang), 0, np.cos(yang)]])
+    Rz = np.array([[np.cos(zang), -np.sin(zang), 0], [np.sin(zang), np.cos(zang), 0], [0, 0, 1]])
+    M[:3, :3] = Rz @ Ry @ Rx
 
     glMultMatrixf(M.T)
 
@@ -113,22 +107,22 @@ def render():
     # glRotate(30, 0,1,0)
     # glRotate(np.degrees(xang), 1,0,0)
 
-    glScalef(.25,.25,.25)
+    glScalef(0.25, 0.25, 0.25)
 
     # draw cubes
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (.5,.5,.5,1.))
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (0.5, 0.5, 0.5, 1.0))
     drawCube_glDrawArray()
 
-    glTranslatef(2.5,0,0)
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (1.,0.,0.,1.))
+    glTranslatef(2.5, 0, 0)
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (1.0, 0.0, 0.0, 1.0))
     drawCube_glDrawArray()
 
-    glTranslatef(-2.5,2.5,0)
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (0.,1.,0.,1.))
+    glTranslatef(-2.5, 2.5, 0)
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (0.0, 1.0, 0.0, 1.0))
     drawCube_glDrawArray()
 
-    glTranslatef(0,-2.5,2.5)
-    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (0.,0.,1.,1.))
+    glTranslatef(0, -2.5, 2.5)
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, (0.0, 0.0, 1.0, 1.0))
     drawCube_glDrawArray()
 
     glDisable(GL_LIGHTING)
@@ -139,128 +133,121 @@ def drawCube_glDrawArray():
     varr = gVertexArraySeparate
     glEnableClientState(GL_VERTEX_ARRAY)
     glEnableClientState(GL_NORMAL_ARRAY)
-    glNormalPointer(GL_FLOAT, 6*varr.itemsize, varr)
-    glVertexPointer(3, GL_FLOAT, 6*varr.itemsize, ctypes.c_void_p(varr.ctypes.data + 3*varr.itemsize))
-    glDrawArrays(GL_TRIANGLES, 0, int(varr.size/6))
+    glNormalPointer(GL_FLOAT, 6 * varr.itemsize, varr)
+    glVertexPointer(3, GL_FLOAT, 6 * varr.itemsize, ctypes.c_void_p(varr.ctypes.data + 3 * varr.itemsize))
+    glDrawArrays(GL_TRIANGLES, 0, int(varr.size / 6))
 
 
 def createVertexArraySeparate():
-    varr = np.array([
-            (0,0,1),         # v0 normal
-            ( -1 ,  1 ,  1 ), # v0 position
-            (0,0,1),         # v2 normal
-            (  1 , -1 ,  1 ), # v2 position
-            (0,0,1),         # v1 normal
-            (  1 ,  1 ,  1 ), # v1 position
-
-            (0,0,1),         # v0 normal
-            ( -1 ,  1 ,  1 ), # v0 position
-            (0,0,1),         # v3 normal
-            ( -1 , -1 ,  1 ), # v3 position
-            (0,0,1),         # v2 normal
-            (  1 , -1 ,  1 ), # v2 position
-
-            (0,0,-1),
-            ( -1 ,  1 , -1 ), # v4
-            (0,0,-1),
-            (  1 ,  1 , -1 ), # v5
-            (0,0,-1),
-            (  1 , -1 , -1 ), # v6
-
-            (0,0,-1),
-            ( -1 ,  1 , -1 ), # v4
-            (0,0,-1),
-            (  1 , -1 , -1 ), # v6
-            (0,0,-1),
-            ( -1 , -1 , -1 ), # v7
-
-            (0,1,0),
-            ( -1 ,  1 ,  1 ), # v0
-            (0,1,0),
-            (  1 ,  1 ,  1 ), # v1
-            (0,1,0),
-            (  1 ,  1 , -1 ), # v5
-
-            (0,1,0),
-            ( -1 ,  1 ,  1 ), # v0
-            (0,1,0),
-            (  1 ,  1 , -1 ), # v5
-            (0,1,0),
-            ( -1 ,  1 , -1 ), # v4
-
-            (0,-1,0),
-            ( -1 , -1 ,  1 ), # v3
-            (0,-1,0),
-            (  1 , -1 , -1 ), # v6
-            (0,-1,0),
-            (  1 , -1 ,  1 ), # v2
-
-            (0,-1,0),
-            ( -1 , -1 ,  1 ), # v3
-            (0,-1,0),
-            ( -1 , -1 , -1 ), # v7
-            (0,-1,0),
-            (  1 , -1 , -1 ), # v6
-
-            (1,0,0),
-            (  1 ,  1 ,  1 ), # v1
-            (1,0,0),
-            (  1 , -1 ,  1 ), # v2
-            (1,0,0),
-            (  1 , -1 , -1 ), # v6
-
-            (1,0,0),
-            (  1 ,  1 ,  1 ), # v1
-            (1,0,0),
-            (  1 , -1 , -1 ), # v6
-            (1,0,0),
-            (  1 ,  1 , -1 ), # v5
-
-            (-1,0,0),
-            ( -1 ,  1 ,  1 ), # v0
-            (-1,0,0),
-            ( -1 , -1 , -1 ), # v7
-            (-1,0,0),
-            ( -1 , -1 ,  1 ), # v3
-
-            (-1,0,0),
-            ( -1 ,  1 ,  1 ), # v0
-            (-1,0,0),
-            ( -1 ,  1 , -1 ), # v4
-            (-1,0,0),
-            ( -1 , -1 , -1 ), # v7
-            ], 'float32')
+    varr = np.array(
+        [
+            (0, 0, 1),  # v0 normal
+            (-1, 1, 1),  # v0 position
+            (0, 0, 1),  # v2 normal
+            (1, -1, 1),  # v2 position
+            (0, 0, 1),  # v1 normal
+            (1, 1, 1),  # v1 position
+            (0, 0, 1),  # v0 normal
+            (-1, 1, 1),  # v0 position
+            (0, 0, 1),  # v3 normal
+            (-1, -1, 1),  # v3 position
+            (0, 0, 1),  # v2 normal
+            (1, -1, 1),  # v2 position
+            (0, 0, -1),
+            (-1, 1, -1),  # v4
+            (0, 0, -1),
+            (1, 1, -1),  # v5
+            (0, 0, -1),
+            (1, -1, -1),  # v6
+            (0, 0, -1),
+            (-1, 1, -1),  # v4
+            (0, 0, -1),
+            (1, -1, -1),  # v6
+            (0, 0, -1),
+            (-1, -1, -1),  # v7
+            (0, 1, 0),
+            (-1, 1, 1),  # v0
+            (0, 1, 0),
+            (1, 1, 1),  # v1
+            (0, 1, 0),
+            (1, 1, -1),  # v5
+            (0, 1, 0),
+            (-1, 1, 1),  # v0
+            (0, 1, 0),
+            (1, 1, -1),  # v5
+            (0, 1, 0),
+            (-1, 1, -1),  # v4
+            (0, -1, 0),
+            (-1, -1, 1),  # v3
+            (0, -1, 0),
+            (1, -1, -1),  # v6
+            (0, -1, 0),
+            (1, -1, 1),  # v2
+            (0, -1, 0),
+            (-1, -1, 1),  # v3
+            (0, -1, 0),
+            (-1, -1, -1),  # v7
+            (0, -1, 0),
+            (1, -1, -1),  # v6
+            (1, 0, 0),
+            (1, 1, 1),  # v1
+            (1, 0, 0),
+            (1, -1, 1),  # v2
+            (1, 0, 0),
+            (1, -1, -1),  # v6
+            (1, 0, 0),
+            (1, 1, 1),  # v1
+            (1, 0, 0),
+            (1, -1, -1),  # v6
+            (1, 0, 0),
+            (1, 1, -1),  # v5
+            (-1, 0, 0),
+            (-1, 1, 1),  # v0
+            (-1, 0, 0),
+            (-1, -1, -1),  # v7
+            (-1, 0, 0),
+            (-1, -1, 1),  # v3
+            (-1, 0, 0),
+            (-1, 1, 1),  # v0
+            (-1, 0, 0),
+            (-1, 1, -1),  # v4
+            (-1, 0, 0),
+            (-1, -1, -1),  # v7
+        ],
+        "float32",
+    )
     return varr
 
 
 def drawFrame():
     glBegin(GL_LINES)
     glColor3ub(255, 0, 0)
-    glVertex3fv(np.array([0.,0.,0.]))
-    glVertex3fv(np.array([1.,0.,0.]))
+    glVertex3fv(np.array([0.0, 0.0, 0.0]))
+    glVertex3fv(np.array([1.0, 0.0, 0.0]))
     glColor3ub(0, 255, 0)
-    glVertex3fv(np.array([0.,0.,0.]))
-    glVertex3fv(np.array([0.,1.,0.]))
+    glVertex3fv(np.array([0.0, 0.0, 0.0]))
+    glVertex3fv(np.array([0.0, 1.0, 0.0]))
     glColor3ub(0, 0, 255)
-    glVertex3fv(np.array([0.,0.,0]))
-    glVertex3fv(np.array([0.,0.,1.]))
+    glVertex3fv(np.array([0.0, 0.0, 0]))
+    glVertex3fv(np.array([0.0, 0.0, 1.0]))
     glEnd()
 
 
 def key_callback(window, key, scancode, action, mods):
     global gCamAng, gCamHeight
-    if action==glfw.PRESS or action==glfw.REPEAT:
-        if key==glfw.KEY_1:
+    if action == glfw.PRESS or action == glfw.REPEAT:
+        if key == glfw.KEY_1:
             gCamAng += np.radians(-10)
-        elif key==glfw.KEY_3:
+        elif key == glfw.KEY_3:
             gCamAng += np.radians(10)
-        elif key==glfw.KEY_2:
-            gCamHeight += .1
-        elif key==glfw.KEY_W:
-            gCamHeight += -.1
+        elif key == glfw.KEY_2:
+            gCamHeight += 0.1
+        elif key == glfw.KEY_W:
+            gCamHeight += -0.1
 
 
 # ---- benchmark additions: options, errors, frame times -------------------------------------
+
 
 def parse_size(text):
     try:
@@ -284,12 +271,23 @@ def positive_int(text):
 
 def parse_args(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--size", type=parse_size, default=(640, 640), metavar="WxH",
-                        help="window size (default 640x640, as in the course)")
-    parser.add_argument("--frames", type=positive_int, default=None, metavar="N",
-                        help="close the window after N frames (default: run until closed)")
-    parser.add_argument("--frame-times", default=None, metavar="FILE",
-                        help="at exit, write each frame's time in ms, one per line")
+    parser.add_argument(
+        "--size",
+        type=parse_size,
+        default=(640, 640),
+        metavar="WxH",
+        help="window size (default 640x640, as in the course)",
+    )
+    parser.add_argument(
+        "--frames",
+        type=positive_int,
+        default=None,
+        metavar="N",
+        help="close the window after N frames (default: run until closed)",
+    )
+    parser.add_argument(
+        "--frame-times", default=None, metavar="FILE", help="at exit, write each frame's time in ms, one per line"
+    )
     return parser.parse_args(argv)
 
 
@@ -320,20 +318,23 @@ def write_frame_times(path, frame_times):
 # ---- main(): the course's, with the additions marked -----------------------------------------
 
 gVertexArraySeparate = None
+
+
 def main(argv=None):
     global gVertexArraySeparate
     args = parse_args(argv)  # added
     width, height = args.size  # added
 
     # added: fail clearly, with one line, where GLFW would only warn
-    if sys.platform.startswith(("linux", "freebsd", "openbsd", "netbsd")) \
-            and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    if sys.platform.startswith(("linux", "freebsd", "openbsd", "netbsd")) and not (
+        os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    ):
         fail("no display: DISPLAY (or WAYLAND_DISPLAY) is not set; run under X or Xvfb")
     glfw.set_error_callback(error_callback)
 
     if not glfw.init():
         fail(f"glfw.init() failed: {last_glfw_error()}")  # the course: return
-    window = glfw.create_window(width,height,'Lecture9 - Euler Angles in OpenGL', None,None)
+    window = glfw.create_window(width, height, "Lecture9 - Euler Angles in OpenGL", None, None)
     if not window:
         glfw.terminate()
         fail(f"glfw.create_window() failed: {last_glfw_error()}")  # the course: return

@@ -17,9 +17,11 @@ import numpy as np
 from viewer import rotations as rot
 from viewer.lesson import BLACK, GRAY, ORANGE, PURPLE, TEAL, Lesson, ease
 
-lesson = Lesson("Orientation versus rotation",
-                intro="An orientation says which way a body faces; a rotation says how it turns. "
-                      "Orientation minus orientation is a rotation.")
+lesson = Lesson(
+    "Orientation versus rotation",
+    intro="An orientation says which way a body faces; a rotation says how it turns. "
+    "Orientation minus orientation is a rotation.",
+)
 
 # Orientations of the lecture's cubes, as rotation matrices from the reference (the world axes).
 # A is not the identity: with A = I the two ways of writing the turn from A to B would agree.
@@ -27,7 +29,7 @@ A = rot.euler_to_matrix(np.radians([0.0, -30.0, 60.0]), "ZYX")
 B = rot.euler_to_matrix(np.radians([60.0, 25.0, 0.0]), "ZYX")
 C = rot.euler_to_matrix(np.radians([-70.0, 0.0, 30.0]), "ZYX")
 
-R_IN_A = A.T @ B   # the turn from A to B in A's own frame: B = A R_IN_A
+R_IN_A = A.T @ B  # the turn from A to B in A's own frame: B = A R_IN_A
 R_IN_WORLD = B @ A.T  # the same turn in world coordinates: B = R_IN_WORLD A
 
 
@@ -94,10 +96,14 @@ def the_same_turn_in_the_world(s):
         s.body(wrong, size=0.8, color=ORANGE, label=r"$R_A\,(R_B R_A^\mathsf{T})$")
     u_a, angle_a = rot.matrix_to_axis_angle(R_IN_A)
     u_w, angle_w = rot.matrix_to_axis_angle(R_IN_WORLD)
-    s.say(rf"$R_A^\mathsf{{T}} R_B$: {np.degrees(angle_a):.1f}$^\circ$ about {vec(u_a)};  "
-          rf"$R_B R_A^\mathsf{{T}}$: {np.degrees(angle_w):.1f}$^\circ$ about {vec(u_w)} $= R_A u$")
-    s.say(f"left: {np.degrees(rot.geodesic_angle(right, B)):.1f}$^\\circ$ from $R_B$;  "
-          f"right: {np.degrees(rot.geodesic_angle(wrong, B)):.1f}$^\\circ$ from $R_B$")
+    s.say(
+        rf"$R_A^\mathsf{{T}} R_B$: {np.degrees(angle_a):.1f}$^\circ$ about {vec(u_a)};  "
+        rf"$R_B R_A^\mathsf{{T}}$: {np.degrees(angle_w):.1f}$^\circ$ about {vec(u_w)} $= R_A u$"
+    )
+    s.say(
+        f"left: {np.degrees(rot.geodesic_angle(right, B)):.1f}$^\\circ$ from $R_B$;  "
+        f"right: {np.degrees(rot.geodesic_angle(wrong, B)):.1f}$^\\circ$ from $R_B$"
+    )
 
 
 @lesson.step
@@ -109,8 +115,10 @@ def same_rotation_elsewhere(s):
     See-through: $R_C$. Solid: $R_C R$."""
     s.orientation = C @ R_IN_A
     s.ghost(C)
-    s.say(f"$R_C R$ is {np.degrees(rot.geodesic_angle(C @ R_IN_A, C)):.1f}$^\\circ$ from $R_C$, "
-          f"as $R_B$ is from $R_A$: {np.degrees(rot.geodesic_angle(B, A)):.1f}$^\\circ$")
+    s.say(
+        f"$R_C R$ is {np.degrees(rot.geodesic_angle(C @ R_IN_A, C)):.1f}$^\\circ$ from $R_C$, "
+        f"as $R_B$ is from $R_A$: {np.degrees(rot.geodesic_angle(B, A)):.1f}$^\\circ$"
+    )
 
 
 # -- degrees of freedom: the number of independent parameters that fix a configuration ---------------
@@ -157,8 +165,12 @@ def rigid_body(p):
 
 
 TRANSLATIONS = [(slide, 1, "along a line"), (on_the_floor, 2, "on a plane"), (in_space, 3, "in 3D space")]
-ROTATIONS = [(about_one_axis, 1, "about one axis"), (about_two_axes, 2, "about two axes"),
-             (turned_in_space, 3, "in 3D space"), (rigid_body, 6, "move and turn")]
+ROTATIONS = [
+    (about_one_axis, 1, "about one axis"),
+    (about_two_axes, 2, "about two axes"),
+    (turned_in_space, 3, "in 3D space"),
+    (rigid_body, 6, "move and turn"),
+]
 
 
 def pose_at(pose, n, t):
@@ -232,8 +244,10 @@ def notation(s):
     s.arrow(u, color=PURPLE, label="$u$", xray=True)
     s.arrow(v, color=TEAL, label="$v$", xray=True)
     s.arrow(rot.skew(u) @ v, color=ORANGE, label=r"$[u]_\times v$", xray=True)
-    s.say(rf"check, $u = {vec(u)}$, $v = {vec(v)}$:  $[u]_\times v = {vec(rot.skew(u) @ v)}$,  "
-          rf"$u \times v = {vec(np.cross(u, v))}$")
+    s.say(
+        rf"check, $u = {vec(u)}$, $v = {vec(v)}$:  $[u]_\times v = {vec(rot.skew(u) @ v)}$,  "
+        rf"$u \times v = {vec(np.cross(u, v))}$"
+    )
 
 
 if __name__ == "__main__":

@@ -12,9 +12,11 @@ import numpy as np
 from viewer import rotations as rot
 from viewer.lesson import BLUE, GREEN, ORANGE, RED, TEAL, Lesson, ease
 
-lesson = Lesson("Euler angles",
-                intro="Three angles, three turns about coordinate axes, one after the other. "
-                      "The order of the axes and whether they move with the body both matter.")
+lesson = Lesson(
+    "Euler angles",
+    intro="Three angles, three turns about coordinate axes, one after the other. "
+    "The order of the axes and whether they move with the body both matter.",
+)
 
 BASIC = (("x", rot.rot_x, RED), ("y", rot.rot_y, GREEN), ("z", rot.rot_z, BLUE))
 
@@ -45,8 +47,15 @@ def basic_rotations(s, t):
         with s.view(view):
             s.axis(np.eye(3)[view], color=color, length=1.1)
             s.body(R, size=0.6, color=TEAL, label=f"$R_{name}({np.degrees(angle):.0f}^\\circ)$")
-            s.arc(np.eye(3)[view], np.degrees(angle), start=np.eye(3)[moved], radius=1.1, color=ORANGE, width=5.0,
-                  label=f"${'xyz'[moved]} \\to {'xyz'[towards]}$")
+            s.arc(
+                np.eye(3)[view],
+                np.degrees(angle),
+                start=np.eye(3)[moved],
+                radius=1.1,
+                color=ORANGE,
+                width=5.0,
+                label=f"${'xyz'[moved]} \\to {'xyz'[towards]}$",
+            )
         # the entry that carries the moved axis towards the next: row `towards`, column `moved` (1-based below)
         notes.append(f"$(R_{name})_{{{towards + 1}{moved + 1}}} = {R[towards, moved]:+.3f}$")
     s.say(",  ".join(notes) + "  (the $+\\sin\\theta$ entries)")
@@ -122,8 +131,10 @@ def twelve_orders(s):
     orders = allowed_orders()
     tait_bryan = [o for o in orders if len(set(o)) == 3]
     proper = [o for o in orders if o[0] == o[2]]
-    s.say(f"{len(orders)} orders: {len(tait_bryan)} Tait-Bryan ({', '.join(tait_bryan)}), "
-          f"{len(proper)} proper ({', '.join(proper)})")
+    s.say(
+        f"{len(orders)} orders: {len(tait_bryan)} Tait-Bryan ({', '.join(tait_bryan)}), "
+        f"{len(proper)} proper ({', '.join(proper)})"
+    )
     s.say(f"the two bodies differ by {np.degrees(rot.geodesic_angle(xxy, xy)):.1e}$^\\circ$")
 
 
@@ -138,15 +149,23 @@ def intrinsic_or_extrinsic(s):
     angles = np.radians([30, 30, 40])
     s.side_by_side(2)  # two views of one camera: each body seen the same way
     with s.view(0):
-        s.body(rot.euler_to_matrix(angles, "ZYX", intrinsic=True), size=0.8, color=TEAL,
-               label="intrinsic: $R_z R_y R_x$")
+        s.body(
+            rot.euler_to_matrix(angles, "ZYX", intrinsic=True), size=0.8, color=TEAL, label="intrinsic: $R_z R_y R_x$"
+        )
     with s.view(1):
-        s.body(rot.euler_to_matrix(angles, "ZYX", intrinsic=False), size=0.8, color=ORANGE,
-               label="extrinsic: $R_x R_y R_z$")
-    gap = rot.geodesic_angle(rot.euler_to_matrix(angles, "ZYX", intrinsic=False),
-                             rot.euler_to_matrix(angles[::-1], "XYZ", intrinsic=True))
-    s.say(f"Extrinsic ZYX with angles $(a, b, c)$ = intrinsic XYZ with $(c, b, a)$: here they differ by "
-          f"{np.degrees(gap):.1e}$^\\circ$.")
+        s.body(
+            rot.euler_to_matrix(angles, "ZYX", intrinsic=False),
+            size=0.8,
+            color=ORANGE,
+            label="extrinsic: $R_x R_y R_z$",
+        )
+    gap = rot.geodesic_angle(
+        rot.euler_to_matrix(angles, "ZYX", intrinsic=False), rot.euler_to_matrix(angles[::-1], "XYZ", intrinsic=True)
+    )
+    s.say(
+        f"Extrinsic ZYX with angles $(a, b, c)$ = intrinsic XYZ with $(c, b, a)$: here they differ by "
+        f"{np.degrees(gap):.1e}$^\\circ$."
+    )
 
 
 @lesson.step(snapshot=1.0)
@@ -160,8 +179,10 @@ def the_practice_scene(s, t):
     roll = (np.degrees(t) + 180.0) % 360.0 - 180.0  # xang in degrees, wrapped to [-180, 180)
     s.euler("ZYX", 30, 30, roll)
     R = s.orientation
-    s.say(f"xang = {t:.2f} rad = {np.degrees(t):.1f}$^\\circ$;  row 1 of M[:3,:3]: "
-          f"$(R_{{11}}, R_{{12}}, R_{{13}})$ = ({R[0, 0]:.3f}, {R[0, 1]:.3f}, {R[0, 2]:.3f})")
+    s.say(
+        f"xang = {t:.2f} rad = {np.degrees(t):.1f}$^\\circ$;  row 1 of M[:3,:3]: "
+        f"$(R_{{11}}, R_{{12}}, R_{{13}})$ = ({R[0, 0]:.3f}, {R[0, 1]:.3f}, {R[0, 2]:.3f})"
+    )
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """Lesson 3: gimbal lock, with a real gimbal rig (the gimbal mode).
 
-    python lessons/03_gimbal_lock.py
+python lessons/03_gimbal_lock.py
 """
 
 import numpy as np
@@ -8,9 +8,11 @@ import numpy as np
 import viewer.modes.gimbal as gimbal
 from viewer.lesson import Lesson
 
-lesson = Lesson("Gimbal lock",
-                intro="Euler angles are three nested rings. When two rings line up, one direction "
-                      "of turning is lost: the angles lose a degree of freedom.")
+lesson = Lesson(
+    "Gimbal lock",
+    intro="Euler angles are three nested rings. When two rings line up, one direction "
+    "of turning is lost: the angles lose a degree of freedom.",
+)
 
 
 @lesson.step
@@ -61,9 +63,13 @@ def the_lost_direction(s):
     s.mode("gimbal", motion="lost")
     s.euler("ZYX", 40, 80, 25)
     s.camera(*gimbal.best_view((40, 86, 25), "ZYX", True), distance=gimbal.VIEW_DISTANCE)
-    speed, closest = gimbal.race((40, 80, 25), "ZYX", True, settings, 2 * gimbal.LEAD_DEG / settings.lost_speed_deg_per_s)
-    s.say(f"The body turns at {settings.lost_speed_deg_per_s:.0f} deg/s; at the pass ({closest:.1f} deg from the "
-          f"lock) yaw and roll turn at up to {speed:.0f} deg/s.")
+    speed, closest = gimbal.race(
+        (40, 80, 25), "ZYX", True, settings, 2 * gimbal.LEAD_DEG / settings.lost_speed_deg_per_s
+    )
+    s.say(
+        f"The body turns at {settings.lost_speed_deg_per_s:.0f} deg/s; at the pass ({closest:.1f} deg from the "
+        f"lock) yaw and roll turn at up to {speed:.0f} deg/s."
+    )
 
 
 @lesson.step(snapshot=1.5)
@@ -78,10 +84,14 @@ def sweep_through(s):
     s.mode("gimbal", motion="sweep")
     s.euler("ZYX", 40, 65, 25)
     s.camera(*gimbal.best_view((40, 86, 25), "ZYX", True), distance=gimbal.VIEW_DISTANCE)
-    readouts = gimbal.motion_path((40, 65, 25), "ZYX", True, settings, np.linspace(0.0, settings.sweep_period_s / 2, 181))
+    readouts = gimbal.motion_path(
+        (40, 65, 25), "ZYX", True, settings, np.linspace(0.0, settings.sweep_period_s / 2, 181)
+    )
     swing = np.ptp(np.unwrap(readouts[:, 0], period=360.0))
-    s.say(f"Half a swing: pitch {readouts[:, 1].min():.0f} to {readouts[:, 1].max():.0f} deg, "
-          f"yaw through {swing:.0f} deg.")
+    s.say(
+        f"Half a swing: pitch {readouts[:, 1].min():.0f} to {readouts[:, 1].max():.0f} deg, "
+        f"yaw through {swing:.0f} deg."
+    )
 
 
 @lesson.step

@@ -1,6 +1,6 @@
 r"""Lesson 4: rotation vectors (axis-angle) and their many-to-one problem.
 
-    python lessons/04_rotation_vectors.py
+python lessons/04_rotation_vectors.py
 """
 
 import numpy as np
@@ -8,10 +8,12 @@ import numpy as np
 from viewer import rotations as rot
 from viewer.lesson import BLACK, ORANGE, PURPLE, TEAL, Lesson
 
-lesson = Lesson("Rotation vectors",
-                intro=r"A rotation vector $v = \theta\,\hat{u}$ packs the axis $\hat{u}$ and the angle $\theta$ into three "
-                      "numbers. Like Euler angles, three numbers cannot describe every orientation "
-                      "once and smoothly.")
+lesson = Lesson(
+    "Rotation vectors",
+    intro=r"A rotation vector $v = \theta\,\hat{u}$ packs the axis $\hat{u}$ and the angle $\theta$ into three "
+    "numbers. Like Euler angles, three numbers cannot describe every orientation "
+    "once and smoothly.",
+)
 
 V_RADIUS = 0.035  # the rotation vector's arrow: thick, and seen through the cubes (xray)
 
@@ -29,8 +31,10 @@ def axis_times_angle(s):
     s.show(cubes=True)
     s.camera(azimuth=-40, elevation=20)  # u across the screen, not at the camera
     s.arrow(theta * u, color=PURPLE, label=r"$v = \theta\,\hat{u}$", radius=V_RADIUS, xray=True)
-    s.say(f"$v$ = ({theta * u[0]:.3f}, {theta * u[1]:.3f}, {theta * u[2]:.3f}),  "
-          f"$\\lVert v \\rVert = \\theta$ = {np.linalg.norm(theta * u):.3f} rad")
+    s.say(
+        f"$v$ = ({theta * u[0]:.3f}, {theta * u[1]:.3f}, {theta * u[2]:.3f}),  "
+        f"$\\lVert v \\rVert = \\theta$ = {np.linalg.norm(theta * u):.3f} rad"
+    )
 
 
 @lesson.step(seconds=6, snapshot=3.5)
@@ -48,7 +52,9 @@ def one_angle_in_2d(s, t):
     turns = np.radians(np.linspace(0.0, theta, 200))
     radius = 0.7 + 0.12 * turns / (2 * np.pi)
     s.line(np.column_stack([radius * np.cos(turns), radius * np.sin(turns), np.zeros_like(turns)]), ORANGE)
-    s.say(f"$\\theta$ = {theta:.0f}$^\\circ$;  the same as {wrapped(theta):.0f}$^\\circ$ in $(-180^\\circ, 180^\\circ]$")
+    s.say(
+        f"$\\theta$ = {theta:.0f}$^\\circ$;  the same as {wrapped(theta):.0f}$^\\circ$ in $(-180^\\circ, 180^\\circ]$"
+    )
 
 
 def wrapped(theta_deg):
@@ -79,9 +85,11 @@ def the_jump_at_180(s):
             s.arc((0, 0, 1), readout, start=(1, 0, 0), radius=0.8, color=ORANGE, width=5.0)
             s.label(f"$\\theta = {readout:.0f}^\\circ$", [0.0, -1.1, 0.0], align="center")
     R0, R1 = (rot.rot_z(np.radians(theta)) for theta in JUMP)
-    s.say(f"the bodies are {np.degrees(rot.geodesic_angle(R0, R1)):.0f}$^\\circ$ apart;  the readouts "
-          f"{wrapped(JUMP[0]):.0f}$^\\circ$ and {wrapped(JUMP[1]):.0f}$^\\circ$, "
-          f"{abs(wrapped(JUMP[0]) - wrapped(JUMP[1])):.0f}$^\\circ$ apart")
+    s.say(
+        f"the bodies are {np.degrees(rot.geodesic_angle(R0, R1)):.0f}$^\\circ$ apart;  the readouts "
+        f"{wrapped(JUMP[0]):.0f}$^\\circ$ and {wrapped(JUMP[1]):.0f}$^\\circ$, "
+        f"{abs(wrapped(JUMP[0]) - wrapped(JUMP[1])):.0f}$^\\circ$ apart"
+    )
 
 
 @lesson.step(seconds=4, snapshot=2.4)
@@ -98,8 +106,10 @@ def the_flip_at_pi(s, t):
     v = rot.matrix_to_rotvec(R)
     s.arrow(v, color=PURPLE, label="v", radius=V_RADIUS, xray=True)
     s.axis((1, 0, 0), color=BLACK, length=2.0)
-    s.say(f"turned {np.degrees(angle):.0f}$^\\circ$ about $x$;  $v$ = ({v[0]:+.3f}, 0, 0),  "
-          f"$\\lVert v \\rVert$ = {np.linalg.norm(v):.3f} rad")
+    s.say(
+        f"turned {np.degrees(angle):.0f}$^\\circ$ about $x$;  $v$ = ({v[0]:+.3f}, 0, 0),  "
+        f"$\\lVert v \\rVert$ = {np.linalg.norm(v):.3f} rad"
+    )
 
 
 @lesson.step

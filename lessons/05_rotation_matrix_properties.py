@@ -1,6 +1,6 @@
 r"""Lesson 5: the properties of rotation matrices, checked on screen (the lecture's practice checks).
 
-    python lessons/05_rotation_matrix_properties.py
+python lessons/05_rotation_matrix_properties.py
 """
 
 import numpy as np
@@ -8,9 +8,11 @@ import numpy as np
 from viewer import rotations as rot
 from viewer.lesson import ORANGE, PURPLE, TEAL, Lesson
 
-lesson = Lesson("Properties of rotation matrices",
-                intro=r"A 3x3 matrix $R$ is a rotation when $R^\mathsf{T} R = I$ and $\det R = 1$. "
-                      r"Everything else follows: $R^\mathsf{T}$ is the inverse, lengths and angles are kept.")
+lesson = Lesson(
+    "Properties of rotation matrices",
+    intro=r"A 3x3 matrix $R$ is a rotation when $R^\mathsf{T} R = I$ and $\det R = 1$. "
+    r"Everything else follows: $R^\mathsf{T}$ is the inverse, lengths and angles are kept.",
+)
 
 
 def rows(M):
@@ -28,7 +30,7 @@ def columns_are_axes(s):
     R = s.orientation
     for i, name in enumerate("xyz"):
         s.label(f"column {i + 1}: ${name}'$", R[:, i] * 1.05)
-    s.say("   ".join(f"column {i + 1} (${name}'$) = " + rows(R[:, i:i + 1].T) for i, name in enumerate("xyz")))
+    s.say("   ".join(f"column {i + 1} (${name}'$) = " + rows(R[:, i : i + 1].T) for i, name in enumerate("xyz")))
 
 
 @lesson.step
@@ -126,8 +128,10 @@ def lengths_kept(s, t):
         s.arrow(v, color=PURPLE)
         s.arrow(R @ v, color=ORANGE)
     angle = lambda p, q: np.degrees(np.arccos(p @ q / np.linalg.norm(p) / np.linalg.norm(q)))
-    s.say(f"$\\lVert a \\rVert$ = {np.linalg.norm(a):.6f}, $\\lVert Ra \\rVert$ = {np.linalg.norm(R @ a):.6f};  "
-          f"angle$(a, b)$ = {angle(a, b):.6f}$^\\circ$, angle$(Ra, Rb)$ = {angle(R @ a, R @ b):.6f}$^\\circ$")
+    s.say(
+        f"$\\lVert a \\rVert$ = {np.linalg.norm(a):.6f}, $\\lVert Ra \\rVert$ = {np.linalg.norm(R @ a):.6f};  "
+        f"angle$(a, b)$ = {angle(a, b):.6f}$^\\circ$, angle$(Ra, Rb)$ = {angle(R @ a, R @ b):.6f}$^\\circ$"
+    )
 
 
 if __name__ == "__main__":

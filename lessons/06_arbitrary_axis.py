@@ -1,6 +1,6 @@
 r"""Lesson 6: rotation about an arbitrary axis: the naive three-step method next to Rodrigues' formula.
 
-    python lessons/06_arbitrary_axis.py
+python lessons/06_arbitrary_axis.py
 """
 
 import numpy as np
@@ -8,12 +8,14 @@ import numpy as np
 from viewer import rotations as rot
 from viewer.lesson import BLACK, GRAY, ORANGE, TEAL, Lesson, ease
 
-lesson = Lesson("Rotation about an arbitrary axis",
-                intro=r"Euler's theorem says every rotation is one turn about one axis. "
-                      r"How do we build the matrix for a turn of $\theta$ about a unit axis $u$?")
+lesson = Lesson(
+    "Rotation about an arbitrary axis",
+    intro=r"Euler's theorem says every rotation is one turn about one axis. "
+    r"How do we build the matrix for a turn of $\theta$ about a unit axis $u$?",
+)
 
-U = np.array([1.0, 2.0, 2.0]) / 3.0   # the axis (unit)
-THETA = np.radians(120.0)             # the angle
+U = np.array([1.0, 2.0, 2.0]) / 3.0  # the axis (unit)
+THETA = np.radians(120.0)  # the angle
 LEFT, RIGHT = np.array([-1.0, 0.3, 0.0]), np.array([1.0, 0.3, 0.0])
 
 
@@ -65,8 +67,11 @@ def naive_against_rodrigues(s, t):
     s.line([LEFT - [0, 0, 1.1], LEFT + [0, 0, 1.1]], GRAY, 2.0)  # the z axis the naive way turns about
     s.body(naive(t), at=LEFT, size=0.45, color=ORANGE, label="three steps")
     s.body(rot.axis_angle_to_matrix(U, THETA * ease(t, 0, 6)), at=RIGHT, size=0.45, color=TEAL, label="Rodrigues")
-    phase = ["step 1: turn $u$ onto $z$", f"step 2: turn {np.degrees(THETA):.0f}$^\\circ$ about $z$",
-             "step 3: turn $z$ back onto $u$"][min(int(t // 2), 2)]
+    phase = [
+        "step 1: turn $u$ onto $z$",
+        f"step 2: turn {np.degrees(THETA):.0f}$^\\circ$ about $z$",
+        "step 3: turn $z$ back onto $u$",
+    ][min(int(t // 2), 2)]
     s.say(f"t = {t:.1f} s   left: {phase}")
 
 
@@ -84,8 +89,10 @@ def the_formula(s):
     s.axis(U, label="u")
     A = align_with_z(U)
     difference = np.abs(R - A.T @ rot.rot_z(THETA) @ A).max()
-    s.say(f"$u$ = (1, 2, 2)/3, $\\theta$ = {np.degrees(THETA):.0f}$^\\circ$:  largest "
-          f"$|R - A^\\mathsf{{T}} R_z(\\theta)\\,A|$ = {difference:.1e}")
+    s.say(
+        f"$u$ = (1, 2, 2)/3, $\\theta$ = {np.degrees(THETA):.0f}$^\\circ$:  largest "
+        f"$|R - A^\\mathsf{{T}} R_z(\\theta)\\,A|$ = {difference:.1e}"
+    )
 
 
 if __name__ == "__main__":

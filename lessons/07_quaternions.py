@@ -12,9 +12,11 @@ import numpy as np
 from viewer import rotations as rot
 from viewer.lesson import ORANGE, PURPLE, TEAL, Lesson, ease
 
-lesson = Lesson("Unit quaternions",
-                intro=r"A unit quaternion $q = (\cos\frac{\theta}{2}, \sin\frac{\theta}{2}\,\hat{v})$ is a turn of "
-                      r"$\theta$ about $\hat{v}$. Four numbers, no gimbal lock, and composing turns is multiplying.")
+lesson = Lesson(
+    "Unit quaternions",
+    intro=r"A unit quaternion $q = (\cos\frac{\theta}{2}, \sin\frac{\theta}{2}\,\hat{v})$ is a turn of "
+    r"$\theta$ about $\hat{v}$. Four numbers, no gimbal lock, and composing turns is multiplying.",
+)
 
 ONE, I, J, K = np.eye(4)  # the quaternions 1, i, j, k as (w, x, y, z)
 
@@ -46,9 +48,13 @@ def complex_numbers(s):
         s.arrow([value.real, value.imag, 0.0], color=color, label=label, radius=0.025)
     s.arc((0, 0, 1), 90.0, start=[z.real, z.imag, 0.0], radius=0.6, color=ORANGE)
     s.arc((0, 0, 1), 90.0, start=[(1j * z).real, (1j * z).imag, 0.0], radius=0.6, color=TEAL)
-    s.say(",  ".join(f"{name} = {value.real:.3f} {value.imag:+.3f}$i$"
-                     for name, value in (("$z$", z), ("$iz$", 1j * z), ("$i^2 z$", 1j * 1j * z)))
-          + f";  $i^2$ = {(1j * 1j).real:.0f}")
+    s.say(
+        ",  ".join(
+            f"{name} = {value.real:.3f} {value.imag:+.3f}$i$"
+            for name, value in (("$z$", z), ("$iz$", 1j * z), ("$i^2 z$", 1j * 1j * z))
+        )
+        + f";  $i^2$ = {(1j * 1j).real:.0f}"
+    )
 
 
 @lesson.step
@@ -64,8 +70,18 @@ def i_j_k(s):
     for view, (q, name) in enumerate(((I, "i"), (J, "j"), (K, "k"))):
         with s.view(view):
             s.body(rot.quat_to_matrix(q), size=0.7, color=TEAL, label=f"${name}$")
-    s.say("computed:  " + ",  ".join(f"${name}$ = {fmt(value)}" for name, value in (
-        ("i^2", times(I, I)), ("j^2", times(J, J)), ("k^2", times(K, K)), ("ijk", times(I, J, K)))))
+    s.say(
+        "computed:  "
+        + ",  ".join(
+            f"${name}$ = {fmt(value)}"
+            for name, value in (
+                ("i^2", times(I, I)),
+                ("j^2", times(J, J)),
+                ("k^2", times(K, K)),
+                ("ijk", times(I, J, K)),
+            )
+        )
+    )
     s.say(f"$ij$ = {fmt(times(I, J))},  $ji$ = {fmt(times(J, I))}")
 
 
@@ -155,8 +171,10 @@ def ij_against_ji(s):
     with s.view(1):
         s.body(rot.quat_to_matrix(yx), size=0.8, color=PURPLE, label="$q_y q_x$")
     s.say(f"$q_x q_y$ = {fmt(xy)},  $q_y q_x$ = {fmt(yx)}:  the $k$ parts {xy[3]:+.3f} and {yx[3]:+.3f}")
-    s.say(f"the two orientations are {np.degrees(rot.geodesic_angle(rot.quat_to_matrix(xy), rot.quat_to_matrix(yx))):.1f}"
-          f"$^\\circ$ apart")
+    s.say(
+        f"the two orientations are {np.degrees(rot.geodesic_angle(rot.quat_to_matrix(xy), rot.quat_to_matrix(yx))):.1f}"
+        f"$^\\circ$ apart"
+    )
 
 
 if __name__ == "__main__":

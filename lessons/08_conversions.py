@@ -1,6 +1,6 @@
 r"""Lesson 8: conversions between all the representations, where round trips surprise, and which one to use.
 
-    python lessons/08_conversions.py
+python lessons/08_conversions.py
 """
 
 import numpy as np
@@ -13,18 +13,25 @@ def fmt(values, digits=3):
     return "(" + ", ".join(f"{v:+.{digits}f}" for v in np.ravel(values)) + ")"
 
 
-lesson = Lesson("Conversions",
-                intro="Euler angles, axis-angle, the rotation vector, the unit quaternion and the matrix "
-                      "are five ways to write one orientation. viewer.rotations converts between all of them. "
-                      "Then the lecture's comparison: how many numbers each takes, drift, one-to-one or "
-                      "two-to-one, 4x4 matrices, and which to use where.")
+lesson = Lesson(
+    "Conversions",
+    intro="Euler angles, axis-angle, the rotation vector, the unit quaternion and the matrix "
+    "are five ways to write one orientation. viewer.rotations converts between all of them. "
+    "Then the lecture's comparison: how many numbers each takes, drift, one-to-one or "
+    "two-to-one, 4x4 matrices, and which to use where.",
+)
 
 
 def five_numbers(R):
     """R's Euler ZYX angles (deg), axis and angle (deg), rotation vector (rad) and quaternion (w, x, y, z)."""
     axis, angle = rot.matrix_to_axis_angle(R)
-    return (np.degrees(rot.matrix_to_euler(R, "ZYX")), axis, np.degrees(angle), rot.matrix_to_rotvec(R),
-            rot.matrix_to_quat(R))
+    return (
+        np.degrees(rot.matrix_to_euler(R, "ZYX")),
+        axis,
+        np.degrees(angle),
+        rot.matrix_to_rotvec(R),
+        rot.matrix_to_quat(R),
+    )
 
 
 @lesson.step(snapshot=0.0)
@@ -77,8 +84,10 @@ def round_trip_at_the_lock(s):
     back = rot.matrix_to_euler(R, "ZYX")
     s.euler("ZYX", 40, 90, 25)
     s.say(f"in: {fmt(np.degrees(angles), 1)} deg  ->  out: {fmt(np.degrees(back), 1)} deg")
-    s.say(f"yaw - roll: {np.degrees(angles[0] - angles[2]):.1f} deg in, {np.degrees(back[0] - back[2]):.1f} deg out;"
-          f"  the matrices differ by {np.abs(rot.euler_to_matrix(back, 'ZYX') - R).max():.1e}")
+    s.say(
+        f"yaw - roll: {np.degrees(angles[0] - angles[2]):.1f} deg in, {np.degrees(back[0] - back[2]):.1f} deg out;"
+        f"  the matrices differ by {np.abs(rot.euler_to_matrix(back, 'ZYX') - R).max():.1e}"
+    )
 
 
 HALF_TURN_AXIS = np.array([-0.8, 0.6, 0.0])
@@ -115,10 +124,15 @@ def other_libraries(s):
 # The lecture's comparison of the representations ("Which representation to use?")
 # --------------------------------------------------------------------------
 
+
 def numbers_of(R):
     """name -> the numbers each representation stores for R (Euler ZYX and rotation vector in radians)."""
-    return {"Euler angles ZYX (rad)": rot.matrix_to_euler(R, "ZYX"), "rotation vector (rad)": rot.matrix_to_rotvec(R),
-            "unit quaternion": rot.matrix_to_quat(R), "rotation matrix": np.asarray(R).ravel()}
+    return {
+        "Euler angles ZYX (rad)": rot.matrix_to_euler(R, "ZYX"),
+        "rotation vector (rad)": rot.matrix_to_rotvec(R),
+        "unit quaternion": rot.matrix_to_quat(R),
+        "rotation matrix": np.asarray(R).ravel(),
+    }
 
 
 @lesson.step
@@ -145,8 +159,15 @@ def quat_product32(a, b):
     """The Hamilton product a b of two float32 quaternions (w, x, y, z), in float32."""
     w1, x1, y1, z1 = a
     w2, x2, y2, z2 = b
-    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], np.float32)
+    return np.array(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ],
+        np.float32,
+    )
 
 
 def drift(products=PRODUCTS, every=EVERY):
@@ -172,11 +193,25 @@ def drift(products=PRODUCTS, every=EVERY):
         q_fixed = q_fixed / np.sqrt(q_fixed @ q_fixed)
         if n % every == 0:
             orthogonality, det = rot.rotation_defects(R.astype(np.float64))
-            rows.append((n, orthogonality, abs(det - 1.0), abs(np.linalg.norm(q.astype(np.float64)) - 1.0),
-                         abs(np.linalg.norm(q_fixed.astype(np.float64)) - 1.0)))
+            rows.append(
+                (
+                    n,
+                    orthogonality,
+                    abs(det - 1.0),
+                    abs(np.linalg.norm(q.astype(np.float64)) - 1.0),
+                    abs(np.linalg.norm(q_fixed.astype(np.float64)) - 1.0),
+                )
+            )
     n, orthogonality, det, q_norm, q_fixed_norm = (np.array(c, dtype=float) for c in zip(*rows))
-    _drift[key] = dict(n=n, orthogonality=orthogonality, det=det, q_norm=q_norm, q_fixed_norm=q_fixed_norm,
-                       R=R.astype(np.float64), q=q.astype(np.float64))
+    _drift[key] = dict(
+        n=n,
+        orthogonality=orthogonality,
+        det=det,
+        q_norm=q_norm,
+        q_fixed_norm=q_fixed_norm,
+        R=R.astype(np.float64),
+        q=q.astype(np.float64),
+    )
     return _drift[key]
 
 
@@ -187,7 +222,7 @@ def chart_point(n, error, products=PRODUCTS):
     """The chart's (products, error) in the world's x-y plane: n from 0 to ``products`` left to right,
     log10(error) from LOG_LOW to LOG_HIGH bottom to top (an error of 0 sits on the bottom line)."""
     n, error = np.atleast_1d(n).astype(float), np.atleast_1d(error).astype(float)
-    y = (np.log10(np.maximum(error, 10.0 ** LOG_LOW)) - LOG_LOW) / (LOG_HIGH - LOG_LOW)
+    y = (np.log10(np.maximum(error, 10.0**LOG_LOW)) - LOG_LOW) / (LOG_HIGH - LOG_LOW)
     return np.column_stack([n / products * 2.8 - 1.9, y * 2.0 - 0.8, np.zeros(len(n))])
 
 
@@ -203,21 +238,24 @@ def drift_after_many_products(s):
     d = drift()
     s.show(cubes=False, local_axes=False, global_axes=False, grid=False)
     s.camera(azimuth=0, elevation=0, distance=4.6, target=(0.0, 0.2, 0.0))
-    s.line(chart_point([0, PRODUCTS], [10.0 ** LOG_LOW] * 2), GRAY, 2.0)  # the axes of the chart
-    s.line(chart_point([0, 0], [10.0 ** LOG_LOW, 10.0 ** LOG_HIGH]), GRAY, 2.0)
+    s.line(chart_point([0, PRODUCTS], [10.0**LOG_LOW] * 2), GRAY, 2.0)  # the axes of the chart
+    s.line(chart_point([0, 0], [10.0**LOG_LOW, 10.0**LOG_HIGH]), GRAY, 2.0)
     for power in range(int(LOG_LOW), int(LOG_HIGH) + 1, 2):
-        s.label(f"1e{power}", chart_point(0, 10.0 ** power)[0] - [0.3, 0.0, 0.0], size=14, color=GRAY)
-    s.label(f"{PRODUCTS:,} products", chart_point(PRODUCTS, 10.0 ** LOG_LOW)[0] + [-0.5, -0.15, 0.0], size=14,
-            color=GRAY)
-    for key, color, name in (("orthogonality", ORANGE, r"matrix: $\max|R R^\mathsf{T} - I|$"),
-                             ("q_norm", BLUE, r"quaternion: $|\lVert q \rVert - 1|$"),
-                             ("q_fixed_norm", BLACK, "renormalised q")):
+        s.label(f"1e{power}", chart_point(0, 10.0**power)[0] - [0.3, 0.0, 0.0], size=14, color=GRAY)
+    s.label(f"{PRODUCTS:,} products", chart_point(PRODUCTS, 10.0**LOG_LOW)[0] + [-0.5, -0.15, 0.0], size=14, color=GRAY)
+    for key, color, name in (
+        ("orthogonality", ORANGE, r"matrix: $\max|R R^\mathsf{T} - I|$"),
+        ("q_norm", BLUE, r"quaternion: $|\lVert q \rVert - 1|$"),
+        ("q_fixed_norm", BLACK, "renormalised q"),
+    ):
         s.line(chart_point(d["n"], d[key]), color, 3.0)
         s.label(name, chart_point(d["n"][-1], d[key][-1])[0] + [0.08, 0.0, 0.0], color=color, size=15)
     fixed = rot.orthonormalize(d["R"])
-    s.say(rf"after {PRODUCTS:,} products: $\max|R R^\mathsf{{T}} - I|$ = {d['orthogonality'][-1]:.1e}, "
-          rf"$\det R$ = {np.linalg.det(d['R']):.5f};  $|\lVert q \rVert - 1|$ = {d['q_norm'][-1]:.1e} "
-          f"(renormalised: {d['q_fixed_norm'][-1]:.0e});  R orthonormalised: {rot.rotation_defects(fixed)[0]:.0e}")
+    s.say(
+        rf"after {PRODUCTS:,} products: $\max|R R^\mathsf{{T}} - I|$ = {d['orthogonality'][-1]:.1e}, "
+        rf"$\det R$ = {np.linalg.det(d['R']):.5f};  $|\lVert q \rVert - 1|$ = {d['q_norm'][-1]:.1e} "
+        f"(renormalised: {d['q_fixed_norm'][-1]:.0e});  R orthonormalised: {rot.rotation_defects(fixed)[0]:.0e}"
+    )
 
 
 @lesson.step
@@ -264,9 +302,11 @@ def four_by_four(s):
     s.body(R, at=TRANSLATION, size=0.5, color=RED, label="M")
     s.arrow(TRANSLATION, color=BLACK, label="t")
     p = np.array([0.25, 0.25, 0.25])  # a corner of the start cube
-    s.say(rf"$M\,(p, 1) - (R\,p + t, 1)$ for a corner p: "
-          f"{np.abs(M @ np.append(p, 1.0) - np.append(R @ p + TRANSLATION, 1.0)).max():.1e};  "
-          rf"the rotation of $M\,M$ minus $R\,R$: {np.abs((M @ M)[:3, :3] - R @ R).max():.1e}")
+    s.say(
+        rf"$M\,(p, 1) - (R\,p + t, 1)$ for a corner p: "
+        f"{np.abs(M @ np.append(p, 1.0) - np.append(R @ p + TRANSLATION, 1.0)).max():.1e};  "
+        rf"the rotation of $M\,M$ minus $R\,R$: {np.abs((M @ M)[:3, :3] - R @ R).max():.1e}"
+    )
 
 
 @lesson.step

@@ -1,6 +1,6 @@
 """Lesson 9: interpolation: the lecture's table of sin values, then every naive lerp of orientations against slerp.
 
-    python lessons/09_interpolation.py
+python lessons/09_interpolation.py
 """
 
 import numpy as np
@@ -9,9 +9,11 @@ from viewer import interpolation
 from viewer import rotations as rot
 from viewer.lesson import BLACK, BLUE, GRAY, ORANGE, PURPLE, RED, Lesson
 
-lesson = Lesson("Interpolation",
-                intro="Interpolation guesses f(x) between known points. For numbers a straight line "
-                      "is fine; for orientations each naive lerp goes wrong in its own way, and slerp does not.")
+lesson = Lesson(
+    "Interpolation",
+    intro="Interpolation guesses f(x) between known points. For numbers a straight line "
+    "is fine; for orientations each naive lerp goes wrong in its own way, and slerp does not.",
+)
 
 # The lecture's table: f(x) = sin(x) known at x = 0, 1, ..., 6.
 X = np.arange(7.0)
@@ -37,8 +39,7 @@ def natural_cubic_spline(x, f, at):
     m = np.linalg.solve(A, b)
     i = np.clip(np.searchsorted(x, at) - 1, 0, n - 1)
     s = (at - x[i]) / h[i]
-    return ((1 - s) * f[i] + s * f[i + 1]
-            + h[i] ** 2 / 6 * (((1 - s) ** 3 - (1 - s)) * m[i] + (s ** 3 - s) * m[i + 1]))
+    return (1 - s) * f[i] + s * f[i + 1] + h[i] ** 2 / 6 * (((1 - s) ** 3 - (1 - s)) * m[i] + (s**3 - s) * m[i + 1])
 
 
 def draw_table(s):
@@ -86,8 +87,12 @@ def polynomial_through(x, f, at):
 
 def guesses(at):
     """name -> each interpolation's guess of f(at) from the table (nearest, linear, polynomial, spline)."""
-    return {"nearest": F[int(np.clip(np.round(at), 0, 6))], "linear": float(np.interp(at, X, F)),
-            "polynomial": float(polynomial_through(X, F, at)), "spline": float(natural_cubic_spline(X, F, at))}
+    return {
+        "nearest": F[int(np.clip(np.round(at), 0, 6))],
+        "linear": float(np.interp(at, X, F)),
+        "polynomial": float(polynomial_through(X, F, at)),
+        "spline": float(natural_cubic_spline(X, F, at)),
+    }
 
 
 @lesson.step
@@ -104,16 +109,26 @@ def polynomial_and_spline(s):
     inside = x[(x >= 0.0) & (x <= 6.0)]
     s.line(to_world(inside, natural_cubic_spline(X, F, inside)), BLUE, 6.0)
     s.line(to_world(x, polynomial_through(X, F, x)), PURPLE, 2.5)
-    s.say("f(2.5): " + ",  ".join(f"{name} {value:.4f}" for name, value in guesses(2.5).items())
-          + f";  sin(2.5) = {np.sin(2.5):.4f}")
+    s.say(
+        "f(2.5): "
+        + ",  ".join(f"{name} {value:.4f}" for name, value in guesses(2.5).items())
+        + f";  sin(2.5) = {np.sin(2.5):.4f}"
+    )
 
 
 def lab(s, R0, R1, **settings):
     """The interpolation lab between R0 and R1, every method shown, t playing from 0 (0.25 per second).
 
     ``focus=`` names the method drawn big; the others are drawn small beside it."""
-    s.mode("interpolate", start_wxyz=rot.matrix_to_quat(R0), end_wxyz=rot.matrix_to_quat(R1),
-           t=0.0, playing=True, speed_per_s=0.25, **settings)
+    s.mode(
+        "interpolate",
+        start_wxyz=rot.matrix_to_quat(R0),
+        end_wxyz=rot.matrix_to_quat(R1),
+        t=0.0,
+        playing=True,
+        speed_per_s=0.25,
+        **settings,
+    )
 
 
 def degrees(radians):
@@ -134,9 +149,11 @@ def lerp_every_representation(s):
     q = rot.lerp_quat(rot.matrix_to_quat(R0), rot.matrix_to_quat(R1), 0.5)
     euler, rotvec = (interpolation.measure(m, R0, R1) for m in ("euler_lerp", "rotvec_lerp"))
     s.say(rf"At t = 0.5: $\det M$ = {np.linalg.det(M):.2f}, $\lVert q \rVert$ = {np.linalg.norm(q):.3f}.")
-    s.say(f"Measured: Euler lerp's path is {euler.ratio:.2f}x the turn, rotation-vector lerp's "
-          f"{rotvec.ratio:.2f}x; both turn evenly (speed varies {euler.speed_ratio:.2f}x and "
-          f"{rotvec.speed_ratio:.2f}x).")
+    s.say(
+        f"Measured: Euler lerp's path is {euler.ratio:.2f}x the turn, rotation-vector lerp's "
+        f"{rotvec.ratio:.2f}x; both turn evenly (speed varies {euler.speed_ratio:.2f}x and "
+        f"{rotvec.speed_ratio:.2f}x)."
+    )
 
 
 @lesson.step(snapshot=2.0)
@@ -152,8 +169,10 @@ def near_gimbal_lock(s):
     yaw, pitch, roll = np.degrees(rot.matrix_to_euler(R1, "ZYX"))
     euler = interpolation.measure("euler_lerp", R0, R1)
     s.say(f"The end's ZYX angles: yaw {yaw:.0f}, pitch {pitch:.0f}, roll {roll:.0f} deg.")
-    s.say(f"Measured: Euler lerp turns {degrees(euler.path):.0f} deg for the {degrees(euler.turn):.0f} deg "
-          f"turn ({euler.ratio:.2f}x), and its speed varies {euler.speed_ratio:.1f}x.")
+    s.say(
+        f"Measured: Euler lerp turns {degrees(euler.path):.0f} deg for the {degrees(euler.turn):.0f} deg "
+        f"turn ({euler.ratio:.2f}x), and its speed varies {euler.speed_ratio:.1f}x."
+    )
 
 
 #: The rotation-vector step's ends: two 170-degree rotation vectors whose axes are 135 degrees apart
@@ -200,11 +219,15 @@ def rotation_vector_lerp(s, t):
         s.arrow(ROTVEC_SCALE * rot.matrix_to_rotvec(rot.slerp(R0, R1, f)), color=ORANGE, radius=0.025, xray=True)
     rotvec = interpolation.measure("rotvec_lerp", R0, R1)
     lerped = interpolation.interpolate("rotvec_lerp", R0, R1, f)
-    s.say(rf"t = {f:.2f}: $\lVert v(t) \rVert$ = {degrees(np.linalg.norm(rotvec_lerp(f))):.0f} deg; the lerp's cube is "
-          f"{degrees(rot.geodesic_angle(lerped, rot.slerp(R0, R1, f))):.0f} deg from slerp's. Each 0.1 of t moves v "
-          f"by {0.1 * np.linalg.norm(v1 - v0):.3f} rad.")
-    s.say(f"Measured: the lerp's path turns {degrees(rotvec.path):.0f} deg for the {degrees(rotvec.turn):.0f} deg "
-          f"turn ({rotvec.ratio:.2f}x).")
+    s.say(
+        rf"t = {f:.2f}: $\lVert v(t) \rVert$ = {degrees(np.linalg.norm(rotvec_lerp(f))):.0f} deg; the lerp's cube is "
+        f"{degrees(rot.geodesic_angle(lerped, rot.slerp(R0, R1, f))):.0f} deg from slerp's. Each 0.1 of t moves v "
+        f"by {0.1 * np.linalg.norm(v1 - v0):.3f} rad."
+    )
+    s.say(
+        f"Measured: the lerp's path turns {degrees(rotvec.path):.0f} deg for the {degrees(rotvec.turn):.0f} deg "
+        f"turn ({rotvec.ratio:.2f}x)."
+    )
 
 
 LONG_WAY_ENDS = (np.array([0.8, 0.0, 0.0, 0.6]), np.array([0.3, 0.0, 0.3, -0.9]))
@@ -220,8 +243,10 @@ def the_long_way(s):
     R0, R1 = rot.quat_to_matrix(q0), rot.quat_to_matrix(q1)
     lab(s, R0, R1, shortest=False, focus="nlerp")
     long_way = interpolation.measure("nlerp", R0, R1, shortest=False)
-    s.say(f"q0 . q1 = {q0 @ (q1 / np.linalg.norm(q1)):+.2f}. Measured: nlerp without the switch turns "
-          f"{degrees(long_way.path):.0f} deg for the {degrees(long_way.turn):.0f} deg turn.")
+    s.say(
+        f"q0 . q1 = {q0 @ (q1 / np.linalg.norm(q1)):+.2f}. Measured: nlerp without the switch turns "
+        f"{degrees(long_way.path):.0f} deg for the {degrees(long_way.turn):.0f} deg turn."
+    )
 
 
 #: The moment of the constant-speed step's picture: the lab's t = 0.25, where nlerp is farthest from slerp
@@ -243,9 +268,11 @@ def constant_speed(s):
     t = NLERP_MOMENT
     slerp, nlerp = (interpolation.interpolate(m, R0, R1, t) for m in ("slerp", "nlerp"))
     gone = degrees(rot.geodesic_angle(R0, nlerp)), degrees(rot.geodesic_angle(R0, slerp))
-    s.say(f"Measured at t = {t}: slerp has turned {gone[1]:.1f} deg, nlerp {gone[0]:.1f} deg; nlerp's speed "
-          f"varies {interpolation.measure('nlerp', R0, R1).speed_ratio:.2f}x, slerp's "
-          f"{interpolation.measure('slerp', R0, R1).speed_ratio:.2f}x.")
+    s.say(
+        f"Measured at t = {t}: slerp has turned {gone[1]:.1f} deg, nlerp {gone[0]:.1f} deg; nlerp's speed "
+        f"varies {interpolation.measure('nlerp', R0, R1).speed_ratio:.2f}x, slerp's "
+        f"{interpolation.measure('slerp', R0, R1).speed_ratio:.2f}x."
+    )
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """Lesson 10: exp and log: rotation vector to matrix and back, with the log's three cases.
 
-    python lessons/10_exp_and_log.py
+python lessons/10_exp_and_log.py
 """
 
 import numpy as np
@@ -8,9 +8,11 @@ import numpy as np
 from viewer import rotations as rot
 from viewer.lesson import ORANGE, PURPLE, Lesson
 
-lesson = Lesson("Exp and log",
-                intro="exp turns a rotation vector into a matrix (Rodrigues' formula); log turns a "
-                      "matrix back into a rotation vector. The log has three cases.")
+lesson = Lesson(
+    "Exp and log",
+    intro="exp turns a rotation vector into a matrix (Rodrigues' formula); log turns a "
+    "matrix back into a rotation vector. The log has three cases.",
+)
 
 V_RADIUS = 0.035  # the rotation vectors' arrows: thick, and seen through the cubes (xray)
 
@@ -23,9 +25,13 @@ def rodrigues_matrix(u, theta):
     """Rodrigues' formula written out entry by entry, as on the lecture's slide (u a unit axis, theta in radians)."""
     (x, y, z), c, s = u, np.cos(theta), np.sin(theta)
     k = 1.0 - c
-    return np.array([[c + x * x * k, x * y * k - z * s, x * z * k + y * s],
-                     [y * x * k + z * s, c + y * y * k, y * z * k - x * s],
-                     [z * x * k - y * s, z * y * k + x * s, c + z * z * k]])
+    return np.array(
+        [
+            [c + x * x * k, x * y * k - z * s, x * z * k + y * s],
+            [y * x * k + z * s, c + y * y * k, y * z * k - x * s],
+            [z * x * k - y * s, z * y * k + x * s, c + z * z * k],
+        ]
+    )
 
 
 V = np.array([0.6, 0.8, 0.4])  # the exp step's rotation vector, in radians
@@ -46,8 +52,10 @@ def exp(s):
     s.orientation = R
     s.camera(azimuth=-50, elevation=15)  # v across the screen, not at the camera
     s.arrow(v, color=PURPLE, label="$v$", radius=V_RADIUS, xray=True)
-    s.say(rf"$v$ = {fmt(v)} rad:  $\theta = \lVert v \rVert$ = {theta:.4f} rad = {np.degrees(theta):.2f} deg;  the matrix above "
-          f"- rotations.rotvec_to_matrix: {np.abs(rodrigues_matrix(v / theta, theta) - R).max():.1e}")
+    s.say(
+        rf"$v$ = {fmt(v)} rad:  $\theta = \lVert v \rVert$ = {theta:.4f} rad = {np.degrees(theta):.2f} deg;  the matrix above "
+        f"- rotations.rotvec_to_matrix: {np.abs(rodrigues_matrix(v / theta, theta) - R).max():.1e}"
+    )
 
 
 @lesson.step
@@ -83,7 +91,9 @@ def log_case_half_turn(s):
     lengths = np.linalg.norm(R + np.eye(3), axis=0)
     longest = int(np.argmax(lengths))
     omega = (R + np.eye(3))[:, longest] / lengths[longest]
-    s.say(rf"$\operatorname{{tr}} R$ = {np.trace(R):+.4f};  the columns of $R + I$ are {', '.join(f'{n:.3f}' for n in lengths)} long")
+    s.say(
+        rf"$\operatorname{{tr}} R$ = {np.trace(R):+.4f};  the columns of $R + I$ are {', '.join(f'{n:.3f}' for n in lengths)} long"
+    )
     s.say(rf"column {longest + 1} normalised: $\omega$ = {fmt(omega)};  $\log R$ = {fmt(v)} rad")
 
 
@@ -148,10 +158,14 @@ def beyond_zero_and_one(s, t):
     for name, M in (("$R_0$", R0_OUT), ("$R_1$", R1_OUT), ("$R(t)$", R)):
         s.label(name, 1.6 * M @ RED_CUBE, align="center")
     turn = np.degrees(rot.geodesic_angle(R0_OUT, R1_OUT))
-    s.say(f"t = {f:.2f}: turned {np.degrees(rot.geodesic_angle(R0_OUT, R)):.1f} deg from $R_0$ "
-          f"($R_0$ to $R_1$: {turn:.1f} deg, times t: {f * turn:.1f} deg)")
-    s.say(r"$R(2) - R_1\,(R_0^\mathsf{T} R_1)$, the turn applied twice: "
-          f"{np.abs(rot.slerp(R0_OUT, R1_OUT, 2.0) - R1_OUT @ R0_OUT.T @ R1_OUT).max():.1e}")
+    s.say(
+        f"t = {f:.2f}: turned {np.degrees(rot.geodesic_angle(R0_OUT, R)):.1f} deg from $R_0$ "
+        f"($R_0$ to $R_1$: {turn:.1f} deg, times t: {f * turn:.1f} deg)"
+    )
+    s.say(
+        r"$R(2) - R_1\,(R_0^\mathsf{T} R_1)$, the turn applied twice: "
+        f"{np.abs(rot.slerp(R0_OUT, R1_OUT, 2.0) - R1_OUT @ R0_OUT.T @ R1_OUT).max():.1e}"
+    )
 
 
 if __name__ == "__main__":

@@ -23,8 +23,9 @@ def rodrigues(axis, angle):
     raise NotImplementedError("write Rodrigues' formula here (then save the file)")
 
 
-lesson = Lesson("Exercise: Rodrigues' formula",
-                intro="Write rodrigues(axis, angle) and compare your matrix with the reference.")
+lesson = Lesson(
+    "Exercise: Rodrigues' formula", intro="Write rodrigues(axis, angle) and compare your matrix with the reference."
+)
 attempt = lesson.exercise("rodrigues", rodrigues)
 
 AXIS = np.array([1.0, 2.0, 2.0]) / 3.0

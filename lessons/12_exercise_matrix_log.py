@@ -30,8 +30,9 @@ def matrix_log(R):
     raise NotImplementedError("write the log here (then save the file)")
 
 
-lesson = Lesson("Exercise: the matrix log",
-                intro="Write matrix_log(R) and compare your rotation vector with the reference.")
+lesson = Lesson(
+    "Exercise: the matrix log", intro="Write matrix_log(R) and compare your rotation vector with the reference."
+)
 attempt = lesson.exercise("matrix_log", matrix_log)
 
 

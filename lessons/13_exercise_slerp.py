@@ -24,8 +24,7 @@ def slerp(q0, q1, t):
     raise NotImplementedError("write slerp here (then save the file)")
 
 
-lesson = Lesson("Exercise: slerp",
-                intro="Write slerp(q0, q1, t) and compare it with the reference as t runs.")
+lesson = Lesson("Exercise: slerp", intro="Write slerp(q0, q1, t) and compare it with the reference as t runs.")
 attempt = lesson.exercise("slerp", slerp)
 
 Q0 = np.array([1.0, 0.0, 0.0, 0.0])
@@ -44,8 +43,10 @@ def along_the_arc(s, t):
     s.show(cubes=False, local_axes=False)
     f = t / 4.0
     attempt.show(s, Q0, Q1, f)
-    angle = (np.degrees(rot.geodesic_angle(np.eye(3), rot.quat_to_matrix(q))) for q in
-             (rot.quat_slerp(Q0, Q1, f), rot.nlerp(Q0, Q1, f)))
+    angle = (
+        np.degrees(rot.geodesic_angle(np.eye(3), rot.quat_to_matrix(q)))
+        for q in (rot.quat_slerp(Q0, Q1, f), rot.nlerp(Q0, Q1, f))
+    )
     s.say("t = {:.2f}: slerp has turned {:.1f} deg, nlerp would have turned {:.1f} deg".format(f, *angle))
 
 

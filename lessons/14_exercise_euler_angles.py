@@ -26,8 +26,9 @@ def euler_zyx(R):
     raise NotImplementedError("write the conversion here (then save the file)")
 
 
-lesson = Lesson("Exercise: Euler angles from a matrix",
-                intro="Write euler_zyx(R) and compare the matrix of your angles with R.")
+lesson = Lesson(
+    "Exercise: Euler angles from a matrix", intro="Write euler_zyx(R) and compare the matrix of your angles with R."
+)
 attempt = lesson.exercise("euler_zyx", euler_zyx)
 
 

@@ -21,8 +21,13 @@ settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
 # The window tests drive an X server (Xvfb, xdotool, ImageMagick), which exists on Linux only.  On
 # macOS and Windows they are left out, and the run's header says so; on Linux they never are
 # (without Xvfb they fail, saying what to install).
-X_SERVER_TESTS = ["test_window_e2e.py", "test_lesson_window.py", "test_window_frame_errors.py",
-                  "test_window_classroom.py", "test_docs.py"]
+X_SERVER_TESTS = [
+    "test_window_e2e.py",
+    "test_lesson_window.py",
+    "test_window_frame_errors.py",
+    "test_window_classroom.py",
+    "test_docs.py",
+]
 collect_ignore = [] if gl_platform.current().system == "linux" else X_SERVER_TESTS
 
 
@@ -34,9 +39,19 @@ def pytest_report_header(config):
 #: The fast lane (``python3 dev.py test --fast``, under a minute here): the math, the state and its sync,
 #: the scene description and renderer basics, the layers, the modes' contract, the lesson API, the map, ruff's
 #: lint and format checks (a second; the type check, test_type_check.py, runs in the whole suite only).
-FAST_LANE = ("test_rotations_*.py", "test_state.py", "test_sync.py", "test_scene_render.py", "test_layering.py",
-             "test_modes.py", "test_lesson_player.py", "test_lecture_map.py", "test_interpolation_methods.py",
-             "test_orbit.py", "test_code_style.py")
+FAST_LANE = (
+    "test_rotations_*.py",
+    "test_state.py",
+    "test_sync.py",
+    "test_scene_render.py",
+    "test_layering.py",
+    "test_modes.py",
+    "test_lesson_player.py",
+    "test_lecture_map.py",
+    "test_interpolation_methods.py",
+    "test_orbit.py",
+    "test_code_style.py",
+)
 
 
 def pytest_configure(config):
@@ -44,10 +59,12 @@ def pytest_configure(config):
 
 
 def pytest_addoption(parser):
-    parser.addoption("--update-snapshots", action="store_true",
-                     help="rewrite the golden images in tests/snapshots/ from the current renderer")
-    parser.addoption("--fast", action="store_true",
-                     help="the fast lane only: " + ", ".join(FAST_LANE))
+    parser.addoption(
+        "--update-snapshots",
+        action="store_true",
+        help="rewrite the golden images in tests/snapshots/ from the current renderer",
+    )
+    parser.addoption("--fast", action="store_true", help="the fast lane only: " + ", ".join(FAST_LANE))
 
 
 def pytest_ignore_collect(collection_path, config):

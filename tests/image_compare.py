@@ -71,7 +71,12 @@ def check_against_baseline(name, actual, ctx, update):
             Image.fromarray(image).save(OUTPUT / f"{name}-{label}.png")
     baseline_driver = json.loads(BASELINE_INFO.read_text()) if BASELINE_INFO.exists() else {}
     driver = _driver(ctx)
-    note = "" if driver == baseline_driver else (
-        f"\nNOTE: the baselines were made with {baseline_driver}, this run uses {driver}: "
-        f"a different driver, not necessarily a regression.")
+    note = (
+        ""
+        if driver == baseline_driver
+        else (
+            f"\nNOTE: the baselines were made with {baseline_driver}, this run uses {driver}: "
+            f"a different driver, not necessarily a regression."
+        )
+    )
     pytest.fail(f"{name}: {report}; images in {OUTPUT}{note}")

@@ -11,8 +11,18 @@ VISIBLE_STEP = 24
 
 def without(scene, drop):
     """A copy of ``scene`` whose views leave out the items for which ``drop(item)`` is true."""
-    views = [sd.View(view.camera, [item for item in view.items if not drop(item)], view.viewport, view.label,
-                     view.background, view.label_size, view.label_color) for view in scene.views]
+    views = [
+        sd.View(
+            view.camera,
+            [item for item in view.items if not drop(item)],
+            view.viewport,
+            view.label,
+            view.background,
+            view.label_size,
+            view.label_color,
+        )
+        for view in scene.views
+    ]
     return sd.Scene(views, scene.background, scene.caption)
 
 
@@ -26,15 +36,15 @@ def visible_mask(headless, scene, is_key, size):
 def coloured(color):
     """is_key for the mesh and line items drawn in ``color`` (RGB)."""
     color = np.asarray(color, dtype=float)
-    return lambda item: (isinstance(item, (sd.MeshItem, sd.Polyline))
-                         and np.allclose(item.color[:3], color, atol=1e-6))
+    return lambda item: isinstance(item, (sd.MeshItem, sd.Polyline)) and np.allclose(item.color[:3], color, atol=1e-6)
 
 
 def pixels(points, view_camera, size):
     """Window pixels (x right, y down) of world points seen by a scene.ViewCamera in a frame of ``size``."""
     width, height = size
-    return cam.project_to_pixels(np.asarray(points, dtype=float), view_camera.view,
-                                 view_camera.projection(width / height), width, height)
+    return cam.project_to_pixels(
+        np.asarray(points, dtype=float), view_camera.view, view_camera.projection(width / height), width, height
+    )
 
 
 def shown_along(mask, start, end, samples=40, reach=2):
@@ -44,6 +54,6 @@ def shown_along(mask, start, end, samples=40, reach=2):
     hits = 0
     for f in np.linspace(0.05, 0.95, samples):
         x, y = np.round(start + f * (np.asarray(end) - start)).astype(int)
-        window = mask[max(y - reach, 0):min(y + reach + 1, height), max(x - reach, 0):min(x + reach + 1, width)]
+        window = mask[max(y - reach, 0) : min(y + reach + 1, height), max(x - reach, 0) : min(x + reach + 1, width)]
         hits += bool(window.any())
     return hits / samples

@@ -20,9 +20,27 @@ from imgui_bundle import imgui
 SLACK = 0.5  # pixels: imgui's own rounding
 
 # Calls that add one item whose rectangle holds all of its text.
-ITEMS = ("text", "text_colored", "text_wrapped", "text_disabled", "button", "small_button", "checkbox",
-         "radio_button", "slider_float", "slider_int", "input_text", "input_float", "input_float3", "input_float4",
-         "progress_bar", "selectable", "tree_node", "combo", "begin_combo")
+ITEMS = (
+    "text",
+    "text_colored",
+    "text_wrapped",
+    "text_disabled",
+    "button",
+    "small_button",
+    "checkbox",
+    "radio_button",
+    "slider_float",
+    "slider_int",
+    "input_text",
+    "input_float",
+    "input_float3",
+    "input_float4",
+    "progress_bar",
+    "selectable",
+    "tree_node",
+    "combo",
+    "begin_combo",
+)
 
 
 def _caller():
@@ -97,6 +115,7 @@ def watching_panels():
                 text = _visible(args[1] if name == "text_colored" else args[0]) if args else ""
                 misfits.add(f"{name} past the column's edge", text, imgui.get_item_rect_max().x - _right_edge())
             return result
+
         return call
 
     for name in ITEMS + ("collapsing_header",):

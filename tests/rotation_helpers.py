@@ -31,6 +31,7 @@ CONVENTION_IDS = [f"{order}-{'intrinsic' if intrinsic else 'extrinsic'}" for ord
 # Euler-angle bookkeeping
 # ---------------------------------------------------------------------------
 
+
 def is_tait_bryan(order: str) -> bool:
     """Tait-Bryan orders use three different axes (ZYX); proper Euler orders repeat the first (ZXZ)."""
     return order[0] != order[2]
@@ -76,6 +77,7 @@ def assert_euler_angles_in_range(angles, order: str, atol: float = 1e-12) -> Non
 # ---------------------------------------------------------------------------
 # Textbook matrices, written out (do not use the module's rot_x/rot_y/rot_z)
 # ---------------------------------------------------------------------------
+
 
 def elementary_from_cos_sin(axis: str, c, s) -> np.ndarray:
     """Rx, Ry or Rz built from given cosine and sine, so exact 0 / +-1 entries stay exact."""
@@ -144,6 +146,7 @@ def normalize(v) -> np.ndarray:
 # scipy glue
 # ---------------------------------------------------------------------------
 
+
 def to_xyzw(q) -> np.ndarray:
     """(w, x, y, z) -> scipy's (x, y, z, w)."""
     return np.roll(np.asarray(q, dtype=float), -1, axis=-1)
@@ -190,14 +193,16 @@ def step_angles(matrices) -> np.ndarray:
 # Assertions
 # ---------------------------------------------------------------------------
 
+
 def assert_rotation_matrices(R, atol: float = 1e-10) -> None:
     """Check R R^T = I, det R = +1 and that every entry is finite."""
     R = np.asarray(R)
     assert R.shape[-2:] == (3, 3), f"expected (..., 3, 3), got {R.shape}"
     assert np.all(np.isfinite(R)), "rotation matrix contains NaN or inf"
     RRt = R @ np.swapaxes(R, -1, -2)
-    np.testing.assert_allclose(RRt, np.broadcast_to(np.eye(3), RRt.shape), rtol=0, atol=atol,
-                               err_msg="R R^T is not the identity")
+    np.testing.assert_allclose(
+        RRt, np.broadcast_to(np.eye(3), RRt.shape), rtol=0, atol=atol, err_msg="R R^T is not the identity"
+    )
     np.testing.assert_allclose(np.linalg.det(R), 1.0, rtol=0, atol=atol, err_msg="det R is not +1")
 
 
@@ -231,6 +236,7 @@ def assert_angles_close(actual, desired, atol: float) -> None:
 # ---------------------------------------------------------------------------
 # hypothesis strategies
 # ---------------------------------------------------------------------------
+
 
 def floats(lo: float, hi: float):
     return st.floats(lo, hi, allow_nan=False, allow_infinity=False)

@@ -44,13 +44,15 @@ def gimbal_state(order, angles, intrinsic=True, grid=True):
     return state
 
 
-NAMED_STATES.update({
-    "gimbal_zyx_30_40_20": lambda: gimbal_state("ZYX", (30, 40, 20)),
-    "gimbal_zyx_locked_40_90_25": lambda: gimbal_state("ZYX", (40, 90, 25)),
-    "gimbal_zxz_30_50_20": lambda: gimbal_state("ZXZ", (30, 50, 20)),
-    "gimbal_zxz_locked_40_0_25": lambda: gimbal_state("ZXZ", (40, 0, 25)),
-    "gimbal_xyz_extrinsic_locked_20_90_30": lambda: gimbal_state("XYZ", (20, 90, 30), intrinsic=False),
-})
+NAMED_STATES.update(
+    {
+        "gimbal_zyx_30_40_20": lambda: gimbal_state("ZYX", (30, 40, 20)),
+        "gimbal_zyx_locked_40_90_25": lambda: gimbal_state("ZYX", (40, 90, 25)),
+        "gimbal_zxz_30_50_20": lambda: gimbal_state("ZXZ", (30, 50, 20)),
+        "gimbal_zxz_locked_40_0_25": lambda: gimbal_state("ZXZ", (40, 0, 25)),
+        "gimbal_xyz_extrinsic_locked_20_90_30": lambda: gimbal_state("XYZ", (20, 90, 30), intrinsic=False),
+    }
+)
 
 
 def interpolate_state(preset, t=0.5, methods=None):
@@ -68,9 +70,12 @@ def interpolate_state(preset, t=0.5, methods=None):
     return state
 
 
-NAMED_STATES.update({f"interpolate_{name.replace('-', '_')}": (lambda name=name: interpolate_state(name))
-                     for name in ("identity-to-x90", "equal-rotvecs", "near-gimbal-lock", "dot-below-zero",
-                                  "near-half-turn")})
+NAMED_STATES.update(
+    {
+        f"interpolate_{name.replace('-', '_')}": (lambda name=name: interpolate_state(name))
+        for name in ("identity-to-x90", "equal-rotvecs", "near-gimbal-lock", "dot-below-zero", "near-half-turn")
+    }
+)
 
 
 def _without_rotation_axis(state):
@@ -148,25 +153,27 @@ LESSON_GOLDENS = {
 }
 
 # The steps that lessons 01-10 gained for the lecture items they lacked (issue 22): a golden each.
-LESSON_GOLDENS.update({
-    "lesson_01_the_same_turn_in_the_world": ("lessons/01_orientation_vs_rotation.py", 3),
-    "lesson_01_degrees_of_freedom_moving": ("lessons/01_orientation_vs_rotation.py", 5),
-    "lesson_01_degrees_of_freedom_turning": ("lessons/01_orientation_vs_rotation.py", 6),
-    "lesson_01_notation": ("lessons/01_orientation_vs_rotation.py", 7),
-    "lesson_02_basic_rotations": ("lessons/02_euler_angles.py", 0),
-    "lesson_02_twelve_orders": ("lessons/02_euler_angles.py", 5),
-    "lesson_04_the_jump_at_180": ("lessons/04_rotation_vectors.py", 2),
-    "lesson_05_closed_under_products": ("lessons/05_rotation_matrix_properties.py", 4),
-    "lesson_07_complex_numbers": ("lessons/07_quaternions.py", 0),
-    "lesson_07_i_j_k": ("lessons/07_quaternions.py", 1),
-    "lesson_07_ij_against_ji": ("lessons/07_quaternions.py", 6),
-    # ... and lessons 08-10 (and lesson 09's polynomial beside the spline)
-    "lesson_08_how_many_numbers": ("lessons/08_conversions.py", 5),
-    "lesson_08_drift_after_many_products": ("lessons/08_conversions.py", 6),
-    "lesson_08_one_to_one_or_two_to_one": ("lessons/08_conversions.py", 7),
-    "lesson_08_four_by_four": ("lessons/08_conversions.py", 8),
-    "lesson_08_which_to_use": ("lessons/08_conversions.py", 9),
-    "lesson_09_polynomial_and_spline": ("lessons/09_interpolation.py", 3),
-    "lesson_09_rotation_vector_lerp": ("lessons/09_interpolation.py", 6),
-    "lesson_10_beyond_zero_and_one": ("lessons/10_exp_and_log.py", 5),
-})
+LESSON_GOLDENS.update(
+    {
+        "lesson_01_the_same_turn_in_the_world": ("lessons/01_orientation_vs_rotation.py", 3),
+        "lesson_01_degrees_of_freedom_moving": ("lessons/01_orientation_vs_rotation.py", 5),
+        "lesson_01_degrees_of_freedom_turning": ("lessons/01_orientation_vs_rotation.py", 6),
+        "lesson_01_notation": ("lessons/01_orientation_vs_rotation.py", 7),
+        "lesson_02_basic_rotations": ("lessons/02_euler_angles.py", 0),
+        "lesson_02_twelve_orders": ("lessons/02_euler_angles.py", 5),
+        "lesson_04_the_jump_at_180": ("lessons/04_rotation_vectors.py", 2),
+        "lesson_05_closed_under_products": ("lessons/05_rotation_matrix_properties.py", 4),
+        "lesson_07_complex_numbers": ("lessons/07_quaternions.py", 0),
+        "lesson_07_i_j_k": ("lessons/07_quaternions.py", 1),
+        "lesson_07_ij_against_ji": ("lessons/07_quaternions.py", 6),
+        # ... and lessons 08-10 (and lesson 09's polynomial beside the spline)
+        "lesson_08_how_many_numbers": ("lessons/08_conversions.py", 5),
+        "lesson_08_drift_after_many_products": ("lessons/08_conversions.py", 6),
+        "lesson_08_one_to_one_or_two_to_one": ("lessons/08_conversions.py", 7),
+        "lesson_08_four_by_four": ("lessons/08_conversions.py", 8),
+        "lesson_08_which_to_use": ("lessons/08_conversions.py", 9),
+        "lesson_09_polynomial_and_spline": ("lessons/09_interpolation.py", 3),
+        "lesson_09_rotation_vector_lerp": ("lessons/09_interpolation.py", 6),
+        "lesson_10_beyond_zero_and_one": ("lessons/10_exp_and_log.py", 5),
+    }
+)

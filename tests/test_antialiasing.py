@@ -25,12 +25,23 @@ from viewer.window_frame import PANEL_GAP_COLOR, WindowFrame
 SIZE = (320, 200)
 
 
-@pytest.mark.parametrize("name, software", [
-    ("llvmpipe (LLVM 15.0.6, 256 bits)", True), ("softpipe", True), ("Mesa X11 swrast", True),
-    ("Google SwiftShader", True), ("Microsoft Basic Render Driver", True), ("GDI Generic", True),
-    ("Apple Software Renderer", True), ("NVIDIA GeForce RTX 3060/PCIe/SSE2", False),
-    ("Mesa Intel(R) UHD Graphics 620 (KBL GT2)", False), ("AMD Radeon Pro 5500M OpenGL Engine", False),
-    ("Apple M1", False), ("", False)])
+@pytest.mark.parametrize(
+    "name, software",
+    [
+        ("llvmpipe (LLVM 15.0.6, 256 bits)", True),
+        ("softpipe", True),
+        ("Mesa X11 swrast", True),
+        ("Google SwiftShader", True),
+        ("Microsoft Basic Render Driver", True),
+        ("GDI Generic", True),
+        ("Apple Software Renderer", True),
+        ("NVIDIA GeForce RTX 3060/PCIe/SSE2", False),
+        ("Mesa Intel(R) UHD Graphics 620 (KBL GT2)", False),
+        ("AMD Radeon Pro 5500M OpenGL Engine", False),
+        ("Apple M1", False),
+        ("", False),
+    ],
+)
 def test_software_renderers_are_told_from_gpus_by_their_gl_renderer_string(name, software):
     assert is_software_renderer(name) is software
 
@@ -94,7 +105,7 @@ def _draw(composer):
 
 def _scene_pixels(image, viewport):
     x, y, w, h = viewport
-    return image[SIZE[1] - y - h:SIZE[1] - y, x:x + w]
+    return image[SIZE[1] - y - h : SIZE[1] - y, x : x + w]
 
 
 def _turn(ui, degrees):
@@ -109,7 +120,7 @@ def test_when_still_moving_frames_skip_msaa_and_the_settled_one_has_it_then_is_k
     x, y, w, h = viewport
     assert x > 0 and (w, h) == (SIZE[0] - x, SIZE[1])
     np.testing.assert_array_equal(_scene_pixels(moving, viewport), draw(scene, (w, h), samples=0))
-    assert (moving[:, :x - 1] == np.round(np.array(PANEL_GAP_COLOR[:3]) * 255)).all()  # the strip under the panels
+    assert (moving[:, : x - 1] == np.round(np.array(PANEL_GAP_COLOR[:3]) * 255)).all()  # the strip under the panels
 
     clock.now += SETTLE_SECONDS / 2  # not long enough still: drawn without MSAA again
     assert frame.settle_in(ui.state.display) == pytest.approx(SETTLE_SECONDS / 2)
@@ -141,11 +152,13 @@ def test_the_same_state_gives_the_same_scene_description_and_any_change_a_new_on
     assert session.scene() is first
     session.advance(0.5)  # time passes, the state does not move (nothing plays): the same picture
     assert session.scene() is first
-    for change in (lambda s: setattr(s.camera, "azimuth_deg", s.camera.azimuth_deg + 1e-9),
-                   lambda s: setattr(s.display, "background", "dark"),
-                   lambda s: setattr(s.display, "ui_scale", 1.5),
-                   lambda s: s.settings(ExploreSettings).__setattr__("show_rotation_axis", False),
-                   lambda s: setattr(s, "orientation", rot.euler_to_matrix([0.1, 0.2, 0.3], "ZYX"))):
+    for change in (
+        lambda s: setattr(s.camera, "azimuth_deg", s.camera.azimuth_deg + 1e-9),
+        lambda s: setattr(s.display, "background", "dark"),
+        lambda s: setattr(s.display, "ui_scale", 1.5),
+        lambda s: s.settings(ExploreSettings).__setattr__("show_rotation_axis", False),
+        lambda s: setattr(s, "orientation", rot.euler_to_matrix([0.1, 0.2, 0.3], "ZYX")),
+    ):
         before = session.scene()
         change(session.state)
         assert session.scene() is not before
@@ -185,8 +198,9 @@ def test_headless_pictures_always_have_their_full_msaa(headless, draw):
         assert frame.policy(state.display) == "every frame"
         viewport = frame.draw(ui, ui.session.scene(), window.framebuffer, SIZE, SIZE, None, _NoPanels())
         assert frame.last_path == "msaa"
-        np.testing.assert_array_equal(_scene_pixels(window.read_rgb(), viewport),
-                                      draw(ui.session.scene(), viewport[2:], samples=4))
+        np.testing.assert_array_equal(
+            _scene_pixels(window.read_rgb(), viewport), draw(ui.session.scene(), viewport[2:], samples=4)
+        )
     finally:
         frame.release()
         window.release()
@@ -196,8 +210,8 @@ def test_a_screenshot_frame_is_anti_aliased_even_while_the_picture_moves(compose
     frame, _, window, ui = composer
     assert _draw(composer)[0] == "direct"
     _turn(ui, 3.0)
-    viewport = frame.draw(ui, ui.session.scene(), window.framebuffer, SIZE, SIZE, None, _NoPanels(),
-                          picture_taken=True)
+    viewport = frame.draw(ui, ui.session.scene(), window.framebuffer, SIZE, SIZE, None, _NoPanels(), picture_taken=True)
     assert frame.last_path == "msaa"
-    np.testing.assert_array_equal(_scene_pixels(window.read_rgb(), viewport),
-                                  draw(ui.session.scene(), viewport[2:], samples=4))
+    np.testing.assert_array_equal(
+        _scene_pixels(window.read_rgb(), viewport), draw(ui.session.scene(), viewport[2:], samples=4)
+    )

@@ -28,8 +28,16 @@ pytestmark = pytest.mark.filterwarnings("error::RuntimeWarning")  # no numpy war
 
 
 def run_viewer(*args, cwd, stdout=subprocess.PIPE, preexec_fn=None):
-    return subprocess.run([sys.executable, "-m", "viewer", *map(str, args)], cwd=cwd, env=viewer_env(),
-                          stdout=stdout, stderr=subprocess.PIPE, text=True, timeout=120, preexec_fn=preexec_fn)
+    return subprocess.run(
+        [sys.executable, "-m", "viewer", *map(str, args)],
+        cwd=cwd,
+        env=viewer_env(),
+        stdout=stdout,
+        stderr=subprocess.PIPE,
+        text=True,
+        timeout=120,
+        preexec_fn=preexec_fn,
+    )
 
 
 def one_error_line(stderr):
@@ -46,6 +54,7 @@ def leftovers(folder):
 # --------------------------------------------------------------------------
 # In this process: main() with the shared renderer
 # --------------------------------------------------------------------------
+
 
 class SharedRenderer:
     """The session's renderer behind the CLI's back: a second context in one process is not safe."""
@@ -69,25 +78,80 @@ def main(headless, monkeypatch, capsys):
         code = cli.main([str(a) for a in argv])
         out, err = capsys.readouterr()
         return code, out, err
+
     return run
 
 
 NUMBER_TEXT = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True).map(repr),
-    st.integers(-10 ** 30, 10 ** 30).map(str),
-    st.sampled_from(["-1e1", "-.5", "-0", "1e400", "-1e-400", "-inf", "nan", "+3", "0x10", "1_000", "", "-",
-                     "--", "-e", "1e", "٣", "x" * 200]))
-TOKEN = st.one_of(NUMBER_TEXT, st.sampled_from(
-    ["--euler", "--quat", "--axis-angle", "--rotvec", "--extrinsic", "--order", "--to", "--json", "ZYX", "zyx",
-     "XXY", "ZXZ", "numpy", "scipy", "--azimuth", "--elevation", "--distance", "--fov", "--samples", "--size",
-     "16x12", "0x0", "--mode", "gimbal", "interpolate", "--time", "--background", "dark", "--no-grid",
-     "--help-me", "-h2", "--t", "--state"]))
+    st.integers(-(10**30), 10**30).map(str),
+    st.sampled_from(
+        [
+            "-1e1",
+            "-.5",
+            "-0",
+            "1e400",
+            "-1e-400",
+            "-inf",
+            "nan",
+            "+3",
+            "0x10",
+            "1_000",
+            "",
+            "-",
+            "--",
+            "-e",
+            "1e",
+            "٣",
+            "x" * 200,
+        ]
+    ),
+)
+TOKEN = st.one_of(
+    NUMBER_TEXT,
+    st.sampled_from(
+        [
+            "--euler",
+            "--quat",
+            "--axis-angle",
+            "--rotvec",
+            "--extrinsic",
+            "--order",
+            "--to",
+            "--json",
+            "ZYX",
+            "zyx",
+            "XXY",
+            "ZXZ",
+            "numpy",
+            "scipy",
+            "--azimuth",
+            "--elevation",
+            "--distance",
+            "--fov",
+            "--samples",
+            "--size",
+            "16x12",
+            "0x0",
+            "--mode",
+            "gimbal",
+            "interpolate",
+            "--time",
+            "--background",
+            "dark",
+            "--no-grid",
+            "--help-me",
+            "-h2",
+            "--t",
+            "--state",
+        ]
+    ),
+)
 
 
 @settings(max_examples=60, suppress_health_check=[HealthCheck.function_scoped_fixture], deadline=None)
 @given(command=st.sampled_from(["convert", "snapshot"]), tokens=st.lists(TOKEN, max_size=9))
-def test_any_arguments_give_exit_code_0_or_2_and_at_most_one_line_and_no_partial_file(main, tmp_path, command,
-                                                                                         tokens):
+def test_any_arguments_give_exit_code_0_or_2_and_at_most_one_line_and_no_partial_file(main, tmp_path, command, tokens):
     out = tmp_path / "out.png"
     out.write_bytes(b"the old picture")
     argv = [command, *tokens]
@@ -122,8 +186,9 @@ def test_a_save_state_that_fails_leaves_no_new_png(main, tmp_path, monkeypatch):
         return real_replace(src, dst)
 
     monkeypatch.setattr(files.os, "replace", replace)
-    code, stdout, stderr = main("snapshot", "--out", tmp_path / "a.png", "--save-state", tmp_path / "a.json",
-                                "--size", "16x12")
+    code, stdout, stderr = main(
+        "snapshot", "--out", tmp_path / "a.png", "--save-state", tmp_path / "a.json", "--size", "16x12"
+    )
     assert code == 2 and "No space left" in one_error_line(stderr) and "a.json" in stderr
     assert sorted(p.name for p in tmp_path.iterdir()) == [], "a new PNG was left behind"
 
@@ -137,14 +202,17 @@ def test_ctrl_c_in_a_command_is_one_line_and_exit_code_130(main, monkeypatch):
     assert code == 130 and "interrupted" in one_error_line(stderr)
 
 
-@pytest.mark.parametrize("argv, needle", [
-    (("snapshot", "--out", "a.png", "--euler"), "--euler ORDER A B C"),
-    (("snapshot", "--out", "a.png", "--samples", "3"), "choose from 0, 2, 4, 8, 16"),
-    (("snapshot",), "--out"),
-    (("convert", "--quat", "1", "2"), "--quat W X Y Z"),
-    (("frobnicate",), "invalid choice"),
-    (("snapshot", "--out", "a.png", "--mode", "x" * 100_000), "invalid choice"),
-])
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (("snapshot", "--out", "a.png", "--euler"), "--euler ORDER A B C"),
+        (("snapshot", "--out", "a.png", "--samples", "3"), "choose from 0, 2, 4, 8, 16"),
+        (("snapshot",), "--out"),
+        (("convert", "--quat", "1", "2"), "--quat W X Y Z"),
+        (("frobnicate",), "invalid choice"),
+        (("snapshot", "--out", "a.png", "--mode", "x" * 100_000), "invalid choice"),
+    ],
+)
 def test_argparse_errors_are_one_line_naming_the_option_and_the_help(main, tmp_path, monkeypatch, argv, needle):
     monkeypatch.chdir(tmp_path)
     code, stdout, stderr = main(*argv)
@@ -154,8 +222,11 @@ def test_argparse_errors_are_one_line_naming_the_option_and_the_help(main, tmp_p
 
 
 def test_a_huge_bad_value_is_echoed_at_most_about_60_characters(main, tmp_path):
-    for argv in (("convert", "--euler", "ZYX", "y" * 100_000, "0", "0"), ("convert", "--to", "z" * 100_000),
-                 ("snapshot", "--out", tmp_path / "a.png", "--size", "w" * 100_000)):
+    for argv in (
+        ("convert", "--euler", "ZYX", "y" * 100_000, "0", "0"),
+        ("convert", "--to", "z" * 100_000),
+        ("snapshot", "--out", tmp_path / "a.png", "--size", "w" * 100_000),
+    ):
         code, _, stderr = main(*argv)
         line = one_error_line(stderr)
         longest = max(len(word) for word in line.split())
@@ -167,13 +238,29 @@ def test_a_huge_bad_value_is_echoed_at_most_about_60_characters(main, tmp_path):
 # --------------------------------------------------------------------------
 
 JSON_VALUE = st.recursive(
-    st.none() | st.booleans() | st.integers(-10 ** 50, 10 ** 50) | st.floats() | st.text(max_size=8),
+    st.none() | st.booleans() | st.integers(-(10**50), 10**50) | st.floats() | st.text(max_size=8),
     lambda children: st.lists(children, max_size=4) | st.dictionaries(st.text(max_size=6), children, max_size=4),
-    max_leaves=12)
-PLACES = [("orientation", "quaternion_wxyz"), ("orientation", "matrix"), ("orientation",), ("camera",),
-          ("camera", "distance"), ("camera", "target"), ("display", "msaa_samples"), ("display",),
-          ("euler", "angles_deg"), ("euler", "order"), ("mode",), ("version",), ("explore", "speed_deg_per_s"),
-          ("gimbal", "lost_axis"), ("interpolate", "start_wxyz"), ("interpolate", "methods"), ("format",)]
+    max_leaves=12,
+)
+PLACES = [
+    ("orientation", "quaternion_wxyz"),
+    ("orientation", "matrix"),
+    ("orientation",),
+    ("camera",),
+    ("camera", "distance"),
+    ("camera", "target"),
+    ("display", "msaa_samples"),
+    ("display",),
+    ("euler", "angles_deg"),
+    ("euler", "order"),
+    ("mode",),
+    ("version",),
+    ("explore", "speed_deg_per_s"),
+    ("gimbal", "lost_axis"),
+    ("interpolate", "start_wxyz"),
+    ("interpolate", "methods"),
+    ("format",),
+]
 
 
 @given(place=st.sampled_from(PLACES), value=JSON_VALUE)
@@ -193,6 +280,7 @@ def test_any_json_value_anywhere_in_a_state_is_loaded_as_a_rotation_or_refused(t
         assert "\n" not in str(exc) and len(str(exc)) < 600, str(exc)
         return
     from viewer import rotations as rot
+
     assert rot.is_rotation_matrix(state.orientation)
 
 
@@ -209,14 +297,26 @@ def test_any_bytes_are_loaded_or_refused_with_a_state_error(tmp_path_factory, ra
 HOSTILE_STATES = [
     pytest.param("[" * 100_000 + "]" * 100_000, "nests 100,000 levels deep", id="deep-nesting"),
     pytest.param('{"version": 1, "camera": {"distance": ' + "1" * 400 + "}}", "has 400 characters", id="400-digits"),
-    pytest.param('{"version": 1, "orientation": {"quaternion_wxyz": ["1", "0", "0", "0"]}}',
-                 "quaternion_wxyz[0]' must be a finite number, got '1'", id="strings"),
-    pytest.param('{"version": 1, "orientation": {"quaternion_wxyz": [true, false, false, false]}}',
-                 "must be a finite number, got True", id="booleans"),
-    pytest.param('{"version": 1, "orientation": {"quaternion_wxyz": [[1, 0, 0, 0], [0, 1, 0, 0]]}}',
-                 "must be a list of 4 numbers", id="two-quaternions"),
-    pytest.param('{"version": 1, "orientation": {"matrix": [[1, 0, 0], [0, 1, 0]]}}',
-                 "must be a list of 3 lists of 3 numbers", id="2x3-matrix"),
+    pytest.param(
+        '{"version": 1, "orientation": {"quaternion_wxyz": ["1", "0", "0", "0"]}}',
+        "quaternion_wxyz[0]' must be a finite number, got '1'",
+        id="strings",
+    ),
+    pytest.param(
+        '{"version": 1, "orientation": {"quaternion_wxyz": [true, false, false, false]}}',
+        "must be a finite number, got True",
+        id="booleans",
+    ),
+    pytest.param(
+        '{"version": 1, "orientation": {"quaternion_wxyz": [[1, 0, 0, 0], [0, 1, 0, 0]]}}',
+        "must be a list of 4 numbers",
+        id="two-quaternions",
+    ),
+    pytest.param(
+        '{"version": 1, "orientation": {"matrix": [[1, 0, 0], [0, 1, 0]]}}',
+        "must be a list of 3 lists of 3 numbers",
+        id="2x3-matrix",
+    ),
     pytest.param('{"version": 1, "version": 2}', "'version' appears twice", id="duplicate-key"),
     pytest.param('{"version": 1, "mode": "' + "m" * 500_000 + '"}', "got 'mmmmm", id="long-string"),
     pytest.param('{"version": 1, "camera": {"target": [1e308, 0, 0]}}', "camera.target[0]", id="far-target"),
@@ -244,13 +344,28 @@ def test_a_byte_order_mark_is_accepted(tmp_path):
 # In a subprocess: signals, stdout, memory, special files
 # --------------------------------------------------------------------------
 
+
 @pytest.mark.skipif(not POSIX, reason="SIGINT to a child is POSIX")
 def test_ctrl_c_while_recording_exits_130_with_one_line_and_leaves_nothing(tmp_path):
     out = tmp_path / "step.gif"
-    command = [sys.executable, "-m", "viewer", "lesson", REPO_ROOT / "lessons" / "09_interpolation.py",
-               "--record", out, "--step", "2", "--seconds", "60", "--fps", "10", "--size", "64x48"]
-    child = subprocess.Popen(command, cwd=tmp_path, env=viewer_env(), stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE)
+    command = [
+        sys.executable,
+        "-m",
+        "viewer",
+        "lesson",
+        REPO_ROOT / "lessons" / "09_interpolation.py",
+        "--record",
+        out,
+        "--step",
+        "2",
+        "--seconds",
+        "60",
+        "--fps",
+        "10",
+        "--size",
+        "64x48",
+    ]
+    child = subprocess.Popen(command, cwd=tmp_path, env=viewer_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     # Into the recording: wait for its progress bar (a fast machine records 600 small frames in 3 s,
     # so a fixed sleep may find it done), then Ctrl+C.
     seen = b""
@@ -283,10 +398,30 @@ def test_ctrl_c_as_the_progress_bar_appears_still_leaves_the_error_on_a_line_of_
     """The race the test above can meet on a loaded machine: the interrupt lands while tqdm draws its first
     bar, before the recording holds it to close, and the bar's line has no newline.  (In a process of its
     own: the recording makes an EGL context, which must not replace the test session's.)"""
-    result = subprocess.run([sys.executable, "-c", _INTERRUPTED_FIRST_DRAW, "lesson",
-                             REPO_ROOT / "lessons" / "09_interpolation.py", "--record", tmp_path / "step.gif",
-                             "--step", "2", "--seconds", "2", "--fps", "10", "--size", "64x48"],
-                            cwd=tmp_path, env=viewer_env(), capture_output=True, text=True, timeout=120)
+    result = subprocess.run(
+        [
+            sys.executable,
+            "-c",
+            _INTERRUPTED_FIRST_DRAW,
+            "lesson",
+            REPO_ROOT / "lessons" / "09_interpolation.py",
+            "--record",
+            tmp_path / "step.gif",
+            "--step",
+            "2",
+            "--seconds",
+            "2",
+            "--fps",
+            "10",
+            "--size",
+            "64x48",
+        ],
+        cwd=tmp_path,
+        env=viewer_env(),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert result.returncode == 130 and result.stderr.splitlines()[-1] == "error: interrupted (Ctrl+C)", result.stderr
     assert list(tmp_path.iterdir()) == []
 
@@ -303,8 +438,7 @@ def test_a_full_stdout_does_not_fail_a_written_png_but_fails_convert(tmp_path):
 
 def test_a_closed_stdout_does_not_fail_a_written_png(tmp_path):
     command = [sys.executable, "-m", "viewer", "snapshot", "--out", tmp_path / "a.png", "--size", "16x12"]
-    child = subprocess.Popen(command, cwd=tmp_path, env=viewer_env(), stdout=subprocess.PIPE,
-                             stderr=subprocess.PIPE)
+    child = subprocess.Popen(command, cwd=tmp_path, env=viewer_env(), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     child.stdout.close()  # `| head -0`: the reader is gone before the message
     stderr = child.stderr.read().decode()
     assert child.wait(timeout=120) == 0 and stderr == "", stderr
@@ -327,8 +461,17 @@ def test_a_frame_the_driver_cannot_allocate_says_which_size_and_what_to_try(tmp_
         resource.setrlimit(resource.RLIMIT_AS, (1500 << 20, 1500 << 20))
 
     for samples in ("4", "0"):
-        result = run_viewer("snapshot", "--out", tmp_path / "a.png", "--size", "8192x8192", "--samples", samples,
-                            cwd=tmp_path, preexec_fn=limit_memory)
+        result = run_viewer(
+            "snapshot",
+            "--out",
+            tmp_path / "a.png",
+            "--size",
+            "8192x8192",
+            "--samples",
+            samples,
+            cwd=tmp_path,
+            preexec_fn=limit_memory,
+        )
         line = one_error_line(result.stderr)
         assert result.returncode == 2 and "8192x8192" in line and "try a smaller --size" in line, line
         assert ("--samples 0" in line) == (samples != "0"), line
@@ -363,7 +506,15 @@ def test_convert_never_prints_minus_zero(main):
 
 @pytest.mark.skipif(not POSIX, reason="closing fd 1 for the child is POSIX")
 def test_a_snapshot_started_with_stdout_closed_still_writes_its_png(tmp_path):
-    result = run_viewer("snapshot", "--out", tmp_path / "a.png", "--size", "16x12", cwd=tmp_path,
-                        stdout=None, preexec_fn=lambda: os.close(1))
+    result = run_viewer(
+        "snapshot",
+        "--out",
+        tmp_path / "a.png",
+        "--size",
+        "16x12",
+        cwd=tmp_path,
+        stdout=None,
+        preexec_fn=lambda: os.close(1),
+    )
     assert result.returncode == 0 and "Traceback" not in result.stderr, result.stderr
     assert (tmp_path / "a.png").read_bytes().startswith(b"\x89PNG")

@@ -31,8 +31,10 @@ EULER_ORDERS = ("XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX", "XYX", "XZX", "YXY", "
 EGL_PACKAGES = ("libegl1", "libegl-mesa0", "libgl1-mesa-dri")
 NO_EGL = {"ROTATION_VIEWER_LIBEGL": "/nonexistent/libEGL.so.1"}
 # A missing EGL library can only be faked where EGL is the headless context (Linux; CI runs there).
-EGL_ONLY = pytest.mark.skipif(gl_platform.current().headless_backend != "egl",
-                              reason="headless rendering here is not EGL (macOS: CGL, Windows: WGL)")
+EGL_ONLY = pytest.mark.skipif(
+    gl_platform.current().headless_backend != "egl",
+    reason="headless rendering here is not EGL (macOS: CGL, Windows: WGL)",
+)
 SMALL = "160x120"  # for comparisons: the context set-up, not the pixel count, costs the time
 COS45 = repr(math.cos(math.radians(45)))
 SIN45 = repr(math.sin(math.radians(45)))
@@ -42,10 +44,12 @@ SIN45 = repr(math.sin(math.radians(45)))
 # Running the command
 # --------------------------------------------------------------------------
 
+
 def run_viewer(*args, cwd, extra_env=None):
     env = viewer_env(**(extra_env or {}))
-    return subprocess.run([sys.executable, "-m", "viewer", *map(str, args)], cwd=cwd, env=env,
-                          capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "viewer", *map(str, args)], cwd=cwd, env=env, capture_output=True, text=True, timeout=120
+    )
 
 
 def snapshot(tmp_path, name, *args):
@@ -75,8 +79,10 @@ def assert_same_picture(a, b, what):
         if pa.shape != pb.shape:
             pytest.fail(f"{what}: sizes differ, {pa.shape} vs {pb.shape}")
         diff = np.abs(pa - pb)
-        pytest.fail(f"{what}: the PNGs differ; max pixel difference {diff.max()}, "
-                    f"{np.count_nonzero(diff.max(axis=2))} pixels differ")
+        pytest.fail(
+            f"{what}: the PNGs differ; max pixel difference {diff.max()}, "
+            f"{np.count_nonzero(diff.max(axis=2))} pixels differ"
+        )
 
 
 def temp_leftovers(folder):
@@ -115,6 +121,7 @@ def pictures(tmp_path_factory):
 # --------------------------------------------------------------------------
 # Success
 # --------------------------------------------------------------------------
+
 
 def test_default_snapshot_is_a_640x480_rgb_png_of_a_scene(pictures):
     image = decode(pictures["default"])
@@ -161,19 +168,28 @@ def test_axis_and_quaternion_are_normalised(tmp_path):
 
 def test_intrinsic_euler_equals_extrinsic_in_reversed_order(tmp_path):
     intrinsic = snapshot(tmp_path, "i.png", "--size", SMALL, "--euler", "ZYX", "20", "30", "40")
-    extrinsic = snapshot(tmp_path, "e.png", "--size", SMALL, "--euler", "XYZ", "40", "30", "20",
-                         "--extrinsic")
+    extrinsic = snapshot(tmp_path, "e.png", "--size", SMALL, "--euler", "XYZ", "40", "30", "20", "--extrinsic")
     assert_same_picture(intrinsic, extrinsic, "intrinsic ZYX 20 30 40 vs extrinsic XYZ 40 30 20")
-    same_order = snapshot(tmp_path, "s.png", "--size", SMALL, "--euler", "ZYX", "20", "30", "40",
-                          "--extrinsic")
+    same_order = snapshot(tmp_path, "s.png", "--size", SMALL, "--euler", "ZYX", "20", "30", "40", "--extrinsic")
     assert same_order != intrinsic, "--extrinsic had no effect"
 
 
-@pytest.mark.parametrize("flags", [
-    ("--azimuth", "80"), ("--elevation", "-30"), ("--distance", "8"), ("--fov", "70"),
-    ("--no-global-axes",), ("--no-local-axes",), ("--no-grid",), ("--no-cubes",),
-    ("--background", "dark"), ("--samples", "0"),
-], ids=lambda flags: " ".join(flags))
+@pytest.mark.parametrize(
+    "flags",
+    [
+        ("--azimuth", "80"),
+        ("--elevation", "-30"),
+        ("--distance", "8"),
+        ("--fov", "70"),
+        ("--no-global-axes",),
+        ("--no-local-axes",),
+        ("--no-grid",),
+        ("--no-cubes",),
+        ("--background", "dark"),
+        ("--samples", "0"),
+    ],
+    ids=lambda flags: " ".join(flags),
+)
 def test_camera_and_display_flags_change_the_picture(tmp_path, pictures, flags):
     png = snapshot(tmp_path, "a.png", "--size", SMALL, *flags)
     assert png != pictures["small"], f"{' '.join(flags)} had no effect"
@@ -182,9 +198,29 @@ def test_camera_and_display_flags_change_the_picture(tmp_path, pictures, flags):
 
 
 def test_save_state_then_state_gives_the_same_png(tmp_path):
-    drawn = ("--size", "200x150", "--euler", "XZX", "10", "20", "30", "--extrinsic",
-             "--azimuth", "60", "--elevation", "-10", "--distance", "6", "--fov", "50",
-             "--no-grid", "--background", "dark", "--samples", "2")
+    drawn = (
+        "--size",
+        "200x150",
+        "--euler",
+        "XZX",
+        "10",
+        "20",
+        "30",
+        "--extrinsic",
+        "--azimuth",
+        "60",
+        "--elevation",
+        "-10",
+        "--distance",
+        "6",
+        "--fov",
+        "50",
+        "--no-grid",
+        "--background",
+        "dark",
+        "--samples",
+        "2",
+    )
     first = snapshot(tmp_path, "first.png", *drawn, "--save-state", tmp_path / "state.json")
     saved = json.loads((tmp_path / "state.json").read_text(encoding="utf-8"))
     assert saved["format"] == "rotation-viewer-state" and saved["version"] == 1
@@ -290,10 +326,16 @@ BAD_STATES = [
     pytest.param({**GOOD, "display": {"background": "blue"}}, ("'display.background'",), id="bad-background"),
     pytest.param({**GOOD, "colour": "red"}, ("'colour'",), id="unknown-field"),
     pytest.param({**GOOD, "camera": {"zoom": 2}}, ("'camera.zoom'",), id="unknown-camera-field"),
-    pytest.param({**GOOD, "orientation": {"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 2]]}},
-                 ("'orientation.matrix'", "not a rotation matrix"), id="scaled-matrix"),
-    pytest.param({**GOOD, "orientation": {"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}},
-                 ("'orientation.matrix'", "not a rotation matrix"), id="reflection-matrix"),
+    pytest.param(
+        {**GOOD, "orientation": {"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 2]]}},
+        ("'orientation.matrix'", "not a rotation matrix"),
+        id="scaled-matrix",
+    ),
+    pytest.param(
+        {**GOOD, "orientation": {"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}},
+        ("'orientation.matrix'", "not a rotation matrix"),
+        id="reflection-matrix",
+    ),
 ]
 
 
@@ -324,8 +366,9 @@ def test_state_with_odd_msaa_samples_is_rejected_or_rendered(tmp_path):
 
 def test_unwritable_save_state_leaves_no_png(tmp_path):
     out = tmp_path / "out.png"
-    result = run_viewer("snapshot", "--out", out, "--size", SMALL,
-                        "--save-state", tmp_path / "missing" / "state.json", cwd=tmp_path)
+    result = run_viewer(
+        "snapshot", "--out", out, "--size", SMALL, "--save-state", tmp_path / "missing" / "state.json", cwd=tmp_path
+    )
     assert_clean_error(result, out, "cannot write", "state.json")
 
 
@@ -340,11 +383,15 @@ def test_no_egl_says_what_to_install(tmp_path):
 # Atomic writes
 # --------------------------------------------------------------------------
 
-@pytest.mark.parametrize("args, extra_env", [
-    pytest.param((), NO_EGL, id="no-egl", marks=EGL_ONLY),
-    pytest.param(("--state", "bad.json"), None, id="bad-state-file"),
-    pytest.param(("--quat", "0", "0", "0", "0"), None, id="zero-quaternion"),
-])
+
+@pytest.mark.parametrize(
+    "args, extra_env",
+    [
+        pytest.param((), NO_EGL, id="no-egl", marks=EGL_ONLY),
+        pytest.param(("--state", "bad.json"), None, id="bad-state-file"),
+        pytest.param(("--quat", "0", "0", "0", "0"), None, id="zero-quaternion"),
+    ],
+)
 def test_failed_run_keeps_the_existing_png(tmp_path, pictures, args, extra_env):
     (tmp_path / "bad.json").write_text('{"version": 1, "camera": {"distance": -1}}', encoding="utf-8")
     out = tmp_path / "keep.png"
@@ -368,6 +415,7 @@ def test_successful_run_replaces_the_png_and_leaves_no_temporary_files(tmp_path,
 # Modes and time
 # --------------------------------------------------------------------------
 
+
 def test_mode_explore_is_the_default_picture(tmp_path, pictures):
     assert_same_picture(snapshot(tmp_path, "explore.png", "--mode", "explore"), pictures["default"], "--mode explore")
 
@@ -378,21 +426,29 @@ def test_time_moves_a_playing_animation_and_nothing_else(tmp_path):
     a = snapshot(tmp_path, "a.png", "--size", SMALL, "--state", playing)
     b = snapshot(tmp_path, "b.png", "--size", SMALL, "--state", playing, "--time", "1")
     assert a != b, "--time 1 drew the same frame as time 0 although the animation plays"
-    assert_same_picture(snapshot(tmp_path, "c.png", "--size", SMALL, "--state", playing, "--time", "1"), b,
-                    "the same time twice")
+    assert_same_picture(
+        snapshot(tmp_path, "c.png", "--size", SMALL, "--state", playing, "--time", "1"), b, "the same time twice"
+    )
     # The frame at t = 1 is the lecture's orientation with the roll moved on by 90 degrees.
-    assert_same_picture(snapshot(tmp_path, "d.png", "--size", SMALL, "--euler", "ZYX", "30", "30", "90"), b,
-                    "--time 1 against the roll turned by hand")
-    assert_same_picture(snapshot(tmp_path, "e.png", "--size", SMALL, "--state", still, "--time", "5"),
-                    a, "a still state at t = 5")
+    assert_same_picture(
+        snapshot(tmp_path, "d.png", "--size", SMALL, "--euler", "ZYX", "30", "30", "90"),
+        b,
+        "--time 1 against the roll turned by hand",
+    )
+    assert_same_picture(
+        snapshot(tmp_path, "e.png", "--size", SMALL, "--state", still, "--time", "5"), a, "a still state at t = 5"
+    )
 
 
-@pytest.mark.parametrize("args, needle", [
-    pytest.param(("--mode", "gimbal-lock"), "--mode", id="unknown-mode"),
-    pytest.param(("--time", "-1"), "--time", id="negative-time"),
-    pytest.param(("--time", "nan"), "--time", id="nan-time"),
-    pytest.param(("--time", "soon"), "--time", id="word-time"),
-])
+@pytest.mark.parametrize(
+    "args, needle",
+    [
+        pytest.param(("--mode", "gimbal-lock"), "--mode", id="unknown-mode"),
+        pytest.param(("--time", "-1"), "--time", id="negative-time"),
+        pytest.param(("--time", "nan"), "--time", id="nan-time"),
+        pytest.param(("--time", "soon"), "--time", id="word-time"),
+    ],
+)
 def test_bad_mode_or_time(tmp_path, args, needle):
     out = tmp_path / "out.png"
     result = run_viewer("snapshot", "--out", out, *args, cwd=tmp_path)
@@ -407,8 +463,19 @@ def test_help_lists_the_modes(tmp_path):
 
 def test_the_gimbal_lock_picture_of_the_readme(tmp_path):
     """python -m viewer snapshot --mode gimbal --euler ZYX 0 90 0 --out lock.png: the locked rig."""
-    png = snapshot(tmp_path, "lock.png", "--mode", "gimbal", "--euler", "ZYX", "0", "90", "0",
-                   "--save-state", tmp_path / "lock.json")
+    png = snapshot(
+        tmp_path,
+        "lock.png",
+        "--mode",
+        "gimbal",
+        "--euler",
+        "ZYX",
+        "0",
+        "90",
+        "0",
+        "--save-state",
+        tmp_path / "lock.json",
+    )
     saved = json.loads((tmp_path / "lock.json").read_text())
     assert saved["mode"] == "gimbal" and saved["euler"]["angles_deg"] == [0.0, 90.0, 0.0]
     image = pixels(png)

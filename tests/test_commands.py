@@ -28,13 +28,31 @@ def test_the_window_and_snapshot_turn_the_same_options_into_the_same_state():
     assert state_to_dict(window) == state_to_dict(expected)
 
 
-@pytest.mark.parametrize("argv", [
-    ["window", *SHARED, "--antialiasing", "when still", "--hide-panels"],
-    ["snapshot", "--out", "x.png", *SHARED, "--euler", "ZXZ", "10", "20", "30", "--extrinsic", "--azimuth", "15",
-     "--no-grid", "--background", "dark"],
-    ["snapshot", "--out", "x.png", "--preset", "near-half-turn", "--t", "0.25"],
-    ["lesson", "lessons/02_euler_angles.py", "--ui-scale", "1.5", "--samples", "2"],
-])
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["window", *SHARED, "--antialiasing", "when still", "--hide-panels"],
+        [
+            "snapshot",
+            "--out",
+            "x.png",
+            *SHARED,
+            "--euler",
+            "ZXZ",
+            "10",
+            "20",
+            "30",
+            "--extrinsic",
+            "--azimuth",
+            "15",
+            "--no-grid",
+            "--background",
+            "dark",
+        ],
+        ["snapshot", "--out", "x.png", "--preset", "near-half-turn", "--t", "0.25"],
+        ["lesson", "lessons/02_euler_angles.py", "--ui-scale", "1.5", "--samples", "2"],
+    ],
+)
 def test_making_the_state_leaves_the_options_as_they_were(argv):
     args = parsed(*argv)
     before = copy.deepcopy(vars(args))
@@ -55,8 +73,9 @@ def test_a_bad_value_names_the_option_and_a_missing_state_file_is_new_only_for_t
     with pytest.raises(CommandError, match=r"^--fov must be"):
         state_from_args(parsed("snapshot", "--out", "x.png", "--fov", "500"))
     new = tmp_path / "new.json"
-    assert state_to_dict(state_from_args(parsed("window", "--state", new), new_file_ok=True)) == \
-        state_to_dict(state_from_args(parsed("window")))
+    assert state_to_dict(state_from_args(parsed("window", "--state", new), new_file_ok=True)) == state_to_dict(
+        state_from_args(parsed("window"))
+    )
     with pytest.raises(CommandError, match="cannot read state file"):
         state_from_args(parsed("snapshot", "--out", "x.png", "--state", new))
 

@@ -31,8 +31,11 @@ def orientations():
     rng = np.random.default_rng(20261216)
     q = rng.normal(size=(3, 4))
     cases = [rot.quat_to_matrix(v) for v in q]
-    cases += [np.eye(3), rot.euler_to_matrix(np.radians([40.0, 90.0, 25.0]), "ZYX"),
-              rot.axis_angle_to_matrix([0.0, 0.6, 0.8], np.pi)]
+    cases += [
+        np.eye(3),
+        rot.euler_to_matrix(np.radians([40.0, 90.0, 25.0]), "ZYX"),
+        rot.axis_angle_to_matrix([0.0, 0.6, 0.8], np.pi),
+    ]
     return cases
 
 
@@ -101,12 +104,15 @@ def test_every_threejs_snippet_rebuilds_the_rotation_under_node(tmp_path):
         for order, intrinsic in CONVENTIONS:
             code = conventions.snippets(R, order, intrinsic)["threejs"]
             body = code.split("import * as THREE from 'three';\n", 1)[1].replace(
-                "console.log(m.elements);", "out.push(m.elements);")
+                "console.log(m.elements);", "out.push(m.elements);"
+            )
             blocks.append("{\n" + body + "}\n")
             expected.append((order, intrinsic, R))
     script = tmp_path / "snippets.mjs"
-    script.write_text("import * as THREE from 'three';\nconst out = [];\n" + "".join(blocks)
-                      + "console.log(JSON.stringify(out));\n", encoding="utf-8")
+    script.write_text(
+        "import * as THREE from 'three';\nconst out = [];\n" + "".join(blocks) + "console.log(JSON.stringify(out));\n",
+        encoding="utf-8",
+    )
     result = subprocess.run([node, str(script)], capture_output=True, text=True, timeout=120, cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     for elements, (order, intrinsic, R) in zip(json.loads(result.stdout), expected):
@@ -130,15 +136,20 @@ def test_the_conventions_say_the_composition_and_each_librarys_reading():
 
 
 def run_viewer(*args):
-    return subprocess.run([sys.executable, "-m", "viewer", *map(str, args)], env=viewer_env(),
-                          capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "viewer", *map(str, args)], env=viewer_env(), capture_output=True, text=True, timeout=120
+    )
 
 
 def test_convert_prints_everything_and_one_target_ready_to_run(tmp_path):
     result = run_viewer("convert", "--euler", "ZXZ", "10", "20", "30")
     assert result.returncode == 0, result.stderr
-    for word in ("matrix:", "Euler ZXZ intrinsic (deg): (10.000000, 20.000000, 30.000000)", "quaternion (w, x, y, z)",
-                 *(f"--- {t} ---" for t in conventions.TARGETS)):
+    for word in (
+        "matrix:",
+        "Euler ZXZ intrinsic (deg): (10.000000, 20.000000, 30.000000)",
+        "quaternion (w, x, y, z)",
+        *(f"--- {t} ---" for t in conventions.TARGETS),
+    ):
         assert word in result.stdout, word
     result = run_viewer("convert", "--quat", "0.9", "0.1", "0.3", "-0.2", "--to", "scipy")
     assert result.returncode == 0 and result.stdout.startswith("from scipy.spatial.transform import Rotation")
@@ -149,17 +160,21 @@ def test_convert_prints_everything_and_one_target_ready_to_run(tmp_path):
     result = run_viewer("convert", "--axis-angle", "1", "1", "0", "180", "--json")
     data = json.loads(result.stdout)
     assert set(data["snippets"]) == set(conventions.TARGETS)
-    np.testing.assert_allclose(data["representations"]["matrix"],
-                               rot.axis_angle_to_matrix([1, 1, 0], np.pi), atol=1e-12)
+    np.testing.assert_allclose(
+        data["representations"]["matrix"], rot.axis_angle_to_matrix([1, 1, 0], np.pi), atol=1e-12
+    )
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--to", "blender3d"], "--to must be one of numpy, scipy"),
-    (["--quat", "0", "0", "0", "0"], "quaternion"),
-    (["--euler", "ZYQ", "1", "2", "3"], "order"),
-    (["--order", "ABC"], "--order must be one of"),
-    (["--euler", "ZYX", "1", "2", "3", "--order", "XYZ"], "--euler has its own"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--to", "blender3d"], "--to must be one of numpy, scipy"),
+        (["--quat", "0", "0", "0", "0"], "quaternion"),
+        (["--euler", "ZYQ", "1", "2", "3"], "order"),
+        (["--order", "ABC"], "--order must be one of"),
+        (["--euler", "ZYX", "1", "2", "3", "--order", "XYZ"], "--euler has its own"),
+    ],
+)
 def test_convert_refuses_bad_input_with_one_line(args, message):
     result = run_viewer("convert", *args)
     assert result.returncode == 2 and message in result.stderr and result.stderr.count("\n") == 1, result.stderr
@@ -194,7 +209,6 @@ def test_the_commented_quaternion_alternative_runs_too(target):
         code = conventions.snippets(R, "ZYX", True)[target]
         lines = code.splitlines()
         at = next(i for i, line in enumerate(lines) if "the same from the quaternion" in line)
-        alternative = [line[2:] for line in lines[at + 1:] if line.startswith("# ")]
-        rebuilt = "\n".join([line for line in lines if not line.startswith("#") and "print" not in line]
-                            + alternative)
+        alternative = [line[2:] for line in lines[at + 1 :] if line.startswith("# ")]
+        rebuilt = "\n".join([line for line in lines if not line.startswith("#") and "print" not in line] + alternative)
         assert np.abs(read_back(target, run_python(rebuilt)) - R).max() < 1e-9, rebuilt

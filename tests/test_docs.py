@@ -65,10 +65,10 @@ FENCE = re.compile(r"^(?P<indent>\s*)```(?P<lang>[^\s`]*)(?P<info>[^`]*)$")
 @dataclass
 class Block:
     page: Path
-    line: int                       # 1-based line of the opening fence
+    line: int  # 1-based line of the opening fence
     lang: str
     text: str
-    title: str = ""                 # title="NAME": a file for the page's later blocks
+    title: str = ""  # title="NAME": a file for the page's later blocks
 
     @property
     def id(self):
@@ -88,11 +88,12 @@ def blocks(page):
         n += 1
         body = []
         while n < len(lines) and lines[n].strip() != "```":
-            body.append(lines[n][len(indent):] if lines[n].startswith(indent) else lines[n].lstrip())
+            body.append(lines[n][len(indent) :] if lines[n].startswith(indent) else lines[n].lstrip())
             n += 1
         assert n < len(lines), f"{page.name}:{start + 1}: a fence that is never closed"
-        found.append(Block(page, start + 1, match.group("lang"), "\n".join(body) + "\n",
-                           title.group(1) if title else ""))
+        found.append(
+            Block(page, start + 1, match.group("lang"), "\n".join(body) + "\n", title.group(1) if title else "")
+        )
         n += 1
     return found
 
@@ -109,9 +110,9 @@ def prose(page):
 
 @dataclass
 class Command:
-    line: str                       # as written, comment included
+    line: str  # as written, comment included
     expect_code: int = 0
-    output: list = field(default_factory=list)   # console: lines the output must contain, in order
+    output: list = field(default_factory=list)  # console: lines the output must contain, in order
 
     @property
     def argv(self):
@@ -149,8 +150,11 @@ VENV_BIN = Path(sys.executable).parent  # the environment the suite runs in: dev
 
 
 def environment(x):
-    env = viewer_env(PATH=os.pathsep.join([str(VENV_BIN), os.environ.get("PATH", "")]),
-                     VIRTUAL_ENV=sys.prefix, **(x.env if not x.reason else {}))
+    env = viewer_env(
+        PATH=os.pathsep.join([str(VENV_BIN), os.environ.get("PATH", "")]),
+        VIRTUAL_ENV=sys.prefix,
+        **(x.env if not x.reason else {}),
+    )
     env.pop("WAYLAND_DISPLAY", None)
     env.pop("PYTHONHOME", None)
     return env
@@ -194,6 +198,7 @@ def dev_py(argv, monkeypatch):
     def run(command, **kwargs):
         handed.append(([str(c) for c in command], kwargs.get("cwd")))
         return subprocess.CompletedProcess(command, 0)
+
     monkeypatch.setattr(dev, "run", run)
     code = dev.main(argv)
     assert handed, f"dev.py {' '.join(argv)} ran nothing"
@@ -216,8 +221,9 @@ def check_dev_test(args, monkeypatch):
 
 def grab(x, window):
     """The window's picture, (H, W, 3) uint8, or None."""
-    shot = subprocess.run(["import", "-window", window, "png:-"], env={**os.environ, **x.env},
-                          capture_output=True, timeout=30)
+    shot = subprocess.run(
+        ["import", "-window", window, "png:-"], env={**os.environ, **x.env}, capture_output=True, timeout=30
+    )
     if shot.returncode != 0 or not shot.stdout:
         return None
     return np.asarray(Image.open(io.BytesIO(shot.stdout)).convert("RGB"))
@@ -239,13 +245,22 @@ def run_window(command, folder, env, x):
         pytest.fail(x.reason, pytrace=False)
     log = folder / ".window-output.txt"
     with open(log, "wb") as out:
-        proc = subprocess.Popen(["bash", "-c", command.line], cwd=folder, env=env, stdin=subprocess.DEVNULL,
-                                stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+        proc = subprocess.Popen(
+            ["bash", "-c", command.line],
+            cwd=folder,
+            env=env,
+            stdin=subprocess.DEVNULL,
+            stdout=out,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+        )
     try:
         deadline, picture = time.monotonic() + WINDOW_TIMEOUT, None
         while time.monotonic() < deadline:
-            assert proc.poll() is None, (f"{command.line!r} ended (code {proc.returncode}) instead of showing "
-                                         f"its window:\n{log.read_text(errors='replace')}")
+            assert proc.poll() is None, (
+                f"{command.line!r} ended (code {proc.returncode}) instead of showing "
+                f"its window:\n{log.read_text(errors='replace')}"
+            )
             found = x.xdotool("search", "--onlyvisible", "--name", f"{WINDOW_TITLE}$", check=False).split()
             if found:
                 picture = grab(x, found[-1])
@@ -253,8 +268,10 @@ def run_window(command, folder, env, x):
                     break
             time.sleep(0.1)
         else:
-            pytest.fail(f"{command.line!r}: no drawn window within {WINDOW_TIMEOUT:.0f} s:\n"
-                        f"{log.read_text(errors='replace')}", pytrace=False)
+            pytest.fail(
+                f"{command.line!r}: no drawn window within {WINDOW_TIMEOUT:.0f} s:\n{log.read_text(errors='replace')}",
+                pytrace=False,
+            )
     finally:
         end(proc)
     output = log.read_text(errors="replace")
@@ -273,22 +290,32 @@ def run_command(command, folder, env, x, monkeypatch):
         argv = command.argv
     kind = window_kind(viewer_args(argv, folder))
     if kind == "stays":  # the same command on the same files opens the same window: once is enough
-        key = (command.text, tuple(sorted((p.name, p.read_bytes()) for p in folder.iterdir()
-                                          if p.is_file() and not p.is_symlink())))
+        key = (
+            command.text,
+            tuple(sorted((p.name, p.read_bytes()) for p in folder.iterdir() if p.is_file() and not p.is_symlink())),
+        )
         if key not in _WINDOWS:
             _WINDOWS[key] = run_window(command, folder, env, x)
         output, code = _WINDOWS[key], 0
     else:
         if kind == "closes" and x.reason:
             pytest.fail(x.reason, pytrace=False)
-        done = subprocess.run(["bash", "-c", command.line], cwd=folder, env=env, stdin=subprocess.DEVNULL,
-                              stdout=subprocess.PIPE, stderr=subprocess.STDOUT, timeout=TIMEOUT)
+        done = subprocess.run(
+            ["bash", "-c", command.line],
+            cwd=folder,
+            env=env,
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+            timeout=TIMEOUT,
+        )
         output, code = done.stdout.decode(errors="replace"), done.returncode
     assert code == command.expect_code, f"{command.line!r} exited with {code}, not {command.expect_code}:\n{output}"
     assert "Traceback" not in output, output
     if command.output:
-        assert prints(output, command.output), (f"{command.line!r} printed:\n{output}\n"
-                                                f"not the lines the page shows:\n" + "\n".join(command.output))
+        assert prints(output, command.output), (
+            f"{command.line!r} printed:\n{output}\nnot the lines the page shows:\n" + "\n".join(command.output)
+        )
 
 
 def prints(output, shown):
@@ -323,8 +350,9 @@ def run_block(block, tmp_path_factory, xserver, monkeypatch):
     env = environment(xserver)
     if block.lang == "python":
         (folder / "block.py").write_text(block.text, encoding="utf-8")
-        done = subprocess.run([sys.executable, "block.py"], cwd=folder, env=env, capture_output=True,
-                              text=True, timeout=TIMEOUT)
+        done = subprocess.run(
+            [sys.executable, "block.py"], cwd=folder, env=env, capture_output=True, text=True, timeout=TIMEOUT
+        )
         assert done.returncode == 0, f"{block.id}: the script failed:\n{done.stdout}{done.stderr}"
     else:
         for command in commands(block):
@@ -355,15 +383,21 @@ def test_every_fence_says_its_language_and_the_language_is_one_the_tests_know():
 def test_every_file_a_page_writes_out_is_used_by_a_later_command_of_the_page(block):
     if block.lang == "json":
         json.loads(block.text)
-    later = [c.line for b in BLOCKS if b.page == block.page and b.line > block.line and b.lang != "text"
-             for c in (commands(b) if b.lang != "python" else [])]
-    assert any(block.title in shlex.split(line, comments=True) for line in later), \
+    later = [
+        c.line
+        for b in BLOCKS
+        if b.page == block.page and b.line > block.line and b.lang != "text"
+        for c in (commands(b) if b.lang != "python" else [])
+    ]
+    assert any(block.title in shlex.split(line, comments=True) for line in later), (
         f"{block.id}: no later command of the page uses {block.title}"
+    )
 
 
 # --------------------------------------------------------------------------
 # Links, inline commands, names
 # --------------------------------------------------------------------------
+
 
 def slug(heading):
     """GitHub's anchor of a heading: lower case, punctuation dropped, spaces to hyphens."""
@@ -397,8 +431,9 @@ def test_every_link_between_the_pages_resolves_to_a_file_and_an_anchor(page):
         assert linked.exists(), f"{page.name}: the link {target!r} names no file"
         assert REPO_ROOT in linked.parents or linked == REPO_ROOT, f"{page.name}: {target!r} leaves the checkout"
         if anchor:
-            assert linked.suffix == ".md" and anchor in anchors(linked), \
+            assert linked.suffix == ".md" and anchor in anchors(linked), (
                 f"{page.name}: no heading {anchor!r} in {linked.name} (it has {sorted(anchors(linked))})"
+            )
 
 
 def test_every_page_in_docs_is_linked_from_the_readme():
@@ -425,8 +460,9 @@ def test_every_command_written_inline_is_one_a_block_runs(page):
     for span in re.findall(r"`([^`\n]+)`", prose(page)):
         if INLINE_COMMAND.match(span):
             prefix = runnable_prefix(span)
-            assert any(c == prefix or c.startswith(prefix + " ") for c in ALL_COMMANDS), \
+            assert any(c == prefix or c.startswith(prefix + " ") for c in ALL_COMMANDS), (
                 f"{page.name}: the inline command {span!r} is not run by any block of the pages"
+            )
 
 
 @pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
@@ -451,8 +487,11 @@ PATH_SPAN = re.compile(r"(?:viewer|tests|lessons|benchmarks|docs|shaders)/[\w./-
 def test_every_file_and_folder_the_text_names_exists(page):
     """`viewer/modes/NAME.py` is a pattern (a capital word), not a name; the rest must be there."""
     spans = re.findall(r"`([^`\n]+)`", prose(page))
-    missing = [span for span in spans if PATH_SPAN.fullmatch(span) and not re.search(r"[A-Z]{2,}", span)
-               and not (REPO_ROOT / span).exists()]
+    missing = [
+        span
+        for span in spans
+        if PATH_SPAN.fullmatch(span) and not re.search(r"[A-Z]{2,}", span) and not (REPO_ROOT / span).exists()
+    ]
     assert not missing, f"{page.name} names what is not in the checkout: {missing}"
 
 
@@ -469,7 +508,7 @@ def key_cells(page, heading):
     lines = prose(page).splitlines()
     start = next(n for n, line in enumerate(lines) if line.strip().lstrip("#* ").rstrip("* ") == heading)
     rows = []
-    for line in lines[start + 1:]:
+    for line in lines[start + 1 :]:
         if line.startswith("|"):
             rows.append([c.strip() for c in line.strip().strip("|").split("|")])
         elif rows:
@@ -490,8 +529,9 @@ def key_labels():
 def test_the_teaching_pages_key_table_lists_exactly_the_key_bindings():
     labels, mouse = key_labels()
     cells = key_cells(REPO_ROOT / "docs" / "teaching.md", "The keys")
-    assert set(cells) - mouse == labels, (f"listed but not bound: {set(cells) - mouse - labels}; "
-                                          f"bound but not listed: {labels - set(cells)}")
+    assert set(cells) - mouse == labels, (
+        f"listed but not bound: {set(cells) - mouse - labels}; bound but not listed: {labels - set(cells)}"
+    )
     assert set(cells) >= mouse
 
 
@@ -510,6 +550,7 @@ def test_the_readme_stays_short():
 # --------------------------------------------------------------------------
 # Claims the pages make about the program
 # --------------------------------------------------------------------------
+
 
 def test_the_readmes_picture_is_what_its_command_draws(tmp_path_factory, xserver, monkeypatch):
     readme = REPO_ROOT / "README.md"

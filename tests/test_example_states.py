@@ -40,7 +40,9 @@ def test_an_explore_example_shows_v_u_and_the_angle_inside_the_frame(name, headl
     degrees = f"{np.degrees(theta):.1f} deg"
     for text in ("u", "v", degrees):
         x, y = pixels([shown[text].position], camera, HALL)[0]
-        assert MARGIN <= x <= HALL[0] - MARGIN and MARGIN <= y <= HALL[1] - MARGIN, f"{name}: '{text}' at {x:.0f}, {y:.0f}"
+        assert MARGIN <= x <= HALL[0] - MARGIN and MARGIN <= y <= HALL[1] - MARGIN, (
+            f"{name}: '{text}' at {x:.0f}, {y:.0f}"
+        )
     mask = visible_mask(headless, scene, coloured(parts.ROTATION_VECTOR_COLOR), HALL)
     tail, tip = pixels([np.zeros(3), theta * u], camera, HALL)
     assert shown_along(mask, tail, tip) >= 0.95, f"{name}: v shows along {shown_along(mask, tail, tip):.0%}"

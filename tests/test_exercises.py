@@ -18,8 +18,12 @@ from viewer.exercises import EXERCISES, Case, judge
 from viewer.lesson_player import LessonPlayer
 from viewer.session import Session
 
-FILES = {"rodrigues": "lessons/11_exercise_rodrigues.py", "matrix_log": "lessons/12_exercise_matrix_log.py",
-         "slerp": "lessons/13_exercise_slerp.py", "euler_zyx": "lessons/14_exercise_euler_angles.py"}
+FILES = {
+    "rodrigues": "lessons/11_exercise_rodrigues.py",
+    "matrix_log": "lessons/12_exercise_matrix_log.py",
+    "slerp": "lessons/13_exercise_slerp.py",
+    "euler_zyx": "lessons/14_exercise_euler_angles.py",
+}
 
 SOLUTIONS = {
     "rodrigues": """
@@ -57,61 +61,142 @@ SOLUTIONS = {
 
 #: (exercise, the student's body, a case name that fails, words the hint must contain)
 WRONG = [
-    ("rodrigues", SOLUTIONS["rodrigues"].replace("[[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]]",
-                                                 "[[0, u[2], -u[1]], [-u[2], 0, u[0]], [u[1], -u[0], 0]]"),
-     "a quarter turn about z", "transpose of the expected one"),
-    ("rodrigues", "angle = np.radians(angle)\n" + textwrap.dedent(SOLUTIONS["rodrigues"]).strip(),
-     "a quarter turn about z", "treated as degrees"),
-    ("rodrigues", SOLUTIONS["rodrigues"].replace("(1 - np.cos(angle)) * np.outer(u, u)", "np.outer(u, u)"),
-     "30 deg about (1, 2, 2)/3", "needs its factor (1 - cos theta)"),  # at 90 deg 1 - cos = 1 hides it
+    (
+        "rodrigues",
+        SOLUTIONS["rodrigues"].replace(
+            "[[0, -u[2], u[1]], [u[2], 0, -u[0]], [-u[1], u[0], 0]]",
+            "[[0, u[2], -u[1]], [-u[2], 0, u[0]], [u[1], -u[0], 0]]",
+        ),
+        "a quarter turn about z",
+        "transpose of the expected one",
+    ),
+    (
+        "rodrigues",
+        "angle = np.radians(angle)\n" + textwrap.dedent(SOLUTIONS["rodrigues"]).strip(),
+        "a quarter turn about z",
+        "treated as degrees",
+    ),
+    (
+        "rodrigues",
+        SOLUTIONS["rodrigues"].replace("(1 - np.cos(angle)) * np.outer(u, u)", "np.outer(u, u)"),
+        "30 deg about (1, 2, 2)/3",
+        "needs its factor (1 - cos theta)",
+    ),  # at 90 deg 1 - cos = 1 hides it
     ("rodrigues", "return np.eye(4)", "a quarter turn about z", "expected a 3x3 matrix"),
     ("rodrigues", "return 2 * np.eye(3)", "a quarter turn about z", "not a rotation"),
-    ("matrix_log", """
+    (
+        "matrix_log",
+        """
         theta = np.arccos((np.trace(R) - 1) / 2)
         return theta * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2 * np.sin(theta))
-     """, "the identity (case i: theta = 0)", "the lecture's case i"),
-    ("matrix_log", """
+     """,
+        "the identity (case i: theta = 0)",
+        "the lecture's case i",
+    ),
+    (
+        "matrix_log",
+        """
         theta = np.arccos((np.trace(R) - 1) / 2)
         if theta == 0:
             return np.zeros(3)
         return theta * np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]]) / (2 * np.sin(theta))
-     """, "a half-turn about x (case ii)", "case ii"),
-    ("matrix_log", SOLUTIONS["matrix_log"].replace("theta = np.arccos(cos_theta)", "theta = np.degrees(np.arccos(cos_theta))")
-                                          .replace("/ (2 * np.sin(theta))", "/ (2 * np.sin(np.radians(theta)))"),
-     "a quarter turn about z", "in degrees"),
-    ("matrix_log", SOLUTIONS["matrix_log"].replace("R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]",
-                                                   "R[1, 2] - R[2, 1], R[2, 0] - R[0, 2], R[0, 1] - R[1, 0]"),
-     "a quarter turn about z", "points the wrong way"),
-    ("matrix_log", SOLUTIONS["matrix_log"].replace("return theta * np.array", "return np.array")
-                                          .replace("/ (2 * np.sin(theta))", "/ (2 * np.sin(theta)) * 1.0 / 1.0"),
-     "a quarter turn about z", "unit axis"),
-    ("matrix_log", "return np.array([0.0, 0.0, 1.0]), np.pi / 2", "a quarter turn about z", "expected a rotation vector"),
-    ("slerp", """
+     """,
+        "a half-turn about x (case ii)",
+        "case ii",
+    ),
+    (
+        "matrix_log",
+        SOLUTIONS["matrix_log"]
+        .replace("theta = np.arccos(cos_theta)", "theta = np.degrees(np.arccos(cos_theta))")
+        .replace("/ (2 * np.sin(theta))", "/ (2 * np.sin(np.radians(theta)))"),
+        "a quarter turn about z",
+        "in degrees",
+    ),
+    (
+        "matrix_log",
+        SOLUTIONS["matrix_log"].replace(
+            "R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]",
+            "R[1, 2] - R[2, 1], R[2, 0] - R[0, 2], R[0, 1] - R[1, 0]",
+        ),
+        "a quarter turn about z",
+        "points the wrong way",
+    ),
+    (
+        "matrix_log",
+        SOLUTIONS["matrix_log"]
+        .replace("return theta * np.array", "return np.array")
+        .replace("/ (2 * np.sin(theta))", "/ (2 * np.sin(theta)) * 1.0 / 1.0"),
+        "a quarter turn about z",
+        "unit axis",
+    ),
+    (
+        "matrix_log",
+        "return np.array([0.0, 0.0, 1.0]), np.pi / 2",
+        "a quarter turn about z",
+        "expected a rotation vector",
+    ),
+    (
+        "slerp",
+        """
         q0, q1 = q0 / np.linalg.norm(q0), q1 / np.linalg.norm(q1)
         if q0 @ q1 < 0:
             q1 = -q1
         q = (1 - t) * q0 + t * q1
         return q / np.linalg.norm(q)
-     """, "a big turn, 160 deg about z, t = 0.3", "that is nlerp"),
-    ("slerp", SOLUTIONS["slerp"].replace("if q0 @ q1 < 0:\n            q1 = -q1", "pass"),
-     "q0 . q1 < 0: the short way, t = 0.3", "long way round"),
-    ("slerp", """
+     """,
+        "a big turn, 160 deg about z, t = 0.3",
+        "that is nlerp",
+    ),
+    (
+        "slerp",
+        SOLUTIONS["slerp"].replace("if q0 @ q1 < 0:\n            q1 = -q1", "pass"),
+        "q0 . q1 < 0: the short way, t = 0.3",
+        "long way round",
+    ),
+    (
+        "slerp",
+        """
         W = np.arccos(q0 @ q1)
         return (np.sin((1 - t) * W) * q0 + np.sin(t * W) * q1) / np.sin(W)
-     """, "almost equal ends (1e-9 rad apart), t = 0.5", "fall back to (normalised) lerp"),
+     """,
+        "almost equal ends (1e-9 rad apart), t = 0.5",
+        "fall back to (normalised) lerp",
+    ),
     ("slerp", "return (1 - t) * q0 + t * q1", "a big turn, 160 deg about z, t = 0.3", "plain lerp"),
-    ("euler_zyx", """
+    (
+        "euler_zyx",
+        """
         return np.array([np.arctan2(R[1, 0], R[0, 0]), -np.arcsin(R[2, 0]), np.arctan2(R[2, 1], R[2, 2])])
-     """, "gimbal lock: pitch 90 (any yaw and roll with the same yaw - roll)", "choose roll = 0"),
-    ("euler_zyx", SOLUTIONS["euler_zyx"].replace("return np.array([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])",
-                                                 "return np.degrees([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])"),
-     "(40, -20, 75) deg", "in degrees"),
-    ("euler_zyx", SOLUTIONS["euler_zyx"].replace("return np.array([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])",
-                                                 "return np.array([np.arctan2(R[2, 1], R[2, 2]), pitch, np.arctan2(R[1, 0], R[0, 0])])"),
-     "(40, -20, 75) deg", "order (roll, pitch, yaw)"),
-    ("slerp", SOLUTIONS["slerp"].replace("np.sin((1 - t) * W) * q0 + np.sin(t * W) * q1",
-                                         "np.sin(t * W) * q0 + np.sin((1 - t) * W) * q1"),
-     "t = 0 gives q0", "t runs backwards"),
+     """,
+        "gimbal lock: pitch 90 (any yaw and roll with the same yaw - roll)",
+        "choose roll = 0",
+    ),
+    (
+        "euler_zyx",
+        SOLUTIONS["euler_zyx"].replace(
+            "return np.array([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])",
+            "return np.degrees([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])",
+        ),
+        "(40, -20, 75) deg",
+        "in degrees",
+    ),
+    (
+        "euler_zyx",
+        SOLUTIONS["euler_zyx"].replace(
+            "return np.array([np.arctan2(R[1, 0], R[0, 0]), pitch, np.arctan2(R[2, 1], R[2, 2])])",
+            "return np.array([np.arctan2(R[2, 1], R[2, 2]), pitch, np.arctan2(R[1, 0], R[0, 0])])",
+        ),
+        "(40, -20, 75) deg",
+        "order (roll, pitch, yaw)",
+    ),
+    (
+        "slerp",
+        SOLUTIONS["slerp"].replace(
+            "np.sin((1 - t) * W) * q0 + np.sin(t * W) * q1", "np.sin(t * W) * q0 + np.sin((1 - t) * W) * q1"
+        ),
+        "t = 0 gives q0",
+        "t runs backwards",
+    ),
 ]
 
 
@@ -163,8 +248,13 @@ def test_an_answer_that_changes_its_input_in_place_is_judged_on_its_own(tmp_path
 
 def test_check_is_a_command_that_exits_1_on_a_failure_and_0_when_solved(tmp_path):
     def run(path):
-        return subprocess.run([sys.executable, "-m", "viewer", "check", str(path)], env=viewer_env(),
-                              capture_output=True, text=True, timeout=120)
+        return subprocess.run(
+            [sys.executable, "-m", "viewer", "check", str(path)],
+            env=viewer_env(),
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
 
     result = run(student_copy(tmp_path, "slerp", SOLUTIONS["slerp"]))
     assert result.returncode == 0 and "6 of 6 cases pass" in result.stdout, result.stdout + result.stderr
@@ -175,16 +265,24 @@ def test_check_is_a_command_that_exits_1_on_a_failure_and_0_when_solved(tmp_path
     broken = tmp_path / "broken.py"
     broken.write_text("from viewer.lesson import Lesson\nlesson = Lesson('x'\n")
     result = run(broken)
-    assert result.returncode == 2 and result.stderr.startswith(f"error: {broken}, line ") and "Traceback" not in result.stderr
-    assert subprocess.run([sys.executable, "-m", "viewer", "check"], env=viewer_env(), capture_output=True,
-                          text=True, timeout=120).returncode == 0  # without PATH: the self-check, as before
+    assert (
+        result.returncode == 2
+        and result.stderr.startswith(f"error: {broken}, line ")
+        and "Traceback" not in result.stderr
+    )
+    assert (
+        subprocess.run(
+            [sys.executable, "-m", "viewer", "check"], env=viewer_env(), capture_output=True, text=True, timeout=120
+        ).returncode
+        == 0
+    )  # without PATH: the self-check, as before
 
 
 def test_answers_are_compared_as_rotations():
     rodrigues = EXERCISES["rodrigues"]
     case = Case("a half-turn", ((0.0, 0.6, 0.8), np.pi))
     R = rot.axis_angle_to_matrix((0.0, 0.6, 0.8), np.pi)
-    assert judge(rodrigues, case, R + 3e-8).passed            # the geodesic angle is within tolerance
+    assert judge(rodrigues, case, R + 3e-8).passed  # the geodesic angle is within tolerance
     assert not judge(rodrigues, case, rot.orthonormalize(R @ rot.rot_x(1e-5))).passed
     log = EXERCISES["matrix_log"]
     half = Case("half-turn", (rot.rot_x(np.pi),))
@@ -195,7 +293,7 @@ def test_answers_are_compared_as_rotations():
     slerp = EXERCISES["slerp"]
     q = rot.axis_angle_to_quat((0, 0, 1), 0.3)
     ends = Case("ends", ((1.0, 0.0, 0.0, 0.0), q, 1.0))
-    assert judge(slerp, ends, -q).passed                       # q and -q: one orientation
+    assert judge(slerp, ends, -q).passed  # q and -q: one orientation
     assert "not unit" in judge(slerp, ends, 2 * q).message
     assert "(x, y, z, w) order" in judge(slerp, ends, np.roll(q, -1)).message
     euler = EXERCISES["euler_zyx"]

@@ -44,7 +44,7 @@ class HalfWrite:
         self.f.flush()
 
     def write(self, data):
-        self.f.write(data[:len(data) // 2])
+        self.f.write(data[: len(data) // 2])
         self.f.flush()
         raise OSError(28, "No space left on device")
 
@@ -52,6 +52,7 @@ class HalfWrite:
 # --------------------------------------------------------------------------
 # Reading
 # --------------------------------------------------------------------------
+
 
 def test_read_bounded_reads_a_regular_file_and_through_a_symlink(tmp_path):
     target = tmp_path / "state.json"
@@ -93,6 +94,7 @@ def test_read_bounded_refuses_devices_and_folders(tmp_path):
 # Checking the outputs before anything is written
 # --------------------------------------------------------------------------
 
+
 def test_check_outputs_refuses_the_same_file_twice_also_through_a_symlink(tmp_path):
     with pytest.raises(OSError, match="named twice"):
         check_outputs([tmp_path / "a.png", tmp_path / "a.png"])
@@ -107,12 +109,17 @@ def test_check_outputs_refuses_the_same_file_twice_also_through_a_symlink(tmp_pa
 @pytest.mark.skipif(not POSIX, reason="FIFOs and device nodes are POSIX")
 @pytest.mark.parametrize("kind", ["folder", "fifo", "device", "missing folder"])
 def test_check_outputs_refuses_what_is_not_a_regular_file(tmp_path, kind):
-    path = {"folder": tmp_path, "fifo": tmp_path / "pipe.png", "device": "/dev/null",
-            "missing folder": tmp_path / "nowhere" / "a.png"}[kind]
+    path = {
+        "folder": tmp_path,
+        "fifo": tmp_path / "pipe.png",
+        "device": "/dev/null",
+        "missing folder": tmp_path / "nowhere" / "a.png",
+    }[kind]
     if kind == "fifo":
         os.mkfifo(path)
-    needle = {"folder": "is a folder", "fifo": "FIFO", "device": "is a device",
-              "missing folder": "does not exist"}[kind]
+    needle = {"folder": "is a folder", "fifo": "FIFO", "device": "is a device", "missing folder": "does not exist"}[
+        kind
+    ]
     with pytest.raises(OSError, match=needle) as caught:
         write_atomically(path, b"data")
     assert caught.value.filename == os.fspath(path)
@@ -124,6 +131,7 @@ def test_check_outputs_refuses_what_is_not_a_regular_file(tmp_path, kind):
 # --------------------------------------------------------------------------
 # Symlinks, modes, owners
 # --------------------------------------------------------------------------
+
 
 @pytest.mark.skipif(not POSIX, reason="symlinks need privileges on Windows")
 def test_a_symlink_is_written_through_to_its_target(tmp_path):
@@ -166,6 +174,7 @@ def test_root_replacing_another_users_file_keeps_its_owner(tmp_path):
 # --------------------------------------------------------------------------
 # Failures half-way: nothing lost, nothing half-written, no temporary files
 # --------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("failure", ["write", "fsync", "replace", "interrupt"])
 def test_write_atomically_failing_midway_keeps_the_old_file(tmp_path, monkeypatch, failure):
@@ -223,8 +232,11 @@ def test_several_outputs_are_all_new_or_all_as_they_were(tmp_path, monkeypatch, 
     assert caught.value.filename == os.fspath(outputs[failing_rename - 1][0])
     assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == old
     write_files(outputs)
-    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == {"a.png": b"new a", "b.json": b"new b",
-                                                                     "c.md": b"new c"}
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == {
+        "a.png": b"new a",
+        "b.json": b"new b",
+        "c.md": b"new c",
+    }
 
 
 def test_a_bad_output_among_several_stops_all_before_any_is_written(tmp_path):
@@ -238,13 +250,15 @@ def test_a_bad_output_among_several_stops_all_before_any_is_written(tmp_path):
 # Stale temporary files of a killed writer
 # --------------------------------------------------------------------------
 
+
 def test_stale_temporaries_of_dead_processes_are_removed_by_the_next_write(tmp_path):
-    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True,
-                          text=True, check=True)
+    dead = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"], capture_output=True, text=True, check=True
+    )
     dead_pid = int(dead.stdout)
     stale = tmp_path / f"{TEMP_PREFIX}{dead_pid}-abcd.png"
-    ours = tmp_path / f"{TEMP_PREFIX}{os.getpid()}-efgh.png"   # a writer still running: left alone
-    foreign = tmp_path / ".tmp-something-else.png"             # not ours: left alone
+    ours = tmp_path / f"{TEMP_PREFIX}{os.getpid()}-efgh.png"  # a writer still running: left alone
+    foreign = tmp_path / ".tmp-something-else.png"  # not ours: left alone
     for path in (stale, ours, foreign):
         path.write_bytes(b"half")
     if sys.platform == "win32":
@@ -271,8 +285,9 @@ def test_a_writer_killed_at_any_moment_never_leaves_half_a_file(tmp_path):
     whole (one of the versions), and the next write cleans up the killed writer's temporary file."""
     target = tmp_path / "state.json"
     for delay in (0.05, 0.13, 0.21, 0.34):
-        writer = subprocess.Popen([sys.executable, "-c", KILLED_WRITER, str(tmp_path)], env=viewer_env(),
-                                  stdout=subprocess.PIPE, text=True)
+        writer = subprocess.Popen(
+            [sys.executable, "-c", KILLED_WRITER, str(tmp_path)], env=viewer_env(), stdout=subprocess.PIPE, text=True
+        )
         assert writer.stdout.readline().strip() == "ready"
         time.sleep(delay)
         writer.send_signal(signal.SIGKILL)
@@ -291,9 +306,9 @@ def test_a_rollback_that_cannot_put_a_file_back_keeps_the_old_copy_and_says_wher
 
     def replace(src, dst):
         calls.append(os.path.basename(dst))
-        if len(calls) == 2:                 # the second output fails ...
+        if len(calls) == 2:  # the second output fails ...
             raise OSError(28, "No space left on device")
-        if len(calls) == 3:                 # ... and putting a.json back fails too
+        if len(calls) == 3:  # ... and putting a.json back fails too
             raise PermissionError(13, "Permission denied")
         return real_replace(src, dst)
 

@@ -46,12 +46,15 @@ def scipy_matrix(angles, order, intrinsic):
 # euler_rate_matrix
 # --------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
 @given(angles=angles_strategy, rates=st.tuples(*[st.floats(-2.0, 2.0)] * 3).map(np.array))
 def test_rate_matrix_matches_finite_differences_of_scipys_matrices(order, intrinsic, angles, rates):
     """omega from dR/dt R^T = [omega]x, by central differences of an independent R(angles)."""
     h = 1e-6
-    dR = (scipy_matrix(angles + h * rates, order, intrinsic) - scipy_matrix(angles - h * rates, order, intrinsic)) / (2 * h)
+    dR = (scipy_matrix(angles + h * rates, order, intrinsic) - scipy_matrix(angles - h * rates, order, intrinsic)) / (
+        2 * h
+    )
     omega = vee(dR @ scipy_matrix(angles, order, intrinsic).T)
     J = rot.euler_rate_matrix(angles, order, intrinsic=intrinsic)
     np.testing.assert_allclose(J @ rates, omega, atol=1e-6)
@@ -63,10 +66,10 @@ def test_rate_matrix_has_rank_two_at_the_lock_and_three_away(order, intrinsic):
         for a, c in ((0.3, -1.1), (0.0, 0.0), (2.5, 3.0)):
             J = rot.euler_rate_matrix([a, middle, c], order, intrinsic=intrinsic)
             sigma = np.linalg.svd(J, compute_uv=False)
-            assert sigma.min() < 1e-12 and sigma[1] > 0.5, sigma       # rank 2
+            assert sigma.min() < 1e-12 and sigma[1] > 0.5, sigma  # rank 2
             assert np.linalg.matrix_rank(J, tol=1e-9) == 2
-            assert abs(abs(np.dot(J[:, 0], J[:, 2])) - 1.0) < 1e-12     # the first and third axes line up
-            for off in (1e-3, 0.3):                                      # near the lock: rank 3, sigma ~ |cos| or |sin|
+            assert abs(abs(np.dot(J[:, 0], J[:, 2])) - 1.0) < 1e-12  # the first and third axes line up
+            for off in (1e-3, 0.3):  # near the lock: rank 3, sigma ~ |cos| or |sin|
                 J = rot.euler_rate_matrix([a, middle + off, c], order, intrinsic=intrinsic)
                 assert np.linalg.matrix_rank(J, tol=1e-9) == 3
                 assert np.linalg.svd(J, compute_uv=False).min() == pytest.approx(np.sin(off) / np.sqrt(2), rel=0.6)
@@ -78,7 +81,7 @@ def test_rate_matrix_columns_are_the_carried_axes_and_it_broadcasts():
     np.testing.assert_allclose(J[:, 0], [0, 0, 1], atol=1e-15)
     np.testing.assert_allclose(J[:, 1], elementary("Z", a) @ [0, 1, 0], atol=1e-15)
     np.testing.assert_allclose(J[:, 2], elementary("Z", a) @ elementary("Y", b) @ [1, 0, 0], atol=1e-15)
-    Jx = rot.euler_rate_matrix([a, b, c], "ZYX", intrinsic=False)   # R = Rx(c) Ry(b) Rz(a)
+    Jx = rot.euler_rate_matrix([a, b, c], "ZYX", intrinsic=False)  # R = Rx(c) Ry(b) Rz(a)
     np.testing.assert_allclose(Jx[:, 2], [1, 0, 0], atol=1e-15)
     np.testing.assert_allclose(Jx[:, 0], elementary("X", c) @ elementary("Y", b) @ [0, 0, 1], atol=1e-15)
     batch = np.random.default_rng(5).uniform(-3, 3, size=(4, 2, 3))
@@ -87,9 +90,16 @@ def test_rate_matrix_columns_are_the_carried_axes_and_it_broadcasts():
     np.testing.assert_allclose(out[3, 1], rot.euler_rate_matrix(batch[3, 1], "XZX"))
 
 
-@pytest.mark.parametrize("angles, order, match", [
-    ([0.0, 0.0, np.nan], "ZYX", "NaN"), ([0.0, 0.0], "ZYX", "3"), ([0.0, 0.0, 0.0], "ZZY", "XYZ"),
-    ([0.0, 0.0, 0.0], "zyx", "ZYX"), ("abc", "ZYX", "angles")])
+@pytest.mark.parametrize(
+    "angles, order, match",
+    [
+        ([0.0, 0.0, np.nan], "ZYX", "NaN"),
+        ([0.0, 0.0], "ZYX", "3"),
+        ([0.0, 0.0, 0.0], "ZZY", "XYZ"),
+        ([0.0, 0.0, 0.0], "zyx", "ZYX"),
+        ("abc", "ZYX", "angles"),
+    ],
+)
 def test_rate_matrix_refuses_bad_input(angles, order, match):
     with pytest.raises((TypeError, ValueError), match=match):  # a string is a TypeError (not numbers at all)
         rot.euler_rate_matrix(angles, order)
@@ -99,6 +109,7 @@ def test_rate_matrix_refuses_bad_input(angles, order, match):
 # The rig and the meter
 # --------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
 def test_the_rings_compose_to_the_euler_matrix(order, intrinsic):
     for angles in ((35.0, 62.0, -110.0), (0.0, 0.0, 0.0), (170.0, -90.0, 45.0), (-20.0, 180.0, 5.0)):
@@ -107,12 +118,12 @@ def test_the_rings_compose_to_the_euler_matrix(order, intrinsic):
         np.testing.assert_allclose(rings[2].frame, reference_euler_matrix(radians, order, intrinsic), atol=1e-12)
         sequence = (0, 1, 2) if intrinsic else (2, 1, 0)
         frame = np.eye(3)
-        for ring, n in zip(rings, sequence):   # each ring: its parent's frame times its own turn
+        for ring, n in zip(rings, sequence):  # each ring: its parent's frame times its own turn
             frame = frame @ elementary(order[n], radians[n])
             np.testing.assert_allclose(ring.frame, frame, atol=1e-12)
             assert ring.axis_letter == order[n] and ring.angle_index == n
-            assert abs(np.dot(ring.axis, ring.normal)) < 1e-12      # the hinge lies in the ring's plane
-        for outer, inner in zip(rings, rings[1:]):                  # the child's hinge lies in the parent's plane
+            assert abs(np.dot(ring.axis, ring.normal)) < 1e-12  # the hinge lies in the ring's plane
+        for outer, inner in zip(rings, rings[1:]):  # the child's hinge lies in the parent's plane
             assert abs(np.dot(inner.axis, outer.normal)) < 1e-12
             assert inner.radius < outer.radius
 
@@ -123,7 +134,7 @@ def test_at_the_lock_outer_and_inner_axes_coincide_and_the_lost_direction_is_per
         angles = np.array([23.0, np.degrees(middle), -71.0])
         rings = gimbal.rig(angles, order, intrinsic)
         assert abs(abs(np.dot(rings[0].axis, rings[2].axis)) - 1.0) < 1e-12
-        assert abs(abs(np.dot(rings[0].normal, rings[1].normal)) - 1.0) < 1e-12   # outer and middle: one plane
+        assert abs(abs(np.dot(rings[0].normal, rings[1].normal)) - 1.0) < 1e-12  # outer and middle: one plane
         gauge = gimbal.meter(angles, order, intrinsic)
         assert gauge.locked and gauge.warning and gauge.sigma_min < 1e-12
         J = rot.euler_rate_matrix(np.radians(angles), order, intrinsic=intrinsic)
@@ -134,8 +145,14 @@ def test_at_the_lock_outer_and_inner_axes_coincide_and_the_lost_direction_is_per
 @pytest.mark.parametrize("order", ["ZYX", "ZXZ", "XYZ", "YXY"])
 def test_the_meter_warns_within_ten_degrees_and_locks_at_the_lock(order):
     lock = np.degrees(gimbal_lock_middle_angles(order)[0])
-    for off, warning, locked in ((30.0, False, False), (10.5, False, False), (9.5, True, False),
-                                 (1e-3, True, False), (0.0, True, True), (-4.0, True, False)):
+    for off, warning, locked in (
+        (30.0, False, False),
+        (10.5, False, False),
+        (9.5, True, False),
+        (1e-3, True, False),
+        (0.0, True, True),
+        (-4.0, True, False),
+    ):
         gauge = gimbal.meter(np.array([10.0, lock + off, 20.0]), order, True)
         assert (gauge.warning, gauge.locked) == (warning, locked), off
         assert gauge.distance_deg == pytest.approx(abs(off), abs=1e-9)
@@ -152,7 +169,7 @@ def test_the_rig_follows_angles_that_come_from_another_panel():
     rings = gimbal.rig(angles, "ZYX", True)
     np.testing.assert_allclose(rings[2].frame, session.state.orientation, atol=1e-9)
     assert gimbal.meter(angles, "ZYX", True).warning
-    session.sync.set_convention(order="ZXZ")     # re-expressed, the same orientation
+    session.sync.set_convention(order="ZXZ")  # re-expressed, the same orientation
     angles = gimbal.shown_angles(session.state)
     np.testing.assert_allclose(gimbal.rig(angles, "ZXZ", True)[2].frame, session.state.orientation, atol=1e-9)
 
@@ -160,6 +177,7 @@ def test_the_rig_follows_angles_that_come_from_another_panel():
 # --------------------------------------------------------------------------
 # The exercise: lock, sweep, turn about the lost direction, build up
 # --------------------------------------------------------------------------
+
 
 def _session(order="ZYX", intrinsic=True, angles=(30.0, 40.0, 20.0)):
     session = Session()
@@ -176,12 +194,14 @@ def test_lock_sets_the_middle_angle_to_its_singular_value_and_keeps_the_others(o
     angles = np.array(session.sync.euler_deg)
     assert angles[0] == 30.0 and angles[2] == -40.0
     assert gimbal.meter(angles, order, intrinsic).locked
-    np.testing.assert_allclose(rot.euler_to_matrix(np.radians(angles), order, intrinsic=intrinsic),
-                               session.state.orientation, atol=1e-12)
+    np.testing.assert_allclose(
+        rot.euler_to_matrix(np.radians(angles), order, intrinsic=intrinsic), session.state.orientation, atol=1e-12
+    )
     # ... and the camera shows all four cubes apart.
     V, P = cam.view_projection(session.state.camera, 4 / 3)
-    pixels = cam.project_to_pixels(np.array(list(world_cube_centers(session.state.orientation).values())),
-                                   V, P, 640, 480)
+    pixels = cam.project_to_pixels(
+        np.array(list(world_cube_centers(session.state.orientation).values())), V, P, 640, 480
+    )
     gaps = [np.linalg.norm(pixels[i] - pixels[j]) for i in range(4) for j in range(i + 1, 4)]
     assert min(gaps) > 45, gaps
 
@@ -195,7 +215,7 @@ def test_the_sweep_passes_by_the_lock_and_the_outer_angles_race_while_the_middle
     settings = session.state.settings(GimbalSettings)
     dt = 1 / 60
     readouts, distances = [], []
-    for _ in range(int(settings.sweep_period_s / dt)):   # one period: through the pass and back
+    for _ in range(int(settings.sweep_period_s / dt)):  # one period: through the pass and back
         session.advance(dt)
         angles = np.array(session.sync.euler_deg)
         assert rep.is_canonical(angles, order), angles
@@ -239,8 +259,12 @@ def test_build_up_turns_the_three_factors_one_after_another():
     gimbal.start(session, "build")
     settings = session.state.settings(GimbalSettings)
     step = settings.build_step_s
-    for t, expected in ((0.5 * step, (30.0, 0.0, 0.0)), (1.5 * step, (60.0, 15.0, 0.0)),
-                        (2.5 * step, (60.0, 30.0, -22.5)), (3.2 * step, (60.0, 30.0, -45.0))):
+    for t, expected in (
+        (0.5 * step, (30.0, 0.0, 0.0)),
+        (1.5 * step, (60.0, 15.0, 0.0)),
+        (2.5 * step, (60.0, 30.0, -22.5)),
+        (3.2 * step, (60.0, 30.0, -45.0)),
+    ):
         settings.motion_time = t
         np.testing.assert_allclose(gimbal.build_angles(gimbal.shown_angles(session.state), settings), expected)
     settings.motion_time = 0.0
@@ -274,8 +298,11 @@ def _ring_only(state, k):
     """The scene with only ring k's torus (outer = 0), flat black on white."""
     scene = gimbal.build_scene(state, state.settings(gimbal.GimbalSettings), 0.0)
     radius = gimbal.RING_RADII[k]
-    tori = [i for i in scene.views[0].items if isinstance(i, sd.MeshItem) and i.mesh == "torus"
-            and abs(np.linalg.norm(i.model[:3, 0]) - radius) < 1e-9]
+    tori = [
+        i
+        for i in scene.views[0].items
+        if isinstance(i, sd.MeshItem) and i.mesh == "torus" and abs(np.linalg.norm(i.model[:3, 0]) - radius) < 1e-9
+    ]
     assert len(tori) == 1
     tori[0].color, tori[0].unlit = (0.0, 0.0, 0.0, 1.0), 1.0
     return sd.Scene([sd.View(scene.views[0].camera, tori)], background=(1.0, 1.0, 1.0))
@@ -288,8 +315,10 @@ def _circle_pixels(centre_frame_u, centre_frame_v, radius, state):
     return cam.project_to_pixels(points, V, P, *SIZE)
 
 
-@pytest.mark.parametrize("order, angles", [("ZYX", (30.0, 40.0, 20.0)), ("ZYX", (40.0, 90.0, 25.0)),
-                                           ("ZXZ", (30.0, 50.0, 20.0)), ("ZXZ", (40.0, 0.0, 25.0))])
+@pytest.mark.parametrize(
+    "order, angles",
+    [("ZYX", (30.0, 40.0, 20.0)), ("ZYX", (40.0, 90.0, 25.0)), ("ZXZ", (30.0, 50.0, 20.0)), ("ZXZ", (40.0, 0.0, 25.0))],
+)
 def test_each_ring_is_drawn_where_its_circle_projects(draw, order, angles):
     state = _state(order, angles)
     rings = gimbal.rig(angles, order, True)
@@ -334,8 +363,11 @@ def test_the_weakest_direction_always_shows_and_the_highlight_only_near_the_lock
     assert magenta_and_orange(_state("ZYX", (40.0, 30.0, 25.0))) == (2, 0)
     assert magenta_and_orange(_state("ZYX", (40.0, 85.0, 25.0))) == (2, 4)
     locked = _state("ZYX", (40.0, 90.0, 25.0))
-    labels = [i.text for i in gimbal.build_scene(locked, locked.settings(gimbal.GimbalSettings), 0.0).views[0].items
-              if isinstance(i, sd.Label)]
+    labels = [
+        i.text
+        for i in gimbal.build_scene(locked, locked.settings(gimbal.GimbalSettings), 0.0).views[0].items
+        if isinstance(i, sd.Label)
+    ]
     assert "lost direction" in labels and "yaw 40.0\N{DEGREE SIGN}" in labels and "pitch 90.0\N{DEGREE SIGN}" in labels
 
 
@@ -351,6 +383,7 @@ def test_a_sweep_renders_differently_at_two_times_and_the_same_at_one(headless):
 # --------------------------------------------------------------------------
 # What the class sees: the key arrows' visible pixels, the axes and their switches
 # --------------------------------------------------------------------------
+
 
 def _visible_pixels(draw, scene, drop, size=(640, 480)):
     """Pixels that change when the items ``drop(item)`` selects are left out: what of them the class sees."""
@@ -374,13 +407,19 @@ def test_the_lost_direction_of_the_shipped_lock_state_reads_from_the_back_of_the
     assert arrow > 800, f"the lost direction shows {arrow} pixels at 640x480"
     # its tip and label are inside the frame, beyond the outer ring
     V, P = cam.view_projection(state.camera, 4 / 3)
-    tip, centre = cam.project_to_pixels(np.array([gimbal.LOST_LENGTH * gimbal.meter(
-        state.euler.angles_deg, "ZYX", True).lost_direction, np.zeros(3)]), V, P, 640, 480)
+    tip, centre = cam.project_to_pixels(
+        np.array([gimbal.LOST_LENGTH * gimbal.meter(state.euler.angles_deg, "ZYX", True).lost_direction, np.zeros(3)]),
+        V,
+        P,
+        640,
+        480,
+    )
     assert 40 < tip[0] < 600 and 30 < tip[1] < 450, tip
     assert np.linalg.norm(tip - centre) > 1.5 * 480 * gimbal.RING_RADII[0] / (2 * state.camera.distance * 0.414)
     labels = [i for i in scene.views[0].items if isinstance(i, sd.Label) and i.text == "lost direction"]
-    assert len(labels) == 1 and np.allclose(labels[0].position, gimbal.LOST_LENGTH * gimbal.meter(
-        state.euler.angles_deg, "ZYX", True).lost_direction)
+    assert len(labels) == 1 and np.allclose(
+        labels[0].position, gimbal.LOST_LENGTH * gimbal.meter(state.euler.angles_deg, "ZYX", True).lost_direction
+    )
 
 
 @pytest.mark.parametrize("angles", [(40.0, 90.0, 25.0), (30.0, 40.0, 20.0)])
@@ -393,8 +432,11 @@ def test_the_columns_of_j_show_past_the_cubes_when_asked_for(draw, angles):
     for n, letter in enumerate("ZYX"):
         colour = parts.AXIS_COLORS[gimbal.AXIS_INDEX[letter]]
         column = lambda item, n=n, colour=colour: (
-            _colour_is(colour)(item) and item.xray and item.mesh in ("cylinder", "cone")
-            and np.allclose(item.model[:3, 2] / np.linalg.norm(item.model[:3, 2]), J[:, n], atol=1e-9))
+            _colour_is(colour)(item)
+            and item.xray
+            and item.mesh in ("cylinder", "cone")
+            and np.allclose(item.model[:3, 2] / np.linalg.norm(item.model[:3, 2]), J[:, n], atol=1e-9)
+        )
         assert sum(map(column, scene.views[0].items)) == 2  # shaft and head
         seen = _visible_pixels(draw, scene, column)
         assert seen > 120, f"J's column {n + 1} shows {seen} pixels"
@@ -402,8 +444,14 @@ def test_the_columns_of_j_show_past_the_cubes_when_asked_for(draw, angles):
 
 def test_the_gimbal_mode_draws_the_world_and_body_axes_with_their_labels_and_switches():
     state = _state("ZYX", (30.0, 40.0, 20.0))
+
     def labels(state):
-        return {i.text for i in gimbal.build_scene(state, state.settings(gimbal.GimbalSettings), 0.0).views[0].items if isinstance(i, sd.Label)}
+        return {
+            i.text
+            for i in gimbal.build_scene(state, state.settings(gimbal.GimbalSettings), 0.0).views[0].items
+            if isinstance(i, sd.Label)
+        }
+
     assert {"x", "y", "z", "x'", "y'", "z'"} <= labels(state)
     state.display.show_global_axes = False
     assert not {"x", "y", "z"} & labels(state) and {"x'", "y'", "z'"} <= labels(state)
@@ -438,7 +486,7 @@ def _lesson_step(name, t=0.0):
 def test_lesson_03_pitch_ninety_the_roll_axis_lies_along_the_yaw_axis_and_two_rings_share_a_plane():
     session, _, _ = _lesson_step("pitch_ninety")
     rings = gimbal.rig(gimbal.shown_angles(session.state), "ZYX", True)
-    assert np.dot(rings[2].axis, rings[0].axis) == pytest.approx(-1.0, abs=1e-12)   # "pointing the other way"
+    assert np.dot(rings[2].axis, rings[0].axis) == pytest.approx(-1.0, abs=1e-12)  # "pointing the other way"
     assert abs(np.dot(rings[0].normal, rings[1].normal)) == pytest.approx(1.0, abs=1e-12)  # outer, middle: one plane
     assert gimbal.meter(gimbal.shown_angles(session.state), "ZYX", True).locked
 

@@ -20,22 +20,40 @@ LINUX_X11 = {"DISPLAY": ":0"}
 LINUX_WAYLAND = {"WAYLAND_DISPLAY": "wayland-0", "DISPLAY": ":0", "PYGLFW_LIBRARY_VARIANT": "wayland"}
 
 
-@pytest.mark.parametrize("platform, environ, expected", [
-    ("linux", LINUX_X11, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),
-    ("linux", {"WAYLAND_DISPLAY": "wayland-0", "DISPLAY": ":0"}, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),
-    ("linux", LINUX_WAYLAND, ("linux", "wayland", "egl", "egl", "egl", "ctrl", True)),
-    ("linux", {}, ("linux", "x11", "glx", "egl", "egl", "ctrl", False)),
-    ("linux", {"PYGLFW_LIBRARY_VARIANT": "nonsense", "DISPLAY": ":1"}, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),
-    ("freebsd13", LINUX_X11, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),
-    ("darwin", {}, ("darwin", None, None, None, None, "cmd", True)),
-    ("darwin", {"PYGLFW_LIBRARY_VARIANT": "x11"}, ("darwin", None, None, None, None, "cmd", True)),
-    ("win32", {}, ("win32", None, None, None, None, "ctrl", True)),
-    ("cygwin", LINUX_X11, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),  # an X11 Unix, like the BSDs
-])
+@pytest.mark.parametrize(
+    "platform, environ, expected",
+    [
+        ("linux", LINUX_X11, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),
+        (
+            "linux",
+            {"WAYLAND_DISPLAY": "wayland-0", "DISPLAY": ":0"},
+            ("linux", "x11", "glx", "egl", "egl", "ctrl", True),
+        ),
+        ("linux", LINUX_WAYLAND, ("linux", "wayland", "egl", "egl", "egl", "ctrl", True)),
+        ("linux", {}, ("linux", "x11", "glx", "egl", "egl", "ctrl", False)),
+        (
+            "linux",
+            {"PYGLFW_LIBRARY_VARIANT": "nonsense", "DISPLAY": ":1"},
+            ("linux", "x11", "glx", "egl", "egl", "ctrl", True),
+        ),
+        ("freebsd13", LINUX_X11, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),
+        ("darwin", {}, ("darwin", None, None, None, None, "cmd", True)),
+        ("darwin", {"PYGLFW_LIBRARY_VARIANT": "x11"}, ("darwin", None, None, None, None, "cmd", True)),
+        ("win32", {}, ("win32", None, None, None, None, "ctrl", True)),
+        ("cygwin", LINUX_X11, ("linux", "x11", "glx", "egl", "egl", "ctrl", True)),  # an X11 Unix, like the BSDs
+    ],
+)
 def test_the_decision_for_each_system(platform, environ, expected):
     decided = gl_platform.decide(platform, environ)
-    assert (decided.system, decided.glfw_variant, decided.window_pyopengl, decided.headless_backend,
-            decided.headless_pyopengl, decided.shortcut, decided.has_display) == expected
+    assert (
+        decided.system,
+        decided.glfw_variant,
+        decided.window_pyopengl,
+        decided.headless_backend,
+        decided.headless_pyopengl,
+        decided.shortcut,
+        decided.has_display,
+    ) == expected
 
 
 def test_one_glfw_library_and_display_scaling_where_each_system_needs_them():
@@ -44,12 +62,15 @@ def test_one_glfw_library_and_display_scaling_where_each_system_needs_them():
     assert not mac.scale_panels and windows.scale_panels and linux.scale_panels  # Retina is in the framebuffer
 
 
-@pytest.mark.parametrize("environ, hint", [
-    ({}, "No display was found (DISPLAY is not set)."),
-    ({"WAYLAND_DISPLAY": "wayland-0"}, "set PYGLFW_LIBRARY_VARIANT=wayland"),
-    ({"PYGLFW_LIBRARY_VARIANT": "wayland", "DISPLAY": ":0"}, "(WAYLAND_DISPLAY is not set)"),
-    (LINUX_X11, ""),
-])
+@pytest.mark.parametrize(
+    "environ, hint",
+    [
+        ({}, "No display was found (DISPLAY is not set)."),
+        ({"WAYLAND_DISPLAY": "wayland-0"}, "set PYGLFW_LIBRARY_VARIANT=wayland"),
+        ({"PYGLFW_LIBRARY_VARIANT": "wayland", "DISPLAY": ":0"}, "(WAYLAND_DISPLAY is not set)"),
+        (LINUX_X11, ""),
+    ],
+)
 def test_without_a_display_linux_says_which_variable_it_looked_at(environ, hint):
     decided = gl_platform.decide("linux", environ)
     assert (hint in decided.display_hint) if hint else decided.display_hint == ""
@@ -104,11 +125,14 @@ def test_no_other_module_reads_or_sets_the_platform_variables():
     assert not offenders, f"only viewer/gl_platform.py decides the GL platform: {offenders}"
 
 
-@pytest.mark.parametrize("platform, kwargs, words", [
-    ("darwin", {}, ["CGL", "comes with macOS"]),
-    ("win32", {}, ["WGL", "graphics card's driver", "GLCONTEXT_WIN_LIBGL", "mesa-dist-win"]),
-    ("linux", {"backend": "egl"}, ["EGL", "apt-get install libegl1"]),
-])
+@pytest.mark.parametrize(
+    "platform, kwargs, words",
+    [
+        ("darwin", {}, ["CGL", "comes with macOS"]),
+        ("win32", {}, ["WGL", "graphics card's driver", "GLCONTEXT_WIN_LIBGL", "mesa-dist-win"]),
+        ("linux", {"backend": "egl"}, ["EGL", "apt-get install libegl1"]),
+    ],
+)
 def test_the_headless_context_is_the_systems_own_and_its_failure_says_what_to_do(monkeypatch, platform, kwargs, words):
     import moderngl
 
@@ -119,6 +143,7 @@ def test_the_headless_context_is_the_systems_own_and_its_failure_says_what_to_do
     def refuse(**options):
         calls.append(options)
         raise Exception("no context here")
+
     monkeypatch.setattr(moderngl, "create_context", refuse)
     monkeypatch.delenv("ROTATION_VIEWER_LIBEGL", raising=False)
     with pytest.raises(headless.HeadlessUnavailable) as info:
@@ -169,6 +194,7 @@ print("ok")
 # dev.py on each system, simulated: the commands are recorded, not run
 # --------------------------------------------------------------------------
 
+
 def load_dev():
     spec = importlib.util.spec_from_file_location("dev_under_test", REPO_ROOT / "dev.py")
     module = importlib.util.module_from_spec(spec)
@@ -176,13 +202,16 @@ def load_dev():
     return module
 
 
-@pytest.mark.parametrize("platform, os_name, tools, root, python_path, installs", [
-    ("win32", "nt", set(), False, "Scripts/python.exe", False),
-    ("darwin", "posix", set(), False, "bin/python", False),
-    ("linux", "posix", {"dpkg-query", "apt-get"}, True, "bin/python", True),   # Debian/Ubuntu as root
-    ("linux", "posix", {"dpkg-query", "apt-get"}, False, "bin/python", False),  # ... as a user: says the line
-    ("linux", "posix", set(), True, "bin/python", False),                     # another Linux: says what
-])
+@pytest.mark.parametrize(
+    "platform, os_name, tools, root, python_path, installs",
+    [
+        ("win32", "nt", set(), False, "Scripts/python.exe", False),
+        ("darwin", "posix", set(), False, "bin/python", False),
+        ("linux", "posix", {"dpkg-query", "apt-get"}, True, "bin/python", True),  # Debian/Ubuntu as root
+        ("linux", "posix", {"dpkg-query", "apt-get"}, False, "bin/python", False),  # ... as a user: says the line
+        ("linux", "posix", set(), True, "bin/python", False),  # another Linux: says what
+    ],
+)
 def test_dev_py_on_each_system(monkeypatch, platform, os_name, tools, root, python_path, installs):
     dev = load_dev()
     monkeypatch.setattr(dev.sys, "platform", platform)
@@ -195,6 +224,7 @@ def test_dev_py_on_each_system(monkeypatch, platform, os_name, tools, root, pyth
     def run(command, **kwargs):
         commands.append([str(c) for c in command])
         return subprocess.CompletedProcess(command, 0, "", "")
+
     monkeypatch.setattr(dev, "run", run)
     monkeypatch.setattr(dev.subprocess, "run", lambda command, **kw: subprocess.CompletedProcess(command, 0, "", ""))
     monkeypatch.setattr(dev, "ensure_venv", lambda: None)

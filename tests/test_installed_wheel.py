@@ -38,8 +38,18 @@ REPO_ROOT = Path(__file__).resolve().parents[1]
 
 # Not part of a build: version control, local venvs, build leftovers, caches.
 # (A stale build/lib/ would otherwise be copied into the wheel by setuptools.)
-SKIP_TOP = {".git", ".venv", "venv", "build", "dist", ".hypothesis", ".pytest_cache", "test-output", ".ruff_cache",
-            ".mypy_cache"}
+SKIP_TOP = {
+    ".git",
+    ".venv",
+    "venv",
+    "build",
+    "dist",
+    ".hypothesis",
+    ".pytest_cache",
+    "test-output",
+    ".ruff_cache",
+    ".mypy_cache",
+}
 SKIP_ANYWHERE = ("__pycache__", "*.egg-info", "*.pyc")
 
 SHADERS = sorted(p.name for p in (REPO_ROOT / "shaders").iterdir() if p.suffix in (".vert", ".frag"))
@@ -55,22 +65,37 @@ def version_of(distribution):
 
 
 def clean_env():
-    env = {k: v for k, v in os.environ.items()
-           if k not in ("PYTHONPATH", "PYTHONHOME", "PYTHONSTARTUP", "PYTHONSAFEPATH", "VIRTUAL_ENV",
-                        "PYTHONUSERBASE", "PIP_TARGET", "PIP_PREFIX", "PIP_USER")}
+    env = {
+        k: v
+        for k, v in os.environ.items()
+        if k
+        not in (
+            "PYTHONPATH",
+            "PYTHONHOME",
+            "PYTHONSTARTUP",
+            "PYTHONSAFEPATH",
+            "VIRTUAL_ENV",
+            "PYTHONUSERBASE",
+            "PIP_TARGET",
+            "PIP_PREFIX",
+            "PIP_USER",
+        )
+    }
     env.update(PIP_DISABLE_PIP_VERSION_CHECK="1", PIP_NO_INPUT="1", PYTHONNOUSERSITE="1")
     return env
 
 
 def run(command, cwd, timeout=600):
-    result = subprocess.run([str(c) for c in command], cwd=cwd, env=clean_env(),
-                            capture_output=True, text=True, timeout=timeout)
+    result = subprocess.run(
+        [str(c) for c in command], cwd=cwd, env=clean_env(), capture_output=True, text=True, timeout=timeout
+    )
     return result
 
 
 def check(result, what):
-    assert result.returncode == 0, (f"{what} failed (exit code {result.returncode}):\n"
-                                    f"{result.stdout[-4000:]}\n{result.stderr[-4000:]}")
+    assert result.returncode == 0, (
+        f"{what} failed (exit code {result.returncode}):\n{result.stdout[-4000:]}\n{result.stderr[-4000:]}"
+    )
     return result
 
 
@@ -115,15 +140,20 @@ def installed(tmp_path_factory):
     # that saves seconds of ensurepip.
     venv = root / "venv"
     own_pip = version_of("pip") < (22, 3)
-    check(run([sys.executable, "-m", "venv", *([] if own_pip else ["--without-pip"]), venv], cwd=root),
-          "python -m venv")
+    check(
+        run([sys.executable, "-m", "venv", *([] if own_pip else ["--without-pip"]), venv], cwd=root), "python -m venv"
+    )
     python = venv / ("Scripts/python.exe" if os.name == "nt" else "bin/python")
     pip = [python, "-m", "pip"] if own_pip else [sys.executable, "-m", "pip", "--python", python]
     check(run([*pip, "install", "--no-deps", "-q", wheel], cwd=root), "pip install --no-deps the wheel")
 
     # 3. The runtime dependencies: the running interpreter's site-packages, by a .pth file.
-    site_packages = Path(check(run([python, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"],
-                                   cwd=root), "sysconfig in the fresh venv").stdout.strip())
+    site_packages = Path(
+        check(
+            run([python, "-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"], cwd=root),
+            "sysconfig in the fresh venv",
+        ).stdout.strip()
+    )
     paths = sysconfig.get_paths()
     deps = list(dict.fromkeys([paths["purelib"], paths["platlib"]]))
     (site_packages / "zz_test_dependencies.pth").write_text("\n".join(deps) + "\n", encoding="utf-8")
@@ -132,8 +162,16 @@ def installed(tmp_path_factory):
 
 def test_wheel_contains_the_package_and_the_shaders(installed):
     names = set(zipfile.ZipFile(installed.wheel).namelist())
-    for module in ("__init__.py", "__main__.py", "cli.py", "state.py", "headless.py", "rotations/__init__.py",
-                   "render/__init__.py", "render/shaders.py"):
+    for module in (
+        "__init__.py",
+        "__main__.py",
+        "cli.py",
+        "state.py",
+        "headless.py",
+        "rotations/__init__.py",
+        "render/__init__.py",
+        "render/shaders.py",
+    ):
         assert f"viewer/{module}" in names
     assert SHADERS, "no shaders in the source tree?"
     for shader in SHADERS:
@@ -150,10 +188,12 @@ def test_every_module_of_the_source_package_is_in_the_wheel(installed):
 
 
 def test_viewer_imports_from_the_fresh_venv(installed):
-    code = ("import json, sys, viewer, viewer.render.shaders as s; from importlib import metadata; "
-            "print(viewer.__file__); print(s.shader_dir()); "
-            "print(metadata.distribution('rotation-viewer').locate_file('')); "
-            "print(json.dumps(sys.path))")
+    code = (
+        "import json, sys, viewer, viewer.render.shaders as s; from importlib import metadata; "
+        "print(viewer.__file__); print(s.shader_dir()); "
+        "print(metadata.distribution('rotation-viewer').locate_file('')); "
+        "print(json.dumps(sys.path))"
+    )
     result = check(installed.run("-c", code), "import viewer in the fresh venv")
     module, shaders, distribution, sys_path = result.stdout.splitlines()
     venv = installed.venv.resolve()

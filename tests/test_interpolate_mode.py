@@ -48,9 +48,9 @@ def test_the_euler_lerp_preset_detours_and_jerks_as_its_text_says():
     assert ratio >= 1.5 and speeds >= 1.5, (ratio, speeds)
     t = np.linspace(0, 1, 101)
     pitch = np.degrees(rot.matrix_to_euler(interp.interpolate("euler_lerp", R0, R1, slowest_at), "ZYX")[1])
-    assert abs(pitch) > 75                                  # slowest near the lock (pitch 90)
+    assert abs(pitch) > 75  # slowest near the lock (pitch 90)
     apart = rot.geodesic_angle(interp.interpolate("euler_lerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t))
-    assert np.degrees(apart.max()) > 45                     # its cube swings visibly away from slerp's
+    assert np.degrees(apart.max()) > 45  # its cube swings visibly away from slerp's
     assert f"path {ratio:.2f}x the {np.degrees(rot.geodesic_angle(R0, R1)):.0f} deg turn" in note
     assert f"speed varies {speeds:.1f}x" in note
     assert "(180, 80, 180)" in note and np.allclose(np.degrees(rot.matrix_to_euler(R1, "ZYX")), [180, 80, 180])
@@ -60,21 +60,24 @@ def test_the_euler_lerp_preset_detours_and_jerks_as_its_text_says():
 def test_the_rotation_vector_preset_takes_a_visibly_longer_path_than_the_turn():
     R0, R1, note, focus = interpolate.PRESETS["equal-rotvecs"]
     v0, v1 = rot.matrix_to_rotvec(R0), rot.matrix_to_rotvec(R1)
-    assert np.linalg.norm(v0) == pytest.approx(np.linalg.norm(v1))          # of equal length, as the lecture's
+    assert np.linalg.norm(v0) == pytest.approx(np.linalg.norm(v1))  # of equal length, as the lecture's
     ratio, _, _ = _measured("rotvec_lerp", R0, R1)
     assert ratio >= 1.5, ratio
     t = np.linspace(0, 1, 101)
     apart = rot.geodesic_angle(interp.interpolate("rotvec_lerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t))
     assert np.degrees(apart.max()) > 45
     assert f"path {ratio:.2f}x the {np.degrees(rot.geodesic_angle(R0, R1)):.0f} deg turn" in note
-    assert "unevenly" not in note                                           # its speed is even to 1 %: no claim
+    assert "unevenly" not in note  # its speed is even to 1 %: no claim
 
 
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
 def test_the_numbers_in_the_captions_are_the_paths_measured(preset):
     state = interpolate_state(preset)
     R0, R1 = state.settings(InterpolateSettings).ends()
-    labels = {v.label.split()[0]: v.label for v in interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views}
+    labels = {
+        v.label.split()[0]: v.label
+        for v in interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views
+    }
     for method in ("euler_lerp", "rotvec_lerp"):
         ratio, _, _ = _measured(method, R0, R1)
         assert labels[method] == f"{method}   path {ratio:.2f}x"
@@ -91,7 +94,7 @@ def test_each_view_is_at_least_400_px_wide_beside_the_panels_at_1600x1000():
             state.settings(InterpolateSettings).focus = ""
         ui = UIContext(session=Session(state))
         _, _, width, height = scene_viewport(ui, (1600, 1000), (1600, 1000))
-        assert width < 1600 - 300                           # the panels take their part of the window
+        assert width < 1600 - 300  # the panels take their part of the window
         views = interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views
         assert len(views) == 6
         widths = [v.pixel_rect(width, height)[2] for v in views]
@@ -101,8 +104,9 @@ def test_each_view_is_at_least_400_px_wide_beside_the_panels_at_1600x1000():
 def test_the_lectures_matrix_example_is_what_the_lab_draws_at_t_half():
     state = interpolate_state("identity-to-x90")
     R0, R1 = state.settings(InterpolateSettings).ends()
-    np.testing.assert_allclose(interp.interpolate("matrix_lerp", R0, R1, 0.5),
-                               [[1, 0, 0], [0, 0.5, -0.5], [0, 0.5, 0.5]], atol=1e-15)
+    np.testing.assert_allclose(
+        interp.interpolate("matrix_lerp", R0, R1, 0.5), [[1, 0, 0], [0, 0.5, -0.5], [0, 0.5, 0.5]], atol=1e-15
+    )
     scene = interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0)
     caption = [v.label for v in scene.views if v.label.startswith("matrix_lerp")]
     assert caption == ["matrix_lerp   det 0.50"]
@@ -125,8 +129,9 @@ def test_the_charted_values_are_what_viewer_interpolation_computes(preset):
     q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
     if np.dot(q0, q1) < 0:
         q1 = -q1
-    np.testing.assert_allclose(data["quat_lerp"]["q_norm"],
-                               np.linalg.norm((1 - t)[:, None] * q0 + t[:, None] * q1, axis=1), atol=1e-12)
+    np.testing.assert_allclose(
+        data["quat_lerp"]["q_norm"], np.linalg.norm((1 - t)[:, None] * q0 + t[:, None] * q1, axis=1), atol=1e-12
+    )
 
 
 @pytest.mark.parametrize("preset", sorted(interpolate.PRESETS))
@@ -150,9 +155,13 @@ def test_each_shown_method_has_a_labelled_view_and_its_trail():
     assert [v.label.split()[0] for v in scene.views] == ["slerp", "matrix_lerp", "euler_lerp"]
     assert len({v.viewport for v in scene.views}) == 3
     big = max(scene.views, key=lambda v: v.viewport[2] * v.viewport[3])
-    assert big.label.startswith("euler_lerp")          # the preset's view is drawn big
+    assert big.label.startswith("euler_lerp")  # the preset's view is drawn big
     for view in scene.views:
-        trails = [i for i in view.items if type(i).__name__ == "Polyline" and i.color[:3] == interpolate.COLORS[view.label.split()[0]]]
+        trails = [
+            i
+            for i in view.items
+            if type(i).__name__ == "Polyline" and i.color[:3] == interpolate.COLORS[view.label.split()[0]]
+        ]
         assert len(trails) == 1 and len(trails[0].points) == interpolate.SAMPLES
 
 
@@ -163,10 +172,10 @@ def test_t_moves_at_the_set_speed_and_loops_or_stops():
     session.advance(0.1)
     assert settings.t == pytest.approx(0.95)
     session.advance(0.2)
-    assert settings.t == pytest.approx(0.05) and settings.playing       # looped
+    assert settings.t == pytest.approx(0.05) and settings.playing  # looped
     settings.loop, settings.t = False, 0.9
     session.advance(0.5)
-    assert settings.t == 1.0 and not settings.playing                    # stopped at the end
+    assert settings.t == 1.0 and not settings.playing  # stopped at the end
     assert not session.animating
 
 
@@ -180,11 +189,9 @@ def test_the_ends_are_edited_through_the_same_sync_model():
     sync = OrientationSync(end)
     np.testing.assert_allclose(sync.euler_deg, [0, 0, 90], atol=1e-12)
     sync.set_euler([10, 20, 30])
-    np.testing.assert_allclose(settings.ends()[1], rot.euler_to_matrix(np.radians([10, 20, 30]), "ZYX"),
-                               atol=1e-12)
-    assert not sync.set_quaternion([0, 0, 0, 0]) and sync.errors["quaternion"]   # refused, end unchanged
-    np.testing.assert_allclose(settings.ends()[1], rot.euler_to_matrix(np.radians([10, 20, 30]), "ZYX"),
-                               atol=1e-12)
+    np.testing.assert_allclose(settings.ends()[1], rot.euler_to_matrix(np.radians([10, 20, 30]), "ZYX"), atol=1e-12)
+    assert not sync.set_quaternion([0, 0, 0, 0]) and sync.errors["quaternion"]  # refused, end unchanged
+    np.testing.assert_allclose(settings.ends()[1], rot.euler_to_matrix(np.radians([10, 20, 30]), "ZYX"), atol=1e-12)
 
 
 def test_the_mode_section_is_saved_and_checked():
@@ -200,6 +207,7 @@ def test_the_mode_section_is_saved_and_checked():
 # Pictures
 # --------------------------------------------------------------------------
 
+
 def _side_view(state):
     state.camera.azimuth_deg, state.camera.elevation_deg, state.camera.distance = 90.0, 0.0, 5.0  # along -x
     state.display.show_global_axes = state.display.show_grid = False
@@ -212,6 +220,7 @@ def test_matrix_lerp_shrinks_the_cubes_by_what_its_determinant_says(headless):
     slerp = headless.render(_side_view(interpolate_state("identity-to-x90", methods=("slerp",))), size)
     lerp = headless.render(_side_view(interpolate_state("identity-to-x90", methods=("matrix_lerp",))), size)
     det = 0.5
+
     # The gray cube stays at the centre; the green cube's distance from it shrinks by sqrt(det).
     def solid_green(image):  # not the faint ghost of slerp's cubes
         r, g, b = (image[..., c].astype(int) for c in range(3))
@@ -240,31 +249,67 @@ def test_a_matrix_lerp_through_a_singular_matrix_renders(draw):
 # The command line
 # --------------------------------------------------------------------------
 
+
 def _run(tmp_path, *args):
     import subprocess
     import sys
 
-    return subprocess.run([sys.executable, "-m", "viewer", "snapshot", *map(str, args)], cwd=tmp_path,
-                          env=viewer_env(), capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "viewer", "snapshot", *map(str, args)],
+        cwd=tmp_path,
+        env=viewer_env(),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
 
 
 def test_the_readme_command_writes_the_lab_picture(tmp_path):
-    result = _run(tmp_path, "--mode", "interpolate", "--preset", "identity-to-x90", "--t", "0.5",
-                  "--out", tmp_path / "lerp.png", "--save-state", tmp_path / "lerp.json", "--size", "480x320")
+    result = _run(
+        tmp_path,
+        "--mode",
+        "interpolate",
+        "--preset",
+        "identity-to-x90",
+        "--t",
+        "0.5",
+        "--out",
+        tmp_path / "lerp.png",
+        "--save-state",
+        tmp_path / "lerp.json",
+        "--size",
+        "480x320",
+    )
     assert result.returncode == 0, result.stderr
     saved = json.loads((tmp_path / "lerp.json").read_text())
     assert saved["mode"] == "interpolate" and saved["interpolate"]["t"] == 0.5
     np.testing.assert_allclose(rot.quat_to_matrix(saved["interpolate"]["end_wxyz"]), rot.rot_x(np.pi / 2), atol=1e-12)
-    result = _run(tmp_path, "--preset", "dot-below-zero", "--methods", "slerp,nlerp", "--out", tmp_path / "two.png",
-                  "--save-state", tmp_path / "two.json")
+    result = _run(
+        tmp_path,
+        "--preset",
+        "dot-below-zero",
+        "--methods",
+        "slerp,nlerp",
+        "--out",
+        tmp_path / "two.png",
+        "--save-state",
+        tmp_path / "two.json",
+    )
     assert result.returncode == 0, result.stderr
     saved = json.loads((tmp_path / "two.json").read_text())["interpolate"]
     assert [m for m in interp.METHODS if saved[m]] == ["slerp", "nlerp"]
 
 
-@pytest.mark.parametrize("args, needle", [
-    (("--preset", "x-to-y"), "--preset"), (("--methods", "slerp,squad"), "squad"),
-    (("--t", "1.5"), "--t"), (("--t", "nan"), "--t"), (("--methods", ","), "methods")])
+@pytest.mark.parametrize(
+    "args, needle",
+    [
+        (("--preset", "x-to-y"), "--preset"),
+        (("--methods", "slerp,squad"), "squad"),
+        (("--t", "1.5"), "--t"),
+        (("--t", "nan"), "--t"),
+        (("--methods", ","), "methods"),
+    ],
+)
 def test_bad_presets_methods_and_t_are_one_line_errors(tmp_path, args, needle):
     out = tmp_path / "out.png"
     result = _run(tmp_path, "--out", out, *args)
@@ -285,13 +330,13 @@ def test_a_convention_changed_anywhere_re_expresses_both_ends():
     ui = UIContext(session=Session(interpolate_state("near-gimbal-lock")))
     ends = _ends(ui)
     R0, R1 = ui.state.settings(InterpolateSettings).ends()
-    ui.sync.set_convention(order="XYZ")             # changed in another panel
+    ui.sync.set_convention(order="XYZ")  # changed in another panel
     follow_convention(ui, ends)
     for name, R in (("start", R0), ("end", R1)):
         end, sync = ends[name]
         assert end.euler.order == "XYZ"
         np.testing.assert_allclose(rot.euler_to_matrix(np.radians(sync.euler_deg), "XYZ"), R, atol=1e-9)
-        sync.set_euler(list(sync.euler_deg))        # re-typing the shown angles changes nothing
+        sync.set_euler(list(sync.euler_deg))  # re-typing the shown angles changes nothing
         np.testing.assert_allclose(end.orientation, R, atol=1e-9)
     end, sync = ends["end"]
     sync.set_convention(order="ZXZ", intrinsic=False)  # chosen in the end's own Euler panel
@@ -312,6 +357,7 @@ def test_play_starts_again_from_zero_when_it_stopped_at_the_end():
 # --------------------------------------------------------------------------
 # Lesson 09: its detour and its slerp-against-nlerp moment
 # --------------------------------------------------------------------------
+
 
 def _lesson_09_step(name):
     """A session on lesson 09's step ``name`` at its snapshot moment, and the lab's settings there."""
@@ -341,8 +387,9 @@ def test_lesson_09s_detour_step_detours_and_says_by_how_much():
     yaw, pitch, roll = np.degrees(rot.matrix_to_euler(R1, "ZYX"))
     assert f"yaw {yaw:.0f}, pitch {pitch:.0f}, roll {roll:.0f} deg" in text
     # at the picture's moment the Euler-lerp cube is far from slerp's
-    apart = rot.geodesic_angle(interp.interpolate("euler_lerp", R0, R1, settings.t),
-                               interp.interpolate("slerp", R0, R1, settings.t))
+    apart = rot.geodesic_angle(
+        interp.interpolate("euler_lerp", R0, R1, settings.t), interp.interpolate("slerp", R0, R1, settings.t)
+    )
     assert np.degrees(apart) > 45, (settings.t, np.degrees(apart))
 
 
@@ -351,9 +398,12 @@ def test_lesson_09s_constant_speed_picture_is_taken_where_nlerp_and_slerp_differ
     R0, R1 = settings.ends()
     t = np.linspace(0, 1, 401)
     gap = np.degrees(rot.geodesic_angle(interp.interpolate("nlerp", R0, R1, t), interp.interpolate("slerp", R0, R1, t)))
-    now = np.degrees(rot.geodesic_angle(interp.interpolate("nlerp", R0, R1, settings.t),
-                                        interp.interpolate("slerp", R0, R1, settings.t)))
-    assert now > 0.9 * gap.max() and now > 5.0, (settings.t, now, gap.max())   # not t = 0.5, where they meet
+    now = np.degrees(
+        rot.geodesic_angle(
+            interp.interpolate("nlerp", R0, R1, settings.t), interp.interpolate("slerp", R0, R1, settings.t)
+        )
+    )
+    assert now > 0.9 * gap.max() and now > 5.0, (settings.t, now, gap.max())  # not t = 0.5, where they meet
     slerp_turned = np.degrees(rot.geodesic_angle(R0, interp.interpolate("slerp", R0, R1, settings.t)))
     assert f"slerp has turned {slerp_turned:.1f} deg" in session.scene().caption.text
 
@@ -381,13 +431,17 @@ def test_the_charts_legend_shows_every_method_at_ui_scale_2(headless):
 def test_the_docs_numbers_for_the_presets_and_lesson_09_are_the_measured_ones():
     from subprocess_env import REPO_ROOT
 
-    readme = " ".join(" ".join((REPO_ROOT / "docs" / name).read_text(encoding="utf-8").split())
-                      for name in ("teaching.md", "lessons.md"))
+    readme = " ".join(
+        " ".join((REPO_ROOT / "docs" / name).read_text(encoding="utf-8").split())
+        for name in ("teaching.md", "lessons.md")
+    )
     R0, R1, _, _ = interpolate.PRESETS["near-gimbal-lock"]
     euler = interp.measure("euler_lerp", R0, R1, samples=interpolate.SAMPLES)
-    assert (f"the end's ZYX angles are {interpolate.zyx(R1)}, so `euler_lerp`'s path is {euler.ratio:.2f}x the "
-            f"{np.degrees(euler.turn):.0f} deg turn and its speed varies {euler.speed_ratio:.1f}x") in readme
-    assert f"Euler lerp past the lock: {euler.ratio:.2f}x the turn" in readme      # lesson 09's, the same ends
+    assert (
+        f"the end's ZYX angles are {interpolate.zyx(R1)}, so `euler_lerp`'s path is {euler.ratio:.2f}x the "
+        f"{np.degrees(euler.turn):.0f} deg turn and its speed varies {euler.speed_ratio:.1f}x"
+    ) in readme
+    assert f"Euler lerp past the lock: {euler.ratio:.2f}x the turn" in readme  # lesson 09's, the same ends
     R0, R1, _, _ = interpolate.PRESETS["equal-rotvecs"]
     rotvec = interp.measure("rotvec_lerp", R0, R1, samples=interpolate.SAMPLES)
     assert f"`rotvec_lerp`'s path is {rotvec.ratio:.2f}x the {np.degrees(rotvec.turn):.0f} deg turn" in readme
@@ -408,5 +462,5 @@ def test_every_views_caption_fits_in_its_view_beside_the_panels(preset, window, 
     _, _, width, height = scene_viewport(UIContext(session=Session(state)), window, window)
     for view in interpolate.build_scene(state, state.settings(interpolate.InterpolateSettings), 0.0).views:
         text_width = word_width(view.label, max(int(round(view.label_size)), 6))
-        assert view.label_size >= 12.0 * ui_scale                     # readable: it grows with the UI scale
+        assert view.label_size >= 12.0 * ui_scale  # readable: it grows with the UI scale
         assert text_width + 2 * 8 <= view.pixel_rect(width, height)[2], (view.label, view.label_size)

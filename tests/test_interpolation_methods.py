@@ -21,9 +21,14 @@ HARD_PAIRS = {
     "identity-to-x90": (np.eye(3), Rotation.from_euler("x", 90, degrees=True).as_matrix()),
     "half-turn": (np.eye(3), Rotation.from_rotvec([0, np.pi, 0]).as_matrix()),
     "near-half-turn": (np.eye(3), Rotation.from_rotvec([0, 0, np.pi - 1e-9]).as_matrix()),
-    "dot-below-zero": (Rotation.from_quat([0, 0, 0.6, 0.8]).as_matrix(), Rotation.from_quat([0, 0.3, -0.9, 0.3]).as_matrix()),
-    "both-near-the-lock": (Rotation.from_euler("ZYX", [10, 85, 0], degrees=True).as_matrix(),
-                           Rotation.from_euler("ZYX", [170, 85, 30], degrees=True).as_matrix()),
+    "dot-below-zero": (
+        Rotation.from_quat([0, 0, 0.6, 0.8]).as_matrix(),
+        Rotation.from_quat([0, 0.3, -0.9, 0.3]).as_matrix(),
+    ),
+    "both-near-the-lock": (
+        Rotation.from_euler("ZYX", [10, 85, 0], degrees=True).as_matrix(),
+        Rotation.from_euler("ZYX", [170, 85, 30], degrees=True).as_matrix(),
+    ),
     "past-the-lock": (np.eye(3), Rotation.from_euler("y", 100, degrees=True).as_matrix()),
     "equal": (Rotation.from_euler("ZYX", [10, 20, 30], degrees=True).as_matrix(),) * 2,
 }
@@ -59,7 +64,7 @@ def test_every_method_starts_at_r0_and_ends_at_r1(method, pair):
     path = it.interpolate(method, R0, R1, T)
     assert path.shape == (len(T), 3, 3) and np.all(np.isfinite(path))
     np.testing.assert_allclose(path[0], R0, atol=1e-12)
-    np.testing.assert_allclose(path[-1], R1, atol=1e-7)   # near-half-turn: rotvec_lerp's log near pi
+    np.testing.assert_allclose(path[-1], R1, atol=1e-7)  # near-half-turn: rotvec_lerp's log near pi
 
 
 @pytest.mark.parametrize("method", ["slerp", "nlerp", "euler_lerp", "rotvec_lerp"])
@@ -80,19 +85,27 @@ def test_quat_lerp_is_the_sandwich_map_of_the_lerped_quaternion(pair):
         expected = n2 * Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix()
         M = it.interpolate("quat_lerp", R0, R1, t)
         np.testing.assert_allclose(M, expected, atol=1e-12)
-        assert np.linalg.det(M) == pytest.approx(n2 ** 3, rel=1e-9)   # it shrinks where |q| < 1
+        assert np.linalg.det(M) == pytest.approx(n2**3, rel=1e-9)  # it shrinks where |q| < 1
         assert n2 <= 1.0 + 1e-12
 
 
 def test_quat_to_matrix_without_normalising_is_q_p_q_conjugate():
     q = np.array([0.3, -0.5, 0.2, 0.1])
     p = np.array([0.7, -1.1, 0.4])
+
     # q p q* with Hamilton products written out: the oracle
     def mul(a, b):
         w1, x1, y1, z1 = a
         w2, x2, y2, z2 = b
-        return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                         w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
+        return np.array(
+            [
+                w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+                w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+                w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+                w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+            ]
+        )
+
     expected = mul(mul(q, np.concatenate([[0], p])), q * [1, -1, -1, -1])[1:]
     np.testing.assert_allclose(rot.quat_sandwich_matrix(q) @ p, expected, atol=1e-15)
     np.testing.assert_array_equal(rot.quat_sandwich_matrix(np.zeros(4)), np.zeros((3, 3)))
@@ -107,10 +120,10 @@ def test_nlerp_follows_slerps_path_at_another_pace():
     s = it.interpolate("slerp", R0, R1, T)
     for M in n[1:-1]:
         a, _ = rot.matrix_to_axis_angle(R0.T @ M)
-        np.testing.assert_allclose(a, axis, atol=1e-9)        # on the same great circle
+        np.testing.assert_allclose(a, axis, atol=1e-9)  # on the same great circle
     _, speed_n = it.angular_speed(n, T)
     _, speed_s = it.angular_speed(s, T)
-    assert np.ptp(speed_n) > 0.05 and np.ptp(speed_s) < 1e-9   # uneven against constant
+    assert np.ptp(speed_n) > 0.05 and np.ptp(speed_s) < 1e-9  # uneven against constant
 
 
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
@@ -131,7 +144,7 @@ def test_rotvec_lerp_spaces_equal_length_vectors_unevenly():
     path = it.interpolate("rotvec_lerp", R0, R1, T)
     np.testing.assert_allclose(path[20], Rotation.from_rotvec((v0 + v1) / 2).as_matrix(), atol=1e-12)
     _, speed = it.angular_speed(path, T)
-    assert np.ptp(speed) / speed.mean() > 0.02     # 3 % fastest against slowest; slerp: 1e-9
+    assert np.ptp(speed) / speed.mean() > 0.02  # 3 % fastest against slowest; slerp: 1e-9
 
 
 def test_slerp_the_long_way_round():
@@ -182,13 +195,13 @@ def test_slerp_the_long_way_on_every_hard_pair(pair):
 def test_at_an_exact_half_turn_slerp_and_nlerp_turn_the_same_way():
     R0, R1 = rot.rot_x(2.0), rot.rot_x(2.0 + np.pi)
     half_s, half_n = it.interpolate("slerp", R0, R1, 0.5), it.interpolate("nlerp", R0, R1, 0.5)
-    np.testing.assert_allclose(half_s, half_n, atol=1e-12)   # both through the same half-way orientation
+    np.testing.assert_allclose(half_s, half_n, atol=1e-12)  # both through the same half-way orientation
 
 
 def test_quat_lerp_without_the_switch_takes_the_other_sign():
     R0, R1 = HARD_PAIRS["dot-below-zero"]
     q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
-    q = 0.5 * q0 + 0.5 * q1                                     # no flip: the long way
+    q = 0.5 * q0 + 0.5 * q1  # no flip: the long way
     expected = (q @ q) * Rotation.from_quat([q[1], q[2], q[3], q[0]]).as_matrix()
     np.testing.assert_allclose(it.interpolate("quat_lerp", R0, R1, 0.5, shortest=False), expected, atol=1e-12)
 
@@ -199,7 +212,7 @@ def test_path_length_is_the_turn_for_slerp_and_never_less_for_the_others(pair):
     turn = rot.geodesic_angle(R0, R1)
     assert it.path_length(it.interpolate("slerp", R0, R1, T)) == pytest.approx(turn, abs=1e-9)
     for method in it.METHODS:
-        assert it.path_length(it.interpolate(method, R0, R1, T)) >= turn - 1e-9   # the triangle inequality
+        assert it.path_length(it.interpolate(method, R0, R1, T)) >= turn - 1e-9  # the triangle inequality
     m = it.measure("slerp", R0, R1)
     assert m.ratio == pytest.approx(1.0, abs=1e-9) and m.speed_ratio == pytest.approx(1.0, abs=1e-6)
 
@@ -211,7 +224,7 @@ def test_path_length_and_speed_ratio_against_scipys_angles():
     angles = Rotation.from_euler("ZYX", np.outer(t, np.radians([180, 80, 180])))
     steps = (angles[:-1].inv() * angles[1:]).magnitude()
     m = it.measure("euler_lerp", R0, R1, samples=201)
-    assert m.turn == pytest.approx(np.radians(100), abs=1e-12)      # it is Ry(100 deg)
+    assert m.turn == pytest.approx(np.radians(100), abs=1e-12)  # it is Ry(100 deg)
     assert m.path == pytest.approx(steps.sum(), abs=1e-12)
     assert m.ratio == pytest.approx(steps.sum() / np.radians(100), abs=1e-12)
     assert m.speed_ratio == pytest.approx(steps.max() / steps.min(), rel=1e-9)
@@ -233,8 +246,15 @@ def test_the_labs_slerp_is_the_one_slerp_of_viewer_rotations(pair, shortest):
     """One slerp for the math, the lab and the lessons: the lab's numbers are rot.slerp's, bit for bit,
     and its axis arrow is the axis that slerp turns about."""
     R0, R1 = HARD_PAIRS[pair]
-    np.testing.assert_array_equal(it.interpolate("slerp", R0, R1, T, shortest=shortest),
-                                  rot.slerp(R0, R1, T, shortest=shortest))
+    np.testing.assert_array_equal(
+        it.interpolate("slerp", R0, R1, T, shortest=shortest), rot.slerp(R0, R1, T, shortest=shortest)
+    )
     ends = it.Interpolation(R0, R1, shortest=shortest)
-    np.testing.assert_allclose(ends.at("slerp", 0.5), R0 @ rot.axis_angle_to_matrix(ends.slerp_axis, 0.5 * (
-        ends.relative_angle if shortest else ends.relative_angle - 2 * np.pi)), atol=1e-12)
+    np.testing.assert_allclose(
+        ends.at("slerp", 0.5),
+        R0
+        @ rot.axis_angle_to_matrix(
+            ends.slerp_axis, 0.5 * (ends.relative_angle if shortest else ends.relative_angle - 2 * np.pi)
+        ),
+        atol=1e-12,
+    )

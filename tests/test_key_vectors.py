@@ -34,8 +34,11 @@ def hall_state(R):
 def is_arc(item):
     """The arc's bold polyline and its head (the faint full circle is not the arc)."""
     orange = np.allclose(item.color[:3], parts.ROTATION_AXIS_COLOR) if hasattr(item, "color") else False
-    return orange and item.color[3] == 1.0 and (
-        (isinstance(item, sd.Polyline) and len(item.points) > 2) or getattr(item, "mesh", "") == "cone")
+    return (
+        orange
+        and item.color[3] == 1.0
+        and ((isinstance(item, sd.Polyline) and len(item.points) > 2) or getattr(item, "mesh", "") == "cone")
+    )
 
 
 def face_on_chord_px(R, view_camera, size):
@@ -80,15 +83,21 @@ def test_the_arc_is_never_seen_as_a_stub_from_any_orbit_camera():
     """Over orientations and orbit cameras, the arc's picture spans at least 60 % of its face-on chord
     (seen edge-on, 71 %: its middle 45 deg from the circle's point nearest the eye)."""
     rng = np.random.default_rng(21)
-    orientations = [*ORIENTATIONS.values(), rot.axis_angle_to_matrix([1, 1, 0], np.pi),
-                    *(rot.quat_to_matrix(q) for q in rng.normal(size=(12, 4)))]
+    orientations = [
+        *ORIENTATIONS.values(),
+        rot.axis_angle_to_matrix([1, 1, 0], np.pi),
+        *(rot.quat_to_matrix(q) for q in rng.normal(size=(12, 4))),
+    ]
     worst = np.inf
     for R in orientations:
         for azimuth in range(-180, 180, 30):
             for elevation in (-30, 0, 20, 45, 70):
                 camera = sd.ViewCamera.orbit(Camera(azimuth_deg=azimuth, elevation_deg=elevation))
-                arc = next(item for item in parts.angle_arc(R, camera.eye) if isinstance(item, sd.Polyline)
-                           and item.color[3] == 1.0)
+                arc = next(
+                    item
+                    for item in parts.angle_arc(R, camera.eye)
+                    if isinstance(item, sd.Polyline) and item.color[3] == 1.0
+                )
                 points = pixels(arc.points, camera, HALL)
                 extent = np.max(np.linalg.norm(points[:, None] - points[None], axis=-1))
                 worst = min(worst, extent / face_on_chord_px(R, camera, HALL))
@@ -108,7 +117,14 @@ def test_the_arc_turns_by_theta_about_u_the_right_hand_way():
 
 def test_u_and_v_are_drawn_through_what_hides_them():
     items = parts.rotation_axis(ORIENTATIONS["lecture_42_deg"], eye=(3.0, 2.0, 4.0))
-    keys = [item for item in items if isinstance(item, (sd.MeshItem, sd.Polyline))
-            and (coloured(parts.ROTATION_VECTOR_COLOR)(item) or is_arc(item)
-                 or (isinstance(item, sd.Polyline) and len(item.points) == 2))]
+    keys = [
+        item
+        for item in items
+        if isinstance(item, (sd.MeshItem, sd.Polyline))
+        and (
+            coloured(parts.ROTATION_VECTOR_COLOR)(item)
+            or is_arc(item)
+            or (isinstance(item, sd.Polyline) and len(item.points) == 2)
+        )
+    ]
     assert keys and all(item.xray for item in keys)

@@ -41,7 +41,7 @@ def imports(path):
         elif isinstance(node, ast.ImportFrom):
             if node.level:
                 base = package.split(".")
-                base = base[:len(base) - node.level + 1]
+                base = base[: len(base) - node.level + 1]
                 prefix = ".".join(base + ([node.module] if node.module else []))
             else:
                 prefix = node.module
@@ -65,7 +65,7 @@ def edges(path, known):
         elif isinstance(node, ast.ImportFrom):
             if node.level:
                 base = package.split(".")
-                base = base[:len(base) - node.level + 1]
+                base = base[: len(base) - node.level + 1]
                 prefix = ".".join(base + ([node.module] if node.module else []))
             else:
                 prefix = node.module
@@ -93,7 +93,7 @@ def test_the_import_reader_sees_relative_and_nested_imports():
     table = by_module()
     assert "viewer.rotations" in table["viewer.state"]
     assert "viewer.render.meshes" in table["viewer.render.renderer"]
-    assert "glfw" in table["viewer.app"]                     # imported inside a function
+    assert "glfw" in table["viewer.app"]  # imported inside a function
     assert "viewer.modes.explore" in table["viewer.modes"]
 
 
@@ -131,11 +131,35 @@ def circles(graph):
 #: The floors, bottom first: a module imports only from its own floor or the floors below.
 #: (Prefixes: "viewer.render." is every module of that package.)
 FLOORS = (
-    ("base", ("viewer", "viewer.rotations", "viewer.rotations.", "viewer.messages", "viewer.files", "viewer.gl_platform",
-              "viewer.settings")),
-    ("model", ("viewer.camera", "viewer.scene", "viewer.representations", "viewer.interpolation",
-               "viewer.conventions", "viewer.antialiasing", "viewer.state", "viewer.sync", "viewer.orbit",
-               "viewer.keys", "viewer.typeset", "viewer.selfcheck")),
+    (
+        "base",
+        (
+            "viewer",
+            "viewer.rotations",
+            "viewer.rotations.",
+            "viewer.messages",
+            "viewer.files",
+            "viewer.gl_platform",
+            "viewer.settings",
+        ),
+    ),
+    (
+        "model",
+        (
+            "viewer.camera",
+            "viewer.scene",
+            "viewer.representations",
+            "viewer.interpolation",
+            "viewer.conventions",
+            "viewer.antialiasing",
+            "viewer.state",
+            "viewer.sync",
+            "viewer.orbit",
+            "viewer.keys",
+            "viewer.typeset",
+            "viewer.selfcheck",
+        ),
+    ),
     ("drawing: the renderer, the modes' scenes", ("viewer.render", "viewer.render.", "viewer.modes.")),
     ("panel sections", ("viewer.ui", "viewer.ui.")),
     ("registry and state file", ("viewer.modes", "viewer.state_file")),
@@ -143,8 +167,18 @@ FLOORS = (
     ("the panel column and the window frame", ("viewer.ui.panels", "viewer.ui.host", "viewer.window_frame")),
     ("lessons", ("viewer.lesson", "viewer.lesson_player", "viewer.exercises")),
     ("headless", ("viewer.headless",)),
-    ("hosts", ("viewer.app", "viewer.cli", "viewer.commands", "viewer.commands.", "viewer.__main__",
-               "viewer.lesson_export", "viewer.window_probe")),
+    (
+        "hosts",
+        (
+            "viewer.app",
+            "viewer.cli",
+            "viewer.commands",
+            "viewer.commands.",
+            "viewer.__main__",
+            "viewer.lesson_export",
+            "viewer.window_probe",
+        ),
+    ),
 )
 
 
@@ -167,19 +201,27 @@ def test_the_import_graph_has_no_circle():
 
 
 def test_no_import_runs_up_a_floor():
-    upward = [f"{module} ({FLOORS[floor_of(module)][0]}) imports {name} ({FLOORS[floor_of(name)][0]})"
-              for module, names in sorted(import_graph().items()) for name in sorted(names)
-              if floor_of(name) > floor_of(module)]
+    upward = [
+        f"{module} ({FLOORS[floor_of(module)][0]}) imports {name} ({FLOORS[floor_of(name)][0]})"
+        for module, names in sorted(import_graph().items())
+        for name in sorted(names)
+        if floor_of(name) > floor_of(module)
+    ]
     assert upward == []
 
 
 def test_the_graph_reader_counts_submodules_not_their_package():
     graph = import_graph()
-    assert "viewer.modes.parts" in graph["viewer.modes.explore"]      # from . import parts
+    assert "viewer.modes.parts" in graph["viewer.modes.explore"]  # from . import parts
     assert "viewer.modes" not in graph["viewer.modes.explore"]
-    assert "viewer.render.renderer" in graph["viewer.render"]         # from .renderer import SceneRenderer
-    assert "viewer.render" not in graph["viewer.render.renderer"]     # from . import meshes
-    assert floor_of("viewer.ui.panels") > floor_of("viewer.session") > floor_of("viewer.modes") > floor_of("viewer.ui.gimbal_panel")
+    assert "viewer.render.renderer" in graph["viewer.render"]  # from .renderer import SceneRenderer
+    assert "viewer.render" not in graph["viewer.render.renderer"]  # from . import meshes
+    assert (
+        floor_of("viewer.ui.panels")
+        > floor_of("viewer.session")
+        > floor_of("viewer.modes")
+        > floor_of("viewer.ui.gimbal_panel")
+    )
 
 
 def test_the_state_knows_no_mode():
@@ -193,7 +235,7 @@ ROTATIONS = [module_name(p) for p in sorted((PACKAGE / "rotations").glob("*.py")
 
 def test_the_rotations_package_is_read_module_by_module():
     assert "viewer.rotations" in ROTATIONS and "viewer.rotations.core" in ROTATIONS  # the package and its modules
-    assert "viewer.rotations.core" in by_module()["viewer.rotations.quaternions"]     # "from .core import ..."
+    assert "viewer.rotations.core" in by_module()["viewer.rotations.quaternions"]  # "from .core import ..."
 
 
 @pytest.mark.parametrize("module", ROTATIONS)
@@ -211,10 +253,22 @@ def test_the_rotations_package_has_no_import_circle():
     assert not any("viewer.rotations" in graph[m] for m in ROTATIONS if m != "viewer.rotations")  # nor via __init__
 
 
-@pytest.mark.parametrize("module", ["viewer.scene", "viewer.settings", "viewer.keys", "viewer.session", "viewer.interpolation",
-                                    "viewer.state", "viewer.sync", "viewer.representations", "viewer.camera",
-                                    "viewer.orbit"] + [module_name(p) for p in (PACKAGE / "modes").glob("*.py")
-                                                       if p.name != "__init__.py"])
+@pytest.mark.parametrize(
+    "module",
+    [
+        "viewer.scene",
+        "viewer.settings",
+        "viewer.keys",
+        "viewer.session",
+        "viewer.interpolation",
+        "viewer.state",
+        "viewer.sync",
+        "viewer.representations",
+        "viewer.camera",
+        "viewer.orbit",
+    ]
+    + [module_name(p) for p in (PACKAGE / "modes").glob("*.py") if p.name != "__init__.py"],
+)
 def test_the_description_modes_and_model_import_no_gl_and_no_gui(module):
     names = by_module()[module]
     assert not top_levels(names) & GL_GUI, f"{module} imports {sorted(top_levels(names) & GL_GUI)}"
@@ -224,8 +278,16 @@ def test_the_description_modes_and_model_import_no_gl_and_no_gui(module):
 @pytest.mark.parametrize("module", [module_name(p) for p in (PACKAGE / "render").glob("*.py")])
 def test_the_renderer_knows_no_state_mode_window_or_panel(module):
     names = by_module()[module]
-    banned = ("viewer.state", "viewer.session", "viewer.sync", "viewer.modes", "viewer.ui", "viewer.app",
-              "viewer.headless", "viewer.keys")
+    banned = (
+        "viewer.state",
+        "viewer.session",
+        "viewer.sync",
+        "viewer.modes",
+        "viewer.ui",
+        "viewer.app",
+        "viewer.headless",
+        "viewer.keys",
+    )
     assert not [n for n in names if n.startswith(banned)], module
     assert not top_levels(names) & {"glfw", "imgui_bundle", "OpenGL"}, module
 
@@ -234,11 +296,18 @@ def test_only_viewer_typeset_imports_the_typesetter_and_nothing_else_of_imgui_bu
     """MicroTeX ships inside imgui-bundle but is a typesetter (LaTeX -> pixels, no GL, no window): the
     renderer's text may use it through viewer.typeset, which imports no other part of imgui-bundle."""
     table = by_module()
-    users = [m for m, names in table.items() if any(n.startswith("imgui_bundle.imgui_microtex") or
-                                                      n == "imgui_bundle" and m == "viewer.typeset" for n in names)]
+    users = [
+        m
+        for m, names in table.items()
+        if any(
+            n.startswith("imgui_bundle.imgui_microtex") or n == "imgui_bundle" and m == "viewer.typeset" for n in names
+        )
+    ]
     assert users == ["viewer.typeset"], users
     others = {n for n in table["viewer.typeset"] if n.startswith("imgui_bundle")} - {
-        "imgui_bundle", "imgui_bundle.imgui_microtex"}
+        "imgui_bundle",
+        "imgui_bundle.imgui_microtex",
+    }
     assert not others, others
     assert not top_levels(table["viewer.typeset"]) & {"moderngl", "glfw", "OpenGL"}
 
@@ -246,19 +315,25 @@ def test_only_viewer_typeset_imports_the_typesetter_and_nothing_else_of_imgui_bu
 def test_only_the_app_imports_glfw_and_only_headless_makes_an_egl_context():
     table = by_module()
     assert [m for m, names in table.items() if "glfw" in top_levels(names)] == ["viewer.app"]
-    egl = [module_name(p) for p in MODULES
-           if re.search(r"backend\s*=\s*[\"']egl[\"']|standalone\s*=\s*True", p.read_text(encoding="utf-8"))]
+    egl = [
+        module_name(p)
+        for p in MODULES
+        if re.search(r"backend\s*=\s*[\"']egl[\"']|standalone\s*=\s*True", p.read_text(encoding="utf-8"))
+    ]
     assert egl == ["viewer.headless"]
 
 
 def test_importing_the_model_loads_no_gl_and_no_gui_module():
     """The transitive check: what these modules import, and what those import, at run time."""
-    code = ("import json, sys; import viewer.session, viewer.modes, viewer.scene, viewer.keys, viewer.state_file; "
-            "[viewer.session.Session(viewer.state_file.state_from_dict({'version': 1, 'mode': m})).scene() "
-            " for m in viewer.modes.names()]; "  # every mode's scene: the registry's panels stay unloaded
-            "print(json.dumps(sorted(sys.modules)))")
-    proc = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, env=viewer_env(),
-                          capture_output=True, text=True, timeout=120)
+    code = (
+        "import json, sys; import viewer.session, viewer.modes, viewer.scene, viewer.keys, viewer.state_file; "
+        "[viewer.session.Session(viewer.state_file.state_from_dict({'version': 1, 'mode': m})).scene() "
+        " for m in viewer.modes.names()]; "  # every mode's scene: the registry's panels stay unloaded
+        "print(json.dumps(sorted(sys.modules)))"
+    )
+    proc = subprocess.run(
+        [sys.executable, "-c", code], cwd=REPO_ROOT, env=viewer_env(), capture_output=True, text=True, timeout=120
+    )
     assert proc.returncode == 0, proc.stderr
     loaded = json.loads(proc.stdout.strip().splitlines()[-1])
     assert sorted(m for m in loaded if m.split(".")[0] in GL_GUI) == []
@@ -268,13 +343,24 @@ def test_importing_the_model_loads_no_gl_and_no_gui_module():
 def test_no_mode_branches_outside_the_registry():
     name = r"(?:\w+\.)*(?:mode|mode\.name)"
     # mode == "x", state.mode in ("x", ...), mode.name != 'x', "x" == mode, match state.mode:
-    pattern = re.compile(rf"\b{name}\s*(?:[!=]=|\bnot in\b|\bin\b)\s*[(\[{{]?\s*[\"']"
-                         rf"|[\"']\w+[\"']\s*[!=]=\s*{name}\b|\bmatch\s+{name}\s*:")
-    offenders = [f"{p.relative_to(REPO_ROOT)}:{n}" for p in MODULES if p.parent.name != "modes"
-                 for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1) if pattern.search(line)]
+    pattern = re.compile(
+        rf"\b{name}\s*(?:[!=]=|\bnot in\b|\bin\b)\s*[(\[{{]?\s*[\"']"
+        rf"|[\"']\w+[\"']\s*[!=]=\s*{name}\b|\bmatch\s+{name}\s*:"
+    )
+    offenders = [
+        f"{p.relative_to(REPO_ROOT)}:{n}"
+        for p in MODULES
+        if p.parent.name != "modes"
+        for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+        if pattern.search(line)
+    ]
     assert offenders == []
-    for branch in ('if mode == "gimbal":', "elif state.mode in ('gimbal', 'x'):", 'if "gimbal" != session.mode.name:',
-                   "match state.mode:"):
+    for branch in (
+        'if mode == "gimbal":',
+        "elif state.mode in ('gimbal', 'x'):",
+        'if "gimbal" != session.mode.name:',
+        "match state.mode:",
+    ):
         assert pattern.search(branch), branch  # the pattern sees each kind of branch
     assert not pattern.search("for mode in modes.REGISTRY.values():")
 
@@ -291,10 +377,17 @@ def test_no_mode_is_named_by_a_string_outside_the_registry():
         if path.parent.name == "modes":
             continue
         tree = ast.parse(path.read_text(encoding="utf-8"))
-        docstrings = {id(node.body[0].value) for node in ast.walk(tree)
-                      if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
-                      and node.body and isinstance(node.body[0], ast.Expr)
-                      and isinstance(node.body[0].value, ast.Constant)}
-        offenders += [f"{path.relative_to(REPO_ROOT)}:{node.lineno}: {node.value!r}" for node in ast.walk(tree)
-                      if isinstance(node, ast.Constant) and node.value in names and id(node) not in docstrings]
+        docstrings = {
+            id(node.body[0].value)
+            for node in ast.walk(tree)
+            if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef))
+            and node.body
+            and isinstance(node.body[0], ast.Expr)
+            and isinstance(node.body[0].value, ast.Constant)
+        }
+        offenders += [
+            f"{path.relative_to(REPO_ROOT)}:{node.lineno}: {node.value!r}"
+            for node in ast.walk(tree)
+            if isinstance(node, ast.Constant) and node.value in names and id(node) not in docstrings
+        ]
     assert offenders == []

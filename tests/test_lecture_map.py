@@ -38,7 +38,9 @@ def test_the_map_has_its_rows_in_the_lectures_order():
 @pytest.mark.skipif(not LECTURE.exists(), reason="the lecture is in shared/, beside the project checkout")
 def test_every_content_heading_of_the_lecture_falls_in_a_row():
     lines = LECTURE.read_text(encoding="utf-8").splitlines()
-    headings = [(n, text) for n, text in enumerate(lines, start=1) if text.startswith("#") and not NO_CONTENT.search(text)]
+    headings = [
+        (n, text) for n, text in enumerate(lines, start=1) if text.startswith("#") and not NO_CONTENT.search(text)
+    ]
     missing = [(n, text) for n, text in headings if not any(first <= n <= last for first, last, *_ in ROWS)]
     assert not missing, f"lecture headings with no row in docs/lecture-map.md: {missing}"
 
@@ -63,6 +65,6 @@ def test_every_step_state_preset_and_test_a_row_names_exists(row):
         assert state in example_names(), state
     for preset in re.findall(r"--preset ([a-z0-9-]+)", where):
         assert preset in PRESETS, preset
-    (file, function), = re.findall(r"`([a-z0-9_]+\.py)::([a-z0-9_]+)`", test)
+    ((file, function),) = re.findall(r"`([a-z0-9_]+\.py)::([a-z0-9_]+)`", test)
     source = (REPO_ROOT / "tests" / file).read_text(encoding="utf-8")
     assert re.search(rf"^def {function}\(", source, re.MULTILINE), f"no test {file}::{function}"

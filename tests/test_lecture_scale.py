@@ -51,13 +51,15 @@ def label_lesson(tmp_path):
 
 
 def run_viewer(*args):
-    return subprocess.run([sys.executable, "-m", "viewer", *map(str, args)], env=viewer_env(),
-                          capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "viewer", *map(str, args)], env=viewer_env(), capture_output=True, text=True, timeout=120
+    )
 
 
 # --------------------------------------------------------------------------
 # Labels and captions
 # --------------------------------------------------------------------------
+
 
 def _scene_at(path, index, ui_scale):
     player = LessonPlayer(path)
@@ -71,8 +73,12 @@ def _scene_at(path, index, ui_scale):
 
 def _text_sizes(scene):
     """Every text size of a scene description: its labels', its views' captions', its caption's."""
-    sizes = [(type(item).__name__, item.text, item.size) for view in scene.views for item in view.items
-             if isinstance(item, sd.Label)]
+    sizes = [
+        (type(item).__name__, item.text, item.size)
+        for view in scene.views
+        for item in view.items
+        if isinstance(item, sd.Label)
+    ]
     sizes += [("View", view.label, view.label_size) for view in scene.views if view.label]
     if scene.caption is not None:
         sizes.append(("Caption", scene.caption.title, scene.caption.size))
@@ -110,9 +116,9 @@ def _label_box(image):
     rows = np.flatnonzero(bright.any(axis=1) & ~band)
     rows = rows[rows < np.flatnonzero(band)[0]] if band.any() else rows
     assert len(rows), "no label box found"
-    box = image[rows[0]:rows[-1] + 1]
+    box = image[rows[0] : rows[-1] + 1]
     cols = np.flatnonzero((box.min(axis=-1) > 150).any(axis=0))
-    inside = box[:, cols[0]:cols[-1] + 1]
+    inside = box[:, cols[0] : cols[-1] + 1]
     letters = np.flatnonzero((inside.max(axis=-1) < 90).any(axis=1))  # the black text on the light box
     return rows[-1] - rows[0] + 1, letters[-1] - letters[0] + 1
 
@@ -151,15 +157,29 @@ def test_lesson_snapshot_refuses_a_ui_scale_out_of_range(label_lesson, tmp_path)
 # --------------------------------------------------------------------------
 
 # The panel files of this part; gimbal_panel.py and interpolate_panel.py have their own test below.
-SHARED_PANEL_FILES = ("panels.py", "style.py", "rows.py", "orientation_panels.py", "explore_panel.py",
-                      "conventions_panel.py", "lesson_panel.py")
+SHARED_PANEL_FILES = (
+    "panels.py",
+    "style.py",
+    "rows.py",
+    "orientation_panels.py",
+    "explore_panel.py",
+    "conventions_panel.py",
+    "lesson_panel.py",
+)
 
 
 def _window_actions():
     """A window's host actions: the panels then show its buttons (fullscreen, screenshot, save, load)."""
     nothing = lambda *args: None  # noqa: E731
-    return HostActions(toggle_fullscreen=nothing, is_fullscreen=lambda: False, screenshot=lambda: "",
-                       save_state=nothing, load_state=nothing, quit=nothing, copy_text=nothing)
+    return HostActions(
+        toggle_fullscreen=nothing,
+        is_fullscreen=lambda: False,
+        screenshot=lambda: "",
+        save_state=nothing,
+        load_state=nothing,
+        quit=nothing,
+        copy_text=nothing,
+    )
 
 
 def _sessions():
@@ -216,15 +236,18 @@ def test_the_fit_check_finds_a_button_that_runs_past_the_edge(headless, monkeypa
 
     def long_button(ui):
         imgui.button("a button far too long to fit in the panel column at this text size")
+
     monkeypatch.setattr(panels, "COMMON_SECTIONS", panels.COMMON_SECTIONS + (("Long", long_button),))
     found = _misfits(headless, Session(ViewerState()), 2.0).found
     assert [(what, text) for _, _, what, text, _ in found] == [
-        ("button past the column's edge", "a button far too long to fit in the panel column at this text size")]
+        ("button past the column's edge", "a button far too long to fit in the panel column at this text size")
+    ]
 
 
 # --------------------------------------------------------------------------
 # The wheel over a chart
 # --------------------------------------------------------------------------
+
 
 class ChartProbe:
     """A section with a chart (style.begin_chart), at the column's end; it records where the chart is."""
@@ -308,6 +331,7 @@ def test_the_wheel_over_the_interpolation_labs_chart_scrolls_the_column(headless
         pos, size = implot.get_plot_pos(), implot.get_plot_size()
         rects.append((pos.x, pos.y, size.x, size.y))
         end_plot()
+
     monkeypatch.setattr(implot, "end_plot", recording_end_plot)
     session = Session(interpolate_state("near-gimbal-lock"))
     with PanelFrames(headless, session, WINDOW) as frames:
@@ -341,7 +365,7 @@ def test_a_charts_legend_shows_every_entry_at_ui_scale_2(headless, monkeypatch):
             c = implot.get_colormap_color(n)
             colours.append(np.array([c.x, c.y, c.z]) * 255)
     x, y, w, h = (int(v) for v in probe.rect)
-    below = image[y + h: y + h + 400, x: x + w].astype(int)  # the legend, under the plot
+    below = image[y + h : y + h + 400, x : x + w].astype(int)  # the legend, under the plot
     for name, colour in zip(names, colours):
         swatch = np.abs(below - colour).max(axis=-1) < 30
         assert swatch.sum() > 20, f"the legend entry {name!r} is not drawn"

@@ -53,6 +53,7 @@ def numbers(text):
 
 # -- LaTeX matrices read back ------------------------------------------------------------------------
 
+
 def bmatrices(text):
     """Every \\begin{bmatrix}...\\end{bmatrix} in ``text`` as a list of rows of entry strings."""
     found = re.findall(r"\\begin\{bmatrix\}(.*?)\\end\{bmatrix\}", text)
@@ -61,10 +62,12 @@ def bmatrices(text):
 
 def evaluate(matrix, values):
     """A matrix of entries like ``-\\sin\\theta``, ``u_y``, ``0`` with ``values`` for the symbols."""
+
     def entry(e):
         sign = -1.0 if e.startswith("-") else 1.0
         e = e.lstrip("-").strip()
         return sign * (float(e) if re.fullmatch(r"\d+", e) else values[e])
+
     return np.array([[entry(e) for e in row] for row in matrix])
 
 
@@ -74,11 +77,12 @@ def trig(symbol, angle):
 
 # -- lesson 01 ---------------------------------------------------------------------------------------
 
+
 def test_lesson_01_the_turn_from_a_to_b_is_written_in_as_frame_and_a_is_not_the_identity():
     L = module("01")
     assert rot.geodesic_angle(L.A, np.eye(3)) > np.radians(30)  # with A = I the two products agree
     assert np.abs(L.R_IN_A - L.R_IN_WORLD).max() > 0.3, "R_A^T R_B and R_B R_A^T must look different"
-    np.testing.assert_allclose(L.A @ L.R_IN_A, L.B, atol=1e-12)      # B = A (A^T B)
+    np.testing.assert_allclose(L.A @ L.R_IN_A, L.B, atol=1e-12)  # B = A (A^T B)
     np.testing.assert_allclose(L.R_IN_WORLD @ L.A, L.B, atol=1e-12)  # B = (B A^T) A
     u_a, angle_a = rot.matrix_to_axis_angle(L.R_IN_A)
     u_w, angle_w = rot.matrix_to_axis_angle(L.R_IN_WORLD)
@@ -126,8 +130,10 @@ def test_lesson_01_the_same_rotation_elsewhere_turns_as_far_as_from_a_to_b():
     assert a == b
 
 
-DOF_EXAMPLES = [("degrees_of_freedom_moving", "TRANSLATIONS", [1, 2, 3]),
-                ("degrees_of_freedom_turning", "ROTATIONS", [1, 2, 3, 6])]
+DOF_EXAMPLES = [
+    ("degrees_of_freedom_moving", "TRANSLATIONS", [1, 2, 3]),
+    ("degrees_of_freedom_turning", "ROTATIONS", [1, 2, 3, 6]),
+]
 
 
 def pose_vector(pose, p):
@@ -145,8 +151,9 @@ def test_lesson_01_each_examples_parameters_are_independent(name, examples, coun
     for pose, n, _ in shown:
         p = rng.uniform(-0.6, 0.6, n)
         h = 1e-6
-        jacobian = np.column_stack([(pose_vector(pose, p + h * e) - pose_vector(pose, p - h * e)) / (2 * h)
-                                    for e in np.eye(n)])
+        jacobian = np.column_stack(
+            [(pose_vector(pose, p + h * e) - pose_vector(pose, p - h * e)) / (2 * h) for e in np.eye(n)]
+        )
         assert np.linalg.matrix_rank(jacobian, tol=1e-6) == n, pose.__name__
     session, player = on("01", name)
     labels = [item.text for item in items(session, sd.Label) if "DOF" in item.text]
@@ -178,6 +185,7 @@ def test_lesson_01_notation_the_cross_product_matrix_as_typeset():
 
 
 # -- lesson 02 ---------------------------------------------------------------------------------------
+
 
 def test_lesson_02_the_typeset_rx_ry_rz_are_the_viewers():
     _, the_step = step("02", "basic_rotations")
@@ -222,8 +230,8 @@ def test_lesson_02_twelve_orders_no_axis_twice_in_a_row():
     _, the_step = step("02", "twelve_orders")
     assert r"3 \cdot 2 \cdot 2 = 12" in the_step.text and "Six use" in the_step.text
     session, player = on("02", "twelve_orders")
-    (left, _), = cube_rotations(session, 0)
-    (right, _), = cube_rotations(session, 1)
+    ((left, _),) = cube_rotations(session, 0)
+    ((right, _),) = cube_rotations(session, 1)
     assert rot.geodesic_angle(left, right) < 1e-9  # XXY has two numbers only
     assert numbers(player.notes[1])[0] < 1e-9
     assert player.notes[0].startswith("12 orders: 6 Tait-Bryan") and "6 proper" in player.notes[0]
@@ -234,8 +242,8 @@ def test_lesson_02_extrinsic_zyx_is_rx_ry_rz_and_intrinsic_xyz_reversed():
     extrinsic = rot.euler_to_matrix([a, b, c], "ZYX", intrinsic=False)
     np.testing.assert_allclose(extrinsic, rot.rot_x(c) @ rot.rot_y(b) @ rot.rot_z(a), atol=1e-12)
     session, player = on("02", "intrinsic_or_extrinsic")
-    (left, _), = cube_rotations(session, 0)
-    (right, _), = cube_rotations(session, 1)
+    ((left, _),) = cube_rotations(session, 0)
+    ((right, _),) = cube_rotations(session, 1)
     np.testing.assert_allclose(left, rot.rot_z(a) @ rot.rot_y(b) @ rot.rot_x(c), atol=1e-9)
     np.testing.assert_allclose(right, extrinsic, atol=1e-9)
     assert numbers(player.notes[0])[0] < 1e-9
@@ -250,6 +258,7 @@ def test_lesson_02_the_practice_note_is_row_1_of_m():
 
 
 # -- lesson 04 ---------------------------------------------------------------------------------------
+
 
 def test_lesson_04_the_rotation_vectors_length_is_the_angle_in_radians():
     _, the_step = step("04", "axis_times_angle")
@@ -270,7 +279,7 @@ def test_lesson_04_the_2d_angle_jumps_from_179_to_minus_179_in_the_picture():
         assert np.degrees(np.arctan2(start[1], start[0])) == pytest.approx(0.0, abs=1e-9)  # measured from x
         swept = np.unwrap(np.arctan2(arc.points[:, 1], arc.points[:, 0]))
         ends.append(np.degrees(swept[-1]))
-        (body, _), = cube_rotations(session, view)
+        ((body, _),) = cube_rotations(session, view)
         ends.append(np.degrees(np.arctan2(body[1, 0], body[0, 0])))
     (left_arc, left_body, right_arc, right_body) = ends
     assert left_arc == pytest.approx(179.0) and right_arc == pytest.approx(-179.0)  # the readouts jump 358
@@ -288,6 +297,7 @@ def test_lesson_04_the_flip_snapshot_is_after_the_flip():
 
 
 # -- lesson 05 ---------------------------------------------------------------------------------------
+
 
 def test_lesson_05_column_labels_are_one_based_at_the_columns():
     session, _ = on("05", "columns_are_axes")
@@ -325,6 +335,7 @@ def test_lesson_05_a_product_of_the_drawn_rotations_is_a_rotation():
 
 # -- lesson 06 ---------------------------------------------------------------------------------------
 
+
 def test_lesson_06_the_caption_names_its_axis_and_angle():
     L = module("06")
     np.testing.assert_allclose(3 * L.U, [1, 2, 2], atol=1e-15)
@@ -335,6 +346,7 @@ def test_lesson_06_the_caption_names_its_axis_and_angle():
 
 
 # -- lesson 07 ---------------------------------------------------------------------------------------
+
 
 def quaternion_term(term):
     """A product of the units in text (``-ijk``, ``i^2``, ``-1``) as a quaternion."""
@@ -368,10 +380,10 @@ def test_lesson_07_ij_against_ji_the_orders_differ_only_in_the_k_part():
     c = s = np.sin(np.pi / 4)
     xy, yx = L.times(L.QX, L.QY), L.times(L.QY, L.QX)
     np.testing.assert_allclose(xy, [c * c, c * s, c * s, s * s], atol=1e-15)  # c^2 + cs (i + j) + s^2 ij
-    np.testing.assert_allclose(xy - yx, [0, 0, 0, 2 * s * s], atol=1e-15)    # s^2 (ij - ji) = 2 s^2 k
+    np.testing.assert_allclose(xy - yx, [0, 0, 0, 2 * s * s], atol=1e-15)  # s^2 (ij - ji) = 2 s^2 k
     session, player = on("07", "ij_against_ji")
-    (left, _), = cube_rotations(session, 0)
-    (right, _), = cube_rotations(session, 1)
+    ((left, _),) = cube_rotations(session, 0)
+    ((right, _),) = cube_rotations(session, 1)
     apart = np.degrees(rot.geodesic_angle(left, right))
     assert apart > 90.0  # two orientations, plainly different
     assert numbers(player.notes[1])[0] == pytest.approx(apart, abs=0.05)
@@ -413,7 +425,8 @@ def test_lesson_05_the_flipped_axis_of_the_mirror_shows_through_its_cube(headles
     scene = session.scene()
     size = (800, 500)
     shared = {id(item) for item in scene.views[0].items}  # the right view's own drawings: the mirror's
-    blue = lambda item: (isinstance(item, sd.MeshItem) and id(item) not in shared
-                         and np.allclose(item.color[:3], parts.AXIS_COLORS[2]))
-    right = visible_mask(headless, scene, blue, size)[:, size[0] // 2:]
+    blue = lambda item: (
+        isinstance(item, sd.MeshItem) and id(item) not in shared and np.allclose(item.color[:3], parts.AXIS_COLORS[2])
+    )
+    right = visible_mask(headless, scene, blue, size)[:, size[0] // 2 :]
     assert right.sum() > 250, f"the mirror's flipped z arrow shows {right.sum()} pixels"

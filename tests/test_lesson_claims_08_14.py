@@ -32,11 +32,12 @@ def numbers(text):
 # Lesson 08: conversions and the comparison of representations
 # --------------------------------------------------------------------------
 
+
 def test_five_ways_shows_the_panels_orientation_with_the_rotation_vector_in_radians():
     session, player, step = shown("08", "five_ways")
     sync = session.sync
     euler, axis, angle, v, q = module("08").five_numbers(session.state.orientation)
-    np.testing.assert_allclose(euler, sync.euler_deg, atol=1e-9)          # degrees, as the Euler panel
+    np.testing.assert_allclose(euler, sync.euler_deg, atol=1e-9)  # degrees, as the Euler panel
     np.testing.assert_allclose(np.degrees(v), sync.rotvec_deg, atol=1e-9)  # its panel: degrees
     assert "radians" in step.text and "(rad)" in player.notes[2]
     said_rad, said_deg = numbers(player.notes[2])[:3], numbers(player.notes[2])[3:6]
@@ -91,7 +92,7 @@ def test_nine_and_four_numbers_leave_three_degrees_of_freedom():
     def unit(q):
         return np.array([q @ q - 1.0])
 
-    assert constraints_rank(orthogonality, R.ravel()) == 6   # "the 6 equations of R^T R = I"
+    assert constraints_rank(orthogonality, R.ravel()) == 6  # "the 6 equations of R^T R = I"
     assert constraints_rank(unit, rot.matrix_to_quat(R)) == 1
     assert 9 - 6 == 4 - 1 == 3
     counts = [int(re.search(r": (\d) numbers", note).group(1)) for note in player.notes]
@@ -100,11 +101,11 @@ def test_nine_and_four_numbers_leave_three_degrees_of_freedom():
 
 def test_float32_products_drift_and_the_renormalised_quaternion_does_not():
     lesson = module("08")
-    assert lesson.PRODUCTS == 10 ** 5 and lesson.SMALL_TURN[1] == 1e-3  # the caption's "10^5 turns of 0.001 rad"
+    assert lesson.PRODUCTS == 10**5 and lesson.SMALL_TURN[1] == 1e-3  # the caption's "10^5 turns of 0.001 rad"
     d = lesson.drift()
     assert d["orthogonality"][-1] > 1e-4 and d["det"][-1] > 1e-4 and d["q_norm"][-1] > 1e-5  # visible drift
     assert d["q_norm"][-1] > 10 * d["q_norm"][0]  # it grows with the products
-    assert d["q_fixed_norm"].max() < 1e-6        # renormalised: float32 rounding, 6e-8
+    assert d["q_fixed_norm"].max() < 1e-6  # renormalised: float32 rounding, 6e-8
     assert rot.rotation_defects(rot.orthonormalize(d["R"]))[0] < 1e-14
     # The product turned by the right amount: the drift is in the shape, not the angle.
     expected = rot.axis_angle_to_matrix(lesson.SMALL_TURN[0], lesson.PRODUCTS * lesson.SMALL_TURN[1])
@@ -115,8 +116,9 @@ def test_q_and_minus_q_draw_the_same_cube_in_both_views():
     session, _, _ = shown("08", "one_to_one_or_two_to_one")
     views = session.scene().views
     assert len(views) == 2
-    cubes = [[item.model for item in view.items if isinstance(item, sd.MeshItem) and item.mesh == "cube"]
-             for view in views]
+    cubes = [
+        [item.model for item in view.items if isinstance(item, sd.MeshItem) and item.mesh == "cube"] for view in views
+    ]
     assert cubes[0] and len(cubes[0]) == len(cubes[1])
     for a, b in zip(*cubes):
         np.testing.assert_allclose(a, b, atol=1e-15)
@@ -140,6 +142,7 @@ def test_which_to_use_shows_the_joint_as_a_gimbal():
 # --------------------------------------------------------------------------
 # Lesson 09: the 1D table and the lerps of orientations
 # --------------------------------------------------------------------------
+
 
 def test_the_polynomial_goes_through_the_table_and_bends_away_outside_it():
     from scipy.interpolate import CubicSpline
@@ -177,7 +180,7 @@ def test_rotation_vector_lerp_spaces_the_vectors_evenly_but_not_the_turn():
     assert step.snapshot / 4.0 == 0.5 and player.notes[0].startswith("t = 0.50")
     middle = interpolation.interpolate("rotvec_lerp", R0, R1, 0.5)
     assert np.degrees(rot.geodesic_angle(middle, rot.slerp(R0, R1, 0.5))) > 170  # the picture: opposite slerp's
-    assert np.linalg.norm(lesson.rotvec_lerp(0.5)) < 0.5 * np.linalg.norm(v0)     # "v(t) shortens"
+    assert np.linalg.norm(lesson.rotvec_lerp(0.5)) < 0.5 * np.linalg.norm(v0)  # "v(t) shortens"
 
 
 def test_the_rotation_vector_steps_ends_are_the_labs_equal_rotvecs_preset():
@@ -201,22 +204,25 @@ def test_the_long_way_is_longer_than_a_half_turn():
 def test_nlerp_lags_at_the_constant_speed_snapshot():
     lesson = module("09")
     R0, R1 = np.eye(3), rot.axis_angle_to_matrix([1, 1, 0], np.radians(170))
-    angle = {m: rot.geodesic_angle(R0, interpolation.interpolate(m, R0, R1, lesson.NLERP_MOMENT))
-             for m in ("slerp", "nlerp")}
+    angle = {
+        m: rot.geodesic_angle(R0, interpolation.interpolate(m, R0, R1, lesson.NLERP_MOMENT)) for m in ("slerp", "nlerp")
+    }
     assert np.degrees(angle["slerp"] - angle["nlerp"]) > 5  # "it lags behind slerp's faint cube"
     at_half = [interpolation.interpolate(m, R0, R1, 0.5) for m in ("slerp", "nlerp")]
-    assert rot.geodesic_angle(*at_half) < 1e-9               # "catches up at t = 0.5"
+    assert rot.geodesic_angle(*at_half) < 1e-9  # "catches up at t = 0.5"
 
 
 # --------------------------------------------------------------------------
 # Lesson 10: exp, the log's cases, R^t
 # --------------------------------------------------------------------------
 
+
 def test_rodrigues_written_out_is_the_exp():
     lesson = module("10")
     theta = np.linalg.norm(lesson.V)
-    np.testing.assert_allclose(lesson.rodrigues_matrix(lesson.V / theta, theta), rot.rotvec_to_matrix(lesson.V),
-                               atol=1e-15)
+    np.testing.assert_allclose(
+        lesson.rodrigues_matrix(lesson.V / theta, theta), rot.rotvec_to_matrix(lesson.V), atol=1e-15
+    )
     session, _, _ = shown("10", "exp")
     np.testing.assert_allclose(rot.matrix_to_rotvec(session.state.orientation), lesson.V, atol=1e-12)
 
@@ -246,6 +252,7 @@ def test_t_equal_2_turns_twice():
 # --------------------------------------------------------------------------
 # Exercises 11-14: their pictures and hints
 # --------------------------------------------------------------------------
+
 
 def test_the_rodrigues_sweep_is_pictured_at_the_half_turn():
     _, player, _ = shown("11", "all_the_way_round")

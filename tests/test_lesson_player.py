@@ -85,10 +85,13 @@ def test_a_step_takes_its_title_and_flowing_text_from_its_docstring(lesson_file)
     assert second.animated and second.seconds == 2.0 and second.snapshot == 2.0
 
 
-@pytest.mark.parametrize("bad, message", [
-    ("def f(): pass", "takes (s) or (s, t)"),
-    ("def f(s, t, u): pass", "takes (s) or (s, t)"),
-])
+@pytest.mark.parametrize(
+    "bad, message",
+    [
+        ("def f(): pass", "takes (s) or (s, t)"),
+        ("def f(s, t, u): pass", "takes (s) or (s, t)"),
+    ],
+)
 def test_a_step_with_the_wrong_arguments_is_refused(bad, message):
     namespace = {}
     exec(bad, namespace)
@@ -153,11 +156,11 @@ def test_an_animated_step_runs_every_frame_and_stops_at_its_seconds(lesson_file)
 
 def test_the_class_keeps_its_camera_unless_the_step_sets_one(lesson_file):
     session, player = session_on(lesson_file, 0)
-    session.state.camera.elevation_deg = 55.0   # the class orbited
-    session.state.display.ui_scale = 2.0        # the instructor made the text big
-    player.begin(session, 2)                    # sets no camera
+    session.state.camera.elevation_deg = 55.0  # the class orbited
+    session.state.display.ui_scale = 2.0  # the instructor made the text big
+    player.begin(session, 2)  # sets no camera
     assert session.state.camera.elevation_deg == 55.0 and session.state.display.ui_scale == 2.0
-    player.begin(session, 1)                    # sets azimuth 80: its view wins
+    player.begin(session, 1)  # sets azimuth 80: its view wins
     assert session.state.camera.azimuth_deg == 80.0
 
 
@@ -244,12 +247,14 @@ def test_a_step_that_fails_as_it_begins_stays_failed_and_leaves_the_state_alone(
 
 
 def test_a_failing_frame_leaves_the_state_as_the_last_good_frame_made_it(lesson_file):
-    write(lesson_file, GOOD.replace('    s.camera(azimuth=80)\n', '    s.camera(azimuth=80)\n    assert t < 1\n'))
+    write(lesson_file, GOOD.replace("    s.camera(azimuth=80)\n", "    s.camera(azimuth=80)\n    assert t < 1\n"))
     session, player = session_on(lesson_file, 1)
     session.advance(0.5)
     session.advance(0.75)  # sets pitch 12.5, then fails
     assert "AssertionError" in str(player.error)
-    np.testing.assert_allclose(session.state.orientation, rot.euler_to_matrix(np.radians([30, 5, 0]), "ZYX"), atol=1e-12)
+    np.testing.assert_allclose(
+        session.state.orientation, rot.euler_to_matrix(np.radians([30, 5, 0]), "ZYX"), atol=1e-12
+    )
     np.testing.assert_allclose(session.sync.euler_deg, [30, 5, 0], atol=1e-9)
 
 
@@ -267,14 +272,17 @@ def test_after_its_last_frame_or_paused_a_step_leaves_the_state_to_the_class(les
     assert player.step_time == 0.0
 
 
-@pytest.mark.parametrize("call, message", [
-    (lambda s: s.axis((0, 0, 0)), "must not be the zero vector"),
-    (lambda s: s.label("x", (np.nan, 0, 0)), "must be finite"),
-    (lambda s: s.line([[0, 0, 0], [np.inf, 0, 0]]), "must be finite"),
-    (lambda s: s.camera(distance=-1), "camera.distance"),
-    (lambda s: s.camera(elevation=120), "camera.elevation_deg"),
-    (lambda s: s.body(np.full((3, 3), np.nan)), "must be finite"),
-])
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda s: s.axis((0, 0, 0)), "must not be the zero vector"),
+        (lambda s: s.label("x", (np.nan, 0, 0)), "must be finite"),
+        (lambda s: s.line([[0, 0, 0], [np.inf, 0, 0]]), "must be finite"),
+        (lambda s: s.camera(distance=-1), "camera.distance"),
+        (lambda s: s.camera(elevation=120), "camera.elevation_deg"),
+        (lambda s: s.body(np.full((3, 3), np.nan)), "must be finite"),
+    ],
+)
 def test_the_stage_refuses_what_the_renderer_could_not_draw(call, message):
     with pytest.raises(ValueError, match=re.escape(message)):
         call(Stage(ViewerState()))
@@ -285,13 +293,16 @@ def test_an_unguarded_main_call_does_nothing_when_the_viewer_loads_the_file(tmp_
     assert load_lesson(path).title == "A test lesson"
 
 
-@pytest.mark.parametrize("text, message", [
-    ("x = 1\n", "defines no Lesson"),
-    ("from viewer.lesson import Lesson\na = Lesson('a')\nb = Lesson('b')\n", "2 Lessons and none named 'lesson'"),
-    ("from viewer.lesson import Lesson\nlesson = Lesson('a')\n", "has no steps"),
-    ("import nope_not_a_module\n", "line 1: ModuleNotFoundError"),
-    ("import sys\nsys.exit(3)\n", "line 2: SystemExit"),
-])
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("x = 1\n", "defines no Lesson"),
+        ("from viewer.lesson import Lesson\na = Lesson('a')\nb = Lesson('b')\n", "2 Lessons and none named 'lesson'"),
+        ("from viewer.lesson import Lesson\nlesson = Lesson('a')\n", "has no steps"),
+        ("import nope_not_a_module\n", "line 1: ModuleNotFoundError"),
+        ("import sys\nsys.exit(3)\n", "line 2: SystemExit"),
+    ],
+)
 def test_a_lesson_that_cannot_load_names_the_file_and_the_line(tmp_path, text, message):
     path = write(tmp_path / "broken.py", text)
     with pytest.raises(LessonError, match=message) as info:
@@ -315,9 +326,16 @@ def test_a_missing_lesson_file_is_a_lesson_error(tmp_path):
 # Headless exports
 # --------------------------------------------------------------------------
 
+
 def run_viewer(*args, cwd=None, timeout=120):
-    return subprocess.run([sys.executable, "-m", "viewer", *map(str, args)], cwd=cwd, env=viewer_env(),
-                          capture_output=True, text=True, timeout=timeout)
+    return subprocess.run(
+        [sys.executable, "-m", "viewer", *map(str, args)],
+        cwd=cwd,
+        env=viewer_env(),
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )
 
 
 def test_snapshot_writes_one_png_per_step_and_handout_a_page_of_captions(lesson_file, tmp_path):
@@ -338,8 +356,9 @@ def test_snapshot_writes_one_png_per_step_and_handout_a_page_of_captions(lesson_
 
 def test_record_writes_a_gif_of_the_steps_animation_with_its_frames_and_duration(lesson_file, tmp_path):
     gif = tmp_path / "pitch.gif"
-    result = run_viewer("lesson", lesson_file, "--record", gif, "--step", 2, "--seconds", 1.5, "--fps", 10,
-                        "--size", "96x72")
+    result = run_viewer(
+        "lesson", lesson_file, "--record", gif, "--step", 2, "--seconds", 1.5, "--fps", 10, "--size", "96x72"
+    )
     assert result.returncode == 0, result.stderr
     assert "wrote" in result.stdout and "15 frames" in result.stdout
     image = Image.open(gif)
@@ -372,13 +391,16 @@ def test_a_broken_lesson_exits_2_with_file_line_and_message_on_one_line(lesson_f
     assert result.returncode == 2 and "Traceback (most recent call last)" in result.stderr
 
 
-@pytest.mark.parametrize("args, message", [
-    (["--record", "x.gif"], "--record needs --step N"),
-    (["--record", "x.gif", "--step", "1", "--fps", "80"], "--fps must be from 1 to 50"),
-    (["--fps", "10"], "--seconds and --fps go with --record"),
-    (["--snapshot", "out", "--step", "2"], "--step, --seconds and --fps go with --record"),
-    (["--record", "/no/such/folder/x.gif", "--step", "1"], "the folder /no/such/folder does not exist"),
-])
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["--record", "x.gif"], "--record needs --step N"),
+        (["--record", "x.gif", "--step", "1", "--fps", "80"], "--fps must be from 1 to 50"),
+        (["--fps", "10"], "--seconds and --fps go with --record"),
+        (["--snapshot", "out", "--step", "2"], "--step, --seconds and --fps go with --record"),
+        (["--record", "/no/such/folder/x.gif", "--step", "1"], "the folder /no/such/folder does not exist"),
+    ],
+)
 def test_bad_export_options_exit_2_with_one_line(lesson_file, tmp_path, args, message, capsys, monkeypatch):
     from viewer.cli import main
 
@@ -398,17 +420,35 @@ def test_recording_a_step_the_lesson_does_not_have_exits_2(lesson_file, tmp_path
 
 
 def test_running_a_lesson_file_as_a_script_is_the_lesson_command(tmp_path):
-    result = subprocess.run([sys.executable, str(REPO_ROOT / "lessons" / "01_orientation_vs_rotation.py"),
-                             "--snapshot", tmp_path / "out", "--size", "96x72"],
-                            env=viewer_env(), capture_output=True, text=True, timeout=120)
+    result = subprocess.run(
+        [
+            sys.executable,
+            str(REPO_ROOT / "lessons" / "01_orientation_vs_rotation.py"),
+            "--snapshot",
+            tmp_path / "out",
+            "--size",
+            "96x72",
+        ],
+        env=viewer_env(),
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert result.returncode == 0, result.stderr
-    assert len(os.listdir(tmp_path / "out")) == len(load_lesson(REPO_ROOT / "lessons" / "01_orientation_vs_rotation.py").steps)
+    assert len(os.listdir(tmp_path / "out")) == len(
+        load_lesson(REPO_ROOT / "lessons" / "01_orientation_vs_rotation.py").steps
+    )
 
 
 def test_the_lesson_window_without_a_display_says_what_to_do(lesson_file):
     env = viewer_env()
     for name in ("DISPLAY", "WAYLAND_DISPLAY"):
         env.pop(name, None)
-    result = subprocess.run([sys.executable, "-m", "viewer", "lesson", str(lesson_file)], env=env,
-                            capture_output=True, text=True, timeout=60)
+    result = subprocess.run(
+        [sys.executable, "-m", "viewer", "lesson", str(lesson_file)],
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert result.returncode == 2 and "--snapshot DIR" in result.stderr and "Traceback" not in result.stderr

@@ -38,8 +38,8 @@ if __name__ == "__main__":
 '''
 
 
-xserver = wd.xserver                # the module's Xvfb (a pytest fixture)
-lesson_window = wd.running_viewer   # a started, focused viewer, killed at the end
+xserver = wd.xserver  # the module's Xvfb (a pytest fixture)
+lesson_window = wd.running_viewer  # a started, focused viewer, killed at the end
 
 
 def step_of(status):
@@ -65,24 +65,31 @@ def test_presenter_keys_step_through_and_a_broken_save_is_shown_then_fixed_at_th
         for key, step in (("space", 1), ("Next", 2), ("Prior", 1), ("Left", 0), ("Right", 1)):
             frame = viewer.frame()
             viewer.key(key)
-            status = viewer.wait_until(lambda s, step=step: step_of(s) == step, after=frame, what=f"step {step} after {key}")
+            status = viewer.wait_until(
+                lambda s, step=step: step_of(s) == step, after=frame, what=f"step {step} after {key}"
+            )
         assert status["euler_deg"][0] == pytest.approx(20)
         frame = viewer.frame()
         viewer.key("Up")  # the class moves the camera
-        status = viewer.wait_until(lambda s: s["state"]["camera"]["elevation_deg"] != 20.0, after=frame,
-                                   what="the camera to move")
+        status = viewer.wait_until(
+            lambda s: s["state"]["camera"]["elevation_deg"] != 20.0, after=frame, what="the camera to move"
+        )
         camera = status["state"]["camera"]
 
         path.write_text(LESSON.replace('s.euler("ZYX", 20, 0, 0)', 's.euler("ZYX", 20, 0, 0'), encoding="utf-8")
-        status = viewer.wait_until(lambda s: "SyntaxError" in s["lesson"]["error"], after=viewer.frame(),
-                                   what="the syntax error to show")
+        status = viewer.wait_until(
+            lambda s: "SyntaxError" in s["lesson"]["error"], after=viewer.frame(), what="the syntax error to show"
+        )
         assert status["lesson"]["error"].startswith("lesson.py, line ")
         assert step_of(status) == 1 and status["state"]["camera"] == camera  # the last good lesson runs on
         assert red_caption_pixels(viewer.capture(), status) > 200, "the error's title is drawn in red"
 
         path.write_text(LESSON.replace('s.euler("ZYX", 20, 0, 0)', 's.euler("ZYX", 25, 0, 0)'), encoding="utf-8")
-        status = viewer.wait_until(lambda s: s["lesson"]["error"] == "" and s["lesson"]["message"].startswith("reloaded"),
-                                   after=viewer.frame(), what="the fixed file to reload")
+        status = viewer.wait_until(
+            lambda s: s["lesson"]["error"] == "" and s["lesson"]["message"].startswith("reloaded"),
+            after=viewer.frame(),
+            what="the fixed file to reload",
+        )
         assert step_of(status) == 1 and status["state"]["camera"] == camera
         assert status["euler_deg"][0] == pytest.approx(25)
         assert red_caption_pixels(viewer.capture(), status) < 20
@@ -90,8 +97,9 @@ def test_presenter_keys_step_through_and_a_broken_save_is_shown_then_fixed_at_th
         # A step that raises: its error shows, the window runs on, the step before still works.
         path.write_text(LESSON.replace('s.euler("ZYX", 30, 0, 0)', "s.euler('ZYX', 30, 0, 0) / 0"), encoding="utf-8")
         reloads = status["lesson"]["reloads"]
-        viewer.wait_until(lambda s: s["lesson"]["reloads"] > reloads, after=viewer.frame(),
-                          what="the second save to reload")  # (its message may read the same second)
+        viewer.wait_until(
+            lambda s: s["lesson"]["reloads"] > reloads, after=viewer.frame(), what="the second save to reload"
+        )  # (its message may read the same second)
         frame = viewer.frame()
         viewer.key("Right")
         status = viewer.wait_until(lambda s: "TypeError" in s["lesson"]["error"], after=frame, what="the step's error")
@@ -99,15 +107,17 @@ def test_presenter_keys_step_through_and_a_broken_save_is_shown_then_fixed_at_th
         assert step_of(status) == 2 and status["lesson"]["error"].startswith(f"lesson.py, line {line}: ")
         frame = viewer.frame()
         viewer.key("Left")
-        viewer.wait_until(lambda s: step_of(s) == 1 and not s["lesson"]["error"], after=frame,
-                          what="the step before to show")
+        viewer.wait_until(
+            lambda s: step_of(s) == 1 and not s["lesson"]["error"], after=frame, what="the step before to show"
+        )
         viewer.assert_clean_exit()
 
 
 def test_a_lesson_window_opens_at_the_step_asked_for(xserver, tmp_path):
     (tmp_path / "lesson.py").write_text(LESSON, encoding="utf-8")
-    with lesson_window(xserver, tmp_path, "lesson", "lesson.py", "--step", "3", "--size", "640x400",
-                       "--exit-after-frames", "8") as viewer:
+    with lesson_window(
+        xserver, tmp_path, "lesson", "lesson.py", "--step", "3", "--size", "640x400", "--exit-after-frames", "8"
+    ) as viewer:
         status = viewer.wait_until(lambda s: True, after=0, min_frames=1, what="a frame")
         assert step_of(status) == 2 and status["euler_deg"][0] == pytest.approx(30)
         assert viewer.proc.wait(30) == 0

@@ -44,9 +44,18 @@ def on_step(path, index, t=0.0):
 def test_the_lessons_follow_the_lecture_and_include_three_exercises():
     names = [path.stem for path in LESSONS]
     assert len(names) >= 13, names
-    for topic in ("orientation_vs_rotation", "euler_angles", "gimbal_lock", "rotation_vectors",
-                  "rotation_matrix_properties", "arbitrary_axis", "quaternions", "conversions",
-                  "interpolation", "exp_and_log"):
+    for topic in (
+        "orientation_vs_rotation",
+        "euler_angles",
+        "gimbal_lock",
+        "rotation_vectors",
+        "rotation_matrix_properties",
+        "arbitrary_axis",
+        "quaternions",
+        "conversions",
+        "interpolation",
+        "exp_and_log",
+    ):
         assert any(topic in name for name in names), f"no lesson about {topic}: {names}"
     assert sum("exercise" in name for name in names) >= 3
 
@@ -101,6 +110,7 @@ def test_every_lesson_has_a_golden_step():
 # The math the lessons show, checked against the oracle
 # --------------------------------------------------------------------------
 
+
 def lesson_path(prefix):
     return next(p for p in LESSONS if p.name.startswith(prefix))
 
@@ -137,8 +147,8 @@ def test_the_gimbal_lesson_locks_the_rig():
 
 
 def test_the_flip_at_pi_jumps_to_the_opposite_side():
-    before, _ = on_step(lesson_path("04"), 3, 1.9)   # 178.5 deg about x
-    after, _ = on_step(lesson_path("04"), 3, 2.1)    # 181.5 deg about x: 178.5 about -x
+    before, _ = on_step(lesson_path("04"), 3, 1.9)  # 178.5 deg about x
+    after, _ = on_step(lesson_path("04"), 3, 2.1)  # 181.5 deg about x: 178.5 about -x
     v0, v1 = (rot.matrix_to_rotvec(s.state.orientation) for s in (before, after))
     assert v0[0] > 3.1 and v1[0] < -3.1
 
@@ -170,8 +180,11 @@ def test_the_spline_lesson_interpolates_the_lectures_table():
     spec.loader.exec_module(module)
     np.testing.assert_allclose(module.F, [0, 0.8415, 0.9093, 0.1411, -0.7568, -0.9589, -0.2794], atol=1e-4)
     x = np.linspace(0, 6, 61)
-    np.testing.assert_allclose(module.natural_cubic_spline(module.X, module.F, x),
-                               CubicSpline(module.X, module.F, bc_type="natural")(x), atol=1e-12)
+    np.testing.assert_allclose(
+        module.natural_cubic_spline(module.X, module.F, x),
+        CubicSpline(module.X, module.F, bc_type="natural")(x),
+        atol=1e-12,
+    )
 
 
 def test_the_interpolation_steps_open_the_lab_between_the_right_ends():
@@ -185,7 +198,7 @@ def test_the_lesson_of_the_lessons_page_runs_as_shown(tmp_path, headless):
     page = (REPO_ROOT / "docs" / "lessons.md").read_text(encoding="utf-8")
     fence = '```python title="yaw_pitch.py"\n'
     start = page.index(fence) + len(fence)
-    code = page[start:page.index("```", start)]
+    code = page[start : page.index("```", start)]
     assert len(code.strip().splitlines()) <= 25, "the page's lesson stays short"
     path = tmp_path / "readme_lesson.py"
     path.write_text(code, encoding="utf-8")
@@ -224,9 +237,17 @@ def arrow_shown_along(headless, session, color):
     return fractions
 
 
-KEY_ARROWS = [("04", 0, "PURPLE"), ("04", 3, "PURPLE"), ("04", 4, "PURPLE"), ("10", 0, "PURPLE"),
-              ("10", 2, "PURPLE"), ("10", 2, "ORANGE"), ("10", 3, "PURPLE"), ("12", 0, "PURPLE"),
-              ("12", 2, "PURPLE")]
+KEY_ARROWS = [
+    ("04", 0, "PURPLE"),
+    ("04", 3, "PURPLE"),
+    ("04", 4, "PURPLE"),
+    ("10", 0, "PURPLE"),
+    ("10", 2, "PURPLE"),
+    ("10", 2, "ORANGE"),
+    ("10", 3, "PURPLE"),
+    ("12", 0, "PURPLE"),
+    ("12", 2, "PURPLE"),
+]
 
 
 @pytest.mark.parametrize("prefix, index, color", KEY_ARROWS, ids=lambda v: str(v))

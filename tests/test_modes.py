@@ -26,6 +26,7 @@ from viewer.state_file import load_state, save_state, state_from_dict, state_to_
 # A mode made here: a gray cube that spins about y at a set speed
 # --------------------------------------------------------------------------
 
+
 @dataclasses.dataclass
 class SpinSettings:
     spinning: bool = setting(True, Boolean())
@@ -48,12 +49,22 @@ def _start_spinning(settings):
 
 def _explore_panel():
     from viewer.ui.explore_panel import SECTIONS
+
     return SECTIONS
 
 
-SPIN = modes.Mode("spin", "Spin", "a test mode", spin_scene, panel=_explore_panel, settings=SpinSettings,
-                  uses_time=True, is_animating=lambda settings: settings.spinning, play=_start_spinning,
-                  keys=(keys.KeyBinding(("T",), "T", "spin faster", _faster),))
+SPIN = modes.Mode(
+    "spin",
+    "Spin",
+    "a test mode",
+    spin_scene,
+    panel=_explore_panel,
+    settings=SpinSettings,
+    uses_time=True,
+    is_animating=lambda settings: settings.spinning,
+    play=_start_spinning,
+    keys=(keys.KeyBinding(("T",), "T", "spin faster", _faster),),
+)
 
 
 @pytest.fixture
@@ -65,6 +76,7 @@ def with_spin(monkeypatch):
 # --------------------------------------------------------------------------
 # The registry
 # --------------------------------------------------------------------------
+
 
 def test_every_registered_mode_is_complete():
     for name, mode in modes.REGISTRY.items():
@@ -112,9 +124,13 @@ def test_the_explore_section_is_saved_and_checked(tmp_path):
     save_state(state, tmp_path / "e.json")
     loaded = load_state(tmp_path / "e.json")
     assert loaded.settings(ExploreSettings) == state.settings(ExploreSettings)
-    for bad, field in (({"playing": 1}, "playing"), ({"speed_deg_per_s": float("nan")}, "speed_deg_per_s"),
-                       ({"angle_index": 3}, "angle_index"), ({"angle_index": 1.0}, "angle_index"),
-                       ({"loop": True}, "loop")):
+    for bad, field in (
+        ({"playing": 1}, "playing"),
+        ({"speed_deg_per_s": float("nan")}, "speed_deg_per_s"),
+        ({"angle_index": 3}, "angle_index"),
+        ({"angle_index": 1.0}, "angle_index"),
+        ({"loop": True}, "loop"),
+    ):
         with pytest.raises(StateError, match=f"'explore.{field}'"):
             state_from_dict({"version": 1, "explore": bad})
     assert state_from_dict({"version": 1}).settings(ExploreSettings) == explore.ExploreSettings()
@@ -124,9 +140,12 @@ def test_the_explore_section_is_saved_and_checked(tmp_path):
 # The session and its clock
 # --------------------------------------------------------------------------
 
+
 def _playing_state(speed=40.0, index=2):
     state = ViewerState()
-    state.mode_settings[ExploreSettings] = explore.ExploreSettings(playing=True, speed_deg_per_s=speed, angle_index=index)
+    state.mode_settings[ExploreSettings] = explore.ExploreSettings(
+        playing=True, speed_deg_per_s=speed, angle_index=index
+    )
     return state
 
 
@@ -135,8 +154,9 @@ def test_explore_advance_moves_the_chosen_angle_by_speed_times_dt():
     before = np.array(session.sync.euler_deg)
     session.advance(0.5)
     np.testing.assert_allclose(session.sync.euler_deg, before + [20.0, 0.0, 0.0], atol=1e-9)
-    np.testing.assert_allclose(session.state.orientation,
-                               rot.euler_to_matrix(np.radians(before + [20.0, 0.0, 0.0]), "ZYX"), atol=1e-12)
+    np.testing.assert_allclose(
+        session.state.orientation, rot.euler_to_matrix(np.radians(before + [20.0, 0.0, 0.0]), "ZYX"), atol=1e-12
+    )
     assert session.time == 0.5 and session.animating
     session.state.settings(ExploreSettings).playing = False
     session.advance(1.0)
@@ -172,8 +192,9 @@ def test_loading_a_state_keeps_the_session_and_its_objects():
     session.load(other)
     assert session.state is state_object and session.sync.state is state_object
     np.testing.assert_allclose(session.state.orientation, rot.rot_x(0.3))
-    np.testing.assert_allclose(rot.euler_to_matrix(np.radians(session.sync.euler_deg), "ZXZ"), rot.rot_x(0.3),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        rot.euler_to_matrix(np.radians(session.sync.euler_deg), "ZXZ"), rot.rot_x(0.3), atol=1e-12
+    )
 
 
 def test_headless_draws_a_mode_at_two_times_as_two_pictures_deterministically(headless):
@@ -206,14 +227,14 @@ def test_one_session_never_serves_a_timed_mode_stale(with_spin):
     session = Session(ViewerState())
     session.set_mode("spin")
     first = session.scene()
-    assert session.scene() is first                 # no time passed: the same picture
+    assert session.scene() is first  # no time passed: the same picture
     session.advance(0.25)
     moved = session.scene()
-    assert moved is not first                       # a quarter second later: a new one ...
+    assert moved is not first  # a quarter second later: a new one ...
     turned = [item.model for item in moved.views[0].items]
     assert not np.allclose(turned, [item.model for item in first.views[0].items])  # ... turned by 22.5 deg
     session.state.settings(SpinSettings).spinning = False
-    assert not session.animating                     # its switch still stops the frames
+    assert not session.animating  # its switch still stops the frames
 
 
 def test_a_mode_that_does_not_use_time_keeps_its_picture_while_the_clock_runs(with_spin, monkeypatch):
@@ -248,7 +269,7 @@ def test_the_history_is_what_the_mode_declares():
     session = Session(ViewerState())
     session.state.settings(explore.ExploreSettings).playing = True
     session.advance(0.1)
-    assert not session.history                       # explore declares no history
+    assert not session.history  # explore declares no history
     session.set_mode("gimbal")
     session.play()
     session.advance(0.1)
@@ -258,6 +279,7 @@ def test_the_history_is_what_the_mode_declares():
 # --------------------------------------------------------------------------
 # The key table
 # --------------------------------------------------------------------------
+
 
 class FakeActions:
     def __init__(self):
@@ -291,7 +313,7 @@ def test_every_key_is_one_the_window_reports_and_none_is_bound_twice(with_spin):
                 seen |= {(key, c) for c in ctrl}
     assert ("T", "spin faster") in keys.help_rows(SPIN)
     assert ("T", "spin faster") not in keys.help_rows(modes.get("explore"))
-    assert keys.help_rows(SPIN)[:len(keys.MOUSE_HELP)] == keys.MOUSE_HELP
+    assert keys.help_rows(SPIN)[: len(keys.MOUSE_HELP)] == keys.MOUSE_HELP
 
 
 def test_keys_do_what_the_help_says():
@@ -300,11 +322,12 @@ def test_keys_do_what_the_help_says():
     keys.press(ui, "space")
     assert state.settings(ExploreSettings).playing
     R = state.orientation.copy()
-    keys.press(ui, "1")                       # +15 about global x: R <- Rx R
+    keys.press(ui, "1")  # +15 about global x: R <- Rx R
     np.testing.assert_allclose(state.orientation, rot.rot_x(np.radians(15)) @ R, atol=1e-12)
-    keys.press(ui, "4", shift=True)           # -15 about local x: R <- R Rx(-15)
-    np.testing.assert_allclose(state.orientation, rot.rot_x(np.radians(15)) @ R @ rot.rot_x(np.radians(-15)),
-                               atol=1e-12)
+    keys.press(ui, "4", shift=True)  # -15 about local x: R <- R Rx(-15)
+    np.testing.assert_allclose(
+        state.orientation, rot.rot_x(np.radians(15)) @ R @ rot.rot_x(np.radians(-15)), atol=1e-12
+    )
     state.camera.azimuth_deg = 175.0
     keys.press(ui, "right")
     assert state.camera.azimuth_deg == pytest.approx(-175.0)
@@ -312,33 +335,33 @@ def test_keys_do_what_the_help_says():
     assert state.camera.azimuth_deg == Camera().azimuth_deg
     keys.press(ui, "+")
     assert state.display.ui_scale == pytest.approx(1.15)
-    keys.press(ui, "S")                       # S alone does nothing ...
+    keys.press(ui, "S")  # S alone does nothing ...
     assert ui.actions.calls == []
-    keys.press(ui, "S", ctrl=True)            # ... ctrl+S saves to the state path
+    keys.press(ui, "S", ctrl=True)  # ... ctrl+S saves to the state path
     keys.press(ui, "F12")
     assert ui.actions.calls == [("save_state", ui.state_path), ("screenshot",)]
     keys.press(ui, "H")
     assert ui.show_help
-    keys.press(ui, "escape")                  # Esc closes the help first ...
+    keys.press(ui, "escape")  # Esc closes the help first ...
     assert not ui.show_help and ui.actions.calls[-1] == ("screenshot",)
-    keys.press(ui, "escape")                  # ... then asks (the panels say "press Esc again") ...
+    keys.press(ui, "escape")  # ... then asks (the panels say "press Esc again") ...
     assert keys.quit_pending(ui) and ui.actions.calls[-1] != ("quit",)
-    keys.press(ui, "1")                       # ... any other key and the class stays ...
+    keys.press(ui, "1")  # ... any other key and the class stays ...
     assert not keys.quit_pending(ui)
     keys.press(ui, "escape")
-    keys.press(ui, "escape")                  # ... and only a second Esc quits
+    keys.press(ui, "escape")  # ... and only a second Esc quits
     assert ui.actions.calls[-1] == ("quit",)
     R = state.orientation.copy()
-    keys.press(ui, "0")                       # 0: back to the lecture's orientation
+    keys.press(ui, "0")  # 0: back to the lecture's orientation
     np.testing.assert_allclose(state.orientation, lecture_orientation(), atol=1e-15)
     assert not np.allclose(R, state.orientation)
     assert ui.layout.panels_shown
-    keys.press(ui, "tab")                     # Tab hides the panels, and shows them again
+    keys.press(ui, "tab")  # Tab hides the panels, and shows them again
     assert not ui.layout.panels_shown and ui.panel_width() == 0
     keys.press(ui, "tab")
     assert ui.layout.panels_shown
     assert keys.press(ui, "Q") is False and keys.press(ui, "1", ctrl=True) is False
-    keys.press(ui, "R", ctrl=True)            # keys that do not need ctrl ignore it
+    keys.press(ui, "R", ctrl=True)  # keys that do not need ctrl ignore it
     assert state.camera == type(state.camera)()
 
 

@@ -45,26 +45,28 @@ cameras = st.builds(
 # orbit(): left drag
 # ---------------------------------------------------------------------------
 
+
 def test_orbit_turns_by_0_4_degrees_per_pixel():
     c = Camera(azimuth_deg=35.0, elevation_deg=20.0)
     orbit.orbit(c, 10.0, 0.0)
-    assert c.azimuth_deg == pytest.approx(31.0, abs=1e-12)     # drag right: azimuth decreases
+    assert c.azimuth_deg == pytest.approx(31.0, abs=1e-12)  # drag right: azimuth decreases
     assert c.elevation_deg == 20.0
     orbit.orbit(c, 0.0, 25.0)
-    assert c.elevation_deg == pytest.approx(30.0, abs=1e-12)   # drag down: camera goes up
+    assert c.elevation_deg == pytest.approx(30.0, abs=1e-12)  # drag down: camera goes up
     assert c.azimuth_deg == pytest.approx(31.0, abs=1e-12)
     assert c.distance == Camera().distance and c.target == Camera().target
 
 
-@pytest.mark.parametrize("dx, dy, moves", [(8.0, 0.0, (1, 0)), (-8.0, 0.0, (-1, 0)),
-                                           (0.0, 8.0, (0, 1)), (0.0, -8.0, (0, -1))])
+@pytest.mark.parametrize(
+    "dx, dy, moves", [(8.0, 0.0, (1, 0)), (-8.0, 0.0, (-1, 0)), (0.0, 8.0, (0, 1)), (0.0, -8.0, (0, -1))]
+)
 def test_orbit_moves_the_near_side_of_the_scene_with_the_mouse(dx, dy, moves):
     """Drag right = the scene turns right: its side facing the camera follows the mouse; the target stays put."""
     W, H = 800, 600
     c = Camera(azimuth_deg=35.0, elevation_deg=20.0, distance=5.0, target=(0.3, -0.2, 0.1))
     eye, target = eye_of(c), np.array(c.target)
-    near = target + 1.0 * (eye - target) / np.linalg.norm(eye - target)   # between camera and target
-    far = target - 1.0 * (eye - target) / np.linalg.norm(eye - target)    # behind the target
+    near = target + 1.0 * (eye - target) / np.linalg.norm(eye - target)  # between camera and target
+    far = target - 1.0 * (eye - target) / np.linalg.norm(eye - target)  # behind the target
     before = pixels(c, [target, near, far], W, H)
     assert np.allclose(before, [[W / 2, H / 2]] * 3, atol=1e-9)
     orbit.orbit(c, dx, dy)
@@ -104,10 +106,10 @@ def test_orbit_elevation_is_the_clamped_sum(elevation, dy):
 
 
 @given(st.floats(-1000.0, 1000.0), st.floats(-1e4, 1e4))
-@example(-180.0, 1e-13)              # -180 - 4e-14 rounds to the float just below -180
-@example(170.0, -25.0)               # exactly +180 stays +180
-@example(-180.0, 0.0)                # -180 is written +180
-@example(180.0, -1e-13)              # 180 + 4e-14: np.mod rounds to 360 here
+@example(-180.0, 1e-13)  # -180 - 4e-14 rounds to the float just below -180
+@example(170.0, -25.0)  # exactly +180 stays +180
+@example(-180.0, 0.0)  # -180 is written +180
+@example(180.0, -1e-13)  # 180 + 4e-14: np.mod rounds to 360 here
 def test_orbit_wraps_azimuth_to_minus_180_exclusive_180_inclusive(azimuth, dx):
     """The one wrap of the project (representations.wrap180): (-180, 180], as the Euler angles."""
     c = Camera(azimuth_deg=azimuth)  # a loaded state may hold any azimuth
@@ -119,9 +121,9 @@ def test_orbit_wraps_azimuth_to_minus_180_exclusive_180_inclusive(azimuth, dx):
 
 def test_orbit_wrap_examples():
     c = Camera(azimuth_deg=170.0)
-    orbit.orbit(c, -25.0, 0.0)       # +10 degrees: 180 stays 180
+    orbit.orbit(c, -25.0, 0.0)  # +10 degrees: 180 stays 180
     assert c.azimuth_deg == 180.0
-    orbit.orbit(c, 25.0, 0.0)        # -10 degrees
+    orbit.orbit(c, 25.0, 0.0)  # -10 degrees
     assert c.azimuth_deg == pytest.approx(170.0, abs=1e-12)
     c = Camera(azimuth_deg=-175.0)
     orbit.orbit(c, 25.0, 0.0)
@@ -132,14 +134,14 @@ def test_orbit_wrap_examples():
 # pan(): right/middle drag
 # ---------------------------------------------------------------------------
 
-@given(cameras, st.floats(-500.0, 500.0), st.floats(-500.0, 500.0),
-       st.integers(100, 4000), st.integers(100, 3000))
+
+@given(cameras, st.floats(-500.0, 500.0), st.floats(-500.0, 500.0), st.integers(100, 4000), st.integers(100, 3000))
 @example(Camera(), 37.0, -12.5, 800, 600)
 @example(Camera(elevation_deg=89.0, azimuth_deg=-180.0), 200.0, 300.0, 1920, 1080)
 @example(Camera(elevation_deg=-89.0, distance=60.0, fovy_deg=120.0), -500.0, 500.0, 100, 3000)
 def test_pan_moves_the_target_point_by_exactly_the_dragged_pixels(camera, dx, dy, width, height):
     before_cam = dataclasses.replace(camera)
-    point = np.array(camera.target, dtype=float)      # a world point at the target
+    point = np.array(camera.target, dtype=float)  # a world point at the target
     before = pixels(camera, point, width, height)
     assert np.allclose(before, [width / 2, height / 2], atol=1e-9 * max(width, height))
     eye_before = eye_of(camera)
@@ -152,7 +154,11 @@ def test_pan_moves_the_target_point_by_exactly_the_dragged_pixels(camera, dx, dy
 
     # only the target moved, and the camera went with it: same view direction and distance
     assert (camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.fovy_deg) == (
-        before_cam.azimuth_deg, before_cam.elevation_deg, before_cam.distance, before_cam.fovy_deg)
+        before_cam.azimuth_deg,
+        before_cam.elevation_deg,
+        before_cam.distance,
+        before_cam.fovy_deg,
+    )
     assert isinstance(camera.target, tuple) and all(isinstance(t, float) for t in camera.target)
     shift = np.array(camera.target) - np.array(before_cam.target)
     assert np.allclose(eye_of(camera) - eye_before, shift, atol=1e-9)
@@ -164,12 +170,12 @@ def test_pan_moves_the_target_point_by_exactly_the_dragged_pixels(camera, dx, dy
 
 
 def test_pan_right_moves_the_scene_right_and_the_target_left():
-    c = Camera(azimuth_deg=0.0, elevation_deg=0.0, distance=5.0)   # looking down -z, right = +x
+    c = Camera(azimuth_deg=0.0, elevation_deg=0.0, distance=5.0)  # looking down -z, right = +x
     orbit.pan(c, 10.0, 0.0, 600)
     assert c.target[0] < 0.0 and c.target[1] == pytest.approx(0.0, abs=1e-15)
     orbit.pan(c, -10.0, 0.0, 600)
     assert np.allclose(c.target, (0.0, 0.0, 0.0), atol=1e-15)
-    orbit.pan(c, 0.0, 10.0, 600)                                   # drag down: the scene goes down
+    orbit.pan(c, 0.0, 10.0, 600)  # drag down: the scene goes down
     assert c.target[1] > 0.0
 
 
@@ -183,6 +189,7 @@ def test_pan_with_a_zero_height_viewport_does_not_divide_by_zero():
 # zoom(): the wheel
 # ---------------------------------------------------------------------------
 
+
 def test_zoom_one_step_in_is_ten_percent_closer():
     c = Camera(distance=4.6)
     orbit.zoom(c, 1)
@@ -190,7 +197,7 @@ def test_zoom_one_step_in_is_ten_percent_closer():
     orbit.zoom(c, -1)
     assert c.distance == pytest.approx(4.6, rel=1e-15)
     orbit.zoom(c, 3)
-    assert c.distance == pytest.approx(4.6 * 0.9 ** 3, rel=1e-15)
+    assert c.distance == pytest.approx(4.6 * 0.9**3, rel=1e-15)
 
 
 @given(st.floats(1.2, 60.0), st.integers(-40, 40) | st.floats(-40.0, 40.0))
@@ -198,7 +205,7 @@ def test_zoom_multiplies_by_0_9_per_step_and_clamps(distance, steps):
     c = Camera(distance=distance)
     orbit.zoom(c, steps)
     assert 1.2 <= c.distance <= 60.0
-    assert c.distance == pytest.approx(min(max(distance * 0.9 ** steps, 1.2), 60.0), rel=1e-12)
+    assert c.distance == pytest.approx(min(max(distance * 0.9**steps, 1.2), 60.0), rel=1e-12)
     assert (steps > 0) <= (c.distance <= distance) and (steps < 0) <= (c.distance >= distance)
 
 
@@ -232,8 +239,10 @@ def test_fractional_wheel_steps_compose():
 # arrow_key()
 # ---------------------------------------------------------------------------
 
-@pytest.mark.parametrize("key, d_azimuth, d_elevation",
-                         [("right", 10.0, 0.0), ("left", -10.0, 0.0), ("up", 0.0, 5.0), ("down", 0.0, -5.0)])
+
+@pytest.mark.parametrize(
+    "key, d_azimuth, d_elevation", [("right", 10.0, 0.0), ("left", -10.0, 0.0), ("up", 0.0, 5.0), ("down", 0.0, -5.0)]
+)
 def test_arrow_keys_step_the_camera(key, d_azimuth, d_elevation):
     c = Camera(azimuth_deg=35.0, elevation_deg=20.0)
     orbit.arrow_key(c, key)
@@ -266,7 +275,7 @@ def test_36_right_arrows_come_back_to_the_start():
 
 
 @given(st.floats(-1000.0, 1000.0), st.sampled_from(["left", "right"]))
-@example(-190.00000000000003, "right")   # -190.00000000000003 + 10 + 180 is just below 0
+@example(-190.00000000000003, "right")  # -190.00000000000003 + 10 + 180 is just below 0
 def test_arrow_keys_keep_the_azimuth_in_range(azimuth, key):
     c = Camera(azimuth_deg=azimuth)
     orbit.arrow_key(c, key)

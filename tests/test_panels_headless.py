@@ -23,6 +23,7 @@ def render_panels(headless):
         image = headless.render(state, size, panels=True)
         assert headless.ctx.error == "GL_NO_ERROR"
         return image
+
     return _render
 
 
@@ -57,7 +58,7 @@ def test_panel_column_has_text_and_a_plain_background(render_panels):
     image = render_panels(panel_state()).astype(int)
     panel = image[:, : int(PANEL_WIDTH) - 10]
     brightness = panel.mean(axis=-1)
-    assert np.mean(brightness > 200) > 0.5          # mostly the light panel background
+    assert np.mean(brightness > 200) > 0.5  # mostly the light panel background
     assert np.count_nonzero(brightness < 90) > 2000  # and a lot of dark text
 
 

@@ -26,8 +26,11 @@ def cube_corners(R):
     return {name: (R @ (parts.CUBE_SCALE * (np.asarray(c) + CORNERS)).T).T for name, c in parts.CUBE_CENTERS.items()}
 
 
-@pytest.mark.parametrize("euler", [(30, 30, 0), (30, 90, 0), (0, 90, 0), (0, 0, 0)],
-                         ids=["lecture", "pitch-90", "pitch-90-no-yaw", "identity"])
+@pytest.mark.parametrize(
+    "euler",
+    [(30, 30, 0), (30, 90, 0), (0, 90, 0), (0, 0, 0)],
+    ids=["lecture", "pitch-90", "pitch-90-no-yaw", "identity"],
+)
 def test_every_cube_shows_in_the_default_view(render, euler):
     """From the default camera all four cubes have pixels of their own colour, axes and labels drawn too."""
     state = ViewerState()
@@ -38,7 +41,7 @@ def test_every_cube_shows_in_the_default_view(render, euler):
     for name, corners in cube_corners(state.orientation).items():
         pixels = cam.project_to_pixels(corners, V, P, 480, 360)
         lo, hi = np.floor(pixels.min(axis=0)).astype(int), np.ceil(pixels.max(axis=0)).astype(int)
-        box = image[max(lo[1], 0):hi[1], max(lo[0], 0):hi[0]]
+        box = image[max(lo[1], 0) : hi[1], max(lo[0], 0) : hi[0]]
         if name == "gray":
             mask = colour_mask(box, "gray")
         else:
@@ -63,9 +66,14 @@ def test_each_axis_label_sits_just_beyond_the_tip_the_camera_math_predicts(draw,
     V, P = cam.view_projection(Camera(), size[0] / size[1])
     origin = cam.project_to_pixels(np.zeros(3), V, P, *size)
     label_px = parts.AXIS_LABEL_SIZE
-    tips = [(name, frame[:, axis] * length) for frame, length, names in
-            ((np.eye(3), parts.GLOBAL_AXIS_LENGTH, parts.AXIS_NAMES), (R, parts.LOCAL_AXIS_LENGTH, parts.LOCAL_AXIS_NAMES))
-            for axis, name in enumerate(names)]
+    tips = [
+        (name, frame[:, axis] * length)
+        for frame, length, names in (
+            (np.eye(3), parts.GLOBAL_AXIS_LENGTH, parts.AXIS_NAMES),
+            (R, parts.LOCAL_AXIS_LENGTH, parts.LOCAL_AXIS_NAMES),
+        )
+        for axis, name in enumerate(names)
+    ]
     ys, xs = np.nonzero(changed)
     found = np.column_stack([xs, ys]) + 0.5
     for name, tip in tips:
@@ -90,8 +98,13 @@ def test_the_cubes_and_axis_tips_lie_inside_the_scene_viewport_beside_the_panel(
     assert 0 < panel <= 0.45 * width + 0.5, panel
     scene_w = width - panel
     V, P = cam.view_projection(state.camera, scene_w / height)
-    points = np.vstack([*cube_corners(state.orientation).values(), np.eye(3) * parts.GLOBAL_AXIS_LENGTH,
-                        state.orientation * parts.LOCAL_AXIS_LENGTH])
+    points = np.vstack(
+        [
+            *cube_corners(state.orientation).values(),
+            np.eye(3) * parts.GLOBAL_AXIS_LENGTH,
+            state.orientation * parts.LOCAL_AXIS_LENGTH,
+        ]
+    )
     pixels = cam.project_to_pixels(points, V, P, scene_w, height)
     margin = parts.AXIS_LABEL_SIZE * ui_scale  # room for a label (its box reaches about its height) past each tip
     assert pixels[:, 0].min() >= margin and pixels[:, 0].max() <= scene_w - margin, (size, ui_scale, pixels[:, 0])
@@ -110,6 +123,6 @@ def test_at_ui_scale_2_in_1280x800_the_cubes_show_right_of_the_panel(headless):
             continue
         x, y = cam.project_to_pixels(centre, V, P, 1280 - panel, 800)
         mask = colour_mask(image, name)
-        mask[:, :int(panel)] = False  # the panel's own blue widgets
-        near = mask[int(y) - 40:int(y) + 40, int(x + panel) - 40:int(x + panel) + 40]
+        mask[:, : int(panel)] = False  # the panel's own blue widgets
+        near = mask[int(y) - 40 : int(y) + 40, int(x + panel) - 40 : int(x + panel) + 40]
         assert near.sum() > 500, f"the {name} cube is not drawn where the math puts it beside the panel"

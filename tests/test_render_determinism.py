@@ -22,9 +22,28 @@ def test_same_state_twice_in_one_process_is_identical(render):
 
 def _snapshot_in_subprocess(path):
     env = viewer_env()
-    subprocess.run([sys.executable, "-m", "viewer", "snapshot", "--out", str(path), "--size", "320x240",
-                    "--euler", "ZYX", "30", "30", "0"], check=True, env=env, cwd=REPO_ROOT,
-                   capture_output=True, timeout=120)
+    subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "viewer",
+            "snapshot",
+            "--out",
+            str(path),
+            "--size",
+            "320x240",
+            "--euler",
+            "ZYX",
+            "30",
+            "30",
+            "0",
+        ],
+        check=True,
+        env=env,
+        cwd=REPO_ROOT,
+        capture_output=True,
+        timeout=120,
+    )
     return path.read_bytes()
 
 

@@ -24,15 +24,15 @@ def matrices(state):
 def projected_boxes(state):
     """Screen bounding box and eye distance of each cube (from its 8 corners)."""
     V, P = matrices(state)
-    eye = cam.orbit_eye(state.camera.azimuth_deg, state.camera.elevation_deg,
-                        state.camera.distance, state.camera.target)
+    eye = cam.orbit_eye(
+        state.camera.azimuth_deg, state.camera.elevation_deg, state.camera.distance, state.camera.target
+    )
     corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
     boxes = {}
     for name, centre in CUBE_CENTERS.items():
         world = (state.orientation @ (CUBE_SCALE * (np.asarray(centre) + corners)).T).T
         pixels = cam.project_to_pixels(world, V, P, *SIZE)
-        boxes[name] = (pixels.min(axis=0), pixels.max(axis=0),
-                       np.linalg.norm(world.mean(axis=0) - eye))
+        boxes[name] = (pixels.min(axis=0), pixels.max(axis=0), np.linalg.norm(world.mean(axis=0) - eye))
     return boxes
 
 
@@ -52,8 +52,7 @@ ORIENTATIONS = {
     "zxz": rot.euler_to_matrix(np.radians([45, 60, 30]), "ZXZ"),
     "gimbal": rot.euler_to_matrix(np.radians([40, 90, 25]), "ZYX"),
     "half-turn": rot.axis_angle_to_matrix([1, 1, 0], np.pi),
-    **{f"random{i}": rot.quat_to_matrix(q)
-       for i, q in enumerate(np.random.default_rng(7).normal(size=(6, 4)))},
+    **{f"random{i}": rot.quat_to_matrix(q) for i, q in enumerate(np.random.default_rng(7).normal(size=(6, 4)))},
 }
 
 
@@ -83,7 +82,8 @@ def test_unoccluded_cube_centroids_match_projected_centres(render):
             found = centroid(colour_mask(image, name))
             assert found is not None, f"{label}: no {name} pixels at all"
             assert np.linalg.norm(found - expected) < 3.0, (
-                f"{label}: {name} cube centroid {found.round(1)}, the math puts it at {expected.round(1)}")
+                f"{label}: {name} cube centroid {found.round(1)}, the math puts it at {expected.round(1)}"
+            )
             checked.append((label, name))
     assert len(checked) >= 12, f"only {len(checked)} cubes were checked: {checked}"
     assert {name for _, name in checked} >= {"red", "green", "blue"}
@@ -108,7 +108,7 @@ def test_global_axes_are_drawn_where_the_camera_math_puts_them(render):
         point = np.zeros(3)
         point[axis] = 0.8  # on the shaft, before the arrowhead
         x, y = np.round(cam.project_to_pixels(point, V, P, *SIZE)).astype(int)
-        window = colour_mask(image, name)[y - 2:y + 3, x - 2:x + 3]
+        window = colour_mask(image, name)[y - 2 : y + 3, x - 2 : x + 3]
         assert window.any(), f"the {name} axis is not drawn at pixel {(x, y)}"
 
 
@@ -117,18 +117,20 @@ def test_default_view_is_a_right_handed_textbook_view(render):
     state = axes_only()
     V, P = matrices(state)
     origin, x_tip, y_tip, z_tip = cam.project_to_pixels(np.vstack([np.zeros(3), np.eye(3)]), V, P, *SIZE)
-    assert x_tip[0] > origin[0] + 50   # x to the right
-    assert y_tip[1] < origin[1] - 50   # y up (pixel rows grow downwards)
-    assert z_tip[0] < origin[0] - 50   # z to the left, towards the viewer
+    assert x_tip[0] > origin[0] + 50  # x to the right
+    assert y_tip[1] < origin[1] - 50  # y up (pixel rows grow downwards)
+    assert z_tip[0] < origin[0] - 50  # z to the left, towards the viewer
     image = render(state, SIZE)
-    assert colour_mask(image, "red")[:, SIZE[0] // 2:].sum() > colour_mask(image, "red")[:, :SIZE[0] // 2].sum()
+    assert colour_mask(image, "red")[:, SIZE[0] // 2 :].sum() > colour_mask(image, "red")[:, : SIZE[0] // 2].sum()
 
 
 def test_msaa_smooths_edges(render):
     """Anti-aliasing: with MSAA the edges have in-between colours, without it they do not."""
     sharp, smooth = cubes_only(np.eye(3)), cubes_only(np.eye(3))
     sharp.display.msaa_samples = 0
+
     def edge_levels(image):
         red = image[..., 0].astype(int) - np.maximum(image[..., 1], image[..., 2])
         return np.count_nonzero((red > 5) & (red < 35))  # partly red pixels: blended edges
+
     assert edge_levels(render(smooth, SIZE)) > 3 * max(edge_levels(render(sharp, SIZE)), 1)

@@ -39,6 +39,7 @@ TIE_BREAK_CASES = [
 # axis_angle_to_matrix
 # ---------------------------------------------------------------------------
 
+
 def test_axis_angle_to_matrix_matches_scipy():
     rng = np.random.default_rng(20)
     unit_axes = random_unit_vectors(1000, rng)
@@ -70,6 +71,7 @@ def test_one_axis_many_angles_broadcasts():
 # ---------------------------------------------------------------------------
 # matrix_to_axis_angle
 # ---------------------------------------------------------------------------
+
 
 def test_matrix_to_axis_angle_matches_scipy():
     r = random_rotations(1000, seed=21)
@@ -143,13 +145,15 @@ def test_angles_just_below_pi(delta):
 
 def test_axis_angle_round_trip_on_random_and_hard_matrices():
     rng = np.random.default_rng(26)
-    R = np.concatenate([
-        random_rotations(300, seed=27).as_matrix(),
-        half_turn(rng.normal(size=(20, 3))),
-        np.array([m for m, _ in COORDINATE_HALF_TURNS]),
-        np.eye(3)[None],
-        Rotation.from_rotvec((PI - 1e-12) * random_unit_vectors(20, rng)).as_matrix(),
-    ])
+    R = np.concatenate(
+        [
+            random_rotations(300, seed=27).as_matrix(),
+            half_turn(rng.normal(size=(20, 3))),
+            np.array([m for m, _ in COORDINATE_HALF_TURNS]),
+            np.eye(3)[None],
+            Rotation.from_rotvec((PI - 1e-12) * random_unit_vectors(20, rng)).as_matrix(),
+        ]
+    )
     axis, angle = rot.matrix_to_axis_angle(R)
     np.testing.assert_allclose(rot.axis_angle_to_matrix(axis, angle), R, rtol=0, atol=1e-9)
 
@@ -157,6 +161,7 @@ def test_axis_angle_round_trip_on_random_and_hard_matrices():
 # ---------------------------------------------------------------------------
 # rotvec_to_matrix (exp) and matrix_to_rotvec (log)
 # ---------------------------------------------------------------------------
+
 
 def test_rotvec_to_matrix_matches_scipy():
     rng = np.random.default_rng(30)
@@ -195,8 +200,7 @@ def test_rotvec_of_coordinate_half_turns(R, expected_axis):
 
 @pytest.mark.parametrize("axis_in, expected", TIE_BREAK_CASES)
 def test_rotvec_at_pi_uses_the_axis_tie_break(axis_in, expected):
-    np.testing.assert_allclose(rot.matrix_to_rotvec(half_turn(axis_in)), PI * normalize(expected),
-                               rtol=0, atol=1e-9)
+    np.testing.assert_allclose(rot.matrix_to_rotvec(half_turn(axis_in)), PI * normalize(expected), rtol=0, atol=1e-9)
 
 
 def test_rotvec_at_pi_about_random_axes():

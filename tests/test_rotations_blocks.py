@@ -27,7 +27,7 @@ AWKWARD_ROTVECS = [[0.0, 0.0, 0.0], [1e-320, 0.0, 0.0], [1.0, 1e-200, 0.0], [1e2
 
 def batch_with(awkward, ordinary, at):
     x = ordinary.copy()
-    x[at:at + len(awkward)] = awkward
+    x[at : at + len(awkward)] = awkward
     return x
 
 
@@ -46,7 +46,7 @@ def test_quaternion_rows_of_a_batch_do_not_depend_on_their_neighbours(at):
     for i in sorted({i for i in rows if 0 <= i < N}):
         np.testing.assert_array_equal(R[i], rot.quat_to_matrix(q[i]), err_msg=f"row {i}")
     ordinary = np.ones(N, dtype=bool)
-    ordinary[at:at + len(AWKWARD_QUATS)] = False
+    ordinary[at : at + len(AWKWARD_QUATS)] = False
     np.testing.assert_allclose(R[ordinary], scipy_from_wxyz(q[ordinary]).as_matrix(), rtol=0, atol=1e-15)
 
 
@@ -61,7 +61,7 @@ def test_rotation_vector_rows_of_a_batch_do_not_depend_on_their_neighbours(at):
     for i in sorted({i for i in rows if 0 <= i < N}):
         np.testing.assert_array_equal(R[i], rot.rotvec_to_matrix(v[i]), err_msg=f"row {i}")
     ordinary = np.ones(N, dtype=bool)
-    ordinary[at:at + len(AWKWARD_ROTVECS)] = False
+    ordinary[at : at + len(AWKWARD_ROTVECS)] = False
     np.testing.assert_allclose(R[ordinary], Rotation.from_rotvec(v[ordinary]).as_matrix(), rtol=0, atol=1e-14)
 
 
@@ -79,8 +79,9 @@ def test_non_finite_numbers_anywhere_in_a_batch_are_refused(function, width, nam
             function(frozen(y))
 
 
-@pytest.mark.parametrize("v", [[5e-324, 0.0, 1e-323], [1e-310, -2e-310, 3e-310], [1e-200, 3e-200, -2e-200],
-                               [0.0, 0.0, 0.0]])
+@pytest.mark.parametrize(
+    "v", [[5e-324, 0.0, 1e-323], [1e-310, -2e-310, 3e-310], [1e-200, 3e-200, -2e-200], [0.0, 0.0, 0.0]]
+)
 def test_a_tiny_rotation_vector_gives_identity_plus_its_skew_matrix_exactly(v):
     x, y, z = v
     expected = np.array([[1.0, -z, y], [z, 1.0, -x], [-y, x, 1.0]])
@@ -95,6 +96,7 @@ def test_the_rotation_vector_is_the_quaternion_t_cot_half_t_and_v():
     t = np.linalg.norm(v, axis=1)
     R = rot.rotvec_to_matrix(v)
     np.testing.assert_allclose(R, rot.quat_to_matrix(np.c_[t / np.tan(t / 2), v]), rtol=0, atol=2e-15)
-    np.testing.assert_allclose(R, rot.quat_to_matrix(np.c_[np.cos(t / 2), np.sin(t / 2)[:, None] * v / t[:, None]]),
-                               rtol=0, atol=2e-15)
+    np.testing.assert_allclose(
+        R, rot.quat_to_matrix(np.c_[np.cos(t / 2), np.sin(t / 2)[:, None] * v / t[:, None]]), rtol=0, atol=2e-15
+    )
     assert math.isclose(rot.rotvec_to_matrix([0.0, 0.0, np.pi])[0, 0], -1.0, abs_tol=1e-15)

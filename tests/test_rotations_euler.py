@@ -49,6 +49,7 @@ def scipy_as_euler(R, order, intrinsic):
 # rot_x, rot_y, rot_z
 # ---------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("axis", ["X", "Y", "Z"])
 def test_elementary_rotation_is_the_textbook_matrix(axis):
     angles = np.array([-PI, -2.0, -PI / 2, 0.0, 0.3, PI / 2, PI, 5.0])
@@ -85,6 +86,7 @@ def test_elementary_rotation_of_an_angle_array(axis):
 # EULER_ORDERS
 # ---------------------------------------------------------------------------
 
+
 def test_euler_orders_lists_the_twelve_valid_orders():
     assert isinstance(rot.EULER_ORDERS, tuple)
     assert len(rot.EULER_ORDERS) == 12
@@ -94,6 +96,7 @@ def test_euler_orders_lists_the_twelve_valid_orders():
 # ---------------------------------------------------------------------------
 # euler_to_matrix
 # ---------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
 def test_euler_to_matrix_matches_scipy(order, intrinsic):
@@ -133,8 +136,9 @@ def test_lecture_zxz_definition():
     phi, theta, psi = 0.4, 1.1, -0.7
     expected = rot.rot_z(phi) @ rot.rot_x(theta) @ rot.rot_z(psi)
     np.testing.assert_allclose(rot.euler_to_matrix([phi, theta, psi], "ZXZ"), expected, rtol=0, atol=1e-14)
-    np.testing.assert_allclose(expected, elementary("Z", phi) @ elementary("X", theta) @ elementary("Z", psi),
-                               rtol=0, atol=1e-14)
+    np.testing.assert_allclose(
+        expected, elementary("Z", phi) @ elementary("X", theta) @ elementary("Z", psi), rtol=0, atol=1e-14
+    )
 
 
 def test_lecture_yaw_pitch_roll_definition():
@@ -142,8 +146,9 @@ def test_lecture_yaw_pitch_roll_definition():
     yaw, pitch, roll = 2.0, -0.6, 0.25
     expected = rot.rot_z(yaw) @ rot.rot_y(pitch) @ rot.rot_x(roll)
     np.testing.assert_allclose(rot.euler_to_matrix([yaw, pitch, roll], "ZYX"), expected, rtol=0, atol=1e-14)
-    np.testing.assert_allclose(expected, elementary("Z", yaw) @ elementary("Y", pitch) @ elementary("X", roll),
-                               rtol=0, atol=1e-14)
+    np.testing.assert_allclose(
+        expected, elementary("Z", yaw) @ elementary("Y", pitch) @ elementary("X", roll), rtol=0, atol=1e-14
+    )
 
 
 def test_lecture_practice_angles_zyx_30_30_0():
@@ -151,11 +156,13 @@ def test_lecture_practice_angles_zyx_30_30_0():
     angles = np.deg2rad([30.0, 30.0, 0.0])
     R = rot.euler_to_matrix(angles, "ZYX")
     c, s = np.sqrt(3) / 2, 0.5  # cos 30, sin 30
-    by_hand = np.array([
-        [c * c, -s, c * s],
-        [s * c, c, s * s],
-        [-s, 0.0, c],
-    ])
+    by_hand = np.array(
+        [
+            [c * c, -s, c * s],
+            [s * c, c, s * s],
+            [-s, 0.0, c],
+        ]
+    )
     np.testing.assert_allclose(R, rot.rot_z(np.deg2rad(30)) @ rot.rot_y(np.deg2rad(30)), rtol=0, atol=1e-15)
     np.testing.assert_allclose(R, by_hand, rtol=0, atol=1e-15)
 
@@ -163,6 +170,7 @@ def test_lecture_practice_angles_zyx_30_30_0():
 # ---------------------------------------------------------------------------
 # matrix_to_euler away from gimbal lock
 # ---------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
 def test_matrix_to_euler_matches_scipy_on_random_rotations(order, intrinsic):
@@ -184,7 +192,9 @@ def hard_rotation_matrices():
         np.diag([1.0, -1.0, -1.0]),  # half-turn about x
         np.diag([-1.0, 1.0, -1.0]),  # about y
         np.diag([-1.0, -1.0, 1.0]),  # about z
-        rot.rot_x(PI), rot.rot_y(PI), rot.rot_z(PI),
+        rot.rot_x(PI),
+        rot.rot_y(PI),
+        rot.rot_z(PI),
         *half_turn(rng.normal(size=(5, 3))),
         *Rotation.from_rotvec(PI * normalize(rng.normal(size=(5, 3)))).as_matrix(),  # pi up to rounding
     ]
@@ -218,11 +228,14 @@ def test_euler_angles_at_and_next_to_pi_and_zero_round_trip(order, intrinsic):
     np.testing.assert_allclose(scipy_euler_matrix(result, order, intrinsic), R, rtol=0, atol=1e-12)
 
 
-@pytest.mark.parametrize("R, expected", [
-    (np.diag([-1.0, -1.0, 1.0]), [PI, 0.0, 0.0]),  # Rz(pi)
-    (np.diag([1.0, -1.0, -1.0]), [0.0, 0.0, PI]),  # Rx(pi)
-    (np.diag([-1.0, 1.0, -1.0]), [PI, 0.0, PI]),  # Ry(pi) = Rz(pi) Rx(pi): the pitch must stay in [-pi/2, pi/2]
-])
+@pytest.mark.parametrize(
+    "R, expected",
+    [
+        (np.diag([-1.0, -1.0, 1.0]), [PI, 0.0, 0.0]),  # Rz(pi)
+        (np.diag([1.0, -1.0, -1.0]), [0.0, 0.0, PI]),  # Rx(pi)
+        (np.diag([-1.0, 1.0, -1.0]), [PI, 0.0, PI]),  # Ry(pi) = Rz(pi) Rx(pi): the pitch must stay in [-pi/2, pi/2]
+    ],
+)
 def test_half_turns_in_yaw_pitch_roll_use_plus_pi(R, expected):
     """The outer angles live in (-pi, pi]: a half-turn is +pi, never -pi."""
     np.testing.assert_allclose(rot.matrix_to_euler(R, "ZYX"), expected, rtol=0, atol=1e-12)
@@ -231,6 +244,7 @@ def test_half_turns_in_yaw_pitch_roll_use_plus_pi(R, expected):
 # ---------------------------------------------------------------------------
 # matrix_to_euler at and near gimbal lock
 # ---------------------------------------------------------------------------
+
 
 def lock_cases():
     for order, intrinsic in CONVENTIONS:
@@ -245,8 +259,8 @@ def check_locked_result(angles, R, order, intrinsic, middle):
     np.testing.assert_allclose(angles[:, 1], middle, rtol=0, atol=1e-12)
     zeroed = first_applied_index(intrinsic)
     np.testing.assert_array_equal(
-        angles[:, zeroed], 0.0,
-        err_msg=f"at gimbal lock angle {zeroed} (the factor applied first) must be exactly 0")
+        angles[:, zeroed], 0.0, err_msg=f"at gimbal lock angle {zeroed} (the factor applied first) must be exactly 0"
+    )
     np.testing.assert_allclose(scipy_euler_matrix(angles, order, intrinsic), R, rtol=0, atol=1e-12)
 
 
@@ -297,26 +311,31 @@ def test_locked_angles_are_reported_as_locked(order, intrinsic, middle):
 # is_gimbal_locked
 # ---------------------------------------------------------------------------
 
+
 def test_is_gimbal_locked_tait_bryan():
-    angles = np.array([
-        [0.0, PI / 2, 0.0],         # locked
-        [0.3, -PI / 2, 1.0],        # locked
-        [0.0, PI / 2 - 1e-7, 0.0],  # |cos| = 1e-7 <= 1e-6: locked
-        [0.0, PI / 2 - 1e-5, 0.0],  # |cos| = 1e-5: not locked
-        [0.0, 0.0, 0.0],
-        [2.0, 1.0, -2.0],
-    ])
+    angles = np.array(
+        [
+            [0.0, PI / 2, 0.0],  # locked
+            [0.3, -PI / 2, 1.0],  # locked
+            [0.0, PI / 2 - 1e-7, 0.0],  # |cos| = 1e-7 <= 1e-6: locked
+            [0.0, PI / 2 - 1e-5, 0.0],  # |cos| = 1e-5: not locked
+            [0.0, 0.0, 0.0],
+            [2.0, 1.0, -2.0],
+        ]
+    )
     np.testing.assert_array_equal(rot.is_gimbal_locked(angles, "ZYX"), [True, True, True, False, False, False])
 
 
 def test_is_gimbal_locked_proper_euler():
-    angles = np.array([
-        [0.5, 0.0, 0.2],        # locked
-        [0.0, PI, 0.0],         # locked
-        [0.0, 1e-7, 0.0],       # |sin| = 1e-7: locked
-        [0.0, PI - 1e-5, 0.0],  # |sin| = 1e-5: not locked
-        [0.0, PI / 2, 0.0],
-    ])
+    angles = np.array(
+        [
+            [0.5, 0.0, 0.2],  # locked
+            [0.0, PI, 0.0],  # locked
+            [0.0, 1e-7, 0.0],  # |sin| = 1e-7: locked
+            [0.0, PI - 1e-5, 0.0],  # |sin| = 1e-5: not locked
+            [0.0, PI / 2, 0.0],
+        ]
+    )
     np.testing.assert_array_equal(rot.is_gimbal_locked(angles, "ZXZ"), [True, True, True, False, False])
 
 

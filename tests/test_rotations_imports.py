@@ -30,8 +30,9 @@ def imports_of(path):
             if node.level == 0:
                 outside.append((node.module.split(".")[0], node.lineno))
                 continue
-            assert node.level == 1 and node.module, f"{path.name} line {node.lineno}: only `from .module import` " \
-                                                    f"reaches inside the package"
+            assert node.level == 1 and node.module, (
+                f"{path.name} line {node.lineno}: only `from .module import` reaches inside the package"
+            )
             siblings.add(node.module)
     return outside, siblings
 
@@ -55,7 +56,7 @@ def test_inside_the_package_imports_run_one_way():
         if path.stem == "__init__":
             assert siblings <= set(LAYERS)
             continue
-        earlier = set(LAYERS[:LAYERS.index(path.stem)])
+        earlier = set(LAYERS[: LAYERS.index(path.stem)])
         assert siblings <= earlier, f"{path.name} imports {sorted(siblings - earlier)}, which are not below it"
 
 
@@ -73,11 +74,16 @@ def test_every_public_name_of_every_module_is_re_exported():
     import importlib
 
     from viewer import rotations as rot
+
     for layer in LAYERS:
         module = importlib.import_module(f"viewer.rotations.{layer}")
-        public = {name for name, value in vars(module).items() if not name.startswith("_")
-                  and getattr(value, "__module__", module.__name__) == module.__name__
-                  and not isinstance(value, type(module))}
+        public = {
+            name
+            for name, value in vars(module).items()
+            if not name.startswith("_")
+            and getattr(value, "__module__", module.__name__) == module.__name__
+            and not isinstance(value, type(module))
+        }
         assert public <= set(rot.__all__), f"{layer}: {sorted(public - set(rot.__all__))} not re-exported"
         for name in public:
             assert getattr(rot, name) is getattr(module, name)
@@ -86,8 +92,9 @@ def test_every_public_name_of_every_module_is_re_exported():
 
 def test_importing_it_loads_no_gl_gui_or_scipy_module():
     code = "import json, sys; import viewer.rotations; print(json.dumps(sorted(sys.modules)))"
-    proc = subprocess.run([sys.executable, "-c", code], cwd=REPO_ROOT, env=viewer_env(),
-                          capture_output=True, text=True, timeout=120)
+    proc = subprocess.run(
+        [sys.executable, "-c", code], cwd=REPO_ROOT, env=viewer_env(), capture_output=True, text=True, timeout=120
+    )
     assert proc.returncode == 0, f"import failed:\n{proc.stderr}"
     modules = json.loads(proc.stdout.strip().splitlines()[-1])
     assert {f"viewer.rotations.{layer}" for layer in LAYERS} <= set(modules)

@@ -44,13 +44,16 @@ def random_quat_pairs(n, seed):
 # The lecture's worked example and the naive lerps
 # ---------------------------------------------------------------------------
 
+
 def test_lecture_lerp_of_identity_and_quarter_turn_is_not_a_rotation():
     """Lecture: halfway between I and a 90 degree turn about x, element-wise lerp gives a non-rotation."""
-    expected = np.array([
-        [1.0, 0.0, 0.0],
-        [0.0, 0.5, -0.5],
-        [0.0, 0.5, 0.5],
-    ])
+    expected = np.array(
+        [
+            [1.0, 0.0, 0.0],
+            [0.0, 0.5, -0.5],
+            [0.0, 0.5, 0.5],
+        ]
+    )
     quarter_turn_x = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
     M = rot.lerp_matrix(np.eye(3), quarter_turn_x, 0.5)
     np.testing.assert_allclose(M, expected, rtol=0, atol=1e-15)
@@ -91,6 +94,7 @@ def test_naive_lerps_broadcast_over_times():
 # ---------------------------------------------------------------------------
 # Constant angular speed: slerp has it, the naive lerps do not
 # ---------------------------------------------------------------------------
+
 
 def speed_ratio(path_matrices):
     steps = step_angles(path_matrices)
@@ -154,6 +158,7 @@ def test_nlerp_speed_is_not_constant_but_quat_slerp_is():
 # ---------------------------------------------------------------------------
 # slerp on matrices
 # ---------------------------------------------------------------------------
+
 
 def test_slerp_matches_scipy_slerp():
     r0s, r1s = random_rotations(50, seed=81), random_rotations(50, seed=82)
@@ -230,6 +235,7 @@ def test_slerp_shapes():
 # quat_slerp
 # ---------------------------------------------------------------------------
 
+
 def test_quat_slerp_matches_scipy_slerp():
     q0, q1 = random_quat_pairs(100, seed=95)
     assert (np.sum(q0 * q1, axis=-1) < 0).sum() > 20  # plenty of pairs that need the sign flip
@@ -295,8 +301,12 @@ def test_quat_slerp_long_arc_flag_is_irrelevant_for_positive_dot():
     q0, q1 = random_quat_pairs(300, seed=99)
     positive = np.sum(q0 * q1, axis=-1) > 0
     t = 0.3
-    np.testing.assert_allclose(rot.quat_slerp(q0[positive], q1[positive], t, shortest=False),
-                               rot.quat_slerp(q0[positive], q1[positive], t), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        rot.quat_slerp(q0[positive], q1[positive], t, shortest=False),
+        rot.quat_slerp(q0[positive], q1[positive], t),
+        rtol=0,
+        atol=1e-12,
+    )
 
 
 @pytest.mark.parametrize("tiny", [0.0, 1e-300, 1e-15, 1e-12, 1e-9])
@@ -319,8 +329,9 @@ def test_quat_slerp_nearly_parallel_inputs_give_no_nan(tiny, antipodal):
 def test_quat_slerp_normalises_its_inputs():
     q0, q1 = random_quat_pairs(200, seed=102)
     t = np.random.default_rng(103).uniform(0, 1, size=200)
-    np.testing.assert_allclose(rot.quat_slerp(q0, q1, t), rot.quat_slerp(normalize(q0), normalize(q1), t),
-                               rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        rot.quat_slerp(q0, q1, t), rot.quat_slerp(normalize(q0), normalize(q1), t), rtol=0, atol=1e-12
+    )
 
 
 def test_quat_slerp_shapes():
@@ -333,6 +344,7 @@ def test_quat_slerp_shapes():
 # ---------------------------------------------------------------------------
 # nlerp
 # ---------------------------------------------------------------------------
+
 
 def test_nlerp_is_normalised_lerp_on_the_short_arc():
     q0, q1 = random_quat_pairs(300, seed=104)
@@ -369,13 +381,18 @@ def test_interpolated_rotations_are_rotations():
 # One slerp: the matrix slerp is the quaternion arc, the long way round, its axis
 # ---------------------------------------------------------------------------
 
+
 def test_matrix_slerp_is_the_quaternion_slerp_of_the_ends():
     """slerp(R0, R1, t) and quat_slerp(q0, q1, t) are one arc: the same matrices, also far outside [0, 1]."""
     r0, r1 = random_rotations(200, seed=120), random_rotations(200, seed=121)
     q0, q1 = scipy_quat_wxyz(r0), scipy_quat_wxyz(r1)
     for t in (-3.0, 0.25, 0.5, 0.9, 40.0):
-        np.testing.assert_allclose(rot.slerp(r0.as_matrix(), r1.as_matrix(), t),
-                                   rot.quat_to_matrix(rot.quat_slerp(q0, q1, t)), rtol=0, atol=1e-12)
+        np.testing.assert_allclose(
+            rot.slerp(r0.as_matrix(), r1.as_matrix(), t),
+            rot.quat_to_matrix(rot.quat_slerp(q0, q1, t)),
+            rtol=0,
+            atol=1e-12,
+        )
 
 
 def test_matrix_slerp_the_long_way_round_turns_by_two_pi_minus_the_angle():
@@ -398,7 +415,10 @@ def test_matrix_slerp_the_long_way_round_turns_by_two_pi_minus_the_angle():
 def test_a_slerp_path_is_slerp_and_its_axis_is_the_turn_slerp_makes_also_at_a_half_turn():
     r0 = random_rotations(50, seed=124)
     half = np.diag([1.0, -1.0, -1.0])  # exactly pi about x: the direction comes from the quaternions' signs
-    for R0, R1 in ((r0.as_matrix(), random_rotations(50, seed=125).as_matrix()), (r0.as_matrix(), r0.as_matrix() @ half)):
+    for R0, R1 in (
+        (r0.as_matrix(), random_rotations(50, seed=125).as_matrix()),
+        (r0.as_matrix(), r0.as_matrix() @ half),
+    ):
         path = rot.SlerpPath(R0, R1)
         axis, angle = path.axis, path.angle
         np.testing.assert_array_equal(path(STEPS[:, None]), rot.slerp(R0, R1, STEPS[:, None]))
@@ -406,8 +426,9 @@ def test_a_slerp_path_is_slerp_and_its_axis_is_the_turn_slerp_makes_also_at_a_ha
         np.testing.assert_allclose(R0 @ rot.axis_angle_to_matrix(axis, angle), R1, rtol=0, atol=1e-12)
         np.testing.assert_allclose(angle, rot.geodesic_angle(R0, R1), rtol=0, atol=1e-12)
         for t in (0.1, 0.5):  # right-handed about +axis, the way slerp turns
-            np.testing.assert_allclose(rot.slerp(R0, R1, t), R0 @ rot.axis_angle_to_matrix(axis, t * angle),
-                                       rtol=0, atol=1e-12)
+            np.testing.assert_allclose(
+                rot.slerp(R0, R1, t), R0 @ rot.axis_angle_to_matrix(axis, t * angle), rtol=0, atol=1e-12
+            )
     path = rot.SlerpPath(np.eye(3), np.eye(3), shortest=False)
     axis, angle = path.axis, path.angle
     np.testing.assert_array_equal(axis, [1.0, 0.0, 0.0])

@@ -60,8 +60,12 @@ signs = st.sampled_from([1.0, -1.0])
 signed_magnitudes = st.tuples(signs, magnitudes).map(lambda a: a[0] * a[1])
 
 # One component: zero, an ordinary number, or anything from subnormal to huge.
-components = st.one_of(st.just(0.0), floats(-10, 10), signed_magnitudes,
-                       st.tuples(floats(0.1, 1.0), signed_magnitudes).map(lambda a: a[0] * a[1]))
+components = st.one_of(
+    st.just(0.0),
+    floats(-10, 10),
+    signed_magnitudes,
+    st.tuples(floats(0.1, 1.0), signed_magnitudes).map(lambda a: a[0] * a[1]),
+)
 
 
 def directions(n):
@@ -88,6 +92,7 @@ times = st.one_of(floats(0, 1), floats(-3, 3), signed_magnitudes)
 # ---------------------------------------------------------------------------
 # Oracles and checks
 # ---------------------------------------------------------------------------
+
 
 def frozen(x):
     """A read-only float64 copy: a function that writes into its input fails."""
@@ -166,7 +171,7 @@ def test_huge_quaternion_is_the_turn_of_its_direction():
     np.testing.assert_array_equal(rot.quat_to_matrix([H, S, 0, 0]), np.eye(3))
     np.testing.assert_array_equal(rot.quat_normalize([H, S, 0, 0]), IDENTITY_Q)
     axis, angle = rot.quat_to_axis_angle([H] * 4)
-    np.testing.assert_allclose(axis, [3 ** -0.5] * 3, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(axis, [3**-0.5] * 3, rtol=0, atol=1e-15)
     assert angle == pytest.approx(2 * PI / 3, abs=1e-15)
 
 
@@ -174,38 +179,43 @@ def test_subnormal_quaternion_is_the_turn_of_its_direction():
     # |q| = 5e-324 sqrt(2) rounds back to 5e-324: dividing by it gave a matrix that is no rotation.
     np.testing.assert_array_equal(rot.quat_to_matrix([S, S, 0, 0]), rot.quat_to_matrix([1, 1, 0, 0]))
     np.testing.assert_allclose(rot.quat_to_matrix([S, S, 0, 0]), RX90, rtol=0, atol=1e-15)
-    np.testing.assert_allclose(rot.quat_normalize([S, S, 0, 0]), [0.5 ** 0.5] * 2 + [0, 0], rtol=0, atol=3e-16)
+    np.testing.assert_allclose(rot.quat_normalize([S, S, 0, 0]), [0.5**0.5] * 2 + [0, 0], rtol=0, atol=3e-16)
 
 
 def test_huge_rotation_vectors_and_angles():
     R = rot.rotvec_to_matrix([1e154] * 3)
     assert_rotation_matrices(R, atol=1e-14)
-    u = np.full(3, 3 ** -0.5)
+    u = np.full(3, 3**-0.5)
     np.testing.assert_allclose(R @ u, u, rtol=0, atol=1e-15)
     t = math.hypot(1e154, 1e154, 1e154)
     np.testing.assert_allclose(R, rodrigues(u, math.cos(t), math.sin(t)), rtol=0, atol=1e-14)
     with pytest.raises(ValueError, match=r"(?i)length.*exceeds|overflow"):
         rot.rotvec_to_matrix([H] * 3)  # |v| = 2.9e308: the angle itself is not a double
-    np.testing.assert_allclose(rot.axis_angle_to_matrix([1, 1, 1], 1e300),
-                               rodrigues(u, math.cos(1e300), math.sin(1e300)), rtol=0, atol=1e-14)
-    np.testing.assert_allclose(rot.axis_angle_to_matrix([H] * 3, 1.0), rot.axis_angle_to_matrix([1, 1, 1], 1.0),
-                               rtol=0, atol=1e-15)
-    np.testing.assert_allclose(rot.axis_angle_to_quat([H] * 3, 1e300),
-                               [math.cos(5e299)] + [math.sin(5e299) * 3 ** -0.5] * 3, rtol=0, atol=1e-15)
+    np.testing.assert_allclose(
+        rot.axis_angle_to_matrix([1, 1, 1], 1e300), rodrigues(u, math.cos(1e300), math.sin(1e300)), rtol=0, atol=1e-14
+    )
+    np.testing.assert_allclose(
+        rot.axis_angle_to_matrix([H] * 3, 1.0), rot.axis_angle_to_matrix([1, 1, 1], 1.0), rtol=0, atol=1e-15
+    )
+    np.testing.assert_allclose(
+        rot.axis_angle_to_quat([H] * 3, 1e300), [math.cos(5e299)] + [math.sin(5e299) * 3**-0.5] * 3, rtol=0, atol=1e-15
+    )
 
 
 def test_slerp_and_nlerp_at_huge_t():
     e0, e1 = IDENTITY_Q, np.array([0.0, 1.0, 0.0, 0.0])  # W = float pi/2 exactly
-    np.testing.assert_allclose(rot.quat_slerp([H] * 4, e0, 0.5), rot.quat_slerp([1, 1, 1, 1], e0, 0.5),
-                               rtol=0, atol=1e-15)
+    np.testing.assert_allclose(
+        rot.quat_slerp([H] * 4, e0, 0.5), rot.quat_slerp([1, 1, 1, 1], e0, 0.5), rtol=0, atol=1e-15
+    )
     for t in (1e10, 1e300, 1e308):
         a = t * (PI / 2)
         np.testing.assert_allclose(rot.quat_slerp(e0, e1, t), [math.cos(a), math.sin(a), 0, 0], rtol=0, atol=1e-15)
-        np.testing.assert_allclose(rot.slerp(np.eye(3), RX90, t), rodrigues([1, 0, 0], math.cos(a), math.sin(a)),
-                                   rtol=0, atol=1e-15)
+        np.testing.assert_allclose(
+            rot.slerp(np.eye(3), RX90, t), rodrigues([1, 0, 0], math.cos(a), math.sin(a)), rtol=0, atol=1e-15
+        )
         np.testing.assert_array_equal(rot.quat_slerp(e1, e1, t), e1)
         np.testing.assert_array_equal(rot.nlerp(e1, e1, t), e1)
-    np.testing.assert_allclose(rot.nlerp(e0, e1, H), [-0.5 ** 0.5, 0.5 ** 0.5, 0, 0], rtol=0, atol=3e-16)
+    np.testing.assert_allclose(rot.nlerp(e0, e1, H), [-(0.5**0.5), 0.5**0.5, 0, 0], rtol=0, atol=3e-16)
     for t in (H, -DBL_MAX):
         with pytest.raises(ValueError, match=r"(?i)overflow"):
             rot.quat_slerp(e0, e1, t)  # t W = 2.7e308
@@ -219,8 +229,9 @@ def test_quaternion_product_inverse_and_rotation_at_the_edges():
     np.testing.assert_array_equal(rot.quat_multiply([H] * 4, IDENTITY_Q), [H] * 4)
     np.testing.assert_array_equal(rot.quat_multiply(IDENTITY_Q, [H, -S, S, 0]), [H, -S, S, 0])
     np.testing.assert_array_equal(rot.quat_multiply([S] * 4, [S] * 4), [0.0] * 4)  # 2.5e-647 underflows to 0
-    np.testing.assert_array_equal(rot.quat_multiply([1e-160, 0, 0, 0], [1e-160, 0, 0, 0]),
-                                  [float(Fraction(1e-160) ** 2), 0, 0, 0])  # a correctly rounded subnormal
+    np.testing.assert_array_equal(
+        rot.quat_multiply([1e-160, 0, 0, 0], [1e-160, 0, 0, 0]), [float(Fraction(1e-160) ** 2), 0, 0, 0]
+    )  # a correctly rounded subnormal
     with pytest.raises(ValueError, match=r"(?i)too small to invert|overflow"):
         rot.quat_inverse([S, 0, 0, 0])
     inverse = rot.quat_inverse([H] * 4)  # 1 / (4 * 1.7e308) = 1.47e-309, subnormal
@@ -238,11 +249,15 @@ def test_quaternion_product_inverse_and_rotation_at_the_edges():
 def test_lerps_at_huge_t():
     np.testing.assert_array_equal(rot.lerp_euler([1, 2, 3], [1, 2, 3], 1e300), [1, 2, 3])
     np.testing.assert_array_equal(rot.lerp_matrix(np.eye(3), 2 * np.eye(3), H), (1 + H) * np.eye(3))
-    np.testing.assert_array_equal(rot.lerp_rotvec([S, 0, 0], [0, 0, 0], 1e300),
-                                  [float((1 - Fraction(1e300)) * S), 0, 0])  # -4.9e-24: S is not lost
-    for function, x0, x1 in ((rot.lerp_euler, [1, 0, 0], [-1, 0, 0]), (rot.lerp_rotvec, [0, H, 0], [0, -H, 0]),
-                             (rot.lerp_matrix, np.eye(3), -np.eye(3)),
-                             (rot.lerp_quat, [0.6, 0.8, 0, 0], [0.8, -0.6, 0, 0])):
+    np.testing.assert_array_equal(
+        rot.lerp_rotvec([S, 0, 0], [0, 0, 0], 1e300), [float((1 - Fraction(1e300)) * S), 0, 0]
+    )  # -4.9e-24: S is not lost
+    for function, x0, x1 in (
+        (rot.lerp_euler, [1, 0, 0], [-1, 0, 0]),
+        (rot.lerp_rotvec, [0, H, 0], [0, -H, 0]),
+        (rot.lerp_matrix, np.eye(3), -np.eye(3)),
+        (rot.lerp_quat, [0.6, 0.8, 0, 0], [0.8, -0.6, 0, 0]),
+    ):
         with pytest.raises(ValueError, match=r"(?i)overflow"):
             function(x0, x1, -DBL_MAX)
 
@@ -260,6 +275,7 @@ def test_huge_matrices_are_no_rotations():
 # ---------------------------------------------------------------------------
 # Quaternions at every magnitude
 # ---------------------------------------------------------------------------
+
 
 @fewer_examples
 @given(quats)
@@ -297,8 +313,12 @@ def exact_hamilton(a, b):
     """The exact product a b and, per component, the sum of |terms| (the rounding scale)."""
     w1, x1, y1, z1 = exact(a)
     w2, x2, y2, z2 = exact(b)
-    rows = [(w1 * w2, -x1 * x2, -y1 * y2, -z1 * z2), (w1 * x2, x1 * w2, y1 * z2, -z1 * y2),
-            (w1 * y2, -x1 * z2, y1 * w2, z1 * x2), (w1 * z2, x1 * y2, -y1 * x2, z1 * w2)]
+    rows = [
+        (w1 * w2, -x1 * x2, -y1 * y2, -z1 * z2),
+        (w1 * x2, x1 * w2, y1 * z2, -z1 * y2),
+        (w1 * y2, -x1 * z2, y1 * w2, z1 * x2),
+        (w1 * z2, x1 * y2, -y1 * x2, z1 * w2),
+    ]
     return [sum(r) for r in rows], [sum(abs(t) for t in r) for r in rows]
 
 
@@ -338,9 +358,17 @@ def test_inverse_is_exact_or_refused(q):
 @given(quats)
 def test_sandwich_matrix_is_exact_or_refused(q):
     w, x, y, z = exact(q)
-    M = [w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
-         2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
-         2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z]
+    M = [
+        w * w + x * x - y * y - z * z,
+        2 * (x * y - w * z),
+        2 * (x * z + w * y),
+        2 * (x * y + w * z),
+        w * w - x * x + y * y - z * z,
+        2 * (y * z - w * x),
+        2 * (x * z - w * y),
+        2 * (y * z + w * x),
+        w * w - x * x - y * y + z * z,
+    ]
     scale = [2 * (w * w + x * x + y * y + z * z)] * 9
     ours = answer_or_refusal(rot.quat_sandwich_matrix, (frozen(q),), M, scale)
     if ours is not None:
@@ -365,6 +393,7 @@ def test_rotating_a_vector_is_right_or_refused(q, v):
 # ---------------------------------------------------------------------------
 # Rotation vectors and axis-angle at every magnitude
 # ---------------------------------------------------------------------------
+
 
 @fewer_examples
 @given(vecs)
@@ -434,6 +463,7 @@ def test_log_of_a_tiny_rotation_keeps_its_digits(direction, k):
 # Interpolation at every magnitude of the inputs and of t
 # ---------------------------------------------------------------------------
 
+
 def in_span(q, a, b):
     """q lies in the plane of the unit quaternions a and b (which a = +-b only roughly defines)."""
     sin_angle = np.linalg.norm(b - a) * np.linalg.norm(b + a) / 2
@@ -501,8 +531,11 @@ def exact_lerp(x0, x1, t):
     return values, scale
 
 
-LERPS = {"lerp_euler": (rot.lerp_euler, (3,)), "lerp_rotvec": (rot.lerp_rotvec, (3,)),
-         "lerp_matrix": (rot.lerp_matrix, (3, 3))}
+LERPS = {
+    "lerp_euler": (rot.lerp_euler, (3,)),
+    "lerp_rotvec": (rot.lerp_rotvec, (3,)),
+    "lerp_matrix": (rot.lerp_matrix, (3, 3)),
+}
 
 
 @pytest.mark.parametrize("name", sorted(LERPS))
@@ -541,6 +574,7 @@ def test_lerp_quat_is_exact_or_refused(q0, q1, t):
 # Angles and matrices at every magnitude
 # ---------------------------------------------------------------------------
 
+
 @fewer_examples
 @given(signed_magnitudes, st.sampled_from("XYZ"))
 def test_elementary_rotations_of_any_angle(angle, axis):
@@ -551,8 +585,11 @@ def test_elementary_rotations_of_any_angle(angle, axis):
 
 
 @fewer_examples
-@given(st.lists(st.one_of(signed_magnitudes, floats(-PI, PI)), min_size=3, max_size=3).map(np.array),
-       st.sampled_from(["ZYX", "XYZ", "ZXZ", "YXY"]), st.booleans())
+@given(
+    st.lists(st.one_of(signed_magnitudes, floats(-PI, PI)), min_size=3, max_size=3).map(np.array),
+    st.sampled_from(["ZYX", "XYZ", "ZXZ", "YXY"]),
+    st.booleans(),
+)
 def test_euler_functions_accept_any_angles(angles, order, intrinsic):
     R = rot.euler_to_matrix(frozen(angles), order, intrinsic=intrinsic)
     assert_rotation_matrices(R, atol=1e-14)
@@ -583,13 +620,16 @@ def test_scaled_rotation_matrices(R, s):
     error, d = rot.rotation_defects(frozen(M))  # inf where they overflow, never NaN
     plain(error, d)
     limit = Fraction(DBL_MAX) * (1 - Fraction(1, 10**6))
-    np.testing.assert_allclose(error, float(abs(square - 1)) if square < limit else np.inf,
-                               rtol=1e-9, atol=1e-9)
-    np.testing.assert_allclose(d, float(det) if abs(det) < limit else np.sign(det) * np.inf,
-                               rtol=1e-9, atol=1e-300)
+    np.testing.assert_allclose(error, float(abs(square - 1)) if square < limit else np.inf, rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(d, float(det) if abs(det) < limit else np.sign(det) * np.inf, rtol=1e-9, atol=1e-300)
     if not rotation:
-        for function in (rot.check_rotation_matrix, rot.matrix_to_quat, rot.matrix_to_rotvec,
-                         rot.matrix_to_axis_angle, rot.matrix_to_euler):
+        for function in (
+            rot.check_rotation_matrix,
+            rot.matrix_to_quat,
+            rot.matrix_to_rotvec,
+            rot.matrix_to_axis_angle,
+            rot.matrix_to_euler,
+        ):
             with pytest.raises(ValueError, match="not a rotation matrix"):
                 function(frozen(M))
         with pytest.raises(ValueError, match="not a rotation matrix"):
@@ -608,6 +648,7 @@ def test_any_matrix_orthonormalises_to_a_rotation(M):
 # ---------------------------------------------------------------------------
 # Every public function at extreme scales: an answer or a ValueError, plain outputs, inputs untouched
 # ---------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("name", sorted(CALLS))
 @pytest.mark.parametrize("scale", [TINY, 1e-300, 1e300, H, DBL_MAX])
@@ -639,6 +680,7 @@ def test_every_public_function_says_what_it_does_at_extreme_magnitudes(name):
 # ---------------------------------------------------------------------------
 # Only real numbers: complex, strings, booleans and other objects are refused
 # ---------------------------------------------------------------------------
+
 
 def first_leaf_replaced(a, value):
     """a as nested lists with its first number replaced by ``value`` (np.asarray would hide a bool there)."""
@@ -696,8 +738,9 @@ def test_only_real_numbers_are_accepted(name, position):
     good[position] = args[position].astype(object)  # an object array of floats is fine
     expected = getattr(rot, name)(*args, **variants[0])
     result = getattr(rot, name)(*good, **variants[0])
-    for x, y in zip(result if isinstance(result, tuple) else (result,),
-                    expected if isinstance(expected, tuple) else (expected,)):
+    for x, y in zip(
+        result if isinstance(result, tuple) else (result,), expected if isinstance(expected, tuple) else (expected,)
+    ):
         np.testing.assert_array_equal(x, y)
 
 
@@ -707,7 +750,7 @@ def test_scalars_that_are_not_real_numbers(function):
         with pytest.raises(TypeError, match=r"real numbers"):
             function(bad)
     with pytest.raises(ValueError, match=r"range of a double"):
-        function(10 ** 400)
+        function(10**400)
     np.testing.assert_array_equal(function(Fraction(1, 2)), function(0.5))
     np.testing.assert_array_equal(function(np.array([Fraction(1, 2), 3], dtype=object)), function([0.5, 3.0]))
     np.testing.assert_array_equal(function(np.float32(0.5)), function(float(np.float32(0.5))))

@@ -22,6 +22,7 @@ from viewer.rotations.matrices import _defects
 # is_rotation_matrix
 # ---------------------------------------------------------------------------
 
+
 def test_rotations_are_accepted():
     assert rot.is_rotation_matrix(np.eye(3))
     assert rot.is_rotation_matrix(np.eye(3, dtype=int))
@@ -38,15 +39,18 @@ def test_single_matrix_gives_a_0d_bool():
     assert result.dtype == np.bool_
 
 
-@pytest.mark.parametrize("name, M", [
-    ("reflection (det -1)", np.diag([1.0, 1.0, -1.0])),
-    ("point reflection -I", -np.eye(3)),
-    ("scaled identity", 2.0 * np.eye(3)),
-    ("zero matrix", np.zeros((3, 3))),
-    ("shear", np.array([[1.0, 0.5, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])),
-    ("lecture lerp midpoint", np.array([[1.0, 0.0, 0.0], [0.0, 0.5, -0.5], [0.0, 0.5, 0.5]])),
-    ("rotation + 1e-3", elementary("Z", 0.3) + 1e-3),
-])
+@pytest.mark.parametrize(
+    "name, M",
+    [
+        ("reflection (det -1)", np.diag([1.0, 1.0, -1.0])),
+        ("point reflection -I", -np.eye(3)),
+        ("scaled identity", 2.0 * np.eye(3)),
+        ("zero matrix", np.zeros((3, 3))),
+        ("shear", np.array([[1.0, 0.5, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])),
+        ("lecture lerp midpoint", np.array([[1.0, 0.0, 0.0], [0.0, 0.5, -0.5], [0.0, 0.5, 0.5]])),
+        ("rotation + 1e-3", elementary("Z", 0.3) + 1e-3),
+    ],
+)
 def test_non_rotations_are_rejected(name, M):
     assert not rot.is_rotation_matrix(M), name
 
@@ -65,13 +69,16 @@ def test_mixed_batch():
     np.testing.assert_array_equal(rot.is_rotation_matrix(batch), [[True, True, True], [False, True, False]])
 
 
-@pytest.mark.parametrize("M", [
-    1e300 * np.eye(3),
-    1e-300 * np.eye(3),
-    np.full((3, 3), 1e200),
-    np.ones((3, 3)),
-    np.arange(9.0).reshape(3, 3),
-])
+@pytest.mark.parametrize(
+    "M",
+    [
+        1e300 * np.eye(3),
+        1e-300 * np.eye(3),
+        np.full((3, 3), 1e200),
+        np.ones((3, 3)),
+        np.arange(9.0).reshape(3, 3),
+    ],
+)
 def test_never_raises_for_finite_input(M):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")  # overflow warnings are fine, exceptions are not
@@ -81,6 +88,7 @@ def test_never_raises_for_finite_input(M):
 # ---------------------------------------------------------------------------
 # orthonormalize
 # ---------------------------------------------------------------------------
+
 
 def test_orthonormalize_keeps_rotations():
     R = random_rotations(200, seed=62).as_matrix()
@@ -132,6 +140,7 @@ def test_orthonormalize_keeps_batch_shape():
 # ---------------------------------------------------------------------------
 # geodesic_angle
 # ---------------------------------------------------------------------------
+
 
 def test_geodesic_angle_matches_scipy():
     R0 = random_rotations(1000, seed=68).as_matrix()
@@ -185,7 +194,9 @@ def test_one_matrix_is_checked_with_the_very_bits_of_a_batch():
     """check_rotation_matrix takes a Python-float path for a single matrix: same defects, same verdicts."""
     rng = np.random.default_rng(11)
     near = rot.quat_to_matrix(rng.normal(size=(300, 4)))
-    at_the_edge = near + rng.choice([-1.0, 1.0], size=(300, 3, 3)) * rot.ROTATION_ATOL * rng.uniform(0.3, 0.7, (300, 1, 1))
+    at_the_edge = near + rng.choice([-1.0, 1.0], size=(300, 3, 3)) * rot.ROTATION_ATOL * rng.uniform(
+        0.3, 0.7, (300, 1, 1)
+    )
     wild = rng.normal(size=(300, 3, 3)) * 10.0 ** rng.uniform(-320, 308, size=(300, 1, 1))
     for M in np.concatenate([near, at_the_edge, wild, [np.full((3, 3), 1e200), np.diag([1e-320] * 3)]]):
         one, batch = _defects(M), _defects(M[None])

@@ -21,28 +21,52 @@ V, E, ANGLES, T = RNG.normal(size=(5, 3)), RNG.normal(size=(5, 3)), RNG.normal(s
 
 #: name -> (its array arguments, keyword variants)
 CALLS = {
-    "axis_angle_to_matrix": ((V, ANGLES), [{}]), "axis_angle_to_quat": ((V, ANGLES), [{}]),
+    "axis_angle_to_matrix": ((V, ANGLES), [{}]),
+    "axis_angle_to_quat": ((V, ANGLES), [{}]),
     "check_rotation_matrix": ((R,), [{}]),
     "euler_rate_matrix": ((E, "ZYX"), [{}, {"intrinsic": False}]),
     "euler_to_matrix": ((E, "ZXZ"), [{}, {"intrinsic": False}]),
-    "geodesic_angle": ((R, R2), [{}]), "is_gimbal_locked": ((E, "ZYX"), [{}]), "is_rotation_matrix": ((R,), [{}]),
-    "lerp_euler": ((E, E[::-1], T), [{}]), "lerp_matrix": ((R, R2, T), [{}]), "lerp_quat": ((Q, Q2, T), [{}]),
-    "lerp_rotvec": ((V, V[::-1], T), [{}]), "matrix_to_axis_angle": ((R,), [{}]),
-    "matrix_to_euler": ((R, "ZYX"), [{}, {"intrinsic": False}]), "matrix_to_quat": ((R,), [{}]),
-    "matrix_to_rotvec": ((R,), [{}]), "nlerp": ((Q, Q2, T), [{}]), "orthonormalize": ((R,), [{}]),
-    "quat_conjugate": ((Q,), [{}]), "quat_from_xyzw": ((Q,), [{}]), "quat_inverse": ((Q,), [{}]),
-    "quat_multiply": ((Q, Q2), [{}]), "quat_normalize": ((Q,), [{}]), "quat_rotate": ((Q, V), [{}]),
-    "quat_slerp": ((Q, Q2, T), [{}, {"shortest": False}]), "quat_to_axis_angle": ((Q,), [{}]),
-    "quat_to_matrix": ((Q,), [{}]), "quat_sandwich_matrix": ((Q,), [{}]), "quat_to_xyzw": ((Q,), [{}]),
-    "rot_about": (("Y", ANGLES), [{}]), "rot_x": ((ANGLES,), [{}]), "rot_y": ((ANGLES,), [{}]),
-    "rot_z": ((ANGLES,), [{}]), "rotation_defects": ((R,), [{}]), "rotvec_to_matrix": ((V,), [{}]),
-    "skew": ((V,), [{}]), "slerp": ((R, R2, T), [{}, {"shortest": False}]),
+    "geodesic_angle": ((R, R2), [{}]),
+    "is_gimbal_locked": ((E, "ZYX"), [{}]),
+    "is_rotation_matrix": ((R,), [{}]),
+    "lerp_euler": ((E, E[::-1], T), [{}]),
+    "lerp_matrix": ((R, R2, T), [{}]),
+    "lerp_quat": ((Q, Q2, T), [{}]),
+    "lerp_rotvec": ((V, V[::-1], T), [{}]),
+    "matrix_to_axis_angle": ((R,), [{}]),
+    "matrix_to_euler": ((R, "ZYX"), [{}, {"intrinsic": False}]),
+    "matrix_to_quat": ((R,), [{}]),
+    "matrix_to_rotvec": ((R,), [{}]),
+    "nlerp": ((Q, Q2, T), [{}]),
+    "orthonormalize": ((R,), [{}]),
+    "quat_conjugate": ((Q,), [{}]),
+    "quat_from_xyzw": ((Q,), [{}]),
+    "quat_inverse": ((Q,), [{}]),
+    "quat_multiply": ((Q, Q2), [{}]),
+    "quat_normalize": ((Q,), [{}]),
+    "quat_rotate": ((Q, V), [{}]),
+    "quat_slerp": ((Q, Q2, T), [{}, {"shortest": False}]),
+    "quat_to_axis_angle": ((Q,), [{}]),
+    "quat_to_matrix": ((Q,), [{}]),
+    "quat_sandwich_matrix": ((Q,), [{}]),
+    "quat_to_xyzw": ((Q,), [{}]),
+    "rot_about": (("Y", ANGLES), [{}]),
+    "rot_x": ((ANGLES,), [{}]),
+    "rot_y": ((ANGLES,), [{}]),
+    "rot_z": ((ANGLES,), [{}]),
+    "rotation_defects": ((R,), [{}]),
+    "rotvec_to_matrix": ((V,), [{}]),
+    "skew": ((V,), [{}]),
+    "slerp": ((R, R2, T), [{}, {"shortest": False}]),
 }
 
 
 def test_every_public_function_is_listed():
-    public = {name for name, f in inspect.getmembers(rot, inspect.isfunction)
-              if not name.startswith("_") and f.__module__.startswith(rot.__name__ + ".")}
+    public = {
+        name
+        for name, f in inspect.getmembers(rot, inspect.isfunction)
+        if not name.startswith("_") and f.__module__.startswith(rot.__name__ + ".")
+    }
     assert public == set(CALLS)
 
 

@@ -44,6 +44,7 @@ intrinsic_flags = st.booleans()
 # Round trips
 # ---------------------------------------------------------------------------
 
+
 @given(order=orders, intrinsic=intrinsic_flags, angles_in=euler_triples)
 def test_euler_matrix_euler_matrix_round_trip(order, intrinsic, angles_in):
     """Any angles -> R -> angles' -> R again. angles' may differ from angles (other branch, lock), R may not."""
@@ -125,17 +126,20 @@ def test_quat_axis_angle_round_trip(q):
 # Composition and rotating vectors
 # ---------------------------------------------------------------------------
 
+
 @given(a=unit_quaternions, b=unit_quaternions)
 def test_quaternion_product_is_matrix_product(a, b):
     """quat_multiply(a, b) is 'b first, then a', exactly like R_a @ R_b."""
-    np.testing.assert_allclose(rot.quat_to_matrix(rot.quat_multiply(a, b)),
-                               rot.quat_to_matrix(a) @ rot.quat_to_matrix(b), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        rot.quat_to_matrix(rot.quat_multiply(a, b)), rot.quat_to_matrix(a) @ rot.quat_to_matrix(b), rtol=0, atol=1e-12
+    )
 
 
 @given(a=unit_quaternions, b=unit_quaternions, c=unit_quaternions)
 def test_quaternion_product_is_associative(a, b, c):
-    np.testing.assert_allclose(rot.quat_multiply(rot.quat_multiply(a, b), c),
-                               rot.quat_multiply(a, rot.quat_multiply(b, c)), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        rot.quat_multiply(rot.quat_multiply(a, b), c), rot.quat_multiply(a, rot.quat_multiply(b, c)), rtol=0, atol=1e-12
+    )
 
 
 @given(q=scaled_quaternions, v=vectors(-100, 100))
@@ -155,6 +159,7 @@ def test_euler_matrix_composition_matches_quaternions(order, intrinsic, a, b):
 # ---------------------------------------------------------------------------
 # Every function that returns a rotation returns a rotation
 # ---------------------------------------------------------------------------
+
 
 @given(angle=floats(-100, 100))
 def test_elementary_rotations_are_rotations(angle):
@@ -206,6 +211,7 @@ def test_orthonormalize_returns_rotations(M):
 # Interpolation
 # ---------------------------------------------------------------------------
 
+
 @given(R0=rotation_matrices, R1=rotation_matrices, t=times)
 def test_slerp_returns_rotations_and_hits_the_endpoints(R0, R1, t):
     assert_rotation_matrices(rot.slerp(R0, R1, t), atol=1e-12)
@@ -244,8 +250,7 @@ def test_quat_slerp_agrees_with_matrix_slerp(q0, q1, t):
     R0, R1 = rot.quat_to_matrix(q0), rot.quat_to_matrix(q1)
     if relative_angle(R0, R1) > PI - 1e-3:
         return  # at a half-turn the two may legitimately turn opposite ways
-    np.testing.assert_allclose(rot.quat_to_matrix(rot.quat_slerp(q0, q1, t)), rot.slerp(R0, R1, t),
-                               rtol=0, atol=1e-9)
+    np.testing.assert_allclose(rot.quat_to_matrix(rot.quat_slerp(q0, q1, t)), rot.slerp(R0, R1, t), rtol=0, atol=1e-9)
 
 
 @given(q0=unit_quaternions, q1=unit_quaternions, t=times)

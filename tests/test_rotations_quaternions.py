@@ -45,6 +45,7 @@ def random_scaled_quats(n, seed):
 # (w, x, y, z) <-> (x, y, z, w)
 # ---------------------------------------------------------------------------
 
+
 def test_xyzw_converters():
     np.testing.assert_array_equal(rot.quat_to_xyzw([1.0, 2.0, 3.0, 4.0]), [2.0, 3.0, 4.0, 1.0])
     np.testing.assert_array_equal(rot.quat_from_xyzw([2.0, 3.0, 4.0, 1.0]), [1.0, 2.0, 3.0, 4.0])
@@ -56,6 +57,7 @@ def test_xyzw_converters():
 # ---------------------------------------------------------------------------
 # quat_to_matrix / matrix_to_quat
 # ---------------------------------------------------------------------------
+
 
 def test_quat_to_matrix_matches_scipy_for_non_unit_quaternions():
     q = random_scaled_quats(1000, seed=41)
@@ -94,12 +96,15 @@ def test_matrix_to_quat_matches_scipy():
     assert_quats_equal_up_to_sign(q, scipy_quat_wxyz(r), atol=1e-12)
 
 
-@pytest.mark.parametrize("R, expected", [
-    (np.eye(3), ONE),
-    (np.diag([1.0, -1.0, -1.0]), I),
-    (np.diag([-1.0, 1.0, -1.0]), J),
-    (np.diag([-1.0, -1.0, 1.0]), K),
-])
+@pytest.mark.parametrize(
+    "R, expected",
+    [
+        (np.eye(3), ONE),
+        (np.diag([1.0, -1.0, -1.0]), I),
+        (np.diag([-1.0, 1.0, -1.0]), J),
+        (np.diag([-1.0, -1.0, 1.0]), K),
+    ],
+)
 def test_matrix_to_quat_coordinate_half_turns(R, expected):
     np.testing.assert_allclose(rot.matrix_to_quat(R), expected, rtol=0, atol=1e-15)
 
@@ -139,12 +144,22 @@ def test_matrix_to_quat_elementary_half_turns():
 # quat_multiply, conjugate, inverse, normalize
 # ---------------------------------------------------------------------------
 
-@pytest.mark.parametrize("a, b, expected", [
-    (I, J, K), (J, K, I), (K, I, J),                   # ij = k, jk = i, ki = j
-    (J, I, -K), (K, J, -I), (I, K, -J),                # and anticommutative
-    (I, I, -ONE), (J, J, -ONE), (K, K, -ONE),          # i^2 = j^2 = k^2 = -1
-    (ONE, np.array([1.0, 2.0, 3.0, 4.0]), np.array([1.0, 2.0, 3.0, 4.0])),
-])
+
+@pytest.mark.parametrize(
+    "a, b, expected",
+    [
+        (I, J, K),
+        (J, K, I),
+        (K, I, J),  # ij = k, jk = i, ki = j
+        (J, I, -K),
+        (K, J, -I),
+        (I, K, -J),  # and anticommutative
+        (I, I, -ONE),
+        (J, J, -ONE),
+        (K, K, -ONE),  # i^2 = j^2 = k^2 = -1
+        (ONE, np.array([1.0, 2.0, 3.0, 4.0]), np.array([1.0, 2.0, 3.0, 4.0])),
+    ],
+)
 def test_hamilton_product_table(a, b, expected):
     np.testing.assert_array_equal(rot.quat_multiply(a, b), expected)
 
@@ -167,13 +182,18 @@ def test_quat_multiply_is_not_commutative():
 def test_quat_conjugate():
     np.testing.assert_array_equal(rot.quat_conjugate([1.0, 2.0, 3.0, 4.0]), [1.0, -2.0, -3.0, -4.0])
     q = random_unit_quats(50, seed=48)
-    np.testing.assert_allclose(rot.quat_to_matrix(rot.quat_conjugate(q)),
-                               np.swapaxes(scipy_from_wxyz(q).as_matrix(), -1, -2), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(
+        rot.quat_to_matrix(rot.quat_conjugate(q)),
+        np.swapaxes(scipy_from_wxyz(q).as_matrix(), -1, -2),
+        rtol=0,
+        atol=1e-12,
+    )
 
 
 def test_quat_inverse():
-    np.testing.assert_allclose(rot.quat_inverse([1.0, 2.0, 3.0, 4.0]), np.array([1.0, -2.0, -3.0, -4.0]) / 30,
-                               rtol=1e-15, atol=0)
+    np.testing.assert_allclose(
+        rot.quat_inverse([1.0, 2.0, 3.0, 4.0]), np.array([1.0, -2.0, -3.0, -4.0]) / 30, rtol=1e-15, atol=0
+    )
     q = random_scaled_quats(500, seed=49)
     identity = np.broadcast_to(ONE, q.shape)
     np.testing.assert_allclose(rot.quat_multiply(q, rot.quat_inverse(q)), identity, rtol=0, atol=1e-12)
@@ -192,6 +212,7 @@ def test_quat_normalize():
 # ---------------------------------------------------------------------------
 # quat_rotate
 # ---------------------------------------------------------------------------
+
 
 def test_quat_rotate_matches_scipy_and_the_matrix():
     rng = np.random.default_rng(52)
@@ -218,6 +239,7 @@ def test_one_quaternion_rotates_many_vectors():
 # ---------------------------------------------------------------------------
 # axis_angle_to_quat / quat_to_axis_angle
 # ---------------------------------------------------------------------------
+
 
 def test_axis_angle_to_quat_is_the_half_angle_formula():
     """For angles in [-pi, pi], q = (cos(angle / 2), sin(angle / 2) * unit_axis), sign included."""
@@ -292,7 +314,7 @@ def test_the_sandwich_matrix_of_a_non_unit_quaternion_scales_by_its_squared_norm
     n2 = np.sum(q * q, axis=-1)
     M = rot.quat_sandwich_matrix(q)
     np.testing.assert_allclose(M, n2[:, None, None] * rot.quat_to_matrix(q), rtol=0, atol=1e-13)
-    np.testing.assert_allclose(np.linalg.det(M), n2 ** 3, rtol=1e-12)       # volume scales by |q|^6
+    np.testing.assert_allclose(np.linalg.det(M), n2**3, rtol=1e-12)  # volume scales by |q|^6
     assert not rot.is_rotation_matrix(M).any()
     unit = q / np.sqrt(n2)[:, None]
     np.testing.assert_allclose(rot.quat_sandwich_matrix(unit), rot.quat_to_matrix(unit), rtol=0, atol=1e-15)

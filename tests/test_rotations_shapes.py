@@ -105,8 +105,9 @@ def test_batch_shape_is_preserved_and_matches_one_at_a_time(name):
             if name in PREDICATES:
                 np.testing.assert_array_equal(np.asarray(batched_output)[index], single_output, err_msg=message)
             else:
-                np.testing.assert_allclose(np.asarray(batched_output)[index], single_output, rtol=0, atol=1e-13,
-                                           err_msg=message)
+                np.testing.assert_allclose(
+                    np.asarray(batched_output)[index], single_output, rtol=0, atol=1e-13, err_msg=message
+                )
 
 
 # Integer-valued inputs for every function (all valid rotations / quaternions).
@@ -143,11 +144,14 @@ INTEGER_CALLS = {
 }
 
 
-@pytest.mark.parametrize("convert", [
-    pytest.param(lambda a: a, id="python-int"),
-    pytest.param(lambda a: np.asarray(a, dtype=np.int64), id="int64"),
-    pytest.param(lambda a: np.asarray(a, dtype=np.float32), id="float32"),
-])
+@pytest.mark.parametrize(
+    "convert",
+    [
+        pytest.param(lambda a: a, id="python-int"),
+        pytest.param(lambda a: np.asarray(a, dtype=np.int64), id="int64"),
+        pytest.param(lambda a: np.asarray(a, dtype=np.float32), id="float32"),
+    ],
+)
 @pytest.mark.parametrize("name", INTEGER_CALLS)
 def test_results_are_float64_for_integer_and_float32_input(name, convert):
     function, args = INTEGER_CALLS[name]

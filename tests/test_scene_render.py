@@ -80,7 +80,7 @@ def test_normal_matrix_is_the_inverse_transpose_up_to_scale_or_the_cofactor_matr
         M[:3, :3] = rng.normal(size=(3, 3)) * 10.0 ** rng.uniform(-30, 30)
         models.append(M)
         N, inverse_transpose = normal_matrix(M), np.linalg.inv(M[:3, :3]).T
-        factor = np.sum(N * inverse_transpose) / np.sum(inverse_transpose ** 2)  # det(A / max|A|)
+        factor = np.sum(N * inverse_transpose) / np.sum(inverse_transpose**2)  # det(A / max|A|)
         np.testing.assert_allclose(N, factor * inverse_transpose, rtol=1e-10, atol=1e-12 * np.abs(N).max())
         assert np.sign(factor) == np.sign(np.linalg.det(M[:3, :3]))  # the renderer culls by this sign
         assert 1e-6 < np.abs(N).max() < 10.0  # in single precision's range, whatever the scale
@@ -153,9 +153,9 @@ def test_a_half_transparent_item_behind_an_opaque_one(draw):
     camera = front_camera()
     for items in ([red, blue], [blue, red]):  # list order does not matter
         image = draw(one_view(items, camera)).astype(int)
-        (x_red, y), = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
-        (x_blue, _), = np.round(project([(1.0, 0.0, -1.0)], camera)).astype(int)
-        np.testing.assert_allclose(image[y, x_red], (255, 0, 0), atol=1)   # the opaque one is not tinted
+        ((x_red, y),) = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
+        ((x_blue, _),) = np.round(project([(1.0, 0.0, -1.0)], camera)).astype(int)
+        np.testing.assert_allclose(image[y, x_red], (255, 0, 0), atol=1)  # the opaque one is not tinted
         np.testing.assert_allclose(image[y, x_blue], (128, 128, 255), atol=2)  # half blue over white
 
 
@@ -165,7 +165,7 @@ def test_transparent_items_are_blended_back_to_front_whatever_their_list_order(d
     camera = front_camera()
     first, second = draw(one_view([front, back], camera)), draw(one_view([back, front], camera))
     assert first.tobytes() == second.tobytes()
-    (x, y), = np.round(project([(0.0, 0.0, 0.5)], camera)).astype(int)
+    ((x, y),) = np.round(project([(0.0, 0.0, 0.5)], camera)).astype(int)
     behind = 0.5 * np.array([0, 0, 255]) + 0.5 * 255
     expected = 0.6 * np.array([255, 0, 0]) + 0.4 * behind
     np.testing.assert_allclose(first[y, x], expected, atol=3)
@@ -189,7 +189,7 @@ def test_a_polyline_lies_on_the_projection_of_its_points(draw):
         distance = np.minimum(distance, np.hypot(xs - a[0] - t * (b - a)[0], ys - a[1] - t * (b - a)[1]))
     assert not dark[distance > width].any(), "line pixels far from the projected segments"
     length = sum(np.linalg.norm(b - a) for a, b in zip(pixels[:-1], pixels[1:]))
-    assert 0.7 * length * width < dark.sum() < 1.4 * length * width + 4 * width ** 2
+    assert 0.7 * length * width < dark.sum() < 1.4 * length * width + 4 * width**2
 
 
 def test_a_polyline_behind_an_opaque_cube_is_hidden_by_it(draw):
@@ -197,8 +197,8 @@ def test_a_polyline_behind_an_opaque_cube_is_hidden_by_it(draw):
     line = sd.Polyline([(-1.5, 0.0, -0.5), (1.5, 0.0, -0.5)], (0.0, 0.0, 0.0), width=5.0)
     camera = front_camera()
     image = draw(one_view([line, cube], camera))
-    (x, y), = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
-    (x_out, y_out), = np.round(project([(1.2, 0.0, -0.5)], camera)).astype(int)
+    ((x, y),) = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
+    ((x_out, y_out),) = np.round(project([(1.2, 0.0, -0.5)], camera)).astype(int)
     np.testing.assert_array_equal(image[y, x], (255, 0, 0))
     assert image[y_out, x_out].max() < 100
 
@@ -206,8 +206,8 @@ def test_a_polyline_behind_an_opaque_cube_is_hidden_by_it(draw):
 def test_an_xray_item_shows_see_through_where_a_body_hides_it_and_as_itself_elsewhere(draw):
     cube = _flat_square(0.0, 0.0, 0.0, 0.4, (1.0, 0.0, 0.0))
     camera = front_camera()
-    (x, y), = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
-    (x_out, y_out), = np.round(project([(1.2, 0.0, -0.5)], camera)).astype(int)
+    ((x, y),) = np.round(project([(0.0, 0.0, 0.0)], camera)).astype(int)
+    ((x_out, y_out),) = np.round(project([(1.2, 0.0, -0.5)], camera)).astype(int)
     for kind in ("line", "mesh"):
         if kind == "line":
             item = sd.Polyline([(-1.5, 0.0, -0.5), (1.5, 0.0, -0.5)], (0.0, 0.0, 0.0), width=5.0, xray=True)
@@ -221,7 +221,7 @@ def test_an_xray_item_shows_see_through_where_a_body_hides_it_and_as_itself_else
         np.testing.assert_allclose(image[y, x], expected, atol=2)
         assert image[y_out, x_out].max() < 100
         # Where nothing hides it, nothing is drawn twice: the cube's own pixels off the bar stay red.
-        (x_edge, y_edge), = np.round(project([(0.0, 0.3, 0.0)], camera)).astype(int)
+        ((x_edge, y_edge),) = np.round(project([(0.0, 0.3, 0.0)], camera)).astype(int)
         np.testing.assert_array_equal(image[y_edge, x_edge], (255, 0, 0))
         item.xray = 0.8  # a number: the alpha it shows with where hidden
         image = draw(one_view([item, cube], camera)).astype(int)
@@ -236,9 +236,9 @@ def test_a_polyline_on_the_grid_is_drawn_over_it_and_the_grid_hides_no_transpare
     above = _flat_square(1.2, 0.3, -0.6, 0.25, (0.0, 0.0, 1.0, 0.5))
     image = draw(one_view([sd.Grid(color=(1.0, 0.0, 0.0, 1.0)), on_grid_line, above], camera))
     for z in np.linspace(-1.2, 1.2, 13):
-        (x, y), = np.round(project([(0.0, 0.0, z)], camera)).astype(int)
+        ((x, y),) = np.round(project([(0.0, 0.0, z)], camera)).astype(int)
         assert image[y, x].max() < 100, f"the grid hides the line at z = {z}: {image[y, x]}"
-    (x, y), = np.round(project([(1.2, 0.3, -0.59)], camera)).astype(int)
+    ((x, y),) = np.round(project([(1.2, 0.3, -0.59)], camera)).astype(int)
     np.testing.assert_allclose(image[y, x], (128, 128, 255), atol=3)
 
 
@@ -250,7 +250,7 @@ def test_a_label_is_drawn_at_the_projection_of_its_anchor(draw, align):
     image = draw(one_view([label], camera))
     ys, xs = np.nonzero(image.max(axis=-1) < 128)
     assert len(xs) > 40, "no text drawn"
-    (px, py), = project([anchor], camera)
+    ((px, py),) = project([anchor], camera)
     assert abs((ys.min() + ys.max()) / 2 - py) < 5, (ys.min(), ys.max(), py)
     edge = {"left": xs.min(), "center": (xs.min() + xs.max()) / 2, "right": xs.max()}[align]
     assert abs(edge - px) < 4, (align, xs.min(), xs.max(), px)
@@ -260,17 +260,17 @@ def test_a_label_is_drawn_at_the_projection_of_its_anchor(draw, align):
 def test_labels_are_drawn_over_the_scene_and_behind_the_camera_not_at_all(draw):
     cube = _flat_square(0.0, 0.0, 0.0, 0.6, (1.0, 0.0, 0.0))
     label = sd.Label("x", (0.0, 0.0, -3.0), (1.0, 1.0, 1.0), size=24, align="center")  # behind the cube
-    behind = sd.Label("never seen", (0.0, 0.0, 9.0), (0.0, 0.0, 0.0), size=24)       # behind the eye
+    behind = sd.Label("never seen", (0.0, 0.0, 9.0), (0.0, 0.0, 0.0), size=24)  # behind the eye
     image = draw(one_view([cube, label, behind]))
     h, w = image.shape[:2]
-    centre = image[h // 2 - 8:h // 2 + 8, w // 2 - 8:w // 2 + 8]
+    centre = image[h // 2 - 8 : h // 2 + 8, w // 2 - 8 : w // 2 + 8]
     assert (centre.min(axis=-1) > 200).any(), "the white label is hidden by the cube"
     assert (image.max(axis=-1) < 100).sum() == 0, "a label behind the camera was drawn"
 
 
 def test_a_label_by_the_edge_is_moved_inside_and_one_whose_point_is_outside_is_not_drawn(draw):
     camera = front_camera()
-    (x_edge, _), = project([(2.6, 0.0, 0.0)], camera)
+    ((x_edge, _),) = project([(2.6, 0.0, 0.0)], camera)
     assert SIZE[0] - 12 < x_edge < SIZE[0], "this test needs a point just inside the right edge"
     near_edge = sd.Label("a long label", (2.6, 0.0, 0.0), (0.0, 0.0, 0.0), size=20, align="left")
     image = draw(one_view([near_edge], camera))
@@ -281,13 +281,12 @@ def test_a_label_by_the_edge_is_moved_inside_and_one_whose_point_is_outside_is_n
 
 
 def test_a_label_background_box_is_behind_its_text(draw):
-    label = sd.Label("box", (0.0, 0.0, 0.0), (1.0, 1.0, 1.0), size=20, align="center",
-                     background=(0.0, 0.0, 0.0, 1.0))
+    label = sd.Label("box", (0.0, 0.0, 0.0), (1.0, 1.0, 1.0), size=20, align="center", background=(0.0, 0.0, 0.0, 1.0))
     image = draw(one_view([label]))
     dark = image.max(axis=-1) < 30
     ys, xs = np.nonzero(dark)
     assert dark.sum() > 400 and (xs.max() - xs.min()) > 30
-    box = image[ys.min():ys.max() + 1, xs.min():xs.max() + 1]
+    box = image[ys.min() : ys.max() + 1, xs.min() : xs.max() + 1]
     assert (box.min(axis=-1) > 200).sum() > 20, "no white text inside the black box"
 
 
@@ -297,39 +296,50 @@ def test_two_views_side_by_side_each_show_their_own_camera(draw):
     red.model[:3, :3] = np.eye(3) * 0.15  # a cube, seen from both cameras
     from_z = front_camera()
     from_x = sd.ViewCamera(cam.look_at((5.0, 0.0, 0.0), (0.0, 0.0, 0.0)))
-    scene = sd.Scene([sd.View(from_z, [red], viewport=(0.0, 0.0, 0.5, 1.0), label="from +z"),
-                      sd.View(from_x, [red], viewport=(0.5, 0.0, 0.5, 1.0), background=(0.8, 0.9, 1.0))],
-                     background=WHITE)
+    scene = sd.Scene(
+        [
+            sd.View(from_z, [red], viewport=(0.0, 0.0, 0.5, 1.0), label="from +z"),
+            sd.View(from_x, [red], viewport=(0.5, 0.0, 0.5, 1.0), background=(0.8, 0.9, 1.0)),
+        ],
+        background=WHITE,
+    )
     image = draw(scene, size)
     half = (size[0] // 2, size[1])
     mask = red_mask(image)
     for camera, x0 in ((from_z, 0), (from_x, half[0])):
-        part = mask[:, x0:x0 + half[0]]
+        part = mask[:, x0 : x0 + half[0]]
         ys, xs = np.nonzero(part)
-        (ex, ey), = project([(0.6, 0.0, 0.0)], camera, half)
+        ((ex, ey),) = project([(0.6, 0.0, 0.0)], camera, half)
         assert np.hypot(xs.mean() - ex, ys.mean() - ey) < 1.5, (x0, xs.mean(), ys.mean(), ex, ey)
-    left_centroid = np.nonzero(mask[:, :half[0]])[1].mean()
-    assert left_centroid > half[0] / 2 + 20      # seen from +z, +x is to the right
-    assert abs(np.nonzero(mask[:, half[0]:])[1].mean() - half[0] / 2) < 2  # from +x it is straight ahead
-    np.testing.assert_allclose(image[5, -5], (204, 230, 255), atol=1)   # the right view's own background
+    left_centroid = np.nonzero(mask[:, : half[0]])[1].mean()
+    assert left_centroid > half[0] / 2 + 20  # seen from +z, +x is to the right
+    assert abs(np.nonzero(mask[:, half[0] :])[1].mean() - half[0] / 2) < 2  # from +x it is straight ahead
+    np.testing.assert_allclose(image[5, -5], (204, 230, 255), atol=1)  # the right view's own background
     np.testing.assert_array_equal(image[-5, 5], (255, 255, 255))
     caption = image[:30, :80].max(axis=-1) < 128
     assert caption.sum() > 30, "the left view's caption is missing"
 
 
 def test_an_inset_view_is_not_hidden_by_the_depth_of_the_view_below_it(draw):
-    big = _flat_square(0.0, 0.0, 0.0, 2.0, (0.0, 0.0, 1.0))     # fills the whole frame, near the eye
+    big = _flat_square(0.0, 0.0, 0.0, 2.0, (0.0, 0.0, 1.0))  # fills the whole frame, near the eye
     far_red = _flat_square(0.0, 0.0, -3.0, 1.0, (1.0, 0.0, 0.0))  # far away: depth greater than big's
-    scene = sd.Scene([sd.View(front_camera(), [big]),
-                      sd.View(front_camera(), [far_red], viewport=(0.6, 0.0, 0.4, 0.4))], background=WHITE)
+    scene = sd.Scene(
+        [sd.View(front_camera(), [big]), sd.View(front_camera(), [far_red], viewport=(0.6, 0.0, 0.4, 0.4))],
+        background=WHITE,
+    )
     image = draw(scene, (200, 200), samples=0)
-    np.testing.assert_array_equal(image[40, 160], (255, 0, 0))   # the inset's cube is drawn
-    np.testing.assert_array_equal(image[150, 40], (0, 0, 255))   # the big view is still there
+    np.testing.assert_array_equal(image[40, 160], (255, 0, 0))  # the inset's cube is drawn
+    np.testing.assert_array_equal(image[150, 40], (0, 0, 255))  # the big view is still there
 
 
 def test_a_failed_render_leaves_no_gl_state_behind(draw, headless, monkeypatch):
-    scene = one_view([_flat_square(0.0, 0.0, 0.0, 0.5, (1.0, 0.0, 0.0)),
-                      _flat_square(0.2, 0.0, 0.5, 0.5, (0.0, 0.0, 1.0, 0.5)), sd.Grid()])
+    scene = one_view(
+        [
+            _flat_square(0.0, 0.0, 0.0, 0.5, (1.0, 0.0, 0.0)),
+            _flat_square(0.2, 0.0, 0.5, 0.5, (0.0, 0.0, 1.0, 0.5)),
+            sd.Grid(),
+        ]
+    )
     clean = draw(scene)
     renderer = headless.renderer
 
@@ -338,8 +348,9 @@ def test_a_failed_render_leaves_no_gl_state_behind(draw, headless, monkeypatch):
 
     monkeypatch.setattr(renderer, "_distance", broken)  # fails with depth writes switched off
     with pytest.raises(RuntimeError):
-        headless.render_scene(one_view([_flat_square(0.0, 0.0, 0.0, 0.5, (0.0, 0.0, 1.0, 0.4)),
-                                        sd.Label("x", (0.0, 0.0, 0.0))]), SIZE)
+        headless.render_scene(
+            one_view([_flat_square(0.0, 0.0, 0.0, 0.5, (0.0, 0.0, 1.0, 0.4)), sd.Label("x", (0.0, 0.0, 0.0))]), SIZE
+        )
     monkeypatch.undo()
     assert draw(scene).tobytes() == clean.tobytes()
 
@@ -361,8 +372,9 @@ def test_bad_items_are_refused_when_described():
         sd.MeshItem("cube", np.eye(4), mesh_args=(2,))
 
 
-@pytest.mark.parametrize("kind, args", [("cube", ()), ("cylinder", ()), ("cone", ()), ("sphere", ()),
-                                        ("torus", ()), ("torus", (0.2,))])
+@pytest.mark.parametrize(
+    "kind, args", [("cube", ()), ("cylinder", ()), ("cone", ()), ("sphere", ()), ("torus", ()), ("torus", (0.2,))]
+)
 def test_meshes_are_wound_counter_clockwise_seen_from_outside(kind, args):
     """Back-face culling relies on it: every triangle's winding agrees with its vertex normals."""
     from viewer.render import meshes
@@ -380,8 +392,9 @@ def test_meshes_are_wound_counter_clockwise_seen_from_outside(kind, args):
 
 def test_a_sphere_projects_to_a_disc(draw):
     camera = front_camera()
-    image = draw(one_view([sd.MeshItem("sphere", np.diag([0.7, 0.7, 0.7, 1.0]), (1.0, 0.0, 0.0), unlit=1.0)],
-                          camera), samples=0)
+    image = draw(
+        one_view([sd.MeshItem("sphere", np.diag([0.7, 0.7, 0.7, 1.0]), (1.0, 0.0, 0.0), unlit=1.0)], camera), samples=0
+    )
     red = red_mask(image)
     h, w = red.shape
     ys, xs = np.mgrid[0:h, 0:w] + 0.5
@@ -396,8 +409,14 @@ def test_a_caption_takes_a_band_at_the_bottom_and_the_view_shares_the_rest(draw)
     cube = sd.MeshItem("cube", np.eye(4), (0.2, 0.4, 0.9), unlit=1.0)
     plain = draw(one_view([cube]))
     scene = one_view([cube])
-    scene.caption = sd.Caption(text="R^T R = I", title="A title", size=0.08,
-                               background=(1.0, 0.9, 0.6, 1.0), color=(0, 0, 0, 1), title_color=(0.8, 0, 0, 1))
+    scene.caption = sd.Caption(
+        text="R^T R = I",
+        title="A title",
+        size=0.08,
+        background=(1.0, 0.9, 0.6, 1.0),
+        color=(0, 0, 0, 1),
+        title_color=(0.8, 0, 0, 1),
+    )
     image = draw(scene)
     band = np.all(image == (255, 230, 153), axis=-1)
     rows = np.flatnonzero(band.mean(axis=1) > 0.5)  # rows mostly of the band's colour

@@ -90,7 +90,12 @@ def test_a_right_answer_to_exercise_11_gives_the_references_picture(tmp_path, he
     assert player.error is None and player.notes[-1] == "yours: right"
     scene = session.scene()
     assert len(scene.views) == 2
-    mode_items = {id(item) for item in explore.build_scene(session.state, session.state.settings(explore.ExploreSettings), 0.0).views[0].items}
+    mode_items = {
+        id(item)
+        for item in explore.build_scene(session.state, session.state.settings(explore.ExploreSettings), 0.0)
+        .views[0]
+        .items
+    }
     drawings = {id(item) for view in scene.views for item in view.items if id(item) not in mode_items}
     # The masks, not the colours: yours is orange, the reference gray (so a few anti-aliased edge
     # pixels, blended with the background, may pass the threshold in one and not the other).

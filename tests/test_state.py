@@ -33,11 +33,13 @@ def quat_matrix(w, x, y, z):
     """The textbook matrix of the unit quaternion (w, x, y, z)."""
     n = math.sqrt(w * w + x * x + y * y + z * z)
     w, x, y, z = w / n, x / n, y / n, z / n
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def assert_states_equal(a, b):
@@ -54,10 +56,23 @@ def odd_state():
     """A state with no default left and numbers that do not round nicely."""
     s = ViewerState()
     s.orientation = quat_matrix(0.3, -0.5, 0.7, 0.1)
-    s.camera = Camera(azimuth_deg=-123.456789012345678, elevation_deg=math.pi * 10, distance=1 / 3,
-                      target=(0.1, -0.2, 1e-300), fovy_deg=33.3, near=0.01, far=55.5)
-    s.display = Display(show_global_axes=False, show_local_axes=True, show_grid=False, show_cubes=False,
-                        background="dark", msaa_samples=8)
+    s.camera = Camera(
+        azimuth_deg=-123.456789012345678,
+        elevation_deg=math.pi * 10,
+        distance=1 / 3,
+        target=(0.1, -0.2, 1e-300),
+        fovy_deg=33.3,
+        near=0.01,
+        far=55.5,
+    )
+    s.display = Display(
+        show_global_axes=False,
+        show_local_axes=True,
+        show_grid=False,
+        show_cubes=False,
+        background="dark",
+        msaa_samples=8,
+    )
     s.euler = EulerSettings(order="ZXZ", intrinsic=False)
     return s
 
@@ -65,6 +80,7 @@ def odd_state():
 # --------------------------------------------------------------------------
 # Defaults
 # --------------------------------------------------------------------------
+
 
 def test_default_orientation_is_the_lectures_zyx_30_30_0():
     R = ViewerState().orientation
@@ -78,8 +94,12 @@ def test_default_camera_display_and_euler():
     assert s.camera.target == (0.0, 0.0, 0.0)
     assert s.camera.distance > 0 and -89.9 <= s.camera.elevation_deg <= 89.9
     assert 0 < s.camera.near < s.camera.far
-    assert (s.display.show_global_axes, s.display.show_local_axes, s.display.show_grid,
-            s.display.show_cubes) == (True, True, True, True)
+    assert (s.display.show_global_axes, s.display.show_local_axes, s.display.show_grid, s.display.show_cubes) == (
+        True,
+        True,
+        True,
+        True,
+    )
     assert s.display.background == "light"
     assert s.euler == EulerSettings(order="ZYX", intrinsic=True)
     assert s.mode is None and modes.of(s).name == "explore"  # no mode named: the registry's default
@@ -87,8 +107,12 @@ def test_default_camera_display_and_euler():
 
 def test_every_section_is_optional_on_load():
     assert_states_equal(state_from_dict({"version": STATE_VERSION}), ViewerState())
-    assert_states_equal(state_from_dict({"format": STATE_FORMAT, "version": 1, "camera": {},
-                                         "display": {}, "euler": {}, "orientation": {}}), ViewerState())
+    assert_states_equal(
+        state_from_dict(
+            {"format": STATE_FORMAT, "version": 1, "camera": {}, "display": {}, "euler": {}, "orientation": {}}
+        ),
+        ViewerState(),
+    )
 
 
 def test_a_partial_section_keeps_the_other_defaults():
@@ -118,6 +142,7 @@ def test_copy_is_equal_and_independent():
 # Round trips
 # --------------------------------------------------------------------------
 
+
 def test_save_then_load_is_exact(tmp_path):
     state = odd_state()
     save_state(state, tmp_path / "state.json")
@@ -139,8 +164,12 @@ def test_saving_twice_gives_the_same_file(tmp_path):
 unit = st.floats(-1, 1, allow_nan=False, allow_infinity=False)
 
 
-@given(st.tuples(unit, unit, unit, unit).filter(lambda q: sum(c * c for c in q) > 1e-6),
-       st.floats(-1e3, 1e3, allow_nan=False), st.floats(-89.9, 89.9), st.floats(1e-3, 1e4))
+@given(
+    st.tuples(unit, unit, unit, unit).filter(lambda q: sum(c * c for c in q) > 1e-6),
+    st.floats(-1e3, 1e3, allow_nan=False),
+    st.floats(-89.9, 89.9),
+    st.floats(1e-3, 1e4),
+)
 def test_dict_json_round_trip_is_exact(q, azimuth, elevation, distance):
     state = ViewerState(orientation=quat_matrix(*q))
     state.camera.azimuth_deg, state.camera.elevation_deg, state.camera.distance = azimuth, elevation, distance
@@ -161,6 +190,7 @@ def test_state_to_dict_does_not_change_the_state():
 # The file format
 # --------------------------------------------------------------------------
 
+
 def test_file_is_pretty_json_with_format_and_version(tmp_path):
     save_state(ViewerState(), tmp_path / "state.json")
     text = (tmp_path / "state.json").read_text(encoding="utf-8")
@@ -169,8 +199,18 @@ def test_file_is_pretty_json_with_format_and_version(tmp_path):
     assert list(data)[:2] == ["format", "version"], "format and version should head the file"
     assert data["format"] == STATE_FORMAT == "rotation-viewer-state"
     assert data["version"] == STATE_VERSION == 1 and type(data["version"]) is int
-    assert set(data) == {"format", "version", "orientation", "camera", "display", "euler", "mode", "explore", "gimbal",
-                         "interpolate"}
+    assert set(data) == {
+        "format",
+        "version",
+        "orientation",
+        "camera",
+        "display",
+        "euler",
+        "mode",
+        "explore",
+        "gimbal",
+        "interpolate",
+    }
     assert text.endswith("\n")
     lines = text.splitlines()
     assert len(lines) > 20, "not pretty-printed"
@@ -193,8 +233,10 @@ def test_quaternions_are_normalised_and_sign_free(q):
 
 def test_a_quaternion_state_file_keeps_its_sign_and_saves_as_a_matrix_once_the_orientation_moves(tmp_path):
     path = tmp_path / "q.json"
-    path.write_text(json.dumps({"format": STATE_FORMAT, "version": 1,
-                                "orientation": {"quaternion_wxyz": [-2, 0, 0, 0]}}), encoding="utf-8")
+    path.write_text(
+        json.dumps({"format": STATE_FORMAT, "version": 1, "orientation": {"quaternion_wxyz": [-2, 0, 0, 0]}}),
+        encoding="utf-8",
+    )
     state = load_state(path)
     np.testing.assert_array_equal(state.orientation, np.eye(3))
     assert state.quaternion_wxyz == (-1.0, 0.0, 0.0, 0.0)  # unit, and its sign (the other of q and -q) kept
@@ -285,20 +327,38 @@ def test_validation_error_names_the_field(changes, field):
     data = {"format": STATE_FORMAT, "version": STATE_VERSION, **changes}
     with pytest.raises(StateError) as caught:
         state_from_dict(data)
-    assert re.search(rf"'{re.escape(field)}(\[\d+\])*'", str(caught.value)), \
+    assert re.search(rf"'{re.escape(field)}(\[\d+\])*'", str(caught.value)), (
         f"{str(caught.value)!r} does not name '{field}'"
+    )
     assert "\n" not in str(caught.value)
 
 
 def test_every_good_field_passes_the_same_validation():
     """The table above is not passing by accident: each field takes a good value."""
-    good = {"format": STATE_FORMAT, "version": 1, "mode": "explore",
-            "orientation": {"matrix": ROT},
-            "camera": {"azimuth_deg": -400, "elevation_deg": 89.9, "distance": 1e-3,
-                       "target": [1, 2, 3], "fovy_deg": 170, "near": 1, "far": 2},
-            "display": {"show_global_axes": False, "show_local_axes": False, "show_grid": False,
-                        "show_cubes": False, "background": "dark", "msaa_samples": 16},
-            "euler": {"order": "YZY", "intrinsic": False}}
+    good = {
+        "format": STATE_FORMAT,
+        "version": 1,
+        "mode": "explore",
+        "orientation": {"matrix": ROT},
+        "camera": {
+            "azimuth_deg": -400,
+            "elevation_deg": 89.9,
+            "distance": 1e-3,
+            "target": [1, 2, 3],
+            "fovy_deg": 170,
+            "near": 1,
+            "far": 2,
+        },
+        "display": {
+            "show_global_axes": False,
+            "show_local_axes": False,
+            "show_grid": False,
+            "show_cubes": False,
+            "background": "dark",
+            "msaa_samples": 16,
+        },
+        "euler": {"order": "YZY", "intrinsic": False},
+    }
     state = state_from_dict(good)
     assert state.camera.target == (1.0, 2.0, 3.0) and state.camera.far == 2.0
     assert state.display.msaa_samples == 16 and state.euler.order == "YZY"
@@ -346,6 +406,7 @@ def test_not_an_object_file_is_refused(tmp_path, text):
 # --------------------------------------------------------------------------
 # Files that cannot be read
 # --------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("content", [b"", b'{"version": 1,', b"{'version': 1}", b"\xff\xfe\x00garbage"])
 def test_malformed_file_names_the_file_and_the_problem(tmp_path, content):
@@ -397,21 +458,31 @@ def test_failed_save_keeps_the_old_file(tmp_path):
 # The shipped example states
 # --------------------------------------------------------------------------
 
+
 def test_every_shipped_example_loads_and_shows_its_lecture_situation():
     from viewer import rotations as rot
     from viewer.state_file import EXAMPLES_DIR, example_names, resolve_state_path
 
     names = example_names()
-    assert {"practice", "gimbal-lock", "zxz-lock", "arbitrary-axis", "half-turn", "double-cover",
-            "slerp-vs-lerp", "near-half-turn-lerp"} <= set(names)
+    assert {
+        "practice",
+        "gimbal-lock",
+        "zxz-lock",
+        "arbitrary-axis",
+        "half-turn",
+        "double-cover",
+        "slerp-vs-lerp",
+        "near-half-turn-lerp",
+    } <= set(names)
     states = {name: load_state(resolve_state_path(name)) for name in names}
     lock = states["gimbal-lock"]
     assert lock.mode == "gimbal" and lock.euler.angles_deg == (40.0, 90.0, 25.0)
     assert rot.is_gimbal_locked(np.radians(lock.euler.angles_deg), "ZYX")
     zxz = states["zxz-lock"]
     assert zxz.euler.order == "ZXZ" and rot.is_gimbal_locked(np.radians(zxz.euler.angles_deg), "ZXZ")
-    np.testing.assert_allclose(zxz.orientation, rot.euler_to_matrix(np.radians(zxz.euler.angles_deg), "ZXZ"),
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        zxz.orientation, rot.euler_to_matrix(np.radians(zxz.euler.angles_deg), "ZXZ"), atol=1e-12
+    )
     _, angle = rot.matrix_to_axis_angle(states["half-turn"].orientation)
     assert angle == pytest.approx(np.pi, abs=1e-12)
     assert states["practice"].settings(ExploreSettings).playing

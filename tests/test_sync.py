@@ -53,6 +53,7 @@ ATOL = 1e-9
 # Independent oracles (no viewer.rotations)
 # ---------------------------------------------------------------------------
 
+
 def rx(deg):
     return elementary("X", math.radians(deg))
 
@@ -91,11 +92,13 @@ def rodrigues(axis, angle_deg):
 def quat_matrix(q):
     """The textbook matrix of the quaternion (w, x, y, z), normalised first."""
     w, x, y, z = np.asarray(q, dtype=float) / np.linalg.norm(q)
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def wxyz_of(R):
@@ -125,6 +128,7 @@ def close(a, b, atol=ATOL):
 # ---------------------------------------------------------------------------
 # The invariant: every panel (and the readout behind it) is the state's rotation
 # ---------------------------------------------------------------------------
+
 
 def assert_consistent(sync, atol=ATOL):
     R = sync.state.orientation
@@ -172,10 +176,16 @@ def make_sync(order="ZYX", intrinsic=True, R=None, unwrapped=False):
 def shown(sync):
     """A snapshot of what every panel shows (copies)."""
     axis, angle = sync.axis_angle
-    return {"orientation": sync.state.orientation.tobytes(), "euler": np.array(sync.euler_deg, dtype=float),
-            "axis": np.array(axis, dtype=float), "angle": float(angle),
-            "rotvec": np.array(sync.rotvec_deg, dtype=float), "quat": np.array(sync.quat, dtype=float),
-            "draft": sync.matrix_draft.copy(), "readout": sync.readout}
+    return {
+        "orientation": sync.state.orientation.tobytes(),
+        "euler": np.array(sync.euler_deg, dtype=float),
+        "axis": np.array(axis, dtype=float),
+        "angle": float(angle),
+        "rotvec": np.array(sync.rotvec_deg, dtype=float),
+        "quat": np.array(sync.quat, dtype=float),
+        "draft": sync.matrix_draft.copy(),
+        "readout": sync.readout,
+    }
 
 
 # ---------------------------------------------------------------------------
@@ -185,10 +195,8 @@ def shown(sync):
 conventions = st.sampled_from(CONVENTIONS)
 angle = st.floats(-720.0, 720.0, allow_nan=False)
 triples = st.tuples(angle, angle, angle)
-vectors = st.tuples(*[st.floats(-10.0, 10.0, allow_nan=False)] * 3).filter(
-    lambda v: np.linalg.norm(v) > 1e-3)
-quaternions = st.tuples(*[st.floats(-2.0, 2.0, allow_nan=False)] * 4).filter(
-    lambda q: np.linalg.norm(q) > 1e-3)
+vectors = st.tuples(*[st.floats(-10.0, 10.0, allow_nan=False)] * 3).filter(lambda v: np.linalg.norm(v) > 1e-3)
+quaternions = st.tuples(*[st.floats(-2.0, 2.0, allow_nan=False)] * 4).filter(lambda q: np.linalg.norm(q) > 1e-3)
 
 
 @st.composite
@@ -199,6 +207,7 @@ def rotations(draw):
 # ---------------------------------------------------------------------------
 # Start-up
 # ---------------------------------------------------------------------------
+
 
 def test_a_new_sync_shows_the_lecture_orientation_everywhere():
     sync = OrientationSync(ViewerState())
@@ -211,6 +220,7 @@ def test_a_new_sync_shows_the_lecture_orientation_everywhere():
 # ---------------------------------------------------------------------------
 # Setting any representation updates all the others
 # ---------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
 def test_set_euler_in_every_convention_updates_everything(order, intrinsic):
@@ -285,8 +295,13 @@ def test_edit_matrix_with_a_rotation_updates_everything(R):
     assert_consistent(sync)
 
 
-@given(conventions, rotations(), st.integers(0, 2), st.floats(-400.0, 400.0, allow_nan=False),
-       st.sampled_from(["global", "local"]))
+@given(
+    conventions,
+    rotations(),
+    st.integers(0, 2),
+    st.floats(-400.0, 400.0, allow_nan=False),
+    st.sampled_from(["global", "local"]),
+)
 def test_step_updates_everything(convention, R, axis_index, deg, frame):
     sync = make_sync(*convention, R=R)
     sync.step(axis_index, deg, frame)
@@ -307,6 +322,7 @@ def test_edits_also_work_from_a_quaternion_of_the_other_sign():
 # The edited panel keeps what was typed
 # ---------------------------------------------------------------------------
 
+
 def test_axis_angle_of_200_degrees_stays_200_about_the_typed_axis():
     sync = make_sync()
     assert sync.set_axis_angle([0.0, 0.0, -2.0], 200.0)
@@ -326,15 +342,16 @@ def test_a_unit_axis_gets_no_normalisation_note():
 
 
 def test_euler_triple_outside_the_canonical_range_reads_canonical_unless_unwrapped():
-    typed = [200.0, 100.0, -190.0]     # yaw > 180, pitch > 90, roll < -180
+    typed = [200.0, 100.0, -190.0]  # yaw > 180, pitch > 90, roll < -180
     sync = make_sync("ZYX", True)
     assert sync.set_euler(typed)
     canonical = euler_of(sync.state.orientation, "ZYX", True)
     assert not close(canonical, typed, 1.0), "this test needs a non-canonical triple"
     # (200, 100, -190) is (20, 80, -10) + (180, 180 - 2*80, 180) apart: the other triple of one matrix
     assert close(sync.euler_deg, [20.0, 80.0, -10.0], 1e-9) and close(canonical, [20.0, 80.0, -10.0], 1e-9)
-    assert sync.notes["euler"] == ("(200.0, 100.0, -190.0) reads (20.0, 80.0, -10.0) in the canonical ranges: "
-                                   "the same orientation")
+    assert sync.notes["euler"] == (
+        "(200.0, 100.0, -190.0) reads (20.0, 80.0, -10.0) in the canonical ranges: the same orientation"
+    )
     assert_consistent(sync)
     sync = make_sync("ZYX", True, unwrapped=True)
     assert sync.set_euler(typed)
@@ -362,6 +379,7 @@ def test_an_edit_clears_the_typed_values_of_the_other_panels():
 # ---------------------------------------------------------------------------
 # Switching the order or the intrinsic flag: same matrix, Euler re-expressed
 # ---------------------------------------------------------------------------
+
 
 @pytest.mark.parametrize("order", ORDERS)
 @pytest.mark.parametrize("intrinsic", [True, False], ids=["intrinsic", "extrinsic"])
@@ -391,8 +409,10 @@ def test_intrinsic_switch_alone_keeps_the_order_and_the_matrix(order):
     assert_consistent(sync)
 
 
-@given(rotations(), st.lists(st.tuples(st.sampled_from(ORDERS), st.sampled_from([None, True, False])),
-                             min_size=1, max_size=6))
+@given(
+    rotations(),
+    st.lists(st.tuples(st.sampled_from(ORDERS), st.sampled_from([None, True, False])), min_size=1, max_size=6),
+)
 def test_any_sequence_of_convention_switches_keeps_the_matrix(R, switches):
     sync = make_sync(R=R)
     before = sync.state.orientation.tobytes()
@@ -427,6 +447,7 @@ def test_switching_to_a_convention_that_is_gimbal_locked_there():
 # ---------------------------------------------------------------------------
 # Euler continuity: the unwrapped readout (state.euler.unwrapped), and the canonical one
 # ---------------------------------------------------------------------------
+
 
 def test_canonical_readout_through_the_lock_keeps_pitch_in_range_while_yaw_and_roll_race():
     """R(t) = Rz(30) Rx(eps) Ry(t) Rx(20), t = 80..100: the path passes eps = 3 deg from the ZYX lock.
@@ -549,8 +570,7 @@ def test_path_near_but_not_through_gimbal_lock_is_continuous():
     expected = np.array([euler_of(R, "ZYX", True) for R in path])
     expected[:, 0] = np.unwrap(expected[:, 0], period=360.0)
     expected[:, 2] = np.unwrap(expected[:, 2], period=360.0)
-    assert close(expected[:, 1], np.degrees(np.arcsin(math.cos(math.radians(eps)) * np.sin(np.radians(ts)))),
-                 1e-9)
+    assert close(expected[:, 1], np.degrees(np.arcsin(math.cos(math.radians(eps)) * np.sin(np.radians(ts)))), 1e-9)
 
     sync = make_sync("ZYX", True, unwrapped=True)
     sync.set_euler(expected[0])
@@ -573,7 +593,7 @@ def test_path_near_but_not_through_gimbal_lock_is_continuous():
 def test_at_exact_gimbal_lock_roll_is_kept_and_yaw_absorbs_the_change():
     sync = make_sync("ZYX", True)
     sync.set_euler([10.0, 90.0, 20.0])
-    sync.step(2, 5.0, "global")        # Rz(5) Rz(10) Ry(90) Rx(20) = Rz(15) Ry(90) Rx(20)
+    sync.step(2, 5.0, "global")  # Rz(5) Rz(10) Ry(90) Rx(20) = Rz(15) Ry(90) Rx(20)
     assert close(sync.euler_deg, [15.0, 90.0, 20.0], 1e-9)
     assert sync.readout.gimbal_locked
     assert_consistent(sync)
@@ -592,7 +612,7 @@ def test_at_exact_gimbal_lock_extrinsic_keeps_the_first_angle():
     # extrinsic ZYX: R = Rx(c) Ry(b) Rz(a); a (the rightmost factor) is kept, c absorbs
     sync = make_sync("ZYX", False)
     sync.set_euler([10.0, 90.0, 20.0])
-    sync.step(0, 5.0, "global")        # Rx(5) Rx(20) Ry(90) Rz(10)
+    sync.step(0, 5.0, "global")  # Rx(5) Rx(20) Ry(90) Rz(10)
     assert close(sync.euler_deg, [10.0, 90.0, 25.0], 1e-9)
     assert sync.readout.gimbal_locked
     assert_consistent(sync)
@@ -614,7 +634,7 @@ def test_euler_readout_next_to_gimbal_lock_composes_to_the_matrix(off_deg, intri
     """Pitch 90 - off: however close to the lock, the shown angles must give the matrix."""
     sync = make_sync("ZYX", intrinsic)
     R = euler_matrix([30.0, 90.0 - off_deg, 20.0], "ZYX", intrinsic)
-    sync.set_matrix(R)                 # the previous angles (30, 30, 0) are not a lock triple
+    sync.set_matrix(R)  # the previous angles (30, 30, 0) are not a lock triple
     got = rot.euler_to_matrix(np.radians(sync.euler_deg), "ZYX", intrinsic=intrinsic)
     assert close(got, R, 1e-9), f"shown {sync.euler_deg} is {geodesic_deg(got, R):.3g} deg off"
 
@@ -624,7 +644,7 @@ MOVES = st.tuples(
     st.tuples(*[st.floats(-1.0, 1.0, allow_nan=False)] * 3).filter(lambda v: np.linalg.norm(v) > 0.1),
     st.floats(0.05, 3.0) | st.floats(-3.0, -0.05),
     st.sampled_from(["global", "local"]),
-    st.booleans(),           # type the other quaternion sign / the other axis-angle
+    st.booleans(),  # type the other quaternion sign / the other axis-angle
 )
 
 
@@ -650,8 +670,11 @@ def _move(sync, channel, axis, deg, frame, other_sign):
         assert sync.edit_matrix(R1)
 
 
-@given(conventions, st.tuples(st.floats(-400, 400), st.floats(-200, 200), st.floats(-400, 400)),
-       st.lists(MOVES, min_size=1, max_size=25))
+@given(
+    conventions,
+    st.tuples(st.floats(-400, 400), st.floats(-200, 200), st.floats(-400, 400)),
+    st.lists(MOVES, min_size=1, max_size=25),
+)
 @example(("ZYX", True), (30.0, 88.0, 20.0), [("step", (0.0, 1.0, 0.0), 1.0, "local", False)] * 6)
 @example(("ZXZ", False), (30.0, 2.0, 20.0), [("matrix", (1.0, 0.3, 0.0), -1.5, "global", True)] * 5)
 def test_random_small_step_paths_are_continuous(convention, start, moves):
@@ -673,7 +696,8 @@ def test_random_small_step_paths_are_continuous(convention, start, moves):
             jump = np.abs(np.array(sync.euler_deg) - before["euler"]).max()
             assert jump <= bound * (1 + 1e-9) + 1e-7, (
                 f"Euler {before['euler']} -> {sync.euler_deg} after a {math.degrees(delta):.3g} deg turn "
-                f"(bound {bound:.3g})")
+                f"(bound {bound:.3g})"
+            )
 
         # quaternion sign: the one nearer the quaternion shown before
         if channel != "quaternion":
@@ -692,6 +716,7 @@ def test_random_small_step_paths_are_continuous(convention, start, moves):
 # Quaternion sign and axis continuity
 # ---------------------------------------------------------------------------
 
+
 def test_quaternion_sign_is_continuous_through_w_equal_0():
     sync = make_sync(R=rz(170.0))
     previous = np.array(sync.quat)
@@ -701,8 +726,9 @@ def test_quaternion_sign_is_continuous_through_w_equal_0():
         previous = np.array(sync.quat)
         assert_consistent(sync)
     # 210 deg about z: the canonical quaternion has w > 0, the continuous one w < 0
-    assert sync.quat[0] < 0 and close(sync.quat, [math.cos(math.radians(105)), 0, 0,
-                                                  math.sin(math.radians(105))], 1e-12)
+    assert sync.quat[0] < 0 and close(
+        sync.quat, [math.cos(math.radians(105)), 0, 0, math.sin(math.radians(105))], 1e-12
+    )
 
 
 def test_negate_quaternion_shows_minus_q_and_nothing_else_changes():
@@ -744,7 +770,7 @@ def test_axis_stays_put_when_the_angle_passes_180():
 def test_typed_axis_is_the_reference_for_the_next_readout():
     sync = make_sync()
     sync.set_axis_angle([0.0, 0.0, -1.0], 200.0)
-    sync.step(2, 1.0, "global")        # Rz(1) Rz(-200) = 199 deg about -z
+    sync.step(2, 1.0, "global")  # Rz(1) Rz(-200) = 199 deg about -z
     axis, angle = sync.axis_angle
     assert close(axis, [0.0, 0.0, -1.0], 1e-12) and abs(angle - 199.0) < 1e-9
     assert_consistent(sync)
@@ -774,11 +800,10 @@ BAD_EDITS = [
 ]
 
 
-@pytest.mark.parametrize("panel, edit, reason", BAD_EDITS,
-                         ids=[f"{p}-{n}" for n, (p, _, _) in enumerate(BAD_EDITS)])
+@pytest.mark.parametrize("panel, edit, reason", BAD_EDITS, ids=[f"{p}-{n}" for n, (p, _, _) in enumerate(BAD_EDITS)])
 def test_bad_input_is_refused_and_explained(panel, edit, reason):
     sync = make_sync()
-    sync.set_euler([12.0, -34.0, 56.0])          # the last valid value
+    sync.set_euler([12.0, -34.0, 56.0])  # the last valid value
     before = shown(sync)
     assert edit(sync) is False
     assert reason in sync.errors[panel].lower(), sync.errors[panel]
@@ -845,7 +870,7 @@ def test_editing_the_matrix_draft_entry_by_entry():
     sync = make_sync(R=np.eye(3))
     target = rz(90.0)
     draft = np.eye(3)
-    for (i, j) in [(0, 0), (0, 1), (1, 0), (1, 1)]:
+    for i, j in [(0, 0), (0, 1), (1, 0), (1, 1)]:
         draft = draft.copy()
         draft[i, j] = target[i, j]
         ok = sync.edit_matrix(draft)
@@ -867,6 +892,7 @@ def test_wrong_shaped_matrix_is_refused():
 # Composition
 # ---------------------------------------------------------------------------
 
+
 @given(rotations(), st.integers(0, 2), st.floats(-360.0, 360.0, allow_nan=False))
 def test_step_global_and_local_compose_on_the_correct_side(R, axis_index, deg):
     glo, loc = make_sync(R=R), make_sync(R=R)
@@ -878,8 +904,7 @@ def test_step_global_and_local_compose_on_the_correct_side(R, axis_index, deg):
     assert np.array_equal(glo.state.orientation, (rot.rot_x, rot.rot_y, rot.rot_z)[axis_index](math.radians(deg)) @ R)
 
 
-@given(rotations(), st.integers(0, 2), st.floats(-360.0, 360.0, allow_nan=False),
-       st.sampled_from(["global", "local"]))
+@given(rotations(), st.integers(0, 2), st.floats(-360.0, 360.0, allow_nan=False), st.sampled_from(["global", "local"]))
 def test_a_step_and_its_inverse_cancel(R, axis_index, deg, frame):
     sync = make_sync(R=R)
     sync.step(axis_index, deg, frame)
@@ -888,7 +913,7 @@ def test_a_step_and_its_inverse_cancel(R, axis_index, deg, frame):
 
 
 def test_global_and_local_steps_differ_unless_they_commute():
-    R = rz(30) @ ry(30)                      # the lecture orientation
+    R = rz(30) @ ry(30)  # the lecture orientation
     glo, loc = make_sync(R=R), make_sync(R=R)
     glo.step(0, 90.0, "global")
     loc.step(0, 90.0, "local")
@@ -924,6 +949,7 @@ def test_step_clears_typed_values_and_errors():
 # euler_factors
 # ---------------------------------------------------------------------------
 
+
 def test_euler_factors_zyx_intrinsic_are_rz_ry_rx():
     sync = make_sync("ZYX", True)
     sync.set_euler([30.0, 20.0, 10.0])
@@ -937,7 +963,7 @@ def test_euler_factors_zyx_intrinsic_are_rz_ry_rx():
 
 def test_euler_factors_zyx_extrinsic_are_listed_left_to_right():
     sync = make_sync("ZYX", False)
-    sync.set_euler([30.0, 20.0, 10.0])     # R = Rx(10) Ry(20) Rz(30)
+    sync.set_euler([30.0, 20.0, 10.0])  # R = Rx(10) Ry(20) Rz(30)
     factors = sync.euler_factors()
     assert [name for name, _ in factors] == ["Rx(10.0)", "Ry(20.0)", "Rz(30.0)"]
     product = factors[0][1] @ factors[1][1] @ factors[2][1]
@@ -948,14 +974,14 @@ def test_euler_factors_zyx_extrinsic_are_listed_left_to_right():
 @pytest.mark.parametrize("order, intrinsic", CONVENTIONS, ids=CONVENTION_IDS)
 def test_euler_factors_multiply_to_the_orientation(order, intrinsic):
     sync = make_sync(order, intrinsic, R=rz(-40) @ rx(65) @ ry(12))
-    sync.step(1, 7.0, "global")            # shown angles come from the readout here
+    sync.step(1, 7.0, "global")  # shown angles come from the readout here
     factors = sync.euler_factors()
     assert len(factors) == 3
     product = np.eye(3)
     for name, M in factors:
         assert name[0] == "R" and name[1].upper() in "XYZ"
         product = product @ M
-        assert close(M, ELEMENTARY[name[1].upper()](float(name[3:-1])), 1e-2)   # name rounds to 0.1 deg
+        assert close(M, ELEMENTARY[name[1].upper()](float(name[3:-1])), 1e-2)  # name rounds to 0.1 deg
     assert close(product, sync.state.orientation, 1e-12)
     names = [name[1].upper() for name, _ in factors]
     assert names == (list(order) if intrinsic else list(order)[::-1])
@@ -965,12 +991,13 @@ def test_euler_factors_multiply_to_the_orientation(order, intrinsic):
 # reload()
 # ---------------------------------------------------------------------------
 
+
 def test_reload_after_the_state_changed_outside():
     sync = make_sync()
     sync.set_axis_angle([0.0, 0.0, -2.0], 200.0)
-    sync.set_rotvec([NAN, 0.0, 0.0])            # an error is showing
+    sync.set_rotvec([NAN, 0.0, 0.0])  # an error is showing
     R = rx(50) @ rz(10)
-    sync.state.orientation = R.copy()           # a lesson or a loaded file
+    sync.state.orientation = R.copy()  # a lesson or a loaded file
     sync.reload()
     assert all(v == "" for v in sync.errors.values()) and all(v == "" for v in sync.notes.values())
     assert np.array_equal(sync.state.orientation, R)

@@ -19,18 +19,26 @@ LESSONS = sorted((REPO_ROOT / "lessons").glob("[0-9][0-9]_*.py"))
 
 def test_split_math_finds_inline_and_display_formulas_and_keeps_escaped_dollars():
     assert typeset.split_math(r"a $x^2$ b $$\frac{1}{2}$$ c \$5 $") == [
-        ("text", "a "), ("math", "x^2"), ("text", " b "), ("display", r"\frac{1}{2}"), ("text", " c $5 $")]
+        ("text", "a "),
+        ("math", "x^2"),
+        ("text", " b "),
+        ("display", r"\frac{1}{2}"),
+        ("text", " c $5 $"),
+    ]
     assert typeset.split_math("no math, 5 $") == [("text", "no math, 5 $")]
     assert typeset.is_display(r"  $$R = I$$ ") and not typeset.is_display(r"$$R$$ and more")
 
 
-@pytest.mark.parametrize("latex, shown", [
-    (r"R_x(\theta) = \begin{bmatrix} 1 & 0 \\ 0 & \cos\theta \end{bmatrix}", "R_x(theta) = [1, 0; 0, cos theta]"),
-    (r"\hat{u} \times v", "u^ \u00d7 v"),
-    (r"R^\mathsf{T} R = I", "R^T R = I"),
-    (r"\frac{\theta}{2}", "(theta)/(2)"),
-    (r"30^\circ", "30\u00b0"),
-])
+@pytest.mark.parametrize(
+    "latex, shown",
+    [
+        (r"R_x(\theta) = \begin{bmatrix} 1 & 0 \\ 0 & \cos\theta \end{bmatrix}", "R_x(theta) = [1, 0; 0, cos theta]"),
+        (r"\hat{u} \times v", "u^ \u00d7 v"),
+        (r"R^\mathsf{T} R = I", "R^T R = I"),
+        (r"\frac{\theta}{2}", "(theta)/(2)"),
+        (r"30^\circ", "30\u00b0"),
+    ],
+)
 def test_plain_text_reads_as_a_person_would_write_the_formula(latex, shown):
     assert typeset.plain(latex) == shown
     typeset.plain(latex).encode("latin-1")  # the words' font draws it
@@ -88,8 +96,10 @@ def _glyph_proxy(latex):
 
 
 def test_a_caption_sets_display_math_centred_on_a_line_of_its_own(draw):
-    caption = sd.Caption(title=r"The turn $R_x(\theta)$",
-                         text=r"Its matrix: $$\begin{bmatrix} 1 & 0 \\ 0 & \cos\theta \end{bmatrix}$$ and so on.")
+    caption = sd.Caption(
+        title=r"The turn $R_x(\theta)$",
+        text=r"Its matrix: $$\begin{bmatrix} 1 & 0 \\ 0 & \cos\theta \end{bmatrix}$$ and so on.",
+    )
     lines = text.wrap_lines(caption.text, 24, 600)
     assert lines[0] == "Its matrix:" and typeset.is_display(lines[1]) and lines[2] == "and so on."
     image = draw(sd.Scene([], background=(1.0, 1.0, 1.0), caption=caption), size=(640, 480))
@@ -110,8 +120,9 @@ def test_a_caption_sets_display_math_centred_on_a_line_of_its_own(draw):
 
 
 def _python(code, **env):
-    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO_ROOT,
-                            env=viewer_env(**env), timeout=120)
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO_ROOT, env=viewer_env(**env), timeout=120
+    )
     assert result.returncode == 0, result.stderr
     return json.loads(result.stdout.strip().splitlines()[-1]), result.stderr
 
@@ -137,8 +148,9 @@ print(json.dumps({{"installed": installed, "ready": ready, "locpath": os.environ
 def test_without_the_en_us_locale_formulas_are_typeset_through_a_private_c_utf8():
     """MicroTeX's runtime asks for en_US.UTF-8 (for \\cos); where it is missing the viewer stands C.utf8 in,
     and only while MicroTeX runs: the process's environment is as it was after (its children inherit no LOCPATH)."""
-    found, stderr = _python(_PROBE.format(patch="") + "\nprint(json.dumps({'private': typeset._state['locpath']}))",
-                            LOCPATH="")
+    found, stderr = _python(
+        _PROBE.format(patch="") + "\nprint(json.dumps({'private': typeset._state['locpath']}))", LOCPATH=""
+    )
     first = found
     found, _ = _python(_PROBE.format(patch=""), LOCPATH="")
     if not found["installed"]:  # this machine lacks it (a bare Debian, and this project's own): the stand-in ran
@@ -162,12 +174,20 @@ def test_plain_math_can_be_asked_for_and_a_lesson_still_renders(tmp_path):
     assert not found["ready"] and found["plain"], found
     assert stderr.count("warning: formulas are shown as plain text") == 1
     lesson = tmp_path / "m.py"
-    lesson.write_text('from viewer.lesson import Lesson\nlesson = Lesson("m")\n\n@lesson.step\ndef a(s):\n'
-                      '    r"""Title $\\theta$\n\n    Text $$\\begin{bmatrix} 1 \\\\ 2 \\end{bmatrix}$$ end."""\n\n'
-                      'if __name__ == "__main__":\n    lesson.main()\n', encoding="utf-8")
-    result = subprocess.run([sys.executable, "-m", "viewer", "lesson", lesson, "--snapshot", tmp_path / "out",
-                             "--size", "160x120"], capture_output=True, text=True, cwd=tmp_path,
-                            env=viewer_env(ROTATION_VIEWER_PLAIN_MATH="1", LOCPATH=""), timeout=120)
+    lesson.write_text(
+        'from viewer.lesson import Lesson\nlesson = Lesson("m")\n\n@lesson.step\ndef a(s):\n'
+        '    r"""Title $\\theta$\n\n    Text $$\\begin{bmatrix} 1 \\\\ 2 \\end{bmatrix}$$ end."""\n\n'
+        'if __name__ == "__main__":\n    lesson.main()\n',
+        encoding="utf-8",
+    )
+    result = subprocess.run(
+        [sys.executable, "-m", "viewer", "lesson", lesson, "--snapshot", tmp_path / "out", "--size", "160x120"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env=viewer_env(ROTATION_VIEWER_PLAIN_MATH="1", LOCPATH=""),
+        timeout=120,
+    )
     assert result.returncode == 0, result.stderr
     assert (tmp_path / "out" / "01-a.png").exists()
 

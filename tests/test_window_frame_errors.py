@@ -60,12 +60,13 @@ def test_a_failing_frame_is_reported_and_the_window_keeps_running(xserver, where
     if getattr(xserver, "reason", None):
         pytest.fail(xserver.reason)
     env = viewer_env(**xserver.env)
-    run = subprocess.run([sys.executable, "-c", SCRIPT, where], env=env, cwd=tmp_path,
-                         capture_output=True, text=True, timeout=120)
+    run = subprocess.run(
+        [sys.executable, "-c", SCRIPT, where], env=env, cwd=tmp_path, capture_output=True, text=True, timeout=120
+    )
     assert run.returncode == 0, run.stderr
     result = json.loads(run.stdout.split("RESULT ", 1)[1])
-    assert result["frames"] == 20                # it ran to the end
-    assert result["calls"] > 5                   # the failing function ran again after failing
+    assert result["frames"] == 20  # it ran to the end
+    assert result["calls"] > 5  # the failing function ran again after failing
     assert f"deliberate failure in {where}" in result["frame_error"]  # shown in the window
-    assert "a frame failed; the viewer keeps running" in run.stderr    # and logged, with the traceback
+    assert "a frame failed; the viewer keeps running" in run.stderr  # and logged, with the traceback
     assert "RuntimeError: deliberate failure" in run.stderr

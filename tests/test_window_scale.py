@@ -17,7 +17,7 @@ from viewer.lesson_export import render_steps
 
 pytestmark = pytest.mark.skipif(sys.platform != "linux", reason="the window tests drive Xvfb: Linux only")
 
-xserver = wd.xserver                # the module's Xvfb (a pytest fixture)
+xserver = wd.xserver  # the module's Xvfb (a pytest fixture)
 running_viewer = wd.running_viewer
 
 

@@ -47,6 +47,7 @@ ALLOWED_STDERR = re.compile(r"^INFO viewer(\.\w+)*: ")
 # The X server
 # --------------------------------------------------------------------------
 
+
 class XServerUnavailable(RuntimeError):
     """Xvfb or a tool is missing or would not start; the message says what to install."""
 
@@ -54,8 +55,10 @@ class XServerUnavailable(RuntimeError):
 def _require(tool, package):
     path = shutil.which(tool)
     if not path:
-        raise XServerUnavailable(f"{tool} is not installed, but the window tests need it: apt-get install "
-                                 f"{package} (CI installs it); these tests fail rather than skip without it")
+        raise XServerUnavailable(
+            f"{tool} is not installed, but the window tests need it: apt-get install "
+            f"{package} (CI installs it); these tests fail rather than skip without it"
+        )
     return path
 
 
@@ -82,7 +85,11 @@ class XServer:
         self.log = tempfile.TemporaryFile()
         self.proc = subprocess.Popen(
             [xvfb, "-displayfd", str(write_end), "-screen", "0", screen, "-nolisten", "tcp"],
-            pass_fds=(write_end,), stdin=subprocess.DEVNULL, stdout=self.log, stderr=self.log)
+            pass_fds=(write_end,),
+            stdin=subprocess.DEVNULL,
+            stdout=self.log,
+            stderr=self.log,
+        )
         os.close(write_end)
         number = b""
         deadline = time.monotonic() + TIMEOUT
@@ -94,8 +101,10 @@ class XServer:
                 if not chunk:
                     self.stop()
                     self.log.seek(0)
-                    raise XServerUnavailable(f"Xvfb did not start (no display number within {TIMEOUT:.0f} s):\n"
-                                             f"{self.log.read().decode(errors='replace')}")
+                    raise XServerUnavailable(
+                        f"Xvfb did not start (no display number within {TIMEOUT:.0f} s):\n"
+                        f"{self.log.read().decode(errors='replace')}"
+                    )
                 number += chunk
         finally:
             os.close(read_end)
@@ -103,11 +112,17 @@ class XServer:
         self.env = {"DISPLAY": self.display}
 
     def xdotool(self, *args, check=True, timeout=TIMEOUT):
-        result = subprocess.run(["xdotool", *map(str, args)], env={**os.environ, **self.env},
-                                capture_output=True, text=True, timeout=timeout)
+        result = subprocess.run(
+            ["xdotool", *map(str, args)],
+            env={**os.environ, **self.env},
+            capture_output=True,
+            text=True,
+            timeout=timeout,
+        )
         if check and result.returncode != 0:
-            raise AssertionError(f"xdotool {' '.join(map(str, args))} failed ({result.returncode}): "
-                                 f"{result.stderr.strip()}")
+            raise AssertionError(
+                f"xdotool {' '.join(map(str, args))} failed ({result.returncode}): {result.stderr.strip()}"
+            )
         return result.stdout
 
     def stop(self):
@@ -153,6 +168,7 @@ def running_viewer(x, cwd, *args, env=None):
 # The viewer
 # --------------------------------------------------------------------------
 
+
 class Viewer:
     """``python -m viewer --status-file ...`` in ``cwd``, on the X server ``x``."""
 
@@ -168,8 +184,9 @@ class Viewer:
         env.pop("WAYLAND_DISPLAY", None)
         command = [sys.executable, "-m", "viewer", *map(str, args), "--status-file", str(self.status_path)]
         with open(self.stdout_path, "wb") as out, open(self.stderr_path, "wb") as err:
-            self.proc = subprocess.Popen(command, cwd=self.cwd, env=env, stdin=subprocess.DEVNULL,
-                                         stdout=out, stderr=err)
+            self.proc = subprocess.Popen(
+                command, cwd=self.cwd, env=env, stdin=subprocess.DEVNULL, stdout=out, stderr=err
+            )
         self.window = None
         self.returncode = None
 
@@ -204,8 +221,10 @@ class Viewer:
         try:
             self.returncode = self.proc.wait(timeout)
         except subprocess.TimeoutExpired:
-            pytest.fail(f"the viewer did not exit within {timeout:.0f} s of Esc; last status: "
-                        f"{self.brief(self.status())}", pytrace=False)
+            pytest.fail(
+                f"the viewer did not exit within {timeout:.0f} s of Esc; last status: {self.brief(self.status())}",
+                pytrace=False,
+            )
         return self.returncode
 
     def stderr(self):
@@ -244,8 +263,11 @@ class Viewer:
         if status is None:
             return "no status yet"
         keep = ("frame", "euler_deg", "errors", "message", "frame_error", "want_capture_mouse")
-        return {**{k: status.get(k) for k in keep}, "camera": status["state"]["camera"],
-                "orientation": status["state"]["orientation"]}
+        return {
+            **{k: status.get(k) for k in keep},
+            "camera": status["state"]["camera"],
+            "orientation": status["state"]["orientation"],
+        }
 
     def frame(self):
         status = self.status()
@@ -260,17 +282,23 @@ class Viewer:
             if status is not None and status["frame"] >= after + min_frames and predicate(status):
                 return status
             if self.proc.poll() is not None:
-                pytest.fail(f"the viewer exited (code {self.proc.returncode}) while waiting for {what}; "
-                            f"stderr:\n{self.stderr()}", pytrace=False)
+                pytest.fail(
+                    f"the viewer exited (code {self.proc.returncode}) while waiting for {what}; "
+                    f"stderr:\n{self.stderr()}",
+                    pytrace=False,
+                )
             if time.monotonic() > deadline:
-                pytest.fail(f"timed out after {timeout:.0f} s waiting for {what}; last status: "
-                            f"{self.brief(status)}", pytrace=False)
+                pytest.fail(
+                    f"timed out after {timeout:.0f} s waiting for {what}; last status: {self.brief(status)}",
+                    pytrace=False,
+                )
             time.sleep(POLL)
 
     def wait_frames(self, n=MIN_FRAMES, after=None):
         """Wait until ``n`` more frames are drawn (input sent before has been handled)."""
-        return self.wait_until(lambda s: True, after=self.frame() if after is None else after,
-                               min_frames=n, what=f"{n} more frames")
+        return self.wait_until(
+            lambda s: True, after=self.frame() if after is None else after, min_frames=n, what=f"{n} more frames"
+        )
 
     # -- input ---------------------------------------------------------------
 
@@ -317,7 +345,7 @@ class Viewer:
         """Click an imgui field (ctrl+click for a slider), select all, type ``text`` and Return.
         Returns the frame number just before Return."""
         if ctrl:
-            self.ctrl_click(x, y)   # a slider becomes a text field with its text selected
+            self.ctrl_click(x, y)  # a slider becomes a text field with its text selected
         else:
             self.move(x, y)
             self.wait_frames(2)
@@ -335,8 +363,12 @@ class Viewer:
 
     def capture(self):
         """The window's picture as (H, W, 3) uint8, via ImageMagick's ``import -window``."""
-        result = subprocess.run(["import", "-window", self.window, "png:-"], env={**os.environ, **self.x.env},
-                                capture_output=True, timeout=TIMEOUT)
+        result = subprocess.run(
+            ["import", "-window", self.window, "png:-"],
+            env={**os.environ, **self.x.env},
+            capture_output=True,
+            timeout=TIMEOUT,
+        )
         assert result.returncode == 0, f"import -window failed: {result.stderr.decode(errors='replace')}"
         return np.asarray(Image.open(io.BytesIO(result.stdout)).convert("RGB"))
 
@@ -350,6 +382,7 @@ class Viewer:
 # Where things are in the window
 # --------------------------------------------------------------------------
 
+
 def scene_view_center(status):
     """The centre of the 3D view in window coordinates (the area right of the panel)."""
     x, y, w, h = status["scene_viewport"]
@@ -361,17 +394,21 @@ def scene_view_center(status):
 def pointer_to_view(viewer, status):
     """Move the pointer to the 3D view's centre; the status once imgui no longer wants the mouse."""
     viewer.move(*scene_view_center(status))
-    return viewer.wait_until(lambda s: not s["want_capture_mouse"], after=viewer.frame(),
-                             what="the pointer over the 3D view (want_capture_mouse false)")
+    return viewer.wait_until(
+        lambda s: not s["want_capture_mouse"],
+        after=viewer.frame(),
+        what="the pointer over the 3D view (want_capture_mouse false)",
+    )
 
 
 def scene_crop(image, status):
     """The scene viewport's pixels out of a window picture (GL's y-from-bottom converted)."""
     assert list(image.shape[1::-1]) == status["framebuffer_size"], (
-        f"the picture is {image.shape[1]}x{image.shape[0]}, the framebuffer {status['framebuffer_size']}")
+        f"the picture is {image.shape[1]}x{image.shape[0]}, the framebuffer {status['framebuffer_size']}"
+    )
     x, y, w, h = status["scene_viewport"]
     top = status["framebuffer_size"][1] - (y + h)
-    return image[top:top + h, x:x + w]
+    return image[top : top + h, x : x + w]
 
 
 def status_camera(status):
@@ -451,16 +488,23 @@ def expected_cubes(status):
         centre = R @ (CUBE_SCALE * np.asarray(c, float))
         world = (R @ (CUBE_SCALE * (np.asarray(c, float) + corners)).T).T
         pixels = cam.project_to_pixels(world, V, P, w, h)
-        result[name] = (cam.project_to_pixels(centre, V, P, w, h), polygon_centroid(_convex_hull(pixels)),
-                        pixels.min(axis=0), pixels.max(axis=0), float(np.linalg.norm(centre - eye)))
+        result[name] = (
+            cam.project_to_pixels(centre, V, P, w, h),
+            polygon_centroid(_convex_hull(pixels)),
+            pixels.min(axis=0),
+            pixels.max(axis=0),
+            float(np.linalg.norm(centre - eye)),
+        )
     return result
 
 
 def unoccluded(cubes, name):
     """No nearer cube's projected bounding box overlaps this one's."""
     *_, lo, hi, depth = cubes[name]
-    return not any(other != name and odepth < depth and np.all(olo < hi) and np.all(lo < ohi)
-                   for other, (*_, olo, ohi, odepth) in cubes.items())
+    return not any(
+        other != name and odepth < depth and np.all(olo < hi) and np.all(lo < ohi)
+        for other, (*_, olo, ohi, odepth) in cubes.items()
+    )
 
 
 def cube_checks(image, status, names=("red", "green", "blue")):
@@ -481,7 +525,7 @@ def cube_checks(image, status, names=("red", "green", "blue")):
 
 
 # Colours of the light theme (imgui style_colors_light on the 240 gray window background).
-FRAME_WHITE = 250           # FrameBg: white input/slider frames
+FRAME_WHITE = 250  # FrameBg: white input/slider frames
 HEADER_RGB = (186, 212, 243)  # Header: a collapsing header's bar
 
 
@@ -493,9 +537,9 @@ def panel_layout(image, panel_width):
     A row is part of a frame when the frames' left padding (x = 9, 10: left of any text) is white;
     part of a header when the header colour fills the header's empty right part.
     """
-    panel = image[:, :int(panel_width)].astype(int)
+    panel = image[:, : int(panel_width)].astype(int)
     frame = (panel[:, 9:11].min(axis=2) >= FRAME_WHITE).all(axis=1)
-    right = panel[:, int(panel_width * 0.65):int(panel_width * 0.9)]
+    right = panel[:, int(panel_width * 0.65) : int(panel_width * 0.9)]
     header = (np.abs(right - np.array(HEADER_RGB)).max(axis=2) <= 6).mean(axis=1) > 0.9
     kinds = np.where(header, "header", np.where(frame, "frame", "other"))
     runs, start = [], 0

@@ -22,11 +22,13 @@ ANTIALIASING_CHOICES = ("auto", "every frame", "when still")
 
 # Substrings of GL_RENDERER that name a renderer without a GPU behind it (compared in lower case).
 SOFTWARE_RENDERERS = (
-    "llvmpipe",                      # Mesa, Linux/macOS/Windows: what CI and a driverless laptop get
-    "softpipe", "swrast", "software rasterizer",  # older Mesa software paths
-    "swiftshader",                   # Google's CPU renderer (Chrome, some VMs)
-    "microsoft basic render",        # Windows without a vendor driver
-    "gdi generic",                   # Windows' OpenGL 1.1 fallback
+    "llvmpipe",  # Mesa, Linux/macOS/Windows: what CI and a driverless laptop get
+    "softpipe",
+    "swrast",
+    "software rasterizer",  # older Mesa software paths
+    "swiftshader",  # Google's CPU renderer (Chrome, some VMs)
+    "microsoft basic render",  # Windows without a vendor driver
+    "gdi generic",  # Windows' OpenGL 1.1 fallback
     "apple software renderer",
 )
 

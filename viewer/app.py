@@ -33,10 +33,10 @@ class WindowOptions:
     fullscreen: bool = False
     state_path: str | None = None  # load at start, default target of ctrl+S / ctrl+O
     screenshot_dir: str = "."
-    panels_shown: bool = True       # False: start with the panel column hidden (Tab shows it)
-    play: bool = False              # start with the mode's animation playing
+    panels_shown: bool = True  # False: start with the panel column hidden (Tab shows it)
+    play: bool = False  # start with the mode's animation playing
     lesson_path: str | None = None  # run this lesson file (reloaded when it is saved)
-    lesson_step: int = 0            # ... starting at this step (0-based)
+    lesson_step: int = 0  # ... starting at this step (0-based)
 
 
 def _import_glfw():
@@ -47,6 +47,7 @@ def _import_glfw():
     if platform.glfw_from_imgui_bundle:
         import imgui_bundle  # noqa: F401  (points pyGLFW at imgui-bundle's own GLFW: one GLFW in the process)
     import glfw
+
     return glfw
 
 
@@ -67,7 +68,8 @@ def create_window(glfw, options):
             hint = " Run the viewer from a desktop session (not over plain ssh), with a current graphics driver,"
         raise WindowUnavailable(
             f"cannot open a window: GLFW could not start ({description}).{hint} or render without "
-            f"a window: python -m viewer snapshot --out view.png")
+            f"a window: python -m viewer snapshot --out view.png"
+        )
     glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
     glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
     glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
@@ -83,8 +85,10 @@ def create_window(glfw, options):
     if not window:
         code, description = glfw.get_error()
         glfw.terminate()
-        raise WindowUnavailable(f"cannot open an OpenGL 3.3 core window ({description!r}); "
-                                f"update the graphics driver or use python -m viewer snapshot")
+        raise WindowUnavailable(
+            f"cannot open an OpenGL 3.3 core window ({description!r}); "
+            f"update the graphics driver or use python -m viewer snapshot"
+        )
     glfw.make_context_current(window)
     glfw.swap_interval(1)
     glfw.ERROR_REPORTING = "log"
@@ -99,10 +103,22 @@ def key_name(glfw, key):
         return str(key - glfw.KEY_0)
     if glfw.KEY_F1 <= key <= glfw.KEY_F25:
         return f"F{key - glfw.KEY_F1 + 1}"
-    return {glfw.KEY_LEFT: "left", glfw.KEY_RIGHT: "right", glfw.KEY_UP: "up", glfw.KEY_DOWN: "down",
-            glfw.KEY_SPACE: "space", glfw.KEY_ESCAPE: "escape", glfw.KEY_TAB: "tab", glfw.KEY_EQUAL: "+", glfw.KEY_KP_ADD: "+",
-            glfw.KEY_MINUS: "-", glfw.KEY_KP_SUBTRACT: "-", glfw.KEY_PAGE_UP: "page_up",
-            glfw.KEY_PAGE_DOWN: "page_down", glfw.KEY_HOME: "home"}.get(key)
+    return {
+        glfw.KEY_LEFT: "left",
+        glfw.KEY_RIGHT: "right",
+        glfw.KEY_UP: "up",
+        glfw.KEY_DOWN: "down",
+        glfw.KEY_SPACE: "space",
+        glfw.KEY_ESCAPE: "escape",
+        glfw.KEY_TAB: "tab",
+        glfw.KEY_EQUAL: "+",
+        glfw.KEY_KP_ADD: "+",
+        glfw.KEY_MINUS: "-",
+        glfw.KEY_KP_SUBTRACT: "-",
+        glfw.KEY_PAGE_UP: "page_up",
+        glfw.KEY_PAGE_DOWN: "page_down",
+        glfw.KEY_HOME: "home",
+    }.get(key)
 
 
 def shortcut_mods(glfw, platform):
@@ -153,14 +169,20 @@ class ViewerWindow:
         create_imgui(self.state.display)
         io = imgui.get_io()
         io.config_error_recovery_enable_assert = False  # a broken panel must not stop the class
+
         class ImguiRenderer(NearestSampling, GlfwRenderer):
             """imgui-bundle's GLFW renderer, its textures sampled NEAREST."""
 
         self.imgui_renderer = ImguiRenderer(self.window, attach_callbacks=True)
-        actions = HostActions(toggle_fullscreen=self.toggle_fullscreen, screenshot=self.request_screenshot,
-                              is_fullscreen=lambda: bool(self.glfw.get_window_monitor(self.window)),
-                              copy_text=lambda text: self.glfw.set_clipboard_string(self.window, text),
-                              save_state=self.save_state, load_state=self.load_state, quit=self.quit)
+        actions = HostActions(
+            toggle_fullscreen=self.toggle_fullscreen,
+            screenshot=self.request_screenshot,
+            is_fullscreen=lambda: bool(self.glfw.get_window_monitor(self.window)),
+            copy_text=lambda text: self.glfw.set_clipboard_string(self.window, text),
+            save_state=self.save_state,
+            load_state=self.load_state,
+            quit=self.quit,
+        )
         self.ui = UIContext(session=self.session, actions=actions)
         if options.state_path:
             self.ui.state_path = options.state_path
@@ -175,8 +197,8 @@ class ViewerWindow:
             player.begin(self.session, options.lesson_step, camera="step")
             self.glfw.set_window_title(self.window, f"{player.title} - Rotation viewer")
         self.frame = 0
-        self._drag = None           # (button, last x, last y, "orbit" or "pan") while dragging the view
-        self._cursor = None         # the pointer's last position, from the cursor callback
+        self._drag = None  # (button, last x, last y, "orbit" or "pan") while dragging the view
+        self._cursor = None  # the pointer's last position, from the cursor callback
         self._screenshot_pending = False
         self._windowed_geometry = None
         self._input_seen = True  # any input keeps frames coming; idle windows wait for events
@@ -204,6 +226,7 @@ class ViewerWindow:
                     ours(*args)
                 except Exception as exc:  # an input handler must not kill the window either
                     self._report_error(exc)
+
             return callback
 
         glfw.set_mouse_button_callback(w, chained("mouse", self._on_mouse_button))
@@ -254,8 +277,14 @@ class ViewerWindow:
         if action not in (glfw.PRESS, glfw.REPEAT) or self.imgui.get_io().want_capture_keyboard:
             return
         name = key_name(glfw, key)
-        if name is None and key not in (glfw.KEY_LEFT_SHIFT, glfw.KEY_RIGHT_SHIFT, glfw.KEY_LEFT_CONTROL,
-                                        glfw.KEY_RIGHT_CONTROL, glfw.KEY_LEFT_SUPER, glfw.KEY_RIGHT_SUPER):
+        if name is None and key not in (
+            glfw.KEY_LEFT_SHIFT,
+            glfw.KEY_RIGHT_SHIFT,
+            glfw.KEY_LEFT_CONTROL,
+            glfw.KEY_RIGHT_CONTROL,
+            glfw.KEY_LEFT_SUPER,
+            glfw.KEY_RIGHT_SUPER,
+        ):
             self.ui.quit_asked_at = None  # keys.press cancels "press Esc again" for the keys it names; this, the rest
         if name:
             keys.press(self.ui, name, ctrl=mods & shortcut_mods(glfw, self.gl_platform), shift=mods & glfw.MOD_SHIFT)
@@ -332,8 +361,16 @@ class ViewerWindow:
         draw_data = draw_frame_ui(self.ui, display_size, dt)
         scene = self.session.scene()  # kept while the state does not change: Python, no GL
         self._python_done = time.perf_counter()
-        self.viewport = self.window_frame.draw(self.ui, scene, self.ctx.screen, framebuffer_size, display_size,
-                                               draw_data, self.imgui_renderer, picture_taken=self._screenshot_pending)
+        self.viewport = self.window_frame.draw(
+            self.ui,
+            scene,
+            self.ctx.screen,
+            framebuffer_size,
+            display_size,
+            draw_data,
+            self.imgui_renderer,
+            picture_taken=self._screenshot_pending,
+        )
 
     def run(self):
         glfw = self.glfw

@@ -55,11 +55,19 @@ def conventions(order, intrinsic):
         f"transforms3d: euler2mat(..., axes='{'r' if intrinsic else 's'}{order.lower()}')"
         " ('r' rotating = intrinsic, 's' static = extrinsic); quaternions wxyz.",
         "PyGLM: glm.quat(w, x, y, z); matrices are column-major (m[column][row]).",
-        ("Blender mathutils: Euler modes are extrinsic Tait-Bryan only, angles given per axis (x, y, z)"
-         + (f"; this is mode '{order[::-1] if intrinsic else order}'" if not proper else "; not this order: use the quaternion")),
-        ("three.js: Euler orders are intrinsic Tait-Bryan only, angles given per axis (x, y, z)"
-         + (f"; this is order '{in_order}'" if not proper else "; not this order: use the quaternion")
-         + "; Quaternion(x, y, z, w); Matrix4.elements is column-major."),
+        (
+            "Blender mathutils: Euler modes are extrinsic Tait-Bryan only, angles given per axis (x, y, z)"
+            + (
+                f"; this is mode '{order[::-1] if intrinsic else order}'"
+                if not proper
+                else "; not this order: use the quaternion"
+            )
+        ),
+        (
+            "three.js: Euler orders are intrinsic Tait-Bryan only, angles given per axis (x, y, z)"
+            + (f"; this is order '{in_order}'" if not proper else "; not this order: use the quaternion")
+            + "; Quaternion(x, y, z, w); Matrix4.elements is column-major."
+        ),
     ]
     return lines
 
@@ -72,9 +80,13 @@ def misreadings(R, order, intrinsic, angles_deg=None, quat=None):
         angles_deg = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
     angles = np.radians(np.asarray(angles_deg, dtype=float))
     q = rot.matrix_to_quat(R) if quat is None else np.asarray(quat, dtype=float)
-    misread = np.stack([rot.euler_to_matrix(angles, order, intrinsic=not intrinsic),
-                        rot.quat_to_matrix(np.roll(q, 1)),  # their (x, y, z, w) = our four numbers
-                        np.asarray(R).T])
+    misread = np.stack(
+        [
+            rot.euler_to_matrix(angles, order, intrinsic=not intrinsic),
+            rot.quat_to_matrix(np.roll(q, 1)),  # their (x, y, z, w) = our four numbers
+            np.asarray(R).T,
+        ]
+    )
     off = np.degrees(rot.geodesic_angle(R, misread))  # the three in one call: this runs every frame
     other = "extrinsic" if intrinsic else "intrinsic"
     seq = order.lower() if intrinsic else order  # the other letter case in scipy
@@ -83,8 +95,9 @@ def misreadings(R, order, intrinsic, angles_deg=None, quat=None):
     if order[0] == order[2]:
         library = ""
     else:
-        library = (f", Blender's Euler mode {order!r}" if intrinsic else f", three.js order {order!r}") + \
-            " with the angles placed per axis"
+        library = (
+            f", Blender's Euler mode {order!r}" if intrinsic else f", three.js order {order!r}"
+        ) + " with the angles placed per axis"
     lines = [
         f"The same angles read {other} (scipy '{seq}'{library}): {off[0]:.1f} deg off.",
         f"Our quaternion (w, x, y, z) read as (x, y, z, w) (scipy's from_quat, three.js's Quaternion): "
@@ -100,8 +113,11 @@ def representations(R, order, intrinsic):
     axis, angle = rot.matrix_to_axis_angle(R)
     return {
         "matrix": np.asarray(R, dtype=float).tolist(),
-        "euler": {"order": order, "intrinsic": bool(intrinsic),
-                  "angles_deg": np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic)).tolist()},
+        "euler": {
+            "order": order,
+            "intrinsic": bool(intrinsic),
+            "angles_deg": np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic)).tolist(),
+        },
         "axis_angle": {"axis": axis.tolist(), "angle_deg": float(np.degrees(angle))},
         "rotvec_deg": np.degrees(rot.matrix_to_rotvec(R)).tolist(),
         "quaternion_wxyz": rot.matrix_to_quat(R).tolist(),
@@ -133,14 +149,16 @@ def snippets(R, order="ZYX", intrinsic=True, angles_deg=None, quat=None):
         "from viewer import rotations as rot  # runs where the viewer is installed (its .venv)\n"
         f"# Euler {order}, {kind}: {composition(order, intrinsic)}\n"
         f"r = rot.euler_to_matrix(np.radians({_list(a)}), {order!r}, intrinsic={bool(intrinsic)})\n"
-        "print(r)\n")
+        "print(r)\n"
+    )
     code["scipy"] = (
         "from scipy.spatial.transform import Rotation\n"
         f"# upper-case letters: intrinsic; lower-case: extrinsic. This is {kind} {order}.\n"
         f"r = Rotation.from_euler({(order if intrinsic else order.lower())!r}, {_list(a)}, degrees=True)\n"
         f"# the same from the quaternion; scipy's order is (x, y, z, w):\n"
         f"# r = Rotation.from_quat({_list([x, y, z, w])})\n"
-        "print(r.as_matrix())\n")
+        "print(r.as_matrix())\n"
+    )
     i, j, k = (_AXIS[c] for c in order)
     code["pytransform3d"] = (
         "import numpy as np\n"
@@ -149,7 +167,8 @@ def snippets(R, order="ZYX", intrinsic=True, angles_deg=None, quat=None):
         f"r = pr.matrix_from_euler(np.radians({_list(a)}), {i}, {j}, {k}, extrinsic={not intrinsic})\n"
         f"# the same from the quaternion (w, x, y, z):\n"
         f"# r = pr.matrix_from_quaternion({_list([w, x, y, z])})\n"
-        "print(r)\n")
+        "print(r)\n"
+    )
     code["transforms3d"] = (
         "import numpy as np\n"
         "from transforms3d.euler import euler2mat\n"
@@ -157,41 +176,54 @@ def snippets(R, order="ZYX", intrinsic=True, angles_deg=None, quat=None):
         f"r = euler2mat(*np.radians({_list(a)}), axes={(('r' if intrinsic else 's') + order.lower())!r})\n"
         f"# the same from the quaternion (w, x, y, z):\n"
         f"# from transforms3d.quaternions import quat2mat; r = quat2mat({_list([w, x, y, z])})\n"
-        "print(r)\n")
+        "print(r)\n"
+    )
     code["pyglm"] = (
         "from pyglm import glm  # PyGLM 2.8+ (older: import glm)\n"
         "# glm.quat takes (w, x, y, z); glm matrices are column-major: r[column][row]\n"
         f"r = glm.mat3_cast(glm.quat({_num(w)}, {_num(x)}, {_num(y)}, {_num(z)}))\n"
-        "print(r)\n")
+        "print(r)\n"
+    )
     # mathutils: the quaternion runs in every mathutils (the standalone 3.3 build for Python < 3.13
     # refuses every Euler order string); Blender's Euler mode for the same rotation is given beside it.
-    mathutils = ("from mathutils import Quaternion\n"
-                 f"r = Quaternion(({_num(w)}, {_num(x)}, {_num(y)}, {_num(z)}))  # (w, x, y, z), as ours\n")
+    mathutils = (
+        "from mathutils import Quaternion\n"
+        f"r = Quaternion(({_num(w)}, {_num(x)}, {_num(y)}, {_num(z)}))  # (w, x, y, z), as ours\n"
+    )
     if proper:
         mathutils += f"# Blender's Euler modes are Tait-Bryan only: {order} has no Euler form there\n"
     else:
         per_axis = [0.0, 0.0, 0.0]
         for axis, angle in zip(ex_order, ex_angles):
             per_axis[_AXIS[axis]] = angle
-        mathutils += (f"# the same in Blender's Euler mode '{ex_order}' (about the fixed axes {ex_order[0]}, then "
-                      f"{ex_order[1]}, then {ex_order[2]}; the angles per axis x, y, z); this is {kind} {order}:\n"
-                      f"# from mathutils import Euler; import math\n"
-                      f"# r = Euler([math.radians(v) for v in {_list(per_axis)}], {ex_order!r})\n")
+        mathutils += (
+            f"# the same in Blender's Euler mode '{ex_order}' (about the fixed axes {ex_order[0]}, then "
+            f"{ex_order[1]}, then {ex_order[2]}; the angles per axis x, y, z); this is {kind} {order}:\n"
+            f"# from mathutils import Euler; import math\n"
+            f"# r = Euler([math.radians(v) for v in {_list(per_axis)}], {ex_order!r})\n"
+        )
     code["mathutils"] = mathutils + "print(r.to_matrix())\n"
     if proper:
-        three = (f"// three.js Euler orders are Tait-Bryan only: {order} is given as its quaternion (x, y, z, w)\n"
-                 f"const r = new THREE.Quaternion({_num(x)}, {_num(y)}, {_num(z)}, {_num(w)});\n"
-                 "const m = new THREE.Matrix4().makeRotationFromQuaternion(r);\n")
+        three = (
+            f"// three.js Euler orders are Tait-Bryan only: {order} is given as its quaternion (x, y, z, w)\n"
+            f"const r = new THREE.Quaternion({_num(x)}, {_num(y)}, {_num(z)}, {_num(w)});\n"
+            "const m = new THREE.Matrix4().makeRotationFromQuaternion(r);\n"
+        )
     else:
         per_axis = [0.0, 0.0, 0.0]
         for axis, angle in zip(in_order, in_angles):
             per_axis[_AXIS[axis]] = angle
         xs, ys, zs = (f"THREE.MathUtils.degToRad({_num(v)})" for v in per_axis)
-        three = (f"// three.js Euler '{in_order}' is intrinsic: R = R{in_order[0].lower()} R{in_order[1].lower()} "
-                 f"R{in_order[2].lower()}, angles per axis (x, y, z). This is {kind} {order}.\n"
-                 f"const r = new THREE.Euler({xs}, {ys}, {zs}, {in_order!r});\n"
-                 "const m = new THREE.Matrix4().makeRotationFromEuler(r);\n")
-    code["threejs"] = ("// save as r.mjs where three.js is installed (npm install three), then: node r.mjs\n"
-                       "import * as THREE from 'three';\n" + three
-                       + "console.log(m.elements);  // column-major: elements[4 * column + row]\n")
+        three = (
+            f"// three.js Euler '{in_order}' is intrinsic: R = R{in_order[0].lower()} R{in_order[1].lower()} "
+            f"R{in_order[2].lower()}, angles per axis (x, y, z). This is {kind} {order}.\n"
+            f"const r = new THREE.Euler({xs}, {ys}, {zs}, {in_order!r});\n"
+            "const m = new THREE.Matrix4().makeRotationFromEuler(r);\n"
+        )
+    code["threejs"] = (
+        "// save as r.mjs where three.js is installed (npm install three), then: node r.mjs\n"
+        "import * as THREE from 'three';\n"
+        + three
+        + "console.log(m.elements);  // column-major: elements[4 * column + row]\n"
+    )
     return code

@@ -24,7 +24,7 @@ import numpy as np
 from . import rotations as rot
 
 TOLERANCE_RAD = 1e-6  # the geodesic angle between an answer and the expected rotation that still passes
-MATCH_ATOL = 1e-6     # an answer "is" a typical mistake when it equals that mistake's answer this closely
+MATCH_ATOL = 1e-6  # an answer "is" a typical mistake when it equals that mistake's answer this closely
 
 
 @dataclass(frozen=True)
@@ -38,18 +38,18 @@ class Case:
 class Exercise:
     name: str
     title: str
-    signature: str          # what the student writes, e.g. "rodrigues(axis, angle) -> 3x3 matrix"
-    kind: str               # "matrix", "rotvec" or "quaternion": how answers are compared
+    signature: str  # what the student writes, e.g. "rodrigues(axis, angle) -> 3x3 matrix"
+    kind: str  # "matrix", "rotvec" or "quaternion": how answers are compared
     reference: Callable
     cases: tuple
-    mistakes: tuple = ()    # (hint, function of the case's args giving that wrong answer)
+    mistakes: tuple = ()  # (hint, function of the case's args giving that wrong answer)
 
 
 @dataclass(frozen=True)
 class Result:
     case: Case
     passed: bool
-    message: str            # "" when passed; else what is off and a hint
+    message: str  # "" when passed; else what is off and a hint
 
 
 # --------------------------------------------------------------------------
@@ -57,9 +57,12 @@ class Result:
 # --------------------------------------------------------------------------
 
 _SHAPES = {"matrix": (3, 3), "rotvec": (3,), "quaternion": (4,), "euler_zyx": (3,)}
-_NOUNS = {"matrix": "a 3x3 matrix", "rotvec": "a rotation vector of 3 numbers",
-          "quaternion": "a quaternion of 4 numbers (w, x, y, z)",
-          "euler_zyx": "3 angles (yaw, pitch, roll) in radians"}
+_NOUNS = {
+    "matrix": "a 3x3 matrix",
+    "rotvec": "a rotation vector of 3 numbers",
+    "quaternion": "a quaternion of 4 numbers (w, x, y, z)",
+    "euler_zyx": "3 angles (yaw, pitch, roll) in radians",
+}
 
 
 def as_matrix(kind, answer):
@@ -115,8 +118,10 @@ def _general_hint(kind, answer, expected):
     if kind == "matrix":
         orthogonality, det = (float(d) for d in rot.rotation_defects(answer))
         if orthogonality > 1e-6 or abs(det - 1.0) > 1e-6:
-            return (f"your matrix is not a rotation: the largest entry of R R^T - I is "
-                    f"{orthogonality:.3g} and det R = {det:.4g} (a rotation has 0 and 1)")
+            return (
+                f"your matrix is not a rotation: the largest entry of R R^T - I is "
+                f"{orthogonality:.3g} and det R = {det:.4g} (a rotation has 0 and 1)"
+            )
         if _same(kind, answer, np.asarray(expected).T):
             return "your matrix is the transpose of the expected one: it turns the other way"
     if kind == "quaternion":
@@ -165,6 +170,7 @@ def judge(exercise, case, answer):
 # The exercises
 # --------------------------------------------------------------------------
 
+
 def _unit(v):
     v = np.asarray(v, dtype=float)
     return v / np.linalg.norm(v)
@@ -194,8 +200,7 @@ def _log_testing_the_trace_exactly(R):
 
 #: The traces of the half-turns of the matrix-log cases, as a student's float64 arithmetic gives them.
 _TRACE_110, _TRACE_068 = (float(np.trace(_half_turn(axis))) for axis in ([1, 1, 0], [0.0, 0.6, 0.8]))
-_TRACE_TOLERANCE = ("test abs(tr R + 1) < 1e-12, not tr R == -1, and clip (tr R - 1) / 2 to [-1, 1] "
-                    "before acos")
+_TRACE_TOLERANCE = "test abs(tr R + 1) < 1e-12, not tr R == -1, and clip (tr R - 1) / 2 to [-1, 1] before acos"
 
 
 def _rodrigues_without_one_minus_cos(axis, angle):
@@ -232,6 +237,7 @@ def _slerp_with(weights):
         if q0 @ q1 < 0:
             q1 = -q1
         return weights(q0, q1, t)
+
     return slerp
 
 
@@ -243,123 +249,213 @@ def _slerp_rotation_angle(q0, q1, t):
     return (np.sin((1 - t) * omega) * q0 + np.sin(t * omega) * q1) / np.sin(omega)
 
 
-EXERCISES = {exercise.name: exercise for exercise in (
-    Exercise(
-        "rodrigues", "Rodrigues' formula", "rodrigues(axis, angle) -> 3x3 matrix (axis a unit vector, angle in radians)",
-        "matrix", lambda axis, angle: rot.axis_angle_to_matrix(axis, angle),
-        cases=(
-            Case("a quarter turn about z", ((0.0, 0.0, 1.0), np.pi / 2)),
-            Case("30 deg about (1, 2, 2)/3", (_unit([1, 2, 2]), np.radians(30.0))),
-            Case("120 deg about (1, 1, 1)/sqrt(3): x -> y -> z -> x", (_unit([1, 1, 1]), np.radians(120.0))),
-            Case("-50 deg about x", ((1.0, 0.0, 0.0), np.radians(-50.0))),
-            Case("no turn at all", ((0.0, 1.0, 0.0), 0.0)),
-            Case("a tiny turn, 1e-9 rad about y", ((0.0, 1.0, 0.0), 1e-9)),
-            Case("a half-turn about (0, 0.6, 0.8)", ((0.0, 0.6, 0.8), np.pi)),
-            Case("179.9 deg about (1, -2, 2)/3", (_unit([1, -2, 2]), np.radians(179.9))),
+EXERCISES = {
+    exercise.name: exercise
+    for exercise in (
+        Exercise(
+            "rodrigues",
+            "Rodrigues' formula",
+            "rodrigues(axis, angle) -> 3x3 matrix (axis a unit vector, angle in radians)",
+            "matrix",
+            lambda axis, angle: rot.axis_angle_to_matrix(axis, angle),
+            cases=(
+                Case("a quarter turn about z", ((0.0, 0.0, 1.0), np.pi / 2)),
+                Case("30 deg about (1, 2, 2)/3", (_unit([1, 2, 2]), np.radians(30.0))),
+                Case("120 deg about (1, 1, 1)/sqrt(3): x -> y -> z -> x", (_unit([1, 1, 1]), np.radians(120.0))),
+                Case("-50 deg about x", ((1.0, 0.0, 0.0), np.radians(-50.0))),
+                Case("no turn at all", ((0.0, 1.0, 0.0), 0.0)),
+                Case("a tiny turn, 1e-9 rad about y", ((0.0, 1.0, 0.0), 1e-9)),
+                Case("a half-turn about (0, 0.6, 0.8)", ((0.0, 0.6, 0.8), np.pi)),
+                Case("179.9 deg about (1, -2, 2)/3", (_unit([1, -2, 2]), np.radians(179.9))),
+            ),
+            mistakes=(
+                (
+                    "your matrix is the transpose of the expected one: it turns by -theta. Check the sign of the "
+                    "sin(theta) [u]_x term ([u]_x has -u_z in row 1, column 2)",
+                    lambda axis, angle: rot.axis_angle_to_matrix(axis, -angle),
+                ),
+                (
+                    "your angle is treated as degrees: the angle comes in radians (no np.radians here)",
+                    lambda axis, angle: rot.axis_angle_to_matrix(axis, np.radians(angle)),
+                ),
+                (
+                    "your angle was converted to degrees: np.cos and np.sin take radians, as the angle already is",
+                    lambda axis, angle: rot.axis_angle_to_matrix(axis, np.degrees(angle)),
+                ),
+                (
+                    "your angle is halved: theta/2 belongs to the quaternion; the matrix turns by theta",
+                    lambda axis, angle: rot.axis_angle_to_matrix(axis, angle / 2),
+                ),
+                (
+                    "the u u^T term needs its factor (1 - cos theta): R = cos(theta) I + sin(theta) [u]_x + "
+                    "(1 - cos(theta)) u u^T",
+                    _rodrigues_without_one_minus_cos,
+                ),
+                (
+                    "the (1 - cos theta) u u^T term is missing: without it the axis itself shrinks by cos(theta)",
+                    _rodrigues_without_outer,
+                ),
+            ),
         ),
-        mistakes=(
-            ("your matrix is the transpose of the expected one: it turns by -theta. Check the sign of the "
-             "sin(theta) [u]_x term ([u]_x has -u_z in row 1, column 2)",
-             lambda axis, angle: rot.axis_angle_to_matrix(axis, -angle)),
-            ("your angle is treated as degrees: the angle comes in radians (no np.radians here)",
-             lambda axis, angle: rot.axis_angle_to_matrix(axis, np.radians(angle))),
-            ("your angle was converted to degrees: np.cos and np.sin take radians, as the angle already is",
-             lambda axis, angle: rot.axis_angle_to_matrix(axis, np.degrees(angle))),
-            ("your angle is halved: theta/2 belongs to the quaternion; the matrix turns by theta",
-             lambda axis, angle: rot.axis_angle_to_matrix(axis, angle / 2)),
-            ("the u u^T term needs its factor (1 - cos theta): R = cos(theta) I + sin(theta) [u]_x + "
-             "(1 - cos(theta)) u u^T", _rodrigues_without_one_minus_cos),
-            ("the (1 - cos theta) u u^T term is missing: without it the axis itself shrinks by cos(theta)",
-             _rodrigues_without_outer),
-        )),
-    Exercise(
-        "matrix_log", "The log of a rotation matrix", "matrix_log(R) -> rotation vector theta * omega (3 numbers)",
-        "rotvec", rot.matrix_to_rotvec,
-        cases=(
-            Case("a quarter turn about z", (rot.rot_z(np.pi / 2),)),
-            Case("60 deg about (1, 1, 1)/sqrt(3)", (rot.axis_angle_to_matrix(_unit([1, 1, 1]), np.radians(60.0)),)),
-            Case("150 deg about (-1, 2, 2)/3", (rot.axis_angle_to_matrix(_unit([-1, 2, 2]), np.radians(150.0)),)),
-            Case("the identity (case i: theta = 0)", (np.eye(3),),
-                 "at R = I, theta = 0 and sin(theta) = 0: return the zero vector (the lecture's case i)"),
-            Case("a small turn, 1e-4 rad about x", (rot.rot_x(1e-4),),
-                 "for a small theta, sin(theta) is small but not 0: only R = I exactly is case i"),
-            Case("a half-turn about x (case ii)", (_half_turn([1, 0, 0]),),
-                 "at theta = pi, sin(theta) = 0 and (R - R^T) / (2 sin theta) is 0 / 0: use the lecture's "
-                 "case ii, omega = column j of R + I normalised, for the j whose 1 + r_jj is largest "
-                 "(1 + r_33 is 0 here)"),
-            Case("a half-turn about (1, 1, 0)/sqrt(2) (case ii)", (_half_turn([1, 1, 0]),),
-                 f"tr R is {_TRACE_110!r} here, a hair below -1: tr R == -1 is False and acos((tr R - 1) / 2) "
-                 f"is NaN; {_TRACE_TOLERANCE}, then use case ii with the column whose 1 + r_jj is largest "
-                 "(1 + r_33 is 0 here)"),
-            Case("a half-turn about (0, 0.6, 0.8) (case ii)", (_half_turn([0.0, 0.6, 0.8]),),
-                 f"tr R is {_TRACE_068!r} here, -1 only up to rounding: tr R == -1 is False; "
-                 f"{_TRACE_TOLERANCE}, then use case ii with the column whose 1 + r_jj is largest "
-                 "(1 + r_11 is 0 here)"),
-            Case("179.99 deg about (2, -1, 2)/3", (rot.axis_angle_to_matrix(_unit([2, -1, 2]), np.radians(179.99)),)),
+        Exercise(
+            "matrix_log",
+            "The log of a rotation matrix",
+            "matrix_log(R) -> rotation vector theta * omega (3 numbers)",
+            "rotvec",
+            rot.matrix_to_rotvec,
+            cases=(
+                Case("a quarter turn about z", (rot.rot_z(np.pi / 2),)),
+                Case("60 deg about (1, 1, 1)/sqrt(3)", (rot.axis_angle_to_matrix(_unit([1, 1, 1]), np.radians(60.0)),)),
+                Case("150 deg about (-1, 2, 2)/3", (rot.axis_angle_to_matrix(_unit([-1, 2, 2]), np.radians(150.0)),)),
+                Case(
+                    "the identity (case i: theta = 0)",
+                    (np.eye(3),),
+                    "at R = I, theta = 0 and sin(theta) = 0: return the zero vector (the lecture's case i)",
+                ),
+                Case(
+                    "a small turn, 1e-4 rad about x",
+                    (rot.rot_x(1e-4),),
+                    "for a small theta, sin(theta) is small but not 0: only R = I exactly is case i",
+                ),
+                Case(
+                    "a half-turn about x (case ii)",
+                    (_half_turn([1, 0, 0]),),
+                    "at theta = pi, sin(theta) = 0 and (R - R^T) / (2 sin theta) is 0 / 0: use the lecture's "
+                    "case ii, omega = column j of R + I normalised, for the j whose 1 + r_jj is largest "
+                    "(1 + r_33 is 0 here)",
+                ),
+                Case(
+                    "a half-turn about (1, 1, 0)/sqrt(2) (case ii)",
+                    (_half_turn([1, 1, 0]),),
+                    f"tr R is {_TRACE_110!r} here, a hair below -1: tr R == -1 is False and acos((tr R - 1) / 2) "
+                    f"is NaN; {_TRACE_TOLERANCE}, then use case ii with the column whose 1 + r_jj is largest "
+                    "(1 + r_33 is 0 here)",
+                ),
+                Case(
+                    "a half-turn about (0, 0.6, 0.8) (case ii)",
+                    (_half_turn([0.0, 0.6, 0.8]),),
+                    f"tr R is {_TRACE_068!r} here, -1 only up to rounding: tr R == -1 is False; "
+                    f"{_TRACE_TOLERANCE}, then use case ii with the column whose 1 + r_jj is largest "
+                    "(1 + r_11 is 0 here)",
+                ),
+                Case(
+                    "179.99 deg about (2, -1, 2)/3", (rot.axis_angle_to_matrix(_unit([2, -1, 2]), np.radians(179.99)),)
+                ),
+            ),
+            mistakes=(
+                (
+                    "your angle is in degrees: the log's theta is in radians",
+                    lambda R: np.degrees(rot.matrix_to_rotvec(R)),
+                ),
+                (
+                    "you return the unit axis omega; the rotation vector is theta * omega",
+                    lambda R: (
+                        _unit(rot.matrix_to_rotvec(R)) if np.linalg.norm(rot.matrix_to_rotvec(R)) > 0 else np.zeros(3)
+                    ),
+                ),
+                (
+                    "your vector points the wrong way: [omega]_x = (R - R^T) / (2 sin theta), not (R^T - R)",
+                    lambda R: -rot.matrix_to_rotvec(R),
+                ),
+                (
+                    "you return the zero vector for a half-turn: there R - R^T = 0, so the general formula gives 0. "
+                    "This is case ii, and tr R is -1 only up to rounding (here not exactly -1), so a test tr R == -1 "
+                    f"misses it: {_TRACE_TOLERANCE}",
+                    _log_testing_the_trace_exactly,
+                ),
+            ),
         ),
-        mistakes=(
-            ("your angle is in degrees: the log's theta is in radians",
-             lambda R: np.degrees(rot.matrix_to_rotvec(R))),
-            ("you return the unit axis omega; the rotation vector is theta * omega",
-             lambda R: _unit(rot.matrix_to_rotvec(R)) if np.linalg.norm(rot.matrix_to_rotvec(R)) > 0 else np.zeros(3)),
-            ("your vector points the wrong way: [omega]_x = (R - R^T) / (2 sin theta), not (R^T - R)",
-             lambda R: -rot.matrix_to_rotvec(R)),
-            ("you return the zero vector for a half-turn: there R - R^T = 0, so the general formula gives 0. "
-             "This is case ii, and tr R is -1 only up to rounding (here not exactly -1), so a test tr R == -1 "
-             f"misses it: {_TRACE_TOLERANCE}", _log_testing_the_trace_exactly),
-        )),
-    Exercise(
-        "slerp", "Slerp of unit quaternions", "slerp(q0, q1, t) -> unit quaternion (w, x, y, z)",
-        "quaternion", lambda q0, q1, t: rot.quat_slerp(q0, q1, t),
-        cases=(
-            Case("identity to a quarter turn about x, t = 0.25", ((1.0, 0.0, 0.0, 0.0), rot.matrix_to_quat(rot.rot_x(np.pi / 2)), 0.25)),
-            Case("t = 0 gives q0", ((0.8, 0.0, 0.6, 0.0), (0.6, 0.0, 0.0, 0.8), 0.0)),
-            Case("t = 1 gives q1", ((0.8, 0.0, 0.6, 0.0), (0.6, 0.0, 0.0, 0.8), 1.0)),
-            Case("a big turn, 160 deg about z, t = 0.3", ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 0, 1), np.radians(160.0)), 0.3)),
-            Case("q0 . q1 < 0: the short way, t = 0.3",
-                 ((0.8, 0.0, 0.0, 0.6), np.array([0.3, 0.0, 0.3, -0.9]) / np.linalg.norm([0.3, 0.3, 0.9]), 0.3)),
-            Case("almost equal ends (1e-9 rad apart), t = 0.5",
-                 ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 1, 0), 1e-9), 0.5),
-                 "q0 and q1 are almost equal, so sin(Omega) is almost 0: fall back to (normalised) lerp there"),
+        Exercise(
+            "slerp",
+            "Slerp of unit quaternions",
+            "slerp(q0, q1, t) -> unit quaternion (w, x, y, z)",
+            "quaternion",
+            lambda q0, q1, t: rot.quat_slerp(q0, q1, t),
+            cases=(
+                Case(
+                    "identity to a quarter turn about x, t = 0.25",
+                    ((1.0, 0.0, 0.0, 0.0), rot.matrix_to_quat(rot.rot_x(np.pi / 2)), 0.25),
+                ),
+                Case("t = 0 gives q0", ((0.8, 0.0, 0.6, 0.0), (0.6, 0.0, 0.0, 0.8), 0.0)),
+                Case("t = 1 gives q1", ((0.8, 0.0, 0.6, 0.0), (0.6, 0.0, 0.0, 0.8), 1.0)),
+                Case(
+                    "a big turn, 160 deg about z, t = 0.3",
+                    ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 0, 1), np.radians(160.0)), 0.3),
+                ),
+                Case(
+                    "q0 . q1 < 0: the short way, t = 0.3",
+                    ((0.8, 0.0, 0.0, 0.6), np.array([0.3, 0.0, 0.3, -0.9]) / np.linalg.norm([0.3, 0.3, 0.9]), 0.3),
+                ),
+                Case(
+                    "almost equal ends (1e-9 rad apart), t = 0.5",
+                    ((1.0, 0.0, 0.0, 0.0), rot.axis_angle_to_quat((0, 1, 0), 1e-9), 0.5),
+                    "q0 and q1 are almost equal, so sin(Omega) is almost 0: fall back to (normalised) lerp there",
+                ),
+            ),
+            mistakes=(
+                (
+                    "your result is on the right arc but at the wrong place: that is nlerp, which does not turn at "
+                    "a constant speed; slerp weights q0 and q1 by sin((1-t) Omega)/sin(Omega) and sin(t Omega)/sin(Omega)",
+                    lambda q0, q1, t: rot.nlerp(q0, q1, t),
+                ),
+                (
+                    "your quaternion is plain lerp: (1-t) q0 + t q1 is not unit; slerp's sin weights keep it on the sphere",
+                    lambda q0, q1, t: rot.lerp_quat(q0, q1, t),
+                ),
+                (
+                    "your slerp takes the long way round: when q0 . q1 < 0, use -q1 (the same orientation) instead",
+                    lambda q0, q1, t: rot.quat_slerp(q0, q1, t, shortest=False),
+                ),
+                (
+                    "t runs backwards: t = 0 must give q0 and t = 1 must give q1",
+                    lambda q0, q1, t: rot.quat_slerp(q0, q1, 1.0 - t),
+                ),
+                (
+                    "Omega is the angle between the quaternions, acos(q0 . q1), not the rotation angle 2 acos(q0 . q1)",
+                    _slerp_with(_slerp_rotation_angle),
+                ),
+            ),
         ),
-        mistakes=(
-            ("your result is on the right arc but at the wrong place: that is nlerp, which does not turn at "
-             "a constant speed; slerp weights q0 and q1 by sin((1-t) Omega)/sin(Omega) and sin(t Omega)/sin(Omega)",
-             lambda q0, q1, t: rot.nlerp(q0, q1, t)),
-            ("your quaternion is plain lerp: (1-t) q0 + t q1 is not unit; slerp's sin weights keep it on the sphere",
-             lambda q0, q1, t: rot.lerp_quat(q0, q1, t)),
-            ("your slerp takes the long way round: when q0 . q1 < 0, use -q1 (the same orientation) instead",
-             lambda q0, q1, t: rot.quat_slerp(q0, q1, t, shortest=False)),
-            ("t runs backwards: t = 0 must give q0 and t = 1 must give q1",
-             lambda q0, q1, t: rot.quat_slerp(q0, q1, 1.0 - t)),
-            ("Omega is the angle between the quaternions, acos(q0 . q1), not the rotation angle 2 acos(q0 . q1)",
-             _slerp_with(_slerp_rotation_angle)),
-        )),
-)}
+    )
+}
 
 
 EXERCISES["euler_zyx"] = Exercise(
-    "euler_zyx", "ZYX Euler angles of a matrix", "euler_zyx(R) -> (yaw, pitch, roll) in radians, R = Rz Ry Rx",
-    "euler_zyx", lambda R: rot.matrix_to_euler(R, "ZYX"),
+    "euler_zyx",
+    "ZYX Euler angles of a matrix",
+    "euler_zyx(R) -> (yaw, pitch, roll) in radians, R = Rz Ry Rx",
+    "euler_zyx",
+    lambda R: rot.matrix_to_euler(R, "ZYX"),
     cases=(
         Case("the lecture's practice angles (30, 30, 0) deg", (rot.euler_to_matrix(np.radians([30, 30, 0]), "ZYX"),)),
         Case("(40, -20, 75) deg", (rot.euler_to_matrix(np.radians([40, -20, 75]), "ZYX"),)),
         Case("(-150, 60, -100) deg: yaw beyond 90", (rot.euler_to_matrix(np.radians([-150, 60, -100]), "ZYX"),)),
         Case("the identity", (np.eye(3),)),
-        Case("gimbal lock: pitch 90 (any yaw and roll with the same yaw - roll)",
-             (_exact_lock(40, 90, 25),),
-             "at pitch = +-90 deg cos(pitch) = 0 and atan2 of two zeros gives nothing: choose roll = 0 and find "
-             "yaw from the other entries (only yaw - roll, or yaw + roll at -90, is fixed)"),
-        Case("gimbal lock: pitch -90", (_exact_lock(10, -90, 30),),
-             "at pitch = +-90 deg cos(pitch) = 0: choose roll = 0 and find yaw from the other entries"),
+        Case(
+            "gimbal lock: pitch 90 (any yaw and roll with the same yaw - roll)",
+            (_exact_lock(40, 90, 25),),
+            "at pitch = +-90 deg cos(pitch) = 0 and atan2 of two zeros gives nothing: choose roll = 0 and find "
+            "yaw from the other entries (only yaw - roll, or yaw + roll at -90, is fixed)",
+        ),
+        Case(
+            "gimbal lock: pitch -90",
+            (_exact_lock(10, -90, 30),),
+            "at pitch = +-90 deg cos(pitch) = 0: choose roll = 0 and find yaw from the other entries",
+        ),
     ),
     mistakes=(
         ("your angles are in degrees: return radians", _euler_degrees),
-        ("your angles are in the order (roll, pitch, yaw); return (yaw, pitch, roll) for R = Rz(yaw) Ry(pitch) Rx(roll)",
-         _euler_reversed),
-        ("your angles are those of R^T (the inverse rotation): check which entries you read, e.g. "
-         "pitch = -asin(r31), not -asin(r13)", _euler_transposed),
-    ))
+        (
+            "your angles are in the order (roll, pitch, yaw); return (yaw, pitch, roll) for R = Rz(yaw) Ry(pitch) Rx(roll)",
+            _euler_reversed,
+        ),
+        (
+            "your angles are those of R^T (the inverse rotation): check which entries you read, e.g. "
+            "pitch = -asin(r31), not -asin(r13)",
+            _euler_transposed,
+        ),
+    ),
+)
 
 
 def get(name):
@@ -373,6 +469,7 @@ def get(name):
 # A student's attempt: checked by `check`, shown by a lesson step
 # --------------------------------------------------------------------------
 
+
 class Attempt:
     """A student's function for the exercise ``name`` (made by ``Lesson.exercise``)."""
 
@@ -384,8 +481,9 @@ class Attempt:
 
     def call(self, args):
         """The student's function on copies of ``args`` (an answer may change its inputs in place)."""
-        return self.function(*(np.array(a, dtype=float) if isinstance(a, (np.ndarray, list, tuple)) else a
-                               for a in args))
+        return self.function(
+            *(np.array(a, dtype=float) if isinstance(a, (np.ndarray, list, tuple)) else a for a in args)
+        )
 
     def run(self, case):
         """The Result of the student's function on ``case`` (an exception is a failed case)."""

@@ -32,11 +32,13 @@ TEMP_PREFIX = ".tmp-rotation-viewer-"
 _TEMP_NAME = re.compile(re.escape(TEMP_PREFIX) + r"(\d+)-")
 _STALE_SECONDS = 3600  # Windows: no cheap "is this PID running?", so a temporary file this old is stale
 
-_KINDS = ((stat.S_ISDIR, errno.EISDIR, "is a folder, not a file"),
-          (stat.S_ISFIFO, errno.EINVAL, "is a FIFO (a named pipe), not a regular file"),
-          (stat.S_ISCHR, errno.EINVAL, "is a device, not a regular file"),
-          (stat.S_ISBLK, errno.EINVAL, "is a device, not a regular file"),
-          (stat.S_ISSOCK, errno.EINVAL, "is a socket, not a regular file"))
+_KINDS = (
+    (stat.S_ISDIR, errno.EISDIR, "is a folder, not a file"),
+    (stat.S_ISFIFO, errno.EINVAL, "is a FIFO (a named pipe), not a regular file"),
+    (stat.S_ISCHR, errno.EINVAL, "is a device, not a regular file"),
+    (stat.S_ISBLK, errno.EINVAL, "is a device, not a regular file"),
+    (stat.S_ISSOCK, errno.EINVAL, "is a socket, not a regular file"),
+)
 
 
 def _refuse(path, code, why):
@@ -55,6 +57,7 @@ def _check_kind(path, info):
 # --------------------------------------------------------------------------
 # Reading
 # --------------------------------------------------------------------------
+
 
 def read_bounded(path, limit, what="file"):
     """The bytes of the regular file ``path``, or OSError if it is none or has more than ``limit``."""
@@ -84,6 +87,7 @@ def read_bounded(path, limit, what="file"):
 # --------------------------------------------------------------------------
 # Writing
 # --------------------------------------------------------------------------
+
 
 def check_outputs(paths):
     """The real paths to write for ``paths`` (symlinks resolved); OSError for the first that cannot be.
@@ -158,8 +162,7 @@ def remove_stale_temporaries(folder):
 def _temporary_beside(target, data):
     """A temporary file in ``target``'s folder holding ``data``, with ``target``'s mode; its path."""
     folder = os.path.dirname(target)
-    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f"{TEMP_PREFIX}{os.getpid()}-",
-                               suffix=os.path.splitext(target)[1])
+    fd, tmp = tempfile.mkstemp(dir=folder, prefix=f"{TEMP_PREFIX}{os.getpid()}-", suffix=os.path.splitext(target)[1])
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
@@ -266,8 +269,7 @@ def write_files(outputs):
             where = "; ".join(f"the old {t} is kept as {k}" for t, k in kept)
             code = exc.errno if isinstance(exc, OSError) else errno.EIO
             why = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc) or type(exc).__name__
-            raise OSError(code, f"{why}, and it could not be undone: {where}",
-                          getattr(exc, "filename", None)) from None
+            raise OSError(code, f"{why}, and it could not be undone: {where}", getattr(exc, "filename", None)) from None
         raise
     finally:
         for path in temporaries + [b for b in backups if b]:

@@ -34,16 +34,16 @@ GLFW_VARIANTS = ("x11", "wayland")
 
 @dataclass(frozen=True)
 class GLPlatform:
-    system: str                      # "linux", "darwin" or "win32" (other Unixes count as linux)
-    glfw_variant: str | None      # PYGLFW_LIBRARY_VARIANT: "x11" / "wayland" on Linux, else None (not set)
-    window_pyopengl: str | None   # PYOPENGL_PLATFORM for the window: "glx" / "egl" on Linux, else None
+    system: str  # "linux", "darwin" or "win32" (other Unixes count as linux)
+    glfw_variant: str | None  # PYGLFW_LIBRARY_VARIANT: "x11" / "wayland" on Linux, else None (not set)
+    window_pyopengl: str | None  # PYOPENGL_PLATFORM for the window: "glx" / "egl" on Linux, else None
     headless_backend: str | None  # moderngl's standalone backend: "egl" on Linux, else None (native)
     headless_pyopengl: str | None  # PYOPENGL_PLATFORM for headless panels: "egl" on Linux, else None
-    shortcut: str                    # the modifier of ctrl+S and ctrl+O: "cmd" on macOS, else "ctrl"
-    has_display: bool                # a desktop to open a window on (always True on macOS and Windows)
-    glfw_from_imgui_bundle: bool     # import imgui_bundle before glfw: one GLFW library (macOS, Windows)
-    scale_panels: bool               # multiply the text size by the window's content scale (not macOS)
-    display_hint: str = ""           # why no window can open here, when has_display is False
+    shortcut: str  # the modifier of ctrl+S and ctrl+O: "cmd" on macOS, else "ctrl"
+    has_display: bool  # a desktop to open a window on (always True on macOS and Windows)
+    glfw_from_imgui_bundle: bool  # import imgui_bundle before glfw: one GLFW library (macOS, Windows)
+    scale_panels: bool  # multiply the text size by the window's content scale (not macOS)
+    display_hint: str = ""  # why no window can open here, when has_display is False
 
     @property
     def headless_name(self):
@@ -67,8 +67,17 @@ def decide(platform=None, environ=None):
     system = _system(sys.platform if platform is None else platform)
     environ = os.environ if environ is None else environ
     if system != "linux":
-        return GLPlatform(system, None, None, None, None, "cmd" if system == "darwin" else "ctrl", True,
-                          glfw_from_imgui_bundle=True, scale_panels=system != "darwin")
+        return GLPlatform(
+            system,
+            None,
+            None,
+            None,
+            None,
+            "cmd" if system == "darwin" else "ctrl",
+            True,
+            glfw_from_imgui_bundle=True,
+            scale_panels=system != "darwin",
+        )
     variant = environ.get("PYGLFW_LIBRARY_VARIANT", "").lower()
     if variant not in GLFW_VARIANTS:
         variant = "x11"
@@ -79,8 +88,18 @@ def decide(platform=None, environ=None):
         hint = f"No display was found ({needed} is not set)."
         if variant == "x11" and environ.get("WAYLAND_DISPLAY"):
             hint += " On a Wayland desktop without XWayland, set PYGLFW_LIBRARY_VARIANT=wayland."
-    return GLPlatform(system, variant, "egl" if variant == "wayland" else "glx", "egl", "egl", "ctrl", display,
-                      glfw_from_imgui_bundle=False, scale_panels=True, display_hint=hint)
+    return GLPlatform(
+        system,
+        variant,
+        "egl" if variant == "wayland" else "glx",
+        "egl",
+        "egl",
+        "ctrl",
+        display,
+        glfw_from_imgui_bundle=False,
+        scale_panels=True,
+        display_hint=hint,
+    )
 
 
 def current():
@@ -108,8 +127,10 @@ def pyopengl_conflict(gl_platform, environ=None, loaded=None):
     wanted = gl_platform.headless_pyopengl
     if wanted is None or not loaded or environ.get("PYOPENGL_PLATFORM") == wanted:
         return ""
-    return (f"PyOpenGL was already loaded for another platform; headless panels need "
-            f"PYOPENGL_PLATFORM={wanted} set before it is imported")
+    return (
+        f"PyOpenGL was already loaded for another platform; headless panels need "
+        f"PYOPENGL_PLATFORM={wanted} set before it is imported"
+    )
 
 
 def use_for_headless(gl_platform, environ=None):

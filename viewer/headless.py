@@ -28,7 +28,7 @@ HEADLESS_HELP = {
     "linux": f"Install Mesa's EGL and OpenGL drivers, on Debian/Ubuntu: sudo apt-get install {EGL_PACKAGES}",
     "darwin": "OpenGL comes with macOS (up to 4.1); run from a logged-in desktop session, not over plain ssh",
     "win32": "Install your graphics card's driver (Windows' basic display driver has no OpenGL 3.3), or "
-             "point GLCONTEXT_WIN_LIBGL at Mesa's opengl32.dll for Windows (the mesa-dist-win project)",
+    "point GLCONTEXT_WIN_LIBGL at Mesa's opengl32.dll for Windows (the mesa-dist-win project)",
 }
 
 
@@ -53,7 +53,8 @@ def create_headless_context(platform=None):
     except Exception as exc:  # glcontext raises plain Exceptions for missing libraries
         raise HeadlessUnavailable(
             f"could not create a headless OpenGL 3.3 context through {platform.headless_name} ({exc}). "
-            f"{HEADLESS_HELP[platform.system]}") from None
+            f"{HEADLESS_HELP[platform.system]}"
+        ) from None
 
 
 class HeadlessRenderer:
@@ -161,8 +162,9 @@ class PanelFrames:
         from .ui.host import draw_frame_ui
 
         draw_data = draw_frame_ui(self.ui, self.size, dt)
-        self.frame.draw(self.ui, self.session.scene(), self.window.framebuffer, self.size, self.size, draw_data,
-                        self.imgui_renderer)
+        self.frame.draw(
+            self.ui, self.session.scene(), self.window.framebuffer, self.size, self.size, draw_data, self.imgui_renderer
+        )
         return self.window.read_rgb() if read else None
 
     def __exit__(self, *exc):

@@ -79,8 +79,9 @@ class Interpolation:
             return rot.lerp_matrix(self.R0, self.R1, t)
         if method == "euler_lerp":
             if self._euler is None:
-                self._euler = tuple(rot.matrix_to_euler(R, self.order, intrinsic=self.intrinsic)
-                                    for R in (self.R0, self.R1))
+                self._euler = tuple(
+                    rot.matrix_to_euler(R, self.order, intrinsic=self.intrinsic) for R in (self.R0, self.R1)
+                )
             return rot.euler_to_matrix(rot.lerp_euler(*self._euler, t), self.order, intrinsic=self.intrinsic)
         if self._rotvecs is None:
             self._rotvecs = rot.matrix_to_rotvec(self.R0), rot.matrix_to_rotvec(self.R1)
@@ -122,9 +123,10 @@ def speed_ratio(matrices, t):
 
 class Measured(NamedTuple):
     """What a class sees of one method between two ends (see :func:`measure`); angles in radians."""
-    turn: float         # the direct turn: the geodesic angle between R0 and R1
-    path: float         # the angle the method's path turns through (path_length)
-    ratio: float        # path / turn: 1 is no detour, 2 is twice as far as it needs to go
+
+    turn: float  # the direct turn: the geodesic angle between R0 and R1
+    path: float  # the angle the method's path turns through (path_length)
+    ratio: float  # path / turn: 1 is no detour, 2 is twice as far as it needs to go
     speed_ratio: float  # fastest over slowest angular speed: 1 is even
 
 

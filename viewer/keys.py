@@ -20,11 +20,11 @@ from . import orbit
 
 @dataclass(frozen=True)
 class KeyBinding:
-    keys: tuple          # the key names that trigger it
-    label: str           # how the help overlay writes the keys
-    does: str            # what it does, for the help overlay
-    action: Callable     # (ui, key, shift) -> None
-    ctrl: bool | None = None   # True: only with ctrl (cmd on macOS) held; False: only without; None: either
+    keys: tuple  # the key names that trigger it
+    label: str  # how the help overlay writes the keys
+    does: str  # what it does, for the help overlay
+    action: Callable  # (ui, key, shift) -> None
+    ctrl: bool | None = None  # True: only with ctrl (cmd on macOS) held; False: only without; None: either
 
 
 # Mouse input is handled by the window itself; listed here so the help shows it.
@@ -36,8 +36,14 @@ MOUSE_HELP = (
 )
 
 _ARROWS = {"left": "left", "right": "right", "up": "up", "down": "down"}
-_STEPS = {"1": (0, "global"), "2": (1, "global"), "3": (2, "global"),
-          "4": (0, "local"), "5": (1, "local"), "6": (2, "local")}
+_STEPS = {
+    "1": (0, "global"),
+    "2": (1, "global"),
+    "3": (2, "global"),
+    "4": (0, "local"),
+    "5": (1, "local"),
+    "6": (2, "local"),
+}
 
 
 def _arrow(ui, key, shift):
@@ -94,10 +100,12 @@ def _toggle_help(ui, key, shift):
 
 def _host(name, *args):
     """An action that calls the host's ``name`` (fullscreen, screenshot, ...), if it has one."""
+
     def action(ui, key, shift):
         method = getattr(ui.actions, name)
         if method:
             method(*(getattr(ui, a) for a in args))
+
     return action
 
 
@@ -108,8 +116,13 @@ CAMERA_KEYS = (
 )
 
 RESET_KEYS = (
-    KeyBinding(("0",), "0", "reset the orientation (the lecture's ZYX 30, 30, 0)",
-               lambda ui, key, shift: ui.session.reset_orientation(), ctrl=False),
+    KeyBinding(
+        ("0",),
+        "0",
+        "reset the orientation (the lecture's ZYX 30, 30, 0)",
+        lambda ui, key, shift: ui.session.reset_orientation(),
+        ctrl=False,
+    ),
 )
 
 ORIENTATION_KEYS = (
@@ -123,8 +136,13 @@ CLASSROOM_KEYS = (
     KeyBinding(("+", "-"), "+ / -", "bigger / smaller text", _text_size),
     KeyBinding(("F11", "F"), "F11 or F", "fullscreen", _host("toggle_fullscreen")),
     KeyBinding(("F12", "P"), "F12 or P", "screenshot PNG of the window", _host("screenshot")),
-    KeyBinding(("C",), "C", "copy the orientation as code (the library chosen under Conventions and code)",
-               _copy_code, ctrl=False),
+    KeyBinding(
+        ("C",),
+        "C",
+        "copy the orientation as code (the library chosen under Conventions and code)",
+        _copy_code,
+        ctrl=False,
+    ),
     KeyBinding(("S",), "ctrl+S", "save the state file", _host("save_state", "state_path"), ctrl=True),
     KeyBinding(("O",), "ctrl+O", "load the state file", _host("load_state", "state_path"), ctrl=True),
     KeyBinding(("H", "F1"), "H or F1", "this help", _toggle_help),
@@ -134,8 +152,10 @@ CLASSROOM_KEYS = (
 
 def _lesson(name):
     """An action that calls the lesson player's ``name`` (next, previous, restart) on the session."""
+
     def action(ui, key, shift):
         getattr(ui.session.lesson, name)(ui.session)
+
     return action
 
 
@@ -144,8 +164,7 @@ def _pause_lesson(ui, key, shift):
 
 
 LESSON_KEYS = (
-    KeyBinding(("space", "right", "page_down"), "space, right, page down", "next step of the lesson",
-               _lesson("next")),
+    KeyBinding(("space", "right", "page_down"), "space, right, page down", "next step of the lesson", _lesson("next")),
     KeyBinding(("left", "page_up"), "left, page up", "previous step", _lesson("previous")),
     KeyBinding(("home",), "Home", "this step again from its start", _lesson("restart")),
     KeyBinding(("A",), "A", "pause / go on with the step's animation", _pause_lesson),
@@ -154,8 +173,14 @@ LESSON_KEYS = (
 
 def bindings(mode, lesson=False):
     """Every binding in force in ``mode`` (a viewer.modes.Mode), in the help's order; a lesson's keys first."""
-    return ((LESSON_KEYS if lesson else ()) + CAMERA_KEYS + RESET_KEYS + tuple(mode.keys) + ORIENTATION_KEYS
-            + CLASSROOM_KEYS)
+    return (
+        (LESSON_KEYS if lesson else ())
+        + CAMERA_KEYS
+        + RESET_KEYS
+        + tuple(mode.keys)
+        + ORIENTATION_KEYS
+        + CLASSROOM_KEYS
+    )
 
 
 def help_rows(mode, lesson=False, shortcut="ctrl"):

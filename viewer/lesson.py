@@ -74,12 +74,13 @@ def ease(t, start=0.0, length=1.0):
 @dataclass
 class Step:
     """One step of a lesson: its function, its words and how long it animates."""
+
     function: Callable
     title: str
     text: str
-    animated: bool            # the function takes (s, t) and runs every frame
+    animated: bool  # the function takes (s, t) and runs every frame
     seconds: float | None  # the animation stops at t = seconds (None: it runs on)
-    snapshot: float           # the t of the step's picture in --snapshot, --handout
+    snapshot: float  # the t of the step's picture in --snapshot, --handout
 
     @property
     def name(self):
@@ -103,8 +104,9 @@ def _step_from(function, seconds, snapshot):
     text = "\n\n".join(" ".join(paragraph.split()) for paragraph in text.strip().split("\n\n"))
     if snapshot is None:
         snapshot = float(seconds) if seconds is not None else 0.0
-    return Step(function, title, text.strip(), arguments == 2,
-                None if seconds is None else float(seconds), float(snapshot))
+    return Step(
+        function, title, text.strip(), arguments == 2, None if seconds is None else float(seconds), float(snapshot)
+    )
 
 
 class Lesson:
@@ -122,9 +124,11 @@ class Lesson:
         ``snapshot`` is the t of the step's still picture (default: the end of
         the animation, or 0).
         """
+
         def add(f):
             self.steps.append(_step_from(f, seconds, snapshot))
             return f
+
         return add(function) if function is not None else add
 
     def exercise(self, name, function):
@@ -167,8 +171,8 @@ class Stage:
         self.state = state
         self.t = float(t)
         self.drawings = []  # viewer.scene items drawn over the mode's first view (over every pane)
-        self.notes = []     # lines under the caption
-        self.panes = []     # side_by_side(n): each pane's own drawings
+        self.notes = []  # lines under the caption
+        self.panes = []  # side_by_side(n): each pane's own drawings
 
     # -- the orientation ---------------------------------------------------------
 
@@ -211,8 +215,9 @@ class Stage:
         if mode.settings is None:
             raise ValueError(f"the {name} mode has no settings, got {', '.join(settings)}")
         data = section_to_dict(mode.settings_of(self.state))
-        data.update({key: list(value) if isinstance(value, (tuple, np.ndarray)) else value
-                     for key, value in settings.items()})
+        data.update(
+            {key: list(value) if isinstance(value, (tuple, np.ndarray)) else value for key, value in settings.items()}
+        )
         try:
             self.state.mode_settings[mode.settings] = section_from_dict(mode.settings, data, mode.name)
         except SettingsError as exc:
@@ -224,8 +229,13 @@ class Stage:
         The values are checked as a state file's are (elevation within +-89.9, ...).
         """
         data = section_to_dict(self.state.camera)
-        for value, name in ((azimuth, "azimuth_deg"), (elevation, "elevation_deg"), (distance, "distance"),
-                            (fov, "fovy_deg"), (target, "target")):
+        for value, name in (
+            (azimuth, "azimuth_deg"),
+            (elevation, "elevation_deg"),
+            (distance, "distance"),
+            (fov, "fovy_deg"),
+            (target, "target"),
+        ):
             if value is not None:
                 data[name] = np.asarray(value, dtype=float).tolist()
         try:
@@ -242,8 +252,12 @@ class Stage:
         if rotation_axis is not None:
             self.state.settings(ExploreSettings).show_rotation_axis = bool(rotation_axis)
         display = self.state.display
-        for value, attribute in ((global_axes, "show_global_axes"), (local_axes, "show_local_axes"),
-                                 (grid, "show_grid"), (cubes, "show_cubes")):
+        for value, attribute in (
+            (global_axes, "show_global_axes"),
+            (local_axes, "show_local_axes"),
+            (grid, "show_grid"),
+            (cubes, "show_cubes"),
+        ):
             if value is not None:
                 setattr(display, attribute, bool(value))
         if background is not None:
@@ -267,8 +281,11 @@ class Stage:
     def view(self, index):
         """``with s.view(i):`` the drawings made inside go to view i of :meth:`side_by_side` only."""
         if not 0 <= index < len(self.panes):
-            raise ValueError(f"view {index!r}: side_by_side({len(self.panes) or 'n'}) makes views "
-                             f"0 to {len(self.panes) - 1}" if self.panes else "call s.side_by_side(n) first")
+            raise ValueError(
+                f"view {index!r}: side_by_side({len(self.panes) or 'n'}) makes views 0 to {len(self.panes) - 1}"
+                if self.panes
+                else "call s.side_by_side(n) first"
+            )
         shared, self.drawings = self.drawings, self.panes[index]
         try:
             yield
@@ -299,8 +316,15 @@ class Stage:
             raise ValueError("the body's matrix must be finite")
         self.drawings.append(sd.MeshItem("cube", parts.model_matrix(R, at, size / 2.0), (*color[:3], alpha)))
         for axis in range(3):  # its own axes are what a comparison is about: seen through the cube too
-            self.drawings += parts.arrow(np.asarray(R) @ parts.AXIS_FRAMES[axis], size * 1.3, size * 0.035,
-                                         parts.AXIS_COLORS[axis], unlit=0.3, origin=at, xray=True)
+            self.drawings += parts.arrow(
+                np.asarray(R) @ parts.AXIS_FRAMES[axis],
+                size * 1.3,
+                size * 0.035,
+                parts.AXIS_COLORS[axis],
+                unlit=0.3,
+                origin=at,
+                xray=True,
+            )
         if label:
             self.label(label, at + np.array([0.0, size * 1.1, 0.0]), align="center")
 
@@ -313,8 +337,15 @@ class Stage:
         if length < 1e-9:
             return  # a zero vector: nothing to point
         # A key vector hidden by a cube shows at 75 % there, as the explore mode's v: it must read as its colour.
-        self.drawings += parts.arrow(parts.frame_along(vector), length, radius, color, unlit=0.3, origin=origin,
-                                     xray=0.75 if xray is True else xray)
+        self.drawings += parts.arrow(
+            parts.frame_along(vector),
+            length,
+            radius,
+            color,
+            unlit=0.3,
+            origin=origin,
+            xray=0.75 if xray is True else xray,
+        )
         if label:
             self.label(label, origin + vector * 1.08)
 
@@ -354,8 +385,9 @@ class Stage:
     def point(self, position, color=BLACK, radius=0.04):
         """A small ball at ``position``."""
         position = self._point(position, "the point")
-        self.drawings.append(sd.MeshItem("sphere", parts.model_matrix(translation=position, scale=radius),
-                                         color, unlit=0.2))
+        self.drawings.append(
+            sd.MeshItem("sphere", parts.model_matrix(translation=position, scale=radius), color, unlit=0.2)
+        )
 
     def label(self, text, at, color=BLACK, size=18.0, align="left"):
         """Text anchored at the world point ``at``, on a light box so it reads on anything."""

@@ -63,8 +63,10 @@ def render_steps(renderer, path, size, captions=True, ui_scale=1.0):
 
 def snapshot_files(folder, pictures):
     """The (path, PNG bytes) of each picture: folder/01-name.png, ..."""
-    return [(os.path.join(folder, step_file_name(index, step)), png_bytes(image))
-            for index, (step, image, _) in enumerate(pictures)]
+    return [
+        (os.path.join(folder, step_file_name(index, step)), png_bytes(image))
+        for index, (step, image, _) in enumerate(pictures)
+    ]
 
 
 def handout_markdown(lesson, pictures):
@@ -73,8 +75,12 @@ def handout_markdown(lesson, pictures):
     if lesson.intro:
         lines += [lesson.intro, ""]
     for index, (step, _, notes) in enumerate(pictures):
-        lines += [f"## {index + 1}. {step.title}", "",
-                  f"![Step {index + 1}: {step.title}]({step_file_name(index, step)})", ""]
+        lines += [
+            f"## {index + 1}. {step.title}",
+            "",
+            f"![Step {index + 1}: {step.title}]({step_file_name(index, step)})",
+            "",
+        ]
         if step.text:
             lines += [step.text, ""]
         if notes:
@@ -139,11 +145,19 @@ def record_gif(renderer, path, step_number, seconds=None, fps=20.0, size=(640, 4
         image = renderer.render_session(session, size)
         _raise_if_failed(player)
         # One adaptive palette per frame; no dithering keeps flat colours flat (and the file small).
-        images.append(Image.fromarray(image, "RGB").quantize(255, method=Image.Quantize.FASTOCTREE,
-                                                             dither=Image.Dither.NONE))
+        images.append(
+            Image.fromarray(image, "RGB").quantize(255, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+        )
         if progress:
             progress(k + 1, frames)
     buffer = io.BytesIO()
-    images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:], loop=0,
-                   duration=gif_delays_ms(frames, fps), disposal=1)
+    images[0].save(
+        buffer,
+        format="GIF",
+        save_all=True,
+        append_images=images[1:],
+        loop=0,
+        duration=gif_delays_ms(frames, fps),
+        disposal=1,
+    )
     return buffer.getvalue(), frames

@@ -78,7 +78,7 @@ def load_lesson(path):
         lesson = lessons[0]
     if lesson is None:
         found = "no Lesson" if not lessons else f"{len(lessons)} Lessons and none named 'lesson'"
-        raise LessonError(path, None, f"the file defines {found}; write lesson = Lesson(\"title\")")
+        raise LessonError(path, None, f'the file defines {found}; write lesson = Lesson("title")')
     if not lesson.steps:
         raise LessonError(path, None, f"the lesson {lesson.title!r} has no steps; add one with @lesson.step")
     return lesson
@@ -100,8 +100,10 @@ def side_by_side(view, panes):
     gives the same picture, shifted by the pane's width."""
     x, y, w, h = view.viewport
     n = len(panes)
-    return [dataclasses.replace(view, items=[*view.items, *drawings], viewport=(x + i * w / n, y, w / n, h))
-            for i, drawings in enumerate(panes)]
+    return [
+        dataclasses.replace(view, items=[*view.items, *drawings], viewport=(x + i * w / n, y, w / n, h))
+        for i, drawings in enumerate(panes)
+    ]
 
 
 class LessonPlayer:
@@ -109,11 +111,11 @@ class LessonPlayer:
 
     def __init__(self, path, lesson=None, start=0):
         self.path = os.fspath(path)
-        self.start = start    # the step to show first (also when a broken file first loads later)
+        self.start = start  # the step to show first (also when a broken file first loads later)
         self.load_error = None  # a LessonError from reading the file (the last good lesson runs on)
         self.step_error = None  # a LessonError from running the current step
-        self.message = ""     # e.g. "reloaded at 10:42:07"
-        self.reloads = 0      # how many times a saved file was loaded again
+        self.message = ""  # e.g. "reloaded at 10:42:07"
+        self.reloads = 0  # how many times a saved file was loaded again
         self.index = 0
         self.step_time = 0.0  # seconds since the current step began
         self.paused = False
@@ -244,8 +246,14 @@ class LessonPlayer:
         The stage itself is in it, not its id: a new stage (each frame of an
         animated step) is never mistaken for a freed one at the same address.
         """
-        return (_Same(self._stage), self.index, self.show_caption, str(self.error) if self.error else None,
-                self.reloads, len(self.steps))
+        return (
+            _Same(self._stage),
+            self.index,
+            self.show_caption,
+            str(self.error) if self.error else None,
+            self.reloads,
+            len(self.steps),
+        )
 
     def decorate(self, scene, state):
         """The step's drawings over the first view, and its words as the scene's caption.
@@ -263,8 +271,9 @@ class LessonPlayer:
             # a new list: a mode may cache its own
             view.items = [*view.items, *(scaled_label(item, scale) for item in self._stage.drawings)]
             if self._stage.panes:
-                scene.views[:1] = side_by_side(view, [[scaled_label(item, scale) for item in pane]
-                                                      for pane in self._stage.panes])
+                scene.views[:1] = side_by_side(
+                    view, [[scaled_label(item, scale) for item in pane] for pane in self._stage.panes]
+                )
         if self.show_caption or self.error:
             scene.caption = self.caption()
             if scene.caption is not None:
@@ -276,9 +285,11 @@ class LessonPlayer:
         """The caption band: the step's title and text and its notes, or the error to fix."""
         if self.error:
             kept = "the last good version stays on screen" if self.lesson else "nothing to show yet"
-            return sd.Caption(title=f"Error in {self.error}",
-                              text=f"Fix the file and save it: the viewer reloads it ({kept}).",
-                              title_color=(0.75, 0.05, 0.05, 1.0))
+            return sd.Caption(
+                title=f"Error in {self.error}",
+                text=f"Fix the file and save it: the viewer reloads it ({kept}).",
+                title_color=(0.75, 0.05, 0.05, 1.0),
+            )
         step = self.step
         if step is None:
             return None

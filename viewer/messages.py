@@ -8,20 +8,20 @@ most ``LINE_CHARS`` characters.
 
 import re
 
-VALUE_CHARS = 60   # a quoted value is cut to this many characters, "..." included
+VALUE_CHARS = 60  # a quoted value is cut to this many characters, "..." included
 LINE_CHARS = 1500  # an error line is never longer than this (a useful one may name two paths and a hint)
-WORD_CHARS = 160   # the last resort for a value nobody quoted with shown(): paths stay whole
+WORD_CHARS = 160  # the last resort for a value nobody quoted with shown(): paths stay whole
 
 
 def shorten(text, limit=VALUE_CHARS):
     """``text`` itself, or its first ``limit - 3`` characters and "..."."""
-    return text if len(text) <= limit else text[:limit - 3] + "..."
+    return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
 def shown(value, limit=VALUE_CHARS):
     """``repr(value)``, cut to ``limit`` characters (newlines are escaped by repr)."""
     if isinstance(value, str) and len(value) > 4 * limit:
-        value = value[:4 * limit]  # repr of a 10 MB string would take a while; its tail is cut anyway
+        value = value[: 4 * limit]  # repr of a 10 MB string would take a while; its tail is cut anyway
     if isinstance(value, (list, tuple)) and len(value) > limit:
         value = type(value)(value[:limit])
     return shorten(repr(value), limit)
@@ -32,7 +32,7 @@ _LONG_WORD = re.compile(r"\S{%d,}" % (WORD_CHARS + 1))
 
 def one_line(message):
     """``message`` as one line: control characters become spaces, long words and the line are cut."""
-    text = "".join(" " if ch < " " or ch == "\x7f" else ch for ch in str(message)[:4 * LINE_CHARS])
+    text = "".join(" " if ch < " " or ch == "\x7f" else ch for ch in str(message)[: 4 * LINE_CHARS])
     text = _LONG_WORD.sub(lambda m: shorten(m.group(), WORD_CHARS), text)
     return shorten(" ".join(text.split()), LINE_CHARS)
 

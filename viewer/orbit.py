@@ -13,8 +13,8 @@ ORBIT_DEG_PER_PIXEL = 0.4
 ZOOM_PER_WHEEL_STEP = 0.9
 MIN_DISTANCE, MAX_DISTANCE = 1.2, 60.0
 MAX_ELEVATION = 89.0
-ARROW_AZIMUTH_STEP = 10.0    # the lecture's practice code: gCamAng += radians(10)
-ARROW_ELEVATION_STEP = 5.0   # ... and gCamHeight += .1 (as an angle here)
+ARROW_AZIMUTH_STEP = 10.0  # the lecture's practice code: gCamAng += radians(10)
+ARROW_ELEVATION_STEP = 5.0  # ... and gCamHeight += .1 (as an angle here)
 
 
 def _clamp(value, low, high):
@@ -24,8 +24,7 @@ def _clamp(value, low, high):
 def orbit(camera, dx, dy):
     """Left drag by (dx, dy) pixels: turn around the target (drag right = scene turns right)."""
     camera.azimuth_deg = float(wrap180(camera.azimuth_deg - ORBIT_DEG_PER_PIXEL * dx))
-    camera.elevation_deg = _clamp(camera.elevation_deg + ORBIT_DEG_PER_PIXEL * dy,
-                                  -MAX_ELEVATION, MAX_ELEVATION)
+    camera.elevation_deg = _clamp(camera.elevation_deg + ORBIT_DEG_PER_PIXEL * dy, -MAX_ELEVATION, MAX_ELEVATION)
 
 
 def pan(camera, dx, dy, viewport_height, viewport_width=None):
@@ -44,7 +43,7 @@ def pan(camera, dx, dy, viewport_height, viewport_width=None):
 
 def zoom(camera, wheel_steps):
     """Mouse wheel: each step up brings the camera 10% closer."""
-    camera.distance = _clamp(camera.distance * ZOOM_PER_WHEEL_STEP ** wheel_steps, MIN_DISTANCE, MAX_DISTANCE)
+    camera.distance = _clamp(camera.distance * ZOOM_PER_WHEEL_STEP**wheel_steps, MIN_DISTANCE, MAX_DISTANCE)
 
 
 def arrow_key(camera, key):

@@ -30,14 +30,15 @@ from . import rotations as rot
 @dataclass(frozen=True)
 class Readout:
     """Every representation of one orientation (angles in degrees)."""
-    matrix: np.ndarray       # (3, 3)
-    euler_deg: np.ndarray    # (3,) in the order and convention of the Euler panel, as the panel shows them
+
+    matrix: np.ndarray  # (3, 3)
+    euler_deg: np.ndarray  # (3,) in the order and convention of the Euler panel, as the panel shows them
     order: str
     intrinsic: bool
-    axis: np.ndarray         # (3,) unit
-    angle_deg: float         # in [0, 360)
-    rotvec_deg: np.ndarray   # (3,) angle * axis with the angle in [0, 180]
-    quat: np.ndarray         # (4,) (w, x, y, z), sign chosen for continuity
+    axis: np.ndarray  # (3,) unit
+    angle_deg: float  # in [0, 360)
+    rotvec_deg: np.ndarray  # (3,) angle * axis with the angle in [0, 180]
+    quat: np.ndarray  # (4,) (w, x, y, z), sign chosen for continuity
     gimbal_locked: bool
     euler_continuous_deg: np.ndarray | None = None  # (3,) unwrapped, continuous with the previous readout
 
@@ -112,16 +113,15 @@ def _euler_near(R, previous_deg, order, intrinsic, base=None):
         # Split off the kept factor; what is left has a first and a third angle
         # that turn about (almost) the same axis, so their sum or difference
         # goes to the free angle: the sign is the one that reproduces R.
-        if intrinsic:   # R = R1(a) R2(b) R3(c): keep c, R R3(c)^T = R1(a') R2(b) R3(c')
+        if intrinsic:  # R = R1(a) R2(b) R3(c): keep c, R R3(c)^T = R1(a') R2(b) R3(c')
             kept = rot.euler_to_matrix(np.radians([0.0, 0.0, previous[2]]), order)
             a, b, rest = np.degrees(rot.matrix_to_euler(R @ kept.T, order))
             candidates = [np.array([a + sign * rest, b, previous[2]]) for sign in (1, -1)]
-        else:           # R = R3(c) R2(b) R1(a): keep a, R R1(a)^T = R3(c') R2(b) R1(a')
+        else:  # R = R3(c) R2(b) R1(a): keep a, R R1(a)^T = R3(c') R2(b) R1(a')
             kept = rot.euler_to_matrix(np.radians([previous[0], 0.0, 0.0]), order, intrinsic=False)
             rest, b, c = np.degrees(rot.matrix_to_euler(R @ kept.T, order, intrinsic=False))
             candidates = [np.array([previous[0], b, c + sign * rest]) for sign in (1, -1)]
-        error = [np.abs(rot.euler_to_matrix(np.radians(c), order, intrinsic=intrinsic) - R).max()
-                 for c in candidates]
+        error = [np.abs(rot.euler_to_matrix(np.radians(c), order, intrinsic=intrinsic) - R).max() for c in candidates]
         return _unwrap_near(candidates[int(np.argmin(error))], previous)
     candidates = [_unwrap_near(c, previous) for c in euler_alternatives(base, order)]
     return min(candidates, key=lambda c: float(np.abs(c - previous).sum()))
@@ -160,8 +160,11 @@ def readout(R, order="ZYX", intrinsic=True, previous=None, unwrapped=False):
     same_convention = previous is not None and previous.order == order and previous.intrinsic == intrinsic
     base = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))  # once, for both triples
     continuous = _euler_near(R, _previous_continuous(previous) if same_convention else None, order, intrinsic, base)
-    euler = (continuous if unwrapped else
-             _canonical_euler(R, previous.euler_deg if same_convention else None, order, intrinsic, base))
+    euler = (
+        continuous
+        if unwrapped
+        else _canonical_euler(R, previous.euler_deg if same_convention else None, order, intrinsic, base)
+    )
 
     quat = rot.matrix_to_quat(R)
     axis, angle = rot.quat_to_axis_angle(quat)  # from the quaternion: the matrix is not checked again
@@ -176,9 +179,18 @@ def readout(R, order="ZYX", intrinsic=True, previous=None, unwrapped=False):
         quat = -quat
     euler = euler + 0.0  # no "-0.0" on screen
     locked = bool(rot.is_gimbal_locked(np.radians(euler), order))
-    return Readout(matrix=R, euler_deg=euler, order=order, intrinsic=intrinsic, axis=axis,
-                   angle_deg=angle_deg, rotvec_deg=rotvec, quat=quat, gimbal_locked=locked,
-                   euler_continuous_deg=continuous + 0.0)
+    return Readout(
+        matrix=R,
+        euler_deg=euler,
+        order=order,
+        intrinsic=intrinsic,
+        axis=axis,
+        angle_deg=angle_deg,
+        rotvec_deg=rotvec,
+        quat=quat,
+        gimbal_locked=locked,
+        euler_continuous_deg=continuous + 0.0,
+    )
 
 
 def _previous_continuous(previous):
@@ -188,6 +200,7 @@ def _previous_continuous(previous):
 # --------------------------------------------------------------------------
 # Turning what a panel typed into a rotation, or into a reason why not
 # --------------------------------------------------------------------------
+
 
 class InvalidInput(ValueError):
     """What the user typed is not a rotation; the message says why, for the panel."""
@@ -217,8 +230,7 @@ def matrix_from_axis_angle(axis, angle_deg):
     angle = float(_finite(angle_deg, "the angle"))
     length = _length(axis)
     if length == 0:
-        raise InvalidInput("the axis is the zero vector, which has no direction; "
-                           "give a non-zero axis")
+        raise InvalidInput("the axis is the zero vector, which has no direction; give a non-zero axis")
     note = "" if abs(length - 1.0) < 1e-9 else f"axis normalised (its length was {length:.4g})"
     return rot.axis_angle_to_matrix(axis, np.radians(angle)), axis / length, note
 
@@ -233,8 +245,7 @@ def matrix_from_quaternion(q):
     q = _finite(q, "the quaternion")
     length = _length(q)
     if length == 0:
-        raise InvalidInput("the zero quaternion (0, 0, 0, 0) is no rotation; "
-                           "give a non-zero quaternion")
+        raise InvalidInput("the zero quaternion (0, 0, 0, 0) is no rotation; give a non-zero quaternion")
     note = "" if abs(length - 1.0) < 1e-9 else f"renormalised (|q| was {length:.4g})"
     return rot.quat_to_matrix(q), note
 

@@ -54,6 +54,7 @@ class MeshItem:
     see-through, after everything else: at alpha :data:`XRAY_ALPHA` for
     ``xray=True``, at the alpha it gives for a number in (0, 1].
     """
+
     mesh: str
     model: np.ndarray
     color: tuple = (0.5, 0.5, 0.5, 1.0)
@@ -95,6 +96,7 @@ def xray_alpha(item):
 class Polyline:
     """Connected line segments through ``points`` (n, 3), ``width`` pixels wide, never lit;
     ``xray`` as for a MeshItem: also seen, see-through, where other items hide it."""
+
     points: npt.ArrayLike  # kept as a float64 array
     color: tuple = (0.0, 0.0, 0.0, 1.0)
     width: float = 2.0
@@ -120,6 +122,7 @@ class Label:
     the screen ray from that point through the anchor: a label at an arrow's
     tip, away from the arrow's start, never covers the arrow head.
     """
+
     text: str
     position: npt.ArrayLike  # kept as a float64 array, as away_from
     color: tuple = (0.0, 0.0, 0.0, 1.0)
@@ -143,6 +146,7 @@ class Label:
 @dataclass
 class Grid:
     """A square grid of lines in the x-z plane (y = 0) that fades out towards its edge."""
+
     half_size: float = 2.0
     step: float = 0.25
     color: tuple = (0.35, 0.38, 0.45, 0.6)
@@ -158,6 +162,7 @@ class ViewCamera:
     ``view`` maps world space to eye space; the projection is made for the
     viewport's aspect ratio when the view is drawn.
     """
+
     view: np.ndarray
     fovy_deg: float = 45.0
     near: float = 0.1
@@ -186,6 +191,7 @@ class View:
     are drawn in list order.  ``label`` is a caption in the view's top-left
     corner; ``background`` (RGB) fills the viewport first (None: the scene's).
     """
+
     camera: ViewCamera
     items: list = field(default_factory=list)
     viewport: tuple = (0.0, 0.0, 1.0, 1.0)
@@ -217,6 +223,7 @@ class Caption:
     is only ``$$...$$`` as display math, centred (a matrix); ``\$`` is a dollar sign.  The words' font
     draws Latin-1 text.
     """
+
     text: str = ""
     title: str = ""
     size: float = 1.0 / 30.0
@@ -228,13 +235,15 @@ class Caption:
     def __post_init__(self):
         if not 0.0 < self.size <= 0.25:
             raise ValueError(f"a caption's size is a fraction of the frame height in (0, 0.25], got {self.size!r}")
-        self.color, self.title_color, self.background = (rgba(c) for c in (self.color, self.title_color,
-                                                                           self.background))
+        self.color, self.title_color, self.background = (
+            rgba(c) for c in (self.color, self.title_color, self.background)
+        )
 
 
 @dataclass
 class Scene:
     """Everything one frame shows: a background colour, one or more views and an optional caption."""
+
     views: list
     background: tuple = (0.93, 0.94, 0.955)
     caption: Caption | None = None

@@ -62,8 +62,9 @@ class Choice:
 
     def __call__(self, value, name):
         if not any(type(value) is type(c) and value == c for c in self.choices):
-            raise SettingsError(f"field '{name}' must be one of {', '.join(map(repr, self.choices))}, "
-                                f"got {shown(value)}")
+            raise SettingsError(
+                f"field '{name}' must be one of {', '.join(map(repr, self.choices))}, got {shown(value)}"
+            )
         return value
 
 
@@ -75,8 +76,9 @@ class Vector:
 
     def __call__(self, value, name):
         if isinstance(value, (str, bytes)) or not isinstance(value, (list, tuple)) or len(value) != self.length:
-            raise SettingsError(f"field '{name}' must be a list of {self.length} {self.element.describe()}, "
-                                f"got {shown(value)}")
+            raise SettingsError(
+                f"field '{name}' must be a list of {self.length} {self.element.describe()}, got {shown(value)}"
+            )
         return tuple(self.element(v, f"{name}[{i}]") for i, v in enumerate(value))
 
     def describe(self):

@@ -24,7 +24,7 @@ from .settings import Boolean, Choice, Number, Optional, SettingsError, Vector, 
 
 BACKGROUNDS = ("light", "dark")
 MSAA_CHOICES = (0, 2, 4, 8, 16)  # more than the GPU offers is clamped to what it offers
-UI_SCALE_RANGE = (0.5, 4.0)      # the text-size slider, the +/- keys and --ui-scale share it
+UI_SCALE_RANGE = (0.5, 4.0)  # the text-size slider, the +/- keys and --ui-scale share it
 
 
 class StateError(SettingsError):
@@ -34,12 +34,13 @@ class StateError(SettingsError):
 @dataclass
 class Camera:
     """Orbit camera around ``target`` (see viewer.camera.orbit_eye)."""
-    azimuth_deg: float = setting(65.0, Number(-1e6, 1e6))               # about world y, from +z towards +x;
+
+    azimuth_deg: float = setting(65.0, Number(-1e6, 1e6))  # about world y, from +z towards +x;
     # 65 / 20: all four cubes show at the lecture's orientation, at ZYX pitch 90 and at the identity
-    elevation_deg: float = setting(20.0, Number(-89.9, 89.9))           # above the x-z plane
-    distance: float = setting(4.6, Number(0.0, 1e4, low_open=True))     # from the target, world units
+    elevation_deg: float = setting(20.0, Number(-89.9, 89.9))  # above the x-z plane
+    distance: float = setting(4.6, Number(0.0, 1e4, low_open=True))  # from the target, world units
     target: tuple = setting((0.0, 0.0, 0.0), Vector(3, Number(-1e4, 1e4)))
-    fovy_deg: float = setting(45.0, Number(1.0, 170.0))                 # gluPerspective(45, ...) as in the lecture
+    fovy_deg: float = setting(45.0, Number(1.0, 170.0))  # gluPerspective(45, ...) as in the lecture
     near: float = setting(0.1, Number(0.0, 1e4, low_open=True))
     far: float = setting(100.0, Number(0.0, 1e6, low_open=True))
 
@@ -51,14 +52,17 @@ class Camera:
 @dataclass
 class Display:
     """What is drawn, and how."""
-    show_global_axes: bool = setting(True, Boolean())   # world x/y/z in red/green/blue
-    show_local_axes: bool = setting(True, Boolean())    # the object's own frame, thinner
-    show_grid: bool = setting(True, Boolean())          # the x-z ground grid
-    show_cubes: bool = setting(True, Boolean())         # the lecture's four cubes
+
+    show_global_axes: bool = setting(True, Boolean())  # world x/y/z in red/green/blue
+    show_local_axes: bool = setting(True, Boolean())  # the object's own frame, thinner
+    show_grid: bool = setting(True, Boolean())  # the x-z ground grid
+    show_cubes: bool = setting(True, Boolean())  # the lecture's four cubes
     background: str = setting("light", Choice(*BACKGROUNDS))  # "light" projects best in a lit room
-    msaa_samples: int = setting(4, Choice(*MSAA_CHOICES))     # anti-aliasing; clamped to what the GPU offers
-    antialiasing: str = setting("auto", Choice(*ANTIALIASING_CHOICES))  # "when still" on software GL (viewer/antialiasing.py)
-    ui_scale: float = setting(1.0, Number(*UI_SCALE_RANGE))   # panel text size: 2.0 for a lecture hall
+    msaa_samples: int = setting(4, Choice(*MSAA_CHOICES))  # anti-aliasing; clamped to what the GPU offers
+    antialiasing: str = setting(
+        "auto", Choice(*ANTIALIASING_CHOICES)
+    )  # "when still" on software GL (viewer/antialiasing.py)
+    ui_scale: float = setting(1.0, Number(*UI_SCALE_RANGE))  # panel text size: 2.0 for a lecture hall
 
 
 @dataclass
@@ -70,6 +74,7 @@ class EulerSettings:
     (15, 90, 0) are one matrix.  On load they are used only if they give the
     orientation's matrix; otherwise the matrix wins.
     """
+
     order: str = setting("ZYX", Choice(*rot.EULER_ORDERS))
     intrinsic: bool = setting(True, Boolean())
     angles_deg: tuple = setting(None, Optional(Vector(3)))
@@ -93,6 +98,7 @@ def lecture_orientation():
 @dataclass(eq=False)
 class ViewerState:
     """Everything the viewer shows: the input of a mode's scene, saved as one file."""
+
     orientation: np.ndarray = field(default_factory=lecture_orientation)  # (3, 3) rotation
     camera: Camera = field(default_factory=Camera)
     display: Display = field(default_factory=Display)

@@ -36,9 +36,9 @@ from .state import CORE_SECTIONS, StateError, ViewerState, lecture_orientation
 
 STATE_FORMAT = "rotation-viewer-state"
 STATE_VERSION = 1
-STATE_FILE_LIMIT = 1 << 20     # bytes; a state is a few hundred
-STATE_NESTING_LIMIT = 8        # a state nests 3 deep (orientation.matrix rows)
-NUMBER_DIGITS_LIMIT = 40       # characters of one number literal; json.dumps writes at most 24
+STATE_FILE_LIMIT = 1 << 20  # bytes; a state is a few hundred
+STATE_NESTING_LIMIT = 8  # a state nests 3 deep (orientation.matrix rows)
+NUMBER_DIGITS_LIMIT = 40  # characters of one number literal; json.dumps writes at most 24
 
 
 def mode_sections():
@@ -49,8 +49,11 @@ def mode_sections():
 def state_to_dict(state):
     """A JSON-ready dict of ``state`` (matrix rows as lists of floats)."""
     q = state.given_quaternion()
-    orientation = ({"quaternion_wxyz": q.tolist()} if q is not None else
-                   {"matrix": np.asarray(state.orientation, dtype=float).tolist()})
+    orientation = (
+        {"quaternion_wxyz": q.tolist()}
+        if q is not None
+        else {"matrix": np.asarray(state.orientation, dtype=float).tolist()}
+    )
     data = {"format": STATE_FORMAT, "version": STATE_VERSION, "orientation": orientation}
     for name, _ in CORE_SECTIONS:
         data[name] = section_to_dict(getattr(state, name))
@@ -101,11 +104,16 @@ def state_from_dict(data):
         raise StateError(f"field 'version' is missing (this viewer reads version {STATE_VERSION})")
     version = data["version"]
     if type(version) is not int or version != STATE_VERSION:
-        raise StateError(f"field 'version' is {shown(version)}, but this viewer reads version "
-                         f"{STATE_VERSION} only")
+        raise StateError(f"field 'version' is {shown(version)}, but this viewer reads version {STATE_VERSION} only")
     sections = CORE_SECTIONS + mode_sections()
-    known = ("format", "version", "orientation", *(name for name, _ in CORE_SECTIONS), "mode",
-             *(name for name, _ in mode_sections()))
+    known = (
+        "format",
+        "version",
+        "orientation",
+        *(name for name, _ in CORE_SECTIONS),
+        "mode",
+        *(name for name, _ in mode_sections()),
+    )
     unknown = sorted(set(data) - set(known))
     if unknown:
         raise StateError(f"unknown field '{shown(unknown[0])[1:-1]}' (known: {', '.join(known)})")
@@ -115,19 +123,26 @@ def state_from_dict(data):
     except SettingsError as exc:
         raise StateError(str(exc)) from None
     orientation, quaternion = _orientation(data)
-    return ViewerState(orientation=orientation, quaternion_wxyz=quaternion, mode=mode,
-                       **{name: loaded[name] for name, _ in CORE_SECTIONS},
-                       mode_settings={cls: loaded[name] for name, cls in mode_sections()})
+    return ViewerState(
+        orientation=orientation,
+        quaternion_wxyz=quaternion,
+        mode=mode,
+        **{name: loaded[name] for name, _ in CORE_SECTIONS},
+        mode_settings={cls: loaded[name] for name, cls in mode_sections()},
+    )
 
 
 # --------------------------------------------------------------------------
 # Files
 # --------------------------------------------------------------------------
 
+
 def _number(text, kind):
     if len(text) > NUMBER_DIGITS_LIMIT:
-        raise StateError(f"the number {shown(text)[1:-1]} has {len(text):,} characters; a state's numbers "
-                         f"have at most {NUMBER_DIGITS_LIMIT}")
+        raise StateError(
+            f"the number {shown(text)[1:-1]} has {len(text):,} characters; a state's numbers "
+            f"have at most {NUMBER_DIGITS_LIMIT}"
+        )
     return kind(text)
 
 
@@ -157,8 +172,12 @@ def parse_state_json(text):
     if depth > STATE_NESTING_LIMIT:
         raise StateError(f"it nests {depth:,} levels deep; a state nests at most {STATE_NESTING_LIMIT}")
     try:
-        return json.loads(text, parse_int=lambda t: _number(t, int), parse_float=lambda t: _number(t, float),
-                          object_pairs_hook=_unique_keys)
+        return json.loads(
+            text,
+            parse_int=lambda t: _number(t, int),
+            parse_float=lambda t: _number(t, float),
+            object_pairs_hook=_unique_keys,
+        )
     except json.JSONDecodeError as exc:
         raise StateError(f"it is not valid JSON: {exc}") from None
 
@@ -172,8 +191,9 @@ def load_state(path):
     try:
         text = raw.decode("utf-8-sig")  # Windows editors may put a byte-order mark first
     except UnicodeDecodeError as exc:
-        raise StateError(f"state file {path} is not valid JSON: it is not UTF-8 text ({exc.reason} "
-                         f"at byte {exc.start})") from None
+        raise StateError(
+            f"state file {path} is not valid JSON: it is not UTF-8 text ({exc.reason} at byte {exc.start})"
+        ) from None
     try:
         return state_from_dict(parse_state_json(text))
     except StateError as exc:
@@ -202,8 +222,10 @@ def resolve_state_path(name_or_path):
         return str(EXAMPLES_DIR / f"{text}.json")
     if text.endswith(".json") or os.sep in text or (os.altsep and os.altsep in text):
         return text
-    raise StateError(f"no state file and no example named {shown(text)}; the examples are "
-                     f"{', '.join(example_names())} (or give a path to a .json file)")
+    raise StateError(
+        f"no state file and no example named {shown(text)}; the examples are "
+        f"{', '.join(example_names())} (or give a path to a .json file)"
+    )
 
 
 def save_state(state, path):

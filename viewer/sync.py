@@ -32,8 +32,8 @@ class OrientationSync:
 
     def __init__(self, state):
         self.state = state
-        self.notes = {panel: "" for panel in PANELS}    # e.g. "axis normalised"
-        self.errors = {panel: "" for panel in PANELS}   # why an edit was refused
+        self.notes = {panel: "" for panel in PANELS}  # e.g. "axis normalised"
+        self.errors = {panel: "" for panel in PANELS}  # why an edit was refused
         self.reload()
 
     # -- what the panels show --------------------------------------------------
@@ -70,8 +70,10 @@ class OrientationSync:
 
     def euler_factors(self):
         """The elementary factors of the Euler panel, e.g. [("Rz(30.0)", Rz), ...], left to right."""
-        factors = [(f"R{axis.lower()}({fixed(angle, 1)})", rot.rot_about(axis, np.radians(angle)))
-                   for axis, angle in zip(self.state.euler.order, self.euler_deg)]
+        factors = [
+            (f"R{axis.lower()}({fixed(angle, 1)})", rot.rot_about(axis, np.radians(angle)))
+            for axis, angle in zip(self.state.euler.order, self.euler_deg)
+        ]
         return factors if self.state.euler.intrinsic else factors[::-1]
 
     # -- edits from the panels ---------------------------------------------------
@@ -87,9 +89,11 @@ class OrientationSync:
         if source == "euler":  # the angles as given are the continuous triple, and shown if they may be
             readout = dataclasses.replace(readout, euler_continuous_deg=np.array(typed, dtype=float))
             if not (euler.unwrapped or rep.is_canonical(typed, euler.order)):
-                note = (f"({', '.join(fixed(a, 1) for a in typed)}) reads "
-                        f"({', '.join(fixed(a, 1) for a in readout.euler_deg)}) in the canonical ranges: "
-                        f"the same orientation")
+                note = (
+                    f"({', '.join(fixed(a, 1) for a in typed)}) reads "
+                    f"({', '.join(fixed(a, 1) for a in readout.euler_deg)}) in the canonical ranges: "
+                    f"the same orientation"
+                )
                 source = None  # shown as the readout
         self.state.orientation, self.readout = readout.matrix, readout
         self._edited = {source: typed} if source else {}
@@ -197,18 +201,23 @@ class OrientationSync:
             self.state.euler.unwrapped = bool(unwrapped)
         edited = {k: v for k, v in self._edited.items() if k != "euler"}
         euler = self.state.euler
-        self.readout = rep.readout(self.state.orientation, euler.order, euler.intrinsic, self._shown(),
-                                   unwrapped=euler.unwrapped)
+        self.readout = rep.readout(
+            self.state.orientation, euler.order, euler.intrinsic, self._shown(), unwrapped=euler.unwrapped
+        )
         self._edited = edited
         self._remember_euler()
 
     def _shown(self):
         """The readout as the panels show it (typed values included): the reference for continuity."""
         axis, angle = self.axis_angle
-        return dataclasses.replace(self.readout, euler_deg=np.asarray(self.euler_deg, dtype=float),
-                                   euler_continuous_deg=self.readout.euler_continuous_deg,
-                                   axis=np.asarray(axis, dtype=float), angle_deg=float(angle),
-                                   quat=np.asarray(self.quat, dtype=float))
+        return dataclasses.replace(
+            self.readout,
+            euler_deg=np.asarray(self.euler_deg, dtype=float),
+            euler_continuous_deg=self.readout.euler_continuous_deg,
+            axis=np.asarray(axis, dtype=float),
+            angle_deg=float(angle),
+            quat=np.asarray(self.quat, dtype=float),
+        )
 
     def _remember_euler(self):
         """Keep the shown Euler angles in the state, so a saved file reopens with them."""
@@ -231,8 +240,10 @@ class OrientationSync:
                 if euler.unwrapped or rep.is_canonical(angles, euler.order):
                     self._edited["euler"] = angles
                 else:  # at the lock the kept angle still tells the triples apart
-                    self.readout = dataclasses.replace(self.readout, euler_deg=rep.canonical_euler(
-                        self.readout.matrix, angles, euler.order, euler.intrinsic))
+                    self.readout = dataclasses.replace(
+                        self.readout,
+                        euler_deg=rep.canonical_euler(self.readout.matrix, angles, euler.order, euler.intrinsic),
+                    )
         q = self.state.given_quaternion()
         if q is not None:  # a file's quaternion: its sign (w < 0 too) is the one shown, and kept after
             self.readout = dataclasses.replace(self.readout, quat=q)

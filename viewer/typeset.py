@@ -26,13 +26,14 @@ import numpy as np
 
 #: Where the C library keeps its built-in UTF-8 locale, by system layout.
 _C_UTF8 = ("/usr/lib/locale/C.utf8", "/usr/lib/locale/C.UTF-8", "/usr/lib64/locale/C.utf8")
-_PROBE = r"\cos\theta"   # an operator name: the construct that needs the locale
+_PROBE = r"\cos\theta"  # an operator name: the construct that needs the locale
 _state = {"ready": None, "why": "", "locpath": None}  # ready None: not tried yet; True / False after the first try
 
 
 @dataclass(frozen=True)
 class Formula:
     """A typeset formula: ``mask`` (H, W) uint8 coverage, top row first; ``baseline`` pixels from its top."""
+
     mask: np.ndarray
     baseline: int
 
@@ -54,7 +55,7 @@ def split_math(text):
     runs, at = [], 0
     for match in _MATH.finditer(text):
         if match.start() > at:
-            runs.append(("text", _dollars(text[at:match.start()])))
+            runs.append(("text", _dollars(text[at : match.start()])))
         display, inline = match.group(1), match.group(2)
         runs.append(("display", display.strip()) if display is not None else ("math", inline.strip()))
         at = match.end()
@@ -80,17 +81,78 @@ def is_display(line):
 # -- plain text: the fallback, and what tests compare the ink with -------------------------------
 
 _SYMBOLS = {
-    "alpha": "alpha", "beta": "beta", "gamma": "gamma", "delta": "delta", "epsilon": "eps", "theta": "theta",
-    "phi": "phi", "psi": "psi", "omega": "omega", "pi": "pi", "sigma": "sigma", "lambda": "lambda", "mu": "mu",
-    "Omega": "Omega", "Theta": "Theta", "Phi": "Phi", "Psi": "Psi", "Delta": "Delta",
-    "times": "\u00d7", "cdot": "\u00b7", "circ": "\u00b0", "oplus": "(+)", "approx": "~", "neq": "!=", "ne": "!=",
-    "leq": "<=", "le": "<=", "geq": ">=", "ge": ">=", "pm": "\u00b1", "to": "->", "rightarrow": "->",
-    "mapsto": "->", "in": "in", "infty": "inf", "sqrt": "sqrt", "cos": "cos", "sin": "sin", "tan": "tan",
-    "arccos": "arccos", "arctan": "arctan", "atan2": "atan2", "log": "log", "exp": "exp", "det": "det",
-    "tr": "tr", "operatorname": "", "mathrm": "", "mathbf": "", "mathsf": "", "text": "", "boldsymbol": "",
-    "left": "", "right": "", "quad": "  ", "qquad": "    ", "lVert": "|", "rVert": "|", "Vert": "|",
-    "lvert": "|", "rvert": "|", "langle": "<", "rangle": ">", "ldots": "...", "cdots": "...", "dots": "...",
-    "top": "T", "intercal": "T", "prime": "'", "partial": "d", "sum": "sum", "prod": "prod",
+    "alpha": "alpha",
+    "beta": "beta",
+    "gamma": "gamma",
+    "delta": "delta",
+    "epsilon": "eps",
+    "theta": "theta",
+    "phi": "phi",
+    "psi": "psi",
+    "omega": "omega",
+    "pi": "pi",
+    "sigma": "sigma",
+    "lambda": "lambda",
+    "mu": "mu",
+    "Omega": "Omega",
+    "Theta": "Theta",
+    "Phi": "Phi",
+    "Psi": "Psi",
+    "Delta": "Delta",
+    "times": "\u00d7",
+    "cdot": "\u00b7",
+    "circ": "\u00b0",
+    "oplus": "(+)",
+    "approx": "~",
+    "neq": "!=",
+    "ne": "!=",
+    "leq": "<=",
+    "le": "<=",
+    "geq": ">=",
+    "ge": ">=",
+    "pm": "\u00b1",
+    "to": "->",
+    "rightarrow": "->",
+    "mapsto": "->",
+    "in": "in",
+    "infty": "inf",
+    "sqrt": "sqrt",
+    "cos": "cos",
+    "sin": "sin",
+    "tan": "tan",
+    "arccos": "arccos",
+    "arctan": "arctan",
+    "atan2": "atan2",
+    "log": "log",
+    "exp": "exp",
+    "det": "det",
+    "tr": "tr",
+    "operatorname": "",
+    "mathrm": "",
+    "mathbf": "",
+    "mathsf": "",
+    "text": "",
+    "boldsymbol": "",
+    "left": "",
+    "right": "",
+    "quad": "  ",
+    "qquad": "    ",
+    "lVert": "|",
+    "rVert": "|",
+    "Vert": "|",
+    "lvert": "|",
+    "rvert": "|",
+    "langle": "<",
+    "rangle": ">",
+    "ldots": "...",
+    "cdots": "...",
+    "dots": "...",
+    "top": "T",
+    "intercal": "T",
+    "prime": "'",
+    "partial": "d",
+    "sum": "sum",
+    "prod": "prod",
 }
 
 
@@ -102,17 +164,27 @@ def plain(latex):
     spacing commands dropped.
     """
     s = latex
-    s = re.sub(r"\\begin\{[bpv]?matrix\}(.*?)\\end\{[bpv]?matrix\}",
-               lambda m: "[" + "; ".join(", ".join(c.strip() for c in row.split("&"))
-                                         for row in m.group(1).split(r"\\")) + "]", s, flags=re.DOTALL)
+    s = re.sub(
+        r"\\begin\{[bpv]?matrix\}(.*?)\\end\{[bpv]?matrix\}",
+        lambda m: (
+            "[" + "; ".join(", ".join(c.strip() for c in row.split("&")) for row in m.group(1).split(r"\\")) + "]"
+        ),
+        s,
+        flags=re.DOTALL,
+    )
     s = re.sub(r"\\frac\s*\{([^{}]*)\}\s*\{([^{}]*)\}", r"(\1)/(\2)", s)
     s = re.sub(r"\\hat\s*\{([^{}]*)\}", r"\1^", s)
     s = re.sub(r"\\hat\s*(\\?[A-Za-z])", r"\1^", s)
     s = re.sub(r"\\(?:vec|mathbf|bar|tilde)\s*\{([^{}]*)\}", r"\1", s)
     s = re.sub(r"\\([,;:!> ])", " ", s)
     s = re.sub(r"\^\\circ", "\u00b0", s)
-    s = re.sub(r"\\([A-Za-z]+)\s*(?=([A-Za-z0-9\\]?))",  # a word after a name keeps a space: cos theta
-               lambda m: _SYMBOLS.get(m.group(1), m.group(1)) + (" " if m.group(2) and _SYMBOLS.get(m.group(1), m.group(1)) else ""), s)
+    s = re.sub(
+        r"\\([A-Za-z]+)\s*(?=([A-Za-z0-9\\]?))",  # a word after a name keeps a space: cos theta
+        lambda m: (
+            _SYMBOLS.get(m.group(1), m.group(1)) + (" " if m.group(2) and _SYMBOLS.get(m.group(1), m.group(1)) else "")
+        ),
+        s,
+    )
     s = s.replace("{", "").replace("}", "").replace("\\", "")
     return re.sub(r"[ \t]+", " ", s).strip()
 
@@ -124,6 +196,7 @@ def plain_text(text):
 
 # -- MicroTeX ----------------------------------------------------------------------------------------
 
+
 def _warn(why):
     print(f"warning: formulas are shown as plain text: {why}", file=sys.stderr)
 
@@ -133,7 +206,9 @@ def _private_locale_folder():
     source = next((path for path in _C_UTF8 if os.path.isdir(path)), None)
     if source is None:
         return None
-    folder = os.path.join(tempfile.gettempdir(), f"rotation-viewer-locale-{os.getuid() if hasattr(os, 'getuid') else 0}")
+    folder = os.path.join(
+        tempfile.gettempdir(), f"rotation-viewer-locale-{os.getuid() if hasattr(os, 'getuid') else 0}"
+    )
     os.makedirs(folder, exist_ok=True)
     link = os.path.join(folder, "en_US.UTF-8")
     if not os.path.exists(link):

@@ -41,15 +41,16 @@ class WindowFrame:
         return self.scene.last_path
 
     def policy(self, display):
-        """"every frame" or "when still" for the state's ``display`` on this renderer."""
+        """ "every frame" or "when still" for the state's ``display`` on this renderer."""
         return self.scene.policy(display.antialiasing)
 
     def settle_in(self, display):
         """Seconds until the still, anti-aliased frame is due (0: now), or None when none is waited for."""
         return self.scene.settle_in(display.msaa_samples, display.antialiasing)
 
-    def draw(self, ui, scene, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer,
-             picture_taken=False):
+    def draw(
+        self, ui, scene, framebuffer, framebuffer_size, display_size, draw_data, imgui_renderer, picture_taken=False
+    ):
         """Draw ``scene`` (the session's, ``ui.session.scene()``) and the panels into ``framebuffer``.
 
         Returns the scene viewport (x, y, w, h).  ``picture_taken``: this
@@ -62,8 +63,9 @@ class WindowFrame:
         self.ctx.viewport = full
         if viewport[0] > 0:  # the strip left of the scene, under the panels
             framebuffer.clear(*PANEL_GAP_COLOR, viewport=(0, 0, viewport[0], full[3]))
-        self.scene.draw(scene, framebuffer, framebuffer_size, viewport, display.msaa_samples, display.antialiasing,
-                        picture_taken)
+        self.scene.draw(
+            scene, framebuffer, framebuffer_size, viewport, display.msaa_samples, display.antialiasing, picture_taken
+        )
         framebuffer.use()
         self.ctx.viewport = full
         imgui_renderer.render(draw_data)

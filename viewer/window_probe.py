@@ -16,10 +16,12 @@ from .files import write_atomically
 from .state_file import state_to_dict
 
 #: The --frame-times file: a line a frame, from the end of event polling to the end of the buffer swap.
-FRAME_TIMES_HEADER = ("# frame_ms python_ms gl_ms scene: python = the mode's advance, the panels (imgui) and the "
-                      "scene description; gl = drawing the scene and the panels and the swap; scene: 0 drawn "
-                      "without MSAA (moving), 1 drawn into the target (MSAA when still or every frame), "
-                      "2 the target copied again (nothing changed)\n")
+FRAME_TIMES_HEADER = (
+    "# frame_ms python_ms gl_ms scene: python = the mode's advance, the panels (imgui) and the "
+    "scene description; gl = drawing the scene and the panels and the swap; scene: 0 drawn "
+    "without MSAA (moving), 1 drawn into the target (MSAA when still or every frame), "
+    "2 the target copied again (nothing changed)\n"
+)
 _SCENE_PATHS: dict[str | None, int] = {"direct": 0, "msaa": 1, "plain": 1, "kept": 2}
 
 
@@ -27,9 +29,9 @@ _SCENE_PATHS: dict[str | None, int] = {"direct": 0, "msaa": 1, "plain": 1, "kept
 class WindowProbe:
     """The window's instrumentation: a status file, an exit after N frames, the frame times."""
 
-    status_file: str | None = None        # a JSON status after every frame (tests, benchmarks)
+    status_file: str | None = None  # a JSON status after every frame (tests, benchmarks)
     exit_after_frames: int | None = None  # close the window after this many frames
-    frame_times_file: str | None = None   # per-frame times (ms), one line a frame, written at close
+    frame_times_file: str | None = None  # per-frame times (ms), one line a frame, written at close
     start_time: float = field(default_factory=time.perf_counter)
     frame_times: list = field(default_factory=list)  # (total, python, gl, scene path) of each frame, seconds
 
@@ -39,8 +41,9 @@ class WindowProbe:
         if self.frame_times_file:  # incl. the swap: llvmpipe rasterises there
             end = time.perf_counter()
             python = (python_done or end) - started
-            self.frame_times.append((end - started, python, end - started - python,
-                                     _SCENE_PATHS.get(window.window_frame.last_path, -1)))
+            self.frame_times.append(
+                (end - started, python, end - started - python, _SCENE_PATHS.get(window.window_frame.last_path, -1))
+            )
         if self.status_file:
             write_atomically(self.status_file, json.dumps(self.status(window)).encode())
         if self.exit_after_frames and window.frame >= self.exit_after_frames:
@@ -57,8 +60,10 @@ class WindowProbe:
             "framebuffer_size": list(glfw.get_framebuffer_size(window.window)),
             "scene_viewport": list(getattr(window, "viewport", (0, 0, 0, 0))),
             "panel_width": ui.panel_width(),
-            "panels_shown": ui.layout.panels_shown, "panels_collapsed": ui.layout.panels_collapsed,
-            "quit_pending": keys.quit_pending(ui), "drafts": sorted(name for name, _ in ui.drafts),
+            "panels_shown": ui.layout.panels_shown,
+            "panels_collapsed": ui.layout.panels_collapsed,
+            "quit_pending": keys.quit_pending(ui),
+            "drafts": sorted(name for name, _ in ui.drafts),
             "fullscreen": bool(glfw.get_window_monitor(window.window)),
             "antialiasing": window.window_frame.policy(state.display),  # what "auto" came to here
             "scene_drawn": window.window_frame.last_path,  # direct / msaa / plain / kept: see WindowFrame
@@ -73,15 +78,23 @@ class WindowProbe:
         }
         player = session.lesson
         if player is not None:
-            status["lesson"] = {"title": player.title, "step": player.index, "steps": len(player.steps),
-                                "step_time": player.step_time, "paused": player.paused,
-                                "error": str(player.error) if player.error else "", "message": player.message,
-                                "reloads": player.reloads}
+            status["lesson"] = {
+                "title": player.title,
+                "step": player.index,
+                "steps": len(player.steps),
+                "step_time": player.step_time,
+                "paused": player.paused,
+                "error": str(player.error) if player.error else "",
+                "message": player.message,
+                "reloads": player.reloads,
+            }
         return status
 
     def close(self):
         """At the window's end: the --frame-times file."""
         if self.frame_times_file:
-            lines = [FRAME_TIMES_HEADER] + [f"{total * 1e3:.3f} {python * 1e3:.3f} {gl * 1e3:.3f} {path}\n"
-                                            for total, python, gl, path in self.frame_times]
+            lines = [FRAME_TIMES_HEADER] + [
+                f"{total * 1e3:.3f} {python * 1e3:.3f} {gl * 1e3:.3f} {path}\n"
+                for total, python, gl, path in self.frame_times
+            ]
             write_atomically(self.frame_times_file, "".join(lines).encode())

@@ -26,8 +26,8 @@ COMMANDS = (window, check, lesson, snapshot, convert)  # in the order --help lis
 
 def build_parser():
     parser = Parser(
-        prog="python -m viewer",
-        description="Interactive OpenGL teaching viewer for 3D orientation and rotation.")
+        prog="python -m viewer", description="Interactive OpenGL teaching viewer for 3D orientation and rotation."
+    )
     parser.add_argument("--version", action="version", version=f"rotation-viewer {__version__}")
     commands = parser.add_subparsers(dest="command", metavar="COMMAND")
     for command in COMMANDS:

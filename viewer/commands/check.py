@@ -6,10 +6,12 @@ from .common import lesson_failed
 
 def add_parser(commands):
     check = commands.add_parser(
-        "check", help="check an exercise (check PATH), or without PATH a self-check of the math",
+        "check",
+        help="check an exercise (check PATH), or without PATH a self-check of the math",
         description="With PATH: run the exercise cases of a lesson file (one line per case, a hint for "
-                    "each wrong answer; exit code 1 if any fails). Without: print the version and a "
-                    "self-check of the math core.")
+        "each wrong answer; exit code 1 if any fails). Without: print the version and a "
+        "self-check of the math core.",
+    )
     check.add_argument("path", nargs="?", metavar="PATH", help="a lesson file with exercises")
     check.add_argument("--traceback", action="store_true", help="print the Python traceback of an error")
     check.set_defaults(run=run)
@@ -45,7 +47,12 @@ def check_file(path, out=print):
             result = attempt.run(case)
             total += 1
             failed += not result.passed
-            out(f"  {'PASS' if result.passed else 'FAIL'}  {case.name}" + ("" if result.passed else f": {result.message}"))
-    out(f"{total - failed} of {total} cases pass (rotations compared by geodesic angle, tolerance "
-        f"{TOLERANCE_RAD:g} rad; q and -q count as one)")
+            out(
+                f"  {'PASS' if result.passed else 'FAIL'}  {case.name}"
+                + ("" if result.passed else f": {result.message}")
+            )
+    out(
+        f"{total - failed} of {total} cases pass (rotations compared by geodesic angle, tolerance "
+        f"{TOLERANCE_RAD:g} rad; q and -q count as one)"
+    )
     return 1 if failed else 0

@@ -10,13 +10,17 @@ def add_parser(commands):
     from ..conventions import TARGETS
 
     convert = commands.add_parser(
-        "convert", help="print every representation of an orientation, and code for other libraries",
+        "convert",
+        help="print every representation of an orientation, and code for other libraries",
         description="Print one orientation (the same options as snapshot; default: the lecture's ZYX 30 30 0) "
-                    "in every representation, our conventions, and code that rebuilds it in " + ", ".join(TARGETS)
-                    + ". Angles are in degrees.")
+        "in every representation, our conventions, and code that rebuilds it in "
+        + ", ".join(TARGETS)
+        + ". Angles are in degrees.",
+    )
     add_orientation_options(convert)
-    convert.add_argument("--order", metavar="ORDER",
-                         help="the Euler order of the output when the input is not --euler (default ZYX)")
+    convert.add_argument(
+        "--order", metavar="ORDER", help="the Euler order of the output when the input is not --euler (default ZYX)"
+    )
     convert.add_argument("--to", metavar="NAME", help="only this target's code, ready to run: " + ", ".join(TARGETS))
     convert.add_argument("--json", action="store_true", help="machine-readable output")
     convert.set_defaults(run=run)
@@ -41,9 +45,11 @@ def run(args):
     angles = [float(a) for a in args.euler[1:]] if args.euler else None
     code = conventions.snippets(R, order, intrinsic, angles)
     if args.json:
-        data = {"representations": conventions.representations(R, order, intrinsic),
-                "conventions": conventions.conventions(order, intrinsic),
-                "misreadings": conventions.misreadings(R, order, intrinsic, angles)}
+        data = {
+            "representations": conventions.representations(R, order, intrinsic),
+            "conventions": conventions.conventions(order, intrinsic),
+            "misreadings": conventions.misreadings(R, order, intrinsic, angles),
+        }
         data["snippets"] = {args.to: code[args.to]} if args.to else code
         print(json.dumps(data, indent=2))
     elif args.to:

@@ -21,9 +21,11 @@ from .window import open_window
 
 def add_parser(commands):
     lesson = commands.add_parser(
-        "lesson", help="run a lesson file in the window, or render it headless",
+        "lesson",
+        help="run a lesson file in the window, or render it headless",
         description="Open the viewer on a lesson (space / arrows / page up-down move through its steps), "
-                    "or render it headless: every step to PNGs, a handout, or one step's animation to a GIF.")
+        "or render it headless: every step to PNGs, a handout, or one step's animation to a GIF.",
+    )
     lesson.add_argument("path", metavar="PATH", help="the lesson file, e.g. lessons/02_euler_angles.py")
     lesson.add_argument("--step", type=int, metavar="N", help="start at step N (with --record: the step to record)")
     lesson.add_argument("--size", type=size, metavar="WxH", help="default 1280x800 (window), 640x480 (headless)")
@@ -35,9 +37,13 @@ def add_parser(commands):
     lesson.add_argument("--fps", type=float, metavar="F", help="with --record: frames a second (default 20)")
     lesson.add_argument("--traceback", action="store_true", help="print the Python traceback of a lesson's error")
     lesson.add_argument("--fullscreen", action="store_true")
-    lesson.add_argument("--ui-scale", type=float, metavar="S",
-                        help=f"text size of the labels, captions and panels, {UI_SCALE_RANGE[0]:g} to "
-                             f"{UI_SCALE_RANGE[1]:g} (2 for a lecture hall); also headless")
+    lesson.add_argument(
+        "--ui-scale",
+        type=float,
+        metavar="S",
+        help=f"text size of the labels, captions and panels, {UI_SCALE_RANGE[0]:g} to "
+        f"{UI_SCALE_RANGE[1]:g} (2 for a lecture hall); also headless",
+    )
     lesson.add_argument("--screenshot-dir", metavar="DIR", help="where F12 saves screenshots (default: .)")
     add_window_display_options(lesson)
     add_probe_options(lesson)
@@ -72,8 +78,9 @@ def _export(args):
         raise CommandError("--snapshot and --handout draw every step: --step, --seconds and --fps go with --record")
     low, high = GIF_FPS_RANGE
     if args.fps is not None and not (low <= args.fps <= high):
-        raise CommandError(f"--fps must be from {low:g} to {high:g} (a GIF counts in hundredths of a second), "
-                           f"got {args.fps}")
+        raise CommandError(
+            f"--fps must be from {low:g} to {high:g} (a GIF counts in hundredths of a second), got {args.fps}"
+        )
     if args.seconds is not None and not (0.0 < args.seconds <= 600.0):
         raise CommandError(f"--seconds must be from 0 to 600, got {args.seconds}")
     if args.ui_scale is not None:
@@ -113,9 +120,11 @@ def _render(args, renderer, ui_scale=1.0):
                 STDERR["mid_line"] = True  # from here until it is closed a bar may stand on stderr's line
                 bars.append(tqdm(total=total, desc=f"recording step {args.step}", unit="frame", file=sys.stderr))
             bars[0].update(1)
+
         try:
-            data, frames = lesson_export.record_gif(renderer, args.path, args.step, args.seconds,
-                                                    args.fps or 20.0, size, progress, ui_scale)
+            data, frames = lesson_export.record_gif(
+                renderer, args.path, args.step, args.seconds, args.fps or 20.0, size, progress, ui_scale
+            )
         finally:
             for bar in bars:
                 bar.close()
@@ -123,11 +132,13 @@ def _render(args, renderer, ui_scale=1.0):
         write([(args.record, data)])
         report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
-    lesson, pictures = lesson_export.render_steps(renderer, args.path, size, captions=not args.handout,
-                                                  ui_scale=ui_scale)
+    lesson, pictures = lesson_export.render_steps(
+        renderer, args.path, size, captions=not args.handout, ui_scale=ui_scale
+    )
     if args.handout:
-        paths = lesson_export.write_into_folder(args.handout,
-                                                lesson_export.handout_files(args.handout, lesson, pictures))
+        paths = lesson_export.write_into_folder(
+            args.handout, lesson_export.handout_files(args.handout, lesson, pictures)
+        )
         report(f"wrote {len(paths) - 1} pictures and {paths[-1]}")
     else:
         paths = lesson_export.write_into_folder(args.snapshot, lesson_export.snapshot_files(args.snapshot, pictures))

@@ -74,25 +74,43 @@ def add_mode_options(parser):
 def add_orientation_options(parser):
     """--euler / --quat / --axis-angle / --rotvec and --extrinsic: one orientation (snapshot, convert)."""
     which = parser.add_mutually_exclusive_group()
-    which.add_argument("--euler", nargs=4, metavar=("ORDER", "A", "B", "C"),
-                       help="Euler angles in degrees, ORDER one of " + " ".join(rot.EULER_ORDERS))
-    which.add_argument("--quat", nargs=4, metavar=("W", "X", "Y", "Z"),
-                       help="quaternion, scalar first (normalised)")
-    which.add_argument("--axis-angle", nargs=4, metavar=("X", "Y", "Z", "ANGLE"),
-                       help="rotation axis (normalised) and angle in degrees")
-    which.add_argument("--rotvec", nargs=3, metavar=("X", "Y", "Z"),
-                       help="rotation vector, its length the angle in degrees")
-    parser.add_argument("--extrinsic", action="store_true",
-                        help="with --euler: rotate about the fixed global axes (default: intrinsic)")
+    which.add_argument(
+        "--euler",
+        nargs=4,
+        metavar=("ORDER", "A", "B", "C"),
+        help="Euler angles in degrees, ORDER one of " + " ".join(rot.EULER_ORDERS),
+    )
+    which.add_argument("--quat", nargs=4, metavar=("W", "X", "Y", "Z"), help="quaternion, scalar first (normalised)")
+    which.add_argument(
+        "--axis-angle",
+        nargs=4,
+        metavar=("X", "Y", "Z", "ANGLE"),
+        help="rotation axis (normalised) and angle in degrees",
+    )
+    which.add_argument(
+        "--rotvec", nargs=3, metavar=("X", "Y", "Z"), help="rotation vector, its length the angle in degrees"
+    )
+    parser.add_argument(
+        "--extrinsic", action="store_true", help="with --euler: rotate about the fixed global axes (default: intrinsic)"
+    )
 
 
 def add_window_display_options(parser):
     parser.add_argument("--hide-panels", action="store_true", help="start with the panel column hidden (Tab shows it)")
-    parser.add_argument("--samples", type=int, choices=MSAA_CHOICES,
-                        help="MSAA samples of the scene (default: the state's, 4); 0: no anti-aliasing")
-    parser.add_argument("--antialiasing", choices=ANTIALIASING_CHOICES, metavar="WHEN",
-                        help="when the scene is anti-aliased: " + ", ".join(f"'{c}'" for c in ANTIALIASING_CHOICES)
-                        + " (default: the state's, auto = 'when still' on software OpenGL, else 'every frame')")
+    parser.add_argument(
+        "--samples",
+        type=int,
+        choices=MSAA_CHOICES,
+        help="MSAA samples of the scene (default: the state's, 4); 0: no anti-aliasing",
+    )
+    parser.add_argument(
+        "--antialiasing",
+        choices=ANTIALIASING_CHOICES,
+        metavar="WHEN",
+        help="when the scene is anti-aliased: "
+        + ", ".join(f"'{c}'" for c in ANTIALIASING_CHOICES)
+        + " (default: the state's, auto = 'when still' on software OpenGL, else 'every frame')",
+    )
 
 
 def add_probe_options(parser):
@@ -133,13 +151,26 @@ def orientation_from_args(args):
 
 
 #: The options that set a field of the state, and the field (camera.*) they set.
-_CAMERA_OPTIONS = (("azimuth", "azimuth_deg"), ("elevation", "elevation_deg"), ("distance", "distance"),
-                   ("fov", "fovy_deg"))
-_DISPLAY_VALUES = (("background", "background"), ("samples", "msaa_samples"), ("antialiasing", "antialiasing"),
-                   ("ui_scale", "ui_scale"))
+_CAMERA_OPTIONS = (
+    ("azimuth", "azimuth_deg"),
+    ("elevation", "elevation_deg"),
+    ("distance", "distance"),
+    ("fov", "fovy_deg"),
+)
+_DISPLAY_VALUES = (
+    ("background", "background"),
+    ("samples", "msaa_samples"),
+    ("antialiasing", "antialiasing"),
+    ("ui_scale", "ui_scale"),
+)
 _HIDE_FLAGS = ("global_axes", "local_axes", "grid", "cubes")  # --no-grid: display.show_grid = False
-_FIELD_FLAGS = {"camera.azimuth_deg": "--azimuth", "camera.elevation_deg": "--elevation",
-                "camera.distance": "--distance", "camera.fovy_deg": "--fov", "display.ui_scale": "--ui-scale"}
+_FIELD_FLAGS = {
+    "camera.azimuth_deg": "--azimuth",
+    "camera.elevation_deg": "--elevation",
+    "camera.distance": "--distance",
+    "camera.fovy_deg": "--fov",
+    "display.ui_scale": "--ui-scale",
+}
 
 
 def state_from_args(args, new_file_ok=False):

@@ -15,16 +15,23 @@ from .options import (
 
 def add_parser(commands):
     snap = commands.add_parser(
-        "snapshot", help="render the scene headless (no display) to a PNG",
+        "snapshot",
+        help="render the scene headless (no display) to a PNG",
         description="Render the viewer's scene headless (EGL on Linux, CGL on macOS, WGL on Windows) to a "
-                    "PNG, as the window shows it. "
-                    "Angles are in degrees.")
+        "PNG, as the window shows it. "
+        "Angles are in degrees.",
+    )
     snap.add_argument("--out", required=True, metavar="FILE.png", help="the PNG to write")
     snap.add_argument("--size", type=size, default=(640, 480), metavar="WxH", help="default 640x480")
     add_state_option(snap, "start from a saved viewer state, or a shipped example by name: ")
     add_mode_option(snap)
-    snap.add_argument("--time", type=seconds, default=0.0, metavar="SECONDS",
-                      help="draw the frame this many seconds on: the mode's animation, if playing, moves on")
+    snap.add_argument(
+        "--time",
+        type=seconds,
+        default=0.0,
+        metavar="SECONDS",
+        help="draw the frame this many seconds on: the mode's animation, if playing, moves on",
+    )
     add_orientation_options(snap)
     view = snap.add_argument_group("camera (orbit around the origin)")
     view.add_argument("--azimuth", type=float, help="degrees about the world y axis, from +z to +x")
@@ -38,12 +45,17 @@ def add_parser(commands):
     look.add_argument("--no-cubes", action="store_true", help="hide the four cubes")
     look.add_argument("--background", choices=("light", "dark"))
     look.add_argument("--samples", type=int, choices=MSAA_CHOICES, help="MSAA samples (default 4)")
-    look.add_argument("--ui-scale", type=float, metavar="S",
-                      help=f"text size of the labels, captions and panels, {UI_SCALE_RANGE[0]:g} to "
-                           f"{UI_SCALE_RANGE[1]:g} (2 for a lecture hall)")
+    look.add_argument(
+        "--ui-scale",
+        type=float,
+        metavar="S",
+        help=f"text size of the labels, captions and panels, {UI_SCALE_RANGE[0]:g} to "
+        f"{UI_SCALE_RANGE[1]:g} (2 for a lecture hall)",
+    )
     add_mode_options(snap)
-    snap.add_argument("--panels", action="store_true",
-                      help="draw the side panels too: the full window as the viewer shows it")
+    snap.add_argument(
+        "--panels", action="store_true", help="draw the side panels too: the full window as the viewer shows it"
+    )
     snap.add_argument("--save-state", metavar="FILE.json", help="also save the state that was drawn")
     snap.set_defaults(run=run)
 
@@ -60,8 +72,11 @@ def run(args):
 
     renderer = headless_renderer()
     try:
-        png = rendered(lambda: png_bytes(renderer.render(state, args.size, panels=args.panels, time=args.time)),
-                       args.size, state.display.msaa_samples)
+        png = rendered(
+            lambda: png_bytes(renderer.render(state, args.size, panels=args.panels, time=args.time)),
+            args.size,
+            state.display.msaa_samples,
+        )
     finally:
         renderer.release()
     files = [(args.out, png)]

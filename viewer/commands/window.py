@@ -15,8 +15,11 @@ from .options import (
 
 
 def add_parser(commands):
-    window = commands.add_parser("window", help="open the interactive window (the default command)",
-                                 description="Open the interactive viewer window.")
+    window = commands.add_parser(
+        "window",
+        help="open the interactive window (the default command)",
+        description="Open the interactive viewer window.",
+    )
     add_state_option(window, "open a saved state (also the file ctrl+S writes), or a shipped example by name: ")
     add_mode_option(window)
     window.add_argument("--size", type=size, default=(1280, 800), metavar="WxH", help="default 1280x800")
@@ -68,16 +71,27 @@ def open_window(args, state, save_path=None, play=False, lesson_path=None, lesso
     if args.exit_after_frames is not None and args.exit_after_frames < 1:
         raise CommandError(f"--exit-after-frames must be at least 1, got {args.exit_after_frames}")
     check_outputs([path for path in (args.status_file, args.frame_times) if path])
-    options = WindowOptions(size=args.size or (1280, 800), fullscreen=args.fullscreen, state_path=save_path,
-                            screenshot_dir=args.screenshot_dir or ".", play=play,
-                            lesson_path=lesson_path, lesson_step=lesson_step, panels_shown=not args.hide_panels)
+    options = WindowOptions(
+        size=args.size or (1280, 800),
+        fullscreen=args.fullscreen,
+        state_path=save_path,
+        screenshot_dir=args.screenshot_dir or ".",
+        play=play,
+        lesson_path=lesson_path,
+        lesson_step=lesson_step,
+        panels_shown=not args.hide_panels,
+    )
     probe = None
     if args.status_file or args.exit_after_frames or args.frame_times:
-        probe = WindowProbe(status_file=args.status_file, exit_after_frames=args.exit_after_frames,
-                            frame_times_file=args.frame_times)
+        probe = WindowProbe(
+            status_file=args.status_file, exit_after_frames=args.exit_after_frames, frame_times_file=args.frame_times
+        )
     try:
         return run_window(state, options, probe)
     except (WindowUnavailable, ShaderError) as exc:
-        hint = (f" A lesson renders without a window too: python -m viewer lesson {lesson_path} --snapshot DIR"
-                if lesson_path and isinstance(exc, WindowUnavailable) else "")
+        hint = (
+            f" A lesson renders without a window too: python -m viewer lesson {lesson_path} --snapshot DIR"
+            if lesson_path and isinstance(exc, WindowUnavailable)
+            else ""
+        )
         raise CommandError(f"{exc}{hint}") from None

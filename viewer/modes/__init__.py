@@ -28,21 +28,21 @@ from . import explore, gimbal, interpolate
 
 @dataclass(frozen=True)
 class Mode:
-    name: str                    # the state's "mode" field and --mode NAME
-    title: str                   # the mode menu's entry
-    summary: str                 # one line for --help and under the mode menu
-    build_scene: Callable        # (state, settings, t) -> viewer.scene.Scene
-    panel: Callable              # () -> the (title, function) sections of its panel in viewer/ui/
-    settings: type | None = None        # dataclass: the mode's section of the state file
-    advance: Callable | None = None     # (session, settings, dt): move the mode's animation on
+    name: str  # the state's "mode" field and --mode NAME
+    title: str  # the mode menu's entry
+    summary: str  # one line for --help and under the mode menu
+    build_scene: Callable  # (state, settings, t) -> viewer.scene.Scene
+    panel: Callable  # () -> the (title, function) sections of its panel in viewer/ui/
+    settings: type | None = None  # dataclass: the mode's section of the state file
+    advance: Callable | None = None  # (session, settings, dt): move the mode's animation on
     is_animating: Callable | None = None  # (settings) -> bool: frames must keep coming
-    play: Callable | None = None        # (settings): start the animation (--play)
-    status: Callable | None = None      # (state, settings) -> dict for the window's status file
-    history: Callable | None = None     # (session) -> tuple: a sample the session keeps while it plays
-    uses_time: bool = False                # build_scene draws the clock t: a new picture each moment it plays
-    add_arguments: Callable | None = None    # (argparse group): the mode's options of `snapshot`
+    play: Callable | None = None  # (settings): start the animation (--play)
+    status: Callable | None = None  # (state, settings) -> dict for the window's status file
+    history: Callable | None = None  # (session) -> tuple: a sample the session keeps while it plays
+    uses_time: bool = False  # build_scene draws the clock t: a new picture each moment it plays
+    add_arguments: Callable | None = None  # (argparse group): the mode's options of `snapshot`
     apply_arguments: Callable | None = None  # (state, args): take those options into the state
-    keys: tuple = ()             # viewer.keys.KeyBinding rows the mode adds
+    keys: tuple = ()  # viewer.keys.KeyBinding rows the mode adds
 
     def settings_of(self, state):
         """The mode's settings object in ``state`` (None for a mode without settings)."""
@@ -51,33 +51,68 @@ class Mode:
 
 def _explore_panel():
     from ..ui.explore_panel import SECTIONS
+
     return SECTIONS
 
 
 def _gimbal_panel():
     from ..ui.gimbal_panel import SECTIONS
+
     return SECTIONS
 
 
 def _interpolate_panel():
     from ..ui.interpolate_panel import SECTIONS
+
     return SECTIONS
 
 
-REGISTRY = {mode.name: mode for mode in (
-    Mode("explore", "Explore", "the lecture's cube scene: one orientation, every representation",
-         explore.build_scene, panel=_explore_panel, settings=explore.ExploreSettings,
-         advance=explore.advance, is_animating=explore.is_animating, play=explore.play, keys=explore.KEYS),
-    Mode("gimbal", "Gimbal lock", "three nested rings that lock; the lost direction and the Euler rates",
-         gimbal.build_scene, panel=_gimbal_panel, settings=gimbal.GimbalSettings, advance=gimbal.advance,
-         is_animating=gimbal.is_animating, play=gimbal.play, status=gimbal.status, history=gimbal.history,
-         keys=gimbal.KEYS),
-    Mode("interpolate", "Interpolation lab", "slerp against every naive lerp, side by side, with trails and charts",
-         interpolate.build_scene, panel=_interpolate_panel, settings=interpolate.InterpolateSettings,
-         advance=interpolate.advance, is_animating=interpolate.is_animating, play=interpolate.play,
-         status=interpolate.status, keys=interpolate.KEYS, add_arguments=interpolate.add_arguments,
-         apply_arguments=interpolate.apply_arguments),
-)}
+REGISTRY = {
+    mode.name: mode
+    for mode in (
+        Mode(
+            "explore",
+            "Explore",
+            "the lecture's cube scene: one orientation, every representation",
+            explore.build_scene,
+            panel=_explore_panel,
+            settings=explore.ExploreSettings,
+            advance=explore.advance,
+            is_animating=explore.is_animating,
+            play=explore.play,
+            keys=explore.KEYS,
+        ),
+        Mode(
+            "gimbal",
+            "Gimbal lock",
+            "three nested rings that lock; the lost direction and the Euler rates",
+            gimbal.build_scene,
+            panel=_gimbal_panel,
+            settings=gimbal.GimbalSettings,
+            advance=gimbal.advance,
+            is_animating=gimbal.is_animating,
+            play=gimbal.play,
+            status=gimbal.status,
+            history=gimbal.history,
+            keys=gimbal.KEYS,
+        ),
+        Mode(
+            "interpolate",
+            "Interpolation lab",
+            "slerp against every naive lerp, side by side, with trails and charts",
+            interpolate.build_scene,
+            panel=_interpolate_panel,
+            settings=interpolate.InterpolateSettings,
+            advance=interpolate.advance,
+            is_animating=interpolate.is_animating,
+            play=interpolate.play,
+            status=interpolate.status,
+            keys=interpolate.KEYS,
+            add_arguments=interpolate.add_arguments,
+            apply_arguments=interpolate.apply_arguments,
+        ),
+    )
+}
 
 #: The mode a new state starts in, and a state file without a "mode" field.
 DEFAULT = "explore"

@@ -21,10 +21,11 @@ from . import parts
 @dataclass
 class ExploreSettings:
     """The explore mode's section of the state: the practice animation."""
-    playing: bool = setting(False, Boolean())                     # space plays / pauses
+
+    playing: bool = setting(False, Boolean())  # space plays / pauses
     speed_deg_per_s: float = setting(57.3, Number(-720.0, 720.0))  # xang = t: one radian per second
-    angle_index: int = setting(2, Choice(0, 1, 2))                # the third angle: roll (x) for ZYX
-    show_rotation_axis: bool = setting(True, Boolean())           # the axis u, the angle's arc, v = angle u
+    angle_index: int = setting(2, Choice(0, 1, 2))  # the third angle: roll (x) for ZYX
+    show_rotation_axis: bool = setting(True, Boolean())  # the axis u, the angle's arc, v = angle u
 
 
 def build_scene(state, settings, t):
@@ -34,9 +35,16 @@ def build_scene(state, settings, t):
     everything else is cached while only the camera moves."""
     display = state.display
     show_rotation_axis = settings.show_rotation_axis
-    items = _items(np.ascontiguousarray(state.orientation, dtype=np.float64).tobytes(), display.show_global_axes,
-                   display.show_cubes, display.show_local_axes, display.show_grid, display.background,
-                   display.ui_scale, show_rotation_axis)
+    items = _items(
+        np.ascontiguousarray(state.orientation, dtype=np.float64).tobytes(),
+        display.show_global_axes,
+        display.show_cubes,
+        display.show_local_axes,
+        display.show_grid,
+        display.background,
+        display.ui_scale,
+        show_rotation_axis,
+    )
     camera = sd.ViewCamera.orbit(state.camera)
     items = list(items)
     if show_rotation_axis:

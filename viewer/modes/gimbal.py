@@ -46,20 +46,20 @@ from ..settings import Boolean, Choice, Number, Optional, Vector, setting
 from . import parts
 
 MOTIONS = ("none", "sweep", "lost", "build")
-WARNING_DEG = 10.0      # the meter warns this close to the lock
-LOCK_DEG = 1e-6         # ... and says "locked" this close (degrees)
+WARNING_DEG = 10.0  # the meter warns this close to the lock
+LOCK_DEG = 1e-6  # ... and says "locked" this close (degrees)
 
-RING_RADII = (1.18, 1.02, 0.86)     # outer, middle, inner (the cubes reach 0.77)
-RATE_AXIS_LENGTHS = (1.45, 1.52, 1.59)   # J's columns: past the outer ring (1.18)
-LOST_LENGTH = 1.7                   # the weakest / lost direction, the longest arrow
-LOST_CIRCLE_RADIUS = 0.22           # the circle of the turn about it, around its shaft
-VIEW_DISTANCE = 5.6                 # the camera that shows the rig, its arrows and their labels
-LEAD_DEG = 25.0                     # the turn about the lost direction starts this far before its closest pass
-TUBE_RADIUS = 0.026                 # world units
+RING_RADII = (1.18, 1.02, 0.86)  # outer, middle, inner (the cubes reach 0.77)
+RATE_AXIS_LENGTHS = (1.45, 1.52, 1.59)  # J's columns: past the outer ring (1.18)
+LOST_LENGTH = 1.7  # the weakest / lost direction, the longest arrow
+LOST_CIRCLE_RADIUS = 0.22  # the circle of the turn about it, around its shaft
+VIEW_DISTANCE = 5.6  # the camera that shows the rig, its arrows and their labels
+LEAD_DEG = 25.0  # the turn about the lost direction starts this far before its closest pass
+TUBE_RADIUS = 0.026  # world units
 PIN_RADIUS, PIN_LENGTH = 0.018, 0.12
 AXIS_INDEX = {"X": 0, "Y": 1, "Z": 2}  # an Euler order's letter -> the axis's index (parts.AXIS_NAMES are the labels)
-HIGHLIGHT = (1.0, 0.60, 0.0)       # the rails beside the two rings whose axes coincide
-LOST_COLOR = (0.80, 0.10, 0.78)     # the lost direction: magenta, a colour no axis has
+HIGHLIGHT = (1.0, 0.60, 0.0)  # the rails beside the two rings whose axes coincide
+LOST_COLOR = (0.80, 0.10, 0.78)  # the lost direction: magenta, a colour no axis has
 TURN_AXIS_COLOR = (0.25, 0.25, 0.28)  # the fixed axis a motion turns the body about
 LABEL_BOX = {"light": (1.0, 1.0, 1.0, 0.78), "dark": (0.10, 0.10, 0.12, 0.78)}
 LABEL_TEXT = {"light": (0.08, 0.08, 0.10, 1.0), "dark": (0.93, 0.93, 0.95, 1.0)}
@@ -68,15 +68,16 @@ LABEL_TEXT = {"light": (0.08, 0.08, 0.10, 1.0), "dark": (0.93, 0.93, 0.95, 1.0)}
 @dataclass
 class GimbalSettings:
     """The gimbal mode's section of the state: which motion plays, and how."""
-    motion: str = setting("none", Choice(*MOTIONS))                  # sweep, lost or build, or none
-    motion_time: float = setting(0.0, Number(0.0, 1e6))              # seconds since the motion began
-    sweep_amplitude_deg: float = setting(25.0, Number(1.0, 89.0))    # the sweep turns this far either side of the pass
+
+    motion: str = setting("none", Choice(*MOTIONS))  # sweep, lost or build, or none
+    motion_time: float = setting(0.0, Number(0.0, 1e6))  # seconds since the motion began
+    sweep_amplitude_deg: float = setting(25.0, Number(1.0, 89.0))  # the sweep turns this far either side of the pass
     sweep_period_s: float = setting(6.0, Number(0.5, 120.0))
     lost_speed_deg_per_s: float = setting(20.0, Number(-360.0, 360.0))
-    lost_axis: tuple = setting((1.0, 0.0, 0.0), Vector(3))           # world axis of the turn, set when a motion starts
-    build_step_s: float = setting(1.5, Number(0.2, 20.0))            # seconds per factor of the build-up
-    show_rate_axes: bool = setting(False, Boolean())                 # the columns of J as arrows (the pins show them too)
-    pass_distance_deg: float = setting(4.0, Number(0.0, 45.0))       # how close sweep and turn pass the lock (0: through)
+    lost_axis: tuple = setting((1.0, 0.0, 0.0), Vector(3))  # world axis of the turn, set when a motion starts
+    build_step_s: float = setting(1.5, Number(0.2, 20.0))  # seconds per factor of the build-up
+    show_rate_axes: bool = setting(False, Boolean())  # the columns of J as arrows (the pins show them too)
+    pass_distance_deg: float = setting(4.0, Number(0.0, 45.0))  # how close sweep and turn pass the lock (0: through)
     #: where the motion passes the lock closest (w, x, y, z); found from the orientation when the motion starts
     pass_wxyz: tuple = setting(None, Optional(Vector(4)))
 
@@ -100,12 +101,13 @@ def nearest_lock(middle_deg, order):
 @dataclass(frozen=True)
 class Meter:
     """How close the rig is to gimbal lock."""
-    sigma_min: float        # smallest singular value of J: 1 far from the lock, 0 at it
-    distance_deg: float     # the middle angle's distance from its singular value
+
+    sigma_min: float  # smallest singular value of J: 1 far from the lock, 0 at it
+    distance_deg: float  # the middle angle's distance from its singular value
     locked: bool
-    warning: bool           # within WARNING_DEG of the lock (locked included)
-    lost_direction: np.ndarray   # unit world vector of the weakest turn (exactly lost at the lock)
-    J: np.ndarray                # the Euler rate matrix it was read from
+    warning: bool  # within WARNING_DEG of the lock (locked included)
+    lost_direction: np.ndarray  # unit world vector of the weakest turn (exactly lost at the lock)
+    J: np.ndarray  # the Euler rate matrix it was read from
 
 
 def meter(angles_deg, order, intrinsic):
@@ -143,11 +145,12 @@ def shown_angles(state):
 @dataclass(frozen=True)
 class Ring:
     """One ring of the rig, in world space."""
-    angle_index: int        # which Euler angle turns it (0, 1, 2 for a, b, c)
-    axis_letter: str        # the axis it turns about, in its parent's frame
-    frame: np.ndarray       # G_k: its frame, (3, 3)
-    axis: np.ndarray        # world direction of its hinge axis
-    normal: np.ndarray      # world normal of its plane
+
+    angle_index: int  # which Euler angle turns it (0, 1, 2 for a, b, c)
+    axis_letter: str  # the axis it turns about, in its parent's frame
+    frame: np.ndarray  # G_k: its frame, (3, 3)
+    axis: np.ndarray  # world direction of its hinge axis
+    normal: np.ndarray  # world normal of its plane
     radius: float
 
 
@@ -158,7 +161,7 @@ def rig(angles_deg, order, intrinsic):
     euler_to_matrix(radians(angles), order, intrinsic=intrinsic)``.
     """
     angles = np.radians(np.asarray(angles_deg, dtype=float))
-    sequence = [0, 1, 2] if intrinsic else [2, 1, 0]      # angle indices, outer ring first
+    sequence = [0, 1, 2] if intrinsic else [2, 1, 0]  # angle indices, outer ring first
     letters = [order[n] for n in sequence]
     frame = np.eye(3)
     rings = []
@@ -169,8 +172,7 @@ def rig(angles_deg, order, intrinsic):
             partner = np.eye(3)[AXIS_INDEX[letters[k + 1]]]
         else:  # the inner ring: the axis that is neither its own nor its parent's
             partner = np.eye(3)[3 - AXIS_INDEX[letters[2]] - AXIS_INDEX[letters[1]]]
-        rings.append(Ring(n, letters[k], frame.copy(), frame @ own, frame @ parts.cross3(own, partner),
-                          RING_RADII[k]))
+        rings.append(Ring(n, letters[k], frame.copy(), frame @ own, frame @ parts.cross3(own, partner), RING_RADII[k]))
     return rings
 
 
@@ -255,8 +257,14 @@ def build_scene(state, settings, t):
         # Hinge pins: along the ring's axis, out to its parent (the outer ring: to a fixed stand).
         reach = parent_radius if parent_radius else ring.radius + PIN_LENGTH
         for sign in (1.0, -1.0):
-            items.append(_rod(sign * ring.axis * (ring.radius - TUBE_RADIUS), sign * ring.axis * reach,
-                              PIN_RADIUS, (0.35, 0.35, 0.38)))
+            items.append(
+                _rod(
+                    sign * ring.axis * (ring.radius - TUBE_RADIUS),
+                    sign * ring.axis * reach,
+                    PIN_RADIUS,
+                    (0.35, 0.35, 0.38),
+                )
+            )
         parent_radius = ring.radius
     lost_tip = LOST_LENGTH * gauge.lost_direction
     others = [lost_tip]  # where other labels stand: the ring labels keep away from them
@@ -266,37 +274,67 @@ def build_scene(state, settings, t):
         others += list(parts.LOCAL_AXIS_LENGTH * R.T)
     for ring, anchor in zip(rings, label_anchors(rings, state.camera, others)):
         value = angles[ring.angle_index]
-        items.append(sd.Label(f"{names[ring.angle_index]} {fixed(value, 1)}\N{DEGREE SIGN}", anchor,
-                              LABEL_TEXT[display.background], size=label_size, align="center", background=box))
+        items.append(
+            sd.Label(
+                f"{names[ring.angle_index]} {fixed(value, 1)}\N{DEGREE SIGN}",
+                anchor,
+                LABEL_TEXT[display.background],
+                size=label_size,
+                align="center",
+                background=box,
+            )
+        )
     if gauge.warning:  # the two rings whose axes come together, the outer and the inner one: orange rails
         for ring in (rings[0], rings[2]):
             for offset in (-2.2 * TUBE_RADIUS, 2.2 * TUBE_RADIUS):
                 rail = _ring_model(ring) @ np.diag([1.0 + offset / ring.radius] * 3 + [1.0])
-                items.append(sd.MeshItem("torus", rail, HIGHLIGHT, unlit=0.6,
-                                         mesh_args=(0.5 * TUBE_RADIUS / (ring.radius + offset),)))
+                items.append(
+                    sd.MeshItem(
+                        "torus", rail, HIGHLIGHT, unlit=0.6, mesh_args=(0.5 * TUBE_RADIUS / (ring.radius + offset),)
+                    )
+                )
     if settings.show_rate_axes:  # J's columns, out past the rig, seen through the cubes
         for n in range(3):
             color = parts.AXIS_COLORS[AXIS_INDEX[euler.order[n]]]
-            items += parts.arrow(parts.frame_along(gauge.J[:, n]), RATE_AXIS_LENGTHS[n], 0.016, color, unlit=0.4,
-                                 xray=True)
+            items += parts.arrow(
+                parts.frame_along(gauge.J[:, n]), RATE_AXIS_LENGTHS[n], 0.016, color, unlit=0.4, xray=True
+            )
     # The weakest direction, always: at the lock it is the lost one, away from it the hardest to turn about.
-    items += parts.arrow(parts.frame_along(gauge.lost_direction), LOST_LENGTH, 0.024, LOST_COLOR, unlit=0.25,
-                         xray=True)
+    items += parts.arrow(parts.frame_along(gauge.lost_direction), LOST_LENGTH, 0.024, LOST_COLOR, unlit=0.25, xray=True)
     # ... and the turn about it that the rings cannot make: a circle around it, which reads round
     # exactly when the arrow points at the class and shrinks to a dot.
     circle = rot.axis_angle_to_matrix(gauge.lost_direction, np.linspace(0.0, 2.0 * np.pi, 41)) @ (
-        LOST_CIRCLE_RADIUS * parts.frame_along(gauge.lost_direction)[:, 0])
+        LOST_CIRCLE_RADIUS * parts.frame_along(gauge.lost_direction)[:, 0]
+    )
     items.append(sd.Polyline(circle + 0.7 * lost_tip, LOST_COLOR + (1.0,), width=3.0 * display.ui_scale, xray=True))
-    items.append(sd.Label("lost direction" if gauge.locked else "weakest direction", lost_tip,
-                          LOST_COLOR + (1.0,), size=label_size, align="center", background=box,
-                          away_from=(0.0, 0.0, 0.0)))
+    items.append(
+        sd.Label(
+            "lost direction" if gauge.locked else "weakest direction",
+            lost_tip,
+            LOST_COLOR + (1.0,),
+            size=label_size,
+            align="center",
+            background=box,
+            away_from=(0.0, 0.0, 0.0),
+        )
+    )
     if settings.motion in ("sweep", "lost") and settings.pass_wxyz is not None:  # the motion's fixed turn axis
         axis = np.asarray(settings.lost_axis, dtype=float)
-        items.append(sd.Polyline([-1.75 * axis, 1.75 * axis], TURN_AXIS_COLOR + (0.9,), width=2.5 * display.ui_scale,
-                                 xray=True))
+        items.append(
+            sd.Polyline([-1.75 * axis, 1.75 * axis], TURN_AXIS_COLOR + (0.9,), width=2.5 * display.ui_scale, xray=True)
+        )
         end = -1.75 * axis if axis @ gauge.lost_direction >= 0 else 1.75 * axis  # the end away from the magenta label
-        items.append(sd.Label("turn axis", end, TURN_AXIS_COLOR + (1.0,), size=label_size, align="center",
-                              background=box, away_from=(0.0, 0.0, 0.0)))
+        items.append(
+            sd.Label(
+                "turn axis",
+                end,
+                TURN_AXIS_COLOR + (1.0,),
+                size=label_size,
+                align="center",
+                background=box,
+                away_from=(0.0, 0.0, 0.0),
+            )
+        )
     if display.show_grid:
         items.append(parts.ground_grid(display.background))
     view = sd.View(sd.ViewCamera.orbit(state.camera), items)
@@ -328,8 +366,12 @@ def best_view(angles_deg, order, intrinsic, distance=VIEW_DISTANCE, fovy_deg=45.
             view_dir = eye / np.linalg.norm(eye)
             face_on = min(abs(float(ring.normal @ view_dir)) for ring in rings)  # 0: edge-on
             # (weights of a score in pixels of a 480-high frame: 3 per px of gap, 0.6 per px of arrow)
-            score = (1440.0 * min(min(gaps), 55.0 / 480.0) + 288.0 * min(arrow, 1.0 / 3.0)
-                     + 120.0 * min(face_on, 0.35) + 0.05 * elevation)
+            score = (
+                1440.0 * min(min(gaps), 55.0 / 480.0)
+                + 288.0 * min(arrow, 1.0 / 3.0)
+                + 120.0 * min(face_on, 0.35)
+                + 0.05 * elevation
+            )
             if score > best_score:
                 best, best_score = (float(azimuth), elevation), score
     return best
@@ -338,6 +380,7 @@ def best_view(angles_deg, order, intrinsic, distance=VIEW_DISTANCE, fovy_deg=45.
 # --------------------------------------------------------------------------
 # The lecture's exercise: lock, sweep through it, turn about the lost direction, build up
 # --------------------------------------------------------------------------
+
 
 def _settings(session):
     return session.state.settings(GimbalSettings)
@@ -486,14 +529,20 @@ def play(settings):
 def status(state, settings):
     """What the window's status file reports of this mode (tests read the meter there)."""
     gauge = meter(shown_angles(state), state.euler.order, state.euler.intrinsic)
-    return {"sigma_min": gauge.sigma_min, "distance_deg": gauge.distance_deg, "locked": gauge.locked,
-            "warning": gauge.warning, "lost_direction": [float(v) for v in gauge.lost_direction],
-            "motion": settings.motion}
+    return {
+        "sigma_min": gauge.sigma_min,
+        "distance_deg": gauge.distance_deg,
+        "locked": gauge.locked,
+        "warning": gauge.warning,
+        "lost_direction": [float(v) for v in gauge.lost_direction],
+        "motion": settings.motion,
+    }
 
 
 def _toggle(motion):
     def action(ui, key, shift):
         start(ui.session, "none" if ui.state.settings(GimbalSettings).motion == motion else motion)
+
     return action
 
 

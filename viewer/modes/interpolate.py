@@ -33,9 +33,15 @@ from ..messages import fixed, shown
 from ..settings import Boolean, Choice, Number, SettingsError, Vector, setting
 from . import parts
 
-SAMPLES = 101            # t samples of the trails and charts
-COLORS = {"slerp": (0.10, 0.55, 0.20), "nlerp": (0.15, 0.45, 0.85), "quat_lerp": (0.55, 0.25, 0.80),
-          "matrix_lerp": (0.85, 0.35, 0.05), "euler_lerp": (0.75, 0.15, 0.45), "rotvec_lerp": (0.45, 0.45, 0.10)}
+SAMPLES = 101  # t samples of the trails and charts
+COLORS = {
+    "slerp": (0.10, 0.55, 0.20),
+    "nlerp": (0.15, 0.45, 0.85),
+    "quat_lerp": (0.55, 0.25, 0.80),
+    "matrix_lerp": (0.85, 0.35, 0.05),
+    "euler_lerp": (0.75, 0.15, 0.45),
+    "rotvec_lerp": (0.45, 0.45, 0.10),
+}
 AXIS_COLOR = (0.35, 0.35, 0.38)
 
 
@@ -61,6 +67,7 @@ def zyx(R):
 
 class Preset(NamedTuple):
     """One of the lecture's cases: the two ends, what it shows (its numbers measured), the view drawn big."""
+
     R0: np.ndarray
     R1: np.ndarray
     note: str
@@ -71,33 +78,55 @@ def _lecture_cases():
     """name -> Preset; each number in a note is measured from the two ends."""
     cases = {}
     R0, R1 = np.eye(3), rot.rot_x(np.pi / 2)
-    cases["identity-to-x90"] = Preset(R0, R1, "the lecture's matrix example: at t = 0.5 element-wise lerp gives "
-                                              "[[1,0,0],[0,.5,-.5],[0,.5,.5]], no rotation", "matrix_lerp")
+    cases["identity-to-x90"] = Preset(
+        R0,
+        R1,
+        "the lecture's matrix example: at t = 0.5 element-wise lerp gives [[1,0,0],[0,.5,-.5],[0,.5,.5]], no rotation",
+        "matrix_lerp",
+    )
     # Two 170-degree rotation vectors whose axes are 135 degrees apart: their lerp shrinks towards zero
     # (the identity) on the way, while the direct turn between the two ends goes the other way round.
     axis = np.array([-1.0, 1.0, 0.0]) / np.sqrt(2.0)
-    R0, R1 = rot.rotvec_to_matrix(np.radians(170.0) * np.array([1.0, 0.0, 0.0])), rot.rotvec_to_matrix(
-        np.radians(170.0) * axis)
-    cases["equal-rotvecs"] = Preset(R0, R1, "two 170-degree rotation vectors, 135 deg apart: evenly spaced "
-                                            "vectors, but not a direct turn: rotvec_lerp's "
-                                            f"{measured_path('rotvec_lerp', R0, R1)}", "rotvec_lerp")
+    R0, R1 = (
+        rot.rotvec_to_matrix(np.radians(170.0) * np.array([1.0, 0.0, 0.0])),
+        rot.rotvec_to_matrix(np.radians(170.0) * axis),
+    )
+    cases["equal-rotvecs"] = Preset(
+        R0,
+        R1,
+        "two 170-degree rotation vectors, 135 deg apart: evenly spaced "
+        "vectors, but not a direct turn: rotvec_lerp's "
+        f"{measured_path('rotvec_lerp', R0, R1)}",
+        "rotvec_lerp",
+    )
     # Pitch from 0 to 100 degrees about y: the turn passes the ZYX lock at pitch 90, and the end's
     # canonical angles are (180, 80, 180).  Euler lerp swings yaw and roll half a turn each, and
     # slows down as its pitch nears the lock (the lecture: jerky near gimbal lock).
     R0, R1 = np.eye(3), rot.rot_y(np.radians(100.0))
-    cases["near-gimbal-lock"] = Preset(R0, R1, f"pitch 0 to 100 deg, past the lock at 90: the end's ZYX angles are "
-                                               f"{zyx(R1)}, so Euler lerp swings yaw and roll half a turn: its "
-                                               f"{measured_path('euler_lerp', R0, R1)}, its "
-                                               f"{measured_speed('euler_lerp', R0, R1)} (slowest near the lock)",
-                                       "euler_lerp")
+    cases["near-gimbal-lock"] = Preset(
+        R0,
+        R1,
+        f"pitch 0 to 100 deg, past the lock at 90: the end's ZYX angles are "
+        f"{zyx(R1)}, so Euler lerp swings yaw and roll half a turn: its "
+        f"{measured_path('euler_lerp', R0, R1)}, its "
+        f"{measured_speed('euler_lerp', R0, R1)} (slowest near the lock)",
+        "euler_lerp",
+    )
     q0, q1 = np.array([0.8, 0.0, 0.0, 0.6]), np.array([0.3, 0.0, 0.3, -0.9])
-    cases["dot-below-zero"] = Preset(rot.quat_to_matrix(q0), rot.quat_to_matrix(q1),
-                                     f"q0 . q1 = {q0 @ q1:.2f} < 0: without the shortest-path switch the "
-                                     "quaternion methods go the long way", "nlerp")
+    cases["dot-below-zero"] = Preset(
+        rot.quat_to_matrix(q0),
+        rot.quat_to_matrix(q1),
+        f"q0 . q1 = {q0 @ q1:.2f} < 0: without the shortest-path switch the quaternion methods go the long way",
+        "nlerp",
+    )
     R0, R1 = np.eye(3), rot.axis_angle_to_matrix([1.0, 1.0, 0.0], np.radians(179.0))
     det = np.linalg.det(interp.interpolate("matrix_lerp", R0, R1, 0.5))
-    cases["near-half-turn"] = Preset(R0, R1, f"a near half-turn: element-wise lerp nearly collapses the cube "
-                                             f"(det M = {det:.4f} at t = 0.5)", "matrix_lerp")
+    cases["near-half-turn"] = Preset(
+        R0,
+        R1,
+        f"a near half-turn: element-wise lerp nearly collapses the cube (det M = {det:.4f} at t = 0.5)",
+        "matrix_lerp",
+    )
     return cases
 
 
@@ -108,20 +137,21 @@ PRESETS = _lecture_cases()
 @dataclass
 class InterpolateSettings:
     """The interpolation lab's section of the state: the two ends, t, the methods shown."""
+
     start_wxyz: tuple = setting((1.0, 0.0, 0.0, 0.0), Vector(4))
     end_wxyz: tuple = setting(_quat(rot.rot_x(np.pi / 2)), Vector(4))
     t: float = setting(0.5, Number(0.0, 1.0))
     playing: bool = setting(False, Boolean())
-    speed_per_s: float = setting(0.25, Number(0.01, 10.0))   # t per second: 4 s from start to end
-    loop: bool = setting(True, Boolean())                     # start again at t = 0 after t = 1
-    shortest: bool = setting(True, Boolean())                 # the quaternion methods flip q1 when q0 . q1 < 0
-    slerp: bool = setting(True, Boolean())                    # one switch per method: shown or not
+    speed_per_s: float = setting(0.25, Number(0.01, 10.0))  # t per second: 4 s from start to end
+    loop: bool = setting(True, Boolean())  # start again at t = 0 after t = 1
+    shortest: bool = setting(True, Boolean())  # the quaternion methods flip q1 when q0 . q1 < 0
+    slerp: bool = setting(True, Boolean())  # one switch per method: shown or not
     nlerp: bool = setting(True, Boolean())
     quat_lerp: bool = setting(True, Boolean())
     matrix_lerp: bool = setting(True, Boolean())
     euler_lerp: bool = setting(True, Boolean())
     rotvec_lerp: bool = setting(True, Boolean())
-    focus: str = setting("", Choice("", *interp.METHODS))   # the method drawn big ("": all the same size)
+    focus: str = setting("", Choice("", *interp.METHODS))  # the method drawn big ("": all the same size)
 
     def check_together(self, name):
         for field in ("start_wxyz", "end_wxyz"):
@@ -171,10 +201,17 @@ def curves(start_wxyz, end_wxyz, order, intrinsic, shortest):
         nearest = rot.orthonormalize(M)
         orthogonality, det = rot.rotation_defects(M)
         turn = rot.geodesic_angle(R0, R1)
-        entry = {"t": t, "matrices": M, "trail": M @ tracked, "speed": interp.angular_speed(M, t),
-                 "to_end": rot.geodesic_angle(nearest, np.broadcast_to(R1, nearest.shape)),
-                 "path_ratio": interp.path_length(M) / turn if turn > 0 else np.inf,
-                 "speed_ratio": interp.speed_ratio(M, t), "orthogonality": orthogonality, "det": det}
+        entry = {
+            "t": t,
+            "matrices": M,
+            "trail": M @ tracked,
+            "speed": interp.angular_speed(M, t),
+            "to_end": rot.geodesic_angle(nearest, np.broadcast_to(R1, nearest.shape)),
+            "path_ratio": interp.path_length(M) / turn if turn > 0 else np.inf,
+            "speed_ratio": interp.speed_ratio(M, t),
+            "orthogonality": orthogonality,
+            "det": det,
+        }
         if method == "quat_lerp":
             q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
             entry["q_norm"] = np.linalg.norm(rot.lerp_quat(q0, q1, t, shortest=shortest), axis=-1)
@@ -185,9 +222,11 @@ def curves(start_wxyz, end_wxyz, order, intrinsic, shortest):
 def trailed_cube(R0, R1):
     """The cube whose trail shows most: the red one, unless it sits on slerp's axis (then the one farthest from it)."""
     axis, angle = rot.matrix_to_axis_angle(R0.T @ R1)
+
     def distance_from_axis(name):
         c = np.array(parts.CUBE_CENTERS[name])
         return np.linalg.norm(c - np.dot(c, axis) * axis)
+
     if angle < 1e-9 or distance_from_axis("red") > 0.5 * parts.CUBE_OFFSET:
         return "red"
     return max(("green", "blue"), key=distance_from_axis)
@@ -213,7 +252,7 @@ def session_curves(state):
     return curves(tuple(s.start_wxyz), tuple(s.end_wxyz), state.euler.order, state.euler.intrinsic, s.shortest)
 
 
-COLUMNS = 2        # views a row without a big view: at 1600x1000 beside the panels each is 570 px wide
+COLUMNS = 2  # views a row without a big view: at 1600x1000 beside the panels each is 570 px wide
 FOCUS_WIDTH = 0.6  # of the frame, the big view's; the others share the column right of it (456 px wide there)
 
 
@@ -228,8 +267,12 @@ def layout(methods, focus=""):
     if focus in methods and n > 1:
         others = [m for m in methods if m != focus]
         rows = len(others)
-        return [(0.0, 0.0, FOCUS_WIDTH, 1.0) if m == focus else
-                (FOCUS_WIDTH, others.index(m) / rows, 1.0 - FOCUS_WIDTH, 1.0 / rows) for m in methods]
+        return [
+            (0.0, 0.0, FOCUS_WIDTH, 1.0)
+            if m == focus
+            else (FOCUS_WIDTH, others.index(m) / rows, 1.0 - FOCUS_WIDTH, 1.0 / rows)
+            for m in methods
+        ]
     columns = min(n, COLUMNS)
     rows = -(-n // columns)
     return [((k % columns) / columns, (k // columns) / rows, 1.0 / columns, 1.0 / rows) for k in range(n)]
@@ -262,8 +305,13 @@ def caption_size(viewport, ui_scale):
 def build_scene(state, settings, t):
     """One labelled view per method shown, each with its cubes at the settings' t and its trail."""
     display = state.display
-    key = (tuple(settings.start_wxyz), tuple(settings.end_wxyz), state.euler.order, state.euler.intrinsic,
-           settings.shortest)
+    key = (
+        tuple(settings.start_wxyz),
+        tuple(settings.end_wxyz),
+        state.euler.order,
+        state.euler.intrinsic,
+        settings.shortest,
+    )
     data = session_curves(state)
     ends = prepared(*key)
     camera = sd.ViewCamera.orbit(state.camera)
@@ -271,8 +319,11 @@ def build_scene(state, settings, t):
     slerp_now = matrices["slerp"]
     methods = settings.methods() or ("slerp",)
     # slerp's axis in the world, the same in every view
-    axis_arrow = (parts.arrow(parts.frame_along(ends.R0 @ ends.slerp_axis), 1.6, 0.016, AXIS_COLOR, unlit=0.3)
-                  if ends.relative_angle > 1e-9 else [])
+    axis_arrow = (
+        parts.arrow(parts.frame_along(ends.R0 @ ends.slerp_axis), 1.6, 0.016, AXIS_COLOR, unlit=0.3)
+        if ends.relative_angle > 1e-9
+        else []
+    )
     views = []
     for method, viewport in zip(methods, layout(methods, settings.focus)):
         M = matrices[method]
@@ -291,9 +342,16 @@ def build_scene(state, settings, t):
         if display.show_grid:
             items.append(parts.ground_grid(display.background))
         text = "dark" if display.background == "light" else "light"
-        views.append(sd.View(camera, items, viewport=viewport, label=caption(method, M, q_norm, data[method]["path_ratio"]),
-                             label_size=caption_size(viewport, display.ui_scale),
-                             label_color=parts.BACKGROUNDS[text] + (1.0,)))
+        views.append(
+            sd.View(
+                camera,
+                items,
+                viewport=viewport,
+                label=caption(method, M, q_norm, data[method]["path_ratio"]),
+                label_size=caption_size(viewport, display.ui_scale),
+                label_color=parts.BACKGROUNDS[text] + (1.0,),
+            )
+        )
     return sd.Scene(views, background=parts.BACKGROUNDS[display.background])
 
 
@@ -340,6 +398,7 @@ KEYS = (KeyBinding(("space",), "space", "play / pause t", _toggle_play),)
 # The command line: --preset, --t, --methods (added to `snapshot` by the CLI through the registry)
 # --------------------------------------------------------------------------
 
+
 def _t_value(text):
     import argparse
 
@@ -358,16 +417,21 @@ def _method_list(text):
     names = [n.strip() for n in text.split(",") if n.strip()]
     unknown = [n for n in names if n not in interp.METHODS]
     if unknown or not names:
-        raise argparse.ArgumentTypeError(f"unknown method {shown((unknown or [text])[0])}; the methods are "
-                                         f"{', '.join(interp.METHODS)}")
+        raise argparse.ArgumentTypeError(
+            f"unknown method {shown((unknown or [text])[0])}; the methods are {', '.join(interp.METHODS)}"
+        )
     return names
 
 
 def add_arguments(group):
     group.add_argument("--preset", choices=tuple(PRESETS), help="start and end from one of the lecture's cases")
     group.add_argument("--t", type=_t_value, metavar="T", help="the interpolation parameter, 0 to 1")
-    group.add_argument("--methods", type=_method_list, metavar="M1,M2",
-                       help="the methods shown, comma-separated: " + ",".join(interp.METHODS))
+    group.add_argument(
+        "--methods",
+        type=_method_list,
+        metavar="M1,M2",
+        help="the methods shown, comma-separated: " + ",".join(interp.METHODS),
+    )
 
 
 def apply_arguments(state, args):

@@ -20,14 +20,20 @@ CUBE_COLORS = {  # glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, ...)
     "blue": (0.0, 0.0, 1.0),
 }
 #: Object-space centres of the four cubes before the 0.25 scale.
-CUBE_CENTERS = {"gray": (0.0, 0.0, 0.0), "red": (CUBE_OFFSET, 0.0, 0.0),
-                "green": (0.0, CUBE_OFFSET, 0.0), "blue": (0.0, 0.0, CUBE_OFFSET)}
+CUBE_CENTERS = {
+    "gray": (0.0, 0.0, 0.0),
+    "red": (CUBE_OFFSET, 0.0, 0.0),
+    "green": (0.0, CUBE_OFFSET, 0.0),
+    "blue": (0.0, 0.0, CUBE_OFFSET),
+}
 
-AXIS_COLORS = ((0.86, 0.12, 0.12), (0.10, 0.62, 0.16), (0.12, 0.30, 0.90))   # x, y, z
+AXIS_COLORS = ((0.86, 0.12, 0.12), (0.10, 0.62, 0.16), (0.12, 0.30, 0.90))  # x, y, z
 # The object's own axes: darker than the world's on the light background, lighter on the dark one,
 # so that on both they stand apart from the world axes (and from the background).
-LOCAL_AXIS_COLORS = {"light": ((0.50, 0.02, 0.02), (0.02, 0.34, 0.06), (0.03, 0.10, 0.50)),
-                     "dark": ((1.00, 0.58, 0.58), (0.62, 1.00, 0.62), (0.62, 0.74, 1.00))}
+LOCAL_AXIS_COLORS = {
+    "light": ((0.50, 0.02, 0.02), (0.02, 0.34, 0.06), (0.03, 0.10, 0.50)),
+    "dark": ((1.00, 0.58, 0.58), (0.62, 1.00, 0.62), (0.62, 0.74, 1.00)),
+}
 GLOBAL_AXIS_LENGTH, GLOBAL_AXIS_RADIUS = 1.35, 0.014
 LOCAL_AXIS_LENGTH, LOCAL_AXIS_RADIUS = 1.2, 0.010
 AXIS_NAMES, LOCAL_AXIS_NAMES = ("x", "y", "z"), ("x'", "y'", "z'")
@@ -42,9 +48,9 @@ GRID_COLORS = {"light": (0.35, 0.38, 0.45, 0.6), "dark": (0.7, 0.72, 0.78, 0.4)}
 # Rotations taking model +z (the direction of the cylinder and cone meshes)
 # to the x, y and z axes; each is a cyclic permutation of the axes.
 AXIS_FRAMES = (
-    np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),   # z -> x
-    np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]),   # z -> y
-    np.eye(3),                                                      # z -> z
+    np.array([[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]),  # z -> x
+    np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]),  # z -> y
+    np.eye(3),  # z -> z
 )
 
 
@@ -68,8 +74,9 @@ def lecture_cubes(M, alpha=1.0):
 
 
 #: Each cube's own model matrix, glScalef(.25) then glTranslatef(center): the same for every frame.
-_CUBE_MODELS = {name: model_matrix(scale=CUBE_SCALE) @ model_matrix(translation=center)
-                for name, center in CUBE_CENTERS.items()}
+_CUBE_MODELS = {
+    name: model_matrix(scale=CUBE_SCALE) @ model_matrix(translation=center) for name, center in CUBE_CENTERS.items()
+}
 
 
 def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0.0), xray=False):
@@ -83,8 +90,9 @@ def arrow(direction_frame, length, radius, color, unlit=0.0, origin=(0.0, 0.0, 0
     origin = np.asarray(origin, dtype=np.float64)
     head_length, head_radius = 9.0 * radius, 3.2 * radius
     shaft = model_matrix(frame, translation=origin) @ np.diag([radius, radius, length - head_length, 1.0])
-    head = (model_matrix(frame, translation=origin + frame @ np.array([0.0, 0.0, length - head_length]))
-            @ np.diag([head_radius, head_radius, head_length, 1.0]))
+    head = model_matrix(frame, translation=origin + frame @ np.array([0.0, 0.0, length - head_length])) @ np.diag(
+        [head_radius, head_radius, head_length, 1.0]
+    )
     return [sd.MeshItem("cylinder", shaft, color, unlit, xray=xray), sd.MeshItem("cone", head, color, unlit, xray=xray)]
 
 
@@ -115,9 +123,18 @@ def axis_labels(R, length, names, colors, background="light", ui_scale=1.0):
     R = np.asarray(R, dtype=np.float64)
     if background == "dark":  # on a dark box the axis colour is lightened, so the letter stays readable
         colors = [tuple(0.55 * np.asarray(c) + 0.45) for c in colors]
-    return [sd.Label(names[axis], R[:, axis] * length, colors[axis], size=AXIS_LABEL_SIZE * ui_scale,
-                     align="center", background=LABEL_BACKGROUNDS[background], away_from=(0.0, 0.0, 0.0))
-            for axis in range(3)]
+    return [
+        sd.Label(
+            names[axis],
+            R[:, axis] * length,
+            colors[axis],
+            size=AXIS_LABEL_SIZE * ui_scale,
+            align="center",
+            background=LABEL_BACKGROUNDS[background],
+            away_from=(0.0, 0.0, 0.0),
+        )
+        for axis in range(3)
+    ]
 
 
 def global_axes(labels=False, background="light", ui_scale=1.0):
@@ -156,10 +173,10 @@ ROTATION_AXIS_COLOR = (0.95, 0.50, 0.0)
 ROTATION_VECTOR_COLOR = (0.55, 0.15, 0.75)
 ROTATION_AXIS_HALF_LENGTH = 2.1
 ROTATION_VECTOR_RADIUS = 0.014  # world units at UI scale 1; it grows with the UI scale, as the labels do
-ARC_CENTER = 1.45               # the angle's arc: around the axis, this far out along it (either way)
-ARC_CHORD = 0.35                # ... its radius chosen so that the arc spans at least this much (world units)
+ARC_CENTER = 1.45  # the angle's arc: around the axis, this far out along it (either way)
+ARC_CHORD = 0.35  # ... its radius chosen so that the arc spans at least this much (world units)
 ARC_RADIUS_RANGE = (0.35, 0.5)
-ARC_FACING = 0.35               # the arc moves to the axis's other end when seen more edge-on than this
+ARC_FACING = 0.35  # the arc moves to the axis's other end when seen more edge-on than this
 
 
 def rotation_axis(R, background="light", ui_scale=1.0, eye=None):
@@ -182,17 +199,27 @@ def rotation_axis_and_vector(R, background="light", ui_scale=1.0):
     half = max(ROTATION_AXIS_HALF_LENGTH, theta + 0.5)  # past the tip of v, which is theta long
     # The line stops where v runs along it: seen through the cubes it would cover v's shaft.
     line = (*ROTATION_AXIS_COLOR, 0.9)
-    items = [sd.Polyline([-half * u, np.zeros(3)], line, width=2.5 * ui_scale, xray=True),
-             sd.Polyline([theta * u, half * u], line, width=2.5 * ui_scale, xray=True),
-             sd.Label("u", half * u, ROTATION_AXIS_COLOR, size=label_size, align="center",
-                      background=box, away_from=(0.0, 0.0, 0.0))]
+    items = [
+        sd.Polyline([-half * u, np.zeros(3)], line, width=2.5 * ui_scale, xray=True),
+        sd.Polyline([theta * u, half * u], line, width=2.5 * ui_scale, xray=True),
+        sd.Label(
+            "u",
+            half * u,
+            ROTATION_AXIS_COLOR,
+            size=label_size,
+            align="center",
+            background=box,
+            away_from=(0.0, 0.0, 0.0),
+        ),
+    ]
     # The head is 9 radii long: a short v gets a thinner arrow, so that its shaft still shows.
     radius = min(ROTATION_VECTOR_RADIUS * ui_scale, theta / 16.0)
     # Where the cubes hide v it shows at 75 %: the vector the step is about reads through them.
     items += arrow(frame_along(u), theta, radius, ROTATION_VECTOR_COLOR, unlit=0.4, xray=0.75)
     v_label = ROTATION_VECTOR_COLOR if background != "dark" else tuple(0.55 * np.asarray(ROTATION_VECTOR_COLOR) + 0.45)
-    items.append(sd.Label("v", theta * u, v_label, size=label_size, align="center",
-                          background=box, away_from=(0.0, 0.0, 0.0)))
+    items.append(
+        sd.Label("v", theta * u, v_label, size=label_size, align="center", background=box, away_from=(0.0, 0.0, 0.0))
+    )
     return items
 
 
@@ -255,15 +282,32 @@ def angle_arc(R, eye=None, background="light", ui_scale=1.0):
     turns = rot.axis_angle_to_matrix(u, steps)  # one batched call a frame
     ring = center + radius * (turns @ near)
     circle = center + radius * (rot.axis_angle_to_matrix(u, np.linspace(0.0, 2.0 * np.pi, 49)) @ near)
-    items: list = [sd.Polyline(circle, (*ROTATION_AXIS_COLOR, 0.45), width=1.5 * ui_scale),
-                   sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.5 * ui_scale, xray=True)]
+    items: list = [
+        sd.Polyline(circle, (*ROTATION_AXIS_COLOR, 0.45), width=1.5 * ui_scale),
+        sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.5 * ui_scale, xray=True),
+    ]
     tangent = turns[-1] @ cross3(u, near)  # the arc's direction at its end
     head_length, head_radius = 0.09 * ui_scale, 0.035 * ui_scale
-    items.append(sd.MeshItem("cone", model_matrix(frame_along(tangent), ring[-1] - 0.5 * head_length * tangent)
-                             @ np.diag([head_radius, head_radius, head_length, 1.0]), ROTATION_AXIS_COLOR, 0.5,
-                             xray=True))
+    items.append(
+        sd.MeshItem(
+            "cone",
+            model_matrix(frame_along(tangent), ring[-1] - 0.5 * head_length * tangent)
+            @ np.diag([head_radius, head_radius, head_length, 1.0]),
+            ROTATION_AXIS_COLOR,
+            0.5,
+            xray=True,
+        )
+    )
     # The label just past the head, on the ray from the centre: outside the circle, off the arc.
-    items.append(sd.Label(f"{np.degrees(theta):.1f} deg", ring[-1], ROTATION_AXIS_COLOR,
-                          size=AXIS_LABEL_SIZE * ui_scale, align="center", background=LABEL_BACKGROUNDS[background],
-                          away_from=center))
+    items.append(
+        sd.Label(
+            f"{np.degrees(theta):.1f} deg",
+            ring[-1],
+            ROTATION_AXIS_COLOR,
+            size=AXIS_LABEL_SIZE * ui_scale,
+            align="center",
+            background=LABEL_BACKGROUNDS[background],
+            away_from=center,
+        )
+    )
     return items

@@ -39,15 +39,15 @@ class SceneCompositor:
         self.interactive = interactive
         self.clock = clock
         self._target = None
-        self._shown = None       # (scene, viewport, samples) the target holds, resolved
-        self._last = None        # (scene, viewport, samples) of the last frame, however it was drawn
+        self._shown = None  # (scene, viewport, samples) the target holds, resolved
+        self._last = None  # (scene, viewport, samples) of the last frame, however it was drawn
         self._changed_at = None  # clock time of the last frame whose picture changed
         #: how the last frame's scene was drawn: "direct", "msaa" or "plain" (into the target, with or
         #: without samples) or "kept" (the target copied again); tests and benchmarks read it
         self.last_path = None
 
     def policy(self, antialiasing):
-        """"every frame" or "when still": what the setting ``antialiasing`` ("auto", ...) means here."""
+        """ "every frame" or "when still": what the setting ``antialiasing`` ("auto", ...) means here."""
         if not self.interactive:
             return "every frame"
         return effective_policy(antialiasing, self.software)

@@ -20,4 +20,3 @@ def matrix_bytes(M):
 def set_matrix(program, name, M):
     """Set the mat4/mat3 uniform ``name`` of ``program`` to the numpy matrix M."""
     program[name].write(matrix_bytes(M))
-

@@ -57,9 +57,11 @@ def cone(segments=24):
         base = len(vertices)
         tip_normal = side_normals[i] + side_normals[j]
         tip_normal /= np.linalg.norm(tip_normal)
-        vertices += [np.concatenate([ring[i], side_normals[i]]),
-                     np.concatenate([ring[j], side_normals[j]]),
-                     np.concatenate([(0.0, 0.0, 1.0), tip_normal])]
+        vertices += [
+            np.concatenate([ring[i], side_normals[i]]),
+            np.concatenate([ring[j], side_normals[j]]),
+            np.concatenate([(0.0, 0.0, 1.0), tip_normal]),
+        ]
         indices.append((base, base + 1, base + 2))
     centre = len(vertices)
     vertices.append(np.array([0.0, 0.0, 0.0, 0.0, 0.0, -1.0]))
@@ -87,8 +89,8 @@ def _grid_triangles(rows, columns):
 
 def sphere(segments=32, rings=16):
     """A sphere of radius 1 centred at the origin (latitude-longitude), smooth normals."""
-    theta = np.linspace(0.0, np.pi, rings + 1)               # from +z down to -z
-    phi = np.linspace(0.0, 2.0 * np.pi, segments + 1)        # the seam's vertices are doubled
+    theta = np.linspace(0.0, np.pi, rings + 1)  # from +z down to -z
+    phi = np.linspace(0.0, 2.0 * np.pi, segments + 1)  # the seam's vertices are doubled
     t, p = np.meshgrid(theta, phi, indexing="ij")
     points = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], axis=-1).reshape(-1, 3)
     vertices = np.concatenate([points, points], axis=-1).astype("f4")  # normal = position
@@ -99,8 +101,8 @@ def torus(tube_radius=0.05, segments=96, tube_segments=16):
     """A ring of radius 1 about the z axis (in the x-y plane), tube radius ``tube_radius``."""
     if not 0.0 < tube_radius < 1.0:
         raise ValueError(f"the tube radius must be in (0, 1), got {tube_radius!r}")
-    u = np.linspace(0.0, 2.0 * np.pi, segments + 1)          # around the ring
-    v = np.linspace(0.0, 2.0 * np.pi, tube_segments + 1)     # around the tube
+    u = np.linspace(0.0, 2.0 * np.pi, segments + 1)  # around the ring
+    v = np.linspace(0.0, 2.0 * np.pi, tube_segments + 1)  # around the tube
     uu, vv = np.meshgrid(u, v, indexing="ij")
     ring_direction = np.stack([np.cos(uu), np.sin(uu), np.zeros_like(uu)], axis=-1)
     normals = np.cos(vv)[..., None] * ring_direction + np.sin(vv)[..., None] * np.array([0.0, 0.0, 1.0])

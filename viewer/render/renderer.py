@@ -44,8 +44,8 @@ AMBIENT, DIFFUSE, SPECULAR, SHININESS = 0.22, 0.72, 0.30, 32.0
 
 # Where each mesh kind's centre lies in model space (for sorting transparent items).
 _MESH_CENTRES = {"cylinder": (0.0, 0.0, 0.5), "cone": (0.0, 0.0, 0.5)}
-_CACHE_SIZE = 256     # GL objects of each kind kept (texts, meshes, grids); the least used go first
-_CAPTION_MARGIN = 8   # pixels between a view's corner and its caption
+_CACHE_SIZE = 256  # GL objects of each kind kept (texts, meshes, grids); the least used go first
+_CAPTION_MARGIN = 8  # pixels between a view's corner and its caption
 
 
 def normal_matrices(models):
@@ -73,8 +73,7 @@ class _Mesh:
     def __init__(self, ctx, program, vertices, indices):
         self.vbo = ctx.buffer(vertices.tobytes())
         self.ibo = ctx.buffer(indices.tobytes())
-        self.vao = ctx.vertex_array(program, [(self.vbo, "3f 3f", "in_position", "in_normal")],
-                                    index_buffer=self.ibo)
+        self.vao = ctx.vertex_array(program, [(self.vbo, "3f 3f", "in_position", "in_normal")], index_buffer=self.ibo)
 
     def release(self):
         for obj in (self.vao, self.vbo, self.ibo):
@@ -111,8 +110,12 @@ class SceneRenderer:
         self.grid_program = load_program(ctx, "ground_grid")
         self.line_program = load_program(ctx, "polyline")
         self.text_program = load_program(ctx, "text_label")
-        for name, value in (("u_ambient", AMBIENT), ("u_diffuse", DIFFUSE),
-                            ("u_specular", SPECULAR), ("u_shininess", SHININESS)):
+        for name, value in (
+            ("u_ambient", AMBIENT),
+            ("u_diffuse", DIFFUSE),
+            ("u_specular", SPECULAR),
+            ("u_shininess", SHININESS),
+        ):
             self.mesh_program[name].value = value  # the material and light never change
         self._meshes = _Cache(self._make_mesh, _Mesh.release)
         self._grids = _Cache(self._make_grid, lambda grid: [obj.release() for obj in grid[1::-1]])
@@ -155,12 +158,13 @@ class SceneRenderer:
         ctx.scissor = (x0, y0, width, height)  # wide lines and labels stay inside the rectangle
         framebuffer.clear(*scene.background[:3], 1.0, depth=1.0, viewport=(x0, y0, width, height))
         try:
-            caption = scene.caption if scene.caption is not None and (scene.caption.text or scene.caption.title) else None
+            caption = (
+                scene.caption if scene.caption is not None and (scene.caption.text or scene.caption.title) else None
+            )
             rows = self._caption_layout(caption, width, height) if caption else []
             band = self._band_height(rows) if caption else 0
             for n, view in enumerate(scene.views):  # the views share the frame above the caption's band
-                self._render_view(view, framebuffer, width, height - band, bottom=y0 + band, left=x0,
-                                  fresh=n == 0)
+                self._render_view(view, framebuffer, width, height - band, bottom=y0 + band, left=x0, fresh=n == 0)
             if caption:
                 self._draw_caption(caption, rows, (x0, y0, width, height))
         finally:  # also after an error: the next frame starts from a clean GL state
@@ -268,8 +272,10 @@ class SceneRenderer:
         winding = np.einsum("ij,ij->i", models[:, 0, :3], normals[:, 0]) > 0.0
         model_bytes = np.ascontiguousarray(models.transpose(0, 2, 1), dtype="f4")  # GLSL reads columns
         normal_bytes = np.ascontiguousarray(normals.transpose(0, 2, 1), dtype="f4")
-        return {id(item): (model_bytes[n].tobytes(), normal_bytes[n].tobytes(), bool(winding[n]))
-                for n, item in enumerate(items)}
+        return {
+            id(item): (model_bytes[n].tobytes(), normal_bytes[n].tobytes(), bool(winding[n]))
+            for n, item in enumerate(items)
+        }
 
     def _draw_mesh(self, item, uniforms, alpha=None):
         program = self.mesh_program
@@ -321,10 +327,12 @@ class SceneRenderer:
             return
         _, _, w, h = viewport
         # Every position, then every away_from point (a label without one repeats its position).
-        points = np.array([label.position for label in labels]
-                          + [label.position if label.away_from is None else label.away_from for label in labels],
-                          dtype=np.float64)
-        in_front = (points[:len(labels)] @ (P @ V)[3, :3] + (P @ V)[3, 3]) > 0.0  # clip w > 0
+        points = np.array(
+            [label.position for label in labels]
+            + [label.position if label.away_from is None else label.away_from for label in labels],
+            dtype=np.float64,
+        )
+        in_front = (points[: len(labels)] @ (P @ V)[3, :3] + (P @ V)[3, 3]) > 0.0  # clip w > 0
         pixels = cam.project_to_pixels(points, V, P, w, h).tolist()  # from the top-left
         for n, label in enumerate(labels):
             if not in_front[n]:
@@ -392,10 +400,16 @@ class SceneRenderer:
         while True:
             px = max(int(round(size)), 6)
             title_px = max(int(round(px * 1.25)), 6)
-            rows = [(line, title_px, caption.title_color) for line in
-                    wrap_lines(caption.title, title_px, width - 2 * margin) if caption.title]
-            rows += [(line, self._display_size(line, px, width - 2 * margin), caption.color)
-                     for line in wrap_lines(caption.text, px, width - 2 * margin) if caption.text]
+            rows = [
+                (line, title_px, caption.title_color)
+                for line in wrap_lines(caption.title, title_px, width - 2 * margin)
+                if caption.title
+            ]
+            rows += [
+                (line, self._display_size(line, px, width - 2 * margin), caption.color)
+                for line in wrap_lines(caption.text, px, width - 2 * margin)
+                if caption.text
+            ]
             if self._band_height(rows) <= height * 0.4:
                 return rows
             if size <= caption.min_size:  # still too long at the smallest size: cut it, and say so
@@ -436,8 +450,9 @@ class SceneRenderer:
         top = band - _CAPTION_MARGIN
         for line, px, color in rows:
             if line and is_display(line):  # display math: centred on its line
-                self._draw_text(sd.Label(line, (0.0, 0.0, 0.0), color, px, align="center"), width / 2.0, top,
-                                frame, from_top=True)
+                self._draw_text(
+                    sd.Label(line, (0.0, 0.0, 0.0), color, px, align="center"), width / 2.0, top, frame, from_top=True
+                )
             elif line:
                 label = sd.Label(line, (0.0, 0.0, 0.0), color, px)
                 self._draw_text(label, 2 * _CAPTION_MARGIN, top, frame, from_top=True)

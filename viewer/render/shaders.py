@@ -18,8 +18,10 @@ def shader_dir():
     for candidate in (_PACKAGE / "shaders", _PACKAGE.parent / "shaders"):
         if (candidate / "phong_mesh.vert").is_file():
             return candidate
-    raise ShaderError(f"the GLSL shaders were not found in {_PACKAGE / 'shaders'} or "
-                      f"{_PACKAGE.parent / 'shaders'}; reinstall the package")
+    raise ShaderError(
+        f"the GLSL shaders were not found in {_PACKAGE / 'shaders'} or "
+        f"{_PACKAGE.parent / 'shaders'}; reinstall the package"
+    )
 
 
 def read_shader(filename):
@@ -34,9 +36,11 @@ def load_program(ctx, name):
     """Compile ``shaders/<name>.vert`` + ``.frag`` (and ``.geom`` if there is one) into a Program."""
     geometry = f"{name}.geom" if (shader_dir() / f"{name}.geom").is_file() else None
     try:
-        return ctx.program(vertex_shader=read_shader(f"{name}.vert"),
-                           geometry_shader=read_shader(geometry) if geometry else None,
-                           fragment_shader=read_shader(f"{name}.frag"))
+        return ctx.program(
+            vertex_shader=read_shader(f"{name}.vert"),
+            geometry_shader=read_shader(geometry) if geometry else None,
+            fragment_shader=read_shader(f"{name}.frag"),
+        )
     except Exception as exc:  # moderngl raises its own Error with the GLSL log
         if isinstance(exc, ShaderError):
             raise

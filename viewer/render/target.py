@@ -65,24 +65,33 @@ class OffscreenTarget:
         def make(obj):
             made.append(obj)
             return obj
+
         try:
             self.texture = make(ctx.texture(self.size, 4))  # the resolved picture
             # Colour only: copying a depth buffer along (into the window's, of another format) doubles a blit.
             self._color = make(ctx.framebuffer(color_attachments=[self.texture]))
             if self.samples:
-                self.framebuffer = make(ctx.framebuffer(
-                    color_attachments=[make(ctx.renderbuffer(self.size, components=4, samples=self.samples))],
-                    depth_attachment=make(ctx.depth_renderbuffer(self.size, samples=self.samples))))
+                self.framebuffer = make(
+                    ctx.framebuffer(
+                        color_attachments=[make(ctx.renderbuffer(self.size, components=4, samples=self.samples))],
+                        depth_attachment=make(ctx.depth_renderbuffer(self.size, samples=self.samples)),
+                    )
+                )
             else:
-                self.framebuffer = make(ctx.framebuffer(color_attachments=[self.texture],
-                                                        depth_attachment=make(ctx.depth_renderbuffer(self.size))))
+                self.framebuffer = make(
+                    ctx.framebuffer(
+                        color_attachments=[self.texture], depth_attachment=make(ctx.depth_renderbuffer(self.size))
+                    )
+                )
         except (moderngl.Error, MemoryError) as exc:
             for obj in made[::-1]:
                 obj.release()
-            megabytes = self.size[0] * self.size[1] * 8 * (1 + self.samples) / 2 ** 20
+            megabytes = self.size[0] * self.size[1] * 8 * (1 + self.samples) / 2**20
             sampled = f" with {self.samples}x multisampling" if self.samples else ""
-            raise FrameTooLarge(f"the GL driver cannot allocate a {self.size[0]}x{self.size[1]} frame{sampled} "
-                                f"(about {megabytes:,.0f} MB): {exc or type(exc).__name__}") from None
+            raise FrameTooLarge(
+                f"the GL driver cannot allocate a {self.size[0]}x{self.size[1]} frame{sampled} "
+                f"(about {megabytes:,.0f} MB): {exc or type(exc).__name__}"
+            ) from None
 
     def resolve(self, region=None):
         """Average the samples into :attr:`texture` (nothing to do without MSAA).

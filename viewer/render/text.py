@@ -86,7 +86,7 @@ def rich_mask(text, size_px):
     x = 0
     for mask, baseline in pieces:
         top = above - baseline
-        region = out[top:top + mask.shape[0], x:x + mask.shape[1]]
+        region = out[top : top + mask.shape[0], x : x + mask.shape[1]]
         np.maximum(region, mask, out=region)
         x += mask.shape[1]
     return out
@@ -101,7 +101,9 @@ def word_width(word, size_px):
     return float(_font(size_px).getlength(word))
 
 
-_SPACE_IN_MATH = "\x00"  # stands for a space inside a formula while a paragraph is cut into words (not whitespace to split())
+_SPACE_IN_MATH = (
+    "\x00"  # stands for a space inside a formula while a paragraph is cut into words (not whitespace to split())
+)
 
 
 def _words(paragraph):
@@ -143,5 +145,9 @@ def wrap_lines(text, size_px, max_width):
 
 def _display_on_own_lines(text):
     """Display formulas (``$$...$$``) moved onto lines of their own, their inner newlines joined."""
-    return re.sub(r"\s*(?<!\\)\$\$(.+?)(?<!\\)\$\$\s*",
-                  lambda m: "\n$$" + " ".join(m.group(1).split()) + "$$\n", text, flags=re.DOTALL)
+    return re.sub(
+        r"\s*(?<!\\)\$\$(.+?)(?<!\\)\$\$\s*",
+        lambda m: "\n$$" + " ".join(m.group(1).split()) + "$$\n",
+        text,
+        flags=re.DOTALL,
+    )

@@ -8,7 +8,6 @@ inverse, the logarithm, with theta in [0, pi] (``matrix_to_axis_angle`` gives
 u and theta apart).
 """
 
-
 import numpy as np
 
 from .core import (
@@ -36,8 +35,9 @@ def _unit_axis(axis, angle, name="axis"):
     axis = _as_array(axis, name, (3,))
     angle = _as_array(angle, "angle")
     if np.any(np.all(axis == 0, axis=-1) & (angle != 0)):
-        raise ValueError(f"{name} is the zero vector, which has no direction; "
-                         f"give a non-zero axis (it is normalised) or angle 0")
+        raise ValueError(
+            f"{name} is the zero vector, which has no direction; give a non-zero axis (it is normalised) or angle 0"
+        )
     return _unit(axis, np.array([1.0, 0.0, 0.0])), angle
 
 
@@ -102,6 +102,7 @@ def _rotvec_block(v, R):
     ValueError for NaN or infinity in v: |v|^2 is NaN or inf exactly there
     (where it overflows instead, a FloatingPointError leads to the careful path).
     """
+
     def fast():
         rows = v.T.copy()  # x, y, z: contiguous, so numpy runs faster than on columns
         t2 = _sum_squares_rows(rows)
@@ -117,8 +118,9 @@ def _rotvec_block(v, R):
         ns = np.sqrt(ns2)
         t, t2 = np.ldexp(ns, e), np.ldexp(ns2, 2 * e)  # t2 as on the fast path, where it is finite
         if not np.all(np.isfinite(t)):
-            raise ValueError("rotvec is too long: its length |v| exceeds the largest double "
-                             "(1.8e308), so its angle is not a number")
+            raise ValueError(
+                "rotvec is too long: its length |v| exceeds the largest double (1.8e308), so its angle is not a number"
+            )
         reduced = v
         turns = t > np.pi
         if np.any(turns):
@@ -164,9 +166,14 @@ def matrix_to_axis_angle(R):
     # (ii): column k of B = (R + R^T)/2 - cos(theta) I, accurate unless theta is near 0.
     k = _argmax([R[..., 0, 0], R[..., 1, 1], R[..., 2, 2]])
     s01, s02, s12 = [0.5 * (R[..., i, j] + R[..., j, i]) for i, j in ((0, 1), (0, 2), (1, 2))]
-    col = np.stack([_pick(k, [R[..., 0, 0] - cos_theta, s01, s02]),
-                    _pick(k, [s01, R[..., 1, 1] - cos_theta, s12]),
-                    _pick(k, [s02, s12, R[..., 2, 2] - cos_theta])], axis=-1)
+    col = np.stack(
+        [
+            _pick(k, [R[..., 0, 0] - cos_theta, s01, s02]),
+            _pick(k, [s01, R[..., 1, 1] - cos_theta, s12]),
+            _pick(k, [s02, s12, R[..., 2, 2] - cos_theta]),
+        ],
+        axis=-1,
+    )
     col_norm = _norm(col)
     u_sym = col / np.where(col_norm > 0, col_norm, 1.0)[..., None]  # component k > 0
     # The sign of u agrees with v, unless v is rounding noise (theta = pi to

@@ -42,7 +42,7 @@ _STRICT: dict[str, Any] = {"over": "raise", "under": "raise", "invalid": "raise"
 
 
 # np.frexp exponent given to zero terms, so they never decide a scale.
-_NO_EXPONENT = -(2 ** 30)
+_NO_EXPONENT = -(2**30)
 
 
 def _public(function):
@@ -54,14 +54,15 @@ def _public(function):
     of its fast formulas itself and recomputes (see ``_STRICT``); one that
     still gets here means the input has no finite answer: a ValueError.
     """
+
     @functools.wraps(function)
     def public(*args, **kwargs):
         try:
             with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
                 return function(*args, **kwargs)
         except FloatingPointError as exc:
-            raise ValueError(f"{function.__name__}: no finite double-precision result "
-                             f"for this input ({exc})") from None
+            raise ValueError(f"{function.__name__}: no finite double-precision result for this input ({exc})") from None
+
     return public
 
 
@@ -89,8 +90,7 @@ def _reject_non_real(x, name):
     if isinstance(x, (bool, np.bool_)):
         raise TypeError(f"{name} must be real numbers (int or float), not the bool {x!r}")
     if isinstance(x, (str, bytes)) or (isinstance(x, numbers.Complex) and not isinstance(x, numbers.Real)):
-        raise TypeError(f"{name} must be real numbers (int or float), not the "
-                        f"{type(x).__name__} {x!r}")
+        raise TypeError(f"{name} must be real numbers (int or float), not the {type(x).__name__} {x!r}")
     if isinstance(x, np.ndarray) and x.dtype.kind not in "fiu":
         _check_real_dtype(x, name)
 
@@ -107,9 +107,11 @@ def _check_real_dtype(a, name):
     if kind == "O":
         for element in a.flat:
             if type(element) not in _PLAIN_NUMBERS and (
-                    isinstance(element, (bool, np.bool_)) or not isinstance(element, numbers.Real)):
-                raise TypeError(f"{name} must be real numbers (int or float), but it holds "
-                                f"the {type(element).__name__} {element!r}")
+                isinstance(element, (bool, np.bool_)) or not isinstance(element, numbers.Real)
+            ):
+                raise TypeError(
+                    f"{name} must be real numbers (int or float), but it holds the {type(element).__name__} {element!r}"
+                )
         return
     raise TypeError(f"{name} must be real numbers (int or float), not an array of dtype {a.dtype}")
 
@@ -129,8 +131,7 @@ def _real_array(x, name):
         with np.errstate(over="ignore"):  # a long double beyond the range: refused just below
             a = x.astype(np.float64)
     except (OverflowError, TypeError, ValueError) as exc:  # e.g. a Python int of 400 digits
-        raise ValueError(f"{name} holds a number outside the range of a double "
-                         f"(|x| <= 1.8e308) ({exc})") from None
+        raise ValueError(f"{name} holds a number outside the range of a double (|x| <= 1.8e308) ({exc})") from None
     if x.dtype.kind == "f" and not np.isfinite(a).all() and np.isfinite(x).all():
         raise ValueError(f"{name} holds a number outside the range of a double (|x| <= 1.8e308)")
     return a
@@ -147,7 +148,7 @@ def _as_array(x, name, trailing=(), *, check_finite=True):
     """
     a = _real_array(x, name)
     n = len(trailing)
-    if a.ndim < n or a.shape[a.ndim - n:] != tuple(trailing):
+    if a.ndim < n or a.shape[a.ndim - n :] != tuple(trailing):
         want = "(..., " + ", ".join(map(str, trailing)) + ")" if n else "any shape"
         raise ValueError(f"{name} must have shape {want}, got shape {a.shape}")
     if check_finite:
@@ -181,6 +182,7 @@ def _in_blocks(*trailing_shapes):
     each leading positional argument, e.g. ``(4,)`` for quaternions.
     Inputs of the wrong shape or type go straight to the function, which names them.
     """
+
     def decorate(function):
         @functools.wraps(function)
         def blocked(*args, **kwargs):
@@ -190,25 +192,27 @@ def _in_blocks(*trailing_shapes):
             except (TypeError, ValueError):
                 return function(*args, **kwargs)  # which raises, naming the argument
             if len(arrays) < n or any(
-                    a.ndim < len(t) or a.shape[a.ndim - len(t):] != t
-                    for a, t in zip(arrays, trailing_shapes)):
+                a.ndim < len(t) or a.shape[a.ndim - len(t) :] != t for a, t in zip(arrays, trailing_shapes)
+            ):
                 return function(*args, **kwargs)
-            lead = np.broadcast_shapes(*(a.shape[:a.ndim - len(t)] for a, t in zip(arrays, trailing_shapes)))
+            lead = np.broadcast_shapes(*(a.shape[: a.ndim - len(t)] for a, t in zip(arrays, trailing_shapes)))
             size = math.prod(lead)
             if size <= 2 * _BLOCK:
                 return function(*arrays, *args[n:], **kwargs)
             flat = [np.broadcast_to(a, lead + t).reshape((size,) + t) for a, t in zip(arrays, trailing_shapes)]
             blocks: list[np.ndarray] = []  # one array per output of the function, made with the first block
             for start in range(0, size, _BLOCK):
-                result = function(*(f[start:start + _BLOCK] for f in flat), *args[n:], **kwargs)
+                result = function(*(f[start : start + _BLOCK] for f in flat), *args[n:], **kwargs)
                 parts = result if isinstance(result, tuple) else (result,)
                 if not blocks:
                     blocks = [np.empty((size,) + p.shape[1:], p.dtype) for p in parts]
                 for out, part in zip(blocks, parts):
-                    out[start:start + len(part)] = part
+                    out[start : start + len(part)] = part
             outputs = tuple(out.reshape(lead + out.shape[1:]) for out in blocks)
             return outputs if isinstance(result, tuple) else outputs[0]
+
         return blocked
+
     return decorate
 
 
@@ -221,7 +225,7 @@ def _blockwise(kernel, x, core_shape):
     result = np.empty(x.shape[:-1] + core_shape)
     rows, out = x.reshape(-1, x.shape[-1]), result.reshape((-1,) + core_shape)
     for start in range(0, len(rows), _BLOCK):
-        kernel(rows[start:start + _BLOCK], out[start:start + _BLOCK])
+        kernel(rows[start : start + _BLOCK], out[start : start + _BLOCK])
     return result
 
 

@@ -6,7 +6,6 @@ lecture's convention, or extrinsic with ``intrinsic=False``),
 ``euler_rate_matrix`` (angle rates to angular velocity; rank 2 at the lock).
 """
 
-
 import numpy as np
 
 from .core import _as_array, _in_blocks, _public
@@ -16,8 +15,18 @@ from .matrices import _AXIS_INDEX, _ELEMENTARY, check_rotation_matrix
 #: The first six are Tait-Bryan angles (three different axes), the last six
 #: proper Euler angles (first axis = last axis).
 EULER_ORDERS = (
-    "XYZ", "XZY", "YXZ", "YZX", "ZXY", "ZYX",
-    "XYX", "XZX", "YXY", "YZY", "ZXZ", "ZYZ",
+    "XYZ",
+    "XZY",
+    "YXZ",
+    "YZX",
+    "ZXY",
+    "ZYX",
+    "XYX",
+    "XZX",
+    "YXY",
+    "YZY",
+    "ZXZ",
+    "ZYZ",
 )
 
 
@@ -32,7 +41,8 @@ def _check_order(order):
         raise ValueError(
             f"unknown Euler order {order!r}; use one of the 12 orders "
             f"{', '.join(EULER_ORDERS)} (upper case; choose intrinsic/extrinsic "
-            f"with the keyword intrinsic=True/False)")
+            f"with the keyword intrinsic=True/False)"
+        )
     return order
 
 
@@ -121,9 +131,9 @@ def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
 
     # Column j of R R_m(c)^T, where R_m(c)^T e_j = cos c e_j - sin c (e_m x e_j).
     cc, sc = np.cos(c)[..., None], np.sin(c)[..., None]
-    if proper:      # m = i: e_i x e_j = s e_k
+    if proper:  # m = i: e_i x e_j = s e_k
         col = cc * R[..., :, j] - s * sc * R[..., :, k]
-    else:           # m = k: e_k x e_j = -s e_i
+    else:  # m = k: e_k x e_j = -s e_i
         col = cc * R[..., :, j] + s * sc * R[..., :, i]
     # R_i(a) e_j = cos a e_j + s sin a e_k
     a = np.arctan2(s * col[..., k], col[..., j])

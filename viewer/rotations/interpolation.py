@@ -58,8 +58,10 @@ def _along_arc(q0, p, W, t):
     with np.errstate(over="ignore"):
         angle = t * W
     if not np.all(np.isfinite(angle)):
-        raise ValueError("t is too large: t times the angle between q0 and q1 overflows "
-                         "double precision, so slerp has no finite answer")
+        raise ValueError(
+            "t is too large: t times the angle between q0 and q1 overflows "
+            "double precision, so slerp has no finite answer"
+        )
     return _normalize_quat(np.cos(angle) * q0 + np.sin(angle) * p)
 
 
@@ -104,8 +106,10 @@ def quat_slerp(q0, q1, t, *, shortest=True):
     if shortest:
         q1 = np.where(np.sum(q0 * q1, axis=-1, keepdims=True) < 0, -q1, q1)
     elif np.any(_norm(q0 + q1) == 0):
-        raise ValueError("q0 and q1 are antipodal (q1 = -q0): the long arc between them "
-                         "is a full turn about no particular axis; use shortest=True")
+        raise ValueError(
+            "q0 and q1 are antipodal (q1 = -q0): the long arc between them "
+            "is a full turn about no particular axis; use shortest=True"
+        )
     W, p = _arc_to(q0, q1, np.zeros(4))
     return _along_arc(q0, p, W, t)
 
@@ -162,8 +166,10 @@ class SlerpPath:
         t = _times(t)[..., None]
         with np.errstate(over="ignore"):
             if not np.all(np.isfinite(t * (2.0 * self._W))):
-                raise ValueError("t is too large: t times the angle between R0 and R1 overflows "
-                                 "double precision (above 1.8e308 radians), so slerp has no finite answer")
+                raise ValueError(
+                    "t is too large: t times the angle between R0 and R1 overflows "
+                    "double precision (above 1.8e308 radians), so slerp has no finite answer"
+                )
         return self.R0 @ quat_to_matrix(_along_arc(_IDENTITY_QUAT, self._p, self._W, t))
 
 
@@ -223,8 +229,10 @@ def _lerp(x0, x1, t):
             y = np.where(np.isfinite(y), y, (x0 + t * h) + t * h)
             x = np.where(redo, y, x)
     if not np.all(np.isfinite(x)):
-        raise ValueError("t is too large: (1 - t) x0 + t x1 overflows double precision "
-                         "(above 1.8e308), so the lerp has no finite answer")
+        raise ValueError(
+            "t is too large: (1 - t) x0 + t x1 overflows double precision "
+            "(above 1.8e308), so the lerp has no finite answer"
+        )
     return x
 
 

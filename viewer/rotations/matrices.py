@@ -99,9 +99,7 @@ def skew(v):
 
 def _vee(R):
     """(R32 - R23, R13 - R31, R21 - R12), i.e. 2 sin(theta) u for a rotation."""
-    return np.stack([R[..., 2, 1] - R[..., 1, 2],
-                     R[..., 0, 2] - R[..., 2, 0],
-                     R[..., 1, 0] - R[..., 0, 1]], axis=-1)
+    return np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]], axis=-1)
 
 
 def _transpose(R):
@@ -124,7 +122,8 @@ def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
         raise ValueError(
             f"{name} is not a rotation matrix: max |R R^T - I| = {ortho:.3g}, "
             f"det R = {det:.6g} (need R R^T = I and det R = +1 "
-            f"within {atol:g}); orthonormalize(R) gives the nearest rotation")
+            f"within {atol:g}); orthonormalize(R) gives the nearest rotation"
+        )
     return np.ascontiguousarray(R)
 
 
@@ -165,8 +164,14 @@ def _defects_of_one(R):
     order as ``_defects_formula``, so the same bits, without numpy's cost per call (the window checks a
     dozen single matrices a frame).  None where a number overflows: the numpy path takes over."""
     (a, b, c), (d, e, f), (g, h, i) = R.tolist()
-    error = max(abs(a * a + b * b + c * c - 1.0), abs(d * d + e * e + f * f - 1.0), abs(g * g + h * h + i * i - 1.0),
-                abs(a * d + b * e + c * f), abs(a * g + b * h + c * i), abs(d * g + e * h + f * i))
+    error = max(
+        abs(a * a + b * b + c * c - 1.0),
+        abs(d * d + e * e + f * f - 1.0),
+        abs(g * g + h * h + i * i - 1.0),
+        abs(a * d + b * e + c * f),
+        abs(a * g + b * h + c * i),
+        abs(d * g + e * h + f * i),
+    )
     det = a * (e * i - f * h) + b * (f * g - d * i) + c * (d * h - e * g)  # r1 . (r2 x r3)
     if math.isfinite(error) and math.isfinite(det):
         return np.float64(error), np.float64(det)

@@ -40,8 +40,10 @@ def _as_quat(q, name="q"):
     return _as_array(q, name, (4,))
 
 
-_ZERO_QUATERNION = ("q is the zero quaternion (0, 0, 0, 0), which is no rotation; "
-                    "give a non-zero quaternion (w, x, y, z) (it is normalised)")
+_ZERO_QUATERNION = (
+    "q is the zero quaternion (0, 0, 0, 0), which is no rotation; "
+    "give a non-zero quaternion (w, x, y, z) (it is normalised)"
+)
 
 
 @_public
@@ -93,9 +95,12 @@ def quat_inverse(q):
         if np.any(n2 == 0):
             raise ValueError(_ZERO_QUATERNION)
         return np.ldexp(s * _CONJUGATE / n2, -e[..., None])
-    return _fast_or_careful(lambda: q * _CONJUGATE / _sum_squares(q)[..., None], careful,
-                            "q is too small to invert: 1 / |q| overflows double precision "
-                            "(|q| must be above ~5.6e-309); normalise q first")
+
+    return _fast_or_careful(
+        lambda: q * _CONJUGATE / _sum_squares(q)[..., None],
+        careful,
+        "q is too small to invert: 1 / |q| overflows double precision (|q| must be above ~5.6e-309); normalise q first",
+    )
 
 
 # The Hamilton product term by term: component c of a b is the sum of sign a_i b_j.
@@ -119,18 +124,25 @@ def quat_multiply(a, b):
     product itself overflows (|a| |b| above ~1.8e308).
     """
     a, b = _as_quat(a, "a"), _as_quat(b, "b")
-    return _fast_or_careful(lambda: _hamilton(a, b), lambda: _hamilton_scaled(a, b),
-                            "the product a b overflows double precision (|a| |b| is above "
-                            "1.8e308); normalise a or b first")
+    return _fast_or_careful(
+        lambda: _hamilton(a, b),
+        lambda: _hamilton_scaled(a, b),
+        "the product a b overflows double precision (|a| |b| is above 1.8e308); normalise a or b first",
+    )
 
 
 def _hamilton(a, b):
     w1, x1, y1, z1 = (a[..., n] for n in range(4))
     w2, x2, y2, z2 = (b[..., n] for n in range(4))
-    return np.stack([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-                     w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-                     w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2], axis=-1)
+    return np.stack(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ],
+        axis=-1,
+    )
 
 
 def _hamilton_scaled(a, b):
@@ -167,9 +179,12 @@ def quat_rotate(q, v):
     def careful():
         s, e = _scaled(v)
         return np.ldexp(_rotate(q, s), e[..., None])
-    return _fast_or_careful(lambda: _rotate(q, v), careful,
-                            "the rotated vector overflows double precision: a component of "
-                            "R v exceeds 1.8e308 (|v| is too large)")
+
+    return _fast_or_careful(
+        lambda: _rotate(q, v),
+        careful,
+        "the rotated vector overflows double precision: a component of R v exceeds 1.8e308 (|v| is too large)",
+    )
 
 
 def _rotate(q, v):
@@ -201,6 +216,7 @@ def _quat_matrix(q, R):
     ValueError for NaN or infinity in q: |q|^2 is NaN or inf exactly there
     (where it overflows instead, a FloatingPointError leads to the careful path).
     """
+
     def fast():
         rows = q.T.copy()  # w, x, y, z: contiguous, so numpy runs faster than on columns
         n2 = _sum_squares_rows(rows)
@@ -240,9 +256,12 @@ def quat_sandwich_matrix(q):
     def careful():
         s, e = _scaled(q)
         return np.ldexp(_sandwich(s), 2 * e[..., None, None])
-    return _fast_or_careful(lambda: _sandwich(q), careful,
-                            "q is too large: the matrix of p -> q p q* "
-                            "has entries of size |q|^2, which overflow double precision")
+
+    return _fast_or_careful(
+        lambda: _sandwich(q),
+        careful,
+        "q is too large: the matrix of p -> q p q* has entries of size |q|^2, which overflow double precision",
+    )
 
 
 def _sandwich(q):
@@ -297,10 +316,7 @@ def _rotation_quat(R):
     t = d0 + d1 + d2
     A, B, C = R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0], R[..., 1, 0] - R[..., 0, 1]
     D, E, F = R[..., 0, 1] + R[..., 1, 0], R[..., 0, 2] + R[..., 2, 0], R[..., 1, 2] + R[..., 2, 1]
-    K = [[1 + t, A, B, C],
-         [A, 1 + 2 * d0 - t, D, E],
-         [B, D, 1 + 2 * d1 - t, F],
-         [C, E, F, 1 + 2 * d2 - t]]
+    K = [[1 + t, A, B, C], [A, 1 + 2 * d0 - t, D, E], [B, D, 1 + 2 * d1 - t, F], [C, E, F, 1 + 2 * d2 - t]]
     row = _argmax([K[n][n] for n in range(4)])
     q = np.stack([_pick(row, [K[n][c] for n in range(4)]) for c in range(4)], axis=-1)
     q /= _norm(q)[..., None]

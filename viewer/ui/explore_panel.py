@@ -37,8 +37,7 @@ def animation_panel(ui):
     moved, speed = imgui.slider_float("speed", anim.speed_deg_per_s, -180.0, 180.0, "%.1f deg/s")
     if moved:  # written back only when moved (imgui works in single precision)
         anim.speed_deg_per_s = float(speed)
-    names = [f"{'first second third'.split()[n]} angle ({axis.lower()})"
-             for n, axis in enumerate(ui.state.euler.order)]
+    names = [f"{'first second third'.split()[n]} angle ({axis.lower()})" for n, axis in enumerate(ui.state.euler.order)]
     _, anim.angle_index = style.combo("animated", anim.angle_index, names)
 
 

@@ -24,12 +24,15 @@ def _rig_reading(ui):
     euler = ui.state.euler
     names = gimbal.angle_names(euler.order)
     sequence = (0, 1, 2) if euler.intrinsic else (2, 1, 0)
-    rings = ", ".join(f"{where} {names[n]} about {euler.order[n]}"
-                      for where, n in zip(("outer", "middle", "inner"), sequence))
-    reading = ("intrinsic: each ring turns about an axis carried by the rings outside it"
-               if euler.intrinsic else
-               "extrinsic (fixed axes): the outer ring turns about the axis applied last, "
-               "so the rig is the reversed order's")
+    rings = ", ".join(
+        f"{where} {names[n]} about {euler.order[n]}" for where, n in zip(("outer", "middle", "inner"), sequence)
+    )
+    reading = (
+        "intrinsic: each ring turns about an axis carried by the rings outside it"
+        if euler.intrinsic
+        else "extrinsic (fixed axes): the outer ring turns about the axis applied last, "
+        "so the rig is the reversed order's"
+    )
     wrapped(GRAY, f"rings: {rings}. {reading}.")
 
 
@@ -44,12 +47,18 @@ def meter_panel(ui):
     imgui.text_colored(colour, f"{names[1]} is {gauge.distance_deg:.1f} deg from the lock")
     outer, inner = (names[0], names[2]) if euler.intrinsic else (names[2], names[0])
     if gauge.locked:
-        wrapped(RED, f"GIMBAL LOCK: the {outer} ring (outer) and the {inner} ring (inner) turn about the "
-                     f"same axis. One degree of freedom is lost: no change of the three angles turns "
-                     f"about the magenta direction.")
+        wrapped(
+            RED,
+            f"GIMBAL LOCK: the {outer} ring (outer) and the {inner} ring (inner) turn about the "
+            f"same axis. One degree of freedom is lost: no change of the three angles turns "
+            f"about the magenta direction.",
+        )
     elif gauge.warning:
-        wrapped(ORANGE, f"Near gimbal lock: the outer and inner axes are {gauge.distance_deg:.1f} deg apart; "
-                        f"turning about the magenta direction needs ever faster angle changes.")
+        wrapped(
+            ORANGE,
+            f"Near gimbal lock: the outer and inner axes are {gauge.distance_deg:.1f} deg apart; "
+            f"turning about the magenta direction needs ever faster angle changes.",
+        )
     _rig_reading(ui)
     if imgui.tree_node("J, the Euler rate matrix"):
         formula(r"\omega = J\,\dot{\boldsymbol{\theta}}")
@@ -68,14 +77,20 @@ def exercise_panel(ui):
     imgui.same_line()
     if style.button("show all four cubes (V)"):
         gimbal.show_all_cubes(session)
-    for motion, label in (("sweep", "sweep past the lock (W)"), ("lost", "turn about the lost direction (T)"),
-                          ("build", "build up the three factors (B)")):
+    for motion, label in (
+        ("sweep", "sweep past the lock (W)"),
+        ("lost", "turn about the lost direction (T)"),
+        ("build", "build up the three factors (B)"),
+    ):
         playing = settings.motion == motion
         if style.button(("stop: " if playing else "") + label):
             gimbal.start(session, "none" if playing else motion)
     if settings.motion in ("sweep", "lost"):
-        wrapped(GRAY, f"The body turns steadily about the gray turn axis, on a path that passes "
-                      f"{settings.pass_distance_deg:.0f} deg by the lock: watch the angles race there.")
+        wrapped(
+            GRAY,
+            f"The body turns steadily about the gray turn axis, on a path that passes "
+            f"{settings.pass_distance_deg:.0f} deg by the lock: watch the angles race there.",
+        )
         moved, distance = imgui.slider_float("pass by the lock at", settings.pass_distance_deg, 0.0, 30.0, "%.1f deg")
         if moved:
             settings.pass_distance_deg = float(distance)
@@ -113,18 +128,28 @@ def plot_panel(ui):
     history = ui.session.history
     names = gimbal.angle_names(ui.state.euler.order)
     if not history:
-        wrapped(GRAY, "Start a motion (W, T or B): the three Euler angles are plotted against time here. "
-                      "Where the turn passes the lock the outer two angles race.")
+        wrapped(
+            GRAY,
+            "Start a motion (W, T or B): the three Euler angles are plotted against time here. "
+            "Where the turn passes the lock the outer two angles race.",
+        )
     if style.begin_chart("##euler angles", 220.0, ui.state.display.ui_scale, legend=names):
         implot.setup_axes("t (s)", "deg")
         if history:
             times, angles, (low, high) = plot_series([t for t, _ in history], [a for _, a in history])
             implot.setup_axis_limits(implot.ImAxis_.y1, low, high, implot.Cond_.always)
-            implot.setup_axis_limits(implot.ImAxis_.x1, float(np.nanmin(times)),
-                                     float(max(np.nanmax(times), np.nanmin(times) + 1.0)), implot.Cond_.always)
+            implot.setup_axis_limits(
+                implot.ImAxis_.x1,
+                float(np.nanmin(times)),
+                float(max(np.nanmax(times), np.nanmin(times) + 1.0)),
+                implot.Cond_.always,
+            )
             for n, colour in enumerate(plot_colours(ui.state.euler.order)):
-                spec = implot.Spec(line_color=opaque(colour), line_weight=2.0 * ui.state.display.ui_scale,
-                                   flags=implot.LineFlags_.skip_nan)
+                spec = implot.Spec(
+                    line_color=opaque(colour),
+                    line_weight=2.0 * ui.state.display.ui_scale,
+                    flags=implot.LineFlags_.skip_nan,
+                )
                 implot.plot_line(names[n], times, np.ascontiguousarray(angles[:, n]), spec=spec)
         else:
             implot.setup_axis_limits(implot.ImAxis_.y1, -190.0, 190.0, implot.Cond_.always)

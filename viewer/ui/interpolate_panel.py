@@ -104,8 +104,11 @@ def ends_panel(ui):
         imgui.set_tooltip(f"the orientation of the other modes becomes the {ends['editing']}")
     follow_convention(ui, ends)
     proxy = _EndUI(ui, end, sync)
-    for title, panel in (("Euler angles", euler_panel), ("axis-angle", axis_angle_panel),
-                         ("quaternion", quaternion_panel)):
+    for title, panel in (
+        ("Euler angles", euler_panel),
+        ("axis-angle", axis_angle_panel),
+        ("quaternion", quaternion_panel),
+    ):
         imgui.push_id(title)
         imgui.text_colored(GRAY, f"{ends['editing']}: {title}")
         panel(proxy)
@@ -167,7 +170,8 @@ def legend(entries):
             used = width
         corner = imgui.get_cursor_screen_pos()
         imgui.get_window_draw_list().add_rect_filled(
-            corner, imgui.ImVec2(corner.x + size, corner.y + size), imgui.get_color_u32(opaque(colour)))
+            corner, imgui.ImVec2(corner.x + size, corner.y + size), imgui.get_color_u32(opaque(colour))
+        )
         imgui.dummy(imgui.ImVec2(size, size))
         imgui.same_line(0.0, inner)
         imgui.text(label)
@@ -187,8 +191,9 @@ def _plot(title, ylabel, series, ui, y_limits=None):
             implot.setup_axis_limits(implot.ImAxis_.y1, low, high, implot.Cond_.always)
         for label, colour, xs, ys in series:
             spec = implot.Spec(line_color=opaque(colour), line_weight=2.0 * ui.state.display.ui_scale)
-            implot.plot_line(label, np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(ys, dtype=float),
-                             spec=spec)
+            implot.plot_line(
+                label, np.ascontiguousarray(xs, dtype=float), np.ascontiguousarray(ys, dtype=float), spec=spec
+            )
         t = ui.state.settings(interpolate.InterpolateSettings).t
         implot.plot_inf_lines("##t", np.array([t], dtype=float))
         implot.end_plot()
@@ -200,26 +205,42 @@ def charts_panel(ui):
     shown = settings.methods()
     wrapped(GRAY, "Angular speed: slerp's line is flat. Geodesic angle to the end (of the nearest rotation).")
     legend([(m, interpolate.COLORS[m]) for m in shown])
-    _plot("angular speed##speed", "deg / t",
-          [(m, interpolate.COLORS[m], data[m]["speed"][0], np.degrees(data[m]["speed"][1])) for m in shown], ui)
-    _plot("to the end##to_end", "deg",
-          [(m, interpolate.COLORS[m], data[m]["t"], np.degrees(data[m]["to_end"])) for m in shown], ui)
+    _plot(
+        "angular speed##speed",
+        "deg / t",
+        [(m, interpolate.COLORS[m], data[m]["speed"][0], np.degrees(data[m]["speed"][1])) for m in shown],
+        ui,
+    )
+    _plot(
+        "to the end##to_end",
+        "deg",
+        [(m, interpolate.COLORS[m], data[m]["t"], np.degrees(data[m]["to_end"])) for m in shown],
+        ui,
+    )
     series = []
     if "quat_lerp" in shown:
-        series.append(("|q| (quat_lerp)", interpolate.COLORS["quat_lerp"], data["quat_lerp"]["t"],
-                       data["quat_lerp"]["q_norm"]))
+        series.append(
+            ("|q| (quat_lerp)", interpolate.COLORS["quat_lerp"], data["quat_lerp"]["t"], data["quat_lerp"]["q_norm"])
+        )
     if "matrix_lerp" in shown:
         m = data["matrix_lerp"]
-        series += [("det M (matrix_lerp)", interpolate.COLORS["matrix_lerp"], m["t"], m["det"]),
-                   ("max|MM^T - I|", (0.5, 0.5, 0.5), m["t"], m["orthogonality"])]
+        series += [
+            ("det M (matrix_lerp)", interpolate.COLORS["matrix_lerp"], m["t"], m["det"]),
+            ("max|MM^T - I|", (0.5, 0.5, 0.5), m["t"], m["orthogonality"]),
+        ]
     if series:
         legend([(label, colour) for label, colour, _, _ in series])
         _plot("leaving the rotations##defects", "", series, ui, y_limits=(-0.05, 1.25))
-    wrapped(GRAY, "Measured over t from 0 to 1: the path's length over the direct turn (1.00: no detour), "
-                  "and the fastest speed over the slowest (1.00: even).")
+    wrapped(
+        GRAY,
+        "Measured over t from 0 to 1: the path's length over the direct turn (1.00: no detour), "
+        "and the fastest speed over the slowest (1.00: even).",
+    )
     for m in shown:
-        imgui.text_colored(imgui.ImVec4(*interpolate.COLORS[m], 1.0),
-                           f"{m}: path {data[m]['path_ratio']:.2f}x, speed {data[m]['speed_ratio']:.2f}x")
+        imgui.text_colored(
+            imgui.ImVec4(*interpolate.COLORS[m], 1.0),
+            f"{m}: path {data[m]['path_ratio']:.2f}x, speed {data[m]['speed_ratio']:.2f}x",
+        )
 
 
 SECTIONS = (

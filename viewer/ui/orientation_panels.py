@@ -57,7 +57,8 @@ def euler_panel(ui):
 
     angles = [no_minus_zero(a, 1) for a in sync.euler_deg]  # what the sliders show
     names = {"ZYX": ("yaw (z)", "pitch (y)", "roll (x)")}.get(
-        euler.order, tuple(f"{'abc'[n]} ({axis.lower()})" for n, axis in enumerate(euler.order)))
+        euler.order, tuple(f"{'abc'[n]} ({axis.lower()})" for n, axis in enumerate(euler.order))
+    )
     edited = [float(a) for a in sync.euler_deg]  # the unmoved sliders keep full precision
     changed = False
     ranges = rep.euler_ranges(euler.order) if not euler.unwrapped else (None, None, None)
@@ -78,8 +79,11 @@ def euler_panel(ui):
         edited, changed = typed, True
     if changed:
         sync.set_euler(edited)
-    lock = ("GIMBAL LOCK: the first and third axes line up; one degree of freedom is lost"
-            if sync.readout.gimbal_locked else "")
+    lock = (
+        "GIMBAL LOCK: the first and third axes line up; one degree of freedom is lost"
+        if sync.readout.gimbal_locked
+        else ""
+    )
     message_area("euler", [(RED, sync.errors["euler"]), (ORANGE, lock), (GRAY, sync.notes["euler"])])
 
     factors = sync.euler_factors()

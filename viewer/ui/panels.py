@@ -23,37 +23,40 @@ from ..state import MSAA_CHOICES, UI_SCALE_RANGE
 from . import style
 from .style import GRAY, RED, same_line_if_fits, wrapped
 
-PANEL_WIDTH = 460.0        # at UI scale 1, in a window wide enough
-MIN_PANEL_WIDTH = 220.0    # at UI scale 1: the narrowest the user may drag it
+PANEL_WIDTH = 460.0  # at UI scale 1, in a window wide enough
+MIN_PANEL_WIDTH = 220.0  # at UI scale 1: the narrowest the user may drag it
 MAX_PANEL_FRACTION = 0.45  # of the window's width: the scene keeps the rest, whatever the text size
-STRIP_WIDTH = 34.0         # at UI scale 1: the collapsed panel, one button wide
+STRIP_WIDTH = 34.0  # at UI scale 1: the collapsed panel, one button wide
 
 
 @dataclass
 class HostActions:
     """What the panels and keys may ask of the host; a host that cannot do one leaves it None."""
+
     toggle_fullscreen: Callable[[], None] | None = None
     is_fullscreen: Callable[[], bool] | None = None
-    screenshot: Callable[[], str] | None = None       # () -> a message for the panel
-    save_state: Callable[[str], None] | None = None   # (path) -> None
-    load_state: Callable[[str], None] | None = None   # (path) -> None
+    screenshot: Callable[[], str] | None = None  # () -> a message for the panel
+    save_state: Callable[[str], None] | None = None  # (path) -> None
+    load_state: Callable[[str], None] | None = None  # (path) -> None
     quit: Callable[[], None] | None = None
-    copy_text: Callable[[str], None] | None = None    # (text) -> None: onto the system clipboard
+    copy_text: Callable[[str], None] | None = None  # (text) -> None: onto the system clipboard
 
 
 @dataclass
 class HostFrame:
     """What the host tells the panels about where they are drawn (the window sets it; headless keeps these)."""
+
     display_width: float = 1280.0  # the window's width in logical pixels, set every frame
-    content_scale: float = 1.0     # the display's scaling (Windows 150 %, a HiDPI X11 desktop); 1 headless
+    content_scale: float = 1.0  # the display's scaling (Windows 150 %, a HiDPI X11 desktop); 1 headless
     antialiasing_auto: str = "every frame"  # what display.antialiasing "auto" means on this renderer
 
 
 @dataclass
 class Layout:
     """Where the panels are: the column (shown, a strip, the width dragged to) and the windows over the scene."""
-    panels_shown: bool = True      # Tab hides the panel column (a full-window scene) and shows it again
-    panels_collapsed: bool = False # the column as a strip one button wide
+
+    panels_shown: bool = True  # Tab hides the panel column (a full-window scene) and shows it again
+    panels_collapsed: bool = False  # the column as a strip one button wide
     panel_user_width: float | None = None  # the width the user dragged the edge to, at UI scale 1
     overlay_rects: list = field(default_factory=list)  # (x, y, w, h) of the windows over the scene, last frame
 
@@ -61,23 +64,24 @@ class Layout:
 @dataclass
 class UIContext:
     """What the panels work on: the session (state, sync, clock), the host, the layout and the UI's own state."""
+
     session: Session
     actions: HostActions = field(default_factory=HostActions)  # what the panels and keys may ask of the host
-    host: HostFrame = field(default_factory=HostFrame)         # what the host tells them
-    layout: Layout = field(default_factory=Layout)             # where the column and the overlays are
+    host: HostFrame = field(default_factory=HostFrame)  # what the host tells them
+    layout: Layout = field(default_factory=Layout)  # where the column and the overlays are
     # the user's choices on the panels
-    step_deg: float = 15.0         # degrees a step of the angle keys and buttons turns
+    step_deg: float = 15.0  # degrees a step of the angle keys and buttons turns
     state_path: str = "viewer-state.json"
-    code_target: str = "scipy"     # the library the conventions section writes code for
+    code_target: str = "scipy"  # the library the conventions section writes code for
     # what the panels show besides the state
-    message: str = ""              # last host message ("saved ...", errors)
-    frame_error: str = ""          # the last exception of a frame, shown until dismissed
+    message: str = ""  # last host message ("saved ...", errors)
+    frame_error: str = ""  # the last exception of a frame, shown until dismissed
     show_help: bool = False
     # kept from one frame to the next
-    applied_style: tuple = ()      # (text scale, background) last given to apply_style
-    quit_asked_at: float | None = None     # when Esc last asked "quit?" (viewer clock), or None
+    applied_style: tuple = ()  # (text scale, background) last given to apply_style
+    quit_asked_at: float | None = None  # when Esc last asked "quit?" (viewer clock), or None
     drafts: dict = field(default_factory=dict)  # rows being typed, not yet committed (viewer.ui.rows)
-    frames_drawn: int = 0          # draw_panels calls: a row's draft is dropped when its row was not drawn
+    frames_drawn: int = 0  # draw_panels calls: a row's draft is dropped when its row was not drawn
 
     @property
     def state(self):
@@ -137,6 +141,7 @@ def sections(session):
 # The sections every mode shows
 # --------------------------------------------------------------------------
 
+
 def mode_menu(ui):
     current = ui.session.mode
     if style.begin_combo("mode", current.title):
@@ -150,9 +155,11 @@ def mode_menu(ui):
 
 def view_panel(ui):
     camera, display = ui.state.camera, ui.state.display
-    for name, attribute, low, high, fmt in (("azimuth", "azimuth_deg", -180.0, 180.0, "%.0f deg"),
-                                            ("elevation", "elevation_deg", -89.0, 89.0, "%.0f deg"),
-                                            ("distance", "distance", 1.5, 20.0, "%.2f")):
+    for name, attribute, low, high, fmt in (
+        ("azimuth", "azimuth_deg", -180.0, 180.0, "%.0f deg"),
+        ("elevation", "elevation_deg", -89.0, 89.0, "%.0f deg"),
+        ("distance", "distance", 1.5, 20.0, "%.2f"),
+    ):
         moved, value = imgui.slider_float(name, getattr(camera, attribute), low, high, fmt)
         if moved:  # written back only when moved (imgui works in single precision)
             setattr(camera, attribute, float(value))
@@ -193,8 +200,10 @@ def antialiasing_row(ui):
         if changed:
             display.antialiasing = choices[index]
         if imgui.is_item_hovered():
-            imgui.set_tooltip("when still: frames that move skip anti-aliasing (fast on software OpenGL); the "
-                              "still picture is always smooth. auto: when still on software OpenGL, else every frame")
+            imgui.set_tooltip(
+                "when still: frames that move skip anti-aliasing (fast on software OpenGL); the "
+                "still picture is always smooth. auto: when still on software OpenGL, else every frame"
+            )
 
 
 def classroom_panel(ui):
@@ -256,10 +265,18 @@ def quit_overlay(ui):
     """Esc was pressed once: say that a second one quits, in the middle of the scene."""
     io = imgui.get_io()
     scene_left = ui.panel_width()
-    imgui.set_next_window_pos(imgui.ImVec2(scene_left + (io.display_size.x - scene_left) * 0.5,
-                                           io.display_size.y * 0.5), imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
-    flags = (imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_collapse | imgui.WindowFlags_.no_move
-             | imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_inputs)
+    imgui.set_next_window_pos(
+        imgui.ImVec2(scene_left + (io.display_size.x - scene_left) * 0.5, io.display_size.y * 0.5),
+        imgui.Cond_.always,
+        imgui.ImVec2(0.5, 0.5),
+    )
+    flags = (
+        imgui.WindowFlags_.always_auto_resize
+        | imgui.WindowFlags_.no_collapse
+        | imgui.WindowFlags_.no_move
+        | imgui.WindowFlags_.no_title_bar
+        | imgui.WindowFlags_.no_inputs
+    )
     imgui.begin("Quit?", None, flags)
     imgui.text_colored(RED, "Press Esc again to quit.")
     imgui.text("Any other key: stay.")
@@ -270,8 +287,13 @@ def _strip(ui, height):
     """The collapsed column: one button that opens it again."""
     imgui.set_next_window_pos(imgui.ImVec2(0, 0), imgui.Cond_.always)
     imgui.set_next_window_size(imgui.ImVec2(ui.panel_width(), height), imgui.Cond_.always)
-    flags = (imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_resize | imgui.WindowFlags_.no_collapse
-             | imgui.WindowFlags_.no_title_bar | imgui.WindowFlags_.no_scrollbar)
+    flags = (
+        imgui.WindowFlags_.no_move
+        | imgui.WindowFlags_.no_resize
+        | imgui.WindowFlags_.no_collapse
+        | imgui.WindowFlags_.no_title_bar
+        | imgui.WindowFlags_.no_scrollbar
+    )
     imgui.begin("Panels (collapsed)", None, flags)
     if imgui.button(">"):
         ui.layout.panels_collapsed = False
@@ -325,8 +347,9 @@ def help_overlay(ui):
     meaning_width = max(imgui.calc_text_size(meaning).x for _, meaning in rows)
     natural = key_width + meaning_width + 4 * gap + 2 * pad + imgui.get_style().scrollbar_size
     width = min(natural, io.display_size.x * 0.9)
-    imgui.set_next_window_pos(imgui.ImVec2(io.display_size.x * 0.5, io.display_size.y * 0.5),
-                              imgui.Cond_.always, imgui.ImVec2(0.5, 0.5))
+    imgui.set_next_window_pos(
+        imgui.ImVec2(io.display_size.x * 0.5, io.display_size.y * 0.5), imgui.Cond_.always, imgui.ImVec2(0.5, 0.5)
+    )
     imgui.set_next_window_size(imgui.ImVec2(width, 0.0), imgui.Cond_.always)  # height 0: fits its rows
     imgui.set_next_window_size_constraints(imgui.ImVec2(width, 0), imgui.ImVec2(width, io.display_size.y * 0.9))
     opened, keep = imgui.begin("Keys", True, imgui.WindowFlags_.no_collapse | imgui.WindowFlags_.no_resize)
@@ -352,8 +375,9 @@ def help_overlay(ui):
 
 def error_overlay(ui):
     io = imgui.get_io()
-    imgui.set_next_window_pos(imgui.ImVec2(ui.panel_width() + 10, io.display_size.y - 10),
-                              imgui.Cond_.always, imgui.ImVec2(0.0, 1.0))
+    imgui.set_next_window_pos(
+        imgui.ImVec2(ui.panel_width() + 10, io.display_size.y - 10), imgui.Cond_.always, imgui.ImVec2(0.0, 1.0)
+    )
     imgui.begin("A frame failed", None, imgui.WindowFlags_.always_auto_resize | imgui.WindowFlags_.no_collapse)
     imgui.text_colored(RED, ui.frame_error)
     imgui.text("The viewer keeps running; details are in the log.")

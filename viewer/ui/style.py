@@ -56,8 +56,7 @@ def message_area(name, messages, lines=2):
     shrinks, a note that appears never moves the widgets under the mouse.
     """
     height = lines * imgui.get_text_line_height_with_spacing()
-    flags = (imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse
-             | imgui.WindowFlags_.no_background)
+    flags = imgui.WindowFlags_.no_scrollbar | imgui.WindowFlags_.no_scroll_with_mouse | imgui.WindowFlags_.no_background
     imgui.begin_child(f"##messages-{name}", imgui.ImVec2(0.0, height), 0, flags)
     for colour, text in messages:
         wrapped(colour, text)
@@ -84,6 +83,7 @@ def same_line_if_fits(label, box=True):
 # -- widgets whose text fits the column at any text size ---------------------------------
 # imgui clips what runs past the column's edge without a word.  Plain text wraps there (the column
 # pushes a wrap position, viewer.ui.panels); these helpers do the same for the widgets' own text.
+
 
 def fitted(label, room):
     """``label`` broken into lines no wider than ``room`` pixels (at word ends), as ``"lines###label"``.
@@ -178,8 +178,10 @@ def legend_fits_in_a_row(names):
     """
     style = implot.get_style()
     swatch = imgui.get_text_line_height()
-    entries = sum(swatch + style.legend_inner_padding.x + imgui.calc_text_size(name.split("##")[0]).x
-                  + style.legend_spacing.x for name in names)
+    entries = sum(
+        swatch + style.legend_inner_padding.x + imgui.calc_text_size(name.split("##")[0]).x + style.legend_spacing.x
+        for name in names
+    )
     return entries + 2 * style.legend_padding.x <= imgui.get_content_region_avail().x
 
 
