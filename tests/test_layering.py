@@ -31,21 +31,32 @@ def module_name(path):
     return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
 
 
-def imports(path):
-    """Absolute names of every module ``path`` imports, anywhere in it (also inside functions)."""
-    package = module_name(path) if path.name == "__init__.py" else module_name(path).rsplit(".", 1)[0]
-    found = set()
+def _package_of(path):
+    return module_name(path) if path.name == "__init__.py" else module_name(path).rsplit(".", 1)[0]
+
+
+def _import_nodes(path):
+    """(node, the absolute module it names) for every import statement in ``path`` (also inside functions)."""
+    package = _package_of(path)
     for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
         if isinstance(node, ast.Import):
-            found |= {alias.name for alias in node.names}
+            for alias in node.names:
+                yield node, alias.name
         elif isinstance(node, ast.ImportFrom):
             if node.level:
                 base = package.split(".")
                 base = base[: len(base) - node.level + 1]
-                prefix = ".".join(base + ([node.module] if node.module else []))
+                yield node, ".".join(base + ([node.module] if node.module else []))
             else:
-                prefix = node.module
-            found.add(prefix)
+                yield node, node.module
+
+
+def imports(path):
+    """Absolute names of every module ``path`` imports, anywhere in it, and of the names it imports from them."""
+    found = set()
+    for node, prefix in _import_nodes(path):
+        found.add(prefix)
+        if isinstance(node, ast.ImportFrom):
             found |= {f"{prefix}.{alias.name}" for alias in node.names}  # "from . import modes"
     return found
 
@@ -57,20 +68,12 @@ def edges(path, known):
     name defined there); that Python runs ``pkg/__init__`` first is not an edge of its own, as in
     import-linter's graphs.
     """
-    package = module_name(path) if path.name == "__init__.py" else module_name(path).rsplit(".", 1)[0]
     found = set()
-    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
-        if isinstance(node, ast.Import):
-            found |= {alias.name for alias in node.names}
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                base = package.split(".")
-                base = base[: len(base) - node.level + 1]
-                prefix = ".".join(base + ([node.module] if node.module else []))
-            else:
-                prefix = node.module
-            for alias in node.names:
-                found.add(f"{prefix}.{alias.name}" if f"{prefix}.{alias.name}" in known else prefix)
+    for node, prefix in _import_nodes(path):
+        if isinstance(node, ast.ImportFrom):
+            found |= {f"{prefix}.{a.name}" if f"{prefix}.{a.name}" in known else prefix for a in node.names}
+        else:
+            found.add(prefix)
     return {name for name in found if name in known} - {module_name(path)}
 
 
