@@ -58,7 +58,20 @@ def create_headless_context(platform=None):
 
 
 class HeadlessRenderer:
-    """Renders ViewerStates to (H, W, 3) uint8 arrays in a headless context of its own (EGL, CGL, WGL)."""
+    """Renders ViewerStates to (H, W, 3) uint8 arrays in a headless context of its own (EGL, CGL, WGL).
+
+    Several renderers may live in one process, made and released in any
+    order.  OpenGL sends every call to the thread's *current* context, and
+    making a context makes it the current one: renderer A's calls after B
+    was made would go to B's context (with A's object names: wrong pictures,
+    or a crash once B is released, since a released context that is still
+    current is only destroyed when it stops being current).  So each
+    renderer makes its own context current (:meth:`use`) before any GL
+    work, and releases only what it owns: its objects, then its context,
+    after unbinding it.  The EGL display is shared and never terminated
+    (glcontext calls ``eglInitialize`` for every context and never
+    ``eglTerminate``), so releasing one context leaves the others working.
+    """
 
     def __init__(self):
         self.ctx = create_headless_context()
@@ -69,7 +82,14 @@ class HeadlessRenderer:
             raise
         self._targets = {}
 
+    def use(self):
+        """Make this renderer's context the thread's current one (before any GL call on it)."""
+        if self.ctx is None:
+            raise RuntimeError("this HeadlessRenderer was released")
+        self.ctx.__enter__()  # moderngl's "with ctx:" without its exit: eglMakeCurrent(..., our context)
+
     def _target(self, size, samples):
+        self.use()
         key = (tuple(size), samples)
         if key not in self._targets:
             self._targets[key] = OffscreenTarget(self.ctx, size, samples)
@@ -91,7 +111,7 @@ class HeadlessRenderer:
 
     def render_scene(self, scene, size=(640, 480), samples=4):
         """The picture of a scene description (viewer.scene.Scene): (H, W, 3) uint8."""
-        target = self._target(size, samples)
+        target = self._target(size, samples)  # makes our context current
         self.renderer.render(scene, target.framebuffer)
         return target.read_rgb()
 
@@ -102,10 +122,17 @@ class HeadlessRenderer:
             return frames.draw()
 
     def release(self):
+        """Release our GL objects and our context; other renderers keep working.  Twice is harmless."""
+        if self.ctx is None:
+            return
+        self.use()  # our objects are deleted in our context, not in whichever was current
         for target in self._targets.values():
             target.release()
+        self._targets.clear()
         self.renderer.release()
+        self.ctx.__exit__(None, None, None)  # unbind it, so that releasing destroys it now, not later
         self.ctx.release()
+        self.ctx = None
 
 
 class PanelFrames:
@@ -142,6 +169,7 @@ class PanelFrames:
         from .window_frame import NearestSampling, WindowFrame
 
         self.ui = UIContext(session=self.session, actions=self.actions or HostActions())
+        self.renderer.use()  # PyOpenGL and moderngl both draw into the current context: ours
         ctx = self.renderer.ctx
         self.window = OffscreenTarget(ctx, self.size, samples=0)  # like the window's own framebuffer
         self._made.append(self.window.release)
@@ -162,12 +190,15 @@ class PanelFrames:
         from .ui.host import draw_frame_ui
 
         draw_data = draw_frame_ui(self.ui, self.size, dt)
+        self.renderer.use()
         self.frame.draw(
             self.ui, self.session.scene(), self.window.framebuffer, self.size, self.size, draw_data, self.imgui_renderer
         )
         return self.window.read_rgb() if read else None
 
     def __exit__(self, *exc):
+        if self._made:
+            self.renderer.use()
         while self._made:
             self._made.pop()()
 
