@@ -5,18 +5,25 @@ half-turn), in all 24 Euler conventions, each Python snippet is executed
 and its rotation read back in the library's own storage order; the three.js
 snippets run under Node.js with the ``three`` package that
 ``python3 dev.py test`` installs (into ``.npm/``).  Double-precision targets
-must agree to 1e-9, PyGLM and mathutils (single precision inside) to 1e-6.
+(PyGLM too, through ``glm.dquat``) must agree to 1e-12, mathutils (single
+precision inside) to 1e-6.  The hard inputs of the command line (angles of
+1e10 and 1e300 degrees, 1e-300, next to 180, gimbal lock, -0.0, next to the
+identity) go through ``convert`` itself: every number it prints and every
+snippet rebuild the rotation the input means to 1e-12.
 """
 
 import contextlib
 import io
 import json
+import math
 import shutil
 import subprocess
 import sys
 
 import numpy as np
 import pytest
+from hypothesis import example, given
+from hypothesis import strategies as st
 
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import conventions
@@ -24,7 +31,8 @@ from viewer import rotations as rot
 
 CONVENTIONS = [(order, intrinsic) for order in rot.EULER_ORDERS for intrinsic in (True, False)]
 NPM = REPO_ROOT / ".npm"
-SINGLE_PRECISION = ("pyglm", "mathutils")  # float32 inside: 1e-6
+SINGLE_PRECISION = ("mathutils",)  # float32 inside: 1e-6
+EXACT = 1e-12  # every double-precision target, and every number convert prints
 
 
 def orientations():
@@ -59,7 +67,7 @@ def run_python(code):
 
 @pytest.mark.parametrize("target", [t for t in conventions.TARGETS if t != "threejs"])
 def test_every_python_snippet_rebuilds_the_rotation_in_its_library(target):
-    tolerance = 1e-6 if target in SINGLE_PRECISION else 1e-9
+    tolerance = 1e-6 if target in SINGLE_PRECISION else EXACT
     for R in orientations():
         for order, intrinsic in CONVENTIONS:
             code = conventions.snippets(R, order, intrinsic)[target]
@@ -117,14 +125,14 @@ def test_every_threejs_snippet_rebuilds_the_rotation_under_node(tmp_path):
     assert result.returncode == 0, result.stderr
     for elements, (order, intrinsic, R) in zip(json.loads(result.stdout), expected):
         m = np.array(elements).reshape(4, 4).T  # elements are column-major: elements[4 * column + row]
-        assert np.abs(m[:3, :3] - R).max() < 1e-9, f"three.js {order} intrinsic={intrinsic}"
+        assert np.abs(m[:3, :3] - R).max() < EXACT, f"three.js {order} intrinsic={intrinsic}"
 
 
 def test_the_given_angles_are_kept_at_gimbal_lock():
     R = rot.euler_to_matrix(np.radians([40.0, 90.0, 25.0]), "ZYX")
     code = conventions.snippets(R, "ZYX", True, angles_deg=[40.0, 90.0, 25.0])["scipy"]
     assert "[40, 90, 25]" in code
-    assert np.abs(read_back("scipy", run_python(code)) - R).max() < 1e-9
+    assert np.abs(read_back("scipy", run_python(code)) - R).max() < EXACT
 
 
 def test_the_conventions_say_the_composition_and_each_librarys_reading():
@@ -211,4 +219,160 @@ def test_the_commented_quaternion_alternative_runs_too(target):
         at = next(i for i, line in enumerate(lines) if "the same from the quaternion" in line)
         alternative = [line[2:] for line in lines[at + 1 :] if line.startswith("# ")]
         rebuilt = "\n".join([line for line in lines if not line.startswith("#") and "print" not in line] + alternative)
-        assert np.abs(read_back(target, run_python(rebuilt)) - R).max() < 1e-9, rebuilt
+        assert np.abs(read_back(target, run_python(rebuilt)) - R).max() < EXACT, rebuilt
+
+
+# ---------------------------------------------------------------------------
+# Digits: what convert prints rebuilds the rotation the input means, to 1e-12
+# ---------------------------------------------------------------------------
+
+
+def reduced(degrees):
+    """An angle in degrees reduced exactly, independently of the viewer: IEEE remainder, into (-180, 180]."""
+    r = math.remainder(degrees, 360.0)
+    return 180.0 if r == -180.0 else r
+
+
+def meant(args):
+    """The rotation a convert command line means, computed here from the exactly reduced angles."""
+    kind, count = args[0], {"--euler": 4, "--quat": 4, "--axis-angle": 4, "--rotvec": 3}[args[0]]
+    numbers = args[1 : 1 + count]  # then --extrinsic, --order ORDER
+    if kind == "--euler":
+        order, *angles = numbers
+        intrinsic = "--extrinsic" not in args
+        return rot.euler_to_matrix(np.radians([reduced(float(a)) for a in angles]), order, intrinsic=intrinsic)
+    values = [float(v) for v in numbers]
+    if kind == "--quat":
+        return rot.quat_to_matrix(values)
+    if kind == "--axis-angle":
+        return rot.axis_angle_to_matrix(values[:3], np.radians(reduced(values[3])))
+    length = max(abs(v) for v in values)  # --rotvec, its length the angle: here always along one axis
+    return rot.axis_angle_to_matrix(values, np.radians(reduced(length)))
+
+
+HARD_INPUTS = [
+    ["--euler", "ZYX", "1e10", "0", "0"],
+    ["--euler", "XYZ", "1e10", "-1e10", "3e10", "--extrinsic"],
+    ["--euler", "ZXZ", "1e300", "7.77e200", "-1e300"],
+    ["--euler", "YXZ", "12345678901234567", "-9.87654321e15", "4.5e16"],  # 15 digits would miss by degrees
+    ["--euler", "ZYX", "1e-300", "-1e-300", "5e-324"],
+    ["--euler", "ZYX", "179.99999999999997", "89.99999999999999", "-179.99999999999997"],
+    ["--euler", "XYZ", "180", "0", "-180"],
+    ["--euler", "ZYX", "40", "90", "25"],  # gimbal lock: the given angles are kept
+    ["--euler", "ZXZ", "30", "180", "40", "--extrinsic"],
+    ["--euler", "YZY", "-170.123456789012345", "1e-9", "10.1"],
+    ["--quat", "-0.0", "1", "-0.0", "0"],
+    ["--quat", "1", "-0.0", "-0.0", "-0.0"],
+    ["--quat", "1", "1e-9", "-1e-9", "1e-12", "--order", "XZX"],
+    ["--quat", "1e-300", "2e-300", "-3e-300", "4e-300", "--order", "XYZ"],
+    ["--quat", "0.9", "0.1", "0.3", "-0.2", "--order", "ZXZ"],
+    ["--axis-angle", "1", "1", "0", "1e10"],
+    ["--axis-angle", "0", "0", "1", "1e-300"],
+    ["--axis-angle", "1", "2", "3", "179.99999999999997"],
+    ["--rotvec", "1e10", "0", "0"],
+    ["--rotvec", "0", "-1e300", "0"],
+    ["--rotvec", "0", "0", "1e-300"],
+]
+
+
+def convert_json(args):
+    result = run_viewer("convert", *args, "--json")
+    assert result.returncode == 0, result.stderr
+    return json.loads(result.stdout)
+
+
+def rebuilt_from_representations(reps):
+    """Each representation convert prints, turned back into a matrix by our functions."""
+    euler = reps["euler"]
+    return {
+        "matrix": np.array(reps["matrix"]),
+        "euler": rot.euler_to_matrix(np.radians(euler["angles_deg"]), euler["order"], intrinsic=euler["intrinsic"]),
+        "axis_angle": rot.axis_angle_to_matrix(reps["axis_angle"]["axis"], np.radians(reps["axis_angle"]["angle_deg"])),
+        "rotvec_deg": rot.rotvec_to_matrix(np.radians(reps["rotvec_deg"])),
+        "quaternion_wxyz": rot.quat_to_matrix(reps["quaternion_wxyz"]),
+        "quaternion_xyzw": rot.quat_to_matrix(rot.quat_from_xyzw(reps["quaternion_xyzw"])),
+    }
+
+
+@pytest.fixture(scope="module")
+def converted():
+    """{input: (the rotation it means, convert's JSON)} for the hard inputs."""
+    return {" ".join(args): (meant(args), convert_json(args)) for args in HARD_INPUTS}
+
+
+def test_every_representation_convert_prints_rebuilds_the_input_to_1e_12(converted):
+    for args, (R, data) in converted.items():
+        assert rot.is_rotation_matrix(R)
+        for name, M in rebuilt_from_representations(data["representations"]).items():
+            assert np.abs(M - R).max() < EXACT, f"convert {args}: {name} is {np.abs(M - R).max():.1e} off"
+
+
+@pytest.mark.parametrize("target", [t for t in conventions.TARGETS if t != "threejs"])
+def test_every_snippet_convert_prints_rebuilds_the_input_in_its_library(target, converted):
+    tolerance = 1e-6 if target in SINGLE_PRECISION else EXACT
+    for args, (R, data) in converted.items():
+        code = data["snippets"][target]
+        got = read_back(target, run_python(code))
+        assert np.abs(got - R).max() < tolerance, f"convert {args} --to {target}:\n{code}\n{got}\n{R}"
+
+
+def test_every_threejs_snippet_convert_prints_rebuilds_the_input_under_node(converted, tmp_path):
+    node = shutil.which("node")
+    assert node and (NPM / "node_modules" / "three").is_dir(), "Node.js and three: python3 dev.py test installs them"
+    (tmp_path / "node_modules").symlink_to(NPM / "node_modules", target_is_directory=True)
+    blocks = []
+    for _, data in converted.values():
+        body = data["snippets"]["threejs"].split("import * as THREE from 'three';\n", 1)[1]
+        blocks.append("{\n" + body.replace("console.log(m.elements);", "out.push(m.elements);") + "}\n")
+    script = tmp_path / "hard.mjs"
+    script.write_text(
+        "import * as THREE from 'three';\nconst out = [];\n" + "".join(blocks) + "console.log(JSON.stringify(out));\n"
+    )
+    result = subprocess.run([node, str(script)], capture_output=True, text=True, timeout=120, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr
+    for elements, (args, (R, _)) in zip(json.loads(result.stdout), converted.items()):
+        m = np.array(elements).reshape(4, 4).T
+        assert np.abs(m[:3, :3] - R).max() < EXACT, f"convert {args} --to threejs"
+
+
+@pytest.mark.parametrize("args", [HARD_INPUTS[0], HARD_INPUTS[2], HARD_INPUTS[10]], ids=" ".join)
+def test_the_text_output_carries_the_same_code_as_the_json(args, converted):
+    """What a reader copies from the full text output (and from --to) is the code that was checked."""
+    text = run_viewer("convert", *args).stdout
+    snippets = converted[" ".join(args)][1]["snippets"]
+    for target in conventions.TARGETS:
+        assert f"--- {target} ---\n{snippets[target]}" in text, target
+        assert run_viewer("convert", *args, "--to", target).stdout == snippets[target], target
+
+
+def test_a_huge_angle_is_printed_reduced_exactly_with_a_note():
+    code = run_viewer("convert", "--euler", "ZYX", "1e10", "0", "0", "--to", "scipy").stdout
+    assert "[-80, 0, 0]" in code and "10000000000" in code.splitlines()[0]  # 1e10 = 27777777 turns + 280 deg
+    assert "reduced exactly into (-180, 180]" in code.splitlines()[0]
+    data = convert_json(["--euler", "ZYX", "1e10", "0", "0"])
+    assert "-80" in data["note"] and data["snippets"]["numpy"].startswith("# the --euler angles")
+    assert "note" not in convert_json(["--euler", "ZYX", "180", "-90", "-179.5"])  # in range: nothing to reduce
+    # the huge angle means the same rotation whichever way it is given
+    matrices = [
+        convert_json(args)["representations"]["matrix"]
+        for args in (
+            ["--euler", "XYZ", "1e10", "0", "0"],
+            ["--axis-angle", "1", "0", "0", "1e10"],
+            ["--rotvec", "1e10", "0", "0"],
+        )
+    ]
+    np.testing.assert_allclose(matrices[1:], [matrices[0]] * 2, atol=1e-15)
+    np.testing.assert_allclose(matrices[0], rot.rot_x(np.radians(-80.0)), atol=1e-15)
+
+
+@given(st.floats(allow_nan=False, allow_infinity=False))
+@example(0.1 + 0.2)
+@example(-0.0)
+@example(179.99999999999997)
+@example(5e-324)
+def test_every_printed_number_reads_back_as_the_same_double(x):
+    text = conventions.number(x)
+    assert float(text) == x and text != "-0"
+    assert len(text.replace("-", "").replace(".", "").split("e")[0].lstrip("0")) <= 17
+    if x == round(x) and abs(x) < 1e15:
+        assert "." not in text and "e" not in text  # 30.0 reads 30

@@ -18,13 +18,15 @@ TARGETS = ("numpy", "scipy", "pytransform3d", "transforms3d", "pyglm", "mathutil
 _AXIS = {"X": 0, "Y": 1, "Z": 2}
 
 
-def _num(x):
-    """A float as code: 15 significant digits, without numpy's type around it."""
-    return f"{float(x) + 0.0:.15g}"  # 15 significant digits: exact to ~1e-15, 30.0 reads 30; + 0.0: no "-0"
+def number(x):
+    """A float as code that reads back as the same double: the fewest significant digits, 15, 16 or 17,
+    that do (17 always do), without numpy's type around it; 30.0 reads 30, and -0.0 reads 0."""
+    x = float(x) + 0.0  # + 0.0: no "-0"
+    return next(text for text in (f"{x:.15g}", f"{x:.16g}", f"{x:.17g}") if float(text) == x)
 
 
 def _list(values):
-    return "[" + ", ".join(_num(v) for v in values) + "]"
+    return "[" + ", ".join(number(v) for v in values) + "]"
 
 
 def composition(order, intrinsic):
@@ -54,7 +56,7 @@ def conventions(order, intrinsic):
         "pytransform3d: wxyz quaternions, active matrices; matrix_from_euler(e, i, j, k, extrinsic).",
         f"transforms3d: euler2mat(..., axes='{'r' if intrinsic else 's'}{order.lower()}')"
         " ('r' rotating = intrinsic, 's' static = extrinsic); quaternions wxyz.",
-        "PyGLM: glm.quat(w, x, y, z); matrices are column-major (m[column][row]).",
+        "PyGLM: glm.dquat(w, x, y, z) (double precision); matrices are column-major (m[column][row]).",
         (
             "Blender mathutils: Euler modes are extrinsic Tait-Bryan only, angles given per axis (x, y, z)"
             + (
@@ -180,15 +182,16 @@ def snippets(R, order="ZYX", intrinsic=True, angles_deg=None, quat=None):
     )
     code["pyglm"] = (
         "from pyglm import glm  # PyGLM 2.8+ (older: import glm)\n"
-        "# glm.quat takes (w, x, y, z); glm matrices are column-major: r[column][row]\n"
-        f"r = glm.mat3_cast(glm.quat({_num(w)}, {_num(x)}, {_num(y)}, {_num(z)}))\n"
+        "# glm.dquat takes (w, x, y, z), in double precision (glm.quat: single); glm matrices are\n"
+        "# column-major: r[column][row]\n"
+        f"r = glm.mat3_cast(glm.dquat({number(w)}, {number(x)}, {number(y)}, {number(z)}))\n"
         "print(r)\n"
     )
     # mathutils: the quaternion runs in every mathutils (the standalone 3.3 build for Python < 3.13
     # refuses every Euler order string); Blender's Euler mode for the same rotation is given beside it.
     mathutils = (
         "from mathutils import Quaternion\n"
-        f"r = Quaternion(({_num(w)}, {_num(x)}, {_num(y)}, {_num(z)}))  # (w, x, y, z), as ours\n"
+        f"r = Quaternion(({number(w)}, {number(x)}, {number(y)}, {number(z)}))  # (w, x, y, z), as ours\n"
     )
     if proper:
         mathutils += f"# Blender's Euler modes are Tait-Bryan only: {order} has no Euler form there\n"
@@ -206,14 +209,14 @@ def snippets(R, order="ZYX", intrinsic=True, angles_deg=None, quat=None):
     if proper:
         three = (
             f"// three.js Euler orders are Tait-Bryan only: {order} is given as its quaternion (x, y, z, w)\n"
-            f"const r = new THREE.Quaternion({_num(x)}, {_num(y)}, {_num(z)}, {_num(w)});\n"
+            f"const r = new THREE.Quaternion({number(x)}, {number(y)}, {number(z)}, {number(w)});\n"
             "const m = new THREE.Matrix4().makeRotationFromQuaternion(r);\n"
         )
     else:
         per_axis = [0.0, 0.0, 0.0]
         for axis, angle in zip(in_order, in_angles):
             per_axis[_AXIS[axis]] = angle
-        xs, ys, zs = (f"THREE.MathUtils.degToRad({_num(v)})" for v in per_axis)
+        xs, ys, zs = (f"THREE.MathUtils.degToRad({number(v)})" for v in per_axis)
         three = (
             f"// three.js Euler '{in_order}' is intrinsic: R = R{in_order[0].lower()} R{in_order[1].lower()} "
             f"R{in_order[2].lower()}, angles per axis (x, y, z). This is {kind} {order}.\n"

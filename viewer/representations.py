@@ -63,14 +63,18 @@ def is_canonical(angles_deg, order, atol=1e-9):
 
 
 def wrap180(x):
-    """Angles in degrees mapped to (-180, 180], the range of the Euler angles' outer angles.
+    """Angles in degrees mapped to (-180, 180], the range of the Euler angles' outer angles, exactly.
 
-    The one angle-wrap of the project (the Euler readout, the animation and
-    the camera's azimuth use it).  ``np.mod`` of a tiny negative number can
-    round up to 360, which would give -180: that case is moved to +180.
+    The one angle-wrap of the project (the Euler readout, the animation, the
+    camera's azimuth and the command line's angles use it).  No rounding:
+    ``fmod(x, 360)`` is exact, and so is the one step of 360 after it (the
+    two numbers are within a factor 2 of each other), so 1e10 degrees is
+    exactly -80 and 1e300 degrees exactly what it is modulo 360; an angle
+    already in range comes back unchanged, bit for bit.
     """
-    wrapped = 180.0 - np.mod(180.0 - np.asarray(x, dtype=float), 360.0)
-    return np.where(wrapped <= -180.0, wrapped + 360.0, wrapped)
+    r = np.fmod(np.asarray(x, dtype=float), 360.0)  # exact, in (-360, 360), the sign of x
+    r = np.where(r > 180.0, r - 360.0, r)
+    return np.where(r <= -180.0, r + 360.0, r)
 
 
 def _unwrap_near(angles, reference):

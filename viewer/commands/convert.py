@@ -3,7 +3,7 @@
 from .. import rotations as rot
 from ..messages import fixed, shown
 from .common import CommandError
-from .options import add_orientation_options, orientation_from_args
+from .options import add_orientation_options, orientation_from_args, reduced_deg
 
 
 def add_parser(commands):
@@ -42,24 +42,40 @@ def run(args):
     order, intrinsic = euler or (args.order or "ZYX", not args.extrinsic)
     if order not in rot.EULER_ORDERS:
         raise CommandError(f"--order must be one of {' '.join(rot.EULER_ORDERS)}, got {shown(order)}")
-    angles = [float(a) for a in args.euler[1:]] if args.euler else None
+    angles, note = None, None
+    if args.euler:  # the angles given are kept (at gimbal lock many triples are one matrix), reduced exactly
+        given = [float(a) for a in args.euler[1:]]
+        angles = [float(a) for a in reduced_deg(given)]
+        if angles != given:
+            note = (
+                f"the --euler angles {' '.join(map(conventions.number, given))} (deg), reduced exactly into "
+                f"(-180, 180], are {' '.join(map(conventions.number, angles))}; the code below uses those"
+            )
     code = conventions.snippets(R, order, intrinsic, angles)
+    if note:
+        code = {target: _commented(note, target) + snippet for target, snippet in code.items()}
     if args.json:
         data = {
             "representations": conventions.representations(R, order, intrinsic),
             "conventions": conventions.conventions(order, intrinsic),
             "misreadings": conventions.misreadings(R, order, intrinsic, angles),
         }
+        if note:
+            data["note"] = note
         data["snippets"] = {args.to: code[args.to]} if args.to else code
         print(json.dumps(data, indent=2))
     elif args.to:
         print(code[args.to], end="")
     else:
-        _print_every_representation(R, order, intrinsic, angles, code)
+        _print_every_representation(R, order, intrinsic, angles, code, note)
     return 0
 
 
-def _print_every_representation(R, order, intrinsic, angles, code):
+def _commented(note, target):
+    return ("// " if target == "threejs" else "# ") + note + "\n"
+
+
+def _print_every_representation(R, order, intrinsic, angles, code, note):
     from .. import conventions
 
     reps = conventions.representations(R, order, intrinsic)
@@ -72,6 +88,9 @@ def _print_every_representation(R, order, intrinsic, angles, code):
     print(f"axis-angle: axis {fmt(reps['axis_angle']['axis'])}, angle {reps['axis_angle']['angle_deg']:.6f} deg")
     print(f"rotation vector (deg): {fmt(reps['rotvec_deg'])}")
     print(f"quaternion (w, x, y, z): {fmt(reps['quaternion_wxyz'])}")
+    if note:
+        print(f"note: {note}")
+    print("(--json prints every number in full, 17 significant digits where needed)")
     print("\nconventions:")
     for line in conventions.conventions(order, intrinsic):
         print("  " + line)

@@ -14,6 +14,7 @@ from .. import modes
 from .. import rotations as rot
 from ..antialiasing import ANTIALIASING_CHOICES
 from ..messages import shown
+from ..representations import wrap180
 from ..state import MSAA_CHOICES, UI_SCALE_RANGE
 from .common import CommandError
 
@@ -128,23 +129,46 @@ def _floats(values, option):
         raise CommandError(f"{option} takes numbers, got {shown(' '.join(values))}") from None
 
 
+def reduced_deg(angles):
+    """Angles in degrees reduced exactly into (-180, 180] (:func:`viewer.representations.wrap180`);
+    NaN and inf are left as they are, for the rotations' own error message."""
+    values = np.asarray(angles, dtype=float)
+    return wrap180(values) if np.all(np.isfinite(values)) else values
+
+
+def reduced_rotvec_deg(rotvec):
+    """A rotation vector in degrees with its length reduced exactly into [0, 180] (its direction kept,
+    flipped when the reduced angle is negative): 1e10 degrees about x is -80 about x, i.e. 80 about -x."""
+    v = np.asarray(rotvec, dtype=float)
+    scale = np.abs(v).max()
+    if scale == 0.0 or not np.isfinite(scale):
+        return v
+    angle = scale * np.linalg.norm(v / scale)  # no overflow for lengths near 1.8e308
+    return v if angle <= 180.0 else v * (float(wrap180(angle)) / angle)
+
+
 def orientation_from_args(args):
     """(the rotation matrix asked for by --euler / --quat / --axis-angle / --rotvec, (order, intrinsic)
-    for --euler else None), or None when none of them is given (or the command has none)."""
+    for --euler else None), or None when none of them is given (or the command has none).
+
+    Angles are reduced exactly into (-180, 180] (:func:`reduced_deg`) before they
+    become radians: 1e10 degrees is the rotation by exactly -80 degrees."""
     option = next((name for name in ("euler", "quat", "axis_angle", "rotvec") if getattr(args, name, None)), "")
     try:
         if option == "euler":
             order, *angles = args.euler
             values = _floats(angles, "--euler")
             intrinsic = not args.extrinsic
-            return rot.euler_to_matrix(np.radians(values), order, intrinsic=intrinsic), (order, intrinsic)
+            return rot.euler_to_matrix(np.radians(reduced_deg(values)), order, intrinsic=intrinsic), (order, intrinsic)
         if option == "quat":
             return rot.quat_to_matrix(_floats(args.quat, "--quat")), None
         if option == "axis_angle":
             x, y, z, angle = _floats(args.axis_angle, "--axis-angle")
-            return rot.axis_angle_to_matrix([x, y, z], np.radians(angle)), None
+            if not any((x, y, z)):  # no axis: the rotations' own message for any angle but 0 (360 too)
+                return rot.axis_angle_to_matrix([x, y, z], np.radians(angle)), None
+            return rot.axis_angle_to_matrix([x, y, z], np.radians(reduced_deg(angle))), None
         if option == "rotvec":
-            return rot.rotvec_to_matrix(np.radians(_floats(args.rotvec, "--rotvec"))), None
+            return rot.rotvec_to_matrix(np.radians(reduced_rotvec_deg(_floats(args.rotvec, "--rotvec")))), None
     except ValueError as exc:
         raise CommandError(f"--{option.replace('_', '-')}: {exc}") from None
     return None
