@@ -376,3 +376,20 @@ def test_every_printed_number_reads_back_as_the_same_double(x):
     assert len(text.replace("-", "").replace(".", "").split("e")[0].lstrip("0")) <= 17
     if x == round(x) and abs(x) < 1e15:
         assert "." not in text and "e" not in text  # 30.0 reads 30
+
+
+def test_what_the_conventions_page_says_the_old_way_missed():
+    """docs/conventions.md: "15 digits made 12345678901234567 degrees 32 degrees off, and radians first made
+    1e300 degrees 176 degrees off"; both measured here, and what convert does now misses neither."""
+    page = " ".join((REPO_ROOT / "docs" / "conventions.md").read_text(encoding="utf-8").split())
+    a = 12345678901234567.0
+    fifteen_digits_off = abs(reduced(float(f"{a:.15g}")) - reduced(a))
+    radians_first_off = abs(reduced(math.degrees(math.remainder(math.radians(1e300), 2 * math.pi))) - reduced(1e300))
+    assert f"12345678901234567 degrees {fifteen_digits_off:.0f} degrees off" in page
+    assert f"1e300 degrees {radians_first_off:.0f} degrees off" in page
+    assert float(conventions.number(a)) == a
+    R = rot.euler_to_matrix(np.radians([reduced(1e300), 0, 0]), "XYZ")
+    assert (
+        np.abs(np.array(convert_json(["--euler", "XYZ", "1e300", "0", "0"])["representations"]["matrix"]) - R).max()
+        < EXACT
+    )
