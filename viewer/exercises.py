@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import rotations as rot
+from .messages import one_line, shorten
 
 TOLERANCE_RAD = 1e-6  # the geodesic angle between an answer and the expected rotation that still passes
 MATCH_ATOL = 1e-6  # an answer "is" a typical mistake when it equals that mistake's answer this closely
@@ -56,7 +57,7 @@ class Result:
 # Comparing answers as rotations
 # --------------------------------------------------------------------------
 
-_SHAPES = {"matrix": (3, 3), "rotvec": (3,), "quaternion": (4,), "euler_zyx": (3,)}
+SHAPES = {"matrix": (3, 3), "rotvec": (3,), "quaternion": (4,), "euler_zyx": (3,)}
 _NOUNS = {
     "matrix": "a 3x3 matrix",
     "rotvec": "a rotation vector of 3 numbers",
@@ -77,15 +78,130 @@ def as_matrix(kind, answer):
     return rot.quat_sandwich_matrix(answer)  # a non-unit q scales: q v q* = |q|^2 R v
 
 
-def _structure(kind, answer):
-    """(the answer as a float array, or None, and what is wrong with its shape or type)."""
+MAX_ENTRIES = 64  # an answer with more entries is described by its shape only (a rotation has at most 9)
+
+
+def _short_repr(value, limit=60):
+    """``repr(value)`` cut to ``limit`` characters; a repr that raises is named, not raised."""
     try:
-        array = np.asarray(answer, dtype=float)
-    except (TypeError, ValueError):
-        return None, f"expected {_NOUNS[kind]}, got {type(answer).__name__} {answer!r:.60}"
-    if array.shape != _SHAPES[kind]:
-        return None, f"expected {_NOUNS[kind]} (shape {_SHAPES[kind]}), got shape {array.shape}"
-    return array, ""
+        text = repr(value)
+    except Exception as exc:
+        text = f"<{type(value).__name__} whose repr raised {type(exc).__name__}>"
+    text = " ".join(text[: 4 * limit].split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def exception_text(exc, limit=300):
+    """``"TypeName: message"`` on one line of at most ``limit`` characters (a ``__str__`` that raises is named)."""
+    try:
+        message = str(exc)
+    except Exception:
+        message = "(its message could not be read)"
+    return shorten(one_line(f"{type(exc).__name__}: {message}" if message else type(exc).__name__), limit)
+
+
+def _shape_text(shape):
+    """(3, 3) -> "3x3", (3,) -> "3 numbers", () -> "a single number"."""
+    if not shape:
+        return "a single number"
+    if len(shape) == 1:
+        return f"{shape[0]} numbers"
+    return "x".join(str(n) for n in shape)
+
+
+def _real_floats(array):
+    """(an object array's entries as a float array, None), or (the array, what stops it: huge ints,
+    complex or non-numbers)."""
+    values = []
+    for item in array.flat:
+        if isinstance(item, (bool, np.bool_)) or not isinstance(item, (int, float, np.integer, np.floating)):
+            if isinstance(item, (complex, np.complexfloating)):
+                return array, {"problem": "complex", "detail": "complex numbers in a list"}
+            return array, {"problem": "not_numbers"}
+        try:
+            values.append(float(item))
+        except OverflowError:
+            digits = len(str(abs(int(item)))) if isinstance(item, int) and abs(item) < 10**5000 else None
+            size = f"an integer of {digits} digits" if digits else "an integer"
+            return array, {"problem": "huge", "detail": size}
+    return np.array(values, dtype=float).reshape(array.shape), None
+
+
+def plain_answer(answer, shape):
+    """The answer as plain data a parent process can judge without trusting the student's objects.
+
+    ``{"shape": [3, 3], "values": nested lists of floats}`` for a finite real
+    array of ``shape``; else ``{"problem": code, "detail": text}``, the code one
+    of "raised" (turning it into an array raised), "not_numbers", "complex",
+    "huge" (an int beyond the largest float, 1.8e308), "shape" (with the
+    answer's "shape") and "not_finite" (NaN or inf).  Complex entries are refused
+    even with a zero imaginary part: a rotation is real, and ``R + 1e-3j`` must not
+    pass by losing its imaginary part.
+    """
+    try:
+        array = np.asarray(answer)
+    except ValueError as exc:  # nested sequences of different lengths: a tuple (vector, angle), say
+        if hasattr(answer, "__array__"):
+            return {"problem": "raised", "detail": exception_text(exc)}
+        return {"problem": "not_numbers", "detail": f"{type(answer).__name__} {_short_repr(answer)}"}
+    except Exception as exc:
+        return {"problem": "raised", "detail": exception_text(exc)}
+    if not isinstance(array, np.ndarray):
+        return {"problem": "raised", "detail": f"its __array__ returned a {type(array).__name__}, not an array"}
+    if array.size > MAX_ENTRIES:
+        return {"problem": "shape", "detail": _shape_text(array.shape), "shape": [int(n) for n in array.shape]}
+    kind, floats_problem = array.dtype.kind, None
+    if kind == "O":
+        array, floats_problem = _real_floats(array)
+    if kind not in "iufcO" or (floats_problem and floats_problem["problem"] == "not_numbers"):
+        what = {"b": "True/False entries: "}.get(kind, "")
+        return {"problem": "not_numbers", "detail": f"{what}{type(answer).__name__} {_short_repr(answer)}"}
+    if tuple(np.shape(array)) != tuple(shape):
+        return {"problem": "shape", "detail": _shape_text(np.shape(array)), "shape": [int(n) for n in np.shape(array)]}
+    if kind == "c":
+        return {"problem": "complex", "detail": f"dtype {array.dtype}"}
+    if floats_problem:
+        return floats_problem
+    with np.errstate(over="ignore"):
+        floats = array.astype(np.float64)  # a float128 beyond 1.8e308 becomes inf: not finite
+    if not np.all(np.isfinite(floats)):
+        return {"problem": "not_finite", "detail": ""}
+    return {"shape": [int(n) for n in floats.shape], "values": floats.tolist()}
+
+
+def _floats_only(value, depth):
+    """True when ``value`` is a nested list ``depth`` deep of plain (non-bool) ints and floats."""
+    if depth == 0:
+        return isinstance(value, (int, float)) and not isinstance(value, bool)
+    return isinstance(value, list) and all(_floats_only(v, depth - 1) for v in value)
+
+
+def array_from_plain(kind, report):
+    """(the float array of a plain answer, "") or (None, what is wrong with it, as a sentence).
+
+    The parent's own check of what the worker sent: a finite real array of
+    the exercise's shape, whatever the worker claimed."""
+    shape = SHAPES[kind]
+    noun = _NOUNS[kind]
+    problem = report.get("problem") if isinstance(report, dict) else "unreadable"
+    detail = str(report.get("detail", "")) if isinstance(report, dict) else ""
+    if problem is None:
+        values = report.get("values")
+        if _floats_only(values, len(shape)):
+            array = np.array(values, dtype=float)
+            if array.shape == shape and np.all(np.isfinite(array)):
+                return array, ""
+        problem, detail = "unreadable", ""
+    if problem == "not_finite":
+        return None, "your answer has NaN or inf in it"
+    messages = {
+        "raised": f"turning your answer into an array raised {detail}",
+        "not_numbers": f"expected {noun}, got {detail}",
+        "complex": f"the answer has complex entries ({detail}): expected {noun}, real numbers",
+        "huge": f"the answer holds {detail}, too large for a float: expected {noun}",
+        "shape": f"the answer is {detail}, expected {noun} (shape {shape})",
+    }
+    return None, messages.get(problem, f"the answer could not be read: expected {noun}")
 
 
 def rotation_error(kind, answer, expected):
@@ -142,14 +258,19 @@ def _general_hint(kind, answer, expected):
 
 
 def judge(exercise, case, answer):
-    """The Result of ``answer`` to ``case``."""
+    """The Result of ``answer`` to ``case`` (any object: it is made plain first)."""
+    return judge_plain(exercise, case, plain_answer(answer, SHAPES[exercise.kind]))
+
+
+def judge_plain(exercise, case, report):
+    """The Result of an answer in its plain form (:func:`plain_answer`, as a worker process sends it)."""
     kind = exercise.kind
     expected = np.asarray(exercise.reference(*case.args), dtype=float)
-    array, problem = _structure(kind, answer)
-    if problem:
+    array, problem = array_from_plain(kind, report)
+    if array is None:
+        if problem.startswith("your answer has NaN") and case.hint:
+            problem += f": {case.hint}"
         return Result(case, False, problem)
-    if not np.all(np.isfinite(array)):
-        return Result(case, False, "your answer has NaN or inf in it" + (f": {case.hint}" if case.hint else ""))
     error = rotation_error(kind, array, expected)
     principal = kind != "rotvec" or np.linalg.norm(array) <= np.pi + 1e-9  # the log's angle is in [0, pi]
     if error is not None and error < TOLERANCE_RAD and principal:
@@ -490,7 +611,7 @@ class Attempt:
         try:
             answer = self.call(case.args)
         except Exception as exc:
-            return Result(case, False, f"your {self.function.__name__}() raised {type(exc).__name__}: {exc}")
+            return Result(case, False, f"your {self.function.__name__}() raised {exception_text(exc)}")
         return judge(self.exercise, case, answer)
 
     def show(self, s, *args):
@@ -504,9 +625,9 @@ class Attempt:
             s.body(as_matrix(exercise.kind, expected), size=0.7, label="reference")
         result = self.run(Case("this step's input", args))
         try:
-            answer = self.call(args)
-            drawn = as_matrix(exercise.kind, _structure(exercise.kind, answer)[0])
-            if not np.all(np.isfinite(drawn)):
+            array, _ = array_from_plain(exercise.kind, plain_answer(self.call(args), SHAPES[exercise.kind]))
+            drawn = as_matrix(exercise.kind, array) if array is not None else None
+            if drawn is not None and not np.all(np.isfinite(drawn)):
                 raise ValueError("not finite")
         except Exception:
             drawn = None
