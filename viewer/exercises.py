@@ -91,6 +91,14 @@ def _short_repr(value, limit=60):
     return text if len(text) <= limit else text[: limit - 3] + "..."
 
 
+def printable(text, limit=300):
+    """``text`` as one printable line of at most ``limit`` characters: no control characters, no lone
+    surrogates (they cannot be printed as UTF-8 nor written in XML)."""
+    text = str(text)[: 4 * limit].encode("utf-8", "replace").decode("utf-8")
+    text = "".join("?" if ch in "\ufffe\uffff" else ch for ch in text)
+    return shorten(one_line(text), limit)
+
+
 def exception_text(exc, limit=300):
     """``"TypeName: message"`` on one line of at most ``limit`` characters (a ``__str__`` that raises is named)."""
     try:
@@ -184,7 +192,7 @@ def array_from_plain(kind, report):
     shape = SHAPES[kind]
     noun = _NOUNS[kind]
     problem = report.get("problem") if isinstance(report, dict) else "unreadable"
-    detail = str(report.get("detail", "")) if isinstance(report, dict) else ""
+    detail = printable(report.get("detail", "")) if isinstance(report, dict) else ""
     if problem is None:
         values = report.get("values")
         if _floats_only(values, len(shape)):

@@ -48,7 +48,6 @@ import numpy as np
 
 from . import exercises
 from .lesson_player import LessonError, lesson_error, load_lesson
-from .messages import one_line, shorten
 
 DEFAULT_SECONDS = 2.0  # each case's time limit (and the file's load's)
 DEFAULT_MEMORY_MB = 1024  # each worker's address space
@@ -105,10 +104,8 @@ class Graded:
 
 
 def clean(text, limit=MESSAGE_CHARS):
-    """A worker's text as one printable line: no control characters, no lone surrogates, cut to ``limit``."""
-    text = str(text)[: 4 * limit].encode("utf-8", "replace").decode("utf-8")
-    text = "".join("?" if ch in "\ufffe\uffff" else ch for ch in text)
-    return shorten(one_line(text), limit)
+    """A worker's text as one printable line, cut to ``limit`` (viewer.exercises.printable)."""
+    return exercises.printable(text, limit)
 
 
 def memory_limit_note(memory_mb):
