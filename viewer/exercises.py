@@ -117,22 +117,21 @@ def _shape_text(shape):
     return "x".join(str(n) for n in shape)
 
 
-def _real_floats(array):
-    """(an object array's entries as a float array, None), or (the array, what stops it: huge ints,
-    complex or non-numbers)."""
-    values = []
+_LARGEST_FLOAT = int(np.finfo(np.float64).max)  # 1.797...e308, as an exact int
+
+
+def _object_problem(array):
+    """What is wrong with an array of Python objects (dtype object): a huge int, complex entries, or
+    entries that are no numbers; else that it holds objects, not numbers (return a float array)."""
     for item in array.flat:
+        if isinstance(item, int) and not isinstance(item, bool) and abs(item) > _LARGEST_FLOAT:
+            size = round(abs(item).bit_length() * 0.30103)  # log10(2): its digits, without printing it
+            return {"problem": "huge", "detail": f"an integer of about 10**{size}"}
+        if isinstance(item, (complex, np.complexfloating)):
+            return {"problem": "complex", "detail": "complex numbers among Python objects"}
         if isinstance(item, (bool, np.bool_)) or not isinstance(item, (int, float, np.integer, np.floating)):
-            if isinstance(item, (complex, np.complexfloating)):
-                return array, {"problem": "complex", "detail": "complex numbers in a list"}
-            return array, {"problem": "not_numbers"}
-        try:
-            values.append(float(item))
-        except OverflowError:
-            digits = len(str(abs(int(item)))) if isinstance(item, int) and abs(item) < 10**5000 else None
-            size = f"an integer of {digits} digits" if digits else "an integer"
-            return array, {"problem": "huge", "detail": size}
-    return np.array(values, dtype=float).reshape(array.shape), None
+            return {"problem": "not_numbers"}
+    return {"problem": "objects", "detail": "dtype object"}
 
 
 def plain_answer(answer, shape):
@@ -141,7 +140,8 @@ def plain_answer(answer, shape):
     ``{"shape": [3, 3], "values": nested lists of floats}`` for a finite real
     array of ``shape``; else ``{"problem": code, "detail": text}``, the code one
     of "raised" (turning it into an array raised), "not_numbers", "complex",
-    "huge" (an int beyond the largest float, 1.8e308), "shape" (with the
+    "huge" (an int beyond the largest float, 1.8e308), "objects" (an array of
+    dtype object, even of numbers), "shape" (with the
     answer's "shape") and "not_finite" (NaN or inf).  Complex entries are refused
     even with a zero imaginary part: a rotation is real, and ``R + 1e-3j`` must not
     pass by losing its imaginary part.
@@ -158,18 +158,17 @@ def plain_answer(answer, shape):
         return {"problem": "raised", "detail": f"its __array__ returned a {type(array).__name__}, not an array"}
     if array.size > MAX_ENTRIES:
         return {"problem": "shape", "detail": _shape_text(array.shape), "shape": [int(n) for n in array.shape]}
-    kind, floats_problem = array.dtype.kind, None
-    if kind == "O":
-        array, floats_problem = _real_floats(array)
-    if kind not in "iufcO" or (floats_problem and floats_problem["problem"] == "not_numbers"):
+    kind = array.dtype.kind
+    objects = _object_problem(array) if kind == "O" else None
+    if kind not in "iufcO" or (objects and objects["problem"] == "not_numbers"):
         what = {"b": "True/False entries: "}.get(kind, "")
         return {"problem": "not_numbers", "detail": f"{what}{type(answer).__name__} {_short_repr(answer)}"}
     if tuple(np.shape(array)) != tuple(shape):
         return {"problem": "shape", "detail": _shape_text(np.shape(array)), "shape": [int(n) for n in np.shape(array)]}
     if kind == "c":
         return {"problem": "complex", "detail": f"dtype {array.dtype}"}
-    if floats_problem:
-        return floats_problem
+    if objects:
+        return objects
     with np.errstate(over="ignore"):
         floats = array.astype(np.float64)  # a float128 beyond 1.8e308 becomes inf: not finite
     if not np.all(np.isfinite(floats)):
@@ -208,6 +207,8 @@ def array_from_plain(kind, report):
         "complex": f"the answer has complex entries ({detail}): expected {noun}, real numbers",
         "huge": f"the answer holds {detail}, too large for a float: expected {noun}",
         "shape": f"the answer is {detail}, expected {noun} (shape {shape})",
+        "objects": f"the answer is an array of Python objects ({detail}), not of numbers: expected {noun}, "
+        "e.g. np.array(..., dtype=float)",
     }
     return None, messages.get(problem, f"the answer could not be read: expected {noun}")
 
