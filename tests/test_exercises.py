@@ -14,7 +14,7 @@ import pytest
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import rotations as rot
 from viewer.commands.check import check_file
-from viewer.exercises import EXERCISES, Case, judge
+from viewer.exercises import EXERCISES, Case, judge, judge_plain
 from viewer.lesson_player import LessonPlayer
 from viewer.session import Session
 
@@ -317,3 +317,60 @@ def test_the_exercise_step_draws_the_students_answer_beside_the_reference(tmp_pa
     assert "yours: " in session.scene().caption.text and "Hint:" in session.scene().caption.text
     image = headless.render_session(session, (160, 120))
     assert image.std() > 5
+
+
+class _ArrayRaises:
+    def __array__(self, *args, **kwargs):
+        raise ValueError("no array here")
+
+
+class _ArrayIsNoArray:
+    def __array__(self, *args, **kwargs):
+        return "not an array"
+
+
+_R = rot.axis_angle_to_matrix((0.0, 0.0, 1.0), np.pi / 2)
+
+#: answers to rodrigues' first case (a quarter turn about z) that are no finite real 3x3 array, and their hints
+NO_ARRAY = [
+    (_R + 1e-3j, "complex entries"),
+    (_R + 0j, "complex entries"),  # a zero imaginary part too: a rotation is real
+    (_R.astype(object), "array of Python objects"),
+    ([[10**400, 0, 0], [0, 1, 0], [0, 0, 1]], "integer of about 10**400"),
+    (10**400, "the answer is a single number"),
+    (_R * np.nan, "NaN or inf"),
+    (_R.astype(np.longdouble) * np.longdouble("1e4000"), "NaN or inf"),  # beyond float64 (inf where longdouble is it)
+    ("R", "got str 'R'"),
+    (None, "got NoneType None"),
+    ({"R": 1}, "got dict"),
+    (_R == 1, "True/False entries"),
+    (np.ones((3, 4)), "the answer is 3x4, expected a 3x3 matrix"),
+    (np.zeros(10**6), "the answer is 1000000 numbers"),
+    (_ArrayRaises(), "raised ValueError: no array here"),
+    (_ArrayIsNoArray(), "raised ValueError: object __array__ method not producing an array"),
+    ((np.zeros(3), 1.0), "got tuple"),
+]
+
+
+@pytest.mark.parametrize("answer, words", NO_ARRAY, ids=[w for _, w in NO_ARRAY])
+def test_an_answer_that_is_no_finite_real_array_is_a_wrong_answer_with_a_hint(answer, words):
+    exercise = EXERCISES["rodrigues"]
+    result = judge(exercise, exercise.cases[0], answer)
+    assert not result.passed and words in result.message, result.message
+
+
+def test_a_plain_answer_is_checked_again_by_the_grader():
+    """What a worker sends is judged only if it is a finite real array of the right shape, whatever it claims."""
+    exercise = EXERCISES["rodrigues"]
+    case = exercise.cases[0]
+    assert judge_plain(exercise, case, {"shape": [3, 3], "values": _R.tolist()}).passed
+    for forged in (
+        {"shape": [3, 3], "values": [[1, 0, 0], [0, 1, 0]]},  # two rows
+        {"shape": [3, 3], "values": [[True, 0, 0], [0, 1, 0], [0, 0, 1]]},
+        {"shape": [3, 3], "values": [["1", 0, 0], [0, 1, 0], [0, 0, 1]]},
+        {"shape": [3, 3], "values": [[float("inf"), 0, 0], [0, 1, 0], [0, 0, 1]]},
+        {"passed": True},
+        "pass",
+        None,
+    ):
+        assert not judge_plain(exercise, case, forged).passed, forged

@@ -154,8 +154,6 @@ def plain_answer(answer, shape):
         return {"problem": "not_numbers", "detail": f"{type(answer).__name__} {_short_repr(answer)}"}
     except Exception as exc:
         return {"problem": "raised", "detail": exception_text(exc)}
-    if not isinstance(array, np.ndarray):
-        return {"problem": "raised", "detail": f"its __array__ returned a {type(array).__name__}, not an array"}
     if array.size > MAX_ENTRIES:
         return {"problem": "shape", "detail": _shape_text(array.shape), "shape": [int(n) for n in array.shape]}
     kind = array.dtype.kind
