@@ -54,7 +54,7 @@ def check(*args, timeout=120):
 
 #: name: (the function's body, code at the top of the file, how many of the 8 cases fail)
 FOLDER = {
-    "right": (RIGHT, "", 0),
+    "right": (RIGHT, "print('a print of the student: not in the report')\n", 0),
     # the transpose turns by -theta; it is right where -theta is theta: no turn, 1e-9 rad (within 1e-6), the half-turn
     "wrong": (RIGHT.replace("return np.cos", "return (np.cos").rstrip() + ").T", "", 5),
     "looping": ("if angle == 0:\n    while True:\n        pass\n" + RIGHT, "", 1),  # only "no turn at all" loops
@@ -194,12 +194,14 @@ BAD = [  # one bad answer a case, in the order of the cases; the words its hint 
 
 
 def test_each_bad_kind_of_answer_is_a_wrong_answer_with_a_hint(tmp_path):
-    top = "class Raises:\n    def __array__(self, *args, **kwargs):\n        raise RuntimeError('no array here')\n\n"
+    top = "print('printed by the student')\n"
+    top += "class Raises:\n    def __array__(self, *args, **kwargs):\n        raise RuntimeError('no array here')\n\n"
     top += f"CALLS = []\nANSWERS = [{', '.join(f'lambda R: {a}' for a, _ in BAD)}]\n"
     body = RIGHT.replace("return ", "R = ") + "\nCALLS.append(1)\nreturn ANSWERS[len(CALLS) - 1](R)"
     path = submission(tmp_path, "bad", body, top)
     result, _ = check(path, "--format", "json")
     assert result.returncode == 1 and "Traceback" not in result.stderr, result.stderr
+    assert "printed by the student" in result.stderr  # one file: its prints go to stderr, the report stays JSON
     cases = json.loads(result.stdout)["submissions"][0]["cases"]
     assert len(cases) == len(BAD)
     for case, (answer, words) in zip(cases, BAD):
@@ -269,3 +271,33 @@ def test_the_grader_never_imports_the_students_file(tmp_path):
     graded = grading.Grader(grading.Limits(seconds=5.0)).grade(path)
     assert not hasattr(exercises, "MARK") and graded.passed == 2 and graded.total == 8
     assert np.isclose(exercises.TOLERANCE_RAD, 1e-6)
+
+
+@pytest.mark.skipif(os.name != "posix", reason="a pseudo-terminal is POSIX")
+def test_a_progress_bar_on_a_terminal_and_none_in_a_pipe(tmp_path):
+    import fcntl
+    import pty
+    import struct
+    import termios
+
+    paths = [submission(tmp_path, name, RIGHT) for name in ("a", "b")]
+    master, slave = pty.openpty()
+    fcntl.ioctl(slave, termios.TIOCSWINSZ, struct.pack("HHHH", 24, 100, 0, 0))  # a terminal 100 columns wide
+    command = [sys.executable, "-m", "viewer", "check", *map(str, paths), "--format", "json"]
+    process = subprocess.Popen(command, env=viewer_env(), stdout=subprocess.PIPE, stderr=slave)
+    os.close(slave)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(master, 4096)
+        except OSError:  # the terminal closed: the command is done
+            break
+        if not chunk:
+            break
+        shown += chunk
+    os.close(master)
+    report = json.loads(process.stdout.read())
+    assert process.wait(timeout=60) == 0 and report["files_passing"] == 2
+    assert b"grading: 100%" in shown and b"2/2" in shown
+    piped, _ = check(*paths, "--format", "json")
+    assert piped.returncode == 0 and piped.stderr == ""
