@@ -301,3 +301,11 @@ def test_a_progress_bar_on_a_terminal_and_none_in_a_pipe(tmp_path):
     assert b"grading: 100%" in shown and b"2/2" in shown
     piped, _ = check(*paths, "--format", "json")
     assert piped.returncode == 0 and piped.stderr == ""
+
+
+def test_the_docs_state_the_limits_check_uses():
+    page = (REPO_ROOT / "docs" / "lessons.md").read_text(encoding="utf-8")
+    text = " ".join(page.split())
+    assert f"(`--time-limit SECONDS`, default {grading.DEFAULT_SECONDS:g})" in text
+    assert f"(`--memory-limit MB`, default {grading.DEFAULT_MEMORY_MB}, 0 for none)" in text
+    assert f'fails with "ran longer than {grading.DEFAULT_SECONDS:g} s"' in text
