@@ -168,8 +168,9 @@ FLOORS = (
     ("registry and state file", ("viewer.modes", "viewer.state_file")),
     ("session", ("viewer.session",)),
     ("the panel column and the window frame", ("viewer.ui.panels", "viewer.ui.host", "viewer.window_frame")),
-    ("lessons", ("viewer.lesson", "viewer.lesson_player", "viewer.exercises", "viewer.grading")),
+    ("lessons", ("viewer.lesson", "viewer.lesson_player", "viewer.exercises")),
     ("headless", ("viewer.headless",)),
+    ("grading: check's worker processes", ("viewer.grading",)),
     (
         "hosts",
         (
