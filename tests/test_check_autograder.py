@@ -73,6 +73,7 @@ FOLDER = {
     ),
     "sys_exit": ("import sys\nsys.exit(0)", "", 8),
     "os_exit": ("import os\nos._exit(0)", "", 8),
+    "crash": ("import ctypes\nctypes.string_at(0)", "", 8),  # reads address 0: a segmentation fault
     # 4 GB on the first case only: beyond the default 1 GiB address space of a worker
     "memory": ("if angle == np.pi / 2:\n    big = np.ones(500_000_000)\n" + RIGHT, "", 1),
 }
@@ -84,6 +85,10 @@ HINTS = {  # a failing case of each, and words its hint must hold
     "allclose": (CASES[0], "90 deg from the expected rotation"),
     "sys_exit": (CASES[0], "SystemExit: 0: sys.exit ends a program"),
     "os_exit": (CASES[0], "ended the worker process: the process ended with exit code 0"),
+    "crash": (
+        CASES[0],
+        "ended the worker process: the process " + ("was killed by SIGSEGV" if os.name == "posix" else ""),
+    ),
     "memory": (CASES[0], "ran out of memory (the limit is 1024 MB)"),
 }
 

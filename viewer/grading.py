@@ -300,7 +300,8 @@ class Worker:
             return "it stopped talking to the grader"
         if code < 0:
             name = signal.Signals(-code).name if -code in signal.valid_signals() else str(-code)
-            return f"the process was killed by {name}"
+            why = " (out of memory, or the CPU-time backstop?)" if name in ("SIGKILL", "SIGXCPU") else ""
+            return f"the process was killed by {name}{why}"
         return f"the process ended with exit code {code} (os._exit, or a crash)"
 
     def kill(self):
