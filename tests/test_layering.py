@@ -170,6 +170,7 @@ FLOORS = (
     ("the panel column and the window frame", ("viewer.ui.panels", "viewer.ui.host", "viewer.window_frame")),
     ("lessons", ("viewer.lesson", "viewer.lesson_player", "viewer.exercises")),
     ("headless", ("viewer.headless",)),
+    ("grading: check's worker processes", ("viewer.grading",)),
     (
         "hosts",
         (
