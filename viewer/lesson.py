@@ -40,6 +40,7 @@ file does headless (PNGs, a handout, a GIF).
 """
 
 import inspect
+import re
 import runpy
 import sys
 from collections.abc import Callable
@@ -50,11 +51,30 @@ import numpy as np
 
 from . import rotations as rot
 from . import scene as sd
+from .messages import shown
 from .modes import get as get_mode
 from .modes import parts
 from .modes.explore import ExploreSettings
 from .settings import SettingsError, section_from_dict, section_to_dict
 from .state import Camera
+
+# -- limits: what one step may ask for, so that drawing a step stays under a second at 1280x720 -------
+# Text past a limit is cut with a visible ELLIPSIS; a count or a size past one is refused (ValueError).
+ELLIPSIS = "\u2026"
+MAX_STEPS = 100  # steps in a lesson: a lecture's worth (the longest shipped lesson has 10)
+MAX_TITLE_CHARS = 120  # a step's or a lesson's title: one line on the band
+MAX_TEXT_CHARS = 2000  # a step's caption text, and a lesson's intro: more than the band shows at 1280x720
+MAX_WORD_CHARS = 200  # one word (or a formula without spaces): never wider than a text texture may be
+MAX_SAY_LINES = 12  # s.say lines a frame: the last one says how many more were cut
+MAX_SAY_CHARS = 400  # one s.say line (an exercise's hint fits)
+MAX_LABEL_CHARS = 80  # one s.label's text
+MAX_LABELS = 40  # labels a frame (each is a texture drawn from the font)
+MAX_DRAWINGS = 2000  # items a frame (a body is 7 of them, an arrow 2)
+MAX_LINE_POINTS = 10_000  # points of all lines and arcs of a frame (each segment is rasterised)
+MAX_ARC_DEG = 3600.0  # an arc turns at most ten times (1200 points, one every 3 degrees)
+LABEL_PX_RANGE = (4.0, 48.0)  # a label's height in pixels at text size 1x (the room's ui_scale multiplies it)
+WIDTH_PX_RANGE = (0.5, 50.0)  # a line's width in pixels
+SIZE_RANGE = (1e-6, 100.0)  # sizes, radii and lengths in world units (the scene is about 4 units across)
 
 # Colours for drawings (RGB, 0..1); the axes keep the lecture's x/y/z = red/green/blue.
 RED, GREEN, BLUE = parts.AXIS_COLORS
@@ -69,6 +89,24 @@ def ease(t, start=0.0, length=1.0):
     """0 before ``start``, 1 after ``start + length``, a smooth S-curve in between (for animations)."""
     x = min(max((float(t) - start) / length, 0.0), 1.0)
     return x * x * (3.0 - 2.0 * x)
+
+
+def cut(text, limit):
+    """``text``, or its first ``limit - 1`` characters and ELLIPSIS (linear in ``limit``, not in the text)."""
+    return text if len(text) <= limit else text[: limit - 1] + ELLIPSIS
+
+
+_SURROGATE = re.compile("[\ud800-\udfff]")
+_LONG_WORD = re.compile(r"\S{%d,}" % (MAX_WORD_CHARS + 1))
+
+
+def clean_text(value, limit):
+    """``value`` as text a caption, a label or a handout can show: cut to ``limit`` characters (and each
+    word to MAX_WORD_CHARS) with ELLIPSIS, a lone surrogate (not UTF-8, not drawable) as U+FFFD."""
+    text = value if isinstance(value, str) else str(value)
+    text = cut(text, limit)
+    text = _LONG_WORD.sub(lambda m: cut(m.group(), MAX_WORD_CHARS), text)
+    return _SURROGATE.sub("\ufffd", text)
 
 
 @dataclass
@@ -97,13 +135,21 @@ def _step_from(function, seconds, snapshot):
         raise ValueError(f"seconds= must be from 0 to 3600, got {seconds!r}")
     if arguments == 1 and seconds is not None:
         raise ValueError(f"{function.__name__}(s) does not animate: give it a t argument to use seconds=")
-    doc = inspect.cleandoc(function.__doc__ or "")
+    raw = function.__doc__ if isinstance(function.__doc__, str) else ""
+    read = 8 * MAX_TEXT_CHARS  # enough for the caption, with its indentation
+    doc = inspect.cleandoc(raw[:read])
     title, _, text = doc.partition("\n")
-    title = title.strip() or function.__name__.replace("_", " ").capitalize()
+    name = str(getattr(function, "__name__", "step"))
+    title = clean_text(title.strip() or name.replace("_", " ").capitalize(), MAX_TITLE_CHARS)
     # Lines of a paragraph flow together (the caption wraps them to the frame); a blank line starts the next.
     text = "\n\n".join(" ".join(paragraph.split()) for paragraph in text.strip().split("\n\n"))
+    text = clean_text(text.strip(), MAX_TEXT_CHARS)
+    if len(raw) > read and not text.endswith(ELLIPSIS):
+        text = text[: MAX_TEXT_CHARS - 2] + " " + ELLIPSIS
     if snapshot is None:
         snapshot = float(seconds) if seconds is not None else 0.0
+    if not (0.0 <= float(snapshot) <= 3600.0):
+        raise ValueError(f"snapshot= must be from 0 to 3600, got {snapshot!r}")
     return Step(
         function, title, text.strip(), arguments == 2, None if seconds is None else float(seconds), float(snapshot)
     )
@@ -113,8 +159,8 @@ class Lesson:
     """A titled, ordered list of steps (and, in an exercise, the functions a student writes)."""
 
     def __init__(self, title, intro=""):
-        self.title = str(title)
-        self.intro = inspect.cleandoc(intro)  # a paragraph under the title of the handout
+        self.title = clean_text(title, MAX_TITLE_CHARS)
+        self.intro = clean_text(inspect.cleandoc(str(intro)[: 8 * MAX_TEXT_CHARS]), MAX_TEXT_CHARS)  # under the title
         self.steps = []
         self.exercises = []  # viewer.exercises.Attempt, in the order they were declared
 
@@ -126,6 +172,8 @@ class Lesson:
         """
 
         def add(f):
+            if len(self.steps) >= MAX_STEPS:
+                raise ValueError(f"a lesson has at most {MAX_STEPS} steps (MAX_STEPS); split it into two files")
             self.steps.append(_step_from(f, seconds, snapshot))
             return f
 
@@ -173,6 +221,8 @@ class Stage:
         self.drawings = []  # viewer.scene items drawn over the mode's first view (over every pane)
         self.notes = []  # lines under the caption
         self.panes = []  # side_by_side(n): each pane's own drawings
+        self._said = 0  # s.say calls this frame (the notes keep MAX_SAY_LINES of them)
+        self._drawn = self._labels = self._line_points = 0  # items, labels, line points this frame, every view
 
     # -- the orientation ---------------------------------------------------------
 
@@ -301,9 +351,20 @@ class Stage:
             raise ValueError(f"{what} must be finite, got {p}")
         return p
 
+    def _draw(self, items):
+        """Add ``items`` to this frame's drawings, or ValueError past MAX_DRAWINGS or MAX_LABELS."""
+        self._drawn += len(items)
+        self._labels += sum(isinstance(item, sd.Label) for item in items)
+        if self._drawn > MAX_DRAWINGS:
+            raise ValueError(f"a step draws at most {MAX_DRAWINGS} items a frame (MAX_DRAWINGS)")
+        if self._labels > MAX_LABELS:
+            raise ValueError(f"a step draws at most {MAX_LABELS} labels a frame (MAX_LABELS)")
+        self.drawings.extend(items)
+
     def ghost(self, R=np.eye(3), alpha=0.3):  # noqa: B008 (R is read, never written)
         """The lecture's four cubes at orientation R, see-through: a reference to compare with."""
-        self.drawings += parts.lecture_cubes(parts.model_matrix(R), alpha=alpha)
+        R = _matrix(R, "the ghost's matrix")
+        self._draw(parts.lecture_cubes(parts.model_matrix(R), alpha=_number(alpha, "alpha", 0.0, 1.0)))
 
     def body(self, R, at=(0.0, 0.0, 0.0), size=0.35, color=GRAY, label=None, alpha=1.0):
         """One cube of side ``size`` at ``at``, turned by R, with its own x/y/z axes and a label.
@@ -311,13 +372,13 @@ class Stage:
         R may be any 3x3 matrix: a mirror (det -1) or a student's wrong answer is drawn as the shape it makes.
         """
         at = self._point(at, "at")
-        R = np.asarray(R, dtype=float).reshape(3, 3)  # any matrix: a mirror or a shear is drawn as it is
-        if not np.all(np.isfinite(R)):
-            raise ValueError("the body's matrix must be finite")
-        self.drawings.append(sd.MeshItem("cube", parts.model_matrix(R, at, size / 2.0), (*color[:3], alpha)))
+        R = _matrix(R, "the body's matrix")  # any matrix: a mirror or a shear is drawn as it is
+        size = _number(size, "size", *SIZE_RANGE)
+        color, alpha = _color(color, "color"), _number(alpha, "alpha", 0.0, 1.0)
+        items = [sd.MeshItem("cube", parts.model_matrix(R, at, size / 2.0), (*color[:3], alpha))]
         for axis in range(3):  # its own axes are what a comparison is about: seen through the cube too
-            self.drawings += parts.arrow(
-                np.asarray(R) @ parts.AXIS_FRAMES[axis],
+            items += parts.arrow(
+                R @ parts.AXIS_FRAMES[axis],
                 size * 1.3,
                 size * 0.035,
                 parts.AXIS_COLORS[axis],
@@ -325,6 +386,7 @@ class Stage:
                 origin=at,
                 xray=True,
             )
+        self._draw(items)
         if label:
             self.label(label, at + np.array([0.0, size * 1.1, 0.0]), align="center")
 
@@ -333,18 +395,25 @@ class Stage:
 
         ``xray``: a key vector, also seen (see-through) where the cubes or a body hide it."""
         vector, origin = self._point(vector, "the arrow's vector"), self._point(origin, "the arrow's origin")
+        color, radius = _color(color, "color"), _number(radius, "radius", *SIZE_RANGE)
         length = float(np.linalg.norm(vector))
         if length < 1e-9:
             return  # a zero vector: nothing to point
+        if length > 1e6:
+            raise ValueError(f"the arrow's vector is at most 1e6 long, got {length:g}")
+        if not isinstance(xray, bool):
+            xray = _number(xray, "xray", 0.0, 1.0)
         # A key vector hidden by a cube shows at 75 % there, as the explore mode's v: it must read as its colour.
-        self.drawings += parts.arrow(
-            parts.frame_along(vector),
-            length,
-            radius,
-            color,
-            unlit=0.3,
-            origin=origin,
-            xray=0.75 if xray is True else xray,
+        self._draw(
+            parts.arrow(
+                parts.frame_along(vector),
+                length,
+                radius,
+                color,
+                unlit=0.3,
+                origin=origin,
+                xray=0.75 if xray is True else xray,
+            )
         )
         if label:
             self.label(label, origin + vector * 1.08)
@@ -352,6 +421,7 @@ class Stage:
     def axis(self, direction, color=BLACK, length=2.2, width=3.0, label=None):
         """The line through the origin along ``direction``, ``length`` long each way."""
         d = self._point(direction, "the axis direction")
+        length = _number(length, "length", *SIZE_RANGE)
         if np.linalg.norm(d) < 1e-12:
             raise ValueError("the axis direction must not be the zero vector")
         d = d / np.linalg.norm(d)
@@ -360,9 +430,12 @@ class Stage:
             self.label(label, length * d)
 
     def arc(self, axis, angle_deg, start, radius=1.0, color=BLACK, width=3.0, label=None, center=(0.0, 0.0, 0.0)):
-        """The path of the point ``radius`` along ``start`` turned about ``axis`` through ``angle_deg``."""
+        """The path of the point ``radius`` along ``start`` turned about ``axis`` through ``angle_deg``
+        (at most MAX_ARC_DEG either way; a point every 3 degrees)."""
         axis, start = self._point(axis, "the arc's axis"), self._point(start, "the arc's start")
         center = self._point(center, "the arc's center")
+        angle_deg = _number(angle_deg, "the arc's angle_deg", -MAX_ARC_DEG, MAX_ARC_DEG)
+        radius = _number(radius, "radius", *SIZE_RANGE)
         if np.linalg.norm(axis) < 1e-12:
             raise ValueError("the arc's axis must not be the zero vector")
         start = start - axis * (start @ axis) / (axis @ axis)  # perpendicular to the axis
@@ -376,24 +449,75 @@ class Stage:
             self.label(label, points[len(points) // 2] * 1.12 + center)
 
     def line(self, points, color=BLACK, width=3.0):
-        """A polyline through world points (n, 3), ``width`` pixels wide."""
+        """A polyline through world points (n, 3), ``width`` pixels wide (MAX_LINE_POINTS a frame in all)."""
         points = np.asarray(points, dtype=float)
+        if points.ndim != 2 or points.shape[1:] != (3,):
+            raise ValueError(f"a line's points are (n, 3), got shape {points.shape}")
+        self._line_points += len(points)
+        if self._line_points > MAX_LINE_POINTS:
+            raise ValueError(f"a step's lines and arcs have at most {MAX_LINE_POINTS} points a frame (MAX_LINE_POINTS)")
         if not np.all(np.isfinite(points)):
             raise ValueError("a line's points must be finite")
-        self.drawings.append(sd.Polyline(points, (*color[:3], 1.0), width))
+        color, width = _color(color, "color"), _number(width, "width", *WIDTH_PX_RANGE)
+        self._draw([sd.Polyline(points, (*color[:3], 1.0), width)])
 
     def point(self, position, color=BLACK, radius=0.04):
         """A small ball at ``position``."""
         position = self._point(position, "the point")
-        self.drawings.append(
-            sd.MeshItem("sphere", parts.model_matrix(translation=position, scale=radius), color, unlit=0.2)
-        )
+        color, radius = _color(color, "color"), _number(radius, "radius", *SIZE_RANGE)
+        self._draw([sd.MeshItem("sphere", parts.model_matrix(translation=position, scale=radius), color, unlit=0.2)])
 
     def label(self, text, at, color=BLACK, size=18.0, align="left"):
-        """Text anchored at the world point ``at``, on a light box so it reads on anything."""
+        """Text anchored at the world point ``at``, on a light box so it reads on anything
+        (cut to MAX_LABEL_CHARS with "…"; ``size`` in pixels, LABEL_PX_RANGE)."""
         at = self._point(at, "the label's position")
-        self.drawings.append(sd.Label(str(text), at, color, size, align=align, background=(1.0, 1.0, 1.0, 0.75)))
+        color, size = _color(color, "color"), _number(size, "size", *LABEL_PX_RANGE)
+        if align not in ("left", "center", "right"):
+            raise ValueError(f"align must be left, center or right, got {shown(align)}")
+        text = " ".join(clean_text(text, MAX_LABEL_CHARS).split())  # one line
+        self._draw([sd.Label(text, at, color, size, align=align, background=(1.0, 1.0, 1.0, 0.75))])
 
     def say(self, text):
-        """A line under the caption for this frame (numbers that follow the state, a result)."""
-        self.notes.append(str(text))
+        """A line under the caption for this frame (numbers that follow the state, a result).
+
+        At most MAX_SAY_LINES a frame, each cut to MAX_SAY_CHARS: past them the last line says how many
+        more were cut."""
+        self._said += 1
+        if self._said <= MAX_SAY_LINES:
+            self.notes.append(clean_text(text, MAX_SAY_CHARS))
+            return
+        more = self._said - MAX_SAY_LINES + 1
+        self.notes[-1] = f"{ELLIPSIS} and {more} more lines (at most {MAX_SAY_LINES} a frame, MAX_SAY_LINES)"
+
+
+def _number(value, what, low, high):
+    """``value`` as a float from ``low`` to ``high``, or a one-line ValueError naming ``what`` (NaN, inf too)."""
+    try:
+        x = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must be a number, got {shown(value)}") from None
+    if not low <= x <= high:  # NaN fails every comparison
+        raise ValueError(f"{what} must be from {low:g} to {high:g}, got {x!r}")
+    return x
+
+
+def _color(color, what):
+    """``color`` as an RGB or RGBA tuple of numbers from 0 to 1, or a one-line ValueError naming ``what``."""
+    try:
+        values = np.asarray(color, dtype=float).ravel()
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} takes 3 or 4 numbers from 0 to 1 (RGB or RGBA), got {shown(color)}") from None
+    if len(values) not in (3, 4) or not all(0.0 <= v <= 1.0 for v in values):  # NaN is not in [0, 1]
+        raise ValueError(f"{what} takes 3 or 4 numbers from 0 to 1 (RGB or RGBA), got {shown(color)}")
+    return tuple(float(v) for v in values)
+
+
+def _matrix(R, what):
+    """``R`` as a finite 3x3 float array (any matrix), or a one-line ValueError naming ``what``."""
+    try:
+        R = np.asarray(R, dtype=float).reshape(3, 3)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} must be a 3x3 matrix, got {shown(R)}") from None
+    if not np.all(np.isfinite(R)) or np.abs(R).max() > 1e6:
+        raise ValueError(f"{what} must be finite (entries at most 1e6)")
+    return R

@@ -138,6 +138,8 @@ class SceneRenderer:
 
     def _make_text(self, key):
         mask = text_mask(*key)
+        most = int(self.ctx.info["GL_MAX_TEXTURE_SIZE"])  # a longer line is cut at the texture's edge
+        mask = np.ascontiguousarray(mask[:most, :most])
         texture = self.ctx.texture((mask.shape[1], mask.shape[0]), 1, mask.tobytes(), alignment=1)
         texture.filter = (moderngl.NEAREST, moderngl.NEAREST)
         return texture
@@ -394,31 +396,39 @@ class SceneRenderer:
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
 
     def _caption_layout(self, caption, width, height):
-        """The caption's lines [(text, size px, colour)], title first, shrunk (then cut) until the band fits 40 % of the frame."""
+        """The caption's lines [(text, size px, colour)], title first, shrunk (then cut) until the band fits 40 % of the frame.
+
+        Linear in the text: lines are measured one by one, and those below the band are never drawn
+        (at the smallest size the last line that fits ends in " …")."""
         margin = 2 * _CAPTION_MARGIN
+        room = height * 0.4 - 2 * _CAPTION_MARGIN
         size = max(caption.size * height, caption.min_size)
         while True:
             px = max(int(round(size)), 6)
             title_px = max(int(round(px * 1.25)), 6)
-            rows = [
-                (line, title_px, caption.title_color)
-                for line in wrap_lines(caption.title, title_px, width - 2 * margin)
-                if caption.title
-            ]
-            rows += [
-                (line, self._display_size(line, px, width - 2 * margin), caption.color)
-                for line in wrap_lines(caption.text, px, width - 2 * margin)
-                if caption.text
-            ]
-            if self._band_height(rows) <= height * 0.4:
+            rows, used, full = [], 0, False
+            for line, line_px, color in self._caption_rows(caption, px, title_px, width - 2 * margin):
+                used += self._texts.get((line, line_px)).size[1]
+                if used > room and rows:
+                    full = True
+                    break
+                rows.append((line, line_px, color))
+            if not full:
                 return rows
             if size <= caption.min_size:  # still too long at the smallest size: cut it, and say so
-                while len(rows) > 1 and self._band_height(rows) > height * 0.4:
-                    rows.pop()
                 line, px, color = rows[-1]
-                rows[-1] = (line + " ...", px, color)
+                rows[-1] = (line + " \u2026", px, color)
                 return rows
             size = max(size * 0.85, caption.min_size)
+
+    def _caption_rows(self, caption, px, title_px, room):
+        """The caption's lines, title first, one at a time: (text, size px, colour)."""
+        if caption.title:
+            for line in wrap_lines(caption.title, title_px, room):
+                yield line, title_px, caption.title_color
+        if caption.text:
+            for line in wrap_lines(caption.text, px, room):
+                yield line, self._display_size(line, px, room), caption.color
 
     def _display_size(self, line, px, room):
         """The size for a caption line: ``px``, or for display math wider than the ``room`` the size at
