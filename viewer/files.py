@@ -16,13 +16,19 @@ Writing (:func:`write_files`, and :func:`write_atomically` for one file):
    keeps its permission bits (and, where we may, its owner);
 4. the temporary files are removed on every way out, Ctrl+C included; those
    left by a killed process (``.tmp-rotation-viewer-PID-...``, PID no longer
-   running) are removed by the next write to the same folder.
+   running) are removed by the next write to the same folder;
+5. no output is ever one of the command's inputs (``inputs=``: the lesson
+   being exported), by any name: a symlink, ``..``, a hard link.
+
+:class:`FolderWriter` writes many files into a folder as they are made (a
+lesson's pictures), all or nothing at the end, holding one at a time.
 """
 
 import errno
 import os
 import re
 import secrets
+import shutil
 import stat
 import sys
 import tempfile
@@ -89,10 +95,12 @@ def read_bounded(path, limit, what="file"):
 # --------------------------------------------------------------------------
 
 
-def check_outputs(paths):
+def check_outputs(paths, inputs=()):
     """The real paths to write for ``paths`` (symlinks resolved); OSError for the first that cannot be.
 
-    Call it before slow work, so that a bad output fails before a frame is rendered.
+    An output that is one of ``inputs`` (the lesson file being exported, say), by any name (a symlink,
+    ``..``, a hard link), is refused.  Call it before slow work, so that a bad output fails before a
+    frame is rendered.
     """
     targets = []
     seen: dict[str, str] = {}  # normcase(real path) -> the path as given
@@ -115,8 +123,24 @@ def check_outputs(paths):
             info = None
         if info is not None:
             _check_kind(path, info)
+            _check_not_input(path, target, inputs)
         targets.append(target)
     return targets
+
+
+def _check_not_input(path, target, inputs):
+    """OSError if the existing file ``target`` (for ``path``) is one of ``inputs``."""
+    for source in inputs:
+        try:
+            same = os.path.samefile(target, source)
+        except OSError:
+            continue  # an input that is gone cannot be overwritten
+        if same:
+            _refuse(
+                path,
+                errno.EINVAL,
+                f"would overwrite {os.fspath(source)}, an input of this command; choose another name",
+            )
 
 
 def _pid_running(pid):
@@ -152,7 +176,10 @@ def remove_stale_temporaries(folder):
             stale = not _pid_running(int(match.group(1)))
         if stale:
             try:
-                os.unlink(path)
+                if os.path.isdir(path) and not os.path.islink(path):
+                    shutil.rmtree(path)  # a FolderWriter's folder (only ours carry the prefix)
+                else:
+                    os.unlink(path)
                 removed += 1
             except OSError:
                 pass
@@ -227,26 +254,40 @@ def _sync_folder(folder):
         os.close(fd)
 
 
-def write_files(outputs):
+def write_files(outputs, inputs=()):
     """Write every ``(path, bytes)`` of ``outputs``, all or nothing; the paths written.
 
-    Raises OSError (with the path as ``filename``) and then no target has changed.
+    Raises OSError (with the path as ``filename``) and then no target has changed; an output that is
+    one of ``inputs`` is refused (see :func:`check_outputs`).
     """
     outputs = [(os.fspath(path), data) for path, data in outputs]
-    targets = check_outputs([path for path, _ in outputs])
+    paths = [path for path, _ in outputs]
+    targets = check_outputs(paths, inputs)
     for folder in {os.path.dirname(t) for t in targets}:
         remove_stale_temporaries(folder)
-    temporaries, backups, done = [], [], []
+    temporaries: list[str] = []
     try:
         for (path, data), target in zip(outputs, targets):
             try:
                 temporaries.append(_temporary_beside(target, data))
             except OSError as exc:
                 raise OSError(exc.errno, exc.strerror, path) from None
-        if len(outputs) > 1:  # one file is replaced atomically; several need the old ones to undo
+        _replace_all(paths, targets, temporaries)
+    finally:
+        for path in temporaries:
+            if os.path.lexists(path):
+                _unlink_quietly(path)
+    return paths
+
+
+def _replace_all(paths, targets, temporaries):
+    """Rename each temporary over its target; if one fails, the targets replaced get their old files back."""
+    backups, done = [], []
+    try:
+        if len(paths) > 1:  # one file is replaced atomically; several need the old ones to undo
             for target in targets:
                 backups.append(_backup(target))  # one by one: a Ctrl+C here leaves none behind
-        for (path, _), target, tmp in zip(outputs, targets, temporaries):
+        for path, target, tmp in zip(paths, targets, temporaries):
             try:
                 os.replace(tmp, target)
             except OSError as exc:
@@ -272,10 +313,102 @@ def write_files(outputs):
             raise OSError(code, f"{why}, and it could not be undone: {where}", getattr(exc, "filename", None)) from None
         raise
     finally:
-        for path in temporaries + [b for b in backups if b]:
-            if os.path.lexists(path):
-                _unlink_quietly(path)
-    return [path for path, _ in outputs]
+        for backup in backups:
+            if backup and os.path.lexists(backup):
+                _unlink_quietly(backup)
+
+
+class FolderWriter:
+    """Files written into ``folder`` one at a time as they are made, all or nothing at the end.
+
+    ``with FolderWriter(folder, inputs) as out: out.add(name, data) ...`` then ``out.commit()``;
+    leaving the ``with`` without a commit (an error, Ctrl+C) leaves the folder as it was.  Only
+    one file's bytes are held at a time, so memory stays flat with the number of files.
+
+    * A folder that does not exist yet is made as a temporary folder beside it (``TEMP_PREFIX``...),
+      the files go straight into it, and :meth:`commit` renames it to ``folder``.
+    * Into a folder that exists, each file goes to a temporary file beside its target, and
+      :meth:`commit` renames them all over their targets (undone if one fails), as :func:`write_files`.
+
+    ``name`` is a plain file name (no folder part, not ``.`` or ``..``); a file that is one of
+    ``inputs`` is never written (OSError).
+    """
+
+    def __init__(self, folder, inputs=()):
+        self.given = os.fspath(folder)
+        self.folder = os.path.abspath(self.given)
+        self.inputs = [os.fspath(path) for path in inputs]
+        self.temporary_folder = None  # the folder being filled, when ``folder`` is new
+        self.paths: list[str] = []  # as given: folder/name
+        self._targets: list[str] = []
+        self._temporaries: list[str] = []
+        self.committed = False
+
+    def __enter__(self):
+        if os.path.exists(self.folder) and not os.path.isdir(self.folder):
+            _refuse(self.given, errno.ENOTDIR, "exists and is not a folder")
+        parent = os.path.dirname(self.folder)
+        if not os.path.isdir(self.folder):
+            if not os.path.isdir(parent):
+                _refuse(self.given, errno.ENOENT, f"the folder {parent} does not exist")
+            remove_stale_temporaries(parent)
+            name = os.path.basename(self.folder)[:40]
+            self.temporary_folder = tempfile.mkdtemp(dir=parent, prefix=f"{TEMP_PREFIX}{os.getpid()}-{name}-")
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(self.temporary_folder, 0o777 & ~umask)  # mkdtemp makes 0700; the folder gets the usual mode
+        else:
+            remove_stale_temporaries(self.folder)
+        return self
+
+    def add(self, name, data: bytes):
+        """Write the file ``folder/name`` (to its temporary place until :meth:`commit`)."""
+        if name in ("", ".", "..") or os.path.basename(name) != name or "/" in name or "\\" in name:
+            raise ValueError(f"{name!r} is not a plain file name")
+        path = os.path.join(self.given, name)
+        if self.temporary_folder is not None:
+            target = os.path.join(self.folder, name)
+            if target in self._targets:
+                _refuse(path, errno.EINVAL, "is named twice; every output must be a different file")
+            tmp = os.path.join(self.temporary_folder, name)
+            with open(tmp, "xb") as f:
+                f.write(data)
+                f.flush()
+                os.fsync(f.fileno())
+        else:
+            (target,) = check_outputs([path], self.inputs)
+            if os.path.normcase(target) in map(os.path.normcase, self._targets):
+                _refuse(path, errno.EINVAL, "is named twice; every output must be a different file")
+            try:
+                tmp = _temporary_beside(target, data)
+            except OSError as exc:
+                raise OSError(exc.errno, exc.strerror, path) from None
+        self.paths.append(path)
+        self._targets.append(target)
+        self._temporaries.append(tmp)
+        return path
+
+    def commit(self):
+        """Put every file in its place; the paths written (as given)."""
+        if self.temporary_folder is not None:
+            _sync_folder(self.temporary_folder)
+            if os.path.lexists(self.folder):  # made meanwhile: never merged into, never replaced
+                _refuse(self.given, errno.EEXIST, "was made by someone else while the files were written")
+            os.rename(self.temporary_folder, self.folder)
+            _sync_folder(os.path.dirname(self.folder))
+            self.temporary_folder = None
+        else:
+            _replace_all(self.paths, self._targets, self._temporaries)
+        self.committed = True
+        return list(self.paths)
+
+    def __exit__(self, *exc):
+        if self.temporary_folder is not None:
+            shutil.rmtree(self.temporary_folder, ignore_errors=True)
+        for tmp in self._temporaries:
+            if not self.committed and os.path.lexists(tmp):
+                _unlink_quietly(tmp)
+        return False
 
 
 def write_atomically(path, data: bytes):

@@ -2,32 +2,59 @@
 
 Each step is drawn as the window shows it: a new session on the step, its
 clock advanced to the step's picture time (``Step.snapshot``) or, for a
-GIF, frame by frame.  Everything is rendered before anything is written, and
-the files are written all or nothing (viewer.files), so a lesson that fails
-half-way, or a disk that fills, leaves no half-written output.
+GIF, frame by frame.  The files are written all or nothing (viewer.files):
+the pictures of ``--snapshot`` and ``--handout`` one by one as they are made
+(:func:`write_steps`, memory flat with the number of steps), the GIF once
+its frames are made; a lesson that fails half-way, or a disk that fills,
+leaves no half-written output, and no output is ever the lesson file itself.
+A GIF's frames are held until it is written, so :func:`check_record_budget`
+refuses, before the first frame, more than MAX_RECORD_FRAMES or MAX_RECORD_BYTES.
 """
 
-import errno
 import io
 import os
+import re
 
 import numpy as np
 
-from .files import write_files
+from .files import FolderWriter, check_outputs
 from .headless import png_bytes
 from .lesson_player import LessonError, LessonPlayer
 from .session import Session
 
 GIF_FPS_RANGE = (1.0, 50.0)  # a GIF counts frame delays in hundredths of a second, 2 at least
+MAX_RECORD_FRAMES = 3000  # frames of one GIF: 2.5 minutes at 20 fps, and the GIF stays a size a page can show
+MAX_RECORD_BYTES = 2 * 1024**3  # frames * W * H * 3: the RGB frames a GIF holds, at most 2 GiB of memory
+STEP_NAME_CHARS = 60  # the step's part of a picture's file name
 
 
-def _session_on(player, index, ui_scale=1.0):
-    """A new session showing step ``index`` at the text size ``ui_scale`` (labels, caption: as the window)."""
+class BudgetError(ValueError):
+    """An export that would ask more than its stated budget (frames, memory): one line, what to change."""
+
+
+def check_record_budget(frames, size):
+    """BudgetError unless ``frames`` RGB frames of ``size`` (W, H) fit MAX_RECORD_FRAMES and MAX_RECORD_BYTES."""
+    width, height = size
+    need = frames * width * height * 3
+    if frames <= MAX_RECORD_FRAMES and need <= MAX_RECORD_BYTES:
+        return
+    raise BudgetError(
+        f"--record would make {frames:,} frames of {width}x{height} ({need / 1024**3:.1f} GiB); the budget is "
+        f"{MAX_RECORD_FRAMES:,} frames and {MAX_RECORD_BYTES / 1024**3:g} GiB (frames = seconds x fps, "
+        "bytes = frames x W x H x 3): use fewer --seconds, a lower --fps or a smaller --size"
+    )
+
+
+def _session_on(player, index, ui_scale=1.0, samples=None):
+    """A new session showing step ``index`` at the text size ``ui_scale`` (labels, caption: as the window)
+    and ``samples`` MSAA samples (None: the state's)."""
     session = Session()
     session.state.display.ui_scale = float(ui_scale)  # the step keeps the room's text size
     session.lesson = player
     player.begin(session, index, camera="step")
     _raise_if_failed(player)
+    if samples is not None:
+        session.state.display.msaa_samples = int(samples)
     return session
 
 
@@ -37,7 +64,24 @@ def _raise_if_failed(player):
 
 
 def step_file_name(index, step):
-    return f"{index + 1:02d}-{step.name.replace('_', '-')}.png"
+    """``01-name.png``: the step's number and its function's name as a safe file name (letters, digits and
+    dashes only, at most STEP_NAME_CHARS of them: never a folder, never ``..``)."""
+    name = re.sub(r"[^\w]+|_+", "-", str(step.name)).strip("-")[:STEP_NAME_CHARS].strip("-")
+    return f"{index + 1:02d}-{name or 'step'}.png"
+
+
+def each_picture(renderer, player, size, captions=True, ui_scale=1.0, samples=None):
+    """(index, step, its picture (H, W, 3) uint8, its notes) for every step of ``player``, one at a time."""
+    player.show_caption = captions
+    _raise_if_failed(player)
+    for index, step in enumerate(player.steps):
+        session = _session_on(player, index, ui_scale, samples)
+        if step.snapshot > 0:
+            session.advance(step.snapshot)
+            _raise_if_failed(player)
+        image = renderer.render_session(session, size)
+        _raise_if_failed(player)
+        yield index, step, image, player.notes
 
 
 def render_steps(renderer, path, size, captions=True, ui_scale=1.0):
@@ -45,32 +89,19 @@ def render_steps(renderer, path, size, captions=True, ui_scale=1.0):
 
     ``captions=False`` leaves the step's words off the pictures (a handout prints them beside);
     ``ui_scale`` is the text size of the labels and captions (2 for a lecture hall), as in the window.
+    Every picture is held: for a few steps (tests); the exports write them one by one (:func:`write_steps`).
     """
     player = LessonPlayer(path)
-    player.show_caption = captions
-    _raise_if_failed(player)
-    pictures = []
-    for index, step in enumerate(player.steps):
-        session = _session_on(player, index, ui_scale)
-        if step.snapshot > 0:
-            session.advance(step.snapshot)
-            _raise_if_failed(player)
-        image = renderer.render_session(session, size)
-        _raise_if_failed(player)
-        pictures.append((step, image, player.notes))
+    pictures = [
+        (step, image, notes) for _, step, image, notes in each_picture(renderer, player, size, captions, ui_scale)
+    ]
     return player.lesson, pictures
 
 
-def snapshot_files(folder, pictures):
-    """The (path, PNG bytes) of each picture: folder/01-name.png, ..."""
-    return [
-        (os.path.join(folder, step_file_name(index, step)), png_bytes(image))
-        for index, (step, image, _) in enumerate(pictures)
-    ]
-
-
 def handout_markdown(lesson, pictures):
-    """The handout page: the title, the intro, then each step's picture, title, text and notes."""
+    """The handout page: the title, the intro, then each step's picture, title, text and notes.
+
+    ``pictures``: (step, anything, notes) for each step (the picture itself is not read)."""
     lines = [f"# {lesson.title}", ""]
     if lesson.intro:
         lines += [lesson.intro, ""]
@@ -88,30 +119,26 @@ def handout_markdown(lesson, pictures):
     return "\n".join(lines)
 
 
-def handout_files(folder, lesson, pictures):
-    """The pictures' (path, PNG bytes) without captions, and folder/handout.md's."""
-    page = os.path.join(folder, "handout.md")
-    return snapshot_files(folder, pictures) + [(page, handout_markdown(lesson, pictures).encode("utf-8"))]
-
-
-def write_into_folder(folder, files):
-    """Write ``files`` (path, bytes) all or nothing (viewer.files), making ``folder`` if needed.
-
-    A folder made here is removed again if the writing fails.
+def write_steps(renderer, path, folder, size, handout=False, ui_scale=1.0, samples=None):
+    """Every step of the lesson file ``path`` to ``folder/01-name.png``, ... (and ``folder/handout.md``
+    with ``handout``: the pictures without captions), each PNG written as it is made, all or nothing
+    (viewer.files.FolderWriter); no output is ever the lesson file.  The paths written.
     """
-    if os.path.exists(folder) and not os.path.isdir(folder):
-        raise OSError(errno.ENOTDIR, "exists and is not a folder", folder)
-    made = not os.path.exists(folder)
-    os.makedirs(folder, exist_ok=True)
-    try:
-        return write_files(files)
-    except BaseException:
-        if made:
-            try:
-                os.rmdir(folder)
-            except OSError:
-                pass
-        raise
+    player = LessonPlayer(path)
+    _raise_if_failed(player)
+    names = [step_file_name(index, step) for index, step in enumerate(player.steps)]
+    names += ["handout.md"] if handout else []
+    if os.path.isdir(folder):  # before the first picture: a name that is the lesson file is refused now
+        check_outputs([os.path.join(folder, name) for name in names], inputs=[path])
+    done = []  # (step, None, notes): what the handout page says of each step
+    with FolderWriter(folder, inputs=[path]) as out:
+        for index, step, image, notes in each_picture(renderer, player, size, not handout, ui_scale, samples):
+            out.add(names[index], png_bytes(image))
+            done.append((step, None, notes))
+        if handout:
+            page = handout_markdown(player.lesson, done)
+            out.add("handout.md", page.encode("utf-8", errors="replace"))  # a lone surrogate: "?"
+        return out.commit()
 
 
 def gif_delays_ms(frames, fps):
@@ -120,12 +147,15 @@ def gif_delays_ms(frames, fps):
     return [int(d) * 10 for d in np.diff(np.concatenate([[0.0], ends]))]
 
 
-def record_gif(renderer, path, step_number, seconds=None, fps=20.0, size=(640, 480), progress=None, ui_scale=1.0):
+def record_gif(
+    renderer, path, step_number, seconds=None, fps=20.0, size=(640, 480), progress=None, ui_scale=1.0, samples=None
+):
     """Render step ``step_number`` (1-based) of the lesson file ``path`` for ``seconds`` at ``fps``, text ``ui_scale``.
 
     Returns (GIF bytes, frame count).  ``seconds`` defaults to the step's own
     length (3 s for a step that runs on).  ``progress(done, total)`` is
-    called after each frame (a progress bar).
+    called after each frame (a progress bar).  BudgetError, before the step
+    first runs, if the frames would not fit the budget (:func:`check_record_budget`).
     """
     from PIL import Image
 
@@ -137,7 +167,8 @@ def record_gif(renderer, path, step_number, seconds=None, fps=20.0, size=(640, 4
     if seconds is None:
         seconds = step.seconds or 3.0
     frames = max(int(round(seconds * fps)), 1)
-    session = _session_on(player, step_number - 1, ui_scale)
+    check_record_budget(frames, size)
+    session = _session_on(player, step_number - 1, ui_scale, samples)
     images = []
     for k in range(frames):
         if k:

@@ -3,7 +3,8 @@
 An error message quotes what was wrong, but a hostile or careless input may
 be megabytes long or hold newlines; ``shown`` quotes at most ``VALUE_CHARS``
 characters of it, and ``one_line`` makes any message a single line of at
-most ``LINE_CHARS`` characters.
+most ``LINE_CHARS`` characters; ``message_line`` cuts what a lesson's code
+raised to ``MESSAGE_CHARS`` (``--traceback`` prints it whole).
 """
 
 import re
@@ -11,6 +12,7 @@ import re
 VALUE_CHARS = 60  # a quoted value is cut to this many characters, "..." included
 LINE_CHARS = 1500  # an error line is never longer than this (a useful one may name two paths and a hint)
 WORD_CHARS = 160  # the last resort for a value nobody quoted with shown(): paths stay whole
+MESSAGE_CHARS = 300  # a lesson's or an exercise's own error message on the error line (--traceback: all of it)
 
 
 def shorten(text, limit=VALUE_CHARS):
@@ -35,6 +37,16 @@ def one_line(message):
     text = "".join(" " if ch < " " or ch == "\x7f" else ch for ch in str(message)[: 4 * LINE_CHARS])
     text = _LONG_WORD.sub(lambda m: shorten(m.group(), WORD_CHARS), text)
     return shorten(" ".join(text.split()), LINE_CHARS)
+
+
+def message_line(message, limit=MESSAGE_CHARS):
+    """``message`` (what a lesson's code raised) as one line of at most ``limit`` characters; a cut one
+    ends in "… (--traceback shows all)"."""
+    text = one_line(message)
+    if len(text) <= limit and len(str(message)) <= 4 * LINE_CHARS:
+        return text
+    more = "\u2026 (--traceback shows all)"
+    return text[: limit - len(more)].rstrip() + more
 
 
 def no_minus_zero(value, decimals):

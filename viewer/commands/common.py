@@ -6,7 +6,7 @@ import os
 import re
 import sys
 
-from ..messages import VALUE_CHARS, shown
+from ..messages import VALUE_CHARS, message_line, one_line, shown
 
 
 class CommandError(Exception):
@@ -51,22 +51,24 @@ def cannot_write(exc):
     return CommandError(f"cannot write {exc.filename}: {exc.strerror or exc}")
 
 
-def check_outputs(paths):
-    """CommandError for the first of ``paths`` that cannot be written (see viewer.files.check_outputs)."""
+def check_outputs(paths, inputs=()):
+    """CommandError for the first of ``paths`` that cannot be written, or is one of ``inputs``
+    (see viewer.files.check_outputs)."""
     from ..files import check_outputs as check
 
     try:
-        check(paths)
+        check(paths, inputs)
     except OSError as exc:
         raise cannot_write(exc) from None
 
 
-def write(files):
-    """Write every (path, bytes) of ``files``, all or nothing; CommandError says which failed and why."""
+def write(files, inputs=()):
+    """Write every (path, bytes) of ``files``, all or nothing, none of them one of ``inputs``;
+    CommandError says which failed and why."""
     from ..files import write_files
 
     try:
-        write_files(files)
+        write_files(files, inputs)
     except OSError as exc:
         raise cannot_write(exc) from None
 
@@ -85,10 +87,13 @@ def rendered(render, size, samples=0):
 
 
 def lesson_failed(exc, args):
-    """A lesson's error on one line (its traceback first with --traceback); exit code 2."""
-    if args.traceback and exc.details:
-        print(exc.details.rstrip(), file=sys.stderr)
-    print(f"error: {exc}", file=sys.stderr)
+    """A lesson's error (a viewer.lesson_player.LessonError) on one line: the file, the line and the
+    message, cut to MESSAGE_CHARS; with --traceback, the whole traceback (or message) first; exit code 2."""
+    if getattr(args, "traceback", False):
+        whole = exc.details or f"{exc}\n"
+        sys.stderr.write(whole.encode("utf-8", "backslashreplace").decode("utf-8").rstrip() + "\n")
+    where = f"{exc.path}, line {exc.line}" if exc.line else f"{exc.path}"
+    print(f"error: {one_line(where)}: {message_line(exc.message)}", file=sys.stderr)
     return 2
 
 

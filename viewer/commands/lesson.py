@@ -68,10 +68,29 @@ def _window(args):
     return open_window(args, state_from_args(args), lesson_path=args.path, lesson_step=(args.step or 1) - 1)
 
 
+#: The window's options, refused with an export (each would change nothing in the files written).
+WINDOW_ONLY = (
+    ("fullscreen", "--fullscreen"),
+    ("hide_panels", "--hide-panels"),
+    ("antialiasing", "--antialiasing"),
+    ("screenshot_dir", "--screenshot-dir"),
+    ("status_file", "--status-file"),
+    ("exit_after_frames", "--exit-after-frames"),
+    ("frame_times", "--frame-times"),
+)
+
+
 def _export(args):
-    from ..lesson_export import GIF_FPS_RANGE
+    from ..lesson_export import GIF_FPS_RANGE, BudgetError, check_record_budget
     from ..lesson_player import LessonError
 
+    export = "--record" if args.record else "--snapshot" if args.snapshot else "--handout"
+    ignored = [flag for attribute, flag in WINDOW_ONLY if getattr(args, attribute, None) not in (None, False)]
+    if ignored:
+        raise CommandError(
+            f"{', '.join(ignored)} {'is' if len(ignored) == 1 else 'are'} for the window; {export} takes "
+            "--size, --ui-scale and --samples (and --record --step, --seconds, --fps)"
+        )
     if args.record and args.step is None:
         raise CommandError("--record needs --step N: the step whose animation to record")
     if not args.record and (args.step is not None or args.seconds is not None or args.fps is not None):
@@ -85,9 +104,18 @@ def _export(args):
         raise CommandError(f"--seconds must be from 0 to 600, got {args.seconds}")
     if args.ui_scale is not None:
         checked_ui_scale(args)
+    size = args.size or (640, 480)
+    if args.record and args.seconds is not None:
+        try:  # known before the lesson runs: refused before anything is loaded or drawn
+            check_record_budget(max(int(round(args.seconds * (args.fps or 20.0))), 1), size)
+        except BudgetError as exc:
+            raise CommandError(str(exc)) from None
     ui_scale = state_from_args(args).display.ui_scale  # the lesson's steps set the rest of the state
+    # Where the command was started: a lesson that changes the current folder moves no output.
+    lesson_path = os.path.abspath(args.path)
     if args.record:
-        check_outputs([args.record])
+        check_outputs([args.record], inputs=[lesson_path])
+        out = os.path.abspath(args.record)
     else:
         folder = args.snapshot or args.handout
         if os.path.exists(folder) and not os.path.isdir(folder):
@@ -95,21 +123,25 @@ def _export(args):
         parent = os.path.dirname(os.path.abspath(folder))
         if not os.path.isdir(parent):
             raise CommandError(f"cannot make the folder {folder}: the folder {parent} does not exist")
+        out = os.path.abspath(folder)
     renderer = headless_renderer()
     try:
-        return rendered(lambda: _render(args, renderer, ui_scale), args.size or (640, 480))
+        return rendered(lambda: _render(args, renderer, out, size, ui_scale), size, args.samples or 0)
     except LessonError as exc:
         return lesson_failed(exc, args)
+    except BudgetError as exc:
+        raise CommandError(str(exc)) from None
     except OSError as exc:
         raise cannot_write(exc) from None
     finally:
         renderer.release()
 
 
-def _render(args, renderer, ui_scale=1.0):
+def _render(args, renderer, out, size, ui_scale=1.0):
+    """The export asked for, written to ``out`` (the absolute path of --record's file or the folder)."""
     from .. import lesson_export
 
-    size = args.size or (640, 480)
+    lesson_path = os.path.abspath(args.path)
     if args.record:
         from tqdm import tqdm
 
@@ -123,24 +155,20 @@ def _render(args, renderer, ui_scale=1.0):
 
         try:
             data, frames = lesson_export.record_gif(
-                renderer, args.path, args.step, args.seconds, args.fps or 20.0, size, progress, ui_scale
+                renderer, args.path, args.step, args.seconds, args.fps or 20.0, size, progress, ui_scale, args.samples
             )
         finally:
             for bar in bars:
                 bar.close()
         STDERR["mid_line"] = False
-        write([(args.record, data)])
+        write([(out, data)], inputs=[lesson_path])
         report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
-    lesson, pictures = lesson_export.render_steps(
-        renderer, args.path, size, captions=not args.handout, ui_scale=ui_scale
+    paths = lesson_export.write_steps(
+        renderer, args.path, out, size, handout=bool(args.handout), ui_scale=ui_scale, samples=args.samples
     )
     if args.handout:
-        paths = lesson_export.write_into_folder(
-            args.handout, lesson_export.handout_files(args.handout, lesson, pictures)
-        )
-        report(f"wrote {len(paths) - 1} pictures and {paths[-1]}")
+        report(f"wrote {len(paths) - 1} pictures and {os.path.join(args.handout, 'handout.md')}")
     else:
-        paths = lesson_export.write_into_folder(args.snapshot, lesson_export.snapshot_files(args.snapshot, pictures))
         report(f"wrote {len(paths)} pictures to {args.snapshot}")
     return 0
