@@ -40,6 +40,7 @@ file does headless (PNGs, a handout, a GIF).
 """
 
 import inspect
+import os
 import re
 import runpy
 import sys
@@ -89,6 +90,13 @@ def ease(t, start=0.0, length=1.0):
     """0 before ``start``, 1 after ``start + length``, a smooth S-curve in between (for animations)."""
     x = min(max((float(t) - start) / length, 0.0), 1.0)
     return x * x * (3.0 - 2.0 * x)
+
+
+STARTED_IN: str | None
+try:
+    STARTED_IN = os.getcwd()  # where the command was started (a lesson file imports this module first)
+except OSError:  # the folder was removed under us
+    STARTED_IN = None
 
 
 def cut(text, limit):
@@ -198,12 +206,15 @@ class Lesson:
         itself loading it, or an import): write it under ``if __name__ == "__main__":``.
         The file goes to the command line as the shell would hand it over:
         runpy runs ``python -m viewer`` (viewer/__main__.py) in this process, which
-        exits with the command's exit code.  So the lessons' API imports no part
+        exits with the command's exit code, in the folder the command was started
+        from (``STARTED_IN``), even if the file's own code changed it.  So the lessons' API imports no part
         of the command line or the window: those sit above it and load lessons.
         """
         if sys._getframe(1).f_globals.get("__name__") != "__main__":
             return
         path = inspect.getfile(sys.modules["__main__"])
+        if STARTED_IN is not None and os.path.isdir(STARTED_IN):
+            os.chdir(STARTED_IN)  # the command line's paths count from where it was typed, whatever the file did
         sys.argv = ["python -m viewer", "lesson", path, *(sys.argv[1:] if argv is None else argv)]
         runpy.run_module("viewer", run_name="__main__", alter_sys=True)
 

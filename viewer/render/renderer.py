@@ -406,7 +406,8 @@ class SceneRenderer:
         while True:
             px = max(int(round(size)), 6)
             title_px = max(int(round(px * 1.25)), 6)
-            rows, used, full = [], 0, False
+            rows: list[tuple] = []
+            used, full = 0, False
             for line, line_px, color in self._caption_rows(caption, px, title_px, width - 2 * margin):
                 used += self._texts.get((line, line_px)).size[1]
                 if used > room and rows:
