@@ -528,3 +528,24 @@ def test_a_window_option_with_an_export_is_refused(tmp_path, option):
     line = one_error_line(err)
     assert code == 2 and option[0] in line and "for the window" in line
     assert sorted(os.listdir(tmp_path)) == ["my.py"]
+
+
+# -- the docs state the limits the code keeps ------------------------------------------------------
+
+
+def test_the_lessons_page_states_the_limits_the_code_keeps():
+    import re
+
+    from viewer import lesson_export, messages
+
+    page = (Path(__file__).resolve().parents[1] / "docs" / "lessons.md").read_text(encoding="utf-8")
+    rows = dict(re.findall(r"^\| `([A-Z_]+)` \| ([^|]+) \|", page, flags=re.MULTILINE))
+    names = [name for name in dir(api) if name.startswith("MAX_") or name.endswith("_RANGE")]
+    assert sorted(rows) == sorted(names)
+    for name in names:
+        value = getattr(api, name)
+        shown = f"{value[0]:g} to {value[1]:g}" if isinstance(value, tuple) else f"{value:g}"
+        assert rows[name].strip() == shown, name
+    assert f"cut at {messages.MESSAGE_CHARS}" in " ".join(page.split())
+    budget = f"more than {lesson_export.MAX_RECORD_FRAMES:,} frames or {lesson_export.MAX_RECORD_BYTES / 1024**3:g} GiB"
+    assert budget in " ".join(page.split())
