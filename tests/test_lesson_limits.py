@@ -549,3 +549,11 @@ def test_the_lessons_page_states_the_limits_the_code_keeps():
     assert f"cut at {messages.MESSAGE_CHARS}" in " ".join(page.split())
     budget = f"more than {lesson_export.MAX_RECORD_FRAMES:,} frames or {lesson_export.MAX_RECORD_BYTES / 1024**3:g} GiB"
     assert budget in " ".join(page.split())
+
+
+def test_record_writes_only_a_file_named_gif(tmp_path):
+    path = lesson_file(tmp_path, ONE_STEP)
+    (tmp_path / "notes.txt").write_text("mine")
+    code, out, err = run(path, "--record", "notes.txt", "--step", 1, "--size", "64x48", cwd=tmp_path)
+    assert code == 2 and "ends in .gif" in one_error_line(err)
+    assert (tmp_path / "notes.txt").read_text() == "mine"

@@ -3,6 +3,7 @@
 import os
 import sys
 
+from ..messages import shown
 from ..state import UI_SCALE_RANGE
 from .common import (
     STDERR,
@@ -115,6 +116,8 @@ def _export(args):
     lesson_path = os.path.abspath(args.path)
     if args.record:
         check_outputs([args.record], inputs=[lesson_path])
+        if not args.record.lower().endswith(".gif"):
+            raise CommandError(f"--record writes a GIF: give it a name that ends in .gif, got {shown(args.record)}")
         out = os.path.abspath(args.record)
     else:
         folder = args.snapshot or args.handout
