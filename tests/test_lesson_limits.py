@@ -557,3 +557,13 @@ def test_record_writes_only_a_file_named_gif(tmp_path):
     code, out, err = run(path, "--record", "notes.txt", "--step", 1, "--size", "64x48", cwd=tmp_path)
     assert code == 2 and "ends in .gif" in one_error_line(err)
     assert (tmp_path / "notes.txt").read_text() == "mine"
+
+
+def test_a_drawing_the_renderer_cannot_draw_is_one_line_too(tmp_path):
+    """A step may touch ``s.drawings`` itself; what the export then fails on is still one line."""
+    path = lesson_file(tmp_path, '@lesson.step\ndef one(s):\n    """One"""\n    s.drawings.append("not a drawing")\n')
+    code, out, err = run(path, "--snapshot", "slides", "--size", "64x48", cwd=tmp_path)
+    assert code == 2 and "my.py" in one_error_line(err)
+    code, out, err = run(path, "--snapshot", "slides", "--size", "64x48", "--traceback", cwd=tmp_path)
+    assert code == 2 and "Traceback (most recent call last)" in err
+    assert sorted(os.listdir(tmp_path)) == ["my.py"]

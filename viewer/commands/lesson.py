@@ -83,7 +83,7 @@ WINDOW_ONLY = (
 
 def _export(args):
     from ..lesson_export import GIF_FPS_RANGE, BudgetError, check_record_budget
-    from ..lesson_player import LessonError
+    from ..lesson_player import LessonError, lesson_error
 
     export = "--record" if args.record else "--snapshot" if args.snapshot else "--handout"
     ignored = [flag for attribute, flag in WINDOW_ONLY if getattr(args, attribute, None) not in (None, False)]
@@ -136,6 +136,10 @@ def _export(args):
         raise CommandError(str(exc)) from None
     except OSError as exc:
         raise cannot_write(exc) from None
+    except (CommandError, MemoryError):
+        raise
+    except Exception as exc:  # anything else the lesson's data led to: still one line (--traceback: all)
+        return lesson_failed(lesson_error(exc, args.path), args)
     finally:
         renderer.release()
 
