@@ -139,7 +139,9 @@ def _export(args):
     except (CommandError, MemoryError):
         raise
     except Exception as exc:  # anything else the lesson's data led to: still one line (--traceback: all)
-        return lesson_failed(lesson_error(exc, args.path), args)
+        error = lesson_error(exc, args.path)
+        error.message = f"the export failed on what the lesson made ({error.message})"
+        return lesson_failed(error, args)
     finally:
         renderer.release()
 
