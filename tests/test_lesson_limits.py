@@ -567,3 +567,60 @@ def test_a_drawing_the_renderer_cannot_draw_is_one_line_too(tmp_path):
     code, out, err = run(path, "--snapshot", "slides", "--size", "64x48", "--traceback", cwd=tmp_path)
     assert code == 2 and "Traceback (most recent call last)" in err
     assert sorted(os.listdir(tmp_path)) == ["my.py"]
+
+
+# -- viewer.files.FolderWriter: one file at a time, all or nothing -----------------------------------
+
+
+def test_a_new_folder_appears_only_when_the_last_file_is_written(tmp_path):
+    from viewer.files import FolderWriter
+
+    target = tmp_path / "slides"
+    with FolderWriter(target) as out:
+        out.add("a.png", b"a")
+        assert not target.exists()  # the files wait in a temporary folder beside it
+        (hidden,) = os.listdir(tmp_path)
+        assert hidden.startswith(".tmp-rotation-viewer-")
+        out.add("b.png", b"b")
+        out.commit()
+    assert sorted(os.listdir(target)) == ["a.png", "b.png"]
+    assert os.listdir(tmp_path) == ["slides"]
+    assert (target / "b.png").read_bytes() == b"b"
+
+
+def test_a_folder_writer_that_fails_leaves_everything_as_it_was(tmp_path):
+    from viewer.files import FolderWriter
+
+    with pytest.raises(RuntimeError):
+        with FolderWriter(tmp_path / "new") as out:
+            out.add("a.png", b"a")
+            raise RuntimeError("a step failed")
+    assert os.listdir(tmp_path) == []
+    (tmp_path / "old").mkdir()
+    (tmp_path / "old" / "a.png").write_bytes(b"old")
+    with pytest.raises(RuntimeError):
+        with FolderWriter(tmp_path / "old") as out:
+            out.add("a.png", b"new")
+            out.add("b.png", b"new")
+            raise RuntimeError("a step failed")
+    assert os.listdir(tmp_path / "old") == ["a.png"] and (tmp_path / "old" / "a.png").read_bytes() == b"old"
+    with FolderWriter(tmp_path / "old") as out:
+        for name in ("../x.png", "..", "a/b.png", ""):
+            with pytest.raises(ValueError, match="plain file name"):
+                out.add(name, b"x")
+        out.add("a.png", b"new")
+        out.commit()
+    assert (tmp_path / "old" / "a.png").read_bytes() == b"new" and not (tmp_path / "x.png").exists()
+
+
+def test_a_killed_writers_temporary_folder_is_removed_by_the_next(tmp_path):
+    from viewer.files import TEMP_PREFIX, FolderWriter
+
+    pid = 2**22 - 7  # above Linux's default pid_max: no process has it
+    stale = tmp_path / f"{TEMP_PREFIX}{pid}-slides-abc"
+    stale.mkdir()
+    (stale / "01-one.png").write_bytes(b"half")
+    with FolderWriter(tmp_path / "slides") as out:
+        out.add("01-one.png", b"png")
+        out.commit()
+    assert os.listdir(tmp_path) == ["slides"]
