@@ -35,7 +35,10 @@ text shown on screen (plain text; a blank line starts a paragraph).
 Every step begins from the viewer's default state (the lecture's scene), so
 a step says everything it needs and can be shown on its own.  In the
 window the panels stay live; the camera the class moved stays, unless the
-step sets one.  ``python lessons/NN_name.py --help`` lists what the same
+step sets one.  What one step may ask for is bounded (``MAX_STEPS``, ``MAX_SAY_LINES``
+and the rest below, listed in docs/lessons.md): text past a limit is cut
+with a visible "…", a count or a size past one (NaN included) is a
+one-line ValueError that names the argument.  ``python lessons/NN_name.py --help`` lists what the same
 file does headless (PNGs, a handout, a GIF).
 """
 
