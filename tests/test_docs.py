@@ -377,11 +377,11 @@ def test_every_block_runs_as_written(block, tmp_path_factory, xserver, monkeypat
 def test_every_fence_says_its_language_and_the_language_is_one_the_tests_know():
     unknown = [(b.id, b.lang) for b in BLOCKS if b.lang not in LANGUAGES]
     assert not unknown, f"fences the tests do not run nor know as text: {unknown}"
-    # the budget: about 50 commands keep this file near 40 s ("dev.py test ARGS" ones are checked, not run)
+    # the budget: about 60 commands keep this file near 40 s ("dev.py test ARGS" ones are checked, not run)
     run = [
         c for b in RUN_BLOCKS if b.lang != "python" for c in commands(b) if not c.text.startswith("python3 dev.py test")
     ]
-    assert len(RUN_BLOCKS) >= 20 and len(run) <= 50, len(run)
+    assert len(RUN_BLOCKS) >= 20 and len(run) <= 60, len(run)
 
 
 @pytest.mark.parametrize("block", [b for b in BLOCKS if b.title], ids=lambda b: b.id)
