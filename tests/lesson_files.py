@@ -1,5 +1,6 @@
 """The lesson files by number, and a lesson file as a module (its constants and helpers, as a student reads them)."""
 
+import functools
 import importlib.util
 
 from subprocess_env import REPO_ROOT
@@ -20,13 +21,30 @@ def lesson_module(prefix):
     return loaded
 
 
+@functools.cache
+def shared_worker(path):
+    """One loaded worker process (viewer.lesson_worker) per lesson file for the whole test run: starting
+    one costs its imports and the file's load; the players of one file share it, as they may."""
+    from viewer.lesson_worker import LessonWorker
+
+    worker = LessonWorker(path)
+    worker.load()
+    return worker
+
+
+def shared_player(path):
+    """A new LessonPlayer on the lesson file ``path`` (a Path), on its :func:`shared_worker`."""
+    from viewer.lesson_player import LessonPlayer
+
+    return LessonPlayer(path, worker=shared_worker(path.resolve()))
+
+
 def on_step(prefix, name, t=None):
     """(session, player, step): a session showing the step called ``name`` of lesson ``prefix``, ``t``
     seconds in (default: the step's snapshot moment), the player's errors checked."""
-    from viewer.lesson_player import LessonPlayer
     from viewer.session import Session
 
-    player = LessonPlayer(lesson_file(prefix))
+    player = shared_player(lesson_file(prefix))
     assert player.error is None, player.error
     index = [step.name for step in player.steps].index(name)
     step = player.steps[index]

@@ -168,7 +168,7 @@ FLOORS = (
     ("registry and state file", ("viewer.modes", "viewer.state_file")),
     ("session", ("viewer.session",)),
     ("the panel column and the window frame", ("viewer.ui.panels", "viewer.ui.host", "viewer.window_frame")),
-    ("lessons", ("viewer.lesson", "viewer.lesson_player", "viewer.exercises")),
+    ("lessons", ("viewer.lesson", "viewer.lesson_worker", "viewer.lesson_player", "viewer.exercises")),
     ("headless", ("viewer.headless",)),
     (
         "hosts",

@@ -11,11 +11,12 @@ import numpy as np
 import pytest
 
 from image_compare import check_against_baseline
+from lesson_files import shared_player
 from scene_states import LESSON_GOLDENS
 from subprocess_env import REPO_ROOT
 from viewer import rotations as rot
 from viewer import scene as sd
-from viewer.lesson_player import LessonPlayer, load_lesson
+from viewer.lesson_player import load_lesson
 from viewer.modes.interpolate import InterpolateSettings
 from viewer.session import Session
 
@@ -30,7 +31,7 @@ PUBLIC = {"numpy", "viewer.lesson", "viewer.rotations", "viewer.interpolation", 
 
 def on_step(path, index, t=0.0):
     """A session showing step ``index`` of the lesson file at ``path``, ``t`` seconds in."""
-    player = LessonPlayer(path)
+    player = shared_player(path)
     assert player.error is None, player.error
     session = Session()
     session.lesson = player

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from . import gl_platform, keys, orbit
 from .antialiasing import effective_policy
 from .files import write_atomically
+from .lesson_worker import STEP_TIME_LIMIT
 from .session import Session
 from .state import StateError, ViewerState
 from .state_file import load_state, save_state
@@ -37,6 +38,9 @@ class WindowOptions:
     play: bool = False  # start with the mode's animation playing
     lesson_path: str | None = None  # run this lesson file (reloaded when it is saved)
     lesson_step: int = 0  # ... starting at this step (0-based)
+    lesson_time_limit: float = (
+        STEP_TIME_LIMIT  # ... stopping a step's call that runs longer (seconds; viewer.lesson_worker)
+    )
 
 
 def _import_glfw():
@@ -193,7 +197,9 @@ class ViewerWindow:
         if options.lesson_path:
             from .lesson_player import LessonPlayer
 
-            player = self.session.lesson = LessonPlayer(options.lesson_path, start=options.lesson_step)
+            player = self.session.lesson = LessonPlayer(
+                options.lesson_path, start=options.lesson_step, time_limit=options.lesson_time_limit
+            )
             player.begin(self.session, options.lesson_step, camera="step")
             self.glfw.set_window_title(self.window, f"{player.title} - Rotation viewer")
         self.frame = 0

@@ -16,6 +16,7 @@ import numpy as np
 from .files import write_files
 from .headless import png_bytes
 from .lesson_player import LessonError, LessonPlayer
+from .lesson_worker import STEP_TIME_LIMIT
 from .session import Session
 
 GIF_FPS_RANGE = (1.0, 50.0)  # a GIF counts frame delays in hundredths of a second, 2 at least
@@ -40,13 +41,14 @@ def step_file_name(index, step):
     return f"{index + 1:02d}-{step.name.replace('_', '-')}.png"
 
 
-def render_steps(renderer, path, size, captions=True, ui_scale=1.0):
+def render_steps(renderer, path, size, captions=True, ui_scale=1.0, step_time_limit=STEP_TIME_LIMIT):
     """The lesson of the file ``path`` and [(step, its picture (H, W, 3) uint8, its notes)] for every step.
 
     ``captions=False`` leaves the step's words off the pictures (a handout prints them beside);
-    ``ui_scale`` is the text size of the labels and captions (2 for a lecture hall), as in the window.
+    ``ui_scale`` is the text size of the labels and captions (2 for a lecture hall), as in the window;
+    ``step_time_limit`` the seconds a step's call may run (viewer.lesson_worker).
     """
-    player = LessonPlayer(path)
+    player = LessonPlayer(path, time_limit=step_time_limit)
     player.show_caption = captions
     _raise_if_failed(player)
     pictures = []
@@ -120,16 +122,26 @@ def gif_delays_ms(frames, fps):
     return [int(d) * 10 for d in np.diff(np.concatenate([[0.0], ends]))]
 
 
-def record_gif(renderer, path, step_number, seconds=None, fps=20.0, size=(640, 480), progress=None, ui_scale=1.0):
+def record_gif(
+    renderer,
+    path,
+    step_number,
+    seconds=None,
+    fps=20.0,
+    size=(640, 480),
+    progress=None,
+    ui_scale=1.0,
+    step_time_limit=STEP_TIME_LIMIT,
+):
     """Render step ``step_number`` (1-based) of the lesson file ``path`` for ``seconds`` at ``fps``, text ``ui_scale``.
 
     Returns (GIF bytes, frame count).  ``seconds`` defaults to the step's own
     length (3 s for a step that runs on).  ``progress(done, total)`` is
-    called after each frame (a progress bar).
+    called after each frame (a progress bar); ``step_time_limit`` as for :func:`render_steps`.
     """
     from PIL import Image
 
-    player = LessonPlayer(path)
+    player = LessonPlayer(path, time_limit=step_time_limit)
     _raise_if_failed(player)
     if not 1 <= step_number <= len(player.steps):
         raise LessonError(path, None, f"--step must be from 1 to {len(player.steps)}, got {step_number}")

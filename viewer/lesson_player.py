@@ -1,7 +1,8 @@
-"""Running a lesson file: loading it, its steps, its clock, reloading it when it is saved.
+"""Running a lesson file: its steps, its clock, reloading it when it is saved.
 
-:func:`load_lesson` runs a lesson file and returns its ``Lesson``; any
-error (a syntax error, an exception at load or in a step) becomes a
+The file itself runs in a worker process (viewer.lesson_worker): this module
+never imports or executes it.  Any error (a syntax error, an exception at
+load or in a step, a step that runs too long or ends its process) becomes a
 :class:`LessonError` that names the file, the line and the message.
 
 A :class:`LessonPlayer` sits on a viewer.session.Session (``session.lesson``):
@@ -14,74 +15,16 @@ good lesson.
 
 import dataclasses
 import os
-import runpy
 import time
-import traceback
 
 from . import scene as sd
-from .lesson import Lesson, Stage
-from .modes.explore import ExploreSettings
-from .state import ViewerState
+from .lesson_worker import STEP_TIME_LIMIT, LessonError, LessonWorker, StepFrame, lesson_error, load_lesson, step_state
+from .settings import section_to_dict
+from .state import CORE_SECTIONS, ViewerState
+
+__all__ = ["LessonError", "LessonPlayer", "lesson_error", "load_lesson", "side_by_side", "step_state"]
 
 CAPTION_SIZE = 1.0 / 30.0  # the caption's text height as a fraction of the frame's, at text size 1x
-
-
-class LessonError(Exception):
-    """A lesson that failed: ``path``, ``line`` (or None) and ``message``; ``details`` is the traceback."""
-
-    def __init__(self, path, line, message, details=""):
-        super().__init__(message)
-        self.path, self.line, self.message, self.details = path, line, message, details
-
-    def __str__(self):
-        where = f"{self.path}, line {self.line}" if self.line else self.path
-        return f"{where}: {self.message}"
-
-
-def lesson_error(exc, path):
-    """The LessonError for an exception raised by the lesson file ``path`` (its own innermost line)."""
-    if isinstance(exc, LessonError):
-        return exc
-    details = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
-    message = f"{type(exc).__name__}: {exc}"
-    if isinstance(exc, SyntaxError) and exc.filename and os.path.abspath(exc.filename) == os.path.abspath(path):
-        return LessonError(path, exc.lineno, f"SyntaxError: {exc.msg}", details)
-    line = None
-    for frame in traceback.extract_tb(exc.__traceback__):
-        if os.path.abspath(frame.filename) == os.path.abspath(path):
-            line = frame.lineno  # the lesson's own line nearest the error
-    return LessonError(path, line, message, details)
-
-
-def step_state():
-    """The state every step starts from: the default one, without the explore mode's drawing of the
-    rotation axis (a step draws what it explains; ``s.show(rotation_axis=True)`` brings it back)."""
-    state = ViewerState()
-    state.settings(ExploreSettings).show_rotation_axis = False
-    return state
-
-
-def load_lesson(path):
-    """Run the lesson file ``path``; its ``Lesson`` (the one named ``lesson``, or the only one)."""
-    path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise LessonError(path, None, "no such lesson file" if not os.path.exists(path) else "not a regular file")
-    try:
-        namespace = runpy.run_path(path, run_name="__lesson__")
-    except BaseException as exc:  # SystemExit and KeyboardInterrupt in a lesson are its errors too
-        if isinstance(exc, KeyboardInterrupt):
-            raise
-        raise lesson_error(exc, path) from None
-    lessons = [value for value in namespace.values() if isinstance(value, Lesson)]
-    lesson = namespace.get("lesson") if isinstance(namespace.get("lesson"), Lesson) else None
-    if lesson is None and len(lessons) == 1:
-        lesson = lessons[0]
-    if lesson is None:
-        found = "no Lesson" if not lessons else f"{len(lessons)} Lessons and none named 'lesson'"
-        raise LessonError(path, None, f'the file defines {found}; write lesson = Lesson("title")')
-    if not lesson.steps:
-        raise LessonError(path, None, f"the lesson {lesson.title!r} has no steps; add one with @lesson.step")
-    return lesson
 
 
 def _stamp(path):
@@ -109,7 +52,10 @@ def side_by_side(view, panes):
 class LessonPlayer:
     """One lesson file on a session: the current step, its clock, its drawings and its errors."""
 
-    def __init__(self, path, lesson=None, start=0):
+    def __init__(self, path, start=0, time_limit=STEP_TIME_LIMIT, worker=None):
+        """``time_limit``: the seconds a step's call may run; ``worker``: a viewer.lesson_worker.LessonWorker
+        already loaded with this file, to share (several players on one unchanged file, as the tests do;
+        a reload gives this player a fresh worker of its own)."""
         self.path = os.fspath(path)
         self.start = start  # the step to show first (also when a broken file first loads later)
         self.load_error = None  # a LessonError from reading the file (the last good lesson runs on)
@@ -121,14 +67,20 @@ class LessonPlayer:
         self.paused = False
         self.running = False  # the current step began well: its animation may run
         self.show_caption = True  # False: the words stay off the picture (a handout prints them beside it)
-        self._stage = Stage(step_state())  # the drawings and notes of the last good call
+        self._stage = StepFrame()  # the drawings and notes of the last good call
         self._stamp = _stamp(self.path)
-        if lesson is None:
+        #: the file's own process (viewer.lesson_worker): each load of the file a fresh one
+        self.worker = worker if worker is not None else LessonWorker(self.path, time_limit)
+        self.lesson = self.worker.info  # the last good lesson's LessonInfo (None if the file never loaded)
+        if self.lesson is None:
             try:
-                lesson = load_lesson(self.path)
+                self.lesson = self.worker.load()
             except LessonError as exc:
                 self.load_error = exc
-        self.lesson = lesson  # the last good lesson (None if the file never loaded)
+
+    def close(self):
+        """Stop the lesson's worker process (a later step call would start a new one)."""
+        self.worker.close()
 
     @property
     def error(self):
@@ -166,10 +118,12 @@ class LessonPlayer:
         self.index = min(max(int(index), 0), len(self.steps) - 1)
         self.step_time, self.paused = 0.0, False
         fresh = step_state()
-        stage = self._run(fresh, 0.0)
-        self.running = stage is not None
-        if stage is None:
+        result = self._run(fresh, 0.0)
+        self.running = result is not None
+        if result is None:
             return  # the last good picture stays, with the error, until the step is fixed or left
+        changed, stage = result
+        fresh = changed if changed is not None else fresh
         live = session.state
         if camera == "keep" or (camera == "class" and fresh.camera == ViewerState().camera):
             fresh.camera = live.camera  # a reload, or the step did not choose a view: keep the class's
@@ -190,19 +144,18 @@ class LessonPlayer:
         self.begin(session, self.index)
 
     def _run(self, state, t):
-        """Call the current step on ``state`` at ``t``: its Stage, or None (and step_error) if it failed."""
-        step = self.step
-        stage = Stage(state, t)
+        """Call the current step at ``t`` on a copy of ``state``, in the lesson's worker.
+
+        Returns (the state it leaves, or None if unchanged; its StepFrame), or
+        None (and ``step_error``) if it failed, ran too long or ended its process.
+        """
         try:
-            if step.animated:
-                step.function(stage, t)
-            else:
-                step.function(stage)
-        except Exception as exc:
-            self.step_error = lesson_error(exc, self.path)
+            result = self.worker.run_step(self.index, t, state)
+        except LessonError as exc:
+            self.step_error = exc
             return None
         self.step_error = None
-        return stage
+        return result
 
     # -- the clock ----------------------------------------------------------------------
 
@@ -226,16 +179,16 @@ class LessonPlayer:
         self.step_time += dt
         if step.seconds is not None:
             self.step_time = min(self.step_time, step.seconds)
-        state = session.state
-        backup = state.copy()
-        before = (state.orientation.copy(), state.euler.order, state.euler.intrinsic, state.euler.angles_deg)
-        stage = self._run(state, self.step_time)
-        if stage is None:
-            self.running = False
-            state.replace_with(backup)
-            session.sync.reload()
+        result = self._run(session.state, self.step_time)
+        if result is None:
+            self.running = False  # the state stays as the last good frame left it
             return
-        self._stage = stage
+        changed, self._stage = result
+        if changed is None:
+            return
+        state = session.state
+        before = (state.orientation.copy(), state.euler.order, state.euler.intrinsic, state.euler.angles_deg)
+        take_state(state, changed)
         after = (state.orientation, state.euler.order, state.euler.intrinsic, state.euler.angles_deg)
         if not ((before[0] == after[0]).all() and before[1:] == after[1:]):
             session.sync.reload()  # the step moved the orientation: the panels follow
@@ -309,17 +262,33 @@ class LessonPlayer:
         if stamp == self._stamp or stamp is None:
             return False
         self._stamp = stamp
+        worker = LessonWorker(self.path, self.worker.time_limit)  # a fresh process: nothing of the last one stays
         try:
-            lesson = load_lesson(self.path)
+            lesson = worker.load()
         except LessonError as exc:
             self.load_error = exc
             return False
+        self.worker.close()
+        self.worker = worker
         first_load = self.lesson is None
         self.lesson, self.load_error = lesson, None
         self.begin(session, self.start if first_load else self.index, camera="step" if first_load else "keep")
         self.reloads += 1
         self.message = f"reloaded {os.path.basename(self.path)} at {time.strftime('%H:%M:%S')}"
         return True
+
+
+def take_state(state, new):
+    """Make ``state`` show ``new`` in place, keeping each section object whose values did not change
+    (the panels may hold one, e.g. the interpolation lab's ends)."""
+    state.orientation, state.quaternion_wxyz, state.mode = new.orientation, new.quaternion_wxyz, new.mode
+    for name, _ in CORE_SECTIONS:
+        if section_to_dict(getattr(state, name)) != section_to_dict(getattr(new, name)):
+            setattr(state, name, getattr(new, name))
+    for cls, section in new.mode_settings.items():
+        old = state.mode_settings.get(cls)
+        if old is None or section_to_dict(old) != section_to_dict(section):
+            state.mode_settings[cls] = section
 
 
 def scaled_label(item, scale):

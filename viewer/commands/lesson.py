@@ -1,8 +1,10 @@
 """``python -m viewer lesson PATH``: a lesson file in the window, or rendered headless (PNGs, a handout, a GIF)."""
 
+import argparse
 import os
 import sys
 
+from ..lesson_worker import LOAD_TIME_FACTOR, LOAD_TIME_LIMIT, STEP_TIME_LIMIT
 from ..state import UI_SCALE_RANGE
 from .common import (
     STDERR,
@@ -36,6 +38,13 @@ def add_parser(commands):
     lesson.add_argument("--seconds", type=float, metavar="S", help="with --record: how long (default: the step's)")
     lesson.add_argument("--fps", type=float, metavar="F", help="with --record: frames a second (default 20)")
     lesson.add_argument("--traceback", action="store_true", help="print the Python traceback of a lesson's error")
+    lesson.add_argument(
+        "--step-time-limit",
+        type=time_limit,
+        metavar="SECONDS",
+        help=f"stop a step that runs longer than this, as its error (default {STEP_TIME_LIMIT:g}; the file's load "
+        f"may take {LOAD_TIME_FACTOR:g} times as long, {LOAD_TIME_LIMIT:g} at least)",
+    )
     lesson.add_argument("--fullscreen", action="store_true")
     lesson.add_argument(
         "--ui-scale",
@@ -48,6 +57,17 @@ def add_parser(commands):
     add_window_display_options(lesson)
     add_probe_options(lesson)
     lesson.set_defaults(run=run)
+
+
+def time_limit(text):
+    """``--step-time-limit``: a positive, finite number of seconds (at most an hour)."""
+    try:
+        seconds = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number of seconds, got {text!r}") from None
+    if not (0.0 < seconds <= 3600.0):
+        raise argparse.ArgumentTypeError(f"must be more than 0 and at most 3600 seconds, got {text!r}")
+    return seconds
 
 
 def run(args):
@@ -65,7 +85,13 @@ def _window(args):
         raise CommandError(f"the lesson file {args.path} {why}")
     if args.ui_scale is not None:
         checked_ui_scale(args)
-    return open_window(args, state_from_args(args), lesson_path=args.path, lesson_step=(args.step or 1) - 1)
+    return open_window(
+        args,
+        state_from_args(args),
+        lesson_path=args.path,
+        lesson_step=(args.step or 1) - 1,
+        lesson_time_limit=args.step_time_limit or STEP_TIME_LIMIT,
+    )
 
 
 def _export(args):
@@ -123,7 +149,15 @@ def _render(args, renderer, ui_scale=1.0):
 
         try:
             data, frames = lesson_export.record_gif(
-                renderer, args.path, args.step, args.seconds, args.fps or 20.0, size, progress, ui_scale
+                renderer,
+                args.path,
+                args.step,
+                args.seconds,
+                args.fps or 20.0,
+                size,
+                progress,
+                ui_scale,
+                args.step_time_limit or STEP_TIME_LIMIT,
             )
         finally:
             for bar in bars:
@@ -133,7 +167,12 @@ def _render(args, renderer, ui_scale=1.0):
         report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
     lesson, pictures = lesson_export.render_steps(
-        renderer, args.path, size, captions=not args.handout, ui_scale=ui_scale
+        renderer,
+        args.path,
+        size,
+        captions=not args.handout,
+        ui_scale=ui_scale,
+        step_time_limit=args.step_time_limit or STEP_TIME_LIMIT,
     )
     if args.handout:
         paths = lesson_export.write_into_folder(

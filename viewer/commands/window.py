@@ -52,15 +52,17 @@ def _save_path(state_option):
     return state_option
 
 
-def open_window(args, state, save_path=None, play=False, lesson_path=None, lesson_step=0):
+def open_window(args, state, save_path=None, play=False, lesson_path=None, lesson_step=0, lesson_time_limit=None):
     """Run the window on ``state`` with the window options of ``args`` until it is closed; its exit code.
 
     ``save_path``: where ctrl+S saves; ``play``: start the mode's animation; ``lesson_path``: run that
-    lesson file, from step ``lesson_step`` (0-based).
+    lesson file, from step ``lesson_step`` (0-based), a step's call stopped after ``lesson_time_limit`` seconds
+    (default viewer.lesson_worker.STEP_TIME_LIMIT).
     """
     import logging
 
     from ..app import WindowOptions, WindowUnavailable, run_window
+    from ..lesson_worker import STEP_TIME_LIMIT
     from ..render.shaders import ShaderError
     from ..window_probe import WindowProbe
 
@@ -79,6 +81,7 @@ def open_window(args, state, save_path=None, play=False, lesson_path=None, lesso
         play=play,
         lesson_path=lesson_path,
         lesson_step=lesson_step,
+        lesson_time_limit=lesson_time_limit or STEP_TIME_LIMIT,
         panels_shown=not args.hide_panels,
     )
     probe = None
