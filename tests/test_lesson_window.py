@@ -121,3 +121,51 @@ def test_a_lesson_window_opens_at_the_step_asked_for(xserver, tmp_path):
         status = viewer.wait_until(lambda s: True, after=0, min_frames=1, what="a frame")
         assert step_of(status) == 2 and status["euler_deg"][0] == pytest.approx(30)
         assert viewer.proc.wait(30) == 0
+
+
+ENDLESS = '''
+from viewer.lesson import Lesson
+
+lesson = Lesson("Endless lesson")
+
+
+@lesson.step
+def first(s):
+    """First step"""
+    s.euler("ZYX", 10, 0, 0)
+
+
+@lesson.step
+def spin(s, t):
+    """A step that never returns after its first frame"""
+    s.euler("ZYX", 20, 0, 0)
+    while t > 0:
+        pass
+'''
+
+
+def test_an_endless_step_is_stopped_the_window_runs_on_and_the_fixed_file_reloads(xserver, tmp_path):
+    path = tmp_path / "endless.py"
+    path.write_text(ENDLESS, encoding="utf-8")
+    args = ("lesson", "endless.py", "--size", "480x320", "--step-time-limit", "1")
+    with lesson_window(xserver, tmp_path, *args) as viewer:
+        viewer.wait_until(lambda s: s["lesson"]["title"] == "Endless lesson", after=0, what="the lesson")
+        frame = viewer.frame()
+        viewer.key("Right")  # step 2 begins well (t = 0), then its next frame loops
+        status = viewer.wait_until(
+            lambda s: s["lesson"]["error"] == "endless.py: step 2 ran longer than 1 s",
+            after=frame,
+            what="the endless step to be stopped",
+        )
+        assert step_of(status) == 1 and status["euler_deg"][0] == pytest.approx(20)  # its last good frame
+        viewer.wait_frames(5, after=status["frame"])  # the window's frame counter runs on
+        assert red_caption_pixels(viewer.capture(), viewer.status()) > 100, "the error's title is drawn in red"
+
+        path.write_text(ENDLESS.replace("while t > 0:\n        pass", 's.say("fixed")').replace(", 20,", ", 25,"))
+        status = viewer.wait_until(
+            lambda s: s["lesson"]["error"] == "" and s["lesson"]["reloads"] == 1,
+            after=viewer.frame(),
+            what="the fixed file to reload",
+        )
+        assert step_of(status) == 1 and status["euler_deg"][0] == pytest.approx(25)
+        viewer.assert_clean_exit()
