@@ -226,3 +226,19 @@ def test_a_state_the_step_changed_past_the_stages_checks_is_its_error(tmp_path):
     session, player = on(path, 1)
     assert player.error is not None and "camera.distance" in str(player.error)
     assert session.state.camera.distance > 0
+
+
+def test_the_pages_state_the_time_limits_the_worker_keeps():
+    from subprocess_env import REPO_ROOT
+    from viewer.lesson_worker import LOAD_TIME_FACTOR, LOAD_TIME_LIMIT
+
+    def page(name):
+        return " ".join((REPO_ROOT / "docs" / name).read_text(encoding="utf-8").split())
+
+    assert f"runs longer than {STEP_TIME_LIMIT:g} seconds" in page("lessons.md")
+    assert f"loading the file may take {LOAD_TIME_LIMIT:g})" in page("lessons.md")
+    assert (
+        f"(default {STEP_TIME_LIMIT:g}; loading the file may take {LOAD_TIME_FACTOR:g} times as long, "
+        f"{LOAD_TIME_LIMIT:g} s at least)" in page("command-line.md")
+    )
+    assert LOAD_TIME_LIMIT >= LOAD_TIME_FACTOR * STEP_TIME_LIMIT  # so "may take 10" holds at the default

@@ -64,7 +64,7 @@ from .state_file import state_from_dict, state_to_dict
 
 STEP_TIME_LIMIT = 5.0  # seconds a step's call may run (one frame of an animated step; lesson 08 computes 1 s once)
 LOAD_TIME_LIMIT = 10.0  # seconds loading the file may run (its imports included), at least
-LOAD_TIME_FACTOR = 2.5  # ... or this many times the step's limit, if that is longer
+LOAD_TIME_FACTOR = 2.0  # ... or this many times the step's limit, if that is longer
 
 
 class LessonError(Exception):
@@ -202,6 +202,7 @@ def _write_message(stream, message):
     data = pickle.dumps(message, protocol=pickle.HIGHEST_PROTOCOL)
     stream.write(struct.pack("<Q", len(data)) + data)
     stream.flush()
+    return len(data)
 
 
 def _read_exactly(stream, n):
@@ -274,6 +275,7 @@ class LessonWorker:
         self.load_time_limit = float(load_time_limit)
         self.info = None  # the LessonInfo of the last good load
         self.starts = 0  # how many worker processes were started (a measure for the tests and benchmark)
+        self.bytes_sent = self.bytes_received = 0  # the messages' sizes, both ways (the benchmark reads them)
         self._process = None
         self._inbox = None
         self._finalizer = None
@@ -312,7 +314,7 @@ class LessonWorker:
         process, inbox = self._process, self._inbox
         assert process is not None and inbox is not None
         try:
-            _write_message(process.stdin, request)
+            self.bytes_sent += _write_message(process.stdin, request)
         except (OSError, ValueError):
             pass  # the worker is gone: its end is read below
         try:
@@ -324,6 +326,7 @@ class LessonWorker:
             code = process.wait()
             self.close()
             raise LessonError(self.path, None, f"{what} ended the lesson's process ({_exit_reason(code)})")
+        self.bytes_received += len(data)
         try:
             answer = _PlainUnpickler(io.BytesIO(data)).load()
         except Exception as exc:
