@@ -88,7 +88,7 @@ def lesson_error(exc, path, shown=None):
     if isinstance(exc, LessonError):
         return exc
     details = "".join(traceback.format_exception(type(exc), exc, exc.__traceback__))
-    message = f"{type(exc).__name__}: {exc}"
+    message = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
     if isinstance(exc, SyntaxError) and exc.filename and os.path.abspath(exc.filename) == os.path.abspath(path):
         return LessonError(shown, exc.lineno, f"SyntaxError: {exc.msg}", details)
     line = None
@@ -230,9 +230,6 @@ def _read_frames(stream, inbox):
     inbox.put(None)
 
 
-_LIVE: "weakref.WeakSet[LessonWorker]" = weakref.WeakSet()
-
-
 def _child_env():
     """The child's environment: this process's ``viewer`` first on its path, so it imports the same code."""
     env = dict(os.environ)
@@ -296,7 +293,6 @@ class LessonWorker:
         threading.Thread(target=_read_frames, args=(self._process.stdout, self._inbox), daemon=True).start()
         self._finalizer = weakref.finalize(self, _kill, self._process)  # also at the interpreter's exit
         self._last_state = None
-        _LIVE.add(self)
 
     def close(self):
         """Stop the worker process, if one runs."""
@@ -385,12 +381,6 @@ def _exit_reason(code):
             name = f"signal {-code}"
         return f"it crashed: {name}"
     return f"it exited with code {code}: a lesson cannot end the viewer"
-
-
-def close_all():
-    """Stop every worker this process started (the tests' tidy-up)."""
-    for worker in list(_LIVE):
-        worker.close()
 
 
 # --------------------------------------------------------------------------
