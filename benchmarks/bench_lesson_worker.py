@@ -16,8 +16,8 @@ left out), three ways:
   viewer did before the worker; the step's own work).
 
 Printed: the median and p95 milliseconds a frame, and the bytes a frame
-crossing the pipes both ways.  Plus the start of a worker with the load
-of the file (what a reload costs).
+crossing the pipes both ways.  Plus what a reload costs: a fresh worker
+loading lesson 02, started then, or the spare process started in advance.
 """
 
 import argparse
@@ -29,6 +29,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from viewer import lesson_worker  # noqa: E402
 from viewer.lesson import Stage  # noqa: E402
 from viewer.lesson_player import LessonPlayer, load_lesson, step_state  # noqa: E402
 from viewer.lesson_worker import LessonWorker  # noqa: E402
@@ -37,9 +38,15 @@ from viewer.session import Session  # noqa: E402
 DT = 1.0 / 60.0
 
 
-def frames_through_worker(path, index, frames, full_state):
-    """(ms per frame, bytes per frame) of the animated step ``index`` run by a player."""
+def lesson_player(path):
+    """A player on the lesson file, on its one worker for every step (as the window runs a lesson)."""
     player = LessonPlayer(path)
+    time.sleep(0.5)  # the spare worker this may have started does its imports now, not while we measure
+    return player
+
+
+def frames_through_worker(player, index, frames, full_state):
+    """(ms per frame, bytes per frame) of the animated step ``index`` run by ``player``."""
     session = Session()
     session.lesson = player
     player.begin(session, index, camera="step")
@@ -54,9 +61,7 @@ def frames_through_worker(path, index, frames, full_state):
         if player.step.seconds is not None and player.step_time >= player.step.seconds:
             player.step_time = 0.0  # keep it animating: loop the step's clock
     assert player.error is None, player.error
-    crossed = (worker.bytes_sent - sent + worker.bytes_received - received) / frames
-    player.close()
-    return times, crossed
+    return times, (worker.bytes_sent - sent + worker.bytes_received - received) / frames
 
 
 def frames_in_process(path, index, frames):
@@ -93,14 +98,16 @@ def main():
             print(f"| {path.stem} | 0 | | | | |")
             continue
         worker, full, direct, worker_bytes, full_bytes = [], [], [], [], []
+        player = lesson_player(path)
         for index in animated:
-            times, crossed = frames_through_worker(path, index, args.frames, full_state=False)
+            times, crossed = frames_through_worker(player, index, args.frames, full_state=False)
             worker += times
             worker_bytes.append(crossed)
-            times, crossed = frames_through_worker(path, index, args.frames, full_state=True)
+            times, crossed = frames_through_worker(player, index, args.frames, full_state=True)
             full += times
             full_bytes.append(crossed)
             direct += frames_in_process(path, index, args.frames)
+        player.close()
         totals["worker"] += worker
         totals["full"] += full
         totals["direct"] += direct
@@ -114,14 +121,22 @@ def main():
         f"| {statistics.median(totals['full']):.2f} / {p95(totals['full']):.2f} "
         f"| {statistics.median(totals['direct']):.2f} | |"
     )
-    starts = []
-    for _ in range(5):
-        start = time.perf_counter()
-        worker = LessonWorker(ROOT / "lessons" / "02_euler_angles.py")
-        worker.load()
-        starts.append((time.perf_counter() - start) * 1e3)
-        worker.close()
-    print(f"\nstarting a worker and loading lesson 02 (a reload): median {statistics.median(starts):.0f} ms (5 runs)")
+    path = ROOT / "lessons" / "02_euler_angles.py"
+    for name, wait in (("a new worker each time", None), ("the spare started while the last was in use", 1.0)):
+        starts = []
+        for _ in range(5):
+            if wait is None:
+                lesson_worker._SPARE.clear()  # its process ends with it
+            else:
+                time.sleep(wait)  # a class between two saves: the spare has done its imports
+            start = time.perf_counter()
+            worker = LessonWorker(path)
+            worker.load()
+            starts.append((time.perf_counter() - start) * 1e3)
+            worker.close()
+        print(
+            f"loading lesson 02 in a fresh worker (a reload), {name}: median {statistics.median(starts):.0f} ms (5 runs)"
+        )
 
 
 if __name__ == "__main__":

@@ -39,7 +39,10 @@ stays up for the whole load of the file (the lesson is never sent again),
 the parent sends the state only when it differs from the one the worker
 handed back last (the class moved something), and the worker sends the
 state back only when the step changed it.  ``benchmarks/bench_lesson_worker.py``
-measures the round trip (docs/benchmarks.md).
+measures the round trip (docs/benchmarks.md).  From its second worker on, a
+process keeps one spare started in advance (imports done, no lesson run
+yet; it takes the viewer's folder and environment when it loads), so a
+reload costs the file's load and not the imports.
 """
 
 import io
@@ -253,6 +256,45 @@ def _kill(process):
             pass
 
 
+class _Child:
+    """One worker process from the viewer's side: the process, and the answers its reader thread collects."""
+
+    def __init__(self):
+        self.process = subprocess.Popen(
+            [sys.executable, "-c", "from viewer.lesson_worker import serve; serve()"],
+            stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE,
+            env=_child_env(),
+        )
+        self.inbox: queue.Queue = queue.Queue()
+        threading.Thread(target=_read_frames, args=(self.process.stdout, self.inbox), daemon=True).start()
+        self.close = weakref.finalize(self, _kill, self.process)  # also at the interpreter's exit
+
+    @property
+    def alive(self):
+        return self.process.poll() is None
+
+
+_SPARE: list[_Child] = []  # at most one process that has done its imports and waits for its first load
+_STARTED = [0]  # worker processes handed out in this process so far
+
+
+def _fresh_child():
+    """A worker process that has run no lesson yet: the spare one if it waits, else a new one.
+
+    From the second on (a viewer that reloads, the tests), another spare is started to wait for the
+    next load, so a reload costs the load of the file and not the imports; a single export never
+    starts one.
+    """
+    child = _SPARE.pop() if _SPARE else None
+    if child is None or not child.alive:
+        child = _Child()
+    _STARTED[0] += 1
+    if _STARTED[0] >= 2:
+        _SPARE.append(_Child())
+    return child
+
+
 class LessonWorker:
     """A lesson file run in a child process, from the viewer's side: :meth:`load`, then :meth:`run_step`.
 
@@ -273,42 +315,31 @@ class LessonWorker:
         self.info = None  # the LessonInfo of the last good load
         self.starts = 0  # how many worker processes were started (a measure for the tests and benchmark)
         self.bytes_sent = self.bytes_received = 0  # the messages' sizes, both ways (the benchmark reads them)
-        self._process = None
-        self._inbox = None
-        self._finalizer = None
+        self._child = None  # the _Child process, while one runs
         self._last_state = None  # the fingerprint of the state the worker handed back last (it holds that one)
 
     # -- the process --------------------------------------------------------------
 
     def _start(self):
         self.close()
-        self._process = subprocess.Popen(
-            [sys.executable, "-c", "from viewer.lesson_worker import serve; serve()"],
-            stdin=subprocess.PIPE,
-            stdout=subprocess.PIPE,
-            env=_child_env(),
-        )
+        self._child = _fresh_child()
         self.starts += 1
-        self._inbox = queue.Queue()
-        threading.Thread(target=_read_frames, args=(self._process.stdout, self._inbox), daemon=True).start()
-        self._finalizer = weakref.finalize(self, _kill, self._process)  # also at the interpreter's exit
-        self._last_state = None
 
     def close(self):
         """Stop the worker process, if one runs."""
-        if self._finalizer is not None:
-            self._finalizer()
-        self._process = self._finalizer = self._inbox = None
+        if self._child is not None:
+            self._child.close()
+        self._child = None
         self._last_state = None
 
     @property
     def alive(self):
-        return self._process is not None and self._process.poll() is None
+        return self._child is not None and self._child.alive
 
     def _call(self, request, limit, what):
         """Send ``request``, wait up to ``limit`` seconds for the answer; the answer, or LessonError."""
-        process, inbox = self._process, self._inbox
-        assert process is not None and inbox is not None
+        assert self._child is not None
+        process, inbox = self._child.process, self._child.inbox
         try:
             self.bytes_sent += _write_message(process.stdin, request)
         except (OSError, ValueError):
@@ -337,7 +368,7 @@ class LessonWorker:
     def load(self):
         """Start a fresh worker on the file and load it: its LessonInfo (also kept as ``info``)."""
         self._start()
-        request = ("load", self.absolute, self.path, list(sys.path))
+        request = ("load", self.absolute, self.path, list(sys.path), os.getcwd(), dict(os.environ))
         try:
             info = self._call(request, self.load_time_limit, "loading the file")
         except LessonError:
@@ -445,8 +476,11 @@ class _Worker:
     def handle(self, request):
         kind = request[0]
         if kind == "load":
-            _, self.path, self.shown, path_list = request
-            sys.path[:] = path_list
+            _, self.path, self.shown, path_list, folder, environment = request
+            sys.path[:] = path_list  # the viewer's, its folder and its environment now (a spare started earlier)
+            os.chdir(folder)
+            os.environ.clear()
+            os.environ.update(environment)
             self.lesson = load_lesson(self.path, self.shown)
             return lesson_info(self.lesson)
         _, index, t, data = request
