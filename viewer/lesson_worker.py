@@ -434,9 +434,12 @@ def serve():
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl+C is the viewer's to handle (it stops this process)
     requests = os.fdopen(os.dup(0), "rb")
     replies = os.fdopen(os.dup(1), "wb")
-    devnull = os.open(os.devnull, os.O_RDONLY)
+    devnull = os.open(os.devnull, os.O_RDWR)
     os.dup2(devnull, 0)  # input() in a step reads nothing
-    os.dup2(2, 1)  # print() in a step goes to stderr, not into the replies
+    try:
+        os.dup2(2, 1)  # print() in a step goes to stderr, not into the replies
+    except OSError:  # no stderr (a windowless start on Windows): nowhere
+        os.dup2(devnull, 1)
     inbox: queue.Queue = queue.Queue()
 
     def receive():
