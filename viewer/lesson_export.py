@@ -20,6 +20,7 @@ import numpy as np
 from .files import FolderWriter, check_outputs
 from .headless import png_bytes
 from .lesson_player import LessonError, LessonPlayer
+from .lesson_worker import STEP_TIME_LIMIT
 from .session import Session
 
 GIF_FPS_RANGE = (1.0, 50.0)  # a GIF counts frame delays in hundredths of a second, 2 at least
@@ -84,14 +85,15 @@ def each_picture(renderer, player, size, captions=True, ui_scale=1.0, samples=No
         yield index, step, image, player.notes
 
 
-def render_steps(renderer, path, size, captions=True, ui_scale=1.0):
+def render_steps(renderer, path, size, captions=True, ui_scale=1.0, step_time_limit=STEP_TIME_LIMIT):
     """The lesson of the file ``path`` and [(step, its picture (H, W, 3) uint8, its notes)] for every step.
 
     ``captions=False`` leaves the step's words off the pictures (a handout prints them beside);
     ``ui_scale`` is the text size of the labels and captions (2 for a lecture hall), as in the window.
     Every picture is held: for a few steps (tests); the exports write them one by one (:func:`write_steps`).
+    ``step_time_limit`` is the seconds a step's call may run (viewer.lesson_worker).
     """
-    player = LessonPlayer(path)
+    player = LessonPlayer(path, time_limit=step_time_limit)
     pictures = [
         (step, image, notes) for _, step, image, notes in each_picture(renderer, player, size, captions, ui_scale)
     ]
@@ -119,12 +121,15 @@ def handout_markdown(lesson, pictures):
     return "\n".join(lines)
 
 
-def write_steps(renderer, path, folder, size, handout=False, ui_scale=1.0, samples=None):
+def write_steps(
+    renderer, path, folder, size, handout=False, ui_scale=1.0, samples=None, step_time_limit=STEP_TIME_LIMIT
+):
     """Every step of the lesson file ``path`` to ``folder/01-name.png``, ... (and ``folder/handout.md``
     with ``handout``: the pictures without captions), each PNG written as it is made, all or nothing
-    (viewer.files.FolderWriter); no output is ever the lesson file.  The paths written.
+    (viewer.files.FolderWriter); no output is ever the lesson file.  ``step_time_limit`` as for
+    :func:`render_steps`.  The paths written.
     """
-    player = LessonPlayer(path)
+    player = LessonPlayer(path, time_limit=step_time_limit)
     _raise_if_failed(player)
     names = [step_file_name(index, step) for index, step in enumerate(player.steps)]
     names += ["handout.md"] if handout else []
@@ -148,18 +153,28 @@ def gif_delays_ms(frames, fps):
 
 
 def record_gif(
-    renderer, path, step_number, seconds=None, fps=20.0, size=(640, 480), progress=None, ui_scale=1.0, samples=None
+    renderer,
+    path,
+    step_number,
+    seconds=None,
+    fps=20.0,
+    size=(640, 480),
+    progress=None,
+    ui_scale=1.0,
+    samples=None,
+    step_time_limit=STEP_TIME_LIMIT,
 ):
     """Render step ``step_number`` (1-based) of the lesson file ``path`` for ``seconds`` at ``fps``, text ``ui_scale``.
 
     Returns (GIF bytes, frame count).  ``seconds`` defaults to the step's own
     length (3 s for a step that runs on).  ``progress(done, total)`` is
     called after each frame (a progress bar).  BudgetError, before the step
-    first runs, if the frames would not fit the budget (:func:`check_record_budget`).
+    first runs, if the frames would not fit the budget (:func:`check_record_budget`); ``step_time_limit``
+    as for :func:`render_steps`.
     """
     from PIL import Image
 
-    player = LessonPlayer(path)
+    player = LessonPlayer(path, time_limit=step_time_limit)
     _raise_if_failed(player)
     if not 1 <= step_number <= len(player.steps):
         raise LessonError(path, None, f"--step must be from 1 to {len(player.steps)}, got {step_number}")

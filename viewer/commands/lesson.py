@@ -1,8 +1,10 @@
 """``python -m viewer lesson PATH``: a lesson file in the window, or rendered headless (PNGs, a handout, a GIF)."""
 
+import argparse
 import os
 import sys
 
+from ..lesson_worker import LOAD_TIME_FACTOR, LOAD_TIME_LIMIT, STEP_TIME_LIMIT
 from ..messages import shown
 from ..state import UI_SCALE_RANGE
 from .common import (
@@ -37,6 +39,13 @@ def add_parser(commands):
     lesson.add_argument("--seconds", type=float, metavar="S", help="with --record: how long (default: the step's)")
     lesson.add_argument("--fps", type=float, metavar="F", help="with --record: frames a second (default 20)")
     lesson.add_argument("--traceback", action="store_true", help="print the Python traceback of a lesson's error")
+    lesson.add_argument(
+        "--step-time-limit",
+        type=time_limit,
+        metavar="SECONDS",
+        help=f"stop a step that runs longer than this, as its error (default {STEP_TIME_LIMIT:g}; the file's load "
+        f"may take {LOAD_TIME_FACTOR:g} times as long, {LOAD_TIME_LIMIT:g} at least)",
+    )
     lesson.add_argument("--fullscreen", action="store_true")
     lesson.add_argument(
         "--ui-scale",
@@ -49,6 +58,17 @@ def add_parser(commands):
     add_window_display_options(lesson)
     add_probe_options(lesson)
     lesson.set_defaults(run=run)
+
+
+def time_limit(text):
+    """``--step-time-limit``: a positive, finite number of seconds (at most an hour)."""
+    try:
+        seconds = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number of seconds, got {text!r}") from None
+    if not (0.0 < seconds <= 3600.0):
+        raise argparse.ArgumentTypeError(f"must be more than 0 and at most 3600 seconds, got {text!r}")
+    return seconds
 
 
 def run(args):
@@ -66,7 +86,13 @@ def _window(args):
         raise CommandError(f"the lesson file {args.path} {why}")
     if args.ui_scale is not None:
         checked_ui_scale(args)
-    return open_window(args, state_from_args(args), lesson_path=args.path, lesson_step=(args.step or 1) - 1)
+    return open_window(
+        args,
+        state_from_args(args),
+        lesson_path=args.path,
+        lesson_step=(args.step or 1) - 1,
+        lesson_time_limit=args.step_time_limit or STEP_TIME_LIMIT,
+    )
 
 
 #: The window's options, refused with an export (each would change nothing in the files written).
@@ -90,7 +116,7 @@ def _export(args):
     if ignored:
         raise CommandError(
             f"{', '.join(ignored)} {'is' if len(ignored) == 1 else 'are'} for the window; {export} takes "
-            "--size, --ui-scale and --samples (and --record --step, --seconds, --fps)"
+            "--size, --ui-scale, --samples and --step-time-limit (and --record --step, --seconds, --fps)"
         )
     if args.record and args.step is None:
         raise CommandError("--record needs --step N: the step whose animation to record")
@@ -164,7 +190,16 @@ def _render(args, renderer, out, size, ui_scale=1.0):
 
         try:
             data, frames = lesson_export.record_gif(
-                renderer, args.path, args.step, args.seconds, args.fps or 20.0, size, progress, ui_scale, args.samples
+                renderer,
+                args.path,
+                args.step,
+                args.seconds,
+                args.fps or 20.0,
+                size,
+                progress,
+                ui_scale,
+                args.samples,
+                args.step_time_limit or STEP_TIME_LIMIT,
             )
         finally:
             for bar in bars:
@@ -174,7 +209,14 @@ def _render(args, renderer, out, size, ui_scale=1.0):
         report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
     paths = lesson_export.write_steps(
-        renderer, args.path, out, size, handout=bool(args.handout), ui_scale=ui_scale, samples=args.samples
+        renderer,
+        args.path,
+        out,
+        size,
+        handout=bool(args.handout),
+        ui_scale=ui_scale,
+        samples=args.samples,
+        step_time_limit=args.step_time_limit or STEP_TIME_LIMIT,
     )
     if args.handout:
         report(f"wrote {len(paths) - 1} pictures and {os.path.join(args.handout, 'handout.md')}")
