@@ -294,10 +294,22 @@ def rebuilt_from_representations(reps):
     }
 
 
+def convert_json_here(args):
+    """``convert ARGS --json`` through the command line's own main, in this process (convert draws nothing;
+    the subprocess path is tested by convert_json's callers), so the 21 hard inputs cost no 21 starts."""
+    from viewer.commands import main
+
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        code = main(["convert", *args, "--json"])
+    assert code in (0, None), (args, code)
+    return json.loads(out.getvalue())
+
+
 @pytest.fixture(scope="module")
 def converted():
     """{input: (the rotation it means, convert's JSON)} for the hard inputs."""
-    return {" ".join(args): (meant(args), convert_json(args)) for args in HARD_INPUTS}
+    return {" ".join(args): (meant(args), convert_json_here(args)) for args in HARD_INPUTS}
 
 
 def test_every_representation_convert_prints_rebuilds_the_input_to_1e_12(converted):

@@ -467,10 +467,10 @@ LESSON_03 = "lessons/03_gimbal_lock.py"
 
 
 def _lesson_step(name, t=0.0):
+    from lesson_files import shared_player
     from subprocess_env import REPO_ROOT
-    from viewer.lesson_player import LessonPlayer
 
-    player = LessonPlayer(REPO_ROOT / LESSON_03)
+    player = shared_player(REPO_ROOT / LESSON_03)
     index = [step.name for step in player.steps].index(name)
     session = Session()
     session.lesson = player

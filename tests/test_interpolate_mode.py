@@ -361,10 +361,10 @@ def test_play_starts_again_from_zero_when_it_stopped_at_the_end():
 
 def _lesson_09_step(name):
     """A session on lesson 09's step ``name`` at its snapshot moment, and the lab's settings there."""
+    from lesson_files import shared_player
     from subprocess_env import REPO_ROOT
-    from viewer.lesson_player import LessonPlayer
 
-    player = LessonPlayer(REPO_ROOT / "lessons" / "09_interpolation.py")
+    player = shared_player(REPO_ROOT / "lessons" / "09_interpolation.py")
     assert player.error is None, player.error
     index = [step.name for step in player.steps].index(name)
     session = Session()

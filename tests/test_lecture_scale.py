@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 from PIL import Image
 
+from lesson_files import shared_player
 from panel_fit import watching_panels
 from scene_states import interpolate_state
 from subprocess_env import REPO_ROOT, viewer_env
 from viewer import scene as sd
 from viewer.headless import PanelFrames
 from viewer.lesson_export import render_steps
-from viewer.lesson_player import LessonPlayer
 from viewer.render.renderer import _CAPTION_MARGIN
 from viewer.session import Session
 from viewer.state import ViewerState
@@ -62,7 +62,7 @@ def run_viewer(*args):
 
 
 def _scene_at(path, index, ui_scale):
-    player = LessonPlayer(path)
+    player = shared_player(path)
     session = Session()
     session.state.display.ui_scale = ui_scale
     session.lesson = player
@@ -87,7 +87,7 @@ def _text_sizes(scene):
 
 @pytest.mark.parametrize("path", LESSONS, ids=lambda p: p.stem)
 def test_every_text_of_every_lesson_step_is_twice_as_big_at_ui_scale_2(path):
-    for index in range(len(LessonPlayer(path).steps)):
+    for index in range(len(shared_player(path).steps)):
         small, big = _text_sizes(_scene_at(path, index, 1.0)), _text_sizes(_scene_at(path, index, 2.0))
         assert [s[:2] for s in small] == [b[:2] for b in big]
         for (kind, text, one), (_, _, two) in zip(small, big):
@@ -189,7 +189,7 @@ def _sessions():
     yield "gimbal", Session(gimbal_state("ZYX", (30, 89, 20)))
     yield "interpolate", Session(interpolate_state("near-gimbal-lock"))
     lesson = Session()
-    lesson.lesson = LessonPlayer(REPO_ROOT / "lessons" / "02_euler_angles.py")
+    lesson.lesson = shared_player(REPO_ROOT / "lessons" / "02_euler_angles.py")
     lesson.lesson.begin(lesson, 1, camera="step")
     yield "lesson", lesson
 
