@@ -1,5 +1,6 @@
 import os
 import sys
+import tempfile
 
 import pytest
 from hypothesis import settings
@@ -8,6 +9,16 @@ from subprocess_env import REPO_ROOT
 
 # The tests import this checkout's viewer, installed (editable) or not.
 sys.path.insert(0, str(REPO_ROOT))
+
+# The tests start the viewer as a subprocess about a thousand times (the CLI, lesson and grading workers,
+# the window).  Where the environment forbids bytecode files (PYTHONDONTWRITEBYTECODE, as on the project's
+# VM), each start would compile every module again (0.2 s a start here); as on a user's machine, the
+# subprocesses keep their bytecode instead, in a folder of their own outside the checkout.
+if os.environ.pop("PYTHONDONTWRITEBYTECODE", None) is not None:
+    os.environ.setdefault(
+        "PYTHONPYCACHEPREFIX",
+        os.path.join(tempfile.gettempdir(), f"rotation-viewer-pycache-{os.getuid() if hasattr(os, 'getuid') else 0}"),
+    )
 
 from viewer import gl_platform  # noqa: E402
 

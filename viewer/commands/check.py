@@ -8,12 +8,10 @@ stdout or ``--out FILE``; ``--summary`` adds a table, a row a submission.
 """
 
 import argparse
-import csv
 import io
 import json
 import os
 import sys
-import xml.etree.ElementTree as ET
 
 from .. import __version__
 from .common import STDERR, CommandError, check_outputs, lesson_failed, write
@@ -283,6 +281,8 @@ def json_report(graded, limits):
 def junit_report(graded, limits):
     """JUnit XML as CI systems read it: a testsuite a file, a testcase a case, <failure> with the hint;
     a file that does not load is a testsuite with one <error>."""
+    import xml.etree.ElementTree as ET  # here: only a junit report needs it (every command's start imports this module)
+
     from ..grading import clean
 
     suites = ET.Element("testsuites", name="rotation-viewer check")
@@ -335,6 +335,8 @@ def summary_table(graded, path):
     ]
     header = ("file", "passed", "seconds", "first failing case")
     if path.lower().endswith(".csv"):
+        import csv
+
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
         writer.writerow(header)
