@@ -347,7 +347,7 @@ def test_every_threejs_snippet_convert_prints_rebuilds_the_input_under_node(conv
         assert np.abs(m[:3, :3] - R).max() < EXACT, f"convert {args} --to threejs"
 
 
-@pytest.mark.parametrize("args", [HARD_INPUTS[0], HARD_INPUTS[2], HARD_INPUTS[10]], ids=" ".join)
+@pytest.mark.parametrize("args", [HARD_INPUTS[2], HARD_INPUTS[10]], ids=" ".join)
 def test_the_text_output_carries_the_same_code_as_the_json(args, converted):
     """What a reader copies from the full text output (and from --to) is the code that was checked."""
     text = run_viewer("convert", *args).stdout

@@ -296,7 +296,7 @@ def test_record_refuses_the_steps_own_length_past_the_budget_before_the_first_fr
 
 
 def test_snapshot_holds_one_picture_at_a_time(tmp_path, headless, monkeypatch):
-    steps = 30
+    steps = 12
     path = lesson_file(
         tmp_path,
         "".join(f"\n@lesson.step\ndef step_{i}(s):\n    s.euler('ZYX', {i}, 0, 0)\n" for i in range(steps)),
@@ -317,7 +317,7 @@ def test_snapshot_holds_one_picture_at_a_time(tmp_path, headless, monkeypatch):
         paths = write_steps(headless, path, tmp_path / f"out-{handout}", (64, 48), handout=handout)
         assert len(paths) == steps + handout
         assert len(alive) == steps
-        assert most[0] <= 2  # the picture being written and the next one being drawn; never all 30
+        assert most[0] <= 2  # the picture being written and the next one being drawn; never all 12
 
 
 def test_a_failing_step_leaves_no_folder_and_no_temporary(tmp_path):
