@@ -141,6 +141,24 @@ def test_ctrl_c_in_the_terminal_closes_the_window_with_one_line_and_exit_code_13
     assert stderr.strip().splitlines()[-1] == "error: interrupted (Ctrl+C)" and "Traceback" not in stderr, stderr
 
 
+def test_ctrl_c_while_the_pointer_moves_still_closes_the_window(xserver, tmp_path):
+    """The pointer's events run Python inside GLFW's callbacks, where a KeyboardInterrupt would be swallowed
+    (ctypes prints it and goes on): Ctrl+C only raises a flag, which the frame loop reads between frames."""
+    with running_viewer(xserver, tmp_path) as viewer:
+        for i in range(40):  # the pointer across the view, one event after another, Ctrl+C among them
+            if i == 10:
+                viewer.proc.send_signal(signal.SIGINT)
+            try:
+                viewer.move(500 + 7 * (i % 20), 300 + 5 * (i % 10))
+            except AssertionError:  # xdotool: no such window any more
+                assert i >= 10 and viewer.proc.wait(wd.TIMEOUT) is not None
+                break
+        code = viewer.proc.wait(wd.TIMEOUT)
+    stderr = viewer.stderr()
+    assert code == 130, stderr
+    assert stderr.strip().splitlines()[-1] == "error: interrupted (Ctrl+C)" and "Traceback" not in stderr, stderr
+
+
 # --------------------------------------------------------------------------
 # (2) orbit by dragging, (3) zoom by the wheel
 # --------------------------------------------------------------------------

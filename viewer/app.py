@@ -10,6 +10,8 @@ and the window keeps running.
 
 import logging
 import os
+import signal
+import threading
 import time
 from dataclasses import dataclass
 
@@ -379,9 +381,27 @@ class ViewerWindow:
         )
 
     def run(self):
+        """The frame loop, until the window closes; Ctrl+C in the terminal ends it (KeyboardInterrupt).
+
+        Ctrl+C only raises a flag: Python would raise KeyboardInterrupt wherever the main thread is,
+        also inside a GLFW callback, where ctypes swallows it and the window would run on.  The loop
+        raises it itself, between frames (within a quarter second: idle, it waits at most that long).
+        """
+        interrupted = []
+        on_main_thread = threading.current_thread() is threading.main_thread()
+        previous = signal.signal(signal.SIGINT, lambda *_: interrupted.append(True)) if on_main_thread else None
+        try:
+            return self._run(interrupted)
+        finally:
+            if previous is not None:
+                signal.signal(signal.SIGINT, previous)
+
+    def _run(self, interrupted):
         glfw = self.glfw
         last = time.perf_counter()
         while not glfw.window_should_close(self.window):
+            if interrupted:
+                raise KeyboardInterrupt
             settle = self.window_frame.settle_in(self.state.display)  # the still picture's smooth frame
             if self._idle_frames > 3 and not (self.session.animating or self.ui.drafts or keys.quit_pending(self.ui)):
                 glfw.wait_events_timeout(0.25 if settle is None else max(settle, 0.001))  # else 4 frames a second
