@@ -16,3 +16,18 @@ def viewer_env(**extra):
     env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(REPO_ROOT), os.environ.get("PYTHONPATH")]))
     env.update(extra)
     return env
+
+
+def run_viewer(*args, cwd=None, timeout=120):
+    """``python -m viewer ARGS`` as a user runs it, in ``cwd``: the CompletedProcess, its output as text."""
+    import subprocess
+    import sys
+
+    return subprocess.run(
+        [sys.executable, "-m", "viewer", *map(str, args)],
+        cwd=cwd,
+        env=viewer_env(),
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+    )

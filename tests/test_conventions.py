@@ -25,7 +25,7 @@ import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
 
-from subprocess_env import REPO_ROOT, viewer_env
+from subprocess_env import REPO_ROOT, run_viewer
 from viewer import conventions
 from viewer import rotations as rot
 
@@ -141,12 +141,6 @@ def test_the_conventions_say_the_composition_and_each_librarys_reading():
     assert "R = Rx(c) Ry(b) Rz(a)" in text and "'zyx'" in text and "axes='szyx'" in text
     assert "mode 'ZYX'" in text and "order 'XYZ'" in text  # Blender: extrinsic as it is; three.js: intrinsic form
     assert "use the quaternion" in "\n".join(conventions.conventions("ZXZ", True))
-
-
-def run_viewer(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "viewer", *map(str, args)], env=viewer_env(), capture_output=True, text=True, timeout=120
-    )
 
 
 def test_convert_prints_everything_and_one_target_ready_to_run(tmp_path):

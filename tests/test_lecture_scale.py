@@ -6,8 +6,6 @@ width of every widget's text against the panel column (tests/panel_fit.py),
 and the column's scroll and a chart's limits after wheel turns fed to imgui.
 """
 
-import subprocess
-import sys
 import textwrap
 
 import numpy as np
@@ -17,7 +15,7 @@ from PIL import Image
 from lesson_files import shared_player
 from panel_fit import watching_panels
 from scene_states import interpolate_state
-from subprocess_env import REPO_ROOT, viewer_env
+from subprocess_env import REPO_ROOT, run_viewer
 from viewer import scene as sd
 from viewer.headless import PanelFrames
 from viewer.lesson_export import render_steps
@@ -48,12 +46,6 @@ def label_lesson(tmp_path):
     path = tmp_path / "label_lesson.py"
     path.write_text(LABEL_LESSON)
     return path
-
-
-def run_viewer(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "viewer", *map(str, args)], env=viewer_env(), capture_output=True, text=True, timeout=120
-    )
 
 
 # --------------------------------------------------------------------------

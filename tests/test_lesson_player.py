@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from subprocess_env import REPO_ROOT, viewer_env
+from subprocess_env import REPO_ROOT, run_viewer, viewer_env
 from viewer import keys
 from viewer import rotations as rot
 from viewer.lesson import Lesson, Stage
@@ -325,17 +325,6 @@ def test_a_missing_lesson_file_is_a_lesson_error(tmp_path):
 # --------------------------------------------------------------------------
 # Headless exports
 # --------------------------------------------------------------------------
-
-
-def run_viewer(*args, cwd=None, timeout=120):
-    return subprocess.run(
-        [sys.executable, "-m", "viewer", *map(str, args)],
-        cwd=cwd,
-        env=viewer_env(),
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-    )
 
 
 def test_snapshot_writes_one_png_per_step_and_handout_a_page_of_captions(lesson_file, tmp_path):

@@ -5,13 +5,12 @@ reloading) is in tests/test_lesson_window.py, under Xvfb.
 """
 
 import os
-import subprocess
 import sys
 
 import numpy as np
 import pytest
 
-from subprocess_env import viewer_env
+from subprocess_env import run_viewer
 from viewer import rotations as rot
 from viewer.lesson_player import LessonPlayer
 from viewer.lesson_worker import STEP_TIME_LIMIT, LessonError, LessonWorker
@@ -61,17 +60,6 @@ def write(path, text):
     if before is not None and os.stat(path).st_mtime_ns == before:
         os.utime(path, ns=(before + 10_000_000, before + 10_000_000))
     return path
-
-
-def run_viewer(*args, cwd, timeout=60):
-    return subprocess.run(
-        [sys.executable, "-m", "viewer", *map(str, args)],
-        cwd=cwd,
-        env=viewer_env(),
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-    )
 
 
 def on(path, index=0, **options):
