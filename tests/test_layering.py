@@ -375,7 +375,9 @@ def test_no_mode_is_named_by_a_string_outside_the_registry():
     (Docstrings may name modes: they are the documentation.)"""
     from viewer import modes
 
-    names = set(modes.names())
+    # "space" is also the space bar's name (viewer.keys): there it names a key, not the rotation-spaces mode
+    names = set(modes.names()) - {"space"}
+    assert "space" in modes.names()  # ... the mode it would be: still checked inside viewer/modes (see below)
     offenders = []
     for path in MODULES:
         if path.parent.name == "modes":

@@ -210,6 +210,7 @@ def test_file_is_pretty_json_with_format_and_version(tmp_path):
         "explore",
         "gimbal",
         "interpolate",
+        "space",
     }
     assert text.endswith("\n")
     lines = text.splitlines()

@@ -59,6 +59,7 @@ from .messages import shown
 from .modes import get as get_mode
 from .modes import parts
 from .modes.explore import ExploreSettings
+from .modes.space import MAX_MARK_POINTS, MAX_MARKS, SpaceSettings
 from .settings import SettingsError, section_from_dict, section_to_dict
 from .state import Camera
 
@@ -237,6 +238,9 @@ class Stage:
         self.panes = []  # side_by_side(n): each pane's own drawings
         self._said = 0  # s.say calls this frame (the notes keep MAX_SAY_LINES of them)
         self._drawn = self._labels = self._line_points = 0  # items, labels, line points this frame, every view
+        self._marked = (
+            False  # the rotation spaces' marks were set this frame (the first mark replaces the last frame's)
+        )
 
     # -- the orientation ---------------------------------------------------------
 
@@ -258,8 +262,11 @@ class Stage:
         euler.order, euler.intrinsic, euler.angles_deg = order, bool(intrinsic), angles
 
     def quaternion(self, w, x, y, z):
-        """Set the orientation from a quaternion, scalar first (normalised)."""
-        self.orientation = rot.quat_to_matrix([w, x, y, z])
+        """Set the orientation from a quaternion, scalar first (normalised); its sign is the one shown
+        (the quaternion panel, the rotation spaces' q: ``s.quaternion(-1, 0, 0, 0)`` shows -q of the identity)."""
+        q = rot.quat_normalize(np.array([w, x, y, z], dtype=float))
+        self.orientation = rot.quat_to_matrix(q)
+        self.state.quaternion_wxyz = tuple(float(v) for v in q)
 
     def axis_angle(self, axis, angle_deg):
         """Set the orientation to a turn of ``angle_deg`` degrees about ``axis`` (normalised)."""
@@ -355,6 +362,40 @@ class Stage:
             yield
         finally:
             self.drawings = shared
+
+    # -- marks in the rotation spaces ------------------------------------------------
+
+    def space_point(self, R, label="", color=BLACK):
+        """Mark the rotation R in the rotation spaces (``s.mode("space")``): a point in every space, named ``label``
+        (in the ball at v = theta u, among the quaternions at q's (x, y, z), in the Euler box at its angles)."""
+        R = rot.check_rotation_matrix(_matrix(R, "the point's rotation"), "the point's rotation")
+        self._mark(label, color, [rot.matrix_to_quat(R)])
+
+    def space_path(self, rotations, label="", color=BLACK):
+        """Mark a path of rotations (a list of 3x3 matrices, in order) in the rotation spaces: a curve in every
+        space, named ``label`` at its end; where it passes a half-turn or an angle wraps, it is cut there."""
+        matrices = [rot.check_rotation_matrix(_matrix(R, "a path's rotation"), "a path's rotation") for R in rotations]
+        if not 2 <= len(matrices) <= MAX_MARK_POINTS:
+            raise ValueError(f"a path takes 2 to {MAX_MARK_POINTS} rotations, got {len(matrices)}")
+        q = rot.matrix_to_quat(np.array(matrices))
+        for k in range(1, len(q)):  # the quaternions continuous along it: a path on the sphere
+            if q[k] @ q[k - 1] < 0:
+                q[k] = -q[k]
+        self._mark(label, color, q)
+
+    def _mark(self, label, color, quaternions):
+        if not isinstance(label, str):
+            raise ValueError(f"a mark's label is text, got {shown(label)}")
+        color = _color(color, "a mark's color")[:3]
+        settings = self.state.settings(SpaceSettings)
+        marks = settings.marks if self._marked else ()
+        if len(marks) >= MAX_MARKS:
+            raise ValueError(f"a step marks at most {MAX_MARKS} points and paths in the rotation spaces (MAX_MARKS)")
+        self._marked = True
+        settings.marks = (
+            *marks,
+            (clean_text(label, 80), color, tuple(tuple(float(v) for v in q) for q in quaternions)),
+        )
 
     # -- drawings over the scene ---------------------------------------------------
 

@@ -147,7 +147,7 @@ def fingerprint(state):
     count as equal, as they do in the state file's numbers.  A mode's section
     that still has its defaults counts the same as one not made yet.
     """
-    parts = [np.asarray(state.orientation, dtype=np.float64).tobytes(), state.mode]
+    parts = [np.asarray(state.orientation, dtype=np.float64).tobytes(), state.mode, state.quaternion_wxyz]
     for name, _ in CORE_SECTIONS:
         parts.append(_section_values(getattr(state, name)))
     for cls in sorted(state.mode_settings, key=lambda c: (c.__module__, c.__qualname__)):

@@ -144,7 +144,9 @@ class OrientationSync:
             R, note = rep.matrix_from_quaternion(q)
         except ValueError as exc:
             return self._refuse("quaternion", exc)
-        self._apply(R, "quaternion", rot.quat_normalize(q), note)
+        q = rot.quat_normalize(q)
+        self._apply(R, "quaternion", q, note)
+        self._keep_sign(q)
         return True
 
     def negate_quaternion(self):
@@ -155,6 +157,7 @@ class OrientationSync:
         """
         shown = -np.asarray(self.quat, dtype=float)
         self._edited["quaternion"] = shown
+        self._keep_sign(shown)
         w = f"w {'<' if shown[0] < 0 else '>='} 0"
         if np.dot(shown, self.readout.quat) < 0:
             self.notes["quaternion"] = f"showing -q ({w}): the same orientation as q"
@@ -181,9 +184,21 @@ class OrientationSync:
         self.matrix_draft = R
         self._apply(R, "matrix", R.copy(), "projected to the nearest rotation")
 
-    def set_matrix(self, R, keep_messages=False):
-        """Set the orientation from code (a lesson script, a mode's motion); R must be a rotation."""
+    def set_matrix(self, R, keep_messages=False, quaternion=None):
+        """Set the orientation from code (a lesson script, a mode's motion); R must be a rotation.
+
+        ``quaternion``: R's quaternion with the sign to show (a motion that follows q continuously,
+        so that a full turn shows -q); by default the readout's, continuous with the last one shown."""
         self._apply(rot.check_rotation_matrix(R), keep_messages=keep_messages)
+        if quaternion is not None:
+            q = rot.quat_normalize(np.asarray(quaternion, dtype=float))
+            if np.dot(q, self.readout.quat) < 0:
+                self.readout = dataclasses.replace(self.readout, quat=-self.readout.quat)
+            self._keep_sign(self.readout.quat)
+
+    def _keep_sign(self, q):
+        """Keep the shown quaternion's sign in the state (a save writes it; the rotation spaces draw it)."""
+        self.state.quaternion_wxyz = tuple(float(v) for v in q)
 
     def step(self, axis_index, step_deg, frame):
         """Composition: turn about a global (R <- S R) or local (R <- R S) axis."""

@@ -23,7 +23,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from ..messages import shown
-from . import explore, gimbal, interpolate
+from . import explore, gimbal, interpolate, space
 
 
 @dataclass(frozen=True)
@@ -63,6 +63,12 @@ def _gimbal_panel():
 
 def _interpolate_panel():
     from ..ui.interpolate_panel import SECTIONS
+
+    return SECTIONS
+
+
+def _space_panel():
+    from ..ui.space_panel import SECTIONS
 
     return SECTIONS
 
@@ -110,6 +116,21 @@ REGISTRY = {
             keys=interpolate.KEYS,
             add_arguments=interpolate.add_arguments,
             apply_arguments=interpolate.apply_arguments,
+        ),
+        Mode(
+            "space",
+            "Rotation spaces",
+            "where the orientation sits among all rotations: the rotation-vector ball, the quaternions, the Euler box",
+            space.build_scene,
+            panel=_space_panel,
+            settings=space.SpaceSettings,
+            advance=space.advance,
+            is_animating=space.is_animating,
+            play=space.play,
+            status=space.status,
+            keys=space.KEYS,
+            add_arguments=space.add_arguments,
+            apply_arguments=space.apply_arguments,
         ),
     )
 }

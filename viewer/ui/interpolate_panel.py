@@ -27,6 +27,15 @@ class _End:
     def orientation(self, R):
         setattr(self.settings, self.field, tuple(float(v) for v in rot.matrix_to_quat(R)))
 
+    @property
+    def quaternion_wxyz(self):
+        return tuple(getattr(self.settings, self.field))
+
+    @quaternion_wxyz.setter
+    def quaternion_wxyz(self, q):
+        """The sign the panel shows (a typed quaternion, -q pressed) is the one the end keeps."""
+        setattr(self.settings, self.field, tuple(float(v) for v in q))
+
     def given_quaternion(self):
         """The end as it is kept, a quaternion: its sign is the one the panel shows (q0 . q1 < 0 shows)."""
         return rot.quat_normalize(np.asarray(getattr(self.settings, self.field), dtype=float))
