@@ -12,6 +12,7 @@ Xvfb, xdotool and ImageMagick are required: if one is missing the tests FAIL
 with a message saying what to install; they never skip.
 """
 
+import json
 import os
 import shutil
 import signal
@@ -713,6 +714,50 @@ def test_interpolation_lab_plays_t_and_the_frames_keep_coming(xserver, tmp_path)
         moved = (s3["mode_status"]["t"] - s2["mode_status"]["t"]) % 1.0
         assert moved == pytest.approx(speed * dt, abs=1e-6)
         assert s3["frame_error"] == ""
+        viewer.assert_clean_exit()
+
+
+def test_rotation_spaces_play_a_turn_through_pi_and_n_shows_minus_q(xserver, tmp_path):
+    """--mode space: space plays the steady turn; the ball's point leaves near +pi n and comes back near
+    -pi n; N shows -q (the same matrix); the picture has the point's purple in it."""
+    state = tmp_path / "turn.json"
+    state.write_text(
+        json.dumps(
+            {
+                "format": "rotation-viewer-state",
+                "version": 1,
+                "orientation": {"quaternion_wxyz": [1, 0, 0, 0]},
+                "mode": "space",
+                "space": {"turn_axis": [0, 1, 0], "turn_speed_deg_per_s": 180.0},
+            }
+        )
+    )
+    with running_viewer(xserver, tmp_path, "--state", str(state)) as viewer:
+        s0 = move_pointer_to_view(viewer, viewer.status())
+        assert s0["state"]["mode"] == "space" and s0["mode_status"]["rotvec"] == [0.0, 0.0, 0.0]
+        viewer.key("space")
+        sides, status = [], s0
+        while len(sides) < 400 and not (sides and max(sides) > 2.5 and sides[-1] < -2.5):
+            status = viewer.wait_frames(1)
+            sides.append(status["mode_status"]["rotvec"][1])
+        assert max(sides) > 2.5 and sides[-1] < -2.5, "the point did not pass the half-turn"
+        jump = int(np.argmax(np.abs(np.diff(sides))))
+        assert sides[jump] > 2.5 and sides[jump + 1] < -2.5, "it left at +pi n and came back at -pi n"
+        viewer.key("space")
+        paused = viewer.wait_until(lambda s: not s["mode_status"]["playing"], after=status["frame"], what="pause")
+        q = np.array(paused["mode_status"]["quaternion"])
+        viewer.key("n")
+        flipped = viewer.wait_until(
+            lambda s: s["mode_status"]["quaternion"] != paused["mode_status"]["quaternion"],
+            after=paused["frame"],
+            what="N to show -q",
+        )
+        np.testing.assert_allclose(flipped["mode_status"]["quaternion"], -q, atol=1e-12)
+        assert flipped["mode_status"]["rotvec"] == paused["mode_status"]["rotvec"]
+        crop = wd.scene_crop(viewer.capture(), flipped).astype(int)
+        purple = (crop[..., 2] - crop[..., 1] > 60) & (crop[..., 0] - crop[..., 1] > 40)
+        assert purple.sum() > 30, "the orientation's purple point is not in the picture"
+        assert flipped["frame_error"] == ""
         viewer.assert_clean_exit()
 
 

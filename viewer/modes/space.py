@@ -67,13 +67,13 @@ END_COLOR = (0.12, 0.12, 0.14)  # the lab's two ends
 POINT_RADIUS = 0.11  # world units at UI scale 1, in a space of radius about pi (the quaternions' ball is scaled)
 #: Each space's size, world units: its camera stands this many times farther than the orbit camera,
 #: so every space fills its view as the cubes fill the explore mode's (4.6 from them, 1.35 their axes).
-SPACE_RADIUS = {"ball": np.pi, "sphere": 1.0, "box": 1.35 * np.pi}
+SPACE_RADIUS = {"ball": 1.3 * np.pi, "sphere": 1.3, "box": 1.35 * np.pi}
 REFERENCE_RADIUS = 1.45
 BOX_TILT_DEG = 20.0
 TITLES = {
-    "ball": r"rotation vectors  $\mathbf{v} = \theta\,\mathbf{u}$,  $|\mathbf{v}| \leq \pi$",
-    "sphere": r"unit quaternions  $(w, x, y, z) \mapsto (x, y, z)$",
-    "box": "Euler angles {order}  $(a, b, c)$ as a point",
+    "ball": r"rotation vectors  $\mathbf{v} = \theta\,\mathbf{u}$",
+    "sphere": r"quaternions  $q \mapsto (x, y, z)$",
+    "box": "Euler angles {order}  $(a, b, c)$",
 }
 
 
@@ -283,9 +283,13 @@ def turn_at(settings, taus):
 # --------------------------------------------------------------------------
 
 
-@dataclass
+@dataclass(eq=False)
 class Track:
-    """One thing drawn in every space: a path of rotations (R (n, 3, 3) and quaternions (n, 4)), or a point."""
+    """One thing drawn in every space: a path of rotations (R (n, 3, 3) and quaternions (n, 4)), or a point.
+
+    ``ball`` and ``box`` are its points in the ball and the box (:func:`ball_points`, :func:`box_points`),
+    made for many tracks in one batched call (:func:`place`); a path that stays the same from frame to
+    frame (the lab's, a turn's loop) is made once and keeps them, and its pieces (``pieces``)."""
 
     R: np.ndarray
     q: np.ndarray
@@ -293,7 +297,10 @@ class Track:
     width: float = 3.0
     label: str = ""
     point: bool = False  # a marker at its last rotation (its label there)
-    triples: np.ndarray | None = None  # its Euler triples, when the path knows them better than its matrices
+    triples: np.ndarray | None = None  # its Euler triples (degrees), when the path knows them better than R
+    ball: np.ndarray | None = None
+    box: np.ndarray | None = None
+    pieces: dict = dataclasses.field(default_factory=dict)  # space -> the polyline's pieces (split_at_jumps)
 
 
 def _track(R, q, color, **kw):
@@ -302,20 +309,57 @@ def _track(R, q, color, **kw):
     )
 
 
+def place(tracks, order, intrinsic):
+    """Give every track its points in the ball and the box: one matrix_to_rotvec and one matrix_to_euler call
+    for all the tracks that have none yet (a frame's points and trails)."""
+    todo = [t for t in tracks if t.ball is None]
+    if not todo:
+        return
+    R = np.concatenate([t.R for t in todo])
+    v = ball_points(R)
+    need = [t for t in todo if t.triples is None]
+    triples = path_triples(np.concatenate([t.R for t in need]), order, intrinsic) if need else np.zeros((0, 3))
+    at = k = 0
+    for t in todo:
+        n = len(t.R)
+        t.ball = v[at : at + n]
+        at += n
+        if t.triples is None:
+            t.triples = triples[k : k + n]
+            k += n
+        t.box = box_points(t.triples, order)
+
+
+def pieces(track, space):
+    """The track's polyline in ``space``, cut where it jumps (kept with the track)."""
+    if space not in track.pieces:
+        points = {"ball": track.ball, "sphere": quaternion_points(track.q), "box": track.box}[space]
+        limit = {"ball": np.pi, "sphere": 1.0, "box": np.pi}[space]
+        track.pieces[space] = split_at_jumps(points, limit)
+    return track.pieces[space]
+
+
 def turn_tracks(state, settings):
-    """The steady turn: its whole loop (faint), its trail, and the orientation now."""
+    """The steady turn: its whole loop (thin), its trail (the last seconds), nothing more."""
     started = settings.turn_from_wxyz is not None
-    if not started:  # not begun: the turn it would make from here
-        settings = dataclasses.replace(settings, turn_from_wxyz=tuple(shown_quaternion(state)), turn_time=0.0)
+    start = tuple(settings.turn_from_wxyz) if started else tuple(float(v) for v in shown_quaternion(state))
     speed = settings.turn_speed_deg_per_s
     if speed == 0:
         return []
-    period = 360.0 / abs(speed)
-    R, q = turn_at(settings, settings.turn_time + np.linspace(-period, 0.0, TURN_SAMPLES))
-    tracks = [_track(R, q, PATH_COLOR, width=2.0)]
+    tracks = [_turn_loop(start, tuple(settings.turn_axis), state.euler.order, state.euler.intrinsic)]
     if started:
         tracks += _trail(settings.turn_time, settings.trail_s, lambda taus: turn_at(settings, taus))
     return tracks
+
+
+@lru_cache(maxsize=8)
+def _turn_loop(start_wxyz, axis, order, intrinsic):
+    """The whole loop of a turn about ``axis`` from ``start_wxyz``: the same curve at every moment, made once."""
+    loop = SpaceSettings(turn_axis=axis, turn_from_wxyz=start_wxyz, turn_speed_deg_per_s=1.0)
+    R, q = turn_at(loop, np.linspace(0.0, 360.0, TURN_SAMPLES))
+    track = _track(R, q, PATH_COLOR, width=2.0)
+    place([track], order, intrinsic)
+    return track
 
 
 def _trail(now, seconds, at):
@@ -329,44 +373,50 @@ def _trail(now, seconds, at):
 
 
 def gimbal_tracks(state):
-    """The gimbal sweep (or turn) by the lock: its path (faint), its trail; a preview from here when none runs."""
+    """The gimbal sweep (or turn) by the lock: its path (thin), its trail; a preview from here when none runs."""
     g = state.settings(gimbal.GimbalSettings)
     euler = state.euler
-    if g.pass_wxyz is not None and g.motion in ("sweep", "lost"):
+    running = g.pass_wxyz is not None and g.motion in ("sweep", "lost")
+    if running:
         P, n = rot.quat_to_matrix(g.pass_wxyz), np.asarray(g.lost_axis, dtype=float)
-        now = g.motion_time
     else:
         P, n = gimbal.pass_by(shown_triple(state), euler.order, euler.intrinsic, g.pass_distance_deg)
-        now = 0.0
-    motion = g.motion if g.motion in ("sweep", "lost") else "sweep"
+    motion = g.motion if running else "sweep"
+    span = g.sweep_amplitude_deg if motion == "sweep" else 180.0
+    key = (P.tobytes(), tuple(float(v) for v in n), span, euler.order, euler.intrinsic)
+    tracks = [_gimbal_path(*key)]
+    if running:
+        timed = dataclasses.replace(g)
 
-    def at(taus):
-        timed = dataclasses.replace(g, motion=motion)
-        phis = []
-        for tau in np.atleast_1d(taus):
-            timed.motion_time = float(tau)
-            phis.append(gimbal.motion_turn_deg(timed))
-        R = rot.axis_angle_to_matrix(n, np.radians(phis)) @ P
-        return R, rot.matrix_to_quat(R)
+        def at(taus):
+            phis = []
+            for tau in taus:
+                timed.motion_time = float(tau)
+                phis.append(gimbal.motion_turn_deg(timed))
+            R = rot.axis_angle_to_matrix(n, np.radians(phis)) @ P
+            return R, continuous_signs(rot.matrix_to_quat(R))
 
-    if motion == "sweep":
-        phis = np.linspace(-g.sweep_amplitude_deg, g.sweep_amplitude_deg, 121)
-    else:
-        phis = np.linspace(-180.0, 180.0, TURN_SAMPLES)
-    R = rot.axis_angle_to_matrix(n, np.radians(phis)) @ P
-    tracks = [_track(R, continuous_signs(rot.matrix_to_quat(R)), PATH_COLOR, width=2.5)]
-    if g.motion in ("sweep", "lost"):
-        tracks += _trail(now, state.settings(SpaceSettings).trail_s, at)
+        tracks += _trail(g.motion_time, state.settings(SpaceSettings).trail_s, at)
     return tracks
 
 
 @lru_cache(maxsize=8)
+def _gimbal_path(P_bytes, n, span_deg, order, intrinsic):
+    """Rot(n, phi) P for phi in [-span, span] (viewer.modes.gimbal.pass_by): the motion's path, made once."""
+    P = np.frombuffer(P_bytes).reshape(3, 3)
+    R = rot.axis_angle_to_matrix(np.array(n), np.radians(np.linspace(-span_deg, span_deg, TURN_SAMPLES))) @ P
+    track = _track(R, continuous_signs(rot.matrix_to_quat(R)), PATH_COLOR, width=2.5)
+    place([track], order, intrinsic)
+    return track
+
+
+@lru_cache(maxsize=8)
 def lab_paths(start_wxyz, end_wxyz, order, intrinsic, shortest, methods):
-    """Each method's path from the lab's R0 to R1 as rotations: {method: (R (n, 3, 3), q (n, 4), triples)}.
+    """Each method's path from the lab's R0 to R1, a track each (made once per ends, placed in every space).
 
     matrix_lerp's matrices are not rotations: its path is drawn through the nearest ones.  quat_lerp's
     quaternion is not a unit one: the sphere draws it as it is, (1 - t) q0 + t q1, the chord under
-    slerp's arc.  Euler triples come continuous from R0's, so euler_lerp's line is straight.
+    slerp's arc.
     """
     ends = interpolate.prepared(start_wxyz, end_wxyz, order, intrinsic, shortest)
     t = np.linspace(0.0, 1.0, interpolate.SAMPLES)
@@ -380,7 +430,8 @@ def lab_paths(start_wxyz, end_wxyz, order, intrinsic, shortest, methods):
             q = continuous_signs(rot.matrix_to_quat(R))
             if q[0] @ ends.q0 < 0:
                 q = -q
-        out[method] = (R, q, path_triples(R, order, intrinsic))
+        out[method] = _track(R, q, interpolate.COLORS[method], width=3.0)
+    place(list(out.values()), order, intrinsic)
     return out
 
 
@@ -393,28 +444,19 @@ def lab_tracks(state):
     paths = lab_paths(*key, methods)
     ends = interpolate.prepared(*key)
     matrices, _ = interpolate.at_t(*key, lab.t)
-    tracks = []
-    for method in methods:
-        R, q, triples = paths[method]
-        color = interpolate.COLORS[method]
-        tracks.append(_track(R, q, color, width=3.0, triples=triples))
+    tracks = [paths[method] for method in methods]
+    k = int(round(lab.t * (interpolate.SAMPLES - 1)))  # the path's sample nearest t: the sign it has there
     for method in methods:  # the points after every path: on top where they meet
-        R, q, triples = paths[method]
         M = matrices[method]
         R_now = rot.orthonormalize(M) if method in ("matrix_lerp", "quat_lerp") else M
-        q_now = _lab_quaternion_at(method, ends, lab.t) if method in ("slerp", "nlerp", "quat_lerp") else None
-        if q_now is None:  # the sign its path has there
+        if method in ("slerp", "nlerp", "quat_lerp"):
+            q_now = _lab_quaternion_at(method, ends, lab.t)
+        else:
             q_now = rot.matrix_to_quat(R_now)
-            q_now = q_now if q_now @ q[int(round(lab.t * (len(q) - 1)))] >= 0 else -q_now
-        triple = rep.canonical_euler(
-            R_now, triples[int(round(lab.t * (len(triples) - 1)))], euler.order, euler.intrinsic
-        )
-        tracks.append(_track(R_now, q_now, interpolate.COLORS[method], point=True, triples=np.array([triple])))
-    for name, R_end, q_end, triple in (
-        ("R0", ends.R0, ends.q0, paths[methods[0]][2][0]),
-        ("R1", ends.R1, ends.q1, paths[methods[0]][2][-1]),
-    ):
-        tracks.append(_track(R_end, q_end, END_COLOR, point=True, label=name, triples=np.array([triple])))
+            q_now = q_now if q_now @ paths[method].q[k] >= 0 else -q_now
+        tracks.append(_track(R_now, q_now, interpolate.COLORS[method], point=True))
+    for name, R_end, q_end in (("R0", ends.R0, ends.q0), ("R1", ends.R1, ends.q1)):
+        tracks.append(_track(R_end, q_end, END_COLOR, point=True, label=name))
     return tracks
 
 
@@ -438,7 +480,8 @@ def mark_tracks(settings):
 
 
 def tracks(state, settings):
-    """Everything the spaces show, as rotations: the chosen paths, the orientation now, the marks."""
+    """Everything the spaces show, as rotations, each placed in every space: the chosen paths, the
+    orientation now (the lab: each method's point at t), the marks."""
     out = []
     if settings.paths == "lab":
         out += lab_tracks(state)
@@ -451,6 +494,7 @@ def tracks(state, settings):
             )
         )
     out += mark_tracks(settings)
+    place(out, state.euler.order, state.euler.intrinsic)
     return out
 
 
@@ -517,93 +561,43 @@ def _label(text, at, ui_scale, background, color=None, away_from=None, size=0.8)
     )
 
 
-def _lines(points, limit, color, width):
-    return [sd.Polyline(piece, color, width=width) for piece in split_at_jumps(points, limit)]
-
-
 def ball_items(state, settings, all_tracks, eye):
     """The rotation-vector ball: its surface, the tracks' points v = theta u; the orientation's axis ray;
     near a half-turn both of its surface points (+pi u, -pi u: one rotation)."""
     display = state.display
     s, bg = display.ui_scale, display.background
-    items = _shell(np.pi, bg, s) + _space_axes(1.15 * np.pi, s, bg, ("vx", "vy", "vz"))
+    items = list(_frame("ball", s, bg, state.euler.order))
     for track in all_tracks:
-        v = ball_points(track.R)
         if not track.point:
-            items += _lines(v, np.pi, track.color, track.width * s)
+            items += [sd.Polyline(piece, track.color, width=track.width * s) for piece in pieces(track, "ball")]
             if track.label:
-                items.append(_label(track.label, v[-1], s, bg, track.color))
+                items.append(_label(track.label, track.ball[-1], s, bg, track.color))
             continue
-        p = v[-1]
+        p = track.ball[-1]
         items.append(_sphere(p, POINT_RADIUS * s, track.color))
-        theta = float(np.linalg.norm(p))
         if track.label == "now":
-            items += _now_in_ball(p, theta, s, bg, eye)
+            items += _now_in_ball(p, float(np.linalg.norm(p)), s, bg, eye)
         elif track.label:
             items.append(_label(track.label, p, s, bg, track.color, away_from=(0.0, 0.0, 0.0)))
     return items
 
 
-def _now_in_ball(p, theta, s, bg, eye):
-    """The orientation's axis u as a ray through v to the surface, its label, and near theta = pi the twin."""
-    if theta < 1e-9:
-        return [_label("identity: v = 0", p, s, bg, NOW_COLOR)]
-    u = p / theta
-    items = [
-        sd.Polyline([np.zeros(3), np.pi * u], (*AXIS_RAY_COLOR, 0.9), width=2.5 * s),
-        _label(f"v  ({np.degrees(theta):.0f} deg about u)", p, s, bg, NOW_COLOR, away_from=(0.0, 0.0, 0.0)),
-    ]
-    if theta > np.pi - np.radians(HALF_TURN_NEAR_DEG):
-        items.append(sd.Polyline([-np.pi * u, np.zeros(3)], (*AXIS_RAY_COLOR, 0.45), width=1.5 * s))
-        items += [_ring(np.pi * u, 1.6 * POINT_RADIUS * s, AXIS_RAY_COLOR, eye, 2.5 * s)]
-        items += [_ring(-np.pi * u, 1.6 * POINT_RADIUS * s, AXIS_RAY_COLOR, eye, 2.5 * s)]
-        items.append(_label("-pi u: the same half-turn as +pi u", -np.pi * u, s, bg, AXIS_RAY_COLOR, (0.0, 0.0, 0.0)))
-    return items
-
-
-def quaternion_text(q):
-    """'(0.97, 0.00, 0.26, 0.00)': the four numbers of q as the sphere's labels print them."""
-    return "(" + ", ".join(f"{v:.2f}".replace("-0.00", "0.00") for v in q) + ")"
-
-
-def sphere_items(state, settings, all_tracks, eye):
-    """The unit quaternions: the unit ball of (x, y, z) (its surface w = 0); each track's q and, for points, -q."""
-    display = state.display
-    s, bg = display.ui_scale, display.background
-    scale = SPACE_RADIUS["ball"] / SPACE_RADIUS["sphere"]  # marker sizes: the same on screen as in the ball
-    radius = POINT_RADIUS * s / scale
-    items = _shell(1.0, bg, s) + _space_axes(1.15, s, bg)
-    for track in all_tracks:
-        p = quaternion_points(track.q)
-        if not track.point:
-            items += _lines(p, 1.0, track.color, track.width * s)  # continuous signs: no jumps but at w = 0 twins
-            continue
-        q = track.q[-1]
-        for sign, name in ((1.0, "q"), (-1.0, "-q")) if track.label == "now" else ((1.0, ""),):
-            point, w = sign * p[-1], sign * q[0]
-            items.append(
-                _sphere(point, radius, track.color) if w >= 0 else _ring(point, 1.3 * radius, track.color, eye, 3.0 * s)
-            )
-            if track.label == "now":
-                items.append(
-                    _label(f"{name} = {quaternion_text(sign * q)}", point, s, bg, track.color, (0.0, 0.0, 0.0))
-                )
-        if track.label == "now":
-            items.append(sd.Polyline([p[-1], -p[-1]], (*track.color[:3], 0.35), width=1.5 * s))
-        elif track.label:
-            items.append(_label(track.label, p[-1], s, bg, track.color, away_from=(0.0, 0.0, 0.0)))
-    items.append(_label("solid: w >= 0    ring: w < 0    surface: w = 0", (0.0, -1.3, 0.0), s, bg, size=0.7))
-    return items
-
-
-def box_items(state, settings, all_tracks, eye):
-    """The Euler-angle box: its edges, its lock planes, each track's triples; near the lock the lock line."""
-    display, euler = state.display, state.euler
-    s, bg = display.ui_scale, display.background
-    order, intrinsic = euler.order, euler.intrinsic
+@lru_cache(maxsize=16)
+def _frame(space, ui_scale, background, order):
+    """What a space shows whatever the orientation: its surface or edges, its axes, its lock planes (made once)."""
+    s, bg = ui_scale, background
+    items: list
+    if space == "ball":
+        items = _shell(np.pi, bg, s) + _space_axes(1.15 * np.pi, s, bg, ("vx", "vy", "vz"))
+        items.append(_label("surface |v| = pi: the half-turns", (0.0, -1.22 * np.pi, 0.0), s, bg, size=0.7))
+        return tuple(items)
+    if space == "sphere":
+        items = _shell(1.0, bg, s) + _space_axes(1.15, s, bg)
+        items.append(_label("solid: w >= 0   ring: w < 0", (0.0, -1.25, 0.0), s, bg, size=0.7))
+        return tuple(items)
     half = box_half_sizes(order)
     corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float) * half
-    items: list = []
+    items = []
     for i in range(8):
         for j in range(i + 1, 8):
             if np.count_nonzero(corners[i] != corners[j]) == 1:
@@ -619,20 +613,74 @@ def box_items(state, settings, all_tracks, eye):
         items.append(sd.MeshItem("cube", plane, (*LOCK_COLOR, 0.22), unlit=0.8))
     words = f"lock planes: {names[1]} {min(locks):.0f}, {max(locks):.0f}"
     items.append(_label(words, [0.0, -half[1], half[2]], s, bg, LOCK_COLOR, away_from=(0.0, 0.0, 0.0)))
+    return tuple(items)
+
+
+def _now_in_ball(p, theta, s, bg, eye):
+    """The orientation's axis u as a ray through v to the surface, its label, and near theta = pi the twin."""
+    if theta < 1e-9:
+        return [_label("identity: v = 0", p, s, bg, NOW_COLOR)]
+    u = p / theta
+    items = [
+        sd.Polyline([np.zeros(3), np.pi * u], (*AXIS_RAY_COLOR, 0.9), width=2.5 * s),
+        _label(f"v  ({np.degrees(theta):.0f} deg about u)", p, s, bg, NOW_COLOR, away_from=(0.0, 0.0, 0.0)),
+    ]
+    if theta > np.pi - np.radians(HALF_TURN_NEAR_DEG):
+        items.append(sd.Polyline([-np.pi * u, np.zeros(3)], (*AXIS_RAY_COLOR, 0.45), width=1.5 * s))
+        items += [_ring(np.pi * u, 1.6 * POINT_RADIUS * s, AXIS_RAY_COLOR, eye, 2.5 * s)]
+        items += [_ring(-np.pi * u, 1.6 * POINT_RADIUS * s, AXIS_RAY_COLOR, eye, 2.5 * s)]
+        items.append(_label("-pi u and +pi u: one half-turn", -np.pi * u, s, bg, AXIS_RAY_COLOR, (0.0, 0.0, 0.0)))
+    return items
+
+
+def quaternion_text(q):
+    """'(0.97, 0.00, 0.26, 0.00)': the four numbers of q as the sphere's labels print them."""
+    return "(" + ", ".join(f"{v:.2f}".replace("-0.00", "0.00") for v in q) + ")"
+
+
+def sphere_items(state, settings, all_tracks, eye):
+    """The unit quaternions: the unit ball of (x, y, z) (its surface w = 0); each track's q; the orientation's -q."""
+    display = state.display
+    s, bg = display.ui_scale, display.background
+    radius = POINT_RADIUS * s * SPACE_RADIUS["sphere"] / SPACE_RADIUS["ball"]  # the same on screen as in the ball
+    items = list(_frame("sphere", s, bg, state.euler.order))
     for track in all_tracks:
-        triples = track.triples if track.triples is not None else path_triples(track.R, order, intrinsic)
-        points = box_points(triples, order)
         if not track.point:
-            items += _lines(points, np.pi, track.color, track.width * s)
+            items += [sd.Polyline(piece, track.color, width=track.width * s) for piece in pieces(track, "sphere")]
             continue
-        p = points[-1]
+        q = track.q[-1]
+        for sign, name in ((1.0, "q"), (-1.0, "-q")) if track.label == "now" else ((1.0, ""),):
+            point, w = sign * q[1:], sign * q[0]
+            items.append(
+                _sphere(point, radius, track.color) if w >= 0 else _ring(point, 1.3 * radius, track.color, eye, 3.0 * s)
+            )
+            if track.label == "now":
+                items.append(
+                    _label(f"{name} = {quaternion_text(sign * q)}", point, s, bg, track.color, (0.0, 0.0, 0.0))
+                )
+        if track.label == "now":
+            items.append(sd.Polyline([q[1:], -q[1:]], (*track.color[:3], 0.35), width=1.5 * s))
+        elif track.label:
+            items.append(_label(track.label, q[1:], s, bg, track.color, away_from=(0.0, 0.0, 0.0)))
+    return items
+
+
+def box_items(state, settings, all_tracks, eye):
+    """The Euler-angle box: its edges, its lock planes, each track's triples; near the lock the lock line."""
+    display, euler = state.display, state.euler
+    s, bg = display.ui_scale, display.background
+    items = list(_frame("box", s, bg, euler.order))
+    for track in all_tracks:
+        if not track.point:
+            items += [sd.Polyline(piece, track.color, width=track.width * s) for piece in pieces(track, "box")]
+            continue
+        p = track.box[-1]
         items.append(_sphere(p, POINT_RADIUS * s, track.color))
         if track.label == "now":
-            triple = triples[-1]
-            items.append(
-                _label("(" + ", ".join(f"{a:.0f}" for a in triple) + ")", p, s, bg, track.color, (0.0, 0.0, 0.0))
-            )
-            items += _lock_line_items(triple, order, intrinsic, s, bg)
+            triple = track.triples[-1]
+            words = "(" + ", ".join(f"{a:.0f}" for a in triple) + ")"
+            items.append(_label(words, p, s, bg, track.color, (0.0, 0.0, 0.0)))
+            items += _lock_line_items(triple, euler.order, euler.intrinsic, s, bg)
         elif track.label:
             items.append(_label(track.label, p, s, bg, track.color, away_from=(0.0, 0.0, 0.0)))
     return items
@@ -679,9 +727,13 @@ def view_camera(state, space):
 
 
 def layout(spaces):
-    """Side by side, left to right, each the frame's full height."""
+    """Viewports (x, y, w, h from the top-left, fractions of the frame): one space fills the frame, two sit
+    side by side; three make two rows, the ball and the quaternions above, the box (wide, as its outer
+    angles' ranges are twice its middle one's) across the whole row below."""
     n = len(spaces)
-    return [(k / n, 0.0, 1.0 / n, 1.0) for k in range(n)]
+    if n < 3:
+        return [(k / n, 0.0, 1.0 / n, 1.0) for k in range(n)]
+    return [(0.0, 0.0, 0.5, 0.5), (0.5, 0.0, 0.5, 0.5), (0.0, 0.5, 1.0, 0.5)]
 
 
 def build_scene(state, settings, t):
