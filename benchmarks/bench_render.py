@@ -75,6 +75,27 @@ def description_times(frames, mode):
     return times
 
 
+def playing_description_times(frames, paths):
+    """The rotation spaces' scene description while their motion plays (a session advanced 1/60 s a frame):
+    the issue's goal is at most 5 ms a frame with t playing (paths = lab)."""
+    from viewer.modes.space import SpaceSettings
+    from viewer.session import Session
+
+    state = ViewerState()
+    state.mode = "space"
+    settings = state.settings(SpaceSettings)
+    settings.paths, settings.playing = paths, True
+    session = Session(state)
+    times = []
+    for i in range(frames + 20):
+        start = time.perf_counter()
+        session.advance(1.0 / 60.0)
+        session.scene()
+        if i >= 20:
+            times.append(time.perf_counter() - start)
+    return times
+
+
 def cli_times(runs):
     times = []
     with tempfile.TemporaryDirectory() as tmp:
@@ -106,6 +127,12 @@ def main():
         times = description_times(args.frames, mode)
         print(
             f"{mode.name:<8} {'description':<18} {len(times)} frames: median "
+            f"{statistics.median(times) * 1e3:.3f} ms, p95 {percentile(times, 95) * 1e3:.3f} ms"
+        )
+    for paths in ("lab", "turn", "gimbal"):
+        times = playing_description_times(args.frames, paths)
+        print(
+            f"space    {'playing ' + paths:<18} {len(times)} frames (advance + description): median "
             f"{statistics.median(times) * 1e3:.3f} ms, p95 {percentile(times, 95) * 1e3:.3f} ms"
         )
     times = cli_times(args.runs)

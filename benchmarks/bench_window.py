@@ -272,6 +272,12 @@ def main():
             )
             for mode in ("gimbal", "interpolate"):
                 bench.playing(mode)
+            lab = bench.rows[-1]
+            lab_state = os.path.join(tmp, "space-lab.json")
+            with open(lab_state, "w") as f:
+                json.dump({"format": "rotation-viewer-state", "version": 1, "space": {"paths": "lab"}}, f)
+            space = bench.playing("space", "--state", lab_state, what="rotation spaces (the lab's paths), t playing")
+            bench.playing("space", what="rotation spaces, a steady turn playing")
             starts = bench.cold_starts(args.starts)
             snaps = bench.snapshots(args.starts)
             with open(os.path.join(tmp, "status.json")) as f:
@@ -295,6 +301,10 @@ def main():
         f"\ngoals: window p95 <= 16.7 ms playing ({explore['p95']:.1f}) and dragging ({drag['p95']:.1f}); "
         f"scene only <= 1.0x the practice code ({scene['median'] / anchor:.2f}x); Python <= 4 ms "
         f"({explore['python']:.1f} playing, {still['python']:.1f} still)"
+    )
+    print(
+        f"rotation spaces playing t: median {space['median']:.1f} ms against the interpolation lab's "
+        f"{lab['median']:.1f} ms in this run (goal: no slower)"
     )
     print(
         f"cold start to the first frame, {len(starts)} runs: median {statistics.median(starts):.3f} s, "

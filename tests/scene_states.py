@@ -78,6 +78,35 @@ NAMED_STATES.update(
 )
 
 
+def space_state(paths="turn", R=None, **settings):
+    """The rotation spaces: ``paths`` "turn" (the orientation R and its turn's loop), "lab" (the lab's
+    identity-to-x90 at t = 0.3) or "gimbal" (ZYX (40, 90, 25), at the lock: the lock line)."""
+    from viewer.modes.space import SpaceSettings
+
+    state = interpolate_state("identity-to-x90", t=0.3) if paths == "lab" else ViewerState()
+    if paths == "gimbal":
+        state.orientation = rot.euler_to_matrix(_deg(40, 90, 25), "ZYX")
+        state.euler.angles_deg = (40.0, 90.0, 25.0)
+    elif R is not None:
+        state.orientation = R
+    state.mode = "space"
+    state.display.ui_scale = 0.6  # the golden is 256x192: labels at UI scale 1 would hide the spaces
+    space = state.settings(SpaceSettings)
+    space.paths = paths
+    for name, value in settings.items():
+        setattr(space, name, value)
+    return state
+
+
+NAMED_STATES.update(
+    {
+        "space_turn_near_half_turn": lambda: space_state(R=rot.axis_angle_to_matrix([0.3, 1.0, 0.2], np.radians(170))),
+        "space_lab_identity_to_x90": lambda: space_state("lab"),
+        "space_gimbal_lock_line": lambda: space_state("gimbal"),
+    }
+)
+
+
 def _without_rotation_axis(state):
     state.settings(ExploreSettings).show_rotation_axis = False  # its orange and purple would count as colours
     return state
