@@ -155,8 +155,16 @@ def _interpolate_mode():
     return state
 
 
+def _space_mode():
+    """The rotation spaces' panel and its three views, a turn near pi (UI scale 1)."""
+    state = space_state(R=rot.axis_angle_to_matrix([0.3, 1.0, 0.2], np.radians(170)))
+    state.display = panel_state().display
+    return state
+
+
 PANEL_STATES = {
     "panels_interpolate_mode": _interpolate_mode,
+    "panels_space_mode": _space_mode,
     "panels_lecture": lambda: panel_state(),
     "panels_gimbal_locked_dark": _gimbal_locked_dark,
     "panels_gimbal_mode_locked": _gimbal_mode_locked,

@@ -2,8 +2,11 @@
 
 from imgui_bundle import imgui
 
-from ..modes import space
+from ..interpolation import METHODS
+from ..modes import gimbal, space
+from ..modes.interpolate import COLORS, InterpolateSettings
 from . import style
+from .interpolate_panel import ends_panel
 from .orientation_panels import axis_angle_panel, euler_panel, quaternion_panel, rotvec_panel
 from .style import wrapped
 
@@ -41,14 +44,44 @@ def spaces_panel(ui):
             settings.turn_speed_deg_per_s = float(speed)
         wrapped(GRAY, f"turned {space.turn_angle_deg(settings):.0f} deg so far")
     elif settings.paths == "lab":
-        wrapped(GRAY, "the lab's ends, t and methods: set them in the interpolation lab (Tab)")
+        lab_t_and_methods(ui)
+    else:
+        g = ui.state.settings(gimbal.GimbalSettings)
+        moved, distance = imgui.slider_float("pass the lock at", g.pass_distance_deg, 0.0, 20.0, "%.1f deg")
+        if moved:
+            g.pass_distance_deg = float(distance)
+        wrapped(GRAY, "0: the sweep goes through the lock, where the box shows its line")
     moved, trail = imgui.slider_float("trail", settings.trail_s, 0.0, 10.0, "%.1f s")
     if moved:
         settings.trail_s = float(trail)
 
 
+def lab_t_and_methods(ui):
+    """The lab's t (play above moves it) and the methods whose paths the spaces draw."""
+    lab = ui.state.settings(InterpolateSettings)
+    moved, t = imgui.slider_float("t", lab.t, 0.0, 1.0, "%.3f")
+    if moved:
+        lab.t = float(min(max(t, 0.0), 1.0))
+    for k, method in enumerate(METHODS):
+        if k % 2:
+            imgui.same_line(ui.panel_width() * 0.5)
+        imgui.push_style_color(imgui.Col_.check_mark, imgui.ImVec4(*COLORS[method], 1.0))
+        _, shown = imgui.checkbox(method, getattr(lab, method))
+        imgui.pop_style_color()
+        setattr(lab, method, shown)
+
+
+def lab_ends_section(ui):
+    """The lab's two ends (with its presets), when the spaces draw the lab's paths."""
+    if ui.state.settings(space.SpaceSettings).paths != "lab":
+        wrapped(GRAY, "shown when 'moves' is the interpolation lab's methods")
+        return
+    ends_panel(ui)
+
+
 SECTIONS = (
     ("Rotation spaces", spaces_panel),
+    ("The lab's two ends", lab_ends_section),
     ("Euler angles", euler_panel),
     ("Axis-angle", axis_angle_panel),
     ("Rotation vector", rotvec_panel),
