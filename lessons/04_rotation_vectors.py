@@ -133,5 +133,62 @@ def many_vectors_one_rotation(s):
     s.say(f"angle between the two rotations: {np.degrees(rot.geodesic_angle(R1, R2)):.1e}$^\\circ$")
 
 
+#: The flip in the ball: a steady turn about a fixed axis through the half-turn (degrees, over its seconds).
+BALL_AXIS = np.array([1.0, 2.0, -2.0]) / 3.0  # a unit axis, nearly in the screen at the default camera
+BALL_TURN = (90.0, 270.0)  # from 90 to 270 degrees about BALL_AXIS, 22.5 degrees a second
+BALL_SECONDS = 8.0
+BALL_MARKS = (179.0, 181.0)  # the two moments marked: just before and just after the half-turn
+
+
+def ball_angle(t):
+    """The turn's angle (degrees) t seconds into the step: steady, from BALL_TURN[0] to BALL_TURN[1]."""
+    start, end = BALL_TURN
+    return start + (end - start) * min(t, BALL_SECONDS) / BALL_SECONDS
+
+
+@lesson.step(seconds=BALL_SECONDS)  # the picture: the end, the whole path
+def the_flip_in_the_ball(s, t):
+    r"""The flip in the ball of all rotations
+
+    Every rotation is a point $v = \theta\,\hat{u}$ of the ball $\lVert v \rVert \le \pi$ (left; the
+    quaternions and the Euler angles beside it). Turn steadily about one axis $\hat{u}$ from $90^\circ$
+    to $270^\circ$: the point runs out to the surface at $+\pi\hat{u}$, leaves there and comes back at
+    the opposite side, $-\pi\hat{u}$, and runs inwards. The two points of the surface are one
+    half-turn: the black path so far is cut there, the rotation is not. The teal dots:
+    the turn just before and just after the half-turn; among the quaternions (middle) they lie
+    side by side, as q does not jump."""
+    s.mode("space", paths="turn", turn_speed_deg_per_s=0.0)  # the turn is the step's own: no loop drawn
+    s.camera(distance=5.6)  # a little farther than the default: the labels at the surface stay in the views
+    angle = ball_angle(t)
+    s.axis_angle(BALL_AXIS, angle)
+    so_far = np.linspace(BALL_TURN[0], max(angle, BALL_TURN[0] + 0.5), 121)
+    s.space_path([turned(a) for a in so_far], color=BLACK)
+    for a in BALL_MARKS:  # unlabelled: beside the surface their labels would cover the orientation's
+        if angle >= a:
+            s.space_point(turned(a), color=TEAL)
+    R_before, R_after = (turned(a) for a in BALL_MARKS)
+    before, after = rot.matrix_to_rotvec(R_before), rot.matrix_to_rotvec(R_after)
+    s.say(
+        f"turned {angle:.0f}$^\\circ$ about $\\hat{{u}}$ = {vector(BALL_AXIS)};  "
+        f"$v$ = {vector(rot.matrix_to_rotvec(s.orientation))} rad"
+    )
+    s.say(
+        f"teal, at {BALL_MARKS[0]:.0f}$^\\circ$: $v$ = {vector(before)};  at {BALL_MARKS[1]:.0f}$^\\circ$: "
+        f"$v$ = {vector(after)};  $\\lVert v \\rVert$ = {np.linalg.norm(before):.3f} and "
+        f"{np.linalg.norm(after):.3f} rad, yet the rotations are "
+        f"{np.degrees(rot.geodesic_angle(R_before, R_after)):.0f}$^\\circ$ apart"
+    )
+
+
+def turned(angle_deg):
+    """The rotation of ``angle_deg`` degrees about BALL_AXIS."""
+    return rot.axis_angle_to_matrix(BALL_AXIS, np.radians(angle_deg))
+
+
+def vector(v):
+    """'(+2.085, +1.043, -2.085)': a rotation vector as the notes print it (radians)."""
+    return "(" + ", ".join(f"{x:+.3f}" for x in v) + ")"
+
+
 if __name__ == "__main__":
     lesson.main()

@@ -10,7 +10,7 @@ q* = (w, -x, -y, -z), so q p q* is the same.
 import numpy as np
 
 from viewer import rotations as rot
-from viewer.lesson import ORANGE, PURPLE, TEAL, Lesson, ease
+from viewer.lesson import BLACK, ORANGE, PURPLE, TEAL, Lesson, ease
 
 lesson = Lesson(
     "Unit quaternions",
@@ -175,6 +175,41 @@ def ij_against_ji(s):
         f"the two orientations are {np.degrees(rot.geodesic_angle(rot.quat_to_matrix(xy), rot.quat_to_matrix(yx))):.1f}"
         f"$^\\circ$ apart"
     )
+
+
+#: The double-cover step: 120 degrees about (1, 1, 1) / sqrt(3), q = (cos 60, sin 60 u) = (1/2, 1/2, 1/2, 1/2).
+COVER_AXIS = np.array([1.0, 1.0, 1.0]) / np.sqrt(3.0)
+COVER_ANGLE = np.radians(120.0)
+COVER_SECONDS = 6.0  # q for the first half, -q for the second
+
+
+def full_turn_on(q, axis, samples=121):
+    """The rotations of a further full turn (360 degrees) about ``axis`` after q, as matrices, in order."""
+    turns = [rot.axis_angle_to_quat(axis, phi) for phi in np.linspace(0.0, 2.0 * np.pi, samples)]
+    return [rot.quat_to_matrix(rot.quat_multiply(turn, q)) for turn in turns]
+
+
+@lesson.step(seconds=COVER_SECONDS, snapshot=4.5)
+def q_and_minus_q_among_all_rotations(s, t):
+    r"""$q$ and $-q$: two points, one rotation
+
+    Among the unit quaternions (middle) each rotation is two opposite points, $q$ and $-q$:
+    solid where $w \ge 0$, a ring where $w < 0$. The orientation is set as
+    $q = (\frac{1}{2}, \frac{1}{2}, \frac{1}{2}, \frac{1}{2})$ first, then, half-way through the step,
+    as $-q$: the labels $q$ and $-q$ swap, the points stay, and so do the ball's point (left) and
+    the Euler angles (right): one rotation. The black path turns on by a full $360^\circ$ about
+    the same axis: it runs from $q$ through the middle to $-q$."""
+    s.mode("space", paths="turn", turn_speed_deg_per_s=0.0)  # its own full turn is drawn below
+    s.camera(distance=5.6)  # a little farther than the default: the ball's top and its labels in the views
+    q = rot.axis_angle_to_quat(COVER_AXIS, COVER_ANGLE)
+    sign = 1.0 if t < COVER_SECONDS / 2 else -1.0
+    s.quaternion(*(sign * q))
+    turn = full_turn_on(q, COVER_AXIS)
+    s.space_path(turn, color=BLACK)
+    gap = np.abs(rot.quat_to_matrix(q) - rot.quat_to_matrix(-q)).max()
+    s.say(f"set as {'$q$' if sign > 0 else '$-q$'} = {fmt(sign * q)};  largest $|R(q) - R(-q)|$ = {gap:.1e}")
+    q_360 = rot.quat_multiply(rot.axis_angle_to_quat(COVER_AXIS, 2.0 * np.pi), q)
+    s.say(f"$q$ = {fmt(q)} turned on by $360^\\circ$: {fmt(q_360)} $= -q$")
 
 
 if __name__ == "__main__":
