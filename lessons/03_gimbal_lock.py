@@ -6,6 +6,8 @@ python lessons/03_gimbal_lock.py
 import numpy as np
 
 import viewer.modes.gimbal as gimbal
+import viewer.modes.space as space
+from viewer import rotations as rot
 from viewer.lesson import Lesson
 
 lesson = Lesson(
@@ -106,5 +108,59 @@ def other_orders(s):
     s.camera(*gimbal.best_view((40, 0, 25), "ZXZ", True), distance=gimbal.VIEW_DISTANCE)
 
 
-if __name__ == "__main__":
-    lesson.main()
+#: The lock-line step: a sweep like sweep_through's, wider and through the lock itself (pass distance 0).
+LINE_FROM = (0.0, 65.0, -50.0)  # ZYX, degrees: where the sweep is placed from (its path across the views)
+LINE_SWEEP = gimbal.GimbalSettings(motion="sweep", pass_distance_deg=0.0, sweep_amplitude_deg=80.0, sweep_period_s=8.0)
+LINE_AT_LOCK_S = LINE_SWEEP.sweep_period_s / 4  # phi(t) = -A cos(2 pi t / T) = 0: the sweep at the lock
+
+
+def sweep_rotation(P, n, t):
+    """Where the sweep has the body t seconds in: R(t) = Rot(n, phi(t)) P (viewer.modes.gimbal's formula)."""
+    timed = gimbal.GimbalSettings(**{**vars(LINE_SWEEP), "motion_time": t})
+    return rot.axis_angle_to_matrix(n, np.radians(gimbal.motion_turn_deg(timed))) @ P
+
+
+@lesson.step(seconds=LINE_SWEEP.sweep_period_s / 2, snapshot=LINE_AT_LOCK_S)
+def the_lock_line(s, t):
+    """The lock line: many angles, one orientation
+
+    The three spaces of all rotations (the ball of rotation vectors, the unit quaternions, the
+    box of ZYX angles) while the body sweeps through the lock and back. Ball and quaternions
+    show a smooth path. In the box (right) the lock planes are pitch = 90 and -90 deg; near them
+    the magenta line appears: every triple on it is the same orientation, the locked one, as
+    there only yaw - roll matters. The sweep comes up to the plane at one point of the line and
+    leaves it from another (below): its angles jump, the body does not."""
+    P, n = gimbal.pass_by(LINE_FROM, "ZYX", True, LINE_SWEEP.pass_distance_deg)
+    s.mode(
+        "gimbal",
+        motion="sweep",
+        pass_distance_deg=LINE_SWEEP.pass_distance_deg,
+        sweep_amplitude_deg=LINE_SWEEP.sweep_amplitude_deg,
+        sweep_period_s=LINE_SWEEP.sweep_period_s,
+        pass_wxyz=rot.matrix_to_quat(P),
+        lost_axis=n,
+        motion_time=t,
+    )
+    s.mode("space", paths="gimbal")  # the gimbal's sweep (set above) drawn in every space, its trail too
+    s.camera(distance=5.6)
+    s.orientation = sweep_rotation(P, n, t)
+    moments = (LINE_AT_LOCK_S - 1e-3, LINE_AT_LOCK_S, LINE_AT_LOCK_S + 1e-3)  # just before, at, just after
+    before, locked, after = (sweep_rotation(P, n, moment) for moment in moments)
+    arrives, at_lock, leaves = space.path_triples(np.array([before, locked, after]), "ZYX", True)
+    s.say(
+        f"The sweep comes up at {triple(arrives)}, the readout at the lock is {triple(at_lock)}, and it leaves "
+        f"from {triple(leaves)}: yaw - roll = {arrives[0] - arrives[2]:.0f}, {at_lock[0] - at_lock[2]:.0f} and "
+        f"{leaves[0] - leaves[2]:.0f} deg."
+    )
+    line = space.lock_line(space.nearest_locked(at_lock, "ZYX"), "ZYX", True)
+    spread = max(rot.geodesic_angle(rot.euler_to_matrix(np.radians(a), "ZYX"), locked) for a in line)
+    s.say(
+        f"The {len(line)} triples of the line drawn turn the body at most {np.degrees(spread):.0e} deg from the "
+        f"locked orientation; arriving and leaving, the body is {np.degrees(rot.geodesic_angle(before, after)):.2f} "
+        "deg apart."
+    )
+
+
+def triple(angles):
+    """'(-50, 90, -65)': a ZYX triple in degrees, as the box labels it."""
+    return "(" + ", ".join(str(round(a)) for a in angles) + ")"

@@ -25,8 +25,17 @@ SMALL = (160, 120)
 GOLDEN_SIZE = (400, 300)  # big enough that the caption leaves most of the frame to the scene
 #: The modules a lesson may import: the lesson API, the public math, numpy.
 # viewer.modes.gimbal: the gimbal's own numbers (best_view, motion_path, race), numpy only, so that
-# lesson 03 states the race the window plays, computed the same way.
-PUBLIC = {"numpy", "viewer.lesson", "viewer.rotations", "viewer.interpolation", "viewer", "viewer.modes.gimbal"}
+# lesson 03 states the race the window plays, computed the same way; viewer.modes.space: the rotation
+# spaces' maps (numpy only), so that a caption states the points the spaces draw.
+PUBLIC = {
+    "numpy",
+    "viewer.lesson",
+    "viewer.rotations",
+    "viewer.interpolation",
+    "viewer",
+    "viewer.modes.gimbal",
+    "viewer.modes.space",
+}
 
 
 def on_step(path, index, t=0.0):
