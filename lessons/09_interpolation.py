@@ -275,5 +275,46 @@ def constant_speed(s):
     )
 
 
+#: The arc-and-chord step's ends: 150 degrees about x, then about y (q0 . q1 = cos^2 75 deg, near 0).
+CHORD_ENDS = (rot.rot_x(np.radians(150.0)), rot.rot_y(np.radians(150.0)))
+CHORD_SECONDS = 4.0  # the lab's t from 0 to 1
+
+
+@lesson.step(seconds=CHORD_SECONDS, snapshot=CHORD_SECONDS / 2)  # t = 0.5: the chord deepest inside
+def slerps_arc_against_the_chord(s, t):
+    r"""Slerp's arc against the lerp's chord, among all rotations
+
+    The rotation spaces (the ball of rotation vectors, the unit quaternions, the box of Euler
+    angles) between $150^\circ$ about x and $150^\circ$ about y. Among the quaternions (middle)
+    slerp (green) runs along the great arc of the unit sphere; the lerp of $q$ (purple) takes
+    the straight chord inside it, so its $q$ is no unit quaternion (below). In the ball and the
+    box the two paths are one: the chord's $q$, normalised, lies on the arc. Their points part
+    on the way (the first note: how far) and meet at the ends and at $t = 0.5$."""
+    R0, R1 = CHORD_ENDS
+    lab_t = min(t / CHORD_SECONDS, 1.0)
+    s.mode(
+        "interpolate",
+        start_wxyz=rot.matrix_to_quat(R0),
+        end_wxyz=rot.matrix_to_quat(R1),
+        t=lab_t,
+        playing=False,
+        **{method: method in ("slerp", "quat_lerp") for method in interpolation.METHODS},
+    )
+    s.mode("space", paths="lab")  # the lab's ends and methods (set above) in every space
+    s.camera(distance=5.6)
+    q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
+    arc, chord = rot.quat_slerp(q0, q1, lab_t), rot.lerp_quat(q0, q1, lab_t)
+    s.say(
+        f"t = {lab_t:.2f}:  slerp's $\\lVert q \\rVert$ = {np.linalg.norm(arc):.3f},  "
+        f"the lerp's $\\lVert q \\rVert$ = {np.linalg.norm(chord):.3f};  the rotations are "
+        f"{degrees(rot.geodesic_angle(rot.quat_to_matrix(arc), rot.quat_to_matrix(chord))):.1f} deg apart"
+    )
+    half = np.arccos(abs(q0 @ q1)) / 2  # half the angle between q0 and q1 on the sphere
+    s.say(
+        f"$\\cos\\Omega = q_0 \\cdot q_1$ = {q0 @ q1:.3f}: the chord is deepest at t = 0.5, "
+        f"$\\lVert q \\rVert = \\cos(\\Omega / 2)$ = {np.cos(half):.3f}"
+    )
+
+
 if __name__ == "__main__":
     lesson.main()
