@@ -150,17 +150,16 @@ def ball_angle(t):
 def the_flip_in_the_ball(s, t):
     r"""The flip in the ball of all rotations
 
-    Every rotation is a point $v = \theta\,\hat{u}$ of the ball $\lVert v \rVert \le \pi$ (left; the
-    quaternions and the Euler angles beside it). Turn steadily about one axis $\hat{u}$ from $90^\circ$
-    to $270^\circ$: the point runs out to the surface at $+\pi\hat{u}$, leaves there and comes back at
-    the opposite side, $-\pi\hat{u}$, and runs inwards. The two points of the surface are one
-    half-turn: the black path so far is cut there, the rotation is not. The teal dots:
-    the turn just before and just after the half-turn; among the quaternions (middle) they lie
-    side by side, as q does not jump."""
-    s.mode("space", paths="turn", turn_speed_deg_per_s=0.0)  # the turn is the step's own: no loop drawn
+    Every rotation is a point $v = \theta\,\hat{u}$ of the ball $\lVert v \rVert \le \pi$ (left). Turn
+    steadily about one axis $\hat{u}$ from $90^\circ$ to $270^\circ$: the point runs out to the surface
+    at $+\pi\hat{u}$, leaves there and comes back at the opposite side, $-\pi\hat{u}$, and runs inwards.
+    The two points of the surface are one half-turn: the black path so far is cut there, the
+    rotation is not. The teal dots: the turn just before and just after the half-turn. The
+    quaternion (right) does not jump: $q$ runs out to the surface, $w = 0$, and on with $w < 0$."""
+    s.mode("space", paths="turn", turn_speed_deg_per_s=0.0, box=False)  # the step's own turn: no loop drawn
     s.camera(distance=5.6)  # a little farther than the default: the labels at the surface stay in the views
     angle = ball_angle(t)
-    s.axis_angle(BALL_AXIS, angle)
+    s.quaternion(*rot.axis_angle_to_quat(BALL_AXIS, np.radians(angle)))  # q continuous: w < 0 past 180
     so_far = np.linspace(BALL_TURN[0], max(angle, BALL_TURN[0] + 0.5), 121)
     s.space_path([turned(a) for a in so_far], color=BLACK)
     for a in BALL_MARKS:  # unlabelled: beside the surface their labels would cover the orientation's

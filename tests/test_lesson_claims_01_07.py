@@ -257,6 +257,46 @@ def test_lesson_02_the_practice_note_is_row_1_of_m():
     np.testing.assert_allclose(stated[2:], M[0], atol=5e-4)
 
 
+def distance_to_polyline(p, points):
+    """The distance from the point p to the polyline through ``points`` (n, 3)."""
+    a, b = points[:-1], points[1:]
+    d = b - a
+    s = np.clip(np.einsum("ij,ij->i", p - a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-30), 0.0, 1.0)
+    return float(np.linalg.norm(a + s[:, None] * d - p, axis=1).min())
+
+
+def test_lesson_03_at_the_lock_the_box_draws_the_line_of_one_orientation_through_the_sweeps_jump():
+    from viewer.modes import space
+
+    L = module("03")
+    session, player = on("03", "the_lock_line")  # at the lock
+    assert session.state.mode == "space"
+    R = session.state.orientation
+    assert np.degrees(rot.matrix_to_euler(R, "ZYX"))[1] == pytest.approx(90.0, abs=1e-6)
+    line = lines_of(session, 2, space.LOCK_LINE_COLOR)
+    assert line and all(piece.xray for piece in line)
+    assert "locked: this whole line is one orientation" in {item.text for item in items(session, sd.Label, 2)}
+    for piece in line:  # every triple drawn on it is the orientation shown
+        triples = np.degrees(piece.points + [0.0, space.box_offset("ZYX"), 0.0])
+        np.testing.assert_allclose(
+            rot.euler_to_matrix(np.radians(triples), "ZYX"), np.broadcast_to(R, (len(triples), 3, 3)), atol=1e-9
+        )
+    triples = re.findall(r"\((-?\d+), (-?\d+), (-?\d+)\)", player.notes[0])
+    arrives, at_lock, leaves = np.array(triples, dtype=float)
+    assert arrives[1] == at_lock[1] == leaves[1] == 90.0
+    assert np.abs(arrives - leaves).max() > 90.0  # the angles jump ...
+    for triple in (arrives, at_lock, leaves):  # ... along the line drawn
+        p = space.box_points(triple, "ZYX")
+        assert min(distance_to_polyline(p, piece.points) for piece in line) < np.radians(0.6)
+    near = [on("03", "the_lock_line", L.LINE_AT_LOCK_S + dt)[0] for dt in (-0.05, 0.05)]  # either side of it
+    turned = np.degrees(rot.geodesic_angle(*(session.state.orientation for session in near)))
+    boxed = [space.status(session.state, session.state.settings(space.SpaceSettings))["euler_box"] for session in near]
+    assert turned < 7.0 and np.degrees(np.abs(np.subtract(*boxed)).max()) > 170.0  # ... the body barely moves
+    away, _ = on("03", "the_lock_line", 0.0)  # the sweep's start: 80 deg from the lock, no line
+    assert np.degrees(rot.matrix_to_euler(away.state.orientation, "ZYX"))[1] == pytest.approx(10.0, abs=1e-6)
+    assert not lines_of(away, 2, space.LOCK_LINE_COLOR)
+
+
 # -- lesson 04 ---------------------------------------------------------------------------------------
 
 
@@ -294,6 +334,51 @@ def test_lesson_04_the_flip_snapshot_is_after_the_flip():
     v = rot.matrix_to_rotvec(session.state.orientation)
     assert np.degrees(rot.geodesic_angle(session.state.orientation, np.eye(3))) < 180.0
     assert v[0] < -2.9  # the snapshot shows v on the -x side: past the jump
+
+
+def spheres_of(session, view, color):
+    """The centres of the marker spheres of ``color`` drawn in ``view`` (model = translate, scale)."""
+    return [
+        item.model[:3, 3]
+        for item in items(session, sd.MeshItem, view)
+        if item.mesh == "sphere" and np.allclose(item.color[:3], color[:3])
+    ]
+
+
+def lines_of(session, view, color):
+    return [item for item in items(session, sd.Polyline, view) if np.allclose(item.color[:3], color[:3])]
+
+
+def test_lesson_04_in_the_ball_the_point_leaves_at_one_side_and_comes_back_at_the_other():
+    from viewer.lesson import BLACK, TEAL
+    from viewer.modes import space
+
+    L = module("04")
+    _, the_step = step("04", "the_flip_in_the_ball")
+    start, end = L.BALL_TURN
+    assert f"from ${start:.0f}^\\circ$" in the_step.text and f"to ${end:.0f}^\\circ$" in the_step.text
+    assert start < 180.0 < end and np.linalg.norm(L.BALL_AXIS) == pytest.approx(1.0)
+    session, player = on("04", "the_flip_in_the_ball")  # the end: the whole path drawn
+    before, after = spheres_of(session, 0, TEAL)  # the turns at 179 and 181 deg, in the ball
+    assert before @ after < 0 and before @ after / (np.linalg.norm(before) * np.linalg.norm(after)) < -0.999
+    assert min(np.linalg.norm(before), np.linalg.norm(after)) > np.pi - np.radians(1.01)  # both at the surface
+    (q_path,) = lines_of(session, 1, BLACK)  # the quaternion does not jump: one piece, ending at q now (w < 0)
+    q = space.shown_quaternion(session.state)
+    assert q[0] < 0 and np.linalg.norm(q_path.points[-1] - q[1:]) < 1e-9
+    assert np.abs(np.diff(q_path.points, axis=0)).max() < 0.05
+    pieces = lines_of(session, 0, BLACK)  # the path so far, cut where it leaves the ball
+    assert len(pieces) == 2
+    assert np.linalg.norm(pieces[0].points[-1]) > np.pi - 0.03 and np.linalg.norm(pieces[1].points[0]) > np.pi - 0.03
+    assert pieces[0].points[-1] @ pieces[1].points[0] < 0  # out at one side, back at the other
+    stated = numbers(player.notes[1])
+    np.testing.assert_allclose(stated[:3], before, atol=5e-4)
+    np.testing.assert_allclose(stated[3:6], after, atol=5e-4)
+    # the orientation's own point jumps across the half-turn, in two frames 0.2 s apart
+    v0, v1 = (
+        rot.matrix_to_rotvec(on("04", "the_flip_in_the_ball", t)[0].state.orientation)
+        for t in (L.BALL_SECONDS / 2 - 0.1, L.BALL_SECONDS / 2 + 0.1)
+    )
+    assert v0 @ L.BALL_AXIS > 3.0 and v1 @ L.BALL_AXIS < -3.0
 
 
 # -- lesson 05 ---------------------------------------------------------------------------------------
@@ -413,6 +498,34 @@ def test_lesson_07_half_angles_a_quarter_turn_about_z():
     stated = numbers(player.notes[0])
     np.testing.assert_allclose(stated[:4], [np.cos(np.pi / 4), 0, 0, np.sin(np.pi / 4)], atol=5e-4)
     assert stated[4] == pytest.approx(1.0, abs=1e-6)
+
+
+def test_lesson_07_q_and_minus_q_both_drawn_and_a_full_turn_takes_q_to_minus_q():
+    from viewer.lesson import BLACK
+    from viewer.modes import space
+
+    L = module("07")
+    q = rot.axis_angle_to_quat(L.COVER_AXIS, L.COVER_ANGLE)
+    np.testing.assert_allclose(q, [0.5, 0.5, 0.5, 0.5], atol=1e-15)  # the caption's (1/2, 1/2, 1/2, 1/2)
+    shown = {}
+    for sign, t in ((1.0, 1.0), (-1.0, 4.5)):  # q first, then -q after half the step
+        session, player = on("07", "q_and_minus_q_among_all_rotations", t)
+        np.testing.assert_allclose(space.shown_quaternion(session.state), sign * q, atol=1e-12)
+        labels = {item.text for item in items(session, sd.Label, 1)}
+        assert (
+            f"q = {space.quaternion_text(sign * q)}" in labels and f"-q = {space.quaternion_text(-sign * q)}" in labels
+        )
+        shown[sign] = session.state.orientation, spheres_of(session, 0, space.NOW_COLOR)
+        solid = spheres_of(session, 1, space.NOW_COLOR)  # w >= 0: the solid one, at q's place either way
+        np.testing.assert_allclose(solid, [q[1:]], atol=1e-12)
+        rings = [p for p in lines_of(session, 1, space.NOW_COLOR) if len(p.points) == 25]  # w < 0: a ring at -q
+        assert len(rings) == 1 and np.allclose(rings[0].points.mean(axis=0), -q[1:], atol=0.02)
+        (path,) = lines_of(session, 1, BLACK)  # the full turn on from q: it ends at -q
+        np.testing.assert_allclose(path.points[0], q[1:], atol=1e-9)
+        np.testing.assert_allclose(path.points[-1], -q[1:], atol=1e-9)
+        assert numbers(player.notes[1])[4:8] == pytest.approx(list(-q), abs=5e-4)
+    np.testing.assert_allclose(shown[1.0][0], shown[-1.0][0], atol=1e-12)  # one rotation
+    np.testing.assert_allclose(shown[1.0][1], shown[-1.0][1], atol=1e-12)  # one point in the ball
 
 
 def test_lesson_05_the_flipped_axis_of_the_mirror_shows_through_its_cube(headless):

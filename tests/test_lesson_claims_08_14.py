@@ -212,6 +212,64 @@ def test_nlerp_lags_at_the_constant_speed_snapshot():
     assert rot.geodesic_angle(*at_half) < 1e-9  # "catches up at t = 0.5"
 
 
+def test_slerps_arc_stays_on_the_unit_sphere_and_the_lerps_chord_goes_inside():
+    from viewer.modes import interpolate, space
+
+    lesson = module("09")
+    session, player, step = shown("09", "slerps_arc_against_the_chord")  # t = 0.5
+    assert session.state.mode == "space" and session.state.settings(space.SpaceSettings).paths == "lab"
+    lab = session.state.settings(InterpolateSettings)
+    assert lab.t == 0.5 and lab.methods() == ("slerp", "quat_lerp")
+    R0, R1 = lesson.CHORD_ENDS
+    np.testing.assert_allclose(lab.ends(), (R0, R1), atol=1e-12)
+    assert "150^\\circ$ about x and $150^\\circ$ about y" in step.text
+    np.testing.assert_allclose(R1, rot.axis_angle_to_matrix([0, 1, 0], np.radians(150.0)), atol=1e-12)
+    sphere = session.scene().views[1].items  # the unit quaternions' view
+
+    def drawn(method, kind):
+        color = interpolate.COLORS[method]
+        return [item for item in sphere if isinstance(item, kind) and np.allclose(item.color[:3], color)]
+
+    (arc,), (chord,) = drawn("slerp", sd.Polyline), drawn("quat_lerp", sd.Polyline)
+    q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
+    np.testing.assert_allclose(arc.points[[0, -1]], [q0[1:], q1[1:]], atol=1e-12)  # the lab's ends, both curves
+    np.testing.assert_allclose(chord.points[[0, -1]], [q0[1:], q1[1:]], atol=1e-12)
+    # the sphere draws (x, y, z); with w from the lab's quaternions the arc is on |q| = 1, the chord inside
+    paths = space.lab_paths(lab.start_wxyz, lab.end_wxyz, "ZYX", True, True, lab.methods())
+    arc_q, chord_q = paths["slerp"][1], paths["quat_lerp"][1]
+    np.testing.assert_allclose(arc_q[:, 1:], arc.points, atol=1e-12)
+    np.testing.assert_allclose(chord_q[:, 1:], chord.points, atol=1e-12)
+    assert np.abs(np.linalg.norm(arc_q, axis=1) - 1.0).max() < 1e-12
+    deepest = np.linalg.norm(chord_q, axis=1)
+    assert deepest.argmin() == (len(deepest) - 1) // 2 and deepest.min() < 0.75  # at t = 0.5, well inside
+    (arc_now,), (chord_now,) = (
+        [item.model[:3, 3] for item in drawn(m, sd.MeshItem) if item.mesh == "sphere"] for m in ("slerp", "quat_lerp")
+    )
+    assert np.linalg.norm(chord_now - arc_now) > 0.1  # the two points apart in the sphere ...
+    cosine = arc_now @ chord_now / (np.linalg.norm(arc_now) * np.linalg.norm(chord_now))
+    assert cosine == pytest.approx(1.0)  # ... on one line from the middle: the chord's q normalised is slerp's
+    t, arc_norm, chord_norm, apart, dot, t_deepest, depth = numbers(player.notes[0]) + numbers(player.notes[1])
+    assert (t, arc_norm, apart, t_deepest) == (0.5, 1.0, 0.0, 0.5)
+    assert chord_norm == pytest.approx(deepest.min(), abs=5e-4) and depth == pytest.approx(deepest.min(), abs=5e-4)
+    assert dot == pytest.approx(q0 @ q1, abs=5e-4)
+    # in the ball the two points meet at t = 0.5 and part on the way (the first note's distance)
+    for moment, meet in ((0.5, True), (0.25, False)):
+        session, player, _ = shown("09", "slerps_arc_against_the_chord", moment * lesson.CHORD_SECONDS)
+        ball = session.scene().views[0].items
+        points = [
+            item.model[:3, 3]
+            for m in ("slerp", "quat_lerp")
+            for item in ball
+            if isinstance(item, sd.MeshItem)
+            and item.mesh == "sphere"
+            and np.allclose(item.color[:3], interpolate.COLORS[m])
+        ]
+        R_arc, R_chord = (rot.rotvec_to_matrix(v) for v in points)
+        measured = np.degrees(rot.geodesic_angle(R_arc, R_chord))
+        assert measured == pytest.approx(numbers(player.notes[0])[3], abs=0.05)
+        assert measured < 1e-6 if meet else measured > 3.0
+
+
 # --------------------------------------------------------------------------
 # Lesson 10: exp, the log's cases, R^t
 # --------------------------------------------------------------------------
