@@ -164,3 +164,7 @@ def the_lock_line(s, t):
 def triple(angles):
     """'(-50, 90, -65)': a ZYX triple in degrees, as the box labels it."""
     return "(" + ", ".join(str(round(a)) for a in angles) + ")"
+
+
+if __name__ == "__main__":
+    lesson.main()

@@ -177,3 +177,13 @@ LESSON_GOLDENS.update(
         "lesson_10_beyond_zero_and_one": ("lessons/10_exp_and_log.py", 5),
     }
 )
+
+# The steps in the rotation spaces (the space mode) that lessons 03, 04, 07 and 09 gained (issue 25): a golden each.
+LESSON_GOLDENS.update(
+    {
+        "lesson_03_the_lock_line": ("lessons/03_gimbal_lock.py", 6),
+        "lesson_04_the_flip_in_the_ball": ("lessons/04_rotation_vectors.py", 5),
+        "lesson_07_q_and_minus_q_among_all_rotations": ("lessons/07_quaternions.py", 7),
+        "lesson_09_slerps_arc_against_the_chord": ("lessons/09_interpolation.py", 9),
+    }
+)
