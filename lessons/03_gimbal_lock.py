@@ -129,7 +129,7 @@ def the_lock_line(s, t):
     show a smooth path. In the box (right) the lock planes are pitch = 90 and -90 deg; near them
     the magenta line appears: every triple on it is the same orientation, the locked one, as
     there only yaw - roll matters. The sweep comes up to the plane at one point of the line and
-    leaves it from another (below): its angles jump, the body does not."""
+    leaves it from another (the notes): its angles jump, the body does not."""
     P, n = gimbal.pass_by(LINE_FROM, "ZYX", True, LINE_SWEEP.pass_distance_deg)
     s.mode(
         "gimbal",
@@ -141,7 +141,7 @@ def the_lock_line(s, t):
         lost_axis=n,
         motion_time=t,
     )
-    s.mode("space", paths="gimbal")  # the gimbal's sweep (set above) drawn in every space, its trail too
+    s.mode("space", paths="gimbal", in_a_row=True)  # the gimbal's sweep (set above) drawn in every space, its trail too
     s.camera(distance=5.6)
     s.orientation = sweep_rotation(P, n, t)
     moments = (LINE_AT_LOCK_S - 1e-3, LINE_AT_LOCK_S, LINE_AT_LOCK_S + 1e-3)  # just before, at, just after

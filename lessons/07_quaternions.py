@@ -199,7 +199,7 @@ def q_and_minus_q_among_all_rotations(s, t):
     as $-q$: the labels $q$ and $-q$ swap, the points stay, and so do the ball's point (left) and
     the Euler angles (right): one rotation. The black path turns on by a full $360^\circ$ about
     the same axis: it runs from $q$ through the middle to $-q$."""
-    s.mode("space", paths="turn", turn_speed_deg_per_s=0.0)  # its own full turn is drawn below
+    s.mode("space", paths="turn", turn_speed_deg_per_s=0.0, in_a_row=True)  # its own full turn is drawn below
     s.camera(distance=5.6)  # a little farther than the default: the ball's top and its labels in the views
     q = rot.axis_angle_to_quat(COVER_AXIS, COVER_ANGLE)
     sign = 1.0 if t < COVER_SECONDS / 2 else -1.0

@@ -300,7 +300,7 @@ def slerps_arc_against_the_chord(s, t):
         playing=False,
         **{method: method in ("slerp", "quat_lerp") for method in interpolation.METHODS},
     )
-    s.mode("space", paths="lab")  # the lab's ends and methods (set above) in every space
+    s.mode("space", paths="lab", in_a_row=True)  # the lab's ends and methods (set above) in every space
     s.camera(distance=5.6)
     q0, q1 = rot.matrix_to_quat(R0), rot.matrix_to_quat(R1)
     arc, chord = rot.quat_slerp(q0, q1, lab_t), rot.lerp_quat(q0, q1, lab_t)

@@ -236,7 +236,7 @@ def test_slerps_arc_stays_on_the_unit_sphere_and_the_lerps_chord_goes_inside():
     np.testing.assert_allclose(chord.points[[0, -1]], [q0[1:], q1[1:]], atol=1e-12)
     # the sphere draws (x, y, z); with w from the lab's quaternions the arc is on |q| = 1, the chord inside
     paths = space.lab_paths(lab.start_wxyz, lab.end_wxyz, "ZYX", True, True, lab.methods())
-    arc_q, chord_q = paths["slerp"][1], paths["quat_lerp"][1]
+    arc_q, chord_q = paths["slerp"].q, paths["quat_lerp"].q
     np.testing.assert_allclose(arc_q[:, 1:], arc.points, atol=1e-12)
     np.testing.assert_allclose(chord_q[:, 1:], chord.points, atol=1e-12)
     assert np.abs(np.linalg.norm(arc_q, axis=1) - 1.0).max() < 1e-12

@@ -249,6 +249,7 @@ class SpaceSettings:
     turn_time: float = setting(0.0, Number(0.0, 1e6))  # seconds since the turn began
     turn_from_wxyz: tuple = setting(None, Optional(Vector(4)))  # where it began (set when it starts)
     trail_s: float = setting(3.0, Number(0.0, 20.0))  # seconds of the motion the trail shows
+    in_a_row: bool = setting(False, Boolean())  # three spaces in one row (a wide frame: a lesson's, a projector's)
     marks: tuple = setting((), Marks())  # a lesson's named points and paths
 
     def check_together(self, name):
@@ -726,12 +727,12 @@ def view_camera(state, space):
     return sd.ViewCamera(cam.orbit_view_matrix(camera), camera.fovy_deg, camera.near, max(camera.far, 10.0 * factor))
 
 
-def layout(spaces):
+def layout(spaces, in_a_row=False):
     """Viewports (x, y, w, h from the top-left, fractions of the frame): one space fills the frame, two sit
     side by side; three make two rows, the ball and the quaternions above, the box (wide, as its outer
-    angles' ranges are twice its middle one's) across the whole row below."""
+    angles' ranges are twice its middle one's) across the whole row below; or, ``in_a_row``, one row."""
     n = len(spaces)
-    if n < 3:
+    if n < 3 or in_a_row:
         return [(k / n, 0.0, 1.0 / n, 1.0) for k in range(n)]
     return [(0.0, 0.0, 0.5, 0.5), (0.5, 0.0, 0.5, 0.5), (0.0, 0.5, 1.0, 0.5)]
 
@@ -743,7 +744,7 @@ def build_scene(state, settings, t):
     spaces = settings.spaces()
     text = parts.BACKGROUNDS["dark" if display.background == "light" else "light"] + (1.0,)
     views = []
-    for space, viewport in zip(spaces, layout(spaces)):
+    for space, viewport in zip(spaces, layout(spaces, settings.in_a_row)):
         camera = view_camera(state, space)
         items = DRAW[space](state, settings, all_tracks, camera.eye)
         views.append(

@@ -25,6 +25,7 @@ def spaces_panel(ui):
             imgui.same_line()
         _, value = style.checkbox(name, getattr(settings, name))
         setattr(settings, name, value)
+    _, settings.in_a_row = style.checkbox("in one row", settings.in_a_row)
     names = [PATH_NAMES[p] for p in space.PATHS]
     changed, index = style.combo("moves", space.PATHS.index(settings.paths), names)
     if changed:
