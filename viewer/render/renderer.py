@@ -43,7 +43,7 @@ LIGHT_IN_EYE_SPACE = np.array([2.5, 4.0, 2.0])
 AMBIENT, DIFFUSE, SPECULAR, SHININESS = 0.22, 0.72, 0.30, 32.0
 
 # Where each mesh kind's centre lies in model space (for sorting transparent items).
-_MESH_CENTRES = {"cylinder": (0.0, 0.0, 0.5), "cone": (0.0, 0.0, 0.5)}
+MESH_CENTRES = {"cylinder": (0.0, 0.0, 0.5), "cone": (0.0, 0.0, 0.5)}
 _CACHE_SIZE = 256  # GL objects of each kind kept (texts, meshes, grids); the least used go first
 _CAPTION_MARGIN = 8  # pixels between a view's corner and its caption
 
@@ -163,12 +163,11 @@ class SceneRenderer:
             caption = (
                 scene.caption if scene.caption is not None and (scene.caption.text or scene.caption.title) else None
             )
-            rows = self._caption_layout(caption, width, height) if caption else []
-            band = self._band_height(rows) if caption else 0
+            band, lines = self.caption_plan(caption, width, height) if caption else (0, [])
             for n, view in enumerate(scene.views):  # the views share the frame above the caption's band
                 self._render_view(view, framebuffer, width, height - band, bottom=y0 + band, left=x0, fresh=n == 0)
             if caption:
-                self._draw_caption(caption, rows, (x0, y0, width, height))
+                self._draw_caption(caption, band, lines, (x0, y0, width, height))
         finally:  # also after an error: the next frame starts from a clean GL state
             framebuffer.depth_mask = True
             framebuffer.color_mask = (True, True, True, True)
@@ -256,7 +255,7 @@ class SceneRenderer:
     @staticmethod
     def _distance(item, eye):
         if isinstance(item, sd.MeshItem):
-            centre = item.model @ np.append(_MESH_CENTRES.get(item.mesh, (0.0, 0.0, 0.0)), 1.0)
+            centre = item.model @ np.append(MESH_CENTRES.get(item.mesh, (0.0, 0.0, 0.0)), 1.0)
             return float(np.linalg.norm(centre[:3] - eye))
         return float(np.linalg.norm(item.points.mean(axis=0) - eye))
 
@@ -442,7 +441,22 @@ class SceneRenderer:
     def _band_height(self, rows):
         return sum(self._texts.get((line, px)).size[1] for line, px, _ in rows) + 2 * _CAPTION_MARGIN
 
-    def _draw_caption(self, caption, rows, frame):
+    def caption_plan(self, caption, width, height):
+        """Where the caption's lines go in a ``width`` x ``height`` frame: (band height, [(text, size px,
+        colour, anchor x, top y, align)]), pixels with y up from the frame's bottom; display math is
+        centred, other lines start at the left margin.  What :meth:`render` draws (and the HTML page)."""
+        rows = self._caption_layout(caption, width, height)
+        band = self._band_height(rows)
+        lines, top = [], band - _CAPTION_MARGIN
+        for line, px, color in rows:
+            if line and is_display(line):  # display math: centred on its line
+                lines.append((line, px, color, width / 2.0, top, "center"))
+            elif line:
+                lines.append((line, px, color, 2 * _CAPTION_MARGIN, top, "left"))
+            top -= self._texts.get((line, px)).size[1]
+        return band, lines
+
+    def _draw_caption(self, caption, band, lines, frame):
         """The caption's band across the bottom of the whole ``frame`` (x, y, w, h), its lines from the top down."""
         ctx = self.ctx
         x0, y0, width, height = frame
@@ -450,7 +464,6 @@ class SceneRenderer:
         ctx.disable(moderngl.DEPTH_TEST)
         ctx.enable(moderngl.BLEND)
         ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA, moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
-        band = self._band_height(rows)
         program = self.text_program
         program["u_viewport_size"].value = (float(width), float(height))
         program["u_viewport_origin"].value = (float(x0), float(y0))
@@ -458,16 +471,8 @@ class SceneRenderer:
         program["u_box_color"].value = caption.background
         program["u_use_mask"].value = 0
         self._quad.render(moderngl.TRIANGLE_STRIP, vertices=4)
-        top = band - _CAPTION_MARGIN
-        for line, px, color in rows:
-            if line and is_display(line):  # display math: centred on its line
-                self._draw_text(
-                    sd.Label(line, (0.0, 0.0, 0.0), color, px, align="center"), width / 2.0, top, frame, from_top=True
-                )
-            elif line:
-                label = sd.Label(line, (0.0, 0.0, 0.0), color, px)
-                self._draw_text(label, 2 * _CAPTION_MARGIN, top, frame, from_top=True)
-            top -= self._texts.get((line, px)).size[1]
+        for line, px, color, x, top, align in lines:
+            self._draw_text(sd.Label(line, (0.0, 0.0, 0.0), color, px, align=align), x, top, frame, from_top=True)
         ctx.disable(moderngl.BLEND)
 
     def release(self):
