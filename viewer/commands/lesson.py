@@ -31,11 +31,18 @@ def add_parser(commands):
     )
     lesson.add_argument("path", metavar="PATH", help="the lesson file, e.g. lessons/02_euler_angles.py")
     lesson.add_argument("--step", type=int, metavar="N", help="start at step N (with --record: the step to record)")
-    lesson.add_argument("--size", type=size, metavar="WxH", help="default 1280x800 (window), 640x480 (headless)")
+    lesson.add_argument(
+        "--size", type=size, metavar="WxH", help="default 1280x800 (window), 640x480 (headless), 960x600 (--html)"
+    )
     out = lesson.add_mutually_exclusive_group()
     out.add_argument("--snapshot", metavar="DIR", help="render every step headless to DIR/01-name.png, ...")
     out.add_argument("--handout", metavar="DIR", help="the PNGs and DIR/handout.md with the captions")
     out.add_argument("--record", metavar="FILE.gif", help="render one step's animation (--step N) to a GIF")
+    out.add_argument(
+        "--html",
+        metavar="DIR",
+        help="one web page, DIR/index.html: every step live 3D (drag to turn it), offline in any browser",
+    )
     lesson.add_argument("--seconds", type=float, metavar="S", help="with --record: how long (default: the step's)")
     lesson.add_argument("--fps", type=float, metavar="F", help="with --record: frames a second (default 20)")
     lesson.add_argument("--traceback", action="store_true", help="print the Python traceback of a lesson's error")
@@ -72,7 +79,7 @@ def time_limit(text):
 
 
 def run(args):
-    exports = [flag for flag in ("snapshot", "handout", "record") if getattr(args, flag)]
+    exports = [flag for flag in ("snapshot", "handout", "record", "html") if getattr(args, flag)]
     if not exports:
         if args.seconds is not None or args.fps is not None:
             raise CommandError("--seconds and --fps go with --record FILE.gif")
@@ -111,7 +118,7 @@ def _export(args):
     from ..lesson_export import GIF_FPS_RANGE, BudgetError, check_record_budget
     from ..lesson_player import LessonError, lesson_error
 
-    export = "--record" if args.record else "--snapshot" if args.snapshot else "--handout"
+    export = "--record" if args.record else "--snapshot" if args.snapshot else "--html" if args.html else "--handout"
     ignored = [flag for attribute, flag in WINDOW_ONLY if getattr(args, attribute, None) not in (None, False)]
     if ignored:
         raise CommandError(
@@ -121,7 +128,7 @@ def _export(args):
     if args.record and args.step is None:
         raise CommandError("--record needs --step N: the step whose animation to record")
     if not args.record and (args.step is not None or args.seconds is not None or args.fps is not None):
-        raise CommandError("--snapshot and --handout draw every step: --step, --seconds and --fps go with --record")
+        raise CommandError(f"{export} draws every step: --step, --seconds and --fps go with --record")
     low, high = GIF_FPS_RANGE
     if args.fps is not None and not (low <= args.fps <= high):
         raise CommandError(
@@ -131,7 +138,7 @@ def _export(args):
         raise CommandError(f"--seconds must be from 0 to 600, got {args.seconds}")
     if args.ui_scale is not None:
         checked_ui_scale(args)
-    size = args.size or (640, 480)
+    size = args.size or ((960, 600) if args.html else (640, 480))
     if args.record and args.seconds is not None:
         try:  # known before the lesson runs: refused before anything is loaded or drawn
             check_record_budget(max(int(round(args.seconds * (args.fps or 20.0))), 1), size)
@@ -146,13 +153,16 @@ def _export(args):
             raise CommandError(f"--record writes a GIF: give it a name that ends in .gif, got {shown(args.record)}")
         out = os.path.abspath(args.record)
     else:
-        folder = args.snapshot or args.handout
+        folder = args.snapshot or args.handout or args.html
         if os.path.exists(folder) and not os.path.isdir(folder):
             raise CommandError(f"cannot write into {folder}: it exists and is not a folder")
         parent = os.path.dirname(os.path.abspath(folder))
         if not os.path.isdir(parent):
             raise CommandError(f"cannot make the folder {folder}: the folder {parent} does not exist")
         out = os.path.abspath(folder)
+        if args.html:  # the page's folder (or its parent, for a new one) must be writable: known now, not at the end
+            page = os.path.join(folder, "index.html")
+            check_outputs([page] if os.path.isdir(folder) else [folder], inputs=[lesson_path])
     renderer = headless_renderer()
     try:
         return rendered(lambda: _render(args, renderer, out, size, ui_scale), size, args.samples or 0)
@@ -208,6 +218,8 @@ def _render(args, renderer, out, size, ui_scale=1.0):
         write([(out, data)], inputs=[lesson_path])
         report(f"wrote {args.record} ({frames} frames, {size[0]}x{size[1]})")
         return 0
+    if args.html:
+        return _write_page(args, renderer, out, size, ui_scale)
     paths = lesson_export.write_steps(
         renderer,
         args.path,
@@ -222,4 +234,21 @@ def _render(args, renderer, out, size, ui_scale=1.0):
         report(f"wrote {len(paths) - 1} pictures and {os.path.join(args.handout, 'handout.md')}")
     else:
         report(f"wrote {len(paths)} pictures to {args.snapshot}")
+    return 0
+
+
+def _write_page(args, renderer, out, size, ui_scale):
+    """``--html DIR``: the lesson's page, DIR/index.html, written all or nothing (viewer.files.FolderWriter)."""
+    from .. import web_export
+    from ..files import FolderWriter
+
+    lesson_path = os.path.abspath(args.path)
+    page = web_export.lesson_page(
+        renderer, args.path, size, ui_scale, args.samples, args.step_time_limit or STEP_TIME_LIMIT
+    )
+    with FolderWriter(out, inputs=[lesson_path]) as folder:
+        folder.add(web_export.PAGE_NAME, page)
+        folder.commit()
+    where = os.path.join(args.html, web_export.PAGE_NAME)
+    report(f"wrote {where} ({len(page) / 1024**2:.1f} MB, {size[0]}x{size[1]}): open it in a browser")
     return 0

@@ -1,7 +1,8 @@
 """``python -m viewer snapshot``: the scene rendered headless to a PNG, as the window shows it."""
 
 from ..state import MSAA_CHOICES, UI_SCALE_RANGE
-from .common import check_outputs, headless_renderer, rendered, report, write
+from ..messages import shown
+from .common import CommandError, check_outputs, headless_renderer, rendered, report, write
 from .options import (
     add_mode_option,
     add_mode_options,
@@ -21,7 +22,10 @@ def add_parser(commands):
         "PNG, as the window shows it. "
         "Angles are in degrees.",
     )
-    snap.add_argument("--out", required=True, metavar="FILE.png", help="the PNG to write")
+    snap.add_argument("--out", metavar="FILE.png", help="the PNG to write")
+    snap.add_argument(
+        "--html", metavar="FILE.html", help="a web page of the scene: live 3D (drag to turn it), offline in any browser"
+    )
     snap.add_argument("--size", type=size, default=(640, 480), metavar="WxH", help="default 640x480")
     add_state_option(snap, "start from a saved viewer state, or a shipped example by name: ")
     add_mode_option(snap)
@@ -61,8 +65,14 @@ def add_parser(commands):
 
 
 def run(args):
+    if not (args.out or args.html):
+        raise CommandError("snapshot writes --out FILE.png, --html FILE.html or both: give one")
+    if args.html and args.panels:
+        raise CommandError("--panels draws the window's panels, which the page has not: leave it off with --html")
+    if args.html and not args.html.lower().endswith((".html", ".htm")):
+        raise CommandError(f"--html writes a web page: give it a name that ends in .html, got {shown(args.html)}")
     state = state_from_args(args)
-    outputs = [path for path in (args.out, args.save_state) if path]
+    outputs = [path for path in (args.out, args.html, args.save_state) if path]
     check_outputs(outputs)  # before the slow part: a bad path fails at once
 
     import json
@@ -71,15 +81,23 @@ def run(args):
     from ..state_file import state_to_dict
 
     renderer = headless_renderer()
+    files = []
     try:
-        png = rendered(
-            lambda: png_bytes(renderer.render(state, args.size, panels=args.panels, time=args.time)),
-            args.size,
-            state.display.msaa_samples,
-        )
+        if args.out:
+            png = rendered(
+                lambda: png_bytes(renderer.render(state, args.size, panels=args.panels, time=args.time)),
+                args.size,
+                state.display.msaa_samples,
+            )
+            files.append((args.out, png))
+        if args.html:
+            from ..session import session_at
+            from ..web_export import state_page
+
+            session = session_at(state, args.time)
+            files.append((args.html, rendered(lambda: state_page(renderer, session, args.size), args.size)))
     finally:
         renderer.release()
-    files = [(args.out, png)]
     if args.save_state:
         files.append((args.save_state, (json.dumps(state_to_dict(state), indent=2) + "\n").encode("utf-8")))
     write(files)
