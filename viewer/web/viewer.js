@@ -23,7 +23,7 @@
   // What a test (or a curious student, in the console) reads: window.lessonPage.
   const page = {
     ready: false, webgl: false, why: "", step: 0, frame: 0, frames: 1, draws: 0, firstFrameMs: null,
-    next: () => show(page.step + 1), previous: () => show(page.step - 1),
+    next: () => show(page.step + 1), previous: () => show(page.step - 1), replay: () => show(page.step),
   };
   window.lessonPage = page;
 
@@ -60,9 +60,16 @@
     stepTitle.textContent = STILLS.titles[index] + "  (" + (index + 1) + "/" + COUNT + ")";
     document.getElementById("previous").disabled = index === 0;
     document.getElementById("next").disabled = index === COUNT - 1;
-    if (!page.webgl) {
-      still.src = STILLS.stills[index];
-    }
+    if (!page.webgl && !canvas.hidden) return; // WebGL2 may still come: the canvas draws the step
+    if (!page.webgl) showStill(index);
+  }
+
+  function showStill(index) { // the step's still picture, counted as drawn once the browser has decoded it
+    still.src = STILLS.stills[index];
+    still.decode().then(() => {
+      page.draws += 1;
+      page.ready = true;
+    }, () => {});
   }
 
   function fallback(why) {
@@ -70,11 +77,10 @@
     page.why = why;
     canvas.hidden = true;
     still.hidden = false;
-    still.src = STILLS.stills[page.step];
     statusLine.textContent = why + " This is each step's still picture; it cannot be turned.";
     statusLine.className = "why";
-    page.ready = true;
     fit();
+    showStill(page.step);
   }
 
   function fit() {
@@ -559,7 +565,13 @@
       else return;
       event.preventDefault();
     });
-    addEventListener("hashchange", () => { hash = readHash(); show(hash.step !== null ? hash.step - 1 : page.step); });
+    addEventListener("hashchange", () => { // an edited address: the page follows it
+      const before = hash;
+      hash = readHash();
+      if (hash.webgl !== before.webgl) return location.reload();
+      fit();
+      show(hash.step !== null ? hash.step - 1 : page.step);
+    });
     addEventListener("resize", fit);
     // One pointer (mouse or finger) orbits; a horizontal swipe of two fingers, or of one on the bar above, steps.
     const pointers = new Map();
