@@ -52,6 +52,7 @@ SYSTEM_PACKAGES = RUN_PACKAGES + [
     "gcc",
     "libc6-dev",
     "python3-dev",
+    "chromium",  # opens the lessons' HTML pages (lesson --html) in tests/test_web_export.py
 ]  # Blender's mathutils (a test target) builds from C source
 # Node.js runs the three.js snippets of the conventions tests; three.js comes from the npm registry.
 NODE_PACKAGES = ["nodejs", "npm"]
@@ -112,7 +113,7 @@ SYSTEM_NOTES = {
     "(Xvfb, xdotool) and are left out on macOS",
     "win32": "Windows needs a graphics driver with OpenGL 3.3 (or Mesa's opengl32.dll from mesa-dist-win); "
     "the window tests drive an X server (Xvfb, xdotool) and are left out on Windows",
-    "linux": "install Mesa's EGL and OpenGL drivers, the X11 libraries GLFW loads, Xvfb, xdotool and "
+    "linux": "install Mesa's EGL and OpenGL drivers, the X11 libraries GLFW loads, Xvfb, xdotool, Chromium and "
     "ImageMagick with your system's package manager (on Debian/Ubuntu: "
     "apt-get install " + " ".join(SYSTEM_PACKAGES) + ")",
 }

@@ -84,7 +84,9 @@ class Browser:
             self.send("Page.enable")
             # the page's viewport is exactly ``size`` CSS pixels, one device pixel each (screenshots 1:1)
             width, height = size
-            self.send("Emulation.setDeviceMetricsOverride", width=width, height=height, deviceScaleFactor=1, mobile=False)
+            self.send(
+                "Emulation.setDeviceMetricsOverride", width=width, height=height, deviceScaleFactor=1, mobile=False
+            )
             self.send("Runtime.enable")
         except BaseException:
             self.close()

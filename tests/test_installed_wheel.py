@@ -53,6 +53,7 @@ SKIP_TOP = {
 SKIP_ANYWHERE = ("__pycache__", "*.egg-info", "*.pyc")
 
 SHADERS = sorted(p.name for p in (REPO_ROOT / "shaders").iterdir() if p.suffix in (".vert", ".frag"))
+WEB_FILES = sorted(p.name for p in (REPO_ROOT / "viewer" / "web").iterdir() if p.is_file())
 
 
 def version_of(distribution):
@@ -176,6 +177,8 @@ def test_wheel_contains_the_package_and_the_shaders(installed):
     assert SHADERS, "no shaders in the source tree?"
     for shader in SHADERS:
         assert f"viewer/shaders/{shader}" in names, f"{shader} is not in the wheel"
+    for page_file in WEB_FILES:  # lesson --html's page: without them the export fails installed
+        assert f"viewer/web/{page_file}" in names, f"{page_file} is not in the wheel"
     assert not any(n.startswith(("tests/", "shaders/", "build/")) for n in names), sorted(names)
 
 

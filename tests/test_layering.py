@@ -180,6 +180,7 @@ FLOORS = (
             "viewer.commands.",
             "viewer.__main__",
             "viewer.lesson_export",
+            "viewer.web_export",
             "viewer.window_probe",
         ),
     ),

@@ -125,7 +125,9 @@ def open_page(browser, page, hash_):
     """Show ``page`` with ``hash_`` until it has drawn: (canvas rect, lessonPage).  A page already open
     gets only the new hash (the page follows it, as a student's edited address): no second load."""
     url = page.as_uri()
-    same = browser.evaluate(f"location.href.split('#')[0] === {json.dumps(url)} && window.lessonPage && lessonPage.webgl")
+    same = browser.evaluate(
+        f"location.href.split('#')[0] === {json.dumps(url)} && window.lessonPage && lessonPage.webgl"
+    )
     if same and "webgl=0" not in hash_:
         drawn = browser.evaluate("lessonPage.draws")
         if browser.evaluate("location.hash") == f"#{hash_}":

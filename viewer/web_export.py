@@ -224,15 +224,16 @@ class PageBuilder:
             mesh = self.mesh(item.mesh, item.mesh_args)
             return ["mesh", mesh, _numbers(item.color), round(float(item.unlit), 5), round(xray, 5)]
         if isinstance(item, Polyline):
-            numbers += list(item.points.reshape(-1))
+            points = np.asarray(item.points, dtype=np.float64)
+            numbers += list(points.reshape(-1))
             xray = xray_alpha(item) if item.xray else 0.0
-            return ["line", _numbers(item.color), float(item.width), round(xray, 5), int(len(item.points))]
+            return ["line", _numbers(item.color), float(item.width), round(xray, 5), int(len(points))]
         if isinstance(item, Grid):
             return ["grid", self.grid(item), _numbers(item.color)]
         if isinstance(item, Label):
-            numbers += list(item.position)
+            numbers += list(np.asarray(item.position, dtype=np.float64))
             if item.away_from is not None:
-                numbers += list(item.away_from)
+                numbers += list(np.asarray(item.away_from, dtype=np.float64))
             background = None if item.background is None else _numbers(item.background)
             text = self.text(item.text, item.size)
             offset = _numbers(item.offset)
@@ -334,7 +335,7 @@ def lesson_page(renderer, path, size=DEFAULT_SIZE, ui_scale=1.0, samples=None, s
             session = _session_on(player, index, ui_scale, samples)
             frames, dt, loops = step_frames(page, session, player, step)
             page.add_step(f"{index + 1}. {step.title}", frames, dt, loops, step.snapshot, still)
-        return page.html(player.lesson.title, player.lesson.intro)
+        return page.html(player.title, player.lesson.intro if player.lesson else "")
     finally:
         player.close()
 

@@ -1,7 +1,7 @@
 """``python -m viewer snapshot``: the scene rendered headless to a PNG, as the window shows it."""
 
-from ..state import MSAA_CHOICES, UI_SCALE_RANGE
 from ..messages import shown
+from ..state import MSAA_CHOICES, UI_SCALE_RANGE
 from .common import CommandError, check_outputs, headless_renderer, rendered, report, write
 from .options import (
     add_mode_option,
