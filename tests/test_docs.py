@@ -175,7 +175,7 @@ def window_kind(args):
     """None (no window), "closes" (a window that closes by itself) or "stays" (ended by the test)."""
     if args is None or (args and args[0] in ("snapshot", "convert", "check")):
         return None
-    if {"-h", "--help", "--version", "--snapshot", "--handout", "--record"} & set(args):
+    if {"-h", "--help", "--version", "--snapshot", "--handout", "--record", "--html"} & set(args):
         return None
     return "closes" if "--exit-after-frames" in args else "stays"
 

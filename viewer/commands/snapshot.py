@@ -66,7 +66,9 @@ def add_parser(commands):
 
 def run(args):
     if not (args.out or args.html):
-        raise CommandError("snapshot writes --out FILE.png, --html FILE.html or both: give one")
+        raise CommandError(
+            "snapshot needs --out FILE.png, --html FILE.html or both; see python -m viewer snapshot --help"
+        )
     if args.html and args.panels:
         raise CommandError("--panels draws the window's panels, which the page has not: leave it off with --html")
     if args.html and not args.html.lower().endswith((".html", ".htm")):

@@ -559,9 +559,7 @@
       if (event.altKey || event.ctrlKey || event.metaKey) return;
       const moves = { ArrowRight: 1, PageDown: 1, " ": 1, ArrowLeft: -1, PageUp: -1 };
       if (event.key in moves) show(page.step + moves[event.key]);
-      else if (event.key === "Home") show(0);
-      else if (event.key === "End") show(COUNT - 1);
-      else if (event.key === "r") show(page.step);
+      else if (event.key === "Home" || event.key === "r") show(page.step); // as the window's Home: again
       else return;
       event.preventDefault();
     });
