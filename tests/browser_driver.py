@@ -87,6 +87,7 @@ class Browser:
             self.send(
                 "Emulation.setDeviceMetricsOverride", width=width, height=height, deviceScaleFactor=1, mobile=False
             )
+            self.send("Emulation.setTouchEmulationEnabled", enabled=True, maxTouchPoints=2)  # a tablet's fingers too
             self.send("Runtime.enable")
         except BaseException:
             self.close()
@@ -158,6 +159,19 @@ class Browser:
             x, y = x0 + (x1 - x0) * k / steps, y0 + (y1 - y0) * k / steps
             self.send("Input.dispatchMouseEvent", type="mouseMoved", x=x, y=y, button="left", buttons=1)
         self.send("Input.dispatchMouseEvent", type="mouseReleased", x=x1, y=y1, button="left", buttons=0, clickCount=1)
+
+    def touch_drag(self, starts, move, steps=5):
+        """Fingers put down at ``starts`` [(x, y), ...], moved together by ``move`` (dx, dy), lifted."""
+
+        def points(k):
+            return [
+                {"x": x + move[0] * k / steps, "y": y + move[1] * k / steps, "id": n} for n, (x, y) in enumerate(starts)
+            ]
+
+        self.send("Input.dispatchTouchEvent", type="touchStart", touchPoints=points(0))
+        for k in range(1, steps + 1):
+            self.send("Input.dispatchTouchEvent", type="touchMove", touchPoints=points(k))
+        self.send("Input.dispatchTouchEvent", type="touchEnd", touchPoints=[])
 
     def screenshot(self, rect=None):
         """The page (or the CSS-pixel rectangle ``rect`` = (x, y, w, h)) as an (H, W, 3) uint8 array."""

@@ -202,8 +202,8 @@ def test_a_ten_step_page_is_one_small_file_with_nothing_to_fetch(exported, still
 
 def test_steps_look_as_the_viewer_draws_them(browser, exported, stills):
     """Still steps and an animated one at its snapshot moment, against the headless snapshot."""
-    for step, t in ((1, None), (4, None), (5, None), (7, 3.0)):
-        hash_ = f"step={step}&fit=0" + (f"&t={t:g}" if t is not None else "")
+    for step, t in ((1, None), (4, None), (5, None), (7, "still")):
+        hash_ = f"step={step}&fit=0" + (f"&t={t}" if t is not None else "")
         rect, status = open_page(browser, exported[1], hash_)
         assert status["webgl"] and status["step"] == step - 1, status
         assert_same_picture(browser.screenshot(rect), stills[step - 1], f"step {step}")
@@ -258,8 +258,14 @@ def test_a_drag_turns_the_view_as_the_orbit_camera(browser, exported, headless):
         assert moved > 20, f"the drag moved the red cube by {moved:.0f} px only"
         assert_same_picture(after, viewer_at(AZIMUTH - ORBIT_DEG_PER_PIXEL * 100), "step 4 after a drag")
 
-        rect, _ = open_page(browser, page, "step=4&fit=0&azimuth=100")
+        rect, status = open_page(browser, page, "step=4&fit=0&azimuth=100")
         assert_same_picture(browser.screenshot(rect), viewer_at(100.0), "step 4 at #azimuth=100")
+
+        browser.touch_drag([(x, y)], (-100, 0))  # a finger turns it back: -100 px is +40 degrees
+        status = json.loads(redrawn(browser, status["draws"]))
+        assert_same_picture(browser.screenshot(rect), viewer_at(100.0 + ORBIT_DEG_PER_PIXEL * 100), "a finger's drag")
+        browser.touch_drag([(x, y), (x, y + 100)], (-120, 0))  # two fingers swiped to the left: the next step
+        assert json.loads(redrawn(browser, status["draws"]))["step"] == 4
     finally:
         player.close()
 
@@ -310,7 +316,11 @@ def test_snapshot_html_is_the_state_live(browser, tmp_path):
 # -- bad input: one line, exit 2, nothing written ------------------------------------------
 
 
-def test_bad_input_is_one_line_and_writes_nothing(exported, tmp_path):
+def test_bad_input_is_one_line_and_writes_nothing(exported, tmp_path, monkeypatch, capsys):
+    """As the other exports: one line on stderr, exit code 2, nothing written (the command run in this
+    process, as tests/test_cli_hostile.py runs it: a subprocess each would cost a second)."""
+    from viewer.cli import main
+
     lesson = exported[0]
     failing = tmp_path / "failing.py"
     failing.write_text(
@@ -328,10 +338,13 @@ def test_bad_input_is_one_line_and_writes_nothing(exported, tmp_path):
         (["snapshot", "--html", "page.txt"], ".html"),
         (["snapshot", "--html", "page.html", "--panels"], "--panels"),
     ]
+    monkeypatch.chdir(tmp_path)
     for args, says in cases:
         before = sorted(os.listdir(tmp_path))
-        result = run_viewer(*args, cwd=tmp_path)
-        assert result.returncode == 2, (args, result.stderr)
-        lines = result.stderr.strip().splitlines()
-        assert len(lines) == 1 and lines[0].startswith("error:") and says in lines[0], (args, result.stderr)
+        capsys.readouterr()
+        code = main([str(arg) for arg in args])
+        stderr = capsys.readouterr().err
+        assert code == 2, (args, stderr)
+        lines = stderr.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("error:") and says in lines[0], (args, stderr)
         assert sorted(os.listdir(tmp_path)) == before, args  # no folder, no page, no temporary left

@@ -50,6 +50,7 @@ from .render import renderer as scene_renderer
 from .render.shaders import read_shader
 from .render.text import text_mask
 from .scene import Grid, Label, MeshItem, Polyline, xray_alpha
+from .typeset import plain_text
 
 WEB_DIR = Path(__file__).resolve().parent / "web"
 PAGE_NAME = "index.html"  # what ``lesson --html DIR`` writes into DIR
@@ -242,11 +243,13 @@ class PageBuilder:
 
     # -- steps and the page -----------------------------------------------------------
 
-    def add_step(self, title, frames, dt, loops, snapshot_time, still):
-        """A step: its ``frames`` (from :meth:`frame`) ``dt`` seconds apart (looped if ``loops``), the
-        frame nearest ``snapshot_time`` (its still picture's moment) and that picture, (H, W, 3) uint8."""
-        snapshot = min(int(round(snapshot_time / dt)), len(frames) - 1) if dt > 0 else 0
-        self.steps.append({"title": title, "frames": frames, "dt": dt, "loops": loops, "snapshot": snapshot})
+    def add_step(self, title, frames, times, loops, snapshot_time, still):
+        """A step: its ``frames`` (from :meth:`frame`) at ``times`` seconds from its start (looped if
+        ``loops``), the frame nearest ``snapshot_time`` (its still picture's moment) and that picture,
+        (H, W, 3) uint8."""
+        snapshot = int(np.argmin(np.abs(np.asarray(times) - snapshot_time)))
+        times = [round(t, 6) for t in times]
+        self.steps.append({"title": title, "frames": frames, "times": times, "loops": loops, "snapshot": snapshot})
         self.stills.append("data:image/png;base64," + base64.b64encode(png_bytes(still)).decode("ascii"))
 
     def payload(self):
@@ -303,24 +306,33 @@ def _script_json(value):
     return json.dumps(value, separators=(",", ":")).replace("</", "<\\/")
 
 
-def step_frames(page, session, player, step, fps=WEB_FPS):
-    """The frames of the step on ``session`` (from its start): [frames], dt, loops.
+def frame_times(seconds, snapshot, fps=WEB_FPS):
+    """When an animated step is sampled: t = k seconds / n for k = 0 .. n (n = ceil(seconds x fps), at
+    most MAX_STEP_FRAMES), and the moment of its still picture, ``snapshot``, exactly (a gimbal racing
+    near its lock turns 20 degrees in a frame's time: the page's "t=still" frame is that picture's)."""
+    count = min(max(int(math.ceil(seconds * fps - 1e-9)), 1), MAX_STEP_FRAMES)
+    grid = {round(seconds * k / count, 9) for k in range(count + 1)}
+    return sorted(grid | {round(min(max(snapshot, 0.0), seconds), 9)})
 
-    A still step (neither it nor its mode animates) is one frame; an animated one is sampled every
-    dt = seconds / n (n = ceil(seconds x fps), at most MAX_STEP_FRAMES) from t = 0 to its seconds, or
-    to RUNS_ON_SECONDS, looped, for a step (or a mode) that runs on."""
+
+def step_frames(page, session, player, step, fps=WEB_FPS):
+    """The frames of the step on ``session`` (from its start): [frames], [their times], loops.
+
+    A still step (neither it nor its mode animates) is one frame; an animated one is sampled at
+    :func:`frame_times` from t = 0 to its seconds, or, looped, for a step (or a mode) that runs on,
+    to RUNS_ON_SECONDS (or to its still picture's moment, if later; at most MAX_STEP_FRAMES / fps)."""
     frames = [page.frame(session.scene(), session.state.camera.target)]
     if not session.animating:
-        return frames, 0.0, False
+        return frames, [0.0], False
     ends = step is not None and step.animated and step.seconds is not None
-    seconds = step.seconds if ends else RUNS_ON_SECONDS
-    count = min(max(int(math.ceil(seconds * fps - 1e-9)), 1), MAX_STEP_FRAMES)
-    dt = seconds / count
-    for _ in range(count):
-        session.advance(dt)
+    snapshot = step.snapshot if step is not None else 0.0
+    seconds = step.seconds if ends else min(max(RUNS_ON_SECONDS, snapshot), MAX_STEP_FRAMES / fps)
+    times = frame_times(seconds, snapshot, fps)
+    for before, t in zip(times, times[1:]):
+        session.advance(t - before)
         _raise_if_failed(player)
         frames.append(page.frame(session.scene(), session.state.camera.target))
-    return frames, dt, not ends
+    return frames, times, not ends
 
 
 def lesson_page(renderer, path, size=DEFAULT_SIZE, ui_scale=1.0, samples=None, step_time_limit=STEP_TIME_LIMIT):
@@ -333,9 +345,9 @@ def lesson_page(renderer, path, size=DEFAULT_SIZE, ui_scale=1.0, samples=None, s
         page = PageBuilder(renderer, size)
         for index, step, still, _ in each_picture(renderer, player, size, True, ui_scale, samples):
             session = _session_on(player, index, ui_scale, samples)
-            frames, dt, loops = step_frames(page, session, player, step)
-            page.add_step(f"{index + 1}. {step.title}", frames, dt, loops, step.snapshot, still)
-        return page.html(player.title, player.lesson.intro if player.lesson else "")
+            frames, times, loops = step_frames(page, session, player, step)
+            page.add_step(f"{index + 1}. {plain_text(step.title)}", frames, times, loops, step.snapshot, still)
+        return page.html(plain_text(player.title), plain_text(player.lesson.intro) if player.lesson else "")
     finally:
         player.close()
 
@@ -345,5 +357,5 @@ def state_page(renderer, session, size=DEFAULT_SIZE, title="Rotation viewer"):
     page = PageBuilder(renderer, size)
     frame = page.frame(session.scene(), session.state.camera.target)
     still = renderer.render_session(session, size)
-    page.add_step(title, [frame], 0.0, False, 0.0, still)
+    page.add_step(title, [frame], [0.0], False, 0.0, still)
     return page.html(title)

@@ -3,7 +3,8 @@
 //
 // Column vectors and column-major 4x4 matrices (Float32Array(16), m[col * 4 + row]), as in GLSL.
 // The hash picks what is shown: #step=N (1-based), azimuth=DEG and elevation=DEG (the orbit camera
-// about each view's pivot), t=SECONDS (the animation held at that moment), webgl=0 (the still
+// about each view's pivot), t=SECONDS (the animation held at that moment; t=still: at the moment of
+// the step's still picture), webgl=0 (the still
 // pictures only), fit=0 (the frame at its own size, not scaled to the window).
 "use strict";
 (function () {
@@ -40,7 +41,8 @@
     }
     const number = (key) => (key in values && values[key] !== "" && isFinite(Number(values[key])) ? Number(values[key]) : null);
     return {
-      step: number("step"), azimuth: number("azimuth"), elevation: number("elevation"), t: number("t"),
+      step: number("step"), azimuth: number("azimuth"), elevation: number("elevation"),
+      t: values.t === "still" ? "still" : number("t"),
       webgl: values.webgl !== "0", fit: values.fit !== "0",
     };
   }
@@ -510,10 +512,19 @@
 
   function currentFrame(step) {
     const frames = step.frames.length;
-    if (frames === 1 || step.dt <= 0) return 0;
-    if (hash.t !== null) return Math.min(Math.max(Math.round(hash.t / step.dt), 0), frames - 1);
-    const k = Math.floor((performance.now() - stepStart) / 1000.0 / step.dt);
-    return step.loops ? k % frames : Math.min(k, frames - 1);
+    const times = step.times, last = times[frames - 1];
+    if (frames === 1) return 0;
+    if (hash.t === "still") return step.snapshot; // the moment of the step's still picture
+    if (hash.t !== null) { // the frame nearest that moment
+      let best = 0;
+      for (let k = 1; k < frames; k++) if (Math.abs(times[k] - hash.t) < Math.abs(times[best] - hash.t)) best = k;
+      return best;
+    }
+    let t = (performance.now() - stepStart) / 1000.0;
+    if (step.loops) t %= last + (last - times[frames - 2]); // one frame's time after the last, the first again
+    let k = 0;
+    while (k + 1 < frames && times[k + 1] <= t) k++;
+    return k;
   }
 
   function tick() {
@@ -552,9 +563,12 @@
   // -- input -----------------------------------------------------------------------------
 
   function listen() {
-    document.getElementById("previous").addEventListener("click", () => show(page.step - 1));
-    document.getElementById("next").addEventListener("click", () => show(page.step + 1));
-    document.getElementById("replay").addEventListener("click", () => show(page.step));
+    const buttons = { previous: () => page.step - 1, next: () => page.step + 1, replay: () => page.step };
+    for (const [id, where] of Object.entries(buttons)) {
+      const button = document.getElementById(id);
+      // no focus kept: space then steps once (the key), not twice (the key and the button)
+      button.addEventListener("click", () => { show(where()); button.blur(); });
+    }
     document.addEventListener("keydown", (event) => {
       if (event.altKey || event.ctrlKey || event.metaKey) return;
       const moves = { ArrowRight: 1, PageDown: 1, " ": 1, ArrowLeft: -1, PageUp: -1 };
