@@ -535,8 +535,7 @@
       page.frame = frame;
       page.frames = step.frames.length;
       const [layout, offset] = step.frames[frame];
-      const floatsIn = (l) => countNumbers(data.layouts[l]);
-      drawFrame(data.layouts[layout], floats(offset, floatsIn(layout)));
+      drawFrame(data.layouts[layout], floats(offset, countNumbers(data.layouts[layout])));
       page.draws += 1;
       if (page.firstFrameMs === null) {
         page.firstFrameMs = performance.now();
