@@ -660,6 +660,7 @@
     page.webgl = true;
     statusLine.textContent = (statusLine.textContent ? statusLine.textContent + "  " : "") +
       "Drag to turn the view; arrow keys, page up/down, space, the buttons or a two-finger swipe move through the steps.";
+    fit(); // the status line may have grown
     requestAnimationFrame(tick);
   }
 
