@@ -229,7 +229,7 @@ def test_the_step_keys_and_buttons_move_through_the_steps(browser, exported, sti
     assert json.loads(redrawn(browser, status["draws"]))["step"] == 3
 
 
-def test_a_drag_turns_the_view_as_the_orbit_camera(browser, exported, headless):
+def test_a_drag_turns_the_view_as_the_orbit_camera(browser, exported, stills, headless):
     """A drag of 100 px to the right turns the camera by -40 degrees of azimuth (viewer.orbit); the
     page's picture then matches the viewer's at that azimuth, and so does one chosen by the hash."""
     from viewer.lesson_player import LessonPlayer
@@ -248,6 +248,8 @@ def test_a_drag_turns_the_view_as_the_orbit_camera(browser, exported, headless):
             session.state.camera.azimuth_deg = azimuth
             return headless.render_session(session, size)
 
+        # the page's still picture is the headless snapshot of the step, drawn here on its own
+        assert np.array_equal(viewer_at(AZIMUTH), stills[3])
         rect, status = open_page(browser, page, "step=4&fit=0")
         before = browser.screenshot(rect)
         x, y = rect[0] + 300, rect[1] + 200
