@@ -341,7 +341,7 @@ def spheres_of(session, view, color):
     return [
         item.model[:3, 3]
         for item in items(session, sd.MeshItem, view)
-        if item.mesh == "sphere" and np.allclose(item.color[:3], color[:3])
+        if item.mesh == "dot" and np.allclose(item.color[:3], color[:3])
     ]
 
 

@@ -243,7 +243,7 @@ def test_slerps_arc_stays_on_the_unit_sphere_and_the_lerps_chord_goes_inside():
     deepest = np.linalg.norm(chord_q, axis=1)
     assert deepest.argmin() == (len(deepest) - 1) // 2 and deepest.min() < 0.75  # at t = 0.5, well inside
     (arc_now,), (chord_now,) = (
-        [item.model[:3, 3] for item in drawn(m, sd.MeshItem) if item.mesh == "sphere"] for m in ("slerp", "quat_lerp")
+        [item.model[:3, 3] for item in drawn(m, sd.MeshItem) if item.mesh == "dot"] for m in ("slerp", "quat_lerp")
     )
     assert np.linalg.norm(chord_now - arc_now) > 0.1  # the two points apart in the sphere ...
     cosine = arc_now @ chord_now / (np.linalg.norm(arc_now) * np.linalg.norm(chord_now))
@@ -261,7 +261,7 @@ def test_slerps_arc_stays_on_the_unit_sphere_and_the_lerps_chord_goes_inside():
             for m in ("slerp", "quat_lerp")
             for item in ball
             if isinstance(item, sd.MeshItem)
-            and item.mesh == "sphere"
+            and item.mesh == "dot"
             and np.allclose(item.color[:3], interpolate.COLORS[m])
         ]
         R_arc, R_chord = (rot.rotvec_to_matrix(v) for v in points)

@@ -42,7 +42,7 @@ def spheres_at(view, point, tol=1e-9):
         item
         for item in view.items
         if isinstance(item, sd.MeshItem)
-        and item.mesh == "sphere"
+        and item.mesh == "dot"
         and np.allclose(item.model[:3, 3], point, atol=tol)
         and item.color[3] == 1.0
     ]

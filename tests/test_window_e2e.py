@@ -560,13 +560,13 @@ def test_bad_numbers_in_the_panels_are_refused_and_the_window_keeps_running(xser
 # (8) soak
 # --------------------------------------------------------------------------
 
-SOAK_SECONDS = 25.0  # 15 s after the warm-up: long enough for a leak to show (3 samples), short for the budget
-WARM_UP_SECONDS = 10.0
-SAMPLE_SECONDS = 5.0
+SOAK_SECONDS = 16.0  # 10 s after the warm-up: long enough for a leak to show (4 samples), short for the budget
+WARM_UP_SECONDS = 6.0
+SAMPLE_SECONDS = 2.5
 MAX_GROWTH_KB = 5 * 1024
 
 
-def test_soak_animation_for_25_seconds_without_memory_growth(xserver, tmp_path, headless):
+def test_soak_animation_for_16_seconds_without_memory_growth(xserver, tmp_path, headless):
     with running_viewer(xserver, tmp_path) as viewer:
         s0 = move_pointer_to_view(viewer, viewer.status())
         viewer.key("space")

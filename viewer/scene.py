@@ -27,7 +27,8 @@ from . import camera as cam
 #: cone      base radius 1 at z = 0, tip at z = 1
 #: sphere    radius 1, centred at the origin
 #: torus     ring radius 1 about the z axis, tube radius ``mesh_args[0]`` (default 0.05)
-MESH_KINDS = ("cube", "cylinder", "cone", "sphere", "torus")
+#: dot       a sphere of radius 1 with few facets: a marker a few pixels wide
+MESH_KINDS = ("cube", "cylinder", "cone", "sphere", "torus", "dot")
 
 #: How strongly an ``xray`` item shows where something hides it (its alpha there).
 XRAY_ALPHA = 0.5

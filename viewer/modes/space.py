@@ -59,7 +59,6 @@ NOW_COLOR = parts.ROTATION_VECTOR_COLOR  # the orientation's point, in every spa
 AXIS_RAY_COLOR = parts.ROTATION_AXIS_COLOR  # the ball's axis u
 TRAIL_COLOR = (0.55, 0.15, 0.75, 0.85)
 PATH_COLOR = (0.22, 0.22, 0.25, 0.9)  # the whole path of the motion, thin
-SHELL_COLOR = {"light": (0.45, 0.55, 0.75, 0.10), "dark": (0.6, 0.7, 0.9, 0.12)}
 RIM_COLOR = {"light": (0.40, 0.46, 0.60, 0.40), "dark": (0.7, 0.76, 0.9, 0.35)}
 LOCK_COLOR = gimbal.HIGHLIGHT  # the lock planes
 LOCK_LINE_COLOR = gimbal.LOST_COLOR  # the line of triples of one locked orientation
@@ -443,21 +442,51 @@ def lab_tracks(state):
     key = (tuple(lab.start_wxyz), tuple(lab.end_wxyz), euler.order, euler.intrinsic, lab.shortest)
     methods = lab.methods() or ("slerp",)
     paths = lab_paths(*key, methods)
+    return [*(paths[m] for m in methods), *lab_points(key, methods, lab.t), *_lab_ends(key, methods)]
+
+
+@lru_cache(maxsize=4)
+def lab_points(key, methods, t):
+    """Each method's point at t (its rotation, and its quaternion with the sign its path has there), made
+    once per t in a few batched calls: the lab's matrices at t, one orthonormalize for the two methods
+    that leave the rotations, one matrix_to_quat for the methods that are not quaternion ones."""
     ends = interpolate.prepared(*key)
-    matrices, _ = interpolate.at_t(*key, lab.t)
-    tracks = [paths[method] for method in methods]
-    k = int(round(lab.t * (interpolate.SAMPLES - 1)))  # the path's sample nearest t: the sign it has there
-    for method in methods:  # the points after every path: on top where they meet
-        M = matrices[method]
-        R_now = rot.orthonormalize(M) if method in ("matrix_lerp", "quat_lerp") else M
-        if method in ("slerp", "nlerp", "quat_lerp"):
-            q_now = _lab_quaternion_at(method, ends, lab.t)
-        else:
-            q_now = rot.matrix_to_quat(R_now)
-            q_now = q_now if q_now @ paths[method].q[k] >= 0 else -q_now
-        tracks.append(_track(R_now, q_now, interpolate.COLORS[method], point=True))
-    for name, R_end, q_end in (("R0", ends.R0, ends.q0), ("R1", ends.R1, ends.q1)):
-        tracks.append(_track(R_end, q_end, END_COLOR, point=True, label=name))
+    matrices, _ = interpolate.at_t(*key, t)
+    R = np.array([matrices[m] for m in methods])
+    off = [k for k, m in enumerate(methods) if m in ("matrix_lerp", "quat_lerp")]
+    if off:
+        R[off] = rot.orthonormalize(R[off])
+    q = np.empty((len(methods), 4))
+    slerp, chord = (
+        rot.quat_slerp(ends.q0, ends.q1, t, shortest=False),
+        rot.lerp_quat(ends.q0, ends.q1, t, shortest=False),
+    )
+    by_quaternion = {"slerp": slerp, "quat_lerp": chord, "nlerp": chord / np.linalg.norm(chord)}
+    other = [k for k, m in enumerate(methods) if m not in by_quaternion]
+    if other:
+        q[other] = rot.matrix_to_quat(R[other])
+    paths = lab_paths(*key, methods)
+    sample = int(round(t * (interpolate.SAMPLES - 1)))  # the path's sample nearest t: the sign it has there
+    points = []
+    for k, method in enumerate(methods):
+        if method in by_quaternion:
+            q[k] = by_quaternion[method]
+        elif q[k] @ paths[method].q[sample] < 0:
+            q[k] = -q[k]
+        points.append(_track(R[k], q[k], interpolate.COLORS[method], point=True))
+    place(points, key[2], key[3])
+    return tuple(points)
+
+
+@lru_cache(maxsize=4)
+def _lab_ends(key, methods):
+    """The lab's R0 and R1, labelled (placed once per ends)."""
+    ends = interpolate.prepared(*key)
+    tracks = tuple(
+        _track(R, q, END_COLOR, point=True, label=name)
+        for name, R, q in (("R0", ends.R0, ends.q0), ("R1", ends.R1, ends.q1))
+    )
+    place(list(tracks), key[2], key[3])
     return tracks
 
 
@@ -505,7 +534,8 @@ def tracks(state, settings):
 
 
 def _sphere(center, radius, color, unlit=0.35):
-    return sd.MeshItem("sphere", parts.model_matrix(translation=center, scale=radius), color, unlit)
+    """A point's marker: a dot (a sphere of few facets, viewer.render.meshes.dot) at ``center``."""
+    return sd.MeshItem("dot", parts.model_matrix(translation=center, scale=radius), color, unlit)
 
 
 def _ring(center, radius, color, eye, width):
@@ -519,17 +549,37 @@ def _ring(center, radius, color, eye, width):
 
 @lru_cache(maxsize=8)
 def _great_circles(radius):
-    """Three great circles of the sphere of ``radius``: the shape of the ball, seen through it."""
+    """Three great circles of the sphere of ``radius`` (about y, z and x) as one line: the shape of the
+    ball.  One polyline is one draw call: from the end of the second circle, (r, 0, 0), it runs a quarter
+    of that circle again to (0, r, 0), where the third begins."""
     a = np.linspace(0.0, 2.0 * np.pi, 97)
     c, s, z = np.cos(a) * radius, np.sin(a) * radius, np.zeros_like(a)
-    return (np.column_stack([c, z, s]), np.column_stack([c, s, z]), np.column_stack([z, c, s]))
+    quarter = np.linspace(0.0, np.pi / 2.0, 25)
+    back = np.column_stack([np.cos(quarter), np.sin(quarter), np.zeros_like(quarter)]) * radius
+    return np.concatenate([np.column_stack([c, z, s]), np.column_stack([c, s, z]), back, np.column_stack([z, c, s])])
 
 
 def _shell(radius, background, ui_scale):
-    """The translucent surface of a ball of ``radius`` and its three great circles."""
-    items = [_sphere((0.0, 0.0, 0.0), radius, SHELL_COLOR[background], unlit=0.6)]
-    items += [sd.Polyline(c, RIM_COLOR[background], width=1.5 * ui_scale) for c in _great_circles(float(radius))]
-    return items
+    """The ball of ``radius``: three great circles (its outline, :func:`_outline`, is drawn facing the camera).
+
+    No see-through surface: a large blended sphere costs a software renderer (llvmpipe) more than the
+    rest of the space, and the outline shows the ball as well."""
+    return [sd.Polyline(_great_circles(float(radius)), RIM_COLOR[background], width=1.5 * ui_scale)]
+
+
+def _outline(radius, eye, background, ui_scale):
+    """The ball's silhouette seen from ``eye``: the circle where the lines of sight touch the sphere
+    (radius r sqrt(1 - r^2/d^2), centred r^2/d towards the eye, d = |eye|)."""
+    d = float(np.linalg.norm(eye))
+    if d <= radius * 1.01:
+        return []
+    toward = np.asarray(eye, dtype=float) / d
+    frame = parts.frame_along(toward)
+    rho = radius * np.sqrt(1.0 - (radius / d) ** 2)
+    a = np.linspace(0.0, 2.0 * np.pi, 97)
+    circle = (radius**2 / d) * toward + rho * (np.outer(np.cos(a), frame[:, 0]) + np.outer(np.sin(a), frame[:, 1]))
+    color = (*RIM_COLOR[background][:3], min(1.0, 2.0 * RIM_COLOR[background][3]))
+    return [sd.Polyline(circle, color, width=2.5 * ui_scale)]
 
 
 def _space_axes(reach, ui_scale, background, names=parts.AXIS_NAMES):
@@ -567,7 +617,7 @@ def ball_items(state, settings, all_tracks, eye):
     near a half-turn both of its surface points (+pi u, -pi u: one rotation)."""
     display = state.display
     s, bg = display.ui_scale, display.background
-    items = list(_frame("ball", s, bg, state.euler.order))
+    items = list(_frame("ball", s, bg, state.euler.order)) + _outline(np.pi, eye, bg, s)
     for track in all_tracks:
         if not track.point:
             items += [sd.Polyline(piece, track.color, width=track.width * s) for piece in pieces(track, "ball")]
@@ -597,12 +647,12 @@ def _frame(space, ui_scale, background, order):
         items.append(_label("solid: w >= 0   ring: w < 0", (0.0, -1.25, 0.0), s, bg, size=0.7))
         return tuple(items)
     half = box_half_sizes(order)
-    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float) * half
-    items = []
-    for i in range(8):
-        for j in range(i + 1, 8):
-            if np.count_nonzero(corners[i] != corners[j]) == 1:
-                items.append(sd.Polyline([corners[i], corners[j]], RIM_COLOR[bg], width=1.5 * s))
+    # The 12 edges as one line (one draw call): the bottom loop, up, the top loop, then the three other
+    # upright edges, each reached along an edge already drawn.
+    corner = {(x, y, z): np.array([x, y, z], dtype=float) * half for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)}
+    walk = [(-1, -1, -1), (1, -1, -1), (1, -1, 1), (-1, -1, 1), (-1, -1, -1), (-1, 1, -1), (1, 1, -1), (1, 1, 1)]
+    walk += [(-1, 1, 1), (-1, 1, -1), (1, 1, -1), (1, -1, -1), (1, -1, 1), (1, 1, 1), (-1, 1, 1), (-1, -1, 1)]
+    items = [sd.Polyline([corner[c] for c in walk], RIM_COLOR[bg], width=1.5 * s)]
     names = gimbal.angle_names(order)
     ranges = rep.euler_ranges(order)
     ends = [f"{names[k]} {ranges[k][1]:+.0f}" for k in range(3)]
@@ -644,7 +694,7 @@ def sphere_items(state, settings, all_tracks, eye):
     display = state.display
     s, bg = display.ui_scale, display.background
     radius = POINT_RADIUS * s * SPACE_RADIUS["sphere"] / SPACE_RADIUS["ball"]  # the same on screen as in the ball
-    items = list(_frame("sphere", s, bg, state.euler.order))
+    items = list(_frame("sphere", s, bg, state.euler.order)) + _outline(1.0, eye, bg, s)
     for track in all_tracks:
         if not track.point:
             items += [sd.Polyline(piece, track.color, width=track.width * s) for piece in pieces(track, "sphere")]
@@ -711,20 +761,24 @@ def _lock_line_items(triple, order, intrinsic, s, bg):
 DRAW = {"ball": ball_items, "sphere": sphere_items, "box": box_items}
 
 
-def view_camera(state, space):
-    """The orbit camera, standing as much farther off as the space is bigger than the cubes' scene; the box's
-    looks down BOX_TILT_DEG more, onto its lock plane (its faces are flat: seen level, the plane is a line)."""
-    factor = SPACE_RADIUS[space] / REFERENCE_RADIUS
-    elevation = state.camera.elevation_deg
-    if space == "box":
-        elevation = min(elevation + BOX_TILT_DEG, 80.0)
-    camera = dataclasses.replace(
-        state.camera,
-        distance=state.camera.distance * factor,
-        target=tuple(np.asarray(state.camera.target) * factor),
-        elevation_deg=elevation,
-    )
-    return sd.ViewCamera(cam.orbit_view_matrix(camera), camera.fovy_deg, camera.near, max(camera.far, 10.0 * factor))
+def view_cameras(state, spaces):
+    """Each space's camera: the orbit camera, standing as much farther off as the space is bigger than the
+    cubes' scene (its view matrix with the translation scaled: the same directions, the eye f times as far);
+    the box's looks down BOX_TILT_DEG more, onto its lock plane (seen level, a flat plane is a line)."""
+    camera = state.camera
+    base = cam.orbit_view_matrix(camera)
+    out = {}
+    for space in spaces:
+        factor = SPACE_RADIUS[space] / REFERENCE_RADIUS
+        if space == "box":
+            tilted = dataclasses.replace(camera, elevation_deg=min(camera.elevation_deg + BOX_TILT_DEG, 80.0))
+            view = cam.orbit_view_matrix(tilted)
+        else:
+            view = base
+        view = view.copy()
+        view[:3, 3] *= factor
+        out[space] = sd.ViewCamera(view, camera.fovy_deg, camera.near, max(camera.far, 10.0 * factor))
+    return out
 
 
 def layout(spaces, in_a_row=False):
@@ -744,8 +798,9 @@ def build_scene(state, settings, t):
     spaces = settings.spaces()
     text = parts.BACKGROUNDS["dark" if display.background == "light" else "light"] + (1.0,)
     views = []
+    cameras = view_cameras(state, spaces)
     for space, viewport in zip(spaces, layout(spaces, settings.in_a_row)):
-        camera = view_camera(state, space)
+        camera = cameras[space]
         items = DRAW[space](state, settings, all_tracks, camera.eye)
         views.append(
             sd.View(

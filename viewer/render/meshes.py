@@ -97,6 +97,12 @@ def sphere(segments=32, rings=16):
     return vertices, _grid_triangles(rings, segments)
 
 
+def dot():
+    """A sphere of radius 1 with few facets (12 around, 6 down): a marker a few pixels wide, which a
+    software renderer draws for an eighth of a full sphere's vertices."""
+    return sphere(12, 6)
+
+
 def torus(tube_radius=0.05, segments=96, tube_segments=16):
     """A ring of radius 1 about the z axis (in the x-y plane), tube radius ``tube_radius``."""
     if not 0.0 < tube_radius < 1.0:
