@@ -85,13 +85,21 @@ def pytest_ignore_collect(collection_path, config):
 
 
 @pytest.fixture(scope="session")
-def headless():
+def _session_renderer():
     """One headless EGL renderer for the whole session (as moderngl's own tests do)."""
     from viewer.headless import HeadlessRenderer
 
     renderer = HeadlessRenderer()
     yield renderer
     renderer.release()
+
+
+@pytest.fixture
+def headless(_session_renderer):
+    """The session's renderer, its context made current for this test: a test before it (an export run
+    in this process) may have made another renderer's context current."""
+    _session_renderer.use()
+    return _session_renderer
 
 
 @pytest.fixture

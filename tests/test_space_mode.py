@@ -128,8 +128,8 @@ def test_the_orientation_is_drawn_at_its_point_in_every_space(R):
     q = scipy_q if scipy_q[0] >= 0 else -scipy_q
     assert spheres_at(views["sphere"], q[1:]), "q (w >= 0) is a solid point"
     assert rings_at(views["sphere"], -q[1:]), "-q (w < 0) is a ring at the antipode"
-    triple = space.shown_triple(state)
-    assert spheres_at(views["box"], space.box_points(triple, "ZYX"))
+    yaw, pitch, roll = Rotation.from_matrix(R).as_euler("ZYX", degrees=True)  # scipy: intrinsic, canonical
+    assert spheres_at(views["box"], np.radians([yaw, pitch, roll]), tol=1e-9)
 
 
 def test_the_point_is_where_the_camera_sees_it(draw):
@@ -183,7 +183,7 @@ def test_a_full_turn_takes_q_to_minus_q():
     np.testing.assert_allclose(session.sync.quat, [-1, 0, 0, 0], atol=1e-12)  # the panel shows it too
 
 
-def test_showing_minus_q_swaps_the_solid_point_and_the_ring():
+def test_showing_minus_q_keeps_both_points_and_swaps_their_labels():
     R = rot.rot_z(np.radians(60))
     state = space_state(R)
     session = Session(state)
@@ -351,6 +351,7 @@ def test_space_settings_round_trip_through_the_state_file(tmp_path):
         ({"marks": [["a", [0, 0, 0], [[0, 0, 0, 0]]]]}, "zero quaternion"),
         ({"marks": "x"}, "list of marks"),
         ({"turn_axis": [0, 0, 0]}, "zero vector"),
+        ({"turn_axis": [1e-300, 0, 0]}, "zero vector"),
         ({"paths": "sideways"}, "must be one of"),
     ],
 )
@@ -376,3 +377,34 @@ def test_the_scene_is_cached_while_paused_and_moves_while_playing():
     session.advance(0.5)
     assert session.scene() is not first
     assert dataclasses.asdict(state.settings(space.SpaceSettings))["turn_time"] == pytest.approx(0.5)
+
+
+def test_the_sign_shown_stays_in_step_after_minus_q_and_another_edit():
+    """N, then an Euler edit: the panel keeps showing the -q side (continuous), and so does the sphere."""
+    state = space_state(rot.rot_z(np.radians(60)))
+    session = Session(state)
+    session.sync.negate_quaternion()
+    session.sync.set_euler([70.0, 0.0, 0.0])
+    shown = np.asarray(session.sync.quat)
+    assert shown[0] < 0, "the panel followed -q continuously"
+    np.testing.assert_allclose(space.shown_quaternion(state), shown, atol=1e-12)
+    labels = [i.text for i in session.scene().views[1].items if isinstance(i, sd.Label)]
+    assert f"q = {space.quaternion_text(shown)}" in labels
+
+
+def test_a_quaternion_given_on_the_command_line_keeps_its_sign():
+    import argparse
+
+    from viewer.commands.options import state_from_args
+
+    args = argparse.Namespace(quat=["-0.8660254", "0", "0", "0.5"], mode="space", state=None)
+    state = state_from_args(args)
+    np.testing.assert_allclose(space.shown_quaternion(state), [-0.8660254, 0, 0, 0.5], atol=1e-7)
+
+
+def test_marks_are_a_frames_drawings_each_call_starts_without_them():
+    state = space_state()
+    Stage(state).space_point(rot.rot_x(1.0), "A")
+    assert len(state.settings(space.SpaceSettings).marks) == 1
+    Stage(state)  # the next call of the step draws no mark: none is left from the last one
+    assert state.settings(space.SpaceSettings).marks == ()

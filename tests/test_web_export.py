@@ -340,6 +340,8 @@ def test_bad_input_is_one_line_and_writes_nothing(exported, tmp_path, monkeypatc
         (["snapshot", "--html", "page.txt"], ".html"),
         (["snapshot", "--html", "page.html", "--panels"], "--panels"),
     ]
+    if sys.platform.startswith("linux") and os.path.isdir("/proc"):  # no folder can be made there, root or not
+        cases.append((["lesson", lesson, "--html", "/proc/no-page-here"], "/proc/no-page-here"))
     monkeypatch.chdir(tmp_path)
     for args, says in cases:
         before = sorted(os.listdir(tmp_path))

@@ -353,7 +353,10 @@ class FolderWriter:
                 _refuse(self.given, errno.ENOENT, f"the folder {parent} does not exist")
             remove_stale_temporaries(parent)
             name = os.path.basename(self.folder)[:40]
-            self.temporary_folder = tempfile.mkdtemp(dir=parent, prefix=f"{TEMP_PREFIX}{os.getpid()}-{name}-")
+            try:
+                self.temporary_folder = tempfile.mkdtemp(dir=parent, prefix=f"{TEMP_PREFIX}{os.getpid()}-{name}-")
+            except OSError as exc:  # named as the user gave it, not as the temporary folder it would have been
+                _refuse(self.given, exc.errno or errno.EACCES, f"no folder can be made in {parent} ({exc.strerror})")
             umask = os.umask(0)
             os.umask(umask)
             os.chmod(self.temporary_folder, 0o777 & ~umask)  # mkdtemp makes 0700; the folder gets the usual mode

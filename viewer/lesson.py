@@ -238,9 +238,9 @@ class Stage:
         self.panes = []  # side_by_side(n): each pane's own drawings
         self._said = 0  # s.say calls this frame (the notes keep MAX_SAY_LINES of them)
         self._drawn = self._labels = self._line_points = 0  # items, labels, line points this frame, every view
-        self._marked = (
-            False  # the rotation spaces' marks were set this frame (the first mark replaces the last frame's)
-        )
+        self._marked = False  # the rotation spaces' marks were set this frame
+        if SpaceSettings in state.mode_settings:  # marks are a frame's drawings: each call of a step makes its own
+            state.mode_settings[SpaceSettings].marks = ()
 
     # -- the orientation ---------------------------------------------------------
 

@@ -98,6 +98,7 @@ class OrientationSync:
         self.state.orientation, self.readout = readout.matrix, readout
         self._edited = {source: typed} if source else {}
         self._remember_euler()
+        self._keep_sign(self.quat)  # the sign the panel shows (continuous with the last one): the state keeps it
         if keep_messages:
             if not self.errors["matrix"]:
                 self.matrix_draft = readout.matrix.copy()

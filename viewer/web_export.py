@@ -59,6 +59,7 @@ WEB_FPS = 15.0  # frames a second sampled of an animated step
 RUNS_ON_SECONDS = 6.0  # of a step that runs on (no seconds=): its first seconds, looped
 MAX_STEP_FRAMES = 300  # sampled frames of one step (20 s at 15 fps)
 MAX_PAGE_BYTES = 64 * 1024**2  # a page bigger than this is refused: no phone opens it
+GOAL_PAGE_BYTES = 5 * 1024**2  # a bigger page is written, with a note: a 10-step lesson at 960x600 is 1-2 MB
 #: The programs the page compiles: (vertex shader, fragment shader), files of shaders/ or of viewer/web/.
 PROGRAMS = {
     "mesh": ("phong_mesh.vert", "phong_mesh.frag"),
@@ -302,8 +303,9 @@ def _escape_html(text):
 
 
 def _script_json(value):
-    """JSON that can stand inside a <script> element (no ``</`` in it)."""
-    return json.dumps(value, separators=(",", ":")).replace("</", "<\\/")
+    """JSON that can stand inside a <script> element: every ``<`` written ``\\u003c`` (no ``</script>``, no
+    ``<!--`` that would put the element in its escaped state)."""
+    return json.dumps(value, separators=(",", ":")).replace("<", "\\u003c")
 
 
 def frame_times(seconds, snapshot, fps=WEB_FPS):

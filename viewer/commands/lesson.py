@@ -243,12 +243,17 @@ def _write_page(args, renderer, out, size, ui_scale):
     from ..files import FolderWriter
 
     lesson_path = os.path.abspath(args.path)
-    page = web_export.lesson_page(
-        renderer, args.path, size, ui_scale, args.samples, args.step_time_limit or STEP_TIME_LIMIT
-    )
-    with FolderWriter(out, inputs=[lesson_path]) as folder:
+    with FolderWriter(out, inputs=[lesson_path]) as folder:  # entered first: a folder that cannot be made fails now
+        page = web_export.lesson_page(
+            renderer, args.path, size, ui_scale, args.samples, args.step_time_limit or STEP_TIME_LIMIT
+        )
         folder.add(web_export.PAGE_NAME, page)
         folder.commit()
     where = os.path.join(args.html, web_export.PAGE_NAME)
     report(f"wrote {where} ({len(page) / 1024**2:.1f} MB, {size[0]}x{size[1]}): open it in a browser")
+    if len(page) > web_export.GOAL_PAGE_BYTES:
+        report(
+            f"note: the page is more than {web_export.GOAL_PAGE_BYTES / 1024**2:.0f} MB, slow to open on a phone: "
+            "a smaller --size or --ui-scale makes it smaller"
+        )
     return 0

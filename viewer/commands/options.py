@@ -228,6 +228,10 @@ def state_from_args(args, new_file_ok=False):
     if chosen is not None:
         state.orientation, euler = chosen
         state.euler.angles_deg = None
+        state.quaternion_wxyz = None
+        if given("quat"):  # its sign too: -q is the same orientation, and the panels show the one given
+            q = np.asarray(args.quat, dtype=float)
+            state.quaternion_wxyz = tuple(float(v) for v in q / np.linalg.norm(q))
         if euler:  # keep the angles as given: at gimbal lock the matrix alone cannot tell them
             state.euler.order, state.euler.intrinsic = euler
             state.euler.angles_deg = tuple(float(a) for a in args.euler[1:])

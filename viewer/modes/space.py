@@ -66,9 +66,10 @@ END_COLOR = (0.12, 0.12, 0.14)  # the lab's two ends
 POINT_RADIUS = 0.11  # world units at UI scale 1, in a space of radius about pi (the quaternions' ball is scaled)
 #: Each space's size, world units: its camera stands this many times farther than the orbit camera,
 #: so every space fills its view as the cubes fill the explore mode's (4.6 from them, 1.35 their axes).
-SPACE_RADIUS = {"ball": 1.3 * np.pi, "sphere": 1.3, "box": 1.35 * np.pi}
+SPACE_RADIUS = {"ball": 1.4 * np.pi, "sphere": 1.4, "box": 1.35 * np.pi}
 REFERENCE_RADIUS = 1.45
 BOX_TILT_DEG = 20.0
+TITLE_ROOM = 0.14
 TITLES = {
     "ball": r"rotation vectors  $\mathbf{v} = \theta\,\mathbf{u}$",
     "sphere": r"quaternions  $q \mapsto (x, y, z)$",
@@ -116,10 +117,12 @@ def lock_values(order):
 
 @lru_cache(maxsize=64)
 def _lock_direction(order, intrinsic, lock_deg):
-    """(1, 0, s): the direction in (a, b, c) along which the angles change but the locked rotation does not.
+    """s such that (1, 0, s) is the direction in (a, b, c) along which the angles change but the locked
+    rotation does not.
 
-    At the lock the first and last rotations turn about one line, the same way (s = -1: only a - c
-    matters... for s = +1 the turn of one cancels the other's) or the opposite way; found by trying both.
+    At the lock the first and last rotations turn about one line.  If they turn it the opposite ways,
+    a turn of s = +1 in both cancels out: only a - c matters (ZYX at pitch +90).  If they turn it the
+    same way, s = -1: only a + c matters (ZYX at pitch -90, ZXZ at b = 0).  Found by trying both.
     """
     base = np.radians([20.0, lock_deg, 35.0])
     R = rot.euler_to_matrix(base, order, intrinsic=intrinsic)
@@ -252,8 +255,8 @@ class SpaceSettings:
     marks: tuple = setting((), Marks())  # a lesson's named points and paths
 
     def check_together(self, name):
-        if not any(self.turn_axis):
-            raise SettingsError(f"field '{name}.turn_axis' is the zero vector, which is no axis")
+        if float(np.linalg.norm(self.turn_axis)) < 1e-9:
+            raise SettingsError(f"field '{name}.turn_axis' is (nearly) the zero vector, which is no axis")
         if self.turn_from_wxyz is not None and not any(self.turn_from_wxyz):
             raise SettingsError(f"field '{name}.turn_from_wxyz' is the zero quaternion, which is no rotation")
 
@@ -590,23 +593,17 @@ def _space_axes(reach, ui_scale, background, names=parts.AXIS_NAMES):
         end = np.zeros(3)
         end[k] = reach[k]
         items.append(sd.Polyline([-end, end], (*parts.AXIS_COLORS[k], 0.8), width=1.5 * ui_scale))
-        items.append(
-            sd.Label(
-                names[k],
-                end,
-                parts.AXIS_COLORS[k],
-                size=parts.AXIS_LABEL_SIZE * 0.8 * ui_scale,
-                align="center",
-                background=parts.LABEL_BACKGROUNDS[background],
-                away_from=(0.0, 0.0, 0.0),
-            )
-        )
+        items.append(_label(names[k], end, ui_scale, background, parts.AXIS_COLORS[k], away_from=(0.0, 0.0, 0.0)))
     return items
 
 
 def _label(text, at, ui_scale, background, color=None, away_from=None, size=0.8):
+    """A label on its background box; on the dark background a colour is lightened (as the axes' labels
+    are, viewer.modes.parts.axis_labels), so that the words stay readable."""
     box = parts.LABEL_BACKGROUNDS[background]
     ink = color if color is not None else (gimbal.LABEL_TEXT[background])
+    if color is not None and background == "dark":
+        ink = (*(0.55 * np.asarray(color[:3]) + 0.45), *color[3:])
     return sd.Label(
         text, at, ink, size=parts.AXIS_LABEL_SIZE * size * ui_scale, align="center", background=box, away_from=away_from
     )
@@ -644,7 +641,7 @@ def _frame(space, ui_scale, background, order):
         return tuple(items)
     if space == "sphere":
         items = _shell(1.0, bg, s) + _space_axes(1.15, s, bg)
-        items.append(_label("solid: w >= 0   ring: w < 0", (0.0, -1.25, 0.0), s, bg, size=0.7))
+        items.append(_label("points: solid w >= 0, ring w < 0", (0.0, -1.25, 0.0), s, bg, size=0.7))
         return tuple(items)
     half = box_half_sizes(order)
     # The 12 edges as one line (one draw call): the bottom loop, up, the top loop, then the three other
@@ -680,7 +677,13 @@ def _now_in_ball(p, theta, s, bg, eye):
         items.append(sd.Polyline([-np.pi * u, np.zeros(3)], (*AXIS_RAY_COLOR, 0.45), width=1.5 * s))
         items += [_ring(np.pi * u, 1.6 * POINT_RADIUS * s, AXIS_RAY_COLOR, eye, 2.5 * s)]
         items += [_ring(-np.pi * u, 1.6 * POINT_RADIUS * s, AXIS_RAY_COLOR, eye, 2.5 * s)]
-        items.append(_label("-pi u and +pi u: one half-turn", -np.pi * u, s, bg, AXIS_RAY_COLOR, (0.0, 0.0, 0.0)))
+        to_go = np.degrees(np.pi - theta)
+        words = (
+            "+pi u and -pi u: one half-turn"
+            if to_go < 0.5
+            else f"{to_go:.0f} deg to the half-turn: +-pi u, one rotation"
+        )
+        items.append(_label(words, -np.pi * u, s, bg, AXIS_RAY_COLOR, (0.0, 0.0, 0.0)))
     return items
 
 
@@ -777,6 +780,9 @@ def view_cameras(state, spaces):
             view = base
         view = view.copy()
         view[:3, 3] *= factor
+        # the camera looks TITLE_ROOM of the space's size above its centre: the space sits a little low in its
+        # view, and the title band at the top stays clear of its axis labels
+        view[:3, 3] -= view[:3, :3] @ np.array([0.0, TITLE_ROOM * SPACE_RADIUS[space], 0.0])
         out[space] = sd.ViewCamera(view, camera.fovy_deg, camera.near, max(camera.far, 10.0 * factor))
     return out
 
