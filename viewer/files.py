@@ -33,6 +33,7 @@ import stat
 import sys
 import tempfile
 import time
+from typing import NoReturn
 
 TEMP_PREFIX = ".tmp-rotation-viewer-"
 _TEMP_NAME = re.compile(re.escape(TEMP_PREFIX) + r"(\d+)-")
@@ -47,7 +48,7 @@ _KINDS = (
 )
 
 
-def _refuse(path, code, why):
+def _refuse(path, code, why) -> NoReturn:
     raise OSError(code, why, os.fspath(path))
 
 
