@@ -85,7 +85,7 @@ def pytest_ignore_collect(collection_path, config):
 
 
 @pytest.fixture(scope="session")
-def _session_renderer():
+def headless():
     """One headless EGL renderer for the whole session (as moderngl's own tests do)."""
     from viewer.headless import HeadlessRenderer
 
@@ -94,12 +94,12 @@ def _session_renderer():
     renderer.release()
 
 
-@pytest.fixture
-def headless(_session_renderer):
-    """The session's renderer, its context made current for this test: a test before it (an export run
-    in this process) may have made another renderer's context current."""
-    _session_renderer.use()
-    return _session_renderer
+@pytest.fixture(autouse=True)
+def _headless_context_current(request):
+    """A test that uses the session's renderer gets its context current: a test before it (an export run in
+    this process) may have made another renderer's context current."""
+    if "headless" in request.fixturenames:
+        request.getfixturevalue("headless").use()
 
 
 @pytest.fixture

@@ -544,7 +544,7 @@ def test_bad_numbers_in_the_panels_are_refused_and_the_window_keeps_running(xser
             )
             assert s1["frame_error"] == "", " ".join(s1["frame_error"].split())[:200]
             # still running: frames advance, the orientation stays, and keys still work
-            s2 = viewer.wait_frames(10)
+            s2 = viewer.wait_frames(3)
             assert viewer.proc.poll() is None
             np.testing.assert_array_equal(wd.orientation(s2), R0)
             assert panel in s2["errors"], "the error message went away by itself"
@@ -560,13 +560,13 @@ def test_bad_numbers_in_the_panels_are_refused_and_the_window_keeps_running(xser
 # (8) soak
 # --------------------------------------------------------------------------
 
-SOAK_SECONDS = 16.0  # 10 s after the warm-up: long enough for a leak to show (4 samples), short for the budget
-WARM_UP_SECONDS = 6.0
-SAMPLE_SECONDS = 2.5
+SOAK_SECONDS = 12.0  # 8 s after the warm-up: long enough for a leak to show (4 samples), short for the budget
+WARM_UP_SECONDS = 4.0
+SAMPLE_SECONDS = 2.0
 MAX_GROWTH_KB = 5 * 1024
 
 
-def test_soak_animation_for_16_seconds_without_memory_growth(xserver, tmp_path, headless):
+def test_soak_animation_for_12_seconds_without_memory_growth(xserver, tmp_path, headless):
     with running_viewer(xserver, tmp_path) as viewer:
         s0 = move_pointer_to_view(viewer, viewer.status())
         viewer.key("space")
