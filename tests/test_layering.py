@@ -144,6 +144,7 @@ FLOORS = (
             "viewer.files",
             "viewer.gl_platform",
             "viewer.settings",
+            "viewer.worker_limits",
         ),
     ),
     (

@@ -48,10 +48,8 @@ import numpy as np
 
 from . import exercises
 from .lesson_player import LessonError, lesson_error, load_lesson
+from .worker_limits import DEFAULT_MEMORY_MB, DEFAULT_SECONDS  # noqa: E402 (the CLI reads them too)
 
-DEFAULT_SECONDS = 2.0  # each case's time limit (and the file's load's)
-DEFAULT_MEMORY_MB = 1024  # each worker's address space
-MIN_MEMORY_MB = 256  # below this the worker's own Python and numpy do not fit
 STARTUP_SECONDS = 120.0  # a worker's own start (Python and numpy, before any student code): a cold disk is slow
 MAX_LINE = 1 << 20  # the longest line the grader reads from a worker (an answer is a few hundred bytes)
 MESSAGE_CHARS = 300  # a message from the worker is cut to this many characters

@@ -64,10 +64,7 @@ from .modes.explore import ExploreSettings
 from .state import ViewerState
 from .state import fingerprint as state_fingerprint
 from .state_file import state_from_dict, state_to_dict
-
-STEP_TIME_LIMIT = 5.0  # seconds a step's call may run (one frame of an animated step; lesson 08 computes 1 s once)
-LOAD_TIME_LIMIT = 10.0  # seconds loading the file may run (its imports included), at least
-LOAD_TIME_FACTOR = 2.0  # ... or this many times the step's limit, if that is longer
+from .worker_limits import LOAD_TIME_FACTOR, LOAD_TIME_LIMIT, STEP_TIME_LIMIT  # noqa: E402 (kept here for their readers)
 
 
 class LessonError(Exception):

@@ -35,7 +35,7 @@ def _positive_seconds(text):
 
 
 def _megabytes(text):
-    from ..grading import MIN_MEMORY_MB
+    from ..worker_limits import MIN_MEMORY_MB
 
     try:
         value = int(text)
@@ -57,7 +57,7 @@ def _jobs(text):
 
 
 def add_parser(commands):
-    from ..grading import DEFAULT_MEMORY_MB, DEFAULT_SECONDS
+    from ..worker_limits import DEFAULT_MEMORY_MB, DEFAULT_SECONDS
 
     check = commands.add_parser(
         "check",

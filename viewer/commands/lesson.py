@@ -4,9 +4,9 @@ import argparse
 import os
 import sys
 
-from ..lesson_worker import LOAD_TIME_FACTOR, LOAD_TIME_LIMIT, STEP_TIME_LIMIT
 from ..messages import shown
 from ..state import UI_SCALE_RANGE
+from ..worker_limits import LOAD_TIME_FACTOR, LOAD_TIME_LIMIT, STEP_TIME_LIMIT
 from .common import (
     STDERR,
     CommandError,
