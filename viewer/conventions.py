@@ -82,14 +82,13 @@ def misreadings(R, order, intrinsic, angles_deg=None, quat=None):
         angles_deg = np.degrees(rot.matrix_to_euler(R, order, intrinsic=intrinsic))
     angles = np.radians(np.asarray(angles_deg, dtype=float))
     q = rot.matrix_to_quat(R) if quat is None else np.asarray(quat, dtype=float)
-    misread = np.stack(
-        [
-            rot.euler_to_matrix(angles, order, intrinsic=not intrinsic),
-            rot.quat_to_matrix(np.roll(q, 1)),  # their (x, y, z, w) = our four numbers
-            np.asarray(R).T,
-        ]
+    misread = (
+        rot.euler_to_matrix(angles, order, intrinsic=not intrinsic),
+        rot.quat_to_matrix(np.roll(q, 1)),  # their (x, y, z, w) = our four numbers
+        np.asarray(R).T,
     )
-    off = np.degrees(rot.geodesic_angle(R, misread))  # the three in one call: this runs every frame
+    # This runs every frame while the orientation moves: one matrix a call takes the one-rotation path.
+    off = [np.degrees(rot.geodesic_angle(R, M)) for M in misread]
     other = "extrinsic" if intrinsic else "intrinsic"
     seq = order.lower() if intrinsic else order  # the other letter case in scipy
     # Blender's Euler modes are extrinsic, three.js's intrinsic (both Tait-Bryan only, angles placed per

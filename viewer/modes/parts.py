@@ -279,9 +279,11 @@ def angle_arc(R, eye=None, background="light", ui_scale=1.0):
     near = arc_near_point(u, center, eye)
     first = np.pi / 4.0 - theta / 2.0
     steps = np.linspace(first, first + theta, max(8, int(np.degrees(theta) / 4)))
-    turns = rot.axis_angle_to_matrix(u, steps)  # one batched call a frame
+    # The arc's turns and the full circle's 49 in one batched call a frame.
+    all_turns = rot.axis_angle_to_matrix(u, np.concatenate([steps, np.linspace(0.0, 2.0 * np.pi, 49)]))
+    turns = all_turns[: len(steps)]
     ring = center + radius * (turns @ near)
-    circle = center + radius * (rot.axis_angle_to_matrix(u, np.linspace(0.0, 2.0 * np.pi, 49)) @ near)
+    circle = center + radius * (all_turns[len(steps) :] @ near)
     items: list = [
         sd.Polyline(circle, (*ROTATION_AXIS_COLOR, 0.45), width=1.5 * ui_scale),
         sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.5 * ui_scale, xray=True),

@@ -8,6 +8,8 @@ inverse, the logarithm, with theta in [0, pi] (``matrix_to_axis_angle`` gives
 u and theta apart).
 """
 
+import math
+
 import numpy as np
 
 from .core import (
@@ -155,6 +157,10 @@ def matrix_to_axis_angle(R):
     digits, down to subnormal ones.
     """
     R = check_rotation_matrix(R)
+    if R.shape == (3, 3):
+        one = _matrix_to_axis_angle_of_one(R.tolist())
+        if one is not None:
+            return one
     v = _vee(R)
     sin_theta = 0.5 * _norm(v)
     cos_theta = np.clip(0.5 * (R[..., 0, 0] + R[..., 1, 1] + R[..., 2, 2] - 1.0), -1.0, 1.0)
@@ -183,6 +189,58 @@ def matrix_to_axis_angle(R):
 
     u = np.where((cos_theta < 0)[..., None], u_sym, u_skew)
     return u, theta
+
+
+def _norm_of_one(x, y, z):
+    """|(x, y, z)| as ``core._norm`` and ``core._unit`` compute it, in floats; None where they rescale
+    it (at most 1e-150, where the squares may have underflowed to 0, or 1e150 and more), unless the
+    vector is exactly zero."""
+    n = math.sqrt(x * x + y * y + z * z)
+    if n <= 1e-150:
+        return 0.0 if x == y == z == 0.0 else None
+    return None if n >= 1e150 else n
+
+
+def _matrix_to_axis_angle_of_one(R):
+    """:func:`matrix_to_axis_angle` of one checked rotation ``R`` (nested lists), in Python floats.
+
+    The scene draws one orientation's axis and angle every frame; numpy's cost
+    per call on one matrix (~0.2 ms) is almost all of the work.  The same steps
+    as the batch code above, branch by branch and in the same order, so the
+    same bits (math.atan2 gives numpy's).  None where a norm is so tiny that
+    ``_norm`` or ``_unit`` rescale it: the batch path takes over there.
+    """
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
+    v = (r21 - r12, r02 - r20, r10 - r01)
+    n = _norm_of_one(*v)
+    if n is None:
+        return None
+    sin_theta = 0.5 * n
+    cos_theta = min(max(0.5 * (r00 + r11 + r22 - 1.0), -1.0), 1.0)
+    theta = math.atan2(sin_theta, cos_theta)
+    if cos_theta >= 0:  # (iii) and (i): the skew-symmetric part
+        u = (v[0] / n, v[1] / n, v[2] / n) if n > 0 else (1.0, 0.0, 0.0)
+        return np.array(u), np.float64(theta)
+    # (ii): column k of (R + R^T)/2 - cos(theta) I, k the largest diagonal (the first of equals)
+    k = 0
+    if r11 > r00:
+        k = 1
+    if r22 > max(r00, r11):
+        k = 2
+    s01, s02, s12 = 0.5 * (r01 + r10), 0.5 * (r02 + r20), 0.5 * (r12 + r21)
+    col = (
+        (r00 - cos_theta, s01, s02),
+        (s01, r11 - cos_theta, s12),
+        (s02, s12, r22 - cos_theta),
+    )[k]
+    col_norm = _norm_of_one(*col)
+    if col_norm is None:
+        return None
+    scale = col_norm if col_norm > 0 else 1.0
+    u = (col[0] / scale, col[1] / scale, col[2] / scale)
+    if u[0] * v[0] + u[1] * v[1] + u[2] * v[2] < 0 and sin_theta > _HALF_TURN_TOL:
+        u = (-u[0], -u[1], -u[2])
+    return np.array(u), np.float64(theta)
 
 
 @_public

@@ -6,6 +6,8 @@ lecture's convention, or extrinsic with ``intrinsic=False``),
 ``euler_rate_matrix`` (angle rates to angular velocity; rank 2 at the lock).
 """
 
+import math
+
 import numpy as np
 
 from .core import _as_array, _in_blocks, _public
@@ -65,8 +67,26 @@ def euler_to_matrix(angles, order="ZYX", *, intrinsic=True):
     """
     order = _check_order(order)
     angles = _as_array(angles, "angles", (3,))
-    R1, R2, R3 = (_ELEMENTARY[axis](angles[..., n]) for n, axis in enumerate(order))
+    if angles.shape == (3,):
+        R1, R2, R3 = (_elementary_of_one(_AXIS_INDEX[axis], a) for axis, a in zip(order, angles.tolist()))
+    else:
+        R1, R2, R3 = (_ELEMENTARY[axis](angles[..., n]) for n, axis in enumerate(order))
     return R1 @ R2 @ R3 if intrinsic else R3 @ R2 @ R1
+
+
+def _elementary_of_one(axis, angle):
+    """The elementary rotation of ``matrices._elementary`` for one angle (a Python float).
+
+    One Euler triple a frame (the animation) would otherwise pay numpy's cost of
+    building three matrices entry by entry; math.cos and math.sin give numpy's
+    bits, and the products of the three stay numpy's (the same as the batch's).
+    """
+    c, s = math.cos(angle), math.sin(angle)
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    R = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
+    R[axis][axis] = 1.0
+    R[i][i], R[i][j], R[j][i], R[j][j] = c, -s, s, c
+    return np.array(R)
 
 
 def _cyclic_sign(i, j, k):
@@ -109,6 +129,8 @@ def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
         # (a copy: a reversed view has negative strides, which np.frombuffer and serialisers refuse)
         return np.ascontiguousarray(matrix_to_euler(R, order[::-1], intrinsic=True)[..., ::-1])
 
+    if R.shape == (3, 3):
+        return _matrix_to_euler_of_one(R.tolist(), order)
     i, j = _AXIS_INDEX[order[0]], _AXIS_INDEX[order[1]]
     proper = order[0] == order[2]
     k = 3 - i - j if proper else _AXIS_INDEX[order[2]]  # the axis not in (i, j)
@@ -138,6 +160,42 @@ def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
     # R_i(a) e_j = cos a e_j + s sin a e_k
     a = np.arctan2(s * col[..., k], col[..., j])
     return np.stack([_wrap_pi(a), b, _wrap_pi(c)], axis=-1)
+
+
+def _matrix_to_euler_of_one(R, order):
+    """Intrinsic :func:`matrix_to_euler` of one checked rotation ``R`` (nested lists), in Python floats.
+
+    The panels read one orientation's Euler angles every frame; numpy's cost
+    per call on one matrix (~0.1 ms) is most of the work.  The same formula,
+    step by step and in the same order as the batch code above, so the same
+    bits: math.atan2, cos and sin give numpy's; np.hypot is used as it is
+    (math.hypot rounds differently).
+    """
+    i, j = _AXIS_INDEX[order[0]], _AXIS_INDEX[order[1]]
+    proper = order[0] == order[2]
+    k = 3 - i - j if proper else _AXIS_INDEX[order[2]]
+    s = _cyclic_sign(i, j, k)
+    Rij, Rik, Rii = R[i][j], R[i][k], R[i][i]
+    if proper:
+        sin_b = float(np.hypot(Rij, Rik))
+        b = math.atan2(sin_b, Rii)
+        c = math.atan2(Rij, s * Rik)
+        locked = sin_b <= _LOCK_TOL
+    else:
+        cos_b = float(np.hypot(Rii, Rij))
+        b = math.atan2(s * Rik, cos_b)
+        c = math.atan2(-s * Rij, Rii)
+        locked = cos_b <= _LOCK_TOL
+    if locked:
+        c = 0.0
+    cc, sc = math.cos(c), math.sin(c)
+    other = i if not proper else k  # column j of R R_m(c)^T: cc R[:, j] -+ s sc R[:, other]
+    if proper:
+        col_j, col_k = cc * R[j][j] - s * sc * R[j][other], cc * R[k][j] - s * sc * R[k][other]
+    else:
+        col_j, col_k = cc * R[j][j] + s * sc * R[j][other], cc * R[k][j] + s * sc * R[k][other]
+    a = math.atan2(s * col_k, col_j)
+    return np.array([a + 2 * np.pi if a <= -np.pi else a, b, c + 2 * np.pi if c <= -np.pi else c])
 
 
 @_public

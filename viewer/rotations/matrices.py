@@ -115,6 +115,10 @@ def check_rotation_matrix(R, name="R", atol=ROTATION_ATOL):
     Magnitudes: any finite R (a huge or tiny one is reported as no rotation).
     """
     R = _as_array(R, name, (3, 3))
+    if R.shape == (3, 3):
+        one = _defects_of_one(R)
+        if one is not None and one[0] <= atol and abs(one[1] - 1.0) <= atol:
+            return np.ascontiguousarray(R)
     error, det = _defects(R)
     ok = (error <= atol) & (np.abs(det - 1.0) <= atol)
     if not np.all(ok):
@@ -224,7 +228,31 @@ def geodesic_angle(R0, R1):
     Magnitudes: R0 and R1 must be rotations; a tiny angle keeps its digits.
     """
     R0, R1 = check_rotation_matrix(R0, "R0"), check_rotation_matrix(R1, "R1")
+    if R0.shape == R1.shape == (3, 3):
+        one = _geodesic_angle_of_one(R0, R1)
+        if one is not None:
+            return one
     M = _transpose(R0) @ R1
     sin_theta = 0.5 * _norm(_vee(M))
     cos_theta = 0.5 * (np.trace(M, axis1=-2, axis2=-1) - 1.0)
     return np.arctan2(sin_theta, cos_theta)
+
+
+def _geodesic_angle_of_one(R0, R1):
+    """:func:`geodesic_angle` of one pair of checked (3, 3) rotations, in Python floats.
+
+    The window asks for a few single angles a frame (the conventions panel's
+    misreadings), and numpy's cost per call on one matrix (about 0.1 ms) is far
+    more than the arithmetic.  The same operations in the same order as the
+    batch formula, so the same bits: M = R0^T R1 by the same numpy product (its
+    sums may be fused multiply-adds, which plain floats cannot copy), then
+    sin = |vee(M)| / 2 and cos = (tr M - 1) / 2 in floats and math.atan2
+    (numpy's arctan2 gives the same bits).  None where |vee(M)| is below 1e-150
+    and vee(M) is not exactly 0: ``_norm`` rescales there, and the batch path takes over.
+    """
+    (a, b, c), (d, e, f), (g, h, i) = (_transpose(R0) @ R1).tolist()
+    x, y, z = h - f, c - g, d - b
+    n = math.sqrt(x * x + y * y + z * z)
+    if n < 1e-150 and not x == y == z == 0.0:  # the squares may have underflowed: _norm rescales
+        return None
+    return np.float64(math.atan2(0.5 * n, 0.5 * (a + e + i - 1.0)))

@@ -9,10 +9,11 @@ itself, which for a non-unit q also scales by |q|^2.
 """
 
 import functools
+import math
 
 import numpy as np
 
-from .axis_angle import _unit_axis
+from .axis_angle import _norm_of_one, _unit_axis
 from .core import (
     _HALF_TURN_TOL,
     _NO_EXPONENT,
@@ -207,7 +208,44 @@ def quat_to_matrix(q):
     Magnitudes: any finite q from 5e-324 to 1.8e308 gives its rotation.
     """
     q = _as_array(q, "q", (4,), check_finite=False)  # NaN and inf: refused by _quat_matrix
+    if q.shape == (4,):
+        one = _quat_matrix_of_one(*q.tolist())
+        if one is not None:
+            return one
     return _blockwise(_quat_matrix, q, (3, 3))
+
+
+# One-rotation paths in Python floats take only components of these magnitudes (or 0): then no
+# product or sum in their formulas under- or overflows, which would send numpy's fast path to its
+# careful one (see core._STRICT); anything else goes the batch way.
+_ONE_SMALLEST, _ONE_LARGEST = 2.0**-300, 2.0**300
+
+
+def _plain_magnitudes(values):
+    return all(v == 0.0 or _ONE_SMALLEST <= abs(v) <= _ONE_LARGEST for v in values)
+
+
+def _quat_matrix_of_one(w, x, y, z):
+    """:func:`quat_to_matrix` of one quaternion, in Python floats: ``_quat_matrix``'s fast formula
+    (``core._put_quat_matrix`` and ``core._put_rotation``) operation by operation, so the same bits,
+    without numpy's cost per call on one rotation (the conventions panel's misreadings, every frame).
+    None for NaN, infinity or magnitudes numpy would rescale: the batch path takes over (and refuses)."""
+    n2 = w * w + x * x + y * y + z * z
+    if not (math.isfinite(n2) and 2.0**-10 <= n2 <= 2.0**10 and _plain_magnitudes((w, x, y, z))):
+        return None
+    s = 2.0 / n2
+    xs, ys, zs = x * s, y * s, z * s
+    s12, s13, s23 = x * ys, x * zs, y * zs
+    ws = w * s
+    a1, a2, a3 = x * ws, y * ws, z * ws
+    d1, d2, d3 = xs * x, ys * y, zs * z
+    return np.array(
+        [
+            [1.0 - (d2 + d3), s12 - a3, s13 + a2],
+            [s12 + a3, 1.0 - (d1 + d3), s23 - a1],
+            [s13 - a2, s23 + a1, 1.0 - (d1 + d2)],
+        ]
+    )
 
 
 def _quat_matrix(q, R):
@@ -307,7 +345,47 @@ def matrix_to_quat(R):
     ``R``: (..., 3, 3), must be a rotation; returns (..., 4).
     Magnitudes: a rotation's entries are at most 1; a tiny rotation keeps its digits.
     """
-    return _rotation_quat(check_rotation_matrix(R))
+    R = check_rotation_matrix(R)
+    if R.shape == (3, 3):
+        one = _rotation_quat_of_one(R.tolist())
+        if one is not None:
+            return one
+    return _rotation_quat(R)
+
+
+def _canonical_sign_of_one(w, x, y, z):
+    """``_canonical_quat``'s sign for one quaternion: -1 where w < 0; at w = 0 the sign that makes the
+    largest of |x|, |y|, |z| (the first of equals, as np.argmax) positive."""
+    if w != 0.0:
+        return -1.0 if w < 0 else 1.0
+    lead = max((x, y, z), key=abs)  # the first of the largest, as np.argmax
+    return -1.0 if lead < 0 else 1.0
+
+
+def _rotation_quat_of_one(R):
+    """:func:`_rotation_quat` of one checked rotation ``R`` (nested lists), in Python floats.
+
+    The panels read one orientation's quaternion every frame; numpy's cost per
+    call on one matrix (~0.15 ms) is most of the work.  Shepperd's method as
+    in the batch code, entry by entry and in the same order, so the same bits.
+    None where the row's norm is so tiny that ``_norm`` rescales (never for a rotation).
+    """
+    (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = R
+    t = r00 + r11 + r22
+    A, B, C = r21 - r12, r02 - r20, r10 - r01
+    D, E, F = r01 + r10, r02 + r20, r12 + r21
+    K = ((1 + t, A, B, C), (A, 1 + 2 * r00 - t, D, E), (B, D, 1 + 2 * r11 - t, F), (C, E, F, 1 + 2 * r22 - t))
+    row, best = 0, K[0][0]
+    for m in (1, 2, 3):
+        if K[m][m] > best:
+            row, best = m, K[m][m]
+    w, x, y, z = K[row]
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    if n < 1e-150 or not math.isfinite(n):
+        return None
+    w, x, y, z = w / n, x / n, y / n, z / n
+    sign = _canonical_sign_of_one(w, x, y, z)
+    return np.array([w * sign, x * sign, y * sign, z * sign])
 
 
 def _rotation_quat(R):
@@ -344,13 +422,42 @@ def quat_to_axis_angle(q):
     (1, 0, 0); at angle pi the largest-magnitude component of u is positive.
     Magnitudes: any finite non-zero q (normalised exactly, see :func:`quat_normalize`).
     """
-    q = _canonical_quat(_normalize_quat(_as_quat(q)))
+    q = _as_quat(q)
+    if q.shape == (4,):
+        one = _quat_to_axis_angle_of_one(*q.tolist())
+        if one is not None:
+            return one
+    q = _canonical_quat(_normalize_quat(q))
     v = q[..., 1:]
     theta = 2.0 * np.arctan2(_norm(v), q[..., 0])
     u = _unit(v, np.array([1.0, 0.0, 0.0]))
     # w within rounding noise of 0: a half-turn, where the tie-break decides the sign.
     half_turn = np.abs(q[..., 0]) <= _HALF_TURN_TOL
     return np.where(half_turn[..., None], u * _half_turn_sign(u)[..., None], u), theta
+
+
+def _quat_to_axis_angle_of_one(w, x, y, z):
+    """:func:`quat_to_axis_angle` of one quaternion, in Python floats: the batch code's steps (normalise,
+    the canonical sign, 2 atan2(|v|, w), v / |v|, the half-turn tie-break) in the same order, so the same
+    bits, without numpy's cost per call (the panels' readout, every frame).  None for magnitudes numpy
+    would rescale, NaN or infinity: the batch path takes over."""
+    if not _plain_magnitudes((w, x, y, z)):
+        return None
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    if n == 0.0:
+        return None  # the zero quaternion: the batch path says why it is refused
+    w, x, y, z = w / n, x / n, y / n, z / n
+    sign = _canonical_sign_of_one(w, x, y, z)
+    w, x, y, z = w * sign, x * sign, y * sign, z * sign
+    norm = _norm_of_one(x, y, z)
+    if norm is None:
+        return None
+    theta = 2.0 * math.atan2(norm, w)
+    u = [x / norm, y / norm, z / norm] if norm > 0 else [1.0, 0.0, 0.0]
+    if abs(w) <= _HALF_TURN_TOL:
+        tie = -1.0 if max(u, key=abs) < 0 else 1.0
+        u = [c * tie for c in u]
+    return np.array(u), np.float64(theta)
 
 
 @_public
