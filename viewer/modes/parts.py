@@ -279,16 +279,18 @@ def angle_arc(R, eye=None, background="light", ui_scale=1.0):
     near = arc_near_point(u, center, eye)
     first = np.pi / 4.0 - theta / 2.0
     steps = np.linspace(first, first + theta, max(8, int(np.degrees(theta) / 4)))
-    # The arc's turns and the full circle's 49 in one batched call a frame.
-    all_turns = rot.axis_angle_to_matrix(u, np.concatenate([steps, np.linspace(0.0, 2.0 * np.pi, 49)]))
-    turns = all_turns[: len(steps)]
-    ring = center + radius * (turns @ near)
-    circle = center + radius * (all_turns[len(steps) :] @ near)
+    # near turned by phi about u (Rodrigues' formula for a vector perpendicular to u):
+    # cos(phi) near + sin(phi) (u x near); for the arc's steps and the full circle's 49 at once.
+    side = cross3(u, near)
+    phi = np.concatenate([steps, np.linspace(0.0, 2.0 * np.pi, 49)])[:, None]
+    points = center + radius * (np.cos(phi) * near + np.sin(phi) * side)
+    ring, circle = points[: len(steps)], points[len(steps) :]
     items: list = [
         sd.Polyline(circle, (*ROTATION_AXIS_COLOR, 0.45), width=1.5 * ui_scale),
         sd.Polyline(ring, ROTATION_AXIS_COLOR, width=3.5 * ui_scale, xray=True),
     ]
-    tangent = turns[-1] @ cross3(u, near)  # the arc's direction at its end
+    end = steps[-1]
+    tangent = np.cos(end) * side - np.sin(end) * near  # the arc's direction at its end: d/dphi of the point
     head_length, head_radius = 0.09 * ui_scale, 0.035 * ui_scale
     items.append(
         sd.MeshItem(

@@ -187,6 +187,8 @@ def _in_blocks(*trailing_shapes):
         @functools.wraps(function)
         def blocked(*args, **kwargs):
             n = len(trailing_shapes)
+            if len(args) >= n and all(_is_one(a, t) for a, t in zip(args, trailing_shapes)):
+                return function(*args, **kwargs)  # one rotation: nothing to block, nothing to broadcast
             try:
                 arrays = [_real_array(a, "input") for a in args[:n]]
             except (TypeError, ValueError):
@@ -214,6 +216,11 @@ def _in_blocks(*trailing_shapes):
         return blocked
 
     return decorate
+
+
+def _is_one(a, core_shape):
+    """True for a float64 ndarray of exactly ``core_shape``: one rotation, which goes past the blocking."""
+    return type(a) is np.ndarray and a.shape == core_shape and a.dtype == np.float64
 
 
 def _blockwise(kernel, x, core_shape):
