@@ -5,7 +5,14 @@ clip space as ``P @ V @ [p, 1]``.  Sending these matrices to GLSL (which is
 column-major) is done in one place: ``viewer.render.gl_matrix``.
 """
 
+from functools import lru_cache
+
 import numpy as np
+
+
+def _cross(a, b):
+    """a x b of two 3-vectors: np.cross's products and differences, without its cost on one vector."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
 
 
 def look_at(eye, target, up=(0.0, 1.0, 0.0)):
@@ -17,11 +24,11 @@ def look_at(eye, target, up=(0.0, 1.0, 0.0)):
     eye, target, up = (np.asarray(a, dtype=np.float64) for a in (eye, target, up))
     forward = target - eye
     forward /= np.linalg.norm(forward)
-    right = np.cross(forward, up)
+    right = _cross(forward, up)
     if np.linalg.norm(right) < 1e-12:  # looking straight along `up`: pick another up
-        right = np.cross(forward, (0.0, 0.0, -1.0))
+        right = _cross(forward, (0.0, 0.0, -1.0))
     right /= np.linalg.norm(right)
-    true_up = np.cross(right, forward)
+    true_up = _cross(right, forward)
     V = np.eye(4)
     V[0, :3], V[1, :3], V[2, :3] = right, true_up, -forward
     V[:3, 3] = -V[:3, :3] @ eye
@@ -54,9 +61,18 @@ def orbit_eye(azimuth_deg, elevation_deg, distance, target=(0.0, 0.0, 0.0)):
 
 
 def orbit_view_matrix(camera):
-    """V of the orbit camera ``camera`` (a ``viewer.state.Camera``): world space -> eye space."""
-    eye = orbit_eye(camera.azimuth_deg, camera.elevation_deg, camera.distance, camera.target)
-    return look_at(eye, camera.target)
+    """V of the orbit camera ``camera`` (a ``viewer.state.Camera``): world space -> eye space.
+
+    A new array each call, made once per camera position (an animation's frames keep the camera)."""
+    target = tuple(float(v) for v in camera.target)
+    return _orbit_view_matrix(
+        float(camera.azimuth_deg), float(camera.elevation_deg), float(camera.distance), target
+    ).copy()
+
+
+@lru_cache(maxsize=8)
+def _orbit_view_matrix(azimuth_deg, elevation_deg, distance, target):
+    return look_at(orbit_eye(azimuth_deg, elevation_deg, distance, target), target)
 
 
 def fitted_fovy(fovy_deg, aspect):

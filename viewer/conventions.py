@@ -10,6 +10,8 @@ cannot express the Euler convention, the snippet uses its quaternion and
 says so.  ``python -m viewer convert`` prints them; the tests run every one.
 """
 
+from functools import lru_cache
+
 import numpy as np
 
 from . import rotations as rot
@@ -18,6 +20,7 @@ TARGETS = ("numpy", "scipy", "pytransform3d", "transforms3d", "pyglm", "mathutil
 _AXIS = {"X": 0, "Y": 1, "Z": 2}
 
 
+@lru_cache(maxsize=1024)  # the panel writes every snippet's numbers each frame an orientation moves
 def number(x):
     """A float as code that reads back as the same double: the fewest significant digits, 15, 16 or 17,
     that do (17 always do), without numpy's type around it; 30.0 reads 30, and -0.0 reads 0."""
