@@ -166,3 +166,26 @@ def test_the_one_rotation_path_is_what_a_panel_frame_costs():
 
     assert per_call(rot.matrix_to_quat, R) < 0.5 * per_call(rot.matrix_to_quat, R[None])
     assert per_call(rot.matrix_to_axis_angle, R) < 0.5 * per_call(rot.matrix_to_axis_angle, R[None])
+
+
+ANGLES = np.concatenate([RNG.uniform(-7.0, 7.0, 200), [0.0, -0.0, np.pi, -np.pi, np.pi / 2, 1e-300, 1e-9, 1e3, 1e20]])
+
+
+@pytest.mark.parametrize("axis", "XYZ")
+def test_elementary_rotation_of_one_angle_matches_the_batch(axis):
+    assert_same([rot.rot_about(axis, a) for a in ANGLES], rot.rot_about(axis, ANGLES))
+    assert_same([rot.rot_about(axis, float(a)) for a in ANGLES], rot.rot_about(axis, ANGLES))
+
+
+@pytest.mark.parametrize("order", ("ZYX", "ZXZ"))
+def test_is_gimbal_locked_of_one_triple_matches_the_batch(order):
+    lock = np.pi / 2 if order[0] != order[2] else 0.0
+    middle = np.concatenate(
+        [lock + np.array([0.0, 1e-7, -1e-7, 1e-5, -1e-5, 2e-6]), -lock + np.array([0.0, 1e-6]), ANGLES]
+    )
+    triples = np.stack([np.full_like(middle, 0.3), middle, np.full_like(middle, -1.1)], axis=-1)
+    batch = rot.is_gimbal_locked(triples, order)
+    ones = [rot.is_gimbal_locked(t, order) for t in triples]
+    assert all(type(one) is np.bool_ for one in ones)
+    np.testing.assert_array_equal(ones, batch)
+    assert batch[:3].all() and not batch[3:5].any()  # the tolerance 1e-6 decides, as documented

@@ -11,7 +11,7 @@ import math
 import numpy as np
 
 from .core import _as_array, _in_blocks, _public
-from .matrices import _AXIS_INDEX, _ELEMENTARY, check_rotation_matrix
+from .matrices import _AXIS_INDEX, _ELEMENTARY, _elementary_of_one, check_rotation_matrix
 
 #: The 12 valid Euler orders: the same axis never appears twice in a row.
 #: The first six are Tait-Bryan angles (three different axes), the last six
@@ -68,25 +68,11 @@ def euler_to_matrix(angles, order="ZYX", *, intrinsic=True):
     order = _check_order(order)
     angles = _as_array(angles, "angles", (3,))
     if angles.shape == (3,):
+        # one triple (the animation's, every frame): three matrices from lists; the products stay numpy's
         R1, R2, R3 = (_elementary_of_one(_AXIS_INDEX[axis], a) for axis, a in zip(order, angles.tolist()))
     else:
         R1, R2, R3 = (_ELEMENTARY[axis](angles[..., n]) for n, axis in enumerate(order))
     return R1 @ R2 @ R3 if intrinsic else R3 @ R2 @ R1
-
-
-def _elementary_of_one(axis, angle):
-    """The elementary rotation of ``matrices._elementary`` for one angle (a Python float).
-
-    One Euler triple a frame (the animation) would otherwise pay numpy's cost of
-    building three matrices entry by entry; math.cos and math.sin give numpy's
-    bits, and the products of the three stay numpy's (the same as the batch's).
-    """
-    c, s = math.cos(angle), math.sin(angle)
-    i, j = (axis + 1) % 3, (axis + 2) % 3
-    R = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
-    R[axis][axis] = 1.0
-    R[i][i], R[i][j], R[j][i], R[j][j] = c, -s, s, c
-    return np.array(R)
 
 
 def _cyclic_sign(i, j, k):
@@ -210,6 +196,9 @@ def is_gimbal_locked(angles, order="ZYX", *, atol=1e-6):
     """
     order = _check_order(order)
     b = _as_array(angles, "angles", (3,))[..., 1]
+    if b.shape == ():  # one triple (the panels' readout): math's sin and cos, numpy's bits
+        b = float(b)
+        return np.bool_(abs(math.sin(b) if order[0] == order[2] else math.cos(b)) <= atol)
     if order[0] == order[2]:
         return np.abs(np.sin(b)) <= atol
     return np.abs(np.cos(b)) <= atol

@@ -30,6 +30,8 @@ def _elementary(axis, angle):
     by ``angle`` in their plane (right-hand rule).
     """
     angle = _as_array(angle, "angle")
+    if angle.shape == ():
+        return _elementary_of_one(axis, float(angle))
     c, s = np.cos(angle), np.sin(angle)
     i, j = (axis + 1) % 3, (axis + 2) % 3
     R = np.zeros(angle.shape + (3, 3))
@@ -39,6 +41,18 @@ def _elementary(axis, angle):
     R[..., j, i] = s
     R[..., j, j] = c
     return R
+
+
+def _elementary_of_one(axis, angle):
+    """:func:`_elementary` for one angle (a Python float): math.cos and math.sin give numpy's bits,
+    and the matrix is made from a list, without numpy's cost of writing a (3, 3) array entry by entry
+    (the Euler panel shows its three factors every frame, and the animation builds one triple's)."""
+    c, s = math.cos(angle), math.sin(angle)
+    i, j = (axis + 1) % 3, (axis + 2) % 3
+    R = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]
+    R[axis][axis] = 1.0
+    R[i][i], R[i][j], R[j][i], R[j][j] = c, -s, s, c
+    return np.array(R)
 
 
 @_public
