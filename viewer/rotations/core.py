@@ -16,6 +16,14 @@ them without it.  What it promises them:
 * **Large batches in blocks** of ``_BLOCK`` rotations (``_in_blocks``,
   ``_blockwise``): the same numbers, 2-3x faster, because numpy's
   temporaries stay in the CPU cache.
+* **One rotation in Python floats**: a public function given exactly one
+  rotation (a (3, 3) matrix, a (4,) quaternion, a (3,) Euler triple, one
+  angle) skips the blocking (``_is_one``) and runs a ``_..._of_one`` copy of
+  its formula in plain floats, step by step in the batch's order, so the
+  same bits (tests/test_rotations_one.py), without numpy's 50-250 us a call
+  on one rotation (the window converts a few dozen single rotations a frame).
+  Where a one-path would need a careful step (a tiny norm, a huge
+  quaternion) it returns None and the batch formula runs.
 * Kernels that write a rotation matrix I + [a]x + S - (tr S) I into a block
   (``_put_rotation``, ``_put_quat_matrix``): the one formula behind both
   Rodrigues' matrix and the quaternion matrix.
