@@ -16,6 +16,14 @@ them without it.  What it promises them:
 * **Large batches in blocks** of ``_BLOCK`` rotations (``_in_blocks``,
   ``_blockwise``): the same numbers, 2-3x faster, because numpy's
   temporaries stay in the CPU cache.
+* **One rotation in Python floats**: a public function given exactly one
+  rotation (a (3, 3) matrix, a (4,) quaternion, a (3,) Euler triple, one
+  angle) skips the blocking (``_is_one``) and runs a ``_..._of_one`` copy of
+  its formula in plain floats, step by step in the batch's order, so the
+  same bits (tests/test_rotations_one.py), without numpy's 50-250 us a call
+  on one rotation (the window converts a few dozen single rotations a frame).
+  Where a one-path would need a careful step (a tiny norm, a huge
+  quaternion) it returns None and the batch formula runs.
 * Kernels that write a rotation matrix I + [a]x + S - (tr S) I into a block
   (``_put_rotation``, ``_put_quat_matrix``): the one formula behind both
   Rodrigues' matrix and the quaternion matrix.
@@ -187,6 +195,8 @@ def _in_blocks(*trailing_shapes):
         @functools.wraps(function)
         def blocked(*args, **kwargs):
             n = len(trailing_shapes)
+            if len(args) >= n and all(_is_one(a, t) for a, t in zip(args, trailing_shapes)):
+                return function(*args, **kwargs)  # one rotation: nothing to block, nothing to broadcast
             try:
                 arrays = [_real_array(a, "input") for a in args[:n]]
             except (TypeError, ValueError):
@@ -214,6 +224,11 @@ def _in_blocks(*trailing_shapes):
         return blocked
 
     return decorate
+
+
+def _is_one(a, core_shape):
+    """True for a float64 ndarray of exactly ``core_shape``: one rotation, which goes past the blocking."""
+    return type(a) is np.ndarray and a.shape == core_shape and a.dtype == np.float64
 
 
 def _blockwise(kernel, x, core_shape):

@@ -6,10 +6,12 @@ lecture's convention, or extrinsic with ``intrinsic=False``),
 ``euler_rate_matrix`` (angle rates to angular velocity; rank 2 at the lock).
 """
 
+import math
+
 import numpy as np
 
 from .core import _as_array, _in_blocks, _public
-from .matrices import _AXIS_INDEX, _ELEMENTARY, check_rotation_matrix
+from .matrices import _AXIS_INDEX, _ELEMENTARY, _elementary_of_one, check_rotation_matrix
 
 #: The 12 valid Euler orders: the same axis never appears twice in a row.
 #: The first six are Tait-Bryan angles (three different axes), the last six
@@ -65,7 +67,11 @@ def euler_to_matrix(angles, order="ZYX", *, intrinsic=True):
     """
     order = _check_order(order)
     angles = _as_array(angles, "angles", (3,))
-    R1, R2, R3 = (_ELEMENTARY[axis](angles[..., n]) for n, axis in enumerate(order))
+    if angles.shape == (3,):
+        # one triple (the animation's, every frame): three matrices from lists; the products stay numpy's
+        R1, R2, R3 = (_elementary_of_one(_AXIS_INDEX[axis], a) for axis, a in zip(order, angles.tolist()))
+    else:
+        R1, R2, R3 = (_ELEMENTARY[axis](angles[..., n]) for n, axis in enumerate(order))
     return R1 @ R2 @ R3 if intrinsic else R3 @ R2 @ R1
 
 
@@ -109,6 +115,8 @@ def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
         # (a copy: a reversed view has negative strides, which np.frombuffer and serialisers refuse)
         return np.ascontiguousarray(matrix_to_euler(R, order[::-1], intrinsic=True)[..., ::-1])
 
+    if R.shape == (3, 3):
+        return _matrix_to_euler_of_one(R.tolist(), order)
     i, j = _AXIS_INDEX[order[0]], _AXIS_INDEX[order[1]]
     proper = order[0] == order[2]
     k = 3 - i - j if proper else _AXIS_INDEX[order[2]]  # the axis not in (i, j)
@@ -140,6 +148,42 @@ def matrix_to_euler(R, order="ZYX", *, intrinsic=True):
     return np.stack([_wrap_pi(a), b, _wrap_pi(c)], axis=-1)
 
 
+def _matrix_to_euler_of_one(R, order):
+    """Intrinsic :func:`matrix_to_euler` of one checked rotation ``R`` (nested lists), in Python floats.
+
+    The panels read one orientation's Euler angles every frame; numpy's cost
+    per call on one matrix (~0.1 ms) is most of the work.  The same formula,
+    step by step and in the same order as the batch code above, so the same
+    bits: math.atan2, cos and sin give numpy's; np.hypot is used as it is
+    (math.hypot rounds differently).
+    """
+    i, j = _AXIS_INDEX[order[0]], _AXIS_INDEX[order[1]]
+    proper = order[0] == order[2]
+    k = 3 - i - j if proper else _AXIS_INDEX[order[2]]
+    s = _cyclic_sign(i, j, k)
+    Rij, Rik, Rii = R[i][j], R[i][k], R[i][i]
+    if proper:
+        sin_b = float(np.hypot(Rij, Rik))
+        b = math.atan2(sin_b, Rii)
+        c = math.atan2(Rij, s * Rik)
+        locked = sin_b <= _LOCK_TOL
+    else:
+        cos_b = float(np.hypot(Rii, Rij))
+        b = math.atan2(s * Rik, cos_b)
+        c = math.atan2(-s * Rij, Rii)
+        locked = cos_b <= _LOCK_TOL
+    if locked:
+        c = 0.0
+    cc, sc = math.cos(c), math.sin(c)
+    other = i if not proper else k  # column j of R R_m(c)^T: cc R[:, j] -+ s sc R[:, other]
+    if proper:
+        col_j, col_k = cc * R[j][j] - s * sc * R[j][other], cc * R[k][j] - s * sc * R[k][other]
+    else:
+        col_j, col_k = cc * R[j][j] + s * sc * R[j][other], cc * R[k][j] + s * sc * R[k][other]
+    a = math.atan2(s * col_k, col_j)
+    return np.array([a + 2 * np.pi if a <= -np.pi else a, b, c + 2 * np.pi if c <= -np.pi else c])
+
+
 @_public
 def is_gimbal_locked(angles, order="ZYX", *, atol=1e-6):
     """True where the middle Euler angle sits at a singular value of ``order``.
@@ -152,6 +196,9 @@ def is_gimbal_locked(angles, order="ZYX", *, atol=1e-6):
     """
     order = _check_order(order)
     b = _as_array(angles, "angles", (3,))[..., 1]
+    if b.shape == ():  # one triple (the panels' readout): math's sin and cos, numpy's bits
+        b = float(b)
+        return np.bool_(abs(math.sin(b) if order[0] == order[2] else math.cos(b)) <= atol)
     if order[0] == order[2]:
         return np.abs(np.sin(b)) <= atol
     return np.abs(np.cos(b)) <= atol
