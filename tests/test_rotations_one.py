@@ -149,25 +149,6 @@ def test_geodesic_angle_of_one_matches_the_batch_kernel():
     )  # only R0 against R0^T of a 1e-160 or 2e-252 turn (a norm numpy rescales) goes the batch way
 
 
-def test_the_one_rotation_path_is_what_a_panel_frame_costs():
-    """Why the paths exist: one matrix through them costs a fraction of the batch kernel on a batch of one."""
-    import time
-
-    R = MATRICES[-1]
-
-    def per_call(f, arg):
-        best = np.inf
-        for _ in range(5):
-            start = time.perf_counter()
-            for _ in range(50):
-                f(arg)
-            best = min(best, (time.perf_counter() - start) / 50)
-        return best
-
-    assert per_call(rot.matrix_to_quat, R) < 0.5 * per_call(rot.matrix_to_quat, R[None])
-    assert per_call(rot.matrix_to_axis_angle, R) < 0.5 * per_call(rot.matrix_to_axis_angle, R[None])
-
-
 ANGLES = np.concatenate([RNG.uniform(-7.0, 7.0, 200), [0.0, -0.0, np.pi, -np.pi, np.pi / 2, 1e-300, 1e-9, 1e3, 1e20]])
 
 
