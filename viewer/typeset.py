@@ -283,7 +283,7 @@ def _try_microtex():
         return False, f"the en_US.UTF-8 locale MicroTeX needs is not installed ({exc})"
 
 
-@lru_cache(maxsize=512)
+@lru_cache(maxsize=128)
 def formula(latex, size_px, display=False):
     """The :class:`Formula` of ``latex`` at ``size_px`` (its em), or None where it cannot be typeset.
 
