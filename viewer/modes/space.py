@@ -51,6 +51,7 @@ PATHS = ("turn", "lab", "gimbal")
 HALF_TURN_NEAR_DEG = 20.0  # the ball shows the two points of the half-turn this close to theta = pi
 LOCK_LINE_DEG = 10.0  # the box shows the lock line this close to the lock (the gimbal meter's warning)
 TRAIL_STEP_S = 1.0 / 30.0  # a trail's sample spacing, seconds
+FEW = 16  # rotations placed one by one (the one-rotation paths: cheaper than a batch this small)
 TURN_SAMPLES = 181  # the whole turn's path, one sample per 2 degrees
 MAX_MARKS = 16  # a lesson's marks a frame
 MAX_MARK_POINTS = 512  # rotations in one mark's path
@@ -319,9 +320,14 @@ def place(tracks, order, intrinsic):
     if not todo:
         return
     R = np.concatenate([t.R for t in todo])
-    v = ball_points(R)
     need = [t for t in todo if t.triples is None]
-    triples = path_triples(np.concatenate([t.R for t in need]), order, intrinsic) if need else np.zeros((0, 3))
+    needed = np.concatenate([t.R for t in need]) if need else np.zeros((0, 3, 3))
+    if len(R) <= FEW:  # a frame's points: one rotation at a time takes the math core's one-rotation paths
+        v = np.array([ball_points(M) for M in R]).reshape(-1, 3)
+        triples = np.array([path_triples(M, order, intrinsic)[0] for M in needed]).reshape(-1, 3)
+    else:
+        v = ball_points(R)
+        triples = path_triples(needed, order, intrinsic) if need else np.zeros((0, 3))
     at = k = 0
     for t in todo:
         n = len(t.R)
@@ -340,6 +346,16 @@ def pieces(track, space):
         limit = {"ball": np.pi, "sphere": 1.0, "box": np.pi}[space]
         track.pieces[space] = split_at_jumps(points, limit)
     return track.pieces[space]
+
+
+def path_lines(track, space, ui_scale):
+    """The track's polylines in ``space`` at ``ui_scale`` (kept with the track: a path that stays the same
+    from frame to frame, the lab's or a turn's loop, makes its line items once)."""
+    key = (space, "lines", ui_scale)
+    if key not in track.pieces:
+        width = track.width * ui_scale
+        track.pieces[key] = [sd.Polyline(piece, track.color, width=width) for piece in pieces(track, space)]
+    return track.pieces[key]
 
 
 def turn_tracks(state, settings):
@@ -465,9 +481,9 @@ def lab_points(key, methods, t):
         rot.lerp_quat(ends.q0, ends.q1, t, shortest=False),
     )
     by_quaternion = {"slerp": slerp, "quat_lerp": chord, "nlerp": chord / np.linalg.norm(chord)}
-    other = [k for k, m in enumerate(methods) if m not in by_quaternion]
-    if other:
-        q[other] = rot.matrix_to_quat(R[other])
+    for k, method in enumerate(methods):
+        if method not in by_quaternion:  # one at a time: the math core's one-rotation path
+            q[k] = rot.matrix_to_quat(R[k])
     paths = lab_paths(*key, methods)
     sample = int(round(t * (interpolate.SAMPLES - 1)))  # the path's sample nearest t: the sign it has there
     points = []
@@ -617,7 +633,7 @@ def ball_items(state, settings, all_tracks, eye):
     items = list(_frame("ball", s, bg, state.euler.order)) + _outline(np.pi, eye, bg, s)
     for track in all_tracks:
         if not track.point:
-            items += [sd.Polyline(piece, track.color, width=track.width * s) for piece in pieces(track, "ball")]
+            items += path_lines(track, "ball", s)
             if track.label:
                 items.append(_label(track.label, track.ball[-1], s, bg, track.color))
             continue
@@ -700,7 +716,7 @@ def sphere_items(state, settings, all_tracks, eye):
     items = list(_frame("sphere", s, bg, state.euler.order)) + _outline(1.0, eye, bg, s)
     for track in all_tracks:
         if not track.point:
-            items += [sd.Polyline(piece, track.color, width=track.width * s) for piece in pieces(track, "sphere")]
+            items += path_lines(track, "sphere", s)
             continue
         q = track.q[-1]
         for sign, name in ((1.0, "q"), (-1.0, "-q")) if track.label == "now" else ((1.0, ""),):
@@ -726,7 +742,7 @@ def box_items(state, settings, all_tracks, eye):
     items = list(_frame("box", s, bg, euler.order))
     for track in all_tracks:
         if not track.point:
-            items += [sd.Polyline(piece, track.color, width=track.width * s) for piece in pieces(track, "box")]
+            items += path_lines(track, "box", s)
             continue
         p = track.box[-1]
         items.append(_sphere(p, POINT_RADIUS * s, track.color))
