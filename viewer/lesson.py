@@ -59,7 +59,7 @@ from .messages import shown
 from .modes import get as get_mode
 from .modes import parts
 from .modes.explore import ExploreSettings
-from .modes.space import MAX_MARK_POINTS, MAX_MARKS, SpaceSettings
+from .modes.space import MAX_MARK_POINTS, MAX_MARKS, SpaceSettings, continuous_signs
 from .settings import SettingsError, section_from_dict, section_to_dict
 from .state import Camera
 
@@ -377,11 +377,7 @@ class Stage:
         matrices = [rot.check_rotation_matrix(_matrix(R, "a path's rotation"), "a path's rotation") for R in rotations]
         if not 2 <= len(matrices) <= MAX_MARK_POINTS:
             raise ValueError(f"a path takes 2 to {MAX_MARK_POINTS} rotations, got {len(matrices)}")
-        q = rot.matrix_to_quat(np.array(matrices))
-        for k in range(1, len(q)):  # the quaternions continuous along it: a path on the sphere
-            if q[k] @ q[k - 1] < 0:
-                q[k] = -q[k]
-        self._mark(label, color, q)
+        self._mark(label, color, continuous_signs(rot.matrix_to_quat(np.array(matrices))))  # a path on the sphere
 
     def _mark(self, label, color, quaternions):
         if not isinstance(label, str):

@@ -145,9 +145,7 @@ class OrientationSync:
             R, note = rep.matrix_from_quaternion(q)
         except ValueError as exc:
             return self._refuse("quaternion", exc)
-        q = rot.quat_normalize(q)
-        self._apply(R, "quaternion", q, note)
-        self._keep_sign(q)
+        self._apply(R, "quaternion", rot.quat_normalize(q), note)  # _apply keeps its sign in the state
         return True
 
     def negate_quaternion(self):

@@ -199,7 +199,7 @@ def lock_distance_deg(triple, order):
 def nearest_locked(triple, order):
     """The triple with its middle angle moved to the nearest singular value: the lock nearest it."""
     locked = np.array(triple, dtype=float)
-    locked[1] = min(lock_values(order), key=lambda v: abs(v - locked[1]))
+    locked[1] = gimbal.nearest_lock(locked[1], order)
     return locked
 
 
@@ -440,11 +440,12 @@ def lab_paths(start_wxyz, end_wxyz, order, intrinsic, shortest, methods):
     ends = interpolate.prepared(start_wxyz, end_wxyz, order, intrinsic, shortest)
     t = np.linspace(0.0, 1.0, interpolate.SAMPLES)
     out = {}
+    by_quaternion = quaternion_methods_at(ends, t)
     for method in methods:
         M = ends.at(method, t)
         R = rot.orthonormalize(M) if method in ("matrix_lerp", "quat_lerp") else M
-        if method in ("slerp", "nlerp", "quat_lerp"):
-            q = _lab_quaternion_at(method, ends, t)
+        if method in by_quaternion:
+            q = by_quaternion[method]
         else:
             q = continuous_signs(rot.matrix_to_quat(R))
             if q[0] @ ends.q0 < 0:
@@ -476,11 +477,7 @@ def lab_points(key, methods, t):
     if off:
         R[off] = rot.orthonormalize(R[off])
     q = np.empty((len(methods), 4))
-    slerp, chord = (
-        rot.quat_slerp(ends.q0, ends.q1, t, shortest=False),
-        rot.lerp_quat(ends.q0, ends.q1, t, shortest=False),
-    )
-    by_quaternion = {"slerp": slerp, "quat_lerp": chord, "nlerp": chord / np.linalg.norm(chord)}
+    by_quaternion = quaternion_methods_at(ends, t)
     for k, method in enumerate(methods):
         if method not in by_quaternion:  # one at a time: the math core's one-rotation path
             q[k] = rot.matrix_to_quat(R[k])
@@ -509,13 +506,15 @@ def _lab_ends(key, methods):
     return tracks
 
 
-def _lab_quaternion_at(method, ends, t):
-    """The quaternion a quaternion method gives at t (from the lab's q0 and q1, flipped as the lab flips):
-    slerp's arc, nlerp's normalised chord, quat_lerp's chord itself (|q| < 1 inside the sphere)."""
-    if method == "slerp":
-        return rot.quat_slerp(ends.q0, ends.q1, t, shortest=False)
+def quaternion_methods_at(ends, t):
+    """{method: its quaternion at t} of the three quaternion methods (from the lab's q0 and q1, flipped as the
+    lab flips): slerp's arc, nlerp's normalised chord, quat_lerp's chord itself (|q| < 1 inside the sphere)."""
     chord = rot.lerp_quat(ends.q0, ends.q1, t, shortest=False)
-    return chord if method == "quat_lerp" else rot.quat_normalize(chord)
+    return {
+        "slerp": rot.quat_slerp(ends.q0, ends.q1, t, shortest=False),
+        "nlerp": rot.quat_normalize(chord),
+        "quat_lerp": chord,
+    }
 
 
 def mark_tracks(settings):
@@ -552,7 +551,7 @@ def tracks(state, settings):
 # --------------------------------------------------------------------------
 
 
-def _sphere(center, radius, color, unlit=0.35):
+def _dot(center, radius, color, unlit=0.35):
     """A point's marker: a dot (a sphere of few facets, viewer.render.meshes.dot) at ``center``."""
     return sd.MeshItem("dot", parts.model_matrix(translation=center, scale=radius), color, unlit)
 
@@ -638,7 +637,7 @@ def ball_items(state, settings, all_tracks, eye):
                 items.append(_label(track.label, track.ball[-1], s, bg, track.color))
             continue
         p = track.ball[-1]
-        items.append(_sphere(p, POINT_RADIUS * s, track.color))
+        items.append(_dot(p, POINT_RADIUS * s, track.color))
         if track.label == "now":
             items += _now_in_ball(p, float(np.linalg.norm(p)), s, bg, eye)
         elif track.label:
@@ -722,7 +721,7 @@ def sphere_items(state, settings, all_tracks, eye):
         for sign, name in ((1.0, "q"), (-1.0, "-q")) if track.label == "now" else ((1.0, ""),):
             point, w = sign * q[1:], sign * q[0]
             items.append(
-                _sphere(point, radius, track.color) if w >= 0 else _ring(point, 1.3 * radius, track.color, eye, 3.0 * s)
+                _dot(point, radius, track.color) if w >= 0 else _ring(point, 1.3 * radius, track.color, eye, 3.0 * s)
             )
             if track.label == "now":
                 items.append(
@@ -745,7 +744,7 @@ def box_items(state, settings, all_tracks, eye):
             items += path_lines(track, "box", s)
             continue
         p = track.box[-1]
-        items.append(_sphere(p, POINT_RADIUS * s, track.color))
+        items.append(_dot(p, POINT_RADIUS * s, track.color))
         if track.label == "now":
             triple = track.triples[-1]
             words = "(" + ", ".join(f"{a:.0f}" for a in triple) + ")"
