@@ -408,3 +408,24 @@ def test_marks_are_a_frames_drawings_each_call_starts_without_them():
     assert len(state.settings(space.SpaceSettings).marks) == 1
     Stage(state)  # the next call of the step draws no mark: none is left from the last one
     assert state.settings(space.SpaceSettings).marks == ()
+
+
+def test_the_lock_line_shows_within_the_distance_the_teaching_page_states():
+    """docs/teaching.md: 'Within 10 degrees of the lock the magenta line shows ...' (LOCK_LINE_DEG)."""
+    from subprocess_env import REPO_ROOT
+
+    page = (REPO_ROOT / "docs" / "teaching.md").read_text(encoding="utf-8")
+    assert f"Within {space.LOCK_LINE_DEG:.0f} degrees of the lock" in " ".join(page.split())
+    for pitch, shown in ((90.0 - space.LOCK_LINE_DEG + 0.5, True), (90.0 - space.LOCK_LINE_DEG - 0.5, False)):
+        state = space_state(rot.euler_to_matrix(np.radians([40, pitch, 25]), "ZYX"), ball=False, sphere=False)
+        assert bool(lock_lines(Session(state).scene().views[0])) == shown, pitch
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_full_turn_about_any_axis_from_anywhere_crosses_the_balls_surface(seed):
+    """docs/teaching.md: 'a full turn about any axis crosses the surface': the turn's loop in the ball is cut
+    (it leaves at one side and comes back at the other) for random starts and axes."""
+    rng = np.random.default_rng(seed)
+    start = Rotation.random(random_state=seed).as_quat()[[3, 0, 1, 2]]
+    loop = space._turn_loop(tuple(start), tuple(rng.normal(size=3)), "ZYX", True)
+    assert len(space.pieces(loop, "ball")) >= 2

@@ -693,11 +693,7 @@ def _now_in_ball(p, theta, s, bg, eye):
         items += [_ring(np.pi * u, 1.6 * POINT_RADIUS * s, AXIS_RAY_COLOR, eye, 2.5 * s)]
         items += [_ring(-np.pi * u, 1.6 * POINT_RADIUS * s, AXIS_RAY_COLOR, eye, 2.5 * s)]
         to_go = np.degrees(np.pi - theta)
-        words = (
-            "+pi u and -pi u: one half-turn"
-            if to_go < 0.5
-            else f"{to_go:.0f} deg to the half-turn: +-pi u, one rotation"
-        )
+        words = "+pi u = -pi u: one half-turn" if to_go < 0.5 else f"{to_go:.0f} deg to the half-turn"
         items.append(_label(words, -np.pi * u, s, bg, AXIS_RAY_COLOR, (0.0, 0.0, 0.0)))
     return items
 
