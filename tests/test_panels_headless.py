@@ -47,6 +47,29 @@ def _scene_centroids_match(image, state, panel_px):
         assert found is not None and np.linalg.norm(found - expected) < 4.0, (name, found, expected)
 
 
+@pytest.mark.parametrize("background", ["light", "dark"])
+@pytest.mark.parametrize("collapsed", [False, True])
+def test_the_column_background_painted_by_the_host_is_imguis_own(background, collapsed, headless, monkeypatch):
+    """The host clears the column in imgui's window colour (a cheap clear on software GL) and the
+    column's windows draw no background: the picture is the one imgui's own background gives."""
+    from viewer.headless import PanelFrames
+    from viewer.session import Session
+    from viewer.ui import panels
+
+    def picture():
+        with PanelFrames(headless, Session(panel_state(background=background)), (640, 400)) as frames:
+            frames.ui.layout.panels_collapsed = collapsed
+            frames.draw(read=False)
+            return frames.draw()
+
+    by_host = picture()
+    monkeypatch.setattr(panels, "COLUMN_BACKGROUND_BY_HOST", 0)  # imgui's background quad and border
+    monkeypatch.setattr(panels, "_column_border", lambda: None)
+    by_imgui = picture()
+    assert by_host.shape == by_imgui.shape
+    assert np.array_equal(by_host, by_imgui)
+
+
 def test_scene_is_drawn_right_of_the_panel_where_the_math_puts_it(render_panels):
     state = panel_state(show_global_axes=False, show_local_axes=False, show_grid=False)
     state.orientation = np.eye(3)

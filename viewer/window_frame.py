@@ -19,6 +19,21 @@ from .ui.host import scene_viewport
 PANEL_GAP_COLOR = (0.5, 0.5, 0.5, 1.0)  # the window behind the panels, where no panel is
 
 
+def column_color():
+    """The panel column's background: imgui's window colour over :data:`PANEL_GAP_COLOR`, as imgui's own
+    blended quad would leave it (in 8-bit steps, as imgui packs its colours), fully opaque.
+
+    The column's windows are drawn without imgui's background (viewer.ui.panels.COLUMN_BACKGROUND_BY_HOST)
+    and :meth:`WindowFrame.draw` clears their rectangle in this colour instead.
+    """
+    bg = imgui.get_style().color_(imgui.Col_.window_bg)
+    alpha = round(bg.w * 255.0)
+    return tuple(
+        (round(c * 255.0) * alpha + round(gap * 255.0) * (255 - alpha)) / (255.0 * 255.0)
+        for c, gap in zip((bg.x, bg.y, bg.z), PANEL_GAP_COLOR)
+    ) + (1.0,)
+
+
 class WindowFrame:
     """One window frame: the scene beside the panel column, then the panels (see the module).
 
@@ -59,15 +74,13 @@ class WindowFrame:
         viewport = scene_viewport(ui, framebuffer_size, display_size)
         display = ui.state.display
         full = (0, 0, *framebuffer_size)
-        framebuffer.use()
-        self.ctx.viewport = full
-        if viewport[0] > 0:  # the strip left of the scene, under the panels
-            framebuffer.clear(*PANEL_GAP_COLOR, viewport=(0, 0, viewport[0], full[3]))
         self.scene.draw(
             scene, framebuffer, framebuffer_size, viewport, display.msaa_samples, display.antialiasing, picture_taken
         )
         framebuffer.use()
         self.ctx.viewport = full
+        if viewport[0] > 0:  # the column left of the scene: its background, which imgui does not draw
+            framebuffer.clear(*column_color(), viewport=(0, 0, viewport[0], full[3]))
         imgui_renderer.render(draw_data)
         return viewport
 

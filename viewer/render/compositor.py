@@ -7,7 +7,8 @@ framebuffer (the window's, or a headless picture's), in one of two ways:
   samples), resolved there and copied into the framebuffer (a blit).  The
   target is kept: while the picture does not change, it is copied again and
   not drawn again ("kept");
-* straight into the framebuffer without MSAA ("direct"), when the picture
+* straight into the framebuffer without MSAA ("direct", the whole framebuffer
+  cleared first: the caller draws what lies outside the viewport again), when the picture
   moves under the "when still" policy, or has no samples at all.  Under
   "when still", once the picture has not changed for :data:`SETTLE_SECONDS`,
   it is drawn once into the target with MSAA and kept from then on.  (Waiting
@@ -79,7 +80,10 @@ class SceneCompositor:
         if still:
             self._draw_through_target(picture, framebuffer, framebuffer_size)
         else:
-            self.renderer.render(scene, framebuffer, viewport)  # it clears its viewport itself
+            # The whole framebuffer cleared, not only the viewport: a software renderer clears a whole
+            # buffer almost for free, a rectangle pixel by pixel.  The caller draws the rest again.
+            framebuffer.clear(*scene.background[:3], 1.0, depth=1.0)
+            self.renderer.render(scene, framebuffer, viewport, cleared=True)
             self.last_path = "direct"
 
     @staticmethod
@@ -90,7 +94,8 @@ class SceneCompositor:
         scene, viewport, samples = picture
         target = self._scene_target(framebuffer_size, samples)  # the framebuffer's size: no offsets to copy with
         if self._shown is None or not self._same(self._shown, picture):
-            self.renderer.render(scene, target.framebuffer, viewport)
+            target.framebuffer.clear(*scene.background[:3], 1.0, depth=1.0)  # the whole target: see above
+            self.renderer.render(scene, target.framebuffer, viewport, cleared=True)
             target.resolve(viewport)
             self._shown = picture
             self.last_path = "msaa" if target.samples else "plain"

@@ -146,19 +146,26 @@ class SceneRenderer:
 
     # -- drawing ---------------------------------------------------------------------
 
-    def render(self, scene, framebuffer, viewport=None):
+    def render(self, scene, framebuffer, viewport=None, cleared=False):
         """Draw ``scene`` (a viewer.scene.Scene) into ``framebuffer``.
 
         Into the whole of it, or into the rectangle ``viewport = (x, y, w, h)``
         (pixels, rows counted from the bottom), leaving the rest untouched:
         the window draws its scene straight beside the panels this way.
+        ``cleared``: the caller has just cleared the framebuffer to the
+        scene's background and depth 1 (a whole framebuffer clears far
+        faster than a rectangle of it on a software renderer).
         """
         ctx = self.ctx
         framebuffer.use()
         x0, y0, width, height = viewport or (0, 0, *framebuffer.size)
         ctx.viewport = (x0, y0, width, height)
+        if not cleared:
+            whole = (x0, y0, width, height) == (0, 0, *framebuffer.size)
+            framebuffer.clear(
+                *scene.background[:3], 1.0, depth=1.0, viewport=None if whole else (x0, y0, width, height)
+            )
         ctx.scissor = (x0, y0, width, height)  # wide lines and labels stay inside the rectangle
-        framebuffer.clear(*scene.background[:3], 1.0, depth=1.0, viewport=(x0, y0, width, height))
         try:
             caption = (
                 scene.caption if scene.caption is not None and (scene.caption.text or scene.caption.title) else None

@@ -27,6 +27,10 @@ PANEL_WIDTH = 460.0  # at UI scale 1, in a window wide enough
 MIN_PANEL_WIDTH = 220.0  # at UI scale 1: the narrowest the user may drag it
 MAX_PANEL_FRACTION = 0.45  # of the window's width: the scene keeps the rest, whatever the text size
 STRIP_WIDTH = 34.0  # at UI scale 1: the collapsed panel, one button wide
+# The column (open or a strip) has no imgui background: the host paints it, one clear of the column's
+# rectangle in imgui's window colour (viewer.window_frame), where imgui's would be a blended quad the
+# column's size, which software OpenGL pays for pixel by pixel.  The same picture.
+COLUMN_BACKGROUND_BY_HOST = imgui.WindowFlags_.no_background
 
 
 @dataclass
@@ -283,6 +287,19 @@ def quit_overlay(ui):
     imgui.end()
 
 
+def _column_border():
+    """The window's outer border, which imgui leaves out with its background (COLUMN_BACKGROUND_BY_HOST):
+    the same rectangle imgui's own decorations draw, before the window's contents."""
+    size = imgui.get_style().window_border_size
+    if size > 0.0:
+        low = imgui.get_window_pos()
+        high = imgui.ImVec2(low.x + imgui.get_window_width(), low.y + imgui.get_window_height())
+        draw_list = imgui.get_window_draw_list()
+        draw_list.push_clip_rect(low, high, False)  # the contents' clip rectangle excludes the border
+        draw_list.add_rect(low, high, imgui.get_color_u32(imgui.Col_.border), 0.0, size)
+        draw_list.pop_clip_rect()
+
+
 def _strip(ui, height):
     """The collapsed column: one button that opens it again."""
     imgui.set_next_window_pos(imgui.ImVec2(0, 0), imgui.Cond_.always)
@@ -293,8 +310,10 @@ def _strip(ui, height):
         | imgui.WindowFlags_.no_collapse
         | imgui.WindowFlags_.no_title_bar
         | imgui.WindowFlags_.no_scrollbar
+        | COLUMN_BACKGROUND_BY_HOST
     )
     imgui.begin("Panels (collapsed)", None, flags)
+    _column_border()
     if imgui.button(">"):
         ui.layout.panels_collapsed = False
     if imgui.is_item_hovered():
@@ -308,8 +327,9 @@ def _column(ui, height):
     imgui.set_next_window_size(imgui.ImVec2(width, height), imgui.Cond_.always)
     low, high = ui.panel_width_limits(ui.host.display_width)
     imgui.set_next_window_size_constraints(imgui.ImVec2(low, height), imgui.ImVec2(high, height))
-    flags = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_collapse
+    flags = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_collapse | COLUMN_BACKGROUND_BY_HOST
     imgui.begin("Orientation", None, flags)
+    _column_border()
     try:
         dragged = imgui.get_window_width()
         if abs(dragged - width) > 0.5:  # the user dragged the right edge: keep that width (per text size)
