@@ -44,6 +44,18 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SIZE = "1280x720"
 WARMUP = 30  # frames dropped from the start of each run: shader compilation, first allocations
 MOVING, SETTLED, KEPT = 0, 1, 2  # the --frame-times file's last column
+ROWS = (
+    "explore",
+    "drag",
+    "still",
+    "scene",
+    "gimbal",
+    "interpolate",
+    "space-lab",
+    "space-turn",
+    "starts",
+    "snapshots",
+)
 
 
 def start_xvfb():
@@ -249,7 +261,17 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--frames", type=int, default=240, help="frames measured per run (after 30 of warm-up)")
     parser.add_argument("--starts", type=int, default=5, help="cold starts and snapshot runs")
+    parser.add_argument(
+        "--only",
+        default="",
+        help="a quick look while working: comma-separated rows to run of " + ",".join(ROWS) + " (the table "
+        "on the benchmarks page is always a full run)",
+    )
     args = parser.parse_args()
+    only = set(filter(None, args.only.split(",")))
+    if only - set(ROWS):
+        parser.error(f"--only: unknown rows {sorted(only - set(ROWS))}; choose from {','.join(ROWS)}")
+    wanted = (lambda row: row in only) if only else (lambda row: True)
     if not shutil.which("xdotool"):
         sys.exit("xdotool is needed for the drag (Debian: apt-get install xdotool)")
     xvfb, display = start_xvfb()
@@ -264,30 +286,44 @@ def main():
         with tempfile.TemporaryDirectory() as tmp:
             bench = Bench(env, tmp, args.frames)
             bench.anchor_run()
-            explore = bench.playing("explore")
-            drag = bench.with_pointer("explore, all panels, dragging the camera", "drag")
-            still = bench.with_pointer("explore, all panels, still (pointer over the panels)", "hover")
-            scene = bench.playing(
-                "explore", "--hide-panels", "--samples", "0", what="explore, scene only (panels hidden, no AA), playing"
-            )
-            for mode in ("gimbal", "interpolate"):
-                bench.playing(mode)
-            lab = bench.rows[-1]
             lab_state = os.path.join(tmp, "space-lab.json")
             with open(lab_state, "w") as f:
                 json.dump({"format": "rotation-viewer-state", "version": 1, "space": {"paths": "lab"}}, f)
-            space = bench.playing("space", "--state", lab_state, what="rotation spaces (the lab's paths), t playing")
-            bench.playing("space", what="rotation spaces, a steady turn playing")
-            starts = bench.cold_starts(args.starts)
-            snaps = bench.snapshots(args.starts)
-            with open(os.path.join(tmp, "status.json")) as f:
-                renderer = json.load(f).get("gl_renderer", "?")
+            runs = {
+                "explore": lambda: bench.playing("explore"),
+                "drag": lambda: bench.with_pointer("explore, all panels, dragging the camera", "drag"),
+                "still": lambda: bench.with_pointer("explore, all panels, still (pointer over the panels)", "hover"),
+                "scene": lambda: bench.playing(
+                    "explore",
+                    "--hide-panels",
+                    "--samples",
+                    "0",
+                    what="explore, scene only (panels hidden, no AA), playing",
+                ),
+                "gimbal": lambda: bench.playing("gimbal"),
+                "interpolate": lambda: bench.playing("interpolate"),
+                "space-lab": lambda: bench.playing(
+                    "space", "--state", lab_state, what="rotation spaces (the lab's paths), t playing"
+                ),
+                "space-turn": lambda: bench.playing("space", what="rotation spaces, a steady turn playing"),
+                "starts": lambda: bench.cold_starts(args.starts),
+                "snapshots": lambda: bench.snapshots(args.starts),
+            }
+            assert tuple(runs) == ROWS
+            results = {row: run() for row, run in runs.items() if wanted(row)}
+            status = os.path.join(tmp, "status.json")
+            renderer = json.load(open(status)).get("gl_renderer", "?") if os.path.exists(status) else "?"
     finally:
         if xvfb:
             xvfb.terminate()
             xvfb.wait()
 
     anchor = bench.anchor["median"]
+    print_table(bench, results, renderer, anchor)
+
+
+def print_table(bench, results, renderer, anchor):
+    """The one-run table (markdown, for the benchmarks page) and the goals, for the rows that ran."""
     print(f"\nGL renderer: {renderer}; frame times in ms at {SIZE}; ratio = median / the practice code's median\n")
     print("| what | median | p95 | Python (median) | ratio to the practice code | scene drawn |")
     print("|---|---|---|---|---|---|")
@@ -297,23 +333,32 @@ def main():
             f"| {row['what']} | {row['median']:.1f} | {row['p95']:.1f} | {python} | "
             f"{row['median'] / anchor:.2f} | {row['note']} |"
         )
-    print(
-        f"\ngoals: window p95 <= 16.7 ms playing ({explore['p95']:.1f}) and dragging ({drag['p95']:.1f}); "
-        f"scene only <= 1.0x the practice code ({scene['median'] / anchor:.2f}x); Python <= 4 ms "
-        f"({explore['python']:.1f} playing, {still['python']:.1f} still)"
-    )
-    print(
-        f"rotation spaces playing t: median {space['median']:.1f} ms against the interpolation lab's "
-        f"{lab['median']:.1f} ms in this run (goal: no slower)"
-    )
-    print(
-        f"cold start to the first frame, {len(starts)} runs: median {statistics.median(starts):.3f} s, "
-        f"worst {max(starts):.3f} s (goal <= 1.0 s)"
-    )
-    print(
-        f"snapshot 640x480, whole process, {len(snaps)} runs: median {statistics.median(snaps):.3f} s, "
-        f"worst {max(snaps):.3f} s (goal <= 0.5 s)"
-    )
+    print("\ngoals (issue 27), this run:")
+    for row, goal, key in (
+        ("explore", 16.7, "p95"),
+        ("drag", 16.7, "p95"),
+        ("still", 16.7, "p95"),
+        ("gimbal", 25.0, "p95"),
+        ("interpolate", 25.0, "p95"),
+        ("space-lab", 25.0, "p95"),
+        ("space-turn", 25.0, "p95"),
+    ):
+        if row in results:
+            value = results[row][key]
+            print(f"  {row}: p95 {value:.1f} ms (goal <= {goal} ms): {'met' if value <= goal else 'missed'}")
+    if "explore" in results:
+        ratio = results["explore"]["median"] / anchor
+        print(
+            f"  explore playing: {ratio:.2f}x the practice code (goal <= 1.5x): {'met' if ratio <= 1.5 else 'missed'}"
+        )
+        print(f"  explore playing: Python {results['explore']['python']:.1f} ms a frame (goal <= 3 ms)")
+    for row, what, goal in (("starts", "cold start to the first frame", 1.0), ("snapshots", "snapshot 640x480", 0.5)):
+        if row in results:
+            times = results[row]
+            print(
+                f"  {what}, {len(times)} runs: median {statistics.median(times):.3f} s, worst {max(times):.3f} s "
+                f"(goal <= {goal} s)"
+            )
 
 
 if __name__ == "__main__":

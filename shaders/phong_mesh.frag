@@ -4,15 +4,15 @@
 
 in vec3 v_position;               // world space
 in vec3 v_normal;                 // world space
+flat in vec4 v_color;             // the material's ambient and diffuse colour, and its alpha
+flat in float v_unlit;            // 0 = lit, 1 = flat v_color
 
-uniform vec4 u_color;             // the material's ambient and diffuse colour, and its alpha
 uniform vec3 u_light_position;    // world space
 uniform vec3 u_eye_position;      // world space
 uniform float u_ambient;          // ambient light intensity
 uniform float u_diffuse;          // diffuse light intensity
 uniform float u_specular;         // specular light intensity
 uniform float u_shininess;        // Phong exponent
-uniform float u_unlit;            // 0 = lit, 1 = flat u_color
 
 out vec4 f_color;
 
@@ -28,6 +28,6 @@ void main() {
     float diffuse = max(dot(n, to_light), 0.0);
     vec3 reflected = reflect(-to_light, n);
     float specular = diffuse > 0.0 ? pow(max(dot(reflected, to_eye), 0.0), u_shininess) : 0.0;
-    vec3 lit = u_color.rgb * (u_ambient + u_diffuse * diffuse) + vec3(u_specular * specular);
-    f_color = vec4(mix(lit, u_color.rgb, u_unlit), u_color.a);
+    vec3 lit = v_color.rgb * (u_ambient + u_diffuse * diffuse) + vec3(u_specular * specular);
+    f_color = vec4(mix(lit, v_color.rgb, v_unlit), v_color.a);
 }

@@ -346,7 +346,7 @@ def test_a_failed_render_leaves_no_gl_state_behind(draw, headless, monkeypatch):
     def broken(*args):
         raise RuntimeError("deliberate")
 
-    monkeypatch.setattr(renderer, "_distance", broken)  # fails with depth writes switched off
+    monkeypatch.setattr(renderer, "_distances", broken)  # fails with depth writes switched off
     with pytest.raises(RuntimeError):
         headless.render_scene(
             one_view([_flat_square(0.0, 0.0, 0.0, 0.5, (0.0, 0.0, 1.0, 0.4)), sd.Label("x", (0.0, 0.0, 0.0))]), SIZE

@@ -3,12 +3,14 @@
 The renderer knows meshes, lines, text and cameras, and nothing about
 states, modes, windows or panels.  Per view, in this order:
 
-1. opaque mesh items in list order, then opaque polylines, depth-tested
-   and depth-writing;
+1. opaque mesh items, one instanced draw per kind of mesh (the depth test
+   makes their order immaterial), then opaque polylines, depth-tested and
+   depth-writing;
 2. grids (blended, and depth-writing so that crossing lines blend once);
 3. transparent meshes and polylines sorted back to front (by the distance
    of their centres from the eye), without depth writes, so none of them
-   hides another;
+   hides another; meshes of one kind that follow one another in that order
+   are one draw (instances are drawn in order, so they blend the same);
 4. the hidden parts of ``xray`` items (key vectors inside the cubes): drawn
    again where the depth test finds something in front of them (depth
    func ">"), see-through (``scene.xray_alpha``);
@@ -25,6 +27,7 @@ shader normalises away).
 
 import math
 from collections import OrderedDict
+from typing import Any
 
 import moderngl
 import numpy as np
@@ -66,14 +69,39 @@ def normal_matrices(models):
     scale = np.abs(A).max(axis=(1, 2))
     A = A / np.where(scale > 0.0, scale, 1.0)[:, None, None]
     a0, a1, a2 = A[:, 0], A[:, 1], A[:, 2]
-    return np.stack([np.cross(a1, a2), np.cross(a2, a0), np.cross(a0, a1)], axis=1)
+    return np.stack([_cross(a1, a2), _cross(a2, a0), _cross(a0, a1)], axis=1)
+
+
+def _cross(a, b):
+    """Row-wise a x b of (n, 3) arrays: numpy's np.cross formula, without its axis handling (a view
+    of a dozen meshes pays more for that than for the products)."""
+    a0, a1, a2 = a[:, 0], a[:, 1], a[:, 2]
+    b0, b1, b2 = b[:, 0], b[:, 1], b[:, 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=1)
+
+
+def _overlap(a, b):
+    """Whether the pixel rectangles a and b, (x, y, w, h), share a pixel."""
+    return a[0] < b[0] + b[2] and b[0] < a[0] + a[2] and a[1] < b[1] + b[3] and b[1] < a[1] + a[3]
+
+
+# A mesh item as an instance (shaders/phong_mesh.vert): its model matrix and normal matrix (by columns),
+# its colour and its unlit mix, 30 floats.  A draw takes a run of items of one mesh (one instance each).
+INSTANCE_LAYOUT = ("16f 9f 4f 1f/i", "i_model", "i_normal_matrix", "i_color", "i_unlit")
+INSTANCE_FLOATS = 30
+_INSTANCES_A_DRAW = 256  # the instance buffer's room; a longer run takes several draws
+_ALPHA = 28  # the colour's alpha within an instance's floats
 
 
 class _Mesh:
-    def __init__(self, ctx, program, vertices, indices):
+    def __init__(self, ctx, program, vertices, indices, instances):
         self.vbo = ctx.buffer(vertices.tobytes())
         self.ibo = ctx.buffer(indices.tobytes())
-        self.vao = ctx.vertex_array(program, [(self.vbo, "3f 3f", "in_position", "in_normal")], index_buffer=self.ibo)
+        self.vao = ctx.vertex_array(
+            program,
+            [(self.vbo, "3f 3f", "in_position", "in_normal"), (instances, *INSTANCE_LAYOUT)],
+            index_buffer=self.ibo,
+        )
 
     def release(self):
         for obj in (self.vao, self.vbo, self.ibo):
@@ -117,6 +145,7 @@ class SceneRenderer:
             ("u_shininess", SHININESS),
         ):
             self.mesh_program[name].value = value  # the material and light never change
+        self._instances = ctx.buffer(reserve=_INSTANCES_A_DRAW * INSTANCE_FLOATS * 4, dynamic=True)
         self._meshes = _Cache(self._make_mesh, _Mesh.release)
         self._grids = _Cache(self._make_grid, lambda grid: [obj.release() for obj in grid[1::-1]])
         self._texts = _Cache(self._make_text, lambda texture: texture.release())
@@ -128,7 +157,8 @@ class SceneRenderer:
 
     def _make_mesh(self, key):
         kind, args = key
-        return _Mesh(self.ctx, self.mesh_program, *getattr(meshes, kind)(*args))
+        vertices, indices = getattr(meshes, kind)(*args)
+        return _Mesh(self.ctx, self.mesh_program, vertices, indices, self._instances)
 
     def _make_grid(self, key):
         lines = meshes.grid_lines(*key)
@@ -171,8 +201,12 @@ class SceneRenderer:
                 scene.caption if scene.caption is not None and (scene.caption.text or scene.caption.title) else None
             )
             band, lines = self.caption_plan(caption, width, height) if caption else (0, [])
-            for n, view in enumerate(scene.views):  # the views share the frame above the caption's band
-                self._render_view(view, framebuffer, width, height - band, bottom=y0 + band, left=x0, fresh=n == 0)
+            drawn: list[tuple] = []  # the pixel rectangles of the views drawn so far
+            for view in scene.views:  # the views share the frame above the caption's band
+                rect = view.pixel_rect(width, height - band)
+                fresh = not any(_overlap(rect, other) for other in drawn)
+                self._render_view(view, framebuffer, width, height - band, bottom=y0 + band, left=x0, fresh=fresh)
+                drawn.append(rect)
             if caption:
                 self._draw_caption(caption, band, lines, (x0, y0, width, height))
         finally:  # also after an error: the next frame starts from a clean GL state
@@ -190,7 +224,8 @@ class SceneRenderer:
         y = bottom + height - top - h  # OpenGL counts rows from the bottom
         ctx.viewport = (x, y, w, h)
         # Each view starts with a clear depth buffer: an inset is not hidden by the view below it.
-        # The first one has it already (render() just cleared the frame): no second pass over it.
+        # A view that overlaps none drawn before it has one already (render() cleared the frame): no
+        # second pass over it (a rectangle's clear costs a software renderer a pass over its pixels).
         if view.background is not None:
             framebuffer.clear(*view.background[:3], 1.0, depth=1.0, viewport=(x, y, w, h))
         elif not fresh:
@@ -217,10 +252,13 @@ class SceneRenderer:
         for item in view.items:
             kinds[type(item)].append(item)
         meshes_, grids, lines, labels = kinds.values()
-        uniforms = self._mesh_uniforms(meshes_)
-        for item in meshes_:
+        instances, runs = self._mesh_instances(meshes_)
+        opaque: dict[tuple, list] = {}  # the opaque meshes by kind: one draw each, whatever their order
+        for n, item in enumerate(meshes_):
             if item.color[3] >= 1.0:
-                self._draw_mesh(item, uniforms[id(item)])
+                opaque.setdefault(runs[n], []).append(n)
+        for run, numbers in opaque.items():
+            self._draw_meshes(run, instances[numbers])
         ctx.disable(moderngl.CULL_FACE)
 
         for line in lines:  # opaque lines write depth too: the grid does not cross over them
@@ -233,22 +271,17 @@ class SceneRenderer:
         for grid in grids:
             self._draw_grid(grid, V, P)
         framebuffer.depth_mask = False  # from here on nothing hides what is behind it
-        see_through = [m for m in meshes_ if m.color[3] < 1.0] + [p for p in lines if p.color[3] < 1.0]
-        for item in sorted(see_through, key=lambda item: -self._distance(item, eye)):
-            if isinstance(item, sd.MeshItem):
-                self._draw_mesh(item, uniforms[id(item)])
-                ctx.disable(moderngl.CULL_FACE)
-            else:
-                self._draw_polyline(item, V, P, (w, h))
-        xray = [item for item in meshes_ + lines if item.xray]
+        # (the mesh's number or None for a polyline, the item)
+        see_through: list[tuple[int | None, Any]] = [(n, m) for n, m in enumerate(meshes_) if m.color[3] < 1.0]
+        see_through += [(None, p) for p in lines if p.color[3] < 1.0]
+        distances = self._distances([item for _, item in see_through], eye)
+        order = sorted(range(len(see_through)), key=lambda k: -distances[k])
+        self._draw_in_order([see_through[k] for k in order], instances, runs, V, P, (w, h))
+        xray: list[tuple[int | None, Any]] = [(n, m) for n, m in enumerate(meshes_) if m.xray]
+        xray += [(None, p) for p in lines if p.xray]
         if xray:  # only where something nearer hides them: the depth test passes for farther fragments
             ctx.depth_func = ">"
-            for item in xray:
-                if isinstance(item, sd.MeshItem):
-                    self._draw_mesh(item, uniforms[id(item)], alpha=sd.xray_alpha(item))
-                    ctx.disable(moderngl.CULL_FACE)
-                else:
-                    self._draw_polyline(item, V, P, (w, h), alpha=sd.xray_alpha(item))
+            self._draw_in_order(xray, instances, runs, V, P, (w, h), xray=True)
             ctx.depth_func = "<"
         framebuffer.depth_mask = True
 
@@ -260,44 +293,72 @@ class SceneRenderer:
         ctx.disable(moderngl.BLEND)
 
     @staticmethod
-    def _distance(item, eye):
-        if isinstance(item, sd.MeshItem):
-            centre = item.model @ np.append(MESH_CENTRES.get(item.mesh, (0.0, 0.0, 0.0)), 1.0)
-            return float(np.linalg.norm(centre[:3] - eye))
-        return float(np.linalg.norm(item.points.mean(axis=0) - eye))
+    def _distances(items, eye):
+        """How far each item's centre is from the eye: a mesh's centre (MESH_CENTRES) through its model
+        matrix, a polyline's mean point."""
+        centres = [
+            item.model[:3] @ (*MESH_CENTRES.get(item.mesh, (0.0, 0.0, 0.0)), 1.0)
+            if isinstance(item, sd.MeshItem)
+            else item.points.mean(axis=0)
+            for item in items
+        ]
+        return np.linalg.norm(np.array(centres) - eye, axis=1).tolist() if centres else []
 
     @staticmethod
-    def _mesh_uniforms(items):
-        """{id(item): (u_model bytes, u_normal_matrix bytes, keeps the winding)} for a view's mesh items.
+    def _mesh_instances(items):
+        """A view's mesh items as instances: (the (n, INSTANCE_FLOATS) float32 records, each item's run
+        key (mesh, mesh arguments, keeps the winding)).
 
         The matrices of all of them in one batch (numpy per item costs more than the draw itself).
         """
         if not items:
-            return {}
+            return np.zeros((0, INSTANCE_FLOATS), "f4"), []
         models = np.array([item.model for item in items], dtype=np.float64)
         normals = normal_matrices(models)
         # det A = a0 . (a1 x a2), the first row of the cofactor matrix: > 0 where the winding is kept.
-        winding = np.einsum("ij,ij->i", models[:, 0, :3], normals[:, 0]) > 0.0
-        model_bytes = np.ascontiguousarray(models.transpose(0, 2, 1), dtype="f4")  # GLSL reads columns
-        normal_bytes = np.ascontiguousarray(normals.transpose(0, 2, 1), dtype="f4")
-        return {
-            id(item): (model_bytes[n].tobytes(), normal_bytes[n].tobytes(), bool(winding[n]))
-            for n, item in enumerate(items)
-        }
+        winding = (np.einsum("ij,ij->i", models[:, 0, :3], normals[:, 0]) > 0.0).tolist()
+        records = np.empty((len(items), INSTANCE_FLOATS), "f4")
+        records[:, :16] = models.transpose(0, 2, 1).reshape(-1, 16)  # GLSL reads columns
+        records[:, 16:25] = normals.transpose(0, 2, 1).reshape(-1, 9)
+        records[:, 25:] = [(*item.color, item.unlit) for item in items]
+        runs = [(item.mesh, tuple(item.mesh_args), winding[n]) for n, item in enumerate(items)]
+        return records, runs
 
-    def _draw_mesh(self, item, uniforms, alpha=None):
-        program = self.mesh_program
-        model, normal, keeps_winding = uniforms
+    def _draw_in_order(self, entries, instances, runs, V, P, viewport_size, xray=False):
+        """Draw (mesh number or None, item) entries in their order: a run of meshes of one kind in
+        one draw (what follows one another blends in the same order), polylines one by one.
+        ``xray``: at the alpha they are seen with where something hides them."""
+        k = 0
+        while k < len(entries):
+            number, item = entries[k]
+            if number is None:
+                self._draw_polyline(item, V, P, viewport_size, alpha=sd.xray_alpha(item) if xray else None)
+                k += 1
+                continue
+            end = k + 1
+            while end < len(entries) and entries[end][0] is not None and runs[entries[end][0]] == runs[number]:
+                end += 1
+            records = instances[[n for n, _ in entries[k:end]]]
+            if xray:
+                records[:, _ALPHA] = [sd.xray_alpha(m) for _, m in entries[k:end]]
+            self._draw_meshes(runs[number], records)
+            self.ctx.disable(moderngl.CULL_FACE)
+            k = end
+
+    def _draw_meshes(self, run, records):
+        """One draw of the instances ``records`` of the mesh of ``run`` (mesh, arguments, keeps the winding)."""
+        mesh, args, keeps_winding = run
         # Culling back faces is right only where the matrix keeps the winding (det > 0).
         if keeps_winding:
             self.ctx.enable(moderngl.CULL_FACE)
         else:
             self.ctx.disable(moderngl.CULL_FACE)
-        program["u_model"].write(model)
-        program["u_normal_matrix"].write(normal)
-        program["u_color"].value = item.color if alpha is None else (*item.color[:3], alpha)
-        program["u_unlit"].value = item.unlit
-        self._meshes.get((item.mesh, tuple(item.mesh_args))).vao.render(moderngl.TRIANGLES)
+        vao = self._meshes.get((mesh, args)).vao
+        for start in range(0, len(records), _INSTANCES_A_DRAW):
+            chunk = records[start : start + _INSTANCES_A_DRAW]
+            self._instances.orphan()  # fresh storage: the draws before still read the old one
+            self._instances.write(chunk.tobytes())
+            vao.render(moderngl.TRIANGLES, instances=len(chunk))
 
     def _draw_grid(self, grid, V, P):
         program = self.grid_program
@@ -489,5 +550,6 @@ class SceneRenderer:
             self._line_vao.release()
             self._line_vbo.release()
         self._quad.release()
+        self._instances.release()
         for program in (self.mesh_program, self.grid_program, self.line_program, self.text_program):
             program.release()

@@ -369,10 +369,13 @@
     const program = programs.mesh;
     const [normal, keepsWinding] = normalMatrix(entry.numbers);
     if (keepsWinding) gl.enable(gl.CULL_FACE); else gl.disable(gl.CULL_FACE);
-    gl.uniformMatrix4fv(program.uniforms.u_model, false, entry.numbers);
-    gl.uniformMatrix3fv(program.uniforms.u_normal_matrix, false, normal);
-    gl.uniform4f(program.uniforms.u_color, color[0], color[1], color[2], alpha === undefined ? color[3] : alpha);
-    gl.uniform1f(program.uniforms.u_unlit, unlit);
+    // The shader's per-instance attributes (the desktop draws a run of items in one instanced draw),
+    // here constant attributes: one item a draw.  A matrix takes one location a column.
+    const model = program.attribute("i_model"), normals = program.attribute("i_normal_matrix");
+    for (let c = 0; c < 4; c++) gl.vertexAttrib4fv(model + c, entry.numbers.subarray(4 * c, 4 * c + 4));
+    for (let c = 0; c < 3; c++) gl.vertexAttrib3fv(normals + c, normal.subarray(3 * c, 3 * c + 3));
+    gl.vertexAttrib4f(program.attribute("i_color"), color[0], color[1], color[2], alpha === undefined ? color[3] : alpha);
+    gl.vertexAttrib1f(program.attribute("i_unlit"), unlit);
     const { vao, count } = data.meshVaos[meshIndex];
     gl.bindVertexArray(vao);
     gl.drawElements(gl.TRIANGLES, count, gl.UNSIGNED_INT, 0);
