@@ -119,11 +119,11 @@ def render(headless):
 
 @pytest.fixture
 def draw(headless):
-    """draw(scene, size, samples) -> (H, W, 3) uint8 of a viewer.scene.Scene, GL errors checked."""
+    """draw(scene, size, samples, lighting) -> (H, W, 3) uint8 of a viewer.scene.Scene, GL errors checked."""
     assert headless.ctx.error == "GL_NO_ERROR"
 
-    def _draw(scene, size=(256, 192), samples=4):
-        image = headless.render_scene(scene, size, samples)
+    def _draw(scene, size=(256, 192), samples=4, lighting="per pixel"):
+        image = headless.render_scene(scene, size, samples, lighting)
         error = headless.ctx.error
         assert error == "GL_NO_ERROR", f"OpenGL error while rendering: {error}"
         return image

@@ -119,7 +119,8 @@ def test_when_still_moving_frames_skip_msaa_and_the_settled_one_has_it_then_is_k
     scene = ui.session.scene()
     x, y, w, h = viewport
     assert x > 0 and (w, h) == (SIZE[0] - x, SIZE[1])
-    np.testing.assert_array_equal(_scene_pixels(moving, viewport), draw(scene, (w, h), samples=0))
+    # lit per vertex (the cheap lighting of a moving frame under "when still")
+    np.testing.assert_array_equal(_scene_pixels(moving, viewport), draw(scene, (w, h), 0, "per vertex"))
     assert (moving[:, : x - 1] == np.round(np.array(PANEL_GAP_COLOR[:3]) * 255)).all()  # the strip under the panels
 
     clock.now += SETTLE_SECONDS / 2  # not long enough still: drawn without MSAA again
@@ -184,7 +185,15 @@ def test_without_samples_a_moving_frame_is_direct_and_a_still_one_is_drawn_once_
     assert path == "direct"
     path, _, still = _draw(composer)
     assert path == "plain"
-    np.testing.assert_array_equal(still, moving)
+    scene, (x, _, w, h) = ui.session.scene(), viewport
+    # The moving frame is lit per vertex, the still one per pixel, as every headless picture.
+    np.testing.assert_array_equal(_scene_pixels(moving, viewport), draw(scene, (w, h), 0, "per vertex"))
+    np.testing.assert_array_equal(_scene_pixels(still, viewport), draw(scene, (w, h), 0))
+    np.testing.assert_array_equal(still[:, :x], moving[:, :x])
+    # The same picture but for shading within the faces: the same pixels covered, colours close.
+    difference = np.abs(still.astype(int) - moving.astype(int)).max(axis=2)
+    assert (difference > 0).any()  # lit another way
+    assert np.count_nonzero(difference > 8) < 0.01 * difference.size and np.percentile(difference, 99) <= 2
     assert _draw(composer)[0] == "kept"
 
 

@@ -109,10 +109,13 @@ class HeadlessRenderer:
             return self._render_with_panels(session, size)
         return self.render_scene(session.scene(), size, session.state.display.msaa_samples)
 
-    def render_scene(self, scene, size=(640, 480), samples=4):
-        """The picture of a scene description (viewer.scene.Scene): (H, W, 3) uint8."""
+    def render_scene(self, scene, size=(640, 480), samples=4, lighting="per pixel"):
+        """The picture of a scene description (viewer.scene.Scene): (H, W, 3) uint8.
+
+        ``lighting``: as viewer.render.SceneRenderer.render's ("per vertex": the window's moving
+        frames on a software renderer)."""
         target = self._target(size, samples)  # makes our context current
-        self.renderer.render(scene, target.framebuffer)
+        self.renderer.render(scene, target.framebuffer, lighting=lighting)
         return target.read_rgb()
 
     def _render_with_panels(self, session, size):

@@ -26,6 +26,8 @@ def column_color():
     The column's windows are drawn without imgui's background (viewer.ui.panels.COLUMN_BACKGROUND_BY_HOST)
     and :meth:`WindowFrame.draw` clears their rectangle in this colour instead.
     """
+    if imgui.get_current_context() is None:  # no panels at all (tests of the scene's part)
+        return PANEL_GAP_COLOR
     bg = imgui.get_style().color_(imgui.Col_.window_bg)
     alpha = round(bg.w * 255.0)
     return tuple(

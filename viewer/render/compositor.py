@@ -8,7 +8,10 @@ framebuffer (the window's, or a headless picture's), in one of two ways:
   target is kept: while the picture does not change, it is copied again and
   not drawn again ("kept");
 * straight into the framebuffer without MSAA ("direct", the whole framebuffer
-  cleared first: the caller draws what lies outside the viewport again), when the picture
+  cleared first: the caller draws what lies outside the viewport again;
+  under "when still" lit per vertex, which a software renderer does for a
+  fraction of per-pixel lighting's cost: the picture that settles is lit
+  per pixel, as every headless picture is), when the picture
   moves under the "when still" policy, or has no samples at all.  Under
   "when still", once the picture has not changed for :data:`SETTLE_SECONDS`,
   it is drawn once into the target with MSAA and kept from then on.  (Waiting
@@ -83,7 +86,8 @@ class SceneCompositor:
             # The whole framebuffer cleared, not only the viewport: a software renderer clears a whole
             # buffer almost for free, a rectangle pixel by pixel.  The caller draws the rest again.
             framebuffer.clear(*scene.background[:3], 1.0, depth=1.0)
-            self.renderer.render(scene, framebuffer, viewport, cleared=True)
+            lighting = "per vertex" if self.policy(antialiasing) == "when still" else "per pixel"
+            self.renderer.render(scene, framebuffer, viewport, cleared=True, lighting=lighting)
             self.last_path = "direct"
 
     @staticmethod

@@ -47,6 +47,7 @@ AMBIENT, DIFFUSE, SPECULAR, SHININESS = 0.22, 0.72, 0.30, 32.0
 
 # Where each mesh kind's centre lies in model space (for sorting transparent items).
 MESH_CENTRES = {"cylinder": (0.0, 0.0, 0.5), "cone": (0.0, 0.0, 0.5)}
+LIGHTINGS = ("per pixel", "per vertex")  # SceneRenderer.render's lighting: Phong or Gouraud shading
 _CACHE_SIZE = 256  # GL objects of each kind kept (texts, meshes, grids); the least used go first
 _CAPTION_MARGIN = 8  # pixels between a view's corner and its caption
 
@@ -94,17 +95,20 @@ _ALPHA = 28  # the colour's alpha within an instance's floats
 
 
 class _Mesh:
-    def __init__(self, ctx, program, vertices, indices, instances):
+    def __init__(self, ctx, programs, vertices, indices, instances):
         self.vbo = ctx.buffer(vertices.tobytes())
         self.ibo = ctx.buffer(indices.tobytes())
-        self.vao = ctx.vertex_array(
-            program,
-            [(self.vbo, "3f 3f", "in_position", "in_normal"), (instances, *INSTANCE_LAYOUT)],
-            index_buffer=self.ibo,
-        )
+        self.vaos = {  # {lighting: its program's vertex array}
+            lighting: ctx.vertex_array(
+                program,
+                [(self.vbo, "3f 3f", "in_position", "in_normal"), (instances, *INSTANCE_LAYOUT)],
+                index_buffer=self.ibo,
+            )
+            for lighting, program in programs.items()
+        }
 
     def release(self):
-        for obj in (self.vao, self.vbo, self.ibo):
+        for obj in (*self.vaos.values(), self.vbo, self.ibo):
             obj.release()
 
 
@@ -134,7 +138,14 @@ class SceneRenderer:
 
     def __init__(self, ctx):
         self.ctx = ctx
-        self.mesh_program = load_program(ctx, "phong_mesh")
+        # The meshes' two lightings (LIGHTINGS): the same light and material, worked out per pixel, or
+        # per vertex and interpolated (the frames that move on a software renderer, see render()).
+        self.mesh_programs = {
+            "per pixel": load_program(ctx, "phong_mesh"),
+            "per vertex": load_program(ctx, "vertex_lit_mesh"),
+        }
+        self.mesh_program = self.mesh_programs["per pixel"]
+        self._lighting = "per pixel"  # of the frame being drawn
         self.grid_program = load_program(ctx, "ground_grid")
         self.line_program = load_program(ctx, "polyline")
         self.text_program = load_program(ctx, "text_label")
@@ -144,7 +155,8 @@ class SceneRenderer:
             ("u_specular", SPECULAR),
             ("u_shininess", SHININESS),
         ):
-            self.mesh_program[name].value = value  # the material and light never change
+            for program in self.mesh_programs.values():
+                program[name].value = value  # the material and light never change
         self._instances = ctx.buffer(reserve=_INSTANCES_A_DRAW * INSTANCE_FLOATS * 4, dynamic=True)
         self._meshes = _Cache(self._make_mesh, _Mesh.release)
         self._grids = _Cache(self._make_grid, lambda grid: [obj.release() for obj in grid[1::-1]])
@@ -158,7 +170,7 @@ class SceneRenderer:
     def _make_mesh(self, key):
         kind, args = key
         vertices, indices = getattr(meshes, kind)(*args)
-        return _Mesh(self.ctx, self.mesh_program, vertices, indices, self._instances)
+        return _Mesh(self.ctx, self.mesh_programs, vertices, indices, self._instances)
 
     def _make_grid(self, key):
         lines = meshes.grid_lines(*key)
@@ -176,7 +188,7 @@ class SceneRenderer:
 
     # -- drawing ---------------------------------------------------------------------
 
-    def render(self, scene, framebuffer, viewport=None, cleared=False):
+    def render(self, scene, framebuffer, viewport=None, cleared=False, lighting="per pixel"):
         """Draw ``scene`` (a viewer.scene.Scene) into ``framebuffer``.
 
         Into the whole of it, or into the rectangle ``viewport = (x, y, w, h)``
@@ -185,7 +197,15 @@ class SceneRenderer:
         ``cleared``: the caller has just cleared the framebuffer to the
         scene's background and depth 1 (a whole framebuffer clears far
         faster than a rectangle of it on a software renderer).
+        ``lighting``: "per pixel" (Phong shading: every picture that is
+        kept, saved or compared) or "per vertex" (Gouraud shading, as the
+        lecture's fixed-function OpenGL: the same light and material at a
+        fraction of the cost a pixel on a software renderer, for the frames
+        that move there; highlights are softer).
         """
+        if lighting not in LIGHTINGS:
+            raise ValueError(f"lighting must be one of {LIGHTINGS}, got {lighting!r}")
+        self._lighting = lighting
         ctx = self.ctx
         framebuffer.use()
         x0, y0, width, height = viewport or (0, 0, *framebuffer.size)
@@ -241,7 +261,7 @@ class SceneRenderer:
 
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.depth_func = "<"
-        program = self.mesh_program
+        program = self.mesh_programs[self._lighting]
         set_matrix(program, "u_view", V)
         set_matrix(program, "u_projection", P)
         program["u_eye_position"].value = tuple(eye)
@@ -353,7 +373,7 @@ class SceneRenderer:
             self.ctx.enable(moderngl.CULL_FACE)
         else:
             self.ctx.disable(moderngl.CULL_FACE)
-        vao = self._meshes.get((mesh, args)).vao
+        vao = self._meshes.get((mesh, args)).vaos[self._lighting]
         for start in range(0, len(records), _INSTANCES_A_DRAW):
             chunk = records[start : start + _INSTANCES_A_DRAW]
             self._instances.orphan()  # fresh storage: the draws before still read the old one
@@ -551,5 +571,5 @@ class SceneRenderer:
             self._line_vbo.release()
         self._quad.release()
         self._instances.release()
-        for program in (self.mesh_program, self.grid_program, self.line_program, self.text_program):
+        for program in (*self.mesh_programs.values(), self.grid_program, self.line_program, self.text_program):
             program.release()
