@@ -7,12 +7,14 @@ math puts it, and the panel grows with the UI scale.
 
 import numpy as np
 import pytest
+from imgui_bundle import imgui
 
 from image_compare import check_against_baseline
 from pixel_checks import centroid, colour_mask
 from scene_states import PANEL_SIZE as SIZE
 from scene_states import PANEL_STATES, panel_state
 from viewer import camera as cam
+from viewer import modes
 from viewer.modes.parts import world_cube_centers
 from viewer.ui.panels import PANEL_WIDTH
 
@@ -68,6 +70,59 @@ def test_the_column_background_painted_by_the_host_is_imguis_own(background, col
     by_imgui = picture()
     assert by_host.shape == by_imgui.shape
     assert np.array_equal(by_host, by_imgui)
+
+
+@pytest.mark.parametrize("mode", sorted(modes.REGISTRY))
+def test_sections_below_the_fold_are_blanks_of_their_height_and_the_column_looks_the_same(mode, headless, monkeypatch):
+    """A section out of view is not computed (its last height stands in): same pixels, scroll bar
+    included, at the top of the column and scrolled half-way down, and every section computed
+    again once it is scrolled into view."""
+    from viewer.headless import PanelFrames
+    from viewer.session import Session
+    from viewer.ui import panels
+
+    computed, at_the_top, half_way = [], [], []
+
+    def pictures():
+        state = panel_state()
+        state.mode = mode
+        with PanelFrames(headless, Session(state), (900, 400)) as frames:
+            shots = []
+            for _ in range(3):
+                frames.draw(read=False)
+            computed.clear()
+            shots.append(frames.draw())
+            at_the_top.append(list(computed))
+            for _ in range(6):  # half-way down the column: the wheel over it
+                imgui.get_io().add_mouse_pos_event(100.0, 200.0)
+                imgui.get_io().add_mouse_wheel_event(0.0, -2.0)
+                frames.draw(read=False)
+            computed.clear()
+            shots.append(frames.draw())
+            half_way.append(list(computed))
+            return shots
+
+    original = panels._section
+
+    def counting(ui, title, panel):
+        def counted(ui):
+            computed.append(title)
+            panel(ui)
+
+        original(ui, title, counted)
+
+    monkeypatch.setattr(panels, "_section", counting)
+    culled = pictures()
+    monkeypatch.setattr(panels, "_section", lambda ui, title, panel: panel(ui))
+    full = pictures()
+    for a, b in zip(culled, full):
+        assert np.array_equal(a, b)
+    state = panel_state()
+    state.mode = mode
+    titles = [title for title, _ in panels.sections(Session(state))]
+    top, middle = at_the_top[0], half_way[0]
+    assert top == titles[: len(top)] and 0 < len(top) < len(titles)  # the first few, then none
+    assert middle and middle[0] != titles[0] and set(middle) - set(top)  # scrolled: those in view now
 
 
 def test_scene_is_drawn_right_of_the_panel_where_the_math_puts_it(render_panels):

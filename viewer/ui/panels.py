@@ -86,6 +86,7 @@ class UIContext:
     quit_asked_at: float | None = None  # when Esc last asked "quit?" (viewer clock), or None
     drafts: dict = field(default_factory=dict)  # rows being typed, not yet committed (viewer.ui.rows)
     frames_drawn: int = 0  # draw_panels calls: a row's draft is dropped when its row was not drawn
+    section_heights: dict = field(default_factory=dict)  # (title, width, text scale) -> (height, settled)
 
     @property
     def state(self):
@@ -345,15 +346,37 @@ def _column(ui, height):
         for title, panel in sections(ui.session):
             imgui.set_next_item_open(True, imgui.Cond_.once)
             if imgui.collapsing_header(title):
-                imgui.push_id(title)
-                try:
-                    panel(ui)
-                finally:
-                    imgui.pop_id()
+                _section(ui, title, panel)
         imgui.pop_text_wrap_pos()
         imgui.pop_item_width()
     finally:
         imgui.end()
+
+
+def _section(ui, title, panel):
+    """An open section's contents, or, while all of it lies outside the column's visible part, a blank
+    of the height it had when last drawn: a column scrolled to its top does not compute the readouts,
+    code and formulas of the sections below the window's edge every frame (imgui would draw none of
+    their pixels anyway).  Drawn in full while a row is being typed or a widget is held, and whenever
+    its height for this width and text size is not known yet (the same in two frames running: a
+    widget may size itself on its second frame)."""
+    key = (title, round(imgui.get_window_width()), ui.text_scale)
+    top = imgui.get_cursor_pos_y()  # window coordinates, scrolling included
+    height, settled = ui.section_heights.get(key, (None, False))
+    if settled and not ui.drafts and not imgui.is_any_item_active():
+        seen_from = imgui.get_scroll_y()
+        seen_to = seen_from + imgui.get_window_height()
+        if top > seen_to or top + height < seen_from:
+            spacing = imgui.get_style().item_spacing.y  # a dummy, as every item, is followed by it
+            imgui.dummy(imgui.ImVec2(0.0, max(height - spacing, 0.0)))
+            return
+    imgui.push_id(title)
+    try:
+        panel(ui)
+    finally:
+        imgui.pop_id()
+    drawn = imgui.get_cursor_pos_y() - top
+    ui.section_heights[key] = (drawn, drawn == height)  # settled: the same two frames running
 
 
 def help_overlay(ui):
