@@ -38,7 +38,7 @@ SCRIPT = textwrap.dedent("""
     if where == "scene":
         window.renderer.render = fail_once(window.renderer.render)
     else:
-        explore_panel.SECTIONS = tuple((title, fail_once(fn) if title == "Unit quaternion" else fn)
+        explore_panel.SECTIONS = tuple((title, fail_once(fn) if title == "Euler angles" else fn)
                                        for title, fn in explore_panel.SECTIONS)
     code = window.run()
     result = {"code": code, "frames": window.frame, "frame_error": window.ui.frame_error,

@@ -57,6 +57,32 @@ def _import_glfw():
     return glfw
 
 
+class WindowSizes:
+    """The window's size (logical pixels), its framebuffer's (pixels) and whether it has the focus, as
+    GLFW's callbacks last told them: read every frame without asking the window system (on X11 a
+    question is a round trip to the server)."""
+
+    def __init__(self, glfw, window):
+        self.window = tuple(glfw.get_window_size(window))
+        self.framebuffer = tuple(glfw.get_framebuffer_size(window))
+        self.focused = bool(glfw.get_window_attrib(window, glfw.FOCUSED))
+
+    @property
+    def framebuffer_scale(self):
+        """Framebuffer pixels per logical pixel, (x, y), as imgui's GLFW backend computes it."""
+        (w, h), (fw, fh) = self.window, self.framebuffer
+        return (fw / w, fh / h) if w and h else (1.0, 1.0)
+
+    def on_window_size(self, _window, width, height):
+        self.window = (width, height)
+
+    def on_framebuffer_size(self, _window, width, height):
+        self.framebuffer = (width, height)
+
+    def on_focus(self, _window, focused):
+        self.focused = bool(focused)
+
+
 def create_window(glfw, options):
     """A GLFW window with an OpenGL 3.3 core context, current, vsync on.
 
@@ -176,8 +202,23 @@ class ViewerWindow:
         io = imgui.get_io()
         io.config_error_recovery_enable_assert = False  # a broken panel must not stop the class
 
+        app = self
+
         class ImguiRenderer(NearestSampling, GlfwRenderer):
-            """imgui-bundle's GLFW renderer, its textures sampled NEAREST."""
+            """imgui-bundle's GLFW renderer, its textures sampled NEAREST, and no questions to the window
+            system a frame: the sizes and the focus come from GLFW's callbacks (WindowSizes).  On X11
+            each question is a round trip, which waits for the server to finish the last frame's image."""
+
+            def process_inputs(self):
+                io = imgui.get_io()
+                io.display_size = imgui.ImVec2(*app.sizes.window)
+                io.display_framebuffer_scale = imgui.ImVec2(*app.sizes.framebuffer_scale)
+                now = app.glfw.get_time()
+                io.delta_time = max(now - self._gui_time, 1e-3) if self._gui_time else 1.0 / 60.0
+                self._gui_time = now
+
+            def mouse_callback(self, window, x, y):
+                self.io.add_mouse_pos_event(*((x, y) if app.sizes.focused else (-1, -1)))
 
         self.imgui_renderer = ImguiRenderer(self.window, attach_callbacks=True)
         actions = HostActions(
@@ -211,6 +252,7 @@ class ViewerWindow:
         self._windowed_geometry = None
         self._input_seen = True  # any input keeps frames coming; idle windows wait for events
         self._idle_frames = 0
+        self.sizes = WindowSizes(self.glfw, self.window)
         self._chain_callbacks()
 
     # -- input -------------------------------------------------------------------
@@ -223,6 +265,9 @@ class ViewerWindow:
             "cursor": glfw.set_cursor_pos_callback(w, None),
             "scroll": glfw.set_scroll_callback(w, None),
             "key": glfw.set_key_callback(w, None),
+            "size": glfw.set_window_size_callback(w, None),
+            "framebuffer": glfw.set_framebuffer_size_callback(w, None),
+            "focus": glfw.set_window_focus_callback(w, None),
         }
 
         def chained(name, ours):
@@ -241,10 +286,13 @@ class ViewerWindow:
         glfw.set_cursor_pos_callback(w, chained("cursor", self._on_cursor))
         glfw.set_scroll_callback(w, chained("scroll", self._on_scroll))
         glfw.set_key_callback(w, chained("key", self._on_key))
+        glfw.set_window_size_callback(w, chained("size", self.sizes.on_window_size))
+        glfw.set_framebuffer_size_callback(w, chained("framebuffer", self.sizes.on_framebuffer_size))
+        glfw.set_window_focus_callback(w, chained("focus", self.sizes.on_focus))
 
     def _over_panels(self, x, y):
         """True when the pointer at window (x, y) (logical pixels) is over the panels or an overlay, now."""
-        return self.ui.takes_pointer(x, y, self.glfw.get_window_size(self.window)[0])
+        return self.ui.takes_pointer(x, y, self.sizes.window[0])
 
     def _on_mouse_button(self, window, button, action, mods):
         glfw = self.glfw
@@ -271,7 +319,7 @@ class ViewerWindow:
         if gesture == "orbit":
             orbit.orbit(self.state.camera, dx, dy)
         else:
-            width, height = self.glfw.get_window_size(window)
+            width, height = self.sizes.window
             orbit.pan(self.state.camera, dx, dy, height, width - self.ui.panel_width(width))  # the scene's size
 
     def _on_scroll(self, window, dx, dy):
@@ -362,8 +410,7 @@ class ViewerWindow:
         if self.gl_platform.scale_panels:  # Windows display scaling, a HiDPI X11 desktop: the text grows
             self.ui.host.content_scale = float(glfw.get_window_content_scale(self.window)[0]) or 1.0
         self.session.advance(dt)
-        display_size = glfw.get_window_size(self.window)
-        framebuffer_size = glfw.get_framebuffer_size(self.window)
+        display_size, framebuffer_size = self.sizes.window, self.sizes.framebuffer
         if min(framebuffer_size) <= 0:
             return  # minimised
         draw_data = draw_frame_ui(self.ui, display_size, dt)
