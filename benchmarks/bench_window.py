@@ -102,7 +102,7 @@ class Bench:
         self.rows = []
         self.anchor = None
 
-    def _viewer(self, *args, frames=None):
+    def _viewer(self, *args, frames=None, env=None):
         """``python -m viewer`` at 1280x720 for ``frames`` frames (+ warm-up); returns the Popen and its files."""
         times, status = os.path.join(self.tmp, "times.txt"), os.path.join(self.tmp, "status.json")
         for path in (times, status):
@@ -122,7 +122,7 @@ class Bench:
             *args,
         ]
         process = subprocess.Popen(
-            command, env=self.env, cwd=self.tmp, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True
+            command, env=env or self.env, cwd=self.tmp, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True
         )
         return process, times, status
 
@@ -219,32 +219,48 @@ class Bench:
         chosen = data[data[:, 3] == path]
         return self._row(what, chosen[:, 0], chosen[:, 1], note=_paths(data))
 
+    def bytecode_envs(self):
+        """{"cached": env, "compiled": env}: Python's bytecode cache warm (in a folder of this run, filled
+        by a first, unmeasured run: what a user's Python has from the second start on) and none at all
+        (PYTHONDONTWRITEBYTECODE=1: every run compiles the project's modules, as on this build VM)."""
+        cached = {k: v for k, v in self.env.items() if k != "PYTHONDONTWRITEBYTECODE"}
+        cached["PYTHONPYCACHEPREFIX"] = os.path.join(self.tmp, "pycache")
+        return {"cached": cached, "compiled": dict(self.env, PYTHONDONTWRITEBYTECODE="1")}
+
     def cold_starts(self, runs):
+        return {kind: self._cold_starts(runs, env) for kind, env in self.bytecode_envs().items()}
+
+    def snapshots(self, runs):
+        return {kind: self._snapshots(runs, env) for kind, env in self.bytecode_envs().items()}
+
+    def _cold_starts(self, runs, env):
         starts = []
-        for _ in range(runs):
-            process, _, status = self._viewer()
+        for n in range(runs + 1):  # the first fills the bytecode cache (if there is one): not measured
+            process, _, status = self._viewer(env=env)
             begin = time.perf_counter()
             try:
                 wait_for_frame(status, 1)
-                starts.append(time.perf_counter() - begin)
+                if n:
+                    starts.append(time.perf_counter() - begin)
             finally:
                 process.terminate()
                 process.communicate(timeout=60)
         return starts
 
-    def snapshots(self, runs):
+    def _snapshots(self, runs, env):
         out = os.path.join(self.tmp, "x.png")
         times = []
-        for _ in range(runs):
+        for n in range(runs + 1):  # the first fills the bytecode cache: not measured
             begin = time.perf_counter()
             subprocess.run(
                 [sys.executable, "-m", "viewer", "snapshot", "--out", out, "--size", "640x480"],
-                env=self.env,
+                env=env,
                 cwd=self.tmp,
                 check=True,
                 capture_output=True,
             )
-            times.append(time.perf_counter() - begin)
+            if n:
+                times.append(time.perf_counter() - begin)
         return times
 
 
@@ -353,11 +369,11 @@ def print_table(bench, results, renderer, anchor):
         )
         print(f"  explore playing: Python {results['explore']['python']:.1f} ms a frame (goal <= 3 ms)")
     for row, what, goal in (("starts", "cold start to the first frame", 1.0), ("snapshots", "snapshot 640x480", 0.5)):
-        if row in results:
-            times = results[row]
+        for kind, times in results.get(row, {}).items():
+            label = {"cached": "bytecode cached", "compiled": "no bytecode cache, every module compiled"}[kind]
             print(
-                f"  {what}, {len(times)} runs: median {statistics.median(times):.3f} s, worst {max(times):.3f} s "
-                f"(goal <= {goal} s)"
+                f"  {what} ({label}), {len(times)} runs: median {statistics.median(times):.3f} s, "
+                f"worst {max(times):.3f} s (goal <= {goal} s, bytecode cached)"
             )
 
 
