@@ -125,6 +125,50 @@ def test_sections_below_the_fold_are_blanks_of_their_height_and_the_column_looks
     assert middle and middle[0] != titles[0] and set(middle) - set(top)  # scrolled: those in view now
 
 
+def test_unchanged_panels_are_copied_from_the_kept_picture_with_the_same_pixels(headless, monkeypatch):
+    """While imgui draws the same shapes, all in the column, the column is copied back (the scene may
+    move: an orbit); a hover, a window over the scene or a new formula draws them again."""
+    from viewer import orbit
+    from viewer.headless import PanelFrames
+    from viewer.session import Session
+    from viewer.window_frame import PanelLayer
+
+    def frames_of(session, steps):
+        with PanelFrames(headless, session, (900, 500)) as frames:
+            for _ in range(3):
+                frames.draw(read=False)  # windows size themselves, the fonts are uploaded
+            shots = []
+            for step in steps:
+                step(frames)
+                shots.append((frames.draw(), frames.frame.panels.last_path))
+            return shots
+
+    def hover(frames):
+        imgui.get_io().add_mouse_pos_event(40.0, 40.0)  # over "<< collapse"
+
+    def away(frames):
+        imgui.get_io().add_mouse_pos_event(700.0, 300.0)  # over the scene: nothing in the column lit
+
+    def help_window(frames):
+        frames.ui.show_help = True  # a window over the scene
+
+    steps = [
+        lambda frames: None,
+        lambda frames: orbit.orbit(frames.ui.state.camera, 40.0, 10.0),  # the scene moves, the panels do not
+        hover,
+        away,
+        help_window,
+    ]
+    kept = frames_of(Session(panel_state()), steps)
+    assert [path for _, path in kept] == ["kept", "kept", "drawn", "drawn", "drawn"]
+    monkeypatch.setattr(PanelLayer, "_shapes", staticmethod(lambda *args: None))  # never kept
+    drawn = frames_of(Session(panel_state()), steps)
+    assert all(path == "drawn" for _, path in drawn)
+    for (a, _), (b, _) in zip(kept, drawn):
+        assert np.array_equal(a, b)
+    assert not np.array_equal(kept[0][0], kept[1][0])  # the orbit did move the scene
+
+
 def test_scene_is_drawn_right_of_the_panel_where_the_math_puts_it(render_panels):
     state = panel_state(show_global_axes=False, show_local_axes=False, show_grid=False)
     state.orientation = np.eye(3)

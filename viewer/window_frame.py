@@ -9,11 +9,15 @@ shapes and text, so the window's framebuffer needs no multisampling).
 The panels themselves are viewer/ui/.
 """
 
+import ctypes
 import time
 
+import numpy as np
 from imgui_bundle import imgui
 
 from .render.compositor import SceneCompositor
+from .render.target import OffscreenTarget
+from .ui import formulas
 from .ui.host import scene_viewport
 
 PANEL_GAP_COLOR = (0.5, 0.5, 0.5, 1.0)  # the window behind the panels, where no panel is
@@ -46,6 +50,7 @@ class WindowFrame:
     def __init__(self, ctx, renderer, interactive=True, clock=time.perf_counter):
         self.ctx = ctx
         self.scene = SceneCompositor(ctx, renderer, interactive, clock)
+        self.panels = PanelLayer(ctx)
 
     @property
     def software(self):
@@ -81,13 +86,16 @@ class WindowFrame:
         )
         framebuffer.use()
         self.ctx.viewport = full
-        if viewport[0] > 0:  # the column left of the scene: its background, which imgui does not draw
-            framebuffer.clear(*column_color(), viewport=(0, 0, viewport[0], full[3]))
-        imgui_renderer.render(draw_data)
+        if viewport[0] > 0:  # the column left of the scene (its background, which imgui does not draw)
+            self.panels.draw(draw_data, imgui_renderer, framebuffer, framebuffer_size, (0, 0, viewport[0], full[3]))
+        else:
+            imgui_renderer.render(draw_data)
+            self.panels.last_path = "drawn"
         return viewport
 
     def release(self):
         self.scene.release()
+        self.panels.release()
 
 
 class NearestSampling:
@@ -110,3 +118,84 @@ class NearestSampling:
             gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
             gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
             gl.glBindTexture(gl.GL_TEXTURE_2D, last)
+
+
+class PanelLayer:
+    """The panels' pixels, kept: while imgui draws the very same shapes as in the last frame, all inside
+    the column, the column is copied back from a kept picture instead of drawn again.
+
+    Dragging the camera or playing an animation with no readout in view leaves the panels unchanged;
+    on a software renderer drawing them costs a few milliseconds a frame, copying their column a
+    fraction of one.  The same pixels: the kept picture is the one drawn.  The shapes are compared by
+    imgui's vertex and index buffers, its draw commands (clip rectangles, textures) and the typeset
+    formulas' uploads (a texture name may come back with a new picture); a texture imgui is still
+    updating, or a shape outside the column (a tooltip, a window over the scene), draws again.
+    """
+
+    def __init__(self, ctx):
+        self.ctx = ctx
+        self._target = None
+        self._key = None
+        #: how the last frame's panels were drawn: "drawn" or "kept"; tests and benchmarks read it
+        self.last_path = None
+
+    def draw(self, draw_data, imgui_renderer, framebuffer, framebuffer_size, column):
+        """Draw ``draw_data`` over ``framebuffer`` whose column (x, y, w, h) holds no scene, or copy it."""
+        key = self._shapes(draw_data, framebuffer_size, column)
+        target = self._target
+        if key is not None and key == self._key and target is not None and target.size == tuple(framebuffer_size):
+            target.copy_to(framebuffer, column)
+            self.last_path = "kept"
+            return
+        framebuffer.use()
+        self.ctx.viewport = (0, 0, *framebuffer_size)
+        framebuffer.clear(*column_color(), viewport=column)
+        imgui_renderer.render(draw_data)
+        self._key = key
+        if key is not None:
+            if target is None or target.size != tuple(framebuffer_size):
+                if target is not None:
+                    target.release()
+                target = self._target = OffscreenTarget(self.ctx, framebuffer_size, samples=0)
+            target.copy_from(framebuffer, column)
+        self.last_path = "drawn"
+
+    @staticmethod
+    def _shapes(draw_data, framebuffer_size, column):
+        """What imgui draws this frame, to compare with the last; None where it cannot be kept."""
+        if draw_data is None or any(t.status != imgui.ImTextureStatus.ok for t in imgui.get_platform_io().textures):
+            return None
+        x, y, w, h = column  # the whole height of the framebuffer, from its left edge
+        io = imgui.get_io()
+        sx, sy = io.display_framebuffer_scale
+        parts: list = [tuple(framebuffer_size), tuple(column), (sx, sy), tuple(io.display_size), formulas.uploads]
+        right, bottom = (x + w) / sx + 0.5, h / sy + 0.5  # imgui's anti-aliased edges reach half a pixel out
+        index_type = np.uint16 if imgui.INDEX_SIZE == 2 else np.uint32
+        for commands in draw_data.cmd_lists:
+            size = imgui.VERTEX_SIZE  # bytes of an ImDrawVert: position (2 floats), uv (2 floats), colour
+            vertices = ctypes.string_at(commands.vtx_buffer.data_address(), commands.vtx_buffer.size() * size)
+            indices = ctypes.string_at(
+                commands.idx_buffer.data_address(), commands.idx_buffer.size() * imgui.INDEX_SIZE
+            )
+            corners = np.frombuffer(vertices, dtype=np.float32).reshape(-1, size // 4)[:, :2]  # x, y
+            numbers = np.frombuffer(indices, dtype=index_type)
+            for command in commands.cmd_buffer:
+                clip = command.clip_rect
+                used = corners[
+                    numbers[command.idx_offset : command.idx_offset + command.elem_count] + command.vtx_offset
+                ]
+                if len(used):  # where it draws: its shapes, cut to its clip rectangle
+                    low, high = used.min(axis=0), used.max(axis=0)
+                    if max(low[0], clip[0]) < -0.5 or max(low[1], clip[1]) < -0.5:
+                        return None
+                    if min(high[0], clip[2]) > right or min(high[1], clip[3]) > bottom:
+                        return None  # (partly) outside the column: a tooltip, a window over the scene
+                parts.append((*clip, command.tex_ref.get_tex_id(), command.elem_count, command.idx_offset))
+            parts += [vertices, indices]
+        return tuple(parts)
+
+    def release(self):
+        if self._target is not None:
+            self._target.release()
+            self._target = None
+        self._key = None

@@ -117,6 +117,11 @@ class OffscreenTarget:
         """
         self._blit(framebuffer, self._color, region)
 
+    def copy_from(self, framebuffer, region=None):
+        """Copy ``framebuffer``'s pixels (inside ``region`` if given) into the picture: the reverse of
+        :meth:`copy_to`, for a picture drawn elsewhere and kept here (a target without samples)."""
+        self._blit(self._color, framebuffer, region)
+
     def _blit(self, destination, source, region):
         # The scissor test is the one per-fragment test that applies to a blit: it limits it to the region.
         destination.use()

@@ -15,6 +15,7 @@ from imgui_bundle import imgui
 from .. import typeset
 
 CACHE_SIZE = 128
+uploads = 0  # textures made so far: a kept picture of the panels (viewer.window_frame) is stale once it grows
 _textures: OrderedDict = OrderedDict()  # (GL context, latex, size px, colour) -> (texture id, width, height)
 
 
@@ -53,6 +54,8 @@ def _texture(latex, size_px, colour):
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, w, h, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE, rgba.tobytes())
     gl.glBindTexture(gl.GL_TEXTURE_2D, last)
     _textures[key] = (texture, w, h)
+    global uploads
+    uploads += 1
     if len(_textures) > CACHE_SIZE:
         (context, *_), (old, _, _) = _textures.popitem(last=False)
         if context == key[0]:
