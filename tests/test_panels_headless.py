@@ -135,8 +135,8 @@ def test_unchanged_panels_are_copied_from_the_kept_picture_with_the_same_pixels(
 
     def frames_of(session, steps):
         with PanelFrames(headless, session, (900, 500)) as frames:
-            for _ in range(3):
-                frames.draw(read=False)  # windows size themselves, the fonts are uploaded
+            for _ in range(4):  # windows size themselves, the fonts are uploaded; kept from the second same
+                frames.draw(read=False)
             shots = []
             for step in steps:
                 step(frames)

@@ -124,7 +124,8 @@ class PanelLayer:
     """The panels' pixels, kept: while imgui draws the very same shapes as in the last frame, all inside
     the column, the column is copied back from a kept picture instead of drawn again.
 
-    Dragging the camera or playing an animation with no readout in view leaves the panels unchanged;
+    Kept once the same shapes come in two frames running.  Dragging the camera or playing an
+    animation with no readout in view leaves the panels unchanged;
     on a software renderer drawing them costs a few milliseconds a frame, copying their column a
     fraction of one.  The same pixels: the kept picture is the one drawn.  The shapes are compared by
     imgui's vertex and index buffers, its draw commands (clip rectangles, textures) and the typeset
@@ -135,7 +136,8 @@ class PanelLayer:
     def __init__(self, ctx):
         self.ctx = ctx
         self._target = None
-        self._key = None
+        self._key = None  # the last frame's shapes
+        self._kept = None  # the shapes whose picture the target holds
         #: how the last frame's panels were drawn: "drawn" or "kept"; tests and benchmarks read it
         self.last_path = None
 
@@ -143,7 +145,7 @@ class PanelLayer:
         """Draw ``draw_data`` over ``framebuffer`` whose column (x, y, w, h) holds no scene, or copy it."""
         key = self._shapes(draw_data, framebuffer_size, column)
         target = self._target
-        if key is not None and key == self._key and target is not None and target.size == tuple(framebuffer_size):
+        if key is not None and key == self._kept and target is not None:
             target.copy_to(framebuffer, column)
             self.last_path = "kept"
             return
@@ -151,14 +153,18 @@ class PanelLayer:
         self.ctx.viewport = (0, 0, *framebuffer_size)
         framebuffer.clear(*column_color(), viewport=column)
         imgui_renderer.render(draw_data)
-        self._key = key
-        if key is not None:
+        self.last_path = "drawn"
+        # Kept once the same shapes come twice running: panels that change every frame (a readout
+        # while the animation plays) are not copied out every frame for nothing.
+        self._kept = None
+        if key is not None and key == self._key:
             if target is None or target.size != tuple(framebuffer_size):
                 if target is not None:
                     target.release()
                 target = self._target = OffscreenTarget(self.ctx, framebuffer_size, samples=0)
             target.copy_from(framebuffer, column)
-        self.last_path = "drawn"
+            self._kept = key
+        self._key = key
 
     @staticmethod
     def _shapes(draw_data, framebuffer_size, column):
@@ -198,4 +204,4 @@ class PanelLayer:
         if self._target is not None:
             self._target.release()
             self._target = None
-        self._key = None
+        self._key = self._kept = None
