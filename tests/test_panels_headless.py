@@ -158,9 +158,11 @@ def test_unchanged_panels_are_copied_from_the_kept_picture_with_the_same_pixels(
         hover,
         away,
         help_window,
+        lambda frames: None,  # the same shapes again, but the help window lies over the scene
+        lambda frames: None,
     ]
     kept = frames_of(Session(panel_state()), steps)
-    assert [path for _, path in kept] == ["kept", "kept", "drawn", "drawn", "drawn"]
+    assert [path for _, path in kept] == ["kept", "kept", "drawn", "drawn", "drawn", "drawn", "drawn"]
     monkeypatch.setattr(PanelLayer, "_shapes", staticmethod(lambda *args: None))  # never kept
     drawn = frames_of(Session(panel_state()), steps)
     assert all(path == "drawn" for _, path in drawn)

@@ -120,6 +120,16 @@ class NearestSampling:
             gl.glBindTexture(gl.GL_TEXTURE_2D, last)
 
 
+def _vertices(commands):
+    """An imgui draw list's vertices as bytes (ImDrawVert: position, uv, colour; imgui.VERTEX_SIZE each)."""
+    return ctypes.string_at(commands.vtx_buffer.data_address(), commands.vtx_buffer.size() * imgui.VERTEX_SIZE)
+
+
+def _indices(commands):
+    """An imgui draw list's indices as bytes (imgui.INDEX_SIZE each)."""
+    return ctypes.string_at(commands.idx_buffer.data_address(), commands.idx_buffer.size() * imgui.INDEX_SIZE)
+
+
 class PanelLayer:
     """The panels' pixels, kept: while imgui draws the very same shapes as in the last frame, all inside
     the column, the column is copied back from a kept picture instead of drawn again.
@@ -154,10 +164,10 @@ class PanelLayer:
         framebuffer.clear(*column_color(), viewport=column)
         imgui_renderer.render(draw_data)
         self.last_path = "drawn"
-        # Kept once the same shapes come twice running: panels that change every frame (a readout
-        # while the animation plays) are not copied out every frame for nothing.
+        # Kept once the same shapes come twice running (panels that change every frame, a readout
+        # while the animation plays, are not copied out every frame for nothing), and all in the column.
         self._kept = None
-        if key is not None and key == self._key:
+        if key is not None and key == self._key and self._inside(draw_data, column):
             if target is None or target.size != tuple(framebuffer_size):
                 if target is not None:
                     target.release()
@@ -168,37 +178,42 @@ class PanelLayer:
 
     @staticmethod
     def _shapes(draw_data, framebuffer_size, column):
-        """What imgui draws this frame, to compare with the last; None where it cannot be kept."""
+        """What imgui draws this frame, to compare with the last; None while imgui updates a texture."""
         if draw_data is None or any(t.status != imgui.ImTextureStatus.ok for t in imgui.get_platform_io().textures):
             return None
-        x, y, w, h = column  # the whole height of the framebuffer, from its left edge
         io = imgui.get_io()
-        sx, sy = io.display_framebuffer_scale
-        parts: list = [tuple(framebuffer_size), tuple(column), (sx, sy), tuple(io.display_size), formulas.uploads]
+        parts: list = [tuple(framebuffer_size), tuple(column), tuple(io.display_framebuffer_scale), formulas.uploads]
+        for commands in draw_data.cmd_lists:
+            parts += [
+                (*command.clip_rect, command.tex_ref.get_tex_id(), command.elem_count, command.idx_offset)
+                for command in commands.cmd_buffer
+            ]
+            parts.append(_vertices(commands))
+            parts.append(_indices(commands))
+        return tuple(parts)
+
+    @staticmethod
+    def _inside(draw_data, column):
+        """Whether every shape imgui draws (cut to its clip rectangle) lies in the column (x, y, w, h),
+        the framebuffer's whole height from its left edge."""
+        x, _, w, h = column
+        sx, sy = imgui.get_io().display_framebuffer_scale
         right, bottom = (x + w) / sx + 0.5, h / sy + 0.5  # imgui's anti-aliased edges reach half a pixel out
         index_type = np.uint16 if imgui.INDEX_SIZE == 2 else np.uint32
         for commands in draw_data.cmd_lists:
-            size = imgui.VERTEX_SIZE  # bytes of an ImDrawVert: position (2 floats), uv (2 floats), colour
-            vertices = ctypes.string_at(commands.vtx_buffer.data_address(), commands.vtx_buffer.size() * size)
-            indices = ctypes.string_at(
-                commands.idx_buffer.data_address(), commands.idx_buffer.size() * imgui.INDEX_SIZE
-            )
-            corners = np.frombuffer(vertices, dtype=np.float32).reshape(-1, size // 4)[:, :2]  # x, y
-            numbers = np.frombuffer(indices, dtype=index_type)
+            corners = np.frombuffer(_vertices(commands), dtype=np.float32).reshape(-1, imgui.VERTEX_SIZE // 4)
+            numbers = np.frombuffer(_indices(commands), dtype=index_type)
             for command in commands.cmd_buffer:
-                clip = command.clip_rect
-                used = corners[
-                    numbers[command.idx_offset : command.idx_offset + command.elem_count] + command.vtx_offset
-                ]
-                if len(used):  # where it draws: its shapes, cut to its clip rectangle
-                    low, high = used.min(axis=0), used.max(axis=0)
-                    if max(low[0], clip[0]) < -0.5 or max(low[1], clip[1]) < -0.5:
-                        return None
-                    if min(high[0], clip[2]) > right or min(high[1], clip[3]) > bottom:
-                        return None  # (partly) outside the column: a tooltip, a window over the scene
-                parts.append((*clip, command.tex_ref.get_tex_id(), command.elem_count, command.idx_offset))
-            parts += [vertices, indices]
-        return tuple(parts)
+                first = command.idx_offset
+                used = corners[numbers[first : first + command.elem_count] + command.vtx_offset, :2]  # x, y
+                if not len(used):
+                    continue
+                clip, low, high = command.clip_rect, used.min(axis=0), used.max(axis=0)
+                if max(low[0], clip[0]) < -0.5 or max(low[1], clip[1]) < -0.5:
+                    return False
+                if min(high[0], clip[2]) > right or min(high[1], clip[3]) > bottom:
+                    return False  # (partly) outside the column: a tooltip, a window over the scene
+        return True
 
     def release(self):
         if self._target is not None:
