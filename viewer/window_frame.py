@@ -4,7 +4,9 @@ panels (viewer.headless.PanelFrames), so that both give the same picture, pixel 
 :class:`WindowFrame` composes one frame: the scene right of the panel column
 (drawn by a viewer.render.SceneCompositor, as the anti-aliasing policy says),
 then the panels' imgui draw data on top, without MSAA (imgui smooths its own
-shapes and text, so the window's framebuffer needs no multisampling).
+shapes and text, so the window's framebuffer needs no multisampling): the
+column's background as one clear (:func:`column_color`), and the panels drawn,
+or copied from their last picture while they do not change (:class:`PanelLayer`).
 :class:`NearestSampling` makes imgui's own renderers sample its textures NEAREST.
 The panels themselves are viewer/ui/.
 """
