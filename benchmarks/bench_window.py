@@ -266,7 +266,11 @@ class Bench:
 
 def _paths(data):
     counts = np.bincount(data[:, 3].astype(int).clip(0), minlength=3)
-    return f"{counts[MOVING]} moving, {counts[SETTLED]} settled (MSAA), {counts[KEPT]} kept"
+    panels = int(data[:, 4].sum()) if data.shape[1] > 4 else 0
+    return (
+        f"scene: {counts[MOVING]} moving, {counts[SETTLED]} settled (MSAA), {counts[KEPT]} kept; "
+        f"panels: {len(data) - panels} drawn, {panels} kept"
+    )
 
 
 def _xdotool(env, *args):
@@ -341,7 +345,7 @@ def main():
 def print_table(bench, results, renderer, anchor):
     """The one-run table (markdown, for the benchmarks page) and the goals, for the rows that ran."""
     print(f"\nGL renderer: {renderer}; frame times in ms at {SIZE}; ratio = median / the practice code's median\n")
-    print("| what | median | p95 | Python (median) | ratio to the practice code | scene drawn |")
+    print("| what | median | p95 | Python (median) | ratio to the practice code | how the frames were drawn |")
     print("|---|---|---|---|---|---|")
     for row in bench.rows:
         python = "" if row["python"] is None else f"{row['python']:.1f}"

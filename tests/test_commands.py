@@ -90,6 +90,9 @@ def test_ctrl_s_saves_a_shipped_example_as_a_copy_here_and_a_named_file_where_it
 class FakeFrame:
     last_path = "kept"
 
+    class panels:  # noqa: N801  (stands in for the frame's PanelLayer)
+        last_path = "drawn"
+
 
 class FakeWindow:
     """What the probe reads of a window for the frame times and the exit (no GL, no glfw)."""
@@ -112,9 +115,9 @@ def test_the_probe_closes_the_window_after_n_frames_and_writes_a_line_a_frame(tm
     lines = path.read_text(encoding="utf-8").splitlines(keepends=True)
     assert lines[0] == FRAME_TIMES_HEADER and len(lines) == 4
     for line in lines[1:]:
-        total, python, gl, scene = line.split()
+        total, python, gl, scene, panels = line.split()
         assert float(total) == float(python) > 0 and float(gl) == 0.0  # a failed frame: all of it is Python
-        assert scene == "2"  # "kept"
+        assert (scene, panels) == ("2", "0")  # the scene "kept", the panels "drawn"
 
 
 def test_without_a_probe_file_nothing_is_written(tmp_path):

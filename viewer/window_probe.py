@@ -17,10 +17,11 @@ from .state_file import state_to_dict
 
 #: The --frame-times file: a line a frame, from the end of event polling to the end of the buffer swap.
 FRAME_TIMES_HEADER = (
-    "# frame_ms python_ms gl_ms scene: python = the mode's advance, the panels (imgui) and the "
+    "# frame_ms python_ms gl_ms scene panels: python = the mode's advance, the panels (imgui) and the "
     "scene description; gl = drawing the scene and the panels and the swap; scene: 0 drawn "
     "without MSAA (moving), 1 drawn into the target (MSAA when still or every frame), "
-    "2 the target copied again (nothing changed)\n"
+    "2 the target copied again (nothing changed); panels: 0 drawn, 1 copied from their last "
+    "picture (unchanged)\n"
 )
 _SCENE_PATHS: dict[str | None, int] = {"direct": 0, "msaa": 1, "plain": 1, "kept": 2}
 
@@ -33,7 +34,7 @@ class WindowProbe:
     exit_after_frames: int | None = None  # close the window after this many frames
     frame_times_file: str | None = None  # per-frame times (ms), one line a frame, written at close
     start_time: float = field(default_factory=time.perf_counter)
-    frame_times: list = field(default_factory=list)  # (total, python, gl, scene path) of each frame, seconds
+    frame_times: list = field(default_factory=list)  # (total, python, gl, scene path, panels kept) a frame
 
     def after_frame(self, window, started, python_done):
         """After frame ``window.frame`` (counted from 1) was swapped: ``started`` the clock when it
@@ -42,7 +43,13 @@ class WindowProbe:
             end = time.perf_counter()
             python = (python_done or end) - started
             self.frame_times.append(
-                (end - started, python, end - started - python, _SCENE_PATHS.get(window.window_frame.last_path, -1))
+                (
+                    end - started,
+                    python,
+                    end - started - python,
+                    _SCENE_PATHS.get(window.window_frame.last_path, -1),
+                    int(window.window_frame.panels.last_path == "kept"),
+                )
             )
         if self.status_file:
             write_atomically(self.status_file, json.dumps(self.status(window)).encode())
@@ -67,6 +74,7 @@ class WindowProbe:
             "fullscreen": bool(glfw.get_window_monitor(window.window)),
             "antialiasing": window.window_frame.policy(state.display),  # what "auto" came to here
             "scene_drawn": window.window_frame.last_path,  # direct / msaa / plain / kept: see WindowFrame
+            "panels_drawn": window.window_frame.panels.last_path,  # drawn / kept: see PanelLayer
             "gl_renderer": window.ctx.info.get("GL_RENDERER", ""),
             "state": state_to_dict(state),
             "euler_deg": [float(a) for a in ui.sync.euler_deg],
@@ -94,7 +102,7 @@ class WindowProbe:
         """At the window's end: the --frame-times file."""
         if self.frame_times_file:
             lines = [FRAME_TIMES_HEADER] + [
-                f"{total * 1e3:.3f} {python * 1e3:.3f} {gl * 1e3:.3f} {path}\n"
-                for total, python, gl, path in self.frame_times
+                f"{total * 1e3:.3f} {python * 1e3:.3f} {gl * 1e3:.3f} {path} {kept}\n"
+                for total, python, gl, path, kept in self.frame_times
             ]
             write_atomically(self.frame_times_file, "".join(lines).encode())
