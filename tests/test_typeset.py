@@ -213,3 +213,22 @@ def test_display_math_wider_than_the_frame_is_set_smaller_to_fit(draw):
     image = draw(sd.Scene([], background=(1.0, 1.0, 1.0), caption=caption), size=(320, 240))
     ink = np.nonzero((image.min(axis=2) < 128).any(axis=0))[0]
     assert ink[0] > 4 and ink[-1] < 315, (ink[0], ink[-1])  # whole, inside the band's margins
+
+
+def test_a_label_composed_from_cached_glyphs_has_the_pixels_pillow_draws():
+    """Labels whose numbers change every frame are composed from glyphs drawn once
+    (viewer.render.text._composed_mask); Pillow's own drawing of the whole string is the oracle:
+    the same array, on random strings of the characters labels use, at sizes from 6 to 63 px."""
+    import random
+
+    alphabet = [chr(c) for c in range(32, 127) if chr(c) != "$"] + list("°−θπψφ·×±²³éüÄ…")  # $: mathematics
+    chosen = random.Random(27)
+    samples = ["x", "y'", "42.2 deg", "pitch 30.0°", "q = (0.707, 0.000, 0.707, 0.000)", "AVAWAToffi", " "]
+    samples += ["".join(chosen.choice(alphabet) for _ in range(chosen.randint(1, 30))) for _ in range(400)]
+    for n, label in enumerate(samples):
+        size = 6 + n % 58
+        # the composition itself, and what a label gets (drawn whole where Pillow lays out with raqm)
+        drawn = text._drawn_mask(label, size)
+        for mask in (text._composed_mask(label, size), text.text_mask(label, size)):
+            assert mask.shape == drawn.shape and np.array_equal(mask, drawn), (label, size)
+    assert np.array_equal(text.text_mask("", 17), text._drawn_mask("", 17))  # nothing to compose: drawn

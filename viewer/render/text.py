@@ -34,6 +34,16 @@ def text_mask(text, size_px):
 
 
 def _plain_mask(text, size_px):
+    """A line of words, as Pillow draws it: one line height, the ink's width, one pixel of padding."""
+    from PIL import ImageFont
+
+    font = _font(size_px)
+    if font.layout_engine == ImageFont.Layout.BASIC and text and all(" " <= c for c in text):
+        return _composed_mask(text, size_px)  # the same pixels, from glyphs drawn once
+    return _drawn_mask(text, size_px)
+
+
+def _drawn_mask(text, size_px):
     from PIL import Image, ImageDraw
 
     font = _font(size_px)
@@ -43,6 +53,54 @@ def _plain_mask(text, size_px):
     image = Image.new("L", (width, height), 0)
     ImageDraw.Draw(image).text((1 - left, 1), text, fill=255, font=font)
     return np.asarray(image, dtype=np.uint8)
+
+
+@lru_cache(maxsize=4096)
+def _glyph(char, size_px):
+    """(coverage (h, w) as int32, x offset, y offset) of one character, as Pillow places it on its own."""
+    from PIL import Image, ImageDraw
+
+    font = _font(size_px)
+    mask, (dx, dy) = font.getmask2(char, "L")
+    image = Image.new("L", mask.size, 0)
+    ImageDraw.Draw(image).text((-dx, -dy), char, fill=255, font=font)
+    return np.asarray(image, dtype=np.int32), dx, dy
+
+
+@lru_cache(maxsize=65536)
+def _advance_64(chars, size_px):
+    """The advance of one character, or of a pair with its kerning, in 1/64 pixel (FreeType's units)."""
+    return round(_font(size_px).getlength(chars) * 64)
+
+
+def _composed_mask(text, size_px):
+    """:func:`_drawn_mask`'s pixels, composed from cached glyphs: a label whose numbers change every frame
+    is not laid out and rasterised again each time.  As Pillow's basic layout does it: each glyph at
+    its pen position rounded to a whole pixel, the pen moved by the advances and the pairs' kerning
+    (in 1/64 pixel), overlapping coverage composed as a + b - ab/255 (rounded).  Tests compare the
+    two on thousands of strings."""
+    ascent, descent = _font(size_px).getmetrics()
+    placed, pen = [], 0
+    for n, char in enumerate(text):
+        glyph, dx, dy = _glyph(char, size_px)
+        placed.append((glyph, ((pen + 32) >> 6) + dx, dy))
+        pen += _advance_64(char, size_px)
+        if n + 1 < len(text):
+            pair = char + text[n + 1]
+            pen += _advance_64(pair, size_px) - _advance_64(char, size_px) - _advance_64(text[n + 1], size_px)
+    inked = [(g, x, y) for g, x, y in placed if g.size]
+    left = min([x for _, x, _ in inked] + [0])  # Pillow's bounding box: the ink and the advance
+    right = max([x + g.shape[1] for g, x, _ in inked] + [(pen + 32) >> 6])
+    width, height = max(right - left, 1) + 2, ascent + descent + 2
+    out = np.zeros((height, width), np.int32)
+    for glyph, x, y in inked:
+        x0, y0 = 1 - left + x, 1 + y
+        xs, ys = max(x0, 0), max(y0, 0)
+        xe, ye = min(x0 + glyph.shape[1], width), min(y0 + glyph.shape[0], height)
+        if xe > xs and ye > ys:
+            under, ink = out[ys:ye, xs:xe], glyph[ys - y0 : ye - y0, xs - x0 : xe - x0]
+            out[ys:ye, xs:xe] = under + ink - (under * ink + 127) // 255
+    return out.astype(np.uint8)
 
 
 def _runs(text, size_px):
