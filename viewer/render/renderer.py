@@ -95,17 +95,20 @@ _ALPHA = 28  # the colour's alpha within an instance's floats
 
 
 class _Mesh:
-    def __init__(self, ctx, programs, vertices, indices, instances):
+    def __init__(self, ctx, vertices, indices, instances):
+        self.ctx, self.instances = ctx, instances
         self.vbo = ctx.buffer(vertices.tobytes())
         self.ibo = ctx.buffer(indices.tobytes())
-        self.vaos = {  # {lighting: its program's vertex array}
-            lighting: ctx.vertex_array(
+        self.vaos = {}  # {program: its vertex array}, made on first use
+
+    def vao(self, program):
+        if program not in self.vaos:
+            self.vaos[program] = self.ctx.vertex_array(
                 program,
-                [(self.vbo, "3f 3f", "in_position", "in_normal"), (instances, *INSTANCE_LAYOUT)],
+                [(self.vbo, "3f 3f", "in_position", "in_normal"), (self.instances, *INSTANCE_LAYOUT)],
                 index_buffer=self.ibo,
             )
-            for lighting, program in programs.items()
-        }
+        return self.vaos[program]
 
     def release(self):
         for obj in (*self.vaos.values(), self.vbo, self.ibo):
@@ -139,24 +142,14 @@ class SceneRenderer:
     def __init__(self, ctx):
         self.ctx = ctx
         # The meshes' two lightings (LIGHTINGS): the same light and material, worked out per pixel, or
-        # per vertex and interpolated (the frames that move on a software renderer, see render()).
-        self.mesh_programs = {
-            "per pixel": load_program(ctx, "phong_mesh"),
-            "per vertex": load_program(ctx, "vertex_lit_mesh"),
-        }
+        # per vertex and interpolated (the frames that move on a software renderer, see render());
+        # the second is compiled when first used (a headless picture never uses it).
+        self.mesh_programs = {"per pixel": self._mesh_program("phong_mesh")}
         self.mesh_program = self.mesh_programs["per pixel"]
         self._lighting = "per pixel"  # of the frame being drawn
         self.grid_program = load_program(ctx, "ground_grid")
         self.line_program = load_program(ctx, "polyline")
         self.text_program = load_program(ctx, "text_label")
-        for name, value in (
-            ("u_ambient", AMBIENT),
-            ("u_diffuse", DIFFUSE),
-            ("u_specular", SPECULAR),
-            ("u_shininess", SHININESS),
-        ):
-            for program in self.mesh_programs.values():
-                program[name].value = value  # the material and light never change
         self._instances = ctx.buffer(reserve=_INSTANCES_A_DRAW * INSTANCE_FLOATS * 4, dynamic=True)
         self._meshes = _Cache(self._make_mesh, _Mesh.release)
         self._grids = _Cache(self._make_grid, lambda grid: [obj.release() for obj in grid[1::-1]])
@@ -167,10 +160,27 @@ class SceneRenderer:
 
     # -- resources, made on first use ------------------------------------------------
 
+    def _mesh_program(self, name):
+        program = load_program(self.ctx, name)
+        for uniform, value in (
+            ("u_ambient", AMBIENT),
+            ("u_diffuse", DIFFUSE),
+            ("u_specular", SPECULAR),
+            ("u_shininess", SHININESS),
+        ):
+            program[uniform].value = value  # the material and light never change
+        return program
+
+    def _lit_program(self):
+        """The mesh program of the frame's lighting, compiled on first use."""
+        if self._lighting not in self.mesh_programs:
+            self.mesh_programs[self._lighting] = self._mesh_program("vertex_lit_mesh")
+        return self.mesh_programs[self._lighting]
+
     def _make_mesh(self, key):
         kind, args = key
         vertices, indices = getattr(meshes, kind)(*args)
-        return _Mesh(self.ctx, self.mesh_programs, vertices, indices, self._instances)
+        return _Mesh(self.ctx, vertices, indices, self._instances)
 
     def _make_grid(self, key):
         lines = meshes.grid_lines(*key)
@@ -261,7 +271,7 @@ class SceneRenderer:
 
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.depth_func = "<"
-        program = self.mesh_programs[self._lighting]
+        program = self._lit_program()
         set_matrix(program, "u_view", V)
         set_matrix(program, "u_projection", P)
         program["u_eye_position"].value = tuple(eye)
@@ -373,7 +383,7 @@ class SceneRenderer:
             self.ctx.enable(moderngl.CULL_FACE)
         else:
             self.ctx.disable(moderngl.CULL_FACE)
-        vao = self._meshes.get((mesh, args)).vaos[self._lighting]
+        vao = self._meshes.get((mesh, args)).vao(self.mesh_programs[self._lighting])
         for start in range(0, len(records), _INSTANCES_A_DRAW):
             chunk = records[start : start + _INSTANCES_A_DRAW]
             self._instances.orphan()  # fresh storage: the draws before still read the old one
