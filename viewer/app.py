@@ -192,7 +192,7 @@ class ViewerWindow:
         from .render import SceneRenderer
         from .ui.host import create_imgui
         from .ui.panels import HostActions, UIContext
-        from .window_frame import NearestSampling, WindowFrame
+        from .window_frame import ModernglDrawing, NearestSampling, WindowFrame
 
         self.imgui = imgui
         self.ctx = moderngl.create_context(require=330)
@@ -204,7 +204,7 @@ class ViewerWindow:
 
         app = self
 
-        class ImguiRenderer(NearestSampling, GlfwRenderer):
+        class ImguiRenderer(ModernglDrawing, NearestSampling, GlfwRenderer):
             """imgui-bundle's GLFW renderer, its textures sampled NEAREST, and no questions to the window
             system a frame: the sizes and the focus come from GLFW's callbacks (WindowSizes).  On X11
             each question is a round trip, which waits for the server to finish the last frame's image."""
@@ -221,6 +221,7 @@ class ViewerWindow:
                 self.io.add_mouse_pos_event(*((x, y) if app.sizes.focused else (-1, -1)))
 
         self.imgui_renderer = ImguiRenderer(self.window, attach_callbacks=True)
+        self.imgui_renderer.moderngl_context = self.ctx
         actions = HostActions(
             toggle_fullscreen=self.toggle_fullscreen,
             screenshot=self.request_screenshot,

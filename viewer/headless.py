@@ -169,7 +169,7 @@ class PanelFrames:
 
         from .ui.host import create_imgui, destroy_imgui
         from .ui.panels import HostActions, UIContext
-        from .window_frame import NearestSampling, WindowFrame
+        from .window_frame import ModernglDrawing, NearestSampling, WindowFrame
 
         self.ui = UIContext(session=self.session, actions=self.actions or HostActions())
         self.renderer.use()  # PyOpenGL and moderngl both draw into the current context: ours
@@ -181,10 +181,11 @@ class PanelFrames:
         create_imgui(self.session.state.display)
         self._made.append(destroy_imgui)
 
-        class ImguiRenderer(NearestSampling, ProgrammablePipelineRenderer):
-            """imgui-bundle's PyOpenGL renderer, its textures sampled NEAREST."""
+        class ImguiRenderer(ModernglDrawing, NearestSampling, ProgrammablePipelineRenderer):
+            """imgui-bundle's PyOpenGL renderer, drawing through moderngl, its textures sampled NEAREST."""
 
         self.imgui_renderer = ImguiRenderer()
+        self.imgui_renderer.moderngl_context = ctx
         self._made.append(self.imgui_renderer.shutdown)
         return self
 

@@ -13,7 +13,9 @@ The panels themselves are viewer/ui/.
 
 import ctypes
 import time
+from typing import Any
 
+import moderngl
 import numpy as np
 from imgui_bundle import imgui
 
@@ -98,6 +100,90 @@ class WindowFrame:
     def release(self):
         self.scene.release()
         self.panels.release()
+
+
+class ModernglDrawing:
+    """Mixin for imgui-bundle's PyOpenGL renderers: imgui's draw data drawn through moderngl.
+
+    The same shader, blending, scissor rectangles and draws as the PyOpenGL renderer's ``render``
+    (so the same pixels), without its two dozen PyOpenGL calls a frame to save and restore the GL
+    state and a few a draw command, each of which costs tens of microseconds in PyOpenGL's wrappers.
+    imgui's textures are still made and updated by the PyOpenGL renderer (only when they change).
+    The host sets ``moderngl_context``, the moderngl context of the GL context it draws in.
+    """
+
+    moderngl_context: Any = None  # a moderngl.Context, set by the host
+    _moderngl_made: Any = None  # (context, program, vertex array, vertex buffer, index buffer, texture handles)
+
+    def render(self, draw_data):
+        ctx = self.moderngl_context
+        io = self.io  # type: ignore[attr-defined]  # a mixin: the renderer it is mixed into has it
+        scale = io.display_framebuffer_scale
+        fb_width, fb_height = int(io.display_size.x * scale.x), int(io.display_size.y * scale.y)
+        self._update_textures()  # type: ignore[attr-defined]  # imgui 1.92's textures: PyOpenGL, when they change
+        if fb_width == 0 or fb_height == 0:
+            return
+        draw_data.scale_clip_rects(scale)
+        program, vao, vertices, indices = self._moderngl_objects(ctx)
+        width, height = io.display_size.x, io.display_size.y
+        projection = (2.0 / width, 0, 0, 0, 0, -2.0 / height, 0, 0, 0, 0, -1.0, 0, -1.0, 1.0, 0, 1.0)
+        program["ProjMtx"].write(np.array(projection, dtype="f4").tobytes())
+        ctx.enable(moderngl.BLEND)
+        ctx.blend_equation = moderngl.FUNC_ADD
+        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA)
+        ctx.disable(moderngl.CULL_FACE | moderngl.DEPTH_TEST)
+        ctx.viewport = (0, 0, fb_width, fb_height)
+        try:
+            for commands in draw_data.cmd_lists:
+                for buffer, data in ((vertices, _vertices(commands)), (indices, _indices(commands))):
+                    if buffer.size < len(data):
+                        buffer.orphan(max(len(data), 2 * buffer.size))
+                    else:
+                        buffer.orphan()  # fresh storage: the draws before may still read the old one
+                    buffer.write(data)
+                for command in commands.cmd_buffer:
+                    self._texture(ctx, command.tex_ref.get_tex_id()).use(0)
+                    x, y, z, w = command.clip_rect
+                    ctx.scissor = (int(x), int(fb_height - w), int(z - x), int(w - y))
+                    vao.render(moderngl.TRIANGLES, vertices=command.elem_count, first=command.idx_offset)
+        finally:
+            ctx.scissor = None
+            ctx.disable(moderngl.BLEND)
+
+    def _moderngl_objects(self, ctx):
+        made = self._moderngl_made
+        if made is None or made[0] is not ctx:
+            program = ctx.program(
+                vertex_shader=self.VERTEX_SHADER_SRC,  # type: ignore[attr-defined]  # the renderer's own
+                fragment_shader=self.FRAGMENT_SHADER_SRC,  # type: ignore[attr-defined]
+            )
+            program["Texture"].value = 0
+            vertices, indices = ctx.buffer(reserve=1 << 16, dynamic=True), ctx.buffer(reserve=1 << 15, dynamic=True)
+            vao = ctx.vertex_array(
+                program,
+                [(vertices, "2f 2f 4f1", "Position", "UV", "Color")],
+                indices,
+                index_element_size=imgui.INDEX_SIZE,
+            )
+            made = self._moderngl_made = (ctx, program, vao, vertices, indices, {})
+        return made[1:5]
+
+    def _texture(self, ctx, name):
+        """A moderngl handle of imgui's (or a typeset formula's) texture ``name``, to bind it."""
+        handles = self._moderngl_made[5]
+        if name not in handles:
+            if len(handles) > 512:  # formulas come and go: forget the handles, not the textures
+                handles.clear()
+            handles[name] = ctx.external_texture(name, (1, 1), 4, 0, "f1")
+        return handles[name]
+
+    def shutdown(self):
+        made = self._moderngl_made
+        if made is not None:
+            for obj in (made[2], made[1], made[3], made[4]):
+                obj.release()
+            self._moderngl_made = None
+        super().shutdown()  # type: ignore[misc]
 
 
 class NearestSampling:
