@@ -224,3 +224,15 @@ def test_a_screenshot_frame_is_anti_aliased_even_while_the_picture_moves(compose
     np.testing.assert_array_equal(
         _scene_pixels(window.read_rgb(), viewport), draw(ui.session.scene(), viewport[2:], samples=4)
     )
+
+
+def test_a_screenshot_without_samples_while_the_picture_moves_is_lit_per_pixel(composer, draw):
+    """--samples 0: no MSAA to add, but a screenshot is still the still picture's lighting, not the
+    moving frames' cheaper one."""
+    frame, _, window, ui = composer
+    ui.state.display.msaa_samples = 0
+    assert _draw(composer)[0] == "direct"
+    _turn(ui, 3.0)
+    viewport = frame.draw(ui, ui.session.scene(), window.framebuffer, SIZE, SIZE, None, _NoPanels(), picture_taken=True)
+    assert frame.last_path == "plain"
+    np.testing.assert_array_equal(_scene_pixels(window.read_rgb(), viewport), draw(ui.session.scene(), viewport[2:], 0))

@@ -50,23 +50,27 @@ def _scene_centroids_match(image, state, panel_px):
 
 
 @pytest.mark.parametrize("background", ["light", "dark"])
-@pytest.mark.parametrize("collapsed", [False, True])
-def test_the_column_background_painted_by_the_host_is_imguis_own(background, collapsed, headless, monkeypatch):
+@pytest.mark.parametrize("column", ["open", "collapsed", "its edge hovered"])
+def test_the_column_background_painted_by_the_host_is_imguis_own(background, column, headless, monkeypatch):
     """The host clears the column in imgui's window colour (a cheap clear on software GL) and the
-    column's windows draw no background: the picture is the one imgui's own background gives."""
+    column's windows draw no background: the picture is the one imgui's own background gives (the
+    border, and the resize edge's highlight under the pointer, included)."""
     from viewer.headless import PanelFrames
     from viewer.session import Session
     from viewer.ui import panels
 
     def picture():
         with PanelFrames(headless, Session(panel_state(background=background)), (640, 400)) as frames:
-            frames.ui.layout.panels_collapsed = collapsed
+            frames.ui.layout.panels_collapsed = column == "collapsed"
             frames.draw(read=False)
+            if column == "its edge hovered":
+                imgui.get_io().add_mouse_pos_event(frames.ui.panel_width() - 1.0, 200.0)
+                for _ in range(3):  # imgui lights the edge after the pointer has rested on it a moment
+                    frames.draw(read=False, dt=0.2)
             return frames.draw()
 
     by_host = picture()
-    monkeypatch.setattr(panels, "COLUMN_BACKGROUND_BY_HOST", 0)  # imgui's background quad and border
-    monkeypatch.setattr(panels, "_column_border", lambda: None)
+    monkeypatch.setattr(panels, "HOST_PAINTS_COLUMN", False)  # imgui's own background quad
     by_imgui = picture()
     assert by_host.shape == by_imgui.shape
     assert np.array_equal(by_host, by_imgui)
@@ -123,6 +127,44 @@ def test_sections_below_the_fold_are_blanks_of_their_height_and_the_column_looks
     top, middle = at_the_top[0], half_way[0]
     assert top == titles[: len(top)] and 0 < len(top) < len(titles)  # the first few, then none
     assert middle and middle[0] != titles[0] and set(middle) - set(top)  # scrolled: those in view now
+
+
+def test_a_section_out_of_view_that_grows_is_measured_again_soon(headless, monkeypatch):
+    """A section's text may grow while it is out of view (a warning, a lesson's next step): it is
+    drawn again within SECTION_REFRESH_FRAMES frames, and the column (scroll bar) is then the one
+    drawn without blanks."""
+    from viewer.headless import PanelFrames
+    from viewer.session import Session
+    from viewer.ui import panels
+
+    grown = {"lines": 0}
+    classroom = panels.classroom_panel
+
+    def growing(ui):
+        classroom(ui)
+        for n in range(grown["lines"]):
+            imgui.text(f"one more line {n}")
+
+    monkeypatch.setattr(panels, "COMMON_SECTIONS", (("View", panels.view_panel), ("Classroom", growing)))
+
+    def picture(culled):
+        if not culled:
+            monkeypatch.setattr(panels, "_section", lambda ui, title, panel: panel(ui))
+        grown["lines"] = 0
+        with PanelFrames(headless, Session(panel_state()), (900, 400)) as frames:
+            for _ in range(4):
+                frames.draw(read=False)
+            grown["lines"] = 12  # far below the column's edge
+            for _ in range(panels.SECTION_REFRESH_FRAMES + 1):
+                frames.draw(read=False)
+            line = imgui.get_font_size()  # the text size while imgui's context lives
+            return frames.draw(), frames.ui.section_heights, line
+
+    culled, heights, line = picture(True)
+    drawn, _, _ = picture(False)
+    classroom_height = [h for (_, title, *_), (h, *_) in heights.items() if title == "Classroom"]
+    assert classroom_height and classroom_height[0] > 12 * line  # measured again with its new lines
+    assert np.array_equal(culled, drawn)
 
 
 def test_unchanged_panels_are_copied_from_the_kept_picture_with_the_same_pixels(headless, monkeypatch):

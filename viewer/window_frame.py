@@ -31,7 +31,7 @@ def column_color():
     """The panel column's background: imgui's window colour over :data:`PANEL_GAP_COLOR`, as imgui's own
     blended quad would leave it (in 8-bit steps, as imgui packs its colours), fully opaque.
 
-    The column's windows are drawn without imgui's background (viewer.ui.panels.COLUMN_BACKGROUND_BY_HOST)
+    The column's windows are drawn without imgui's background (viewer.ui.panels.HOST_PAINTS_COLUMN)
     and :meth:`WindowFrame.draw` clears their rectangle in this colour instead.
     """
     if imgui.get_current_context() is None:  # no panels at all (tests of the scene's part)
@@ -142,8 +142,10 @@ class ModernglDrawing:
                         buffer.orphan()  # fresh storage: the draws before may still read the old one
                     buffer.write(data)
                 for command in commands.cmd_buffer:
-                    self._texture(ctx, command.tex_ref.get_tex_id()).use(0)
                     x, y, z, w = command.clip_rect
+                    if z <= x or w <= y:
+                        continue  # an empty clip rectangle: nothing to draw (as imgui's own backends)
+                    self._texture(ctx, command.tex_ref.get_tex_id()).use(0)
                     ctx.scissor = (int(x), int(fb_height - w), int(z - x), int(w - y))
                     vao.render(moderngl.TRIANGLES, vertices=command.elem_count, first=command.idx_offset)
         finally:
@@ -152,7 +154,7 @@ class ModernglDrawing:
 
     def _moderngl_objects(self, ctx):
         made = self._moderngl_made
-        if made is None or made[0] is not ctx:
+        if made is None or made[0] is not ctx:  # (another context's objects are its own to free)
             program = ctx.program(
                 vertex_shader=self.VERTEX_SHADER_SRC,  # type: ignore[attr-defined]  # the renderer's own
                 fragment_shader=self.FRAGMENT_SHADER_SRC,  # type: ignore[attr-defined]
@@ -177,12 +179,15 @@ class ModernglDrawing:
             handles[name] = ctx.external_texture(name, (1, 1), 4, 0, "f1")
         return handles[name]
 
-    def shutdown(self):
+    def _release_moderngl(self):
         made = self._moderngl_made
         if made is not None:
             for obj in (made[2], made[1], made[3], made[4]):
                 obj.release()
             self._moderngl_made = None
+
+    def shutdown(self):
+        self._release_moderngl()
         super().shutdown()  # type: ignore[misc]
 
 
@@ -242,6 +247,10 @@ class PanelLayer:
     def draw(self, draw_data, imgui_renderer, framebuffer, framebuffer_size, column):
         """Draw ``draw_data`` over ``framebuffer`` whose column (x, y, w, h) holds no scene, or copy it."""
         key = self._shapes(draw_data, framebuffer_size, column)
+        # Kept once the same shapes come twice running (panels that change every frame, a readout
+        # while the animation plays, are not copied out every frame for nothing), and all in the
+        # column (looked at before drawing: the renderer scales the clip rectangles in place).
+        keep = key is not None and key == self._key and self._inside(draw_data, column)
         target = self._target
         if key is not None and key == self._kept and target is not None:
             target.copy_to(framebuffer, column)
@@ -252,10 +261,8 @@ class PanelLayer:
         framebuffer.clear(*column_color(), viewport=column)
         imgui_renderer.render(draw_data)
         self.last_path = "drawn"
-        # Kept once the same shapes come twice running (panels that change every frame, a readout
-        # while the animation plays, are not copied out every frame for nothing), and all in the column.
         self._kept = None
-        if key is not None and key == self._key and self._inside(draw_data, column):
+        if keep:
             if target is None or target.size != tuple(framebuffer_size):
                 if target is not None:
                     target.release()
@@ -270,7 +277,8 @@ class PanelLayer:
         if draw_data is None or any(t.status != imgui.ImTextureStatus.ok for t in imgui.get_platform_io().textures):
             return None
         io = imgui.get_io()
-        parts: list = [tuple(framebuffer_size), tuple(column), tuple(io.display_framebuffer_scale), formulas.uploads]
+        parts: list = [tuple(framebuffer_size), tuple(column), tuple(io.display_framebuffer_scale), column_color()]
+        parts.append(formulas.uploads)
         for commands in draw_data.cmd_lists:
             parts += [
                 (*command.clip_rect, command.tex_ref.get_tex_id(), command.elem_count, command.idx_offset)

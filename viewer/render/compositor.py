@@ -72,10 +72,10 @@ class SceneCompositor:
         if moved:
             self._changed_at = now
         self._last = picture
-        if not samples:
-            still = not moved  # drawn once more into the target, then kept
-        elif picture_taken:
+        if picture_taken:  # a screenshot: through the target, lit per pixel (anti-aliased if it has samples)
             still = True
+        elif not samples:
+            still = not moved  # drawn once more into the target, then kept
         elif self.policy(antialiasing) == "when still":
             still = now - self._changed_at >= SETTLE_SECONDS
         else:

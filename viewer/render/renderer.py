@@ -4,8 +4,9 @@ The renderer knows meshes, lines, text and cameras, and nothing about
 states, modes, windows or panels.  Per view, in this order:
 
 1. opaque mesh items, one instanced draw per kind of mesh (the depth test
-   makes their order immaterial), then opaque polylines, depth-tested and
-   depth-writing;
+   makes their order immaterial, but for surfaces of two kinds at exactly
+   the same depth, where the first drawn wins), then opaque polylines,
+   depth-tested and depth-writing;
 2. grids (blended, and depth-writing so that crossing lines blend once);
 3. transparent meshes and polylines sorted back to front (by the distance
    of their centres from the eye), without depth writes, so none of them

@@ -29,8 +29,11 @@ MAX_PANEL_FRACTION = 0.45  # of the window's width: the scene keeps the rest, wh
 STRIP_WIDTH = 34.0  # at UI scale 1: the collapsed panel, one button wide
 # The column (open or a strip) has no imgui background: the host paints it, one clear of the column's
 # rectangle in imgui's window colour (viewer.window_frame), where imgui's would be a blended quad the
-# column's size, which software OpenGL pays for pixel by pixel.  The same picture.
-COLUMN_BACKGROUND_BY_HOST = imgui.WindowFlags_.no_background
+# column's size, which software OpenGL pays for pixel by pixel.  The same picture: the column's windows
+# begin with a fully transparent background colour, which imgui leaves out, drawing the rest of their
+# frame (border, title bar, the resize edge's highlight) as always.
+HOST_PAINTS_COLUMN = True
+SECTION_REFRESH_FRAMES = 30  # a section out of view is still drawn (and measured) once in this many frames
 
 
 @dataclass
@@ -86,7 +89,7 @@ class UIContext:
     quit_asked_at: float | None = None  # when Esc last asked "quit?" (viewer clock), or None
     drafts: dict = field(default_factory=dict)  # rows being typed, not yet committed (viewer.ui.rows)
     frames_drawn: int = 0  # draw_panels calls: a row's draft is dropped when its row was not drawn
-    section_heights: dict = field(default_factory=dict)  # (title, width, text scale) -> (height, settled)
+    section_heights: dict = field(default_factory=dict)  # (mode, title, width, text scale) -> (height, settled, frame)
 
     @property
     def state(self):
@@ -288,17 +291,15 @@ def quit_overlay(ui):
     imgui.end()
 
 
-def _column_border():
-    """The window's outer border, which imgui leaves out with its background (COLUMN_BACKGROUND_BY_HOST):
-    the same rectangle imgui's own decorations draw, before the window's contents."""
-    size = imgui.get_style().window_border_size
-    if size > 0.0:
-        low = imgui.get_window_pos()
-        high = imgui.ImVec2(low.x + imgui.get_window_width(), low.y + imgui.get_window_height())
-        draw_list = imgui.get_window_draw_list()
-        draw_list.push_clip_rect(low, high, False)  # the contents' clip rectangle excludes the border
-        draw_list.add_rect(low, high, imgui.get_color_u32(imgui.Col_.border), 0.0, size)
-        draw_list.pop_clip_rect()
+def _begin_column_window(name, flags):
+    """imgui.begin for a window of the column, its background left to the host (HOST_PAINTS_COLUMN)."""
+    if not HOST_PAINTS_COLUMN:
+        return imgui.begin(name, None, flags)
+    imgui.push_style_color(imgui.Col_.window_bg, imgui.ImVec4(0.0, 0.0, 0.0, 0.0))
+    try:
+        return imgui.begin(name, None, flags)  # the window's frame is drawn here, in begin
+    finally:
+        imgui.pop_style_color()
 
 
 def _strip(ui, height):
@@ -311,10 +312,8 @@ def _strip(ui, height):
         | imgui.WindowFlags_.no_collapse
         | imgui.WindowFlags_.no_title_bar
         | imgui.WindowFlags_.no_scrollbar
-        | COLUMN_BACKGROUND_BY_HOST
     )
-    imgui.begin("Panels (collapsed)", None, flags)
-    _column_border()
+    _begin_column_window("Panels (collapsed)", flags)
     if imgui.button(">"):
         ui.layout.panels_collapsed = False
     if imgui.is_item_hovered():
@@ -328,9 +327,8 @@ def _column(ui, height):
     imgui.set_next_window_size(imgui.ImVec2(width, height), imgui.Cond_.always)
     low, high = ui.panel_width_limits(ui.host.display_width)
     imgui.set_next_window_size_constraints(imgui.ImVec2(low, height), imgui.ImVec2(high, height))
-    flags = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_collapse | COLUMN_BACKGROUND_BY_HOST
-    imgui.begin("Orientation", None, flags)
-    _column_border()
+    flags = imgui.WindowFlags_.no_move | imgui.WindowFlags_.no_collapse
+    _begin_column_window("Orientation", flags)
     try:
         dragged = imgui.get_window_width()
         if abs(dragged - width) > 0.5:  # the user dragged the right edge: keep that width (per text size)
@@ -357,13 +355,15 @@ def _section(ui, title, panel):
     """An open section's contents, or, while all of it lies outside the column's visible part, a blank
     of the height it had when last drawn: a column scrolled to its top does not compute the readouts,
     code and formulas of the sections below the window's edge every frame (imgui would draw none of
-    their pixels anyway).  Drawn in full while a row is being typed or a widget is held, and whenever
-    its height for this width and text size is not known yet (the same in two frames running: a
-    widget may size itself on its second frame)."""
-    key = (title, round(imgui.get_window_width()), ui.text_scale)
+    their pixels anyway).  Drawn in full while a row is being typed or a widget is held, whenever its
+    height for this mode, width and text size is not known yet (the same in two frames running: a
+    widget may size itself on its second frame), and once every SECTION_REFRESH_FRAMES frames, which
+    measures it again (its text may have grown meanwhile: a warning, a lesson's next step)."""
+    key = (ui.session.mode.name, title, round(imgui.get_window_width()), ui.text_scale)
     top = imgui.get_cursor_pos_y()  # window coordinates, scrolling included
-    height, settled = ui.section_heights.get(key, (None, False))
-    if settled and not ui.drafts and not imgui.is_any_item_active():
+    height, settled, drawn_at = ui.section_heights.get(key, (None, False, 0))
+    fresh = ui.frames_drawn - drawn_at < SECTION_REFRESH_FRAMES
+    if settled and fresh and not ui.drafts and not imgui.is_any_item_active():
         seen_from = imgui.get_scroll_y()
         seen_to = seen_from + imgui.get_window_height()
         if top > seen_to or top + height < seen_from:
@@ -376,7 +376,8 @@ def _section(ui, title, panel):
     finally:
         imgui.pop_id()
     drawn = imgui.get_cursor_pos_y() - top
-    ui.section_heights[key] = (drawn, drawn == height)  # settled: the same two frames running
+    # settled: the same height two frames running
+    ui.section_heights[key] = (drawn, drawn == height, ui.frames_drawn)
 
 
 def help_overlay(ui):

@@ -371,11 +371,14 @@
     if (keepsWinding) gl.enable(gl.CULL_FACE); else gl.disable(gl.CULL_FACE);
     // The shader's per-instance attributes (the desktop draws a run of items in one instanced draw),
     // here constant attributes: one item a draw.  A matrix takes one location a column.
-    const model = program.attribute("i_model"), normals = program.attribute("i_normal_matrix");
-    for (let c = 0; c < 4; c++) gl.vertexAttrib4fv(model + c, entry.numbers.subarray(4 * c, 4 * c + 4));
-    for (let c = 0; c < 3; c++) gl.vertexAttrib3fv(normals + c, normal.subarray(3 * c, 3 * c + 3));
-    gl.vertexAttrib4f(program.attribute("i_color"), color[0], color[1], color[2], alpha === undefined ? color[3] : alpha);
-    gl.vertexAttrib1f(program.attribute("i_unlit"), unlit);
+    const at = program.instance || (program.instance = {
+      model: program.attribute("i_model"), normal: program.attribute("i_normal_matrix"),
+      color: program.attribute("i_color"), unlit: program.attribute("i_unlit"),
+    });
+    for (let c = 0; c < 4; c++) gl.vertexAttrib4fv(at.model + c, entry.numbers.subarray(4 * c, 4 * c + 4));
+    for (let c = 0; c < 3; c++) gl.vertexAttrib3fv(at.normal + c, normal.subarray(3 * c, 3 * c + 3));
+    gl.vertexAttrib4f(at.color, color[0], color[1], color[2], alpha === undefined ? color[3] : alpha);
+    gl.vertexAttrib1f(at.unlit, unlit);
     const { vao, count } = data.meshVaos[meshIndex];
     gl.bindVertexArray(vao);
     gl.drawElements(gl.TRIANGLES, count, gl.UNSIGNED_INT, 0);
