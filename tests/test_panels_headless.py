@@ -106,6 +106,7 @@ def test_sections_below_the_fold_are_blanks_of_their_height_and_the_column_looks
             half_way.append(list(computed))
             return shots
 
+    monkeypatch.setattr(panels, "SECTION_REFRESH_FRAMES", 10**6)  # no measuring again in these few frames
     original = panels._section
 
     def counting(ui, title, panel):

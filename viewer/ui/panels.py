@@ -11,6 +11,7 @@ OpenGL here: the same function draws the panels in the window and in a
 headless snapshot.
 """
 
+import zlib
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -376,8 +377,11 @@ def _section(ui, title, panel):
     finally:
         imgui.pop_id()
     drawn = imgui.get_cursor_pos_y() - top
-    # settled: the same height two frames running
-    ui.section_heights[key] = (drawn, drawn == height, ui.frames_drawn)
+    # settled: the same height two frames running; the sections' next measuring frames spread by
+    # their titles (not all sections in one frame: a frame of a whole column's work every so often)
+    now_settled = drawn == height
+    spread = zlib.crc32(title.encode()) % SECTION_REFRESH_FRAMES if now_settled and not settled else 0
+    ui.section_heights[key] = (drawn, now_settled, ui.frames_drawn - spread)
 
 
 def help_overlay(ui):
