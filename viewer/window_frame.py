@@ -247,15 +247,15 @@ class PanelLayer:
     def draw(self, draw_data, imgui_renderer, framebuffer, framebuffer_size, column):
         """Draw ``draw_data`` over ``framebuffer`` whose column (x, y, w, h) holds no scene, or copy it."""
         key = self._shapes(draw_data, framebuffer_size, column)
-        # Kept once the same shapes come twice running (panels that change every frame, a readout
-        # while the animation plays, are not copied out every frame for nothing), and all in the
-        # column (looked at before drawing: the renderer scales the clip rectangles in place).
-        keep = key is not None and key == self._key and self._inside(draw_data, column)
         target = self._target
         if key is not None and key == self._kept and target is not None:
             target.copy_to(framebuffer, column)
             self.last_path = "kept"
             return
+        # Kept once the same shapes come twice running (panels that change every frame, a readout
+        # while the animation plays, are not copied out every frame for nothing), and all in the
+        # column (looked at before drawing: the renderer scales the clip rectangles in place).
+        keep = key is not None and key == self._key and self._inside(draw_data, column)
         framebuffer.use()
         self.ctx.viewport = (0, 0, *framebuffer_size)
         framebuffer.clear(*column_color(), viewport=column)

@@ -48,7 +48,10 @@ AMBIENT, DIFFUSE, SPECULAR, SHININESS = 0.22, 0.72, 0.30, 32.0
 
 # Where each mesh kind's centre lies in model space (for sorting transparent items).
 MESH_CENTRES = {"cylinder": (0.0, 0.0, 0.5), "cone": (0.0, 0.0, 0.5)}
-LIGHTINGS = ("per pixel", "per vertex")  # SceneRenderer.render's lighting: Phong or Gouraud shading
+# SceneRenderer.render's lightings and their mesh programs: Phong or Gouraud shading, the same light
+# and material
+LIGHTING_PROGRAMS = {"per pixel": "phong_mesh", "per vertex": "vertex_lit_mesh"}
+LIGHTINGS = tuple(LIGHTING_PROGRAMS)
 _CACHE_SIZE = 256  # GL objects of each kind kept (texts, meshes, grids); the least used go first
 _CAPTION_MARGIN = 8  # pixels between a view's corner and its caption
 
@@ -142,11 +145,10 @@ class SceneRenderer:
 
     def __init__(self, ctx):
         self.ctx = ctx
-        # The meshes' two lightings (LIGHTINGS): the same light and material, worked out per pixel, or
-        # per vertex and interpolated (the frames that move on a software renderer, see render());
-        # the second is compiled when first used (a headless picture never uses it).
-        self.mesh_programs = {"per pixel": self._mesh_program("phong_mesh")}
-        self.mesh_program = self.mesh_programs["per pixel"]
+        # The meshes' programs by lighting (LIGHTING_PROGRAMS), each compiled when first used: per
+        # vertex is only for the frames that move on a software renderer (see render()), which a
+        # headless picture never draws.
+        self.mesh_programs: dict = {}
         self._lighting = "per pixel"  # of the frame being drawn
         self.grid_program = load_program(ctx, "ground_grid")
         self.line_program = load_program(ctx, "polyline")
@@ -161,21 +163,18 @@ class SceneRenderer:
 
     # -- resources, made on first use ------------------------------------------------
 
-    def _mesh_program(self, name):
-        program = load_program(self.ctx, name)
-        for uniform, value in (
-            ("u_ambient", AMBIENT),
-            ("u_diffuse", DIFFUSE),
-            ("u_specular", SPECULAR),
-            ("u_shininess", SHININESS),
-        ):
-            program[uniform].value = value  # the material and light never change
-        return program
-
     def _lit_program(self):
         """The mesh program of the frame's lighting, compiled on first use."""
         if self._lighting not in self.mesh_programs:
-            self.mesh_programs[self._lighting] = self._mesh_program("vertex_lit_mesh")
+            program = load_program(self.ctx, LIGHTING_PROGRAMS[self._lighting])
+            for uniform, value in (
+                ("u_ambient", AMBIENT),
+                ("u_diffuse", DIFFUSE),
+                ("u_specular", SPECULAR),
+                ("u_shininess", SHININESS),
+            ):
+                program[uniform].value = value  # the material and light never change
+            self.mesh_programs[self._lighting] = program
         return self.mesh_programs[self._lighting]
 
     def _make_mesh(self, key):
